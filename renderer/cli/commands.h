@@ -1,0 +1,13 @@
+// The subcommands. Each returns the process exit status and reports problems
+// by throwing vkphong::Error (main turns it into one line).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace vkphong::cli {
+
+int render_command(const std::vector<std::string>& args);
+extern const char* const kRenderHelp;
+
+}  // namespace vkphong::cli

@@ -1,0 +1,61 @@
+// vkphong's entry point: dispatch to a subcommand and turn every error into one
+// line "vkphong: error: ..." with exit status 1 (2 for usage errors).
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "util/error.h"
+
+namespace {
+
+const char* const kHelp =
+    "usage: vkphong COMMAND [options]\n"
+    "\n"
+    "Renders glTF scenes with the Phong illumination model on Vulkan (lavapipe),\n"
+    "headless, to OpenEXR.\n"
+    "\n"
+    "commands:\n"
+    "  render    render a scene to an EXR image (vkphong render --help)\n"
+    "\n"
+    "  vkphong --help | --version\n";
+
+std::string one_line(std::string s) {
+  for (char& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  try {
+    if (args.empty()) {
+      std::fputs(kHelp, stderr);
+      return 2;
+    }
+    const std::string command = args[0];
+    std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (command == "-h" || command == "--help" || command == "help") {
+      std::fputs(kHelp, stdout);
+      return 0;
+    }
+    if (command == "--version") {
+      std::printf("vkphong %s\n", VKPHONG_VERSION);
+      return 0;
+    }
+    if (command == "render") return vkphong::cli::render_command(rest);
+    throw vkphong::Error(vkphong::ErrorKind::Usage, "unknown command \"" + command + "\" (see vkphong --help)");
+  } catch (const vkphong::Error& e) {
+    std::fprintf(stderr, "vkphong: error: %s\n", one_line(e.what()).c_str());
+    return e.kind() == vkphong::ErrorKind::Usage ? 2 : 1;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "vkphong: error: out of memory\n");
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "vkphong: error: %s\n", one_line(e.what()).c_str());
+    return 1;
+  }
+}

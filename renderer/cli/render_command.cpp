@@ -1,0 +1,122 @@
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "frame/frame_renderer.h"
+#include "image/exr.h"
+#include "image/png.h"
+#include "scene/gltf_loader.h"
+#include "util/error.h"
+#include "vk/context.h"
+
+namespace vkphong::cli {
+
+const char* const kRenderHelp =
+    "usage: vkphong render SCENE.gltf|SCENE.glb -o OUT.exr [options]\n"
+    "\n"
+    "Renders the scene headless with Vulkan (lavapipe by default) and writes a\n"
+    "linear OpenEXR image: 32-bit float R, G, B and A (A = coverage).\n"
+    "\n"
+    "options:\n"
+    "  -o, --output FILE     the EXR to write (required); written atomically\n"
+    "  --size WxH            image size (default: 1024 wide, the height from the\n"
+    "                        camera's aspectRatio, else 1024x768)\n"
+    "  --shading MODEL       flat | gouraud | phong, for every material (default:\n"
+    "                        each material's extras.shading, else phong)\n"
+    "  --specular MODEL      phong (R.V) | blinn (N.H), for every lit material\n"
+    "                        (default: the material's technique; pbr: blinn)\n"
+    "  --camera N            the scene's N-th camera in node-tree order (default:\n"
+    "                        the first; none: one that frames the scene)\n"
+    "  --scene N             the glTF scene to draw (default: the file's default)\n"
+    "  --half                16-bit half-float channels; values above 65504 are\n"
+    "                        clamped to 65504 with a warning\n"
+    "  --png FILE            also write an sRGB 8-bit preview\n"
+    "  --exposure EV         preview exposure in stops (default 0)\n"
+    "  --timings             print GPU draw time and pipeline creation to stderr\n"
+    "  -h, --help            this text\n";
+
+namespace {
+
+void require_writable_directory(const std::string& file) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::path(file).parent_path();
+  if (dir.empty()) dir = ".";
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) fail(ErrorKind::Io, "cannot write " + file + ": no such directory " + dir.string());
+  if (fs::is_directory(file, ec)) fail(ErrorKind::Io, "cannot write " + file + ": it is a directory");
+}
+
+}  // namespace
+
+int render_command(const std::vector<std::string>& argv) {
+  OptionSpec spec{{"-o", "--output", "--size", "--shading", "--specular", "--camera", "--scene", "--png", "--exposure"},
+                  {"--half", "--timings", "-h", "--help"}};
+  Args args(argv, spec);
+  if (args.flag("-h") || args.flag("--help")) {
+    std::fputs(kRenderHelp, stdout);
+    return 0;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  if (args.positionals().size() != 1) fail(ErrorKind::Usage, "render needs exactly one scene file (see vkphong render --help)");
+  const std::string scene_path = args.positionals()[0];
+  auto output = args.value("-o") ? args.value("-o") : args.value("--output");
+  if (!output) fail(ErrorKind::Usage, "render needs -o OUT.exr");
+
+  RenderSettings settings;
+  if (auto size = args.size("--size", 16384)) std::tie(settings.width, settings.height) = *size;
+  if (auto s = args.value("--shading")) {
+    settings.shading = parse_shading_model(*s);
+    if (!settings.shading) fail(ErrorKind::Usage, "--shading " + *s + ": expected flat, gouraud or phong");
+  }
+  if (auto s = args.value("--specular")) {
+    settings.specular = parse_specular_model(*s);
+    if (!settings.specular) fail(ErrorKind::Usage, "--specular " + *s + ": expected phong or blinn");
+  }
+  settings.camera = args.integer("--camera", 0, 1 << 20).value_or(-1);
+  LoadOptions load;
+  load.scene = args.integer("--scene", 0, 1 << 20).value_or(-1);
+  const double exposure = args.real("--exposure").value_or(0.0);
+  const auto png = args.value("--png");
+  require_writable_directory(*output);
+  if (png) require_writable_directory(*png);
+
+  Scene scene = load_gltf(scene_path, load);
+  for (const auto& w : scene.warnings) std::fprintf(stderr, "vkphong: warning: %s: %s\n", scene_path.c_str(), w.c_str());
+
+  vk::Context ctx;
+  FrameRenderer renderer(ctx);
+  RenderResult result = renderer.render(scene, settings);
+  for (const auto& n : result.notes) std::fprintf(stderr, "vkphong: note: %s\n", n.c_str());
+  auto messages = ctx.validation_messages();
+  if (!messages.empty())
+    fail(ErrorKind::Device, "Vulkan validation reported " + std::to_string(messages.size()) +
+                                " message(s), the first: " + messages.front());
+
+  const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  ExrWriteOptions exr;
+  exr.half = args.flag("--half");
+  const bool one_model = settings.shading.has_value();
+  exr.attributes = {{"vkphong:scene", scene_path},
+                    {"vkphong:shading", one_model ? to_string(*settings.shading) : "per material"},
+                    {"vkphong:specular", settings.specular ? to_string(*settings.specular) : "per material"},
+                    {"vkphong:precision", "fp32"},
+                    {"vkphong:size", std::to_string(result.image.width) + "x" + std::to_string(result.image.height)},
+                    {"vkphong:version", VKPHONG_VERSION},
+                    {"vkphong:device", ctx.device_name() + " (" + ctx.driver_info() + ")"},
+                    {"vkphong:render_ms", std::to_string(render_ms)},
+                    {"vkphong:gpu_draw_ms", std::to_string(result.gpu_draw_ms)}};
+  ExrWriteReport report = write_exr(*output, result.image, exr);
+  if (report.clamped_to_half_max)
+    std::fprintf(stderr, "vkphong: warning: %zu value(s) above the half-float range clamped to 65504 in %s\n",
+                 report.clamped_to_half_max, output->c_str());
+  if (png) write_png_preview(*png, result.image, exposure);
+  if (args.flag("--timings"))
+    std::fprintf(stderr, "vkphong: %dx%d, %zu triangles, %zu lights: gpu draw %.3f ms, %d pipeline(s) in %.1f ms, %.1f ms to the image\n",
+                 result.image.width, result.image.height, scene.triangle_count(), scene.lights.size(),
+                 result.gpu_draw_ms, result.pipelines_created, result.pipeline_creation_ms, render_ms);
+  return 0;
+}
+
+}  // namespace vkphong::cli

@@ -1,0 +1,104 @@
+#include "frame/gpu_scene.h"
+
+#include <cmath>
+
+#include "scene/normals.h"
+#include "shaders/gpu_types.h"
+#include "shading/vertex_formats.h"
+
+namespace vkphong {
+namespace {
+
+gpu::Material to_gpu(const Material& m) {
+  gpu::Material g{};
+  g.ambient = glm::vec4(glm::vec3(m.ambient), 0.0f);
+  g.diffuse = glm::vec4(glm::vec3(m.diffuse), float(m.opacity));
+  g.specular = glm::vec4(glm::vec3(m.specular), float(m.shininess));
+  g.emission = glm::vec4(glm::vec3(m.emission), 0.0f);
+  g.flags = glm::uvec4(uint32_t(m.specular_model), m.lit ? 1u : 0u, m.double_sided ? 1u : 0u, 0u);
+  return g;
+}
+
+gpu::Light to_gpu(const Light& l) {
+  gpu::Light g{};
+  uint32_t type = l.type == LightType::Directional ? gpu::kLightDirectional
+                  : l.type == LightType::Point     ? gpu::kLightPoint
+                                                   : gpu::kLightSpot;
+  g.position = glm::vec4(glm::vec3(l.position), 1.0f);
+  g.direction = glm::vec4(glm::vec3(l.direction), float(l.range));
+  g.intensity = glm::vec4(glm::vec3(l.intensity), float(l.spot_exponent.value_or(0.0)));
+  g.attenuation = glm::vec4(glm::vec3(l.attenuation), 0.0f);
+  g.cone = glm::vec4(float(std::cos(l.inner_cone_angle)), float(std::cos(l.outer_cone_angle)), 0.0f, 0.0f);
+  g.kind = glm::uvec4(type, l.custom_attenuation ? 1u : 0u, l.spot_exponent ? 1u : 0u, 0u);
+  return g;
+}
+
+glm::vec4 color_at(const Primitive& p, uint32_t i) { return p.colors.empty() ? glm::vec4(1.0f) : p.colors[i]; }
+
+}  // namespace
+
+ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model) {
+  if (override_model) return *override_model;
+  return scene.materials[p.material].shading.value_or(ShadingModel::Phong);
+}
+
+GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model) {
+  std::vector<SmoothVertex> smooth;
+  std::vector<FlatVertex> flat;
+  std::vector<uint32_t> indices;
+  std::vector<glm::vec4> face_normals;
+
+  for (const Primitive& p : scene.primitives) {
+    DrawItem d{};
+    d.model = shading_of(scene, p, override_model);
+    d.material = p.material;
+    d.double_sided = scene.materials[p.material].double_sided;
+    d.first_triangle = uint32_t(face_normals.size());
+    for (size_t t = 0; t < p.triangle_count(); ++t)
+      face_normals.emplace_back(triangle_normal(p, t), 0.0f);
+
+    if (d.model == ShadingModel::Flat) {
+      d.vertex_offset = int32_t(flat.size());
+      d.index_count = uint32_t(p.indices.size());
+      for (size_t t = 0; t < p.triangle_count(); ++t) {
+        const uint32_t* tri = &p.indices[3 * t];
+        glm::vec3 centroid = (p.positions[tri[0]] + p.positions[tri[1]] + p.positions[tri[2]]) / 3.0f;
+        glm::vec4 color = (color_at(p, tri[0]) + color_at(p, tri[1]) + color_at(p, tri[2])) / 3.0f;
+        glm::vec3 n = glm::vec3(face_normals[d.first_triangle + t]);
+        for (int k = 0; k < 3; ++k) flat.push_back({p.positions[tri[k]], centroid, n, color});
+      }
+    } else {
+      d.vertex_offset = int32_t(smooth.size());
+      d.first_index = uint32_t(indices.size());
+      d.index_count = uint32_t(p.indices.size());
+      for (size_t i = 0; i < p.positions.size(); ++i)
+        smooth.push_back({p.positions[i], p.normals[i], color_at(p, uint32_t(i))});
+      indices.insert(indices.end(), p.indices.begin(), p.indices.end());
+    }
+    if (d.index_count) draws_.push_back(d);
+  }
+
+  std::vector<gpu::Material> materials;
+  for (const Material& m : scene.materials) materials.push_back(to_gpu(m));
+  std::vector<gpu::Light> lights;
+  for (const Light& l : scene.lights) lights.push_back(to_gpu(l));
+  light_count_ = uint32_t(lights.size());
+
+  constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  if (!smooth.empty()) {
+    smooth_vertices_ = vk::Buffer::with_data(ctx, smooth, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+    indices_ = vk::Buffer::with_data(ctx, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  }
+  if (!flat.empty()) flat_vertices_ = vk::Buffer::with_data(ctx, flat, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  face_normals_ = vk::Buffer::with_data(ctx, face_normals, storage);
+  materials_ = vk::Buffer::with_data(ctx, materials, storage);
+  lights_ = vk::Buffer::with_data(ctx, lights, storage);
+}
+
+bool GpuScene::uses(ShadingModel m) const {
+  for (const DrawItem& d : draws_)
+    if (d.model == m) return true;
+  return false;
+}
+
+}  // namespace vkphong

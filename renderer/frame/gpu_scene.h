@@ -1,0 +1,47 @@
+// A Scene uploaded for drawing: vertex streams (only those of the shading
+// models in use), materials, lights, face normals, and one draw per primitive.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "scene/scene.h"
+#include "vk/buffer.h"
+
+namespace vkphong {
+
+struct DrawItem {
+  ShadingModel model;
+  uint32_t material;
+  bool double_sided;
+  uint32_t first_index;      // smooth models: into the index buffer
+  uint32_t index_count;      // smooth models; flat: vertex count
+  int32_t vertex_offset;     // smooth models: into the smooth stream; flat: first flat vertex
+  uint32_t first_triangle;   // into the face-normal buffer
+};
+
+// Which model shades a primitive: the command line's choice, else the
+// material's extras.shading, else Phong.
+ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model);
+
+class GpuScene {
+ public:
+  GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model);
+
+  const std::vector<DrawItem>& draws() const { return draws_; }
+  bool uses(ShadingModel m) const;
+  const vk::Buffer& smooth_vertices() const { return smooth_vertices_; }
+  const vk::Buffer& flat_vertices() const { return flat_vertices_; }
+  const vk::Buffer& indices() const { return indices_; }
+  const vk::Buffer& face_normals() const { return face_normals_; }
+  const vk::Buffer& materials() const { return materials_; }
+  const vk::Buffer& lights() const { return lights_; }
+  uint32_t light_count() const { return light_count_; }
+
+ private:
+  std::vector<DrawItem> draws_;
+  vk::Buffer smooth_vertices_, flat_vertices_, indices_, face_normals_, materials_, lights_;
+  uint32_t light_count_ = 0;
+};
+
+}  // namespace vkphong

@@ -1,0 +1,15 @@
+# Image files: OpenEXR output/input, PNG previews, atomic file replacement.
+# Included by the top-level CMakeLists via add_subdirectory(renderer/image);
+# tests are defined there, not here.
+find_package(OpenEXR CONFIG REQUIRED)
+find_package(Imath CONFIG REQUIRED)
+
+add_library(vkphong_image STATIC
+  atomic_file.cpp
+  exr.cpp
+  png.cpp
+)
+# Users include "image/exr.h", "util/error.h": the include root is renderer/.
+target_include_directories(vkphong_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_features(vkphong_image PUBLIC cxx_std_17)
+target_link_libraries(vkphong_image PUBLIC OpenEXR::OpenEXR Imath::Imath)

@@ -1,0 +1,23 @@
+// An 8-bit sRGB PNG preview of a linear image, for looking at results
+// without an EXR viewer. Not a faithful copy: values are clamped to [0,1].
+#pragma once
+
+#include <string>
+
+#include "image/image.h"
+
+namespace vkphong {
+
+// Writes R,G,B (or Y as grey in all three) scaled by 2^exposure_ev, clamped
+// to [0,1] and encoded with the exact piecewise sRGB transfer function,
+// rounded to nearest. If the image has an "A" channel the PNG is RGBA with
+// A as linear alpha (clamped, not exposed), otherwise RGB. Written atomically.
+// Throws Error(Input) for an image without R,G,B or Y channels or with
+// NaN/Inf in a channel used, Error(Usage) for a non-finite exposure,
+// Error(Io) if the file cannot be written.
+void write_png_preview(const std::string& path, const Image& image, double exposure_ev);
+
+// The 8-bit sRGB code of a linear value already scaled by the exposure.
+unsigned char linear_to_srgb8(double linear);
+
+}  // namespace vkphong

@@ -1,0 +1,185 @@
+#include "scene/gltf_materials.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "util/error.h"
+
+namespace vkphong {
+namespace {
+
+// Reads a number array of exactly `n` finite entries, or fails naming `where`.
+std::vector<double> numbers(const tinygltf::Value& v, size_t n, const std::string& where) {
+  if (!v.IsArray() || v.ArrayLen() != n)
+    fail(ErrorKind::Input, where + ": expected an array of " + std::to_string(n) + " numbers");
+  std::vector<double> out(n);
+  for (size_t i = 0; i < n; ++i) {
+    const tinygltf::Value& e = v.Get(int(i));
+    if (!e.IsNumber()) fail(ErrorKind::Input, where + "[" + std::to_string(i) + "]: not a number");
+    out[i] = e.GetNumberAsDouble();
+    if (!std::isfinite(out[i])) fail(ErrorKind::Input, where + "[" + std::to_string(i) + "]: not finite");
+  }
+  return out;
+}
+
+double number(const tinygltf::Value& v, const std::string& where) {
+  if (!v.IsNumber()) fail(ErrorKind::Input, where + ": expected a number");
+  double d = v.GetNumberAsDouble();
+  if (!std::isfinite(d)) fail(ErrorKind::Input, where + ": not finite");
+  return d;
+}
+
+glm::dvec3 rgb(const std::vector<double>& c) { return {c[0], c[1], c[2]}; }
+
+// KHR_materials_common colour values: [r, g, b, a], [r, g, b], or a texture
+// index ([i] or i), which multiplies white until textures are read.
+glm::dvec3 common_colour(const tinygltf::Value& values, const char* key, const std::string& where,
+                         std::vector<std::string>& warnings) {
+  if (!values.Has(key)) return glm::dvec3(0.0);
+  const tinygltf::Value& v = values.Get(key);
+  const std::string at = where + ".values." + key;
+  if (v.IsNumber() || (v.IsArray() && v.ArrayLen() == 1)) {
+    warnings.push_back(at + ": textures are not applied yet; using white");
+    return glm::dvec3(1.0);
+  }
+  if (v.IsArray() && v.ArrayLen() == 3) return rgb(numbers(v, 3, at));
+  return rgb(numbers(v, 4, at));
+}
+
+void apply_materials_common(const tinygltf::Value& ext, Material& m, const std::string& where,
+                            std::vector<std::string>& warnings) {
+  const std::string at = where + ".extensions.KHR_materials_common";
+  std::string technique = "PHONG";
+  if (ext.Has("technique")) {
+    if (!ext.Get("technique").IsString()) fail(ErrorKind::Input, at + ".technique: expected a string");
+    technique = ext.Get("technique").Get<std::string>();
+  }
+  m.lit = true;
+  if (technique == "PHONG") m.specular_model = SpecularModel::Phong;
+  else if (technique == "BLINN") m.specular_model = SpecularModel::Blinn;
+  else if (technique == "LAMBERT") m.specular_model = SpecularModel::None;
+  else if (technique == "CONSTANT") { m.specular_model = SpecularModel::None; m.lit = false; }
+  else fail(ErrorKind::Input, at + ".technique: unknown value \"" + technique + "\" (PHONG, BLINN, LAMBERT, CONSTANT)");
+
+  const tinygltf::Value& values = ext.Has("values") ? ext.Get("values") : tinygltf::Value();
+  // The extension's defaults: every colour black, shininess 0, fully opaque.
+  m.ambient = common_colour(values, "ambient", at, warnings);
+  m.diffuse = common_colour(values, "diffuse", at, warnings);
+  m.specular = common_colour(values, "specular", at, warnings);
+  m.emission = common_colour(values, "emission", at, warnings);
+  m.shininess = 0.0;
+  if (values.Has("shininess")) {
+    const tinygltf::Value& s = values.Get("shininess");
+    m.shininess = s.IsArray() ? numbers(s, 1, at + ".values.shininess")[0] : number(s, at + ".values.shininess");
+  }
+  if (m.shininess < 0.0) fail(ErrorKind::Input, at + ".values.shininess: negative");
+  if (values.Has("transparency")) {
+    const tinygltf::Value& t = values.Get("transparency");
+    m.opacity = t.IsArray() ? numbers(t, 1, at + ".values.transparency")[0] : number(t, at + ".values.transparency");
+  }
+  if (m.specular_model == SpecularModel::None) m.specular = glm::dvec3(0.0);
+}
+
+void apply_pbr(const tinygltf::Material& src, Material& m) {
+  const auto& pbr = src.pbrMetallicRoughness;
+  glm::dvec3 base(1.0);
+  if (pbr.baseColorFactor.size() >= 3) base = {pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]};
+  if (pbr.baseColorFactor.size() == 4) m.opacity = pbr.baseColorFactor[3];
+  const double metallic = std::clamp(pbr.metallicFactor, 0.0, 1.0);
+  m.ambient = base;
+  m.diffuse = base * (1.0 - metallic);
+  m.specular = glm::mix(glm::dvec3(0.04), base, metallic);
+  m.shininess = shininess_from_roughness(pbr.roughnessFactor);
+  m.specular_model = SpecularModel::Blinn;
+  m.lit = true;
+}
+
+std::optional<ShadingModel> shading_extra(const tinygltf::Value& extras, const std::string& where) {
+  if (!extras.IsObject() || !extras.Has("shading")) return std::nullopt;
+  const tinygltf::Value& v = extras.Get("shading");
+  const std::string at = where + ".extras.shading";
+  if (!v.IsString()) fail(ErrorKind::Input, at + ": expected a string");
+  auto model = parse_shading_model(v.Get<std::string>());
+  if (!model) fail(ErrorKind::Input, at + ": unknown value \"" + v.Get<std::string>() + "\" (flat, gouraud, phong)");
+  return model;
+}
+
+}  // namespace
+
+double shininess_from_roughness(double roughness) {
+  const double alpha = roughness * roughness;
+  if (!(alpha > 0.0)) return kMaxPbrShininess;
+  return std::clamp(2.0 / (alpha * alpha) - 2.0, kMinPbrShininess, kMaxPbrShininess);
+}
+
+Material convert_material(const tinygltf::Model& model, int index, std::vector<std::string>& warnings) {
+  const tinygltf::Material& src = model.materials[size_t(index)];
+  const std::string where = "materials[" + std::to_string(index) + "]";
+  Material m;
+  m.name = src.name.empty() ? where : src.name;
+  auto common = src.extensions.find("KHR_materials_common");
+  if (common != src.extensions.end())
+    apply_materials_common(common->second, m, where, warnings);
+  else
+    apply_pbr(src, m);
+  if (common == src.extensions.end() && src.emissiveFactor.size() == 3) {
+    double strength = 1.0;
+    auto es = src.extensions.find("KHR_materials_emissive_strength");
+    if (es != src.extensions.end() && es->second.Has("emissiveStrength"))
+      strength = number(es->second.Get("emissiveStrength"),
+                        where + ".extensions.KHR_materials_emissive_strength.emissiveStrength");
+    m.emission = rgb(src.emissiveFactor) * strength;
+  }
+  m.double_sided = src.doubleSided;
+  m.shading = shading_extra(src.extras, where);
+  return m;
+}
+
+Light convert_light(const tinygltf::Light& src, int index) {
+  const std::string where = "KHR_lights_punctual.lights[" + std::to_string(index) + "]";
+  Light l;
+  l.name = src.name.empty() ? where : src.name;
+  if (src.type == "directional") l.type = LightType::Directional;
+  else if (src.type == "point") l.type = LightType::Point;
+  else if (src.type == "spot") l.type = LightType::Spot;
+  else fail(ErrorKind::Input, where + ".type: unknown value \"" + src.type + "\" (directional, point, spot)");
+  glm::dvec3 colour(1.0);
+  if (src.color.size() == 3) colour = rgb(src.color);
+  else if (!src.color.empty()) fail(ErrorKind::Input, where + ".color: expected 3 numbers");
+  if (!std::isfinite(src.intensity) || src.intensity < 0.0)
+    fail(ErrorKind::Input, where + ".intensity: must be finite and non-negative");
+  l.intensity = colour * src.intensity;
+  if (src.range < 0.0 || !std::isfinite(src.range)) fail(ErrorKind::Input, where + ".range: must be positive");
+  l.range = src.range;
+  l.inner_cone_angle = src.spot.innerConeAngle;
+  l.outer_cone_angle = src.spot.outerConeAngle;
+  if (l.type == LightType::Spot &&
+      !(l.inner_cone_angle >= 0.0 && l.inner_cone_angle < l.outer_cone_angle && l.outer_cone_angle <= M_PI / 2 + 1e-12))
+    fail(ErrorKind::Input, where + ".spot: need 0 <= innerConeAngle < outerConeAngle <= pi/2");
+
+  const tinygltf::Value& extras = src.extras;
+  if (extras.IsObject() && extras.Has("attenuation")) {
+    auto a = numbers(extras.Get("attenuation"), 3, where + ".extras.attenuation");
+    if (a[0] < 0.0 || a[1] < 0.0 || a[2] < 0.0)
+      fail(ErrorKind::Input, where + ".extras.attenuation: coefficients must be non-negative");
+    if (a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0)
+      fail(ErrorKind::Input, where + ".extras.attenuation: a0 = a1 = a2 = 0 divides by zero");
+    l.custom_attenuation = true;
+    l.attenuation = {a[0], a[1], a[2]};
+  }
+  if (extras.IsObject() && extras.Has("spotExponent")) {
+    double s = number(extras.Get("spotExponent"), where + ".extras.spotExponent");
+    if (s < 0.0) fail(ErrorKind::Input, where + ".extras.spotExponent: must be non-negative");
+    l.spot_exponent = s;
+  }
+  return l;
+}
+
+glm::dvec3 scene_ambient(const tinygltf::Value& extras, const std::string& where) {
+  if (!extras.IsObject() || !extras.Has("ambient")) return glm::dvec3(0.0);
+  auto a = numbers(extras.Get("ambient"), 3, where + ".extras.ambient");
+  if (a[0] < 0.0 || a[1] < 0.0 || a[2] < 0.0) fail(ErrorKind::Input, where + ".extras.ambient: must be non-negative");
+  return rgb(a);
+}
+
+}  // namespace vkphong

@@ -1,0 +1,74 @@
+#include "scene/normals.h"
+
+#include <cmath>
+#include <map>
+#include <tuple>
+#include <vector>
+
+namespace vkphong {
+namespace {
+
+bool usable(const glm::vec3& n) {
+  const float len = glm::length(n);
+  return std::isfinite(len) && len > 1e-20f;
+}
+
+// Sum of unit face normals per vertex, pooled over vertices that share a position.
+std::vector<glm::dvec3> pooled_face_normal_sums(const Primitive& p) {
+  std::map<std::tuple<float, float, float>, size_t> slot_of;
+  std::vector<size_t> slot(p.positions.size());
+  for (size_t i = 0; i < p.positions.size(); ++i) {
+    const glm::vec3& v = p.positions[i];
+    slot[i] = slot_of.emplace(std::make_tuple(v.x, v.y, v.z), slot_of.size()).first->second;
+  }
+  std::vector<glm::dvec3> sums(slot_of.size(), glm::dvec3(0.0));
+  for (size_t t = 0; t < p.triangle_count(); ++t) {
+    const uint32_t* tri = &p.indices[3 * t];
+    glm::dvec3 a(p.positions[tri[0]]), b(p.positions[tri[1]]), c(p.positions[tri[2]]);
+    glm::dvec3 n = glm::cross(b - a, c - a);
+    double len = glm::length(n);
+    if (!(len > 0.0) || !std::isfinite(len)) continue;
+    for (int k = 0; k < 3; ++k) sums[slot[tri[k]]] += n / len;
+  }
+  std::vector<glm::dvec3> per_vertex(p.positions.size());
+  for (size_t i = 0; i < p.positions.size(); ++i) per_vertex[i] = sums[slot[i]];
+  return per_vertex;
+}
+
+glm::vec3 normalised_or_z(const glm::dvec3& s) {
+  double len = glm::length(s);
+  return (len > 0.0 && std::isfinite(len)) ? glm::vec3(s / len) : glm::vec3(0.0f, 0.0f, 1.0f);
+}
+
+}  // namespace
+
+glm::vec3 triangle_normal(const Primitive& p, size_t t) {
+  const uint32_t* tri = &p.indices[3 * t];
+  glm::dvec3 a(p.positions[tri[0]]), b(p.positions[tri[1]]), c(p.positions[tri[2]]);
+  glm::dvec3 n = glm::cross(b - a, c - a);
+  double len = glm::length(n);
+  if (len > 0.0 && std::isfinite(len)) return glm::vec3(n / len);
+  glm::dvec3 mean(0.0);
+  if (!p.normals.empty())
+    for (int k = 0; k < 3; ++k) mean += glm::dvec3(p.normals[tri[k]]);
+  return normalised_or_z(mean);
+}
+
+void generate_vertex_normals(Primitive& p) {
+  std::vector<glm::dvec3> sums = pooled_face_normal_sums(p);
+  p.normals.resize(p.positions.size());
+  for (size_t i = 0; i < p.positions.size(); ++i) p.normals[i] = normalised_or_z(sums[i]);
+  p.generated_normals = true;
+}
+
+size_t repair_vertex_normals(Primitive& p) {
+  size_t bad = 0;
+  for (const glm::vec3& n : p.normals) bad += !usable(n);
+  std::vector<glm::dvec3> sums;
+  if (bad) sums = pooled_face_normal_sums(p);
+  for (size_t i = 0; i < p.normals.size(); ++i)
+    p.normals[i] = usable(p.normals[i]) ? normalised_or_z(glm::dvec3(p.normals[i])) : normalised_or_z(sums[i]);
+  return bad;
+}
+
+}  // namespace vkphong

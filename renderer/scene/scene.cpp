@@ -1,0 +1,61 @@
+#include "scene/scene.h"
+
+#include "scene/gltf_materials.h"
+
+namespace vkphong {
+
+const char* to_string(ShadingModel m) {
+  switch (m) {
+    case ShadingModel::Flat: return "flat";
+    case ShadingModel::Gouraud: return "gouraud";
+    case ShadingModel::Phong: return "phong";
+  }
+  return "?";
+}
+
+const char* to_string(SpecularModel m) {
+  switch (m) {
+    case SpecularModel::None: return "none";
+    case SpecularModel::Phong: return "phong";
+    case SpecularModel::Blinn: return "blinn";
+  }
+  return "?";
+}
+
+std::optional<ShadingModel> parse_shading_model(const std::string& s) {
+  for (ShadingModel m : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
+    if (s == to_string(m)) return m;
+  return std::nullopt;
+}
+
+std::optional<SpecularModel> parse_specular_model(const std::string& s) {
+  if (s == "phong") return SpecularModel::Phong;
+  if (s == "blinn") return SpecularModel::Blinn;
+  return std::nullopt;
+}
+
+Material default_material() {
+  // glTF 2.0's default: baseColor 1, metallic 1, roughness 1, mapped as every pbr material.
+  Material m;
+  m.name = "glTF default material";
+  m.ambient = glm::dvec3(1.0);
+  m.diffuse = glm::dvec3(0.0);
+  m.specular = glm::dvec3(1.0);
+  m.shininess = shininess_from_roughness(1.0);
+  m.specular_model = SpecularModel::Blinn;
+  return m;
+}
+
+size_t Scene::vertex_count() const {
+  size_t n = 0;
+  for (const auto& p : primitives) n += p.positions.size();
+  return n;
+}
+
+size_t Scene::triangle_count() const {
+  size_t n = 0;
+  for (const auto& p : primitives) n += p.triangle_count();
+  return n;
+}
+
+}  // namespace vkphong

@@ -1,0 +1,107 @@
+// The scene as the lighting model sees it: world-space triangles, Phong
+// materials, lights and cameras. Produced by the glTF loader, consumed by the
+// renderer and the CPU reference. Knows nothing of Vulkan or of glTF.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace vkphong {
+
+// Where the lighting model is evaluated. The order indexes pipeline arrays.
+enum class ShadingModel : uint8_t { Flat, Gouraud, Phong };
+inline constexpr int kShadingModelCount = 3;
+
+// Which highlight term a material uses. None: LAMBERT and CONSTANT materials.
+enum class SpecularModel : uint8_t { None, Phong, Blinn };
+
+const char* to_string(ShadingModel m);
+const char* to_string(SpecularModel m);
+std::optional<ShadingModel> parse_shading_model(const std::string& s);
+std::optional<SpecularModel> parse_specular_model(const std::string& s);
+
+// Phong parameters, already multiplied by their colours (scene-format.md).
+// The vertex colour (COLOR_0) multiplies `ambient` and `diffuse` at shading time.
+struct Material {
+  std::string name;
+  glm::dvec3 ambient{0.0};   // ka x material colour; multiplied by the scene's Ia
+  glm::dvec3 diffuse{0.0};   // kd x material colour
+  glm::dvec3 specular{0.0};  // ks x specular colour
+  double shininess = 1.0;    // n, the specular exponent
+  glm::dvec3 emission{0.0};
+  SpecularModel specular_model = SpecularModel::Blinn;
+  bool lit = true;                     // false: CONSTANT (emission + ambient only)
+  std::optional<ShadingModel> shading; // extras.shading; --shading overrides
+  bool double_sided = false;
+  double opacity = 1.0;
+};
+
+enum class LightType : uint8_t { Directional, Point, Spot };
+
+struct Light {
+  std::string name;
+  LightType type = LightType::Point;
+  glm::dvec3 intensity{1.0};     // Il = colour x intensity, linear RGB
+  glm::dvec3 position{0.0};      // world space (point, spot)
+  glm::dvec3 direction{0, 0, -1};// world space, the way the light travels (unit)
+  // Attenuation f(d). With `custom_attenuation`: 1 / (a0 + a1 d + a2 d^2).
+  // Otherwise 1/d^2, times the KHR_lights_punctual window when range > 0.
+  bool custom_attenuation = false;
+  glm::dvec3 attenuation{0.0, 0.0, 1.0};
+  double range = 0.0;            // 0: unbounded
+  double inner_cone_angle = 0.0; // spot only, radians
+  double outer_cone_angle = 0.7853981633974483;
+  std::optional<double> spot_exponent;  // extras.spotExponent: Warn's model
+};
+
+struct Camera {
+  enum class Projection : uint8_t { Perspective, Orthographic };
+  std::string name;
+  Projection projection = Projection::Perspective;
+  glm::dmat4 camera_to_world{1.0};  // looks down local -Z, +Y up
+  double yfov = 0.7853981633974483;
+  double aspect_ratio = 0.0;        // 0: the viewport's
+  double znear = 0.1;
+  double zfar = 0.0;                // 0: infinite (perspective only)
+  double xmag = 1.0, ymag = 1.0;    // orthographic half extents
+  bool synthesized = false;         // placed by vkphong to frame the scene
+
+  glm::dvec3 eye() const { return glm::dvec3(camera_to_world[3]); }
+};
+
+// One glTF primitive instance, flattened into world space as triangles
+// (counter-clockwise front faces). Normals are unit length and valid.
+struct Primitive {
+  std::string name;                   // e.g. "meshes[2].primitives[0]"
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec3> normals;
+  std::vector<glm::vec4> colors;      // empty: white
+  std::vector<uint32_t> indices;      // 3 per triangle
+  uint32_t material = 0;              // index into Scene::materials
+  bool generated_normals = false;     // the file had no NORMAL
+  size_t triangle_count() const { return indices.size() / 3; }
+};
+
+struct Scene {
+  std::string source;                  // the file it came from
+  std::vector<Primitive> primitives;
+  std::vector<Material> materials;     // never empty: [0] may be the default
+  std::vector<Light> lights;
+  std::vector<Camera> cameras;         // in scene-tree order
+  glm::dvec3 ambient{0.0};             // Ia, scene extras.ambient
+  std::vector<std::string> warnings;   // one line each, printed by the CLI
+
+  glm::dvec3 bounds_min{0.0}, bounds_max{0.0};
+  size_t vertex_count() const;
+  size_t triangle_count() const;
+};
+
+// glTF's default material (baseColor 1, metallic 1, roughness 1) through the
+// documented pbrMetallicRoughness mapping; used by primitives with no material.
+Material default_material();
+
+}  // namespace vkphong

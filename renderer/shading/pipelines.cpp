@@ -1,0 +1,185 @@
+#include "shading/pipelines.h"
+
+#include <chrono>
+#include <cstddef>
+#include <vector>
+
+#include "shaders/gpu_types.h"
+#include "shading/vertex_formats.h"
+#include "vk/check.h"
+#include "vk/context.h"
+
+// SPIR-V compiled by CMake from shaders/ (one custom command per shader).
+#include "flat_frag.spv.h"
+#include "flat_vert.spv.h"
+#include "gouraud_frag.spv.h"
+#include "gouraud_vert.spv.h"
+#include "phong_frag.spv.h"
+#include "phong_vert.spv.h"
+
+namespace vkphong {
+namespace {
+
+struct Spirv {
+  const uint32_t* code;
+  size_t bytes;
+};
+template <size_t N>
+Spirv spirv(const uint32_t (&a)[N]) { return {a, N * sizeof(uint32_t)}; }
+
+// What distinguishes one shading model's pipeline from another's.
+struct ShadingModelProgram {
+  Spirv vertex, fragment;
+  uint32_t stride;
+  std::vector<VkVertexInputAttributeDescription> attributes;
+};
+
+ShadingModelProgram program_for(ShadingModel model) {
+  constexpr VkFormat v3 = VK_FORMAT_R32G32B32_SFLOAT, v4 = VK_FORMAT_R32G32B32A32_SFLOAT;
+  const std::vector<VkVertexInputAttributeDescription> smooth = {
+      {0, 0, v3, offsetof(SmoothVertex, position)},
+      {1, 0, v3, offsetof(SmoothVertex, normal)},
+      {2, 0, v4, offsetof(SmoothVertex, color)}};
+  switch (model) {
+    case ShadingModel::Flat:
+      return {spirv(spv_flat_vert), spirv(spv_flat_frag), sizeof(FlatVertex),
+              {{0, 0, v3, offsetof(FlatVertex, position)},
+               {1, 0, v3, offsetof(FlatVertex, centroid)},
+               {2, 0, v3, offsetof(FlatVertex, face_normal)},
+               {3, 0, v4, offsetof(FlatVertex, color)}}};
+    case ShadingModel::Gouraud:
+      return {spirv(spv_gouraud_vert), spirv(spv_gouraud_frag), sizeof(SmoothVertex), smooth};
+    case ShadingModel::Phong:
+      return {spirv(spv_phong_vert), spirv(spv_phong_frag), sizeof(SmoothVertex), smooth};
+  }
+  return {};
+}
+
+VkShaderModule make_module(VkDevice device, const Spirv& s) {
+  VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+  ci.codeSize = s.bytes;
+  ci.pCode = s.code;
+  VkShaderModule m;
+  VK_CHECK(vkCreateShaderModule(device, &ci, nullptr, &m));
+  return m;
+}
+
+}  // namespace
+
+PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat depth_format)
+    : device_(ctx.device()), color_format_(color_format), depth_format_(depth_format) {
+  constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  VkDescriptorSetLayoutBinding bindings[] = {
+      {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
+      {gpu::kBindingLights, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
+      {gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
+      {gpu::kBindingFaceNormals, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr}};
+  VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  dci.bindingCount = 4;
+  dci.pBindings = bindings;
+  VK_CHECK(vkCreateDescriptorSetLayout(device_, &dci, nullptr, &set_layout_));
+
+  VkPushConstantRange push{stages, 0, sizeof(gpu::DrawConstants)};
+  VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  lci.setLayoutCount = 1;
+  lci.pSetLayouts = &set_layout_;
+  lci.pushConstantRangeCount = 1;
+  lci.pPushConstantRanges = &push;
+  VK_CHECK(vkCreatePipelineLayout(device_, &lci, nullptr, &layout_));
+}
+
+PipelineSet::~PipelineSet() {
+  for (VkPipeline p : pipelines_)
+    if (p) vkDestroyPipeline(device_, p, nullptr);
+  vkDestroyPipelineLayout(device_, layout_, nullptr);
+  vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
+}
+
+int PipelineSet::created_count() const {
+  int n = 0;
+  for (VkPipeline p : pipelines_) n += p != VK_NULL_HANDLE;
+  return n;
+}
+
+VkPipeline PipelineSet::get(ShadingModel model) {
+  VkPipeline& p = pipelines_[size_t(model)];
+  if (!p) {
+    auto start = std::chrono::steady_clock::now();
+    p = create(model);
+    creation_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  }
+  return p;
+}
+
+VkPipeline PipelineSet::create(ShadingModel model) const {
+  ShadingModelProgram program = program_for(model);
+  VkShaderModule vs = make_module(device_, program.vertex);
+  VkShaderModule fs = make_module(device_, program.fragment);
+
+  VkPipelineShaderStageCreateInfo stages[2] = {
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr},
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main", nullptr}};
+
+  VkVertexInputBindingDescription binding{0, program.stride, VK_VERTEX_INPUT_RATE_VERTEX};
+  VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
+  vertex_input.vertexBindingDescriptionCount = 1;
+  vertex_input.pVertexBindingDescriptions = &binding;
+  vertex_input.vertexAttributeDescriptionCount = uint32_t(program.attributes.size());
+  vertex_input.pVertexAttributeDescriptions = program.attributes.data();
+
+  VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
+  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
+  viewport.viewportCount = 1;
+  viewport.scissorCount = 1;
+
+  VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
+  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.cullMode = VK_CULL_MODE_BACK_BIT;  // dynamic: double-sided materials draw both faces
+  // glTF's counter-clockwise front faces stay counter-clockwise under the
+  // y-flipped projection (Vulkan measures winding in y-down framebuffer space).
+  raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
+  raster.lineWidth = 1.0f;
+  VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
+  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  depth.depthTestEnable = VK_TRUE;
+  depth.depthWriteEnable = VK_TRUE;
+  depth.depthCompareOp = VK_COMPARE_OP_GREATER;  // reversed depth: 1 at znear, 0 at infinity
+  VkPipelineColorBlendAttachmentState attachment{};
+  attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                              VK_COLOR_COMPONENT_A_BIT;
+  VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
+  blend.attachmentCount = 1;
+  blend.pAttachments = &attachment;
+  VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE};
+  VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+  dynamic.dynamicStateCount = 3;
+  dynamic.pDynamicStates = dynamic_states;
+
+  VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachmentFormats = &color_format_;
+  rendering.depthAttachmentFormat = depth_format_;
+
+  VkGraphicsPipelineCreateInfo pci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
+  pci.pNext = &rendering;
+  pci.stageCount = 2;
+  pci.pStages = stages;
+  pci.pVertexInputState = &vertex_input;
+  pci.pInputAssemblyState = &assembly;
+  pci.pViewportState = &viewport;
+  pci.pRasterizationState = &raster;
+  pci.pMultisampleState = &multisample;
+  pci.pDepthStencilState = &depth;
+  pci.pColorBlendState = &blend;
+  pci.pDynamicState = &dynamic;
+  pci.layout = layout_;
+  VkPipeline pipeline;
+  VK_CHECK(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &pci, nullptr, &pipeline));
+  vkDestroyShaderModule(device_, vs, nullptr);
+  vkDestroyShaderModule(device_, fs, nullptr);
+  return pipeline;
+}
+
+}  // namespace vkphong

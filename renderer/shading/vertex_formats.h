@@ -1,0 +1,23 @@
+// The vertex streams the shading models read. Gouraud and Phong share the
+// indexed stream; flat shading reads an unshared stream in which every vertex
+// carries its triangle's centroid and geometric normal.
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace vkphong {
+
+struct SmoothVertex {
+  glm::vec3 position;  // world space
+  glm::vec3 normal;    // world space, unit
+  glm::vec4 color;     // COLOR_0, white when absent
+};
+
+struct FlatVertex {
+  glm::vec3 position;     // world space
+  glm::vec3 centroid;     // of its triangle
+  glm::vec3 face_normal;  // of its triangle, unit, counter-clockwise side
+  glm::vec4 color;        // mean of the triangle's vertex colours
+};
+
+}  // namespace vkphong

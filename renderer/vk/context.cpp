@@ -1,0 +1,221 @@
+#include "vk/context.h"
+
+#include <cstdlib>
+#include <cstring>
+
+#include "util/error.h"
+#include "vk/check.h"
+
+namespace vkphong::vk {
+namespace {
+
+constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
+
+bool layer_available(const char* name) {
+  uint32_t count = 0;
+  vkEnumerateInstanceLayerProperties(&count, nullptr);
+  std::vector<VkLayerProperties> layers(count);
+  vkEnumerateInstanceLayerProperties(&count, layers.data());
+  for (const auto& l : layers)
+    if (std::strcmp(l.layerName, name) == 0) return true;
+  return false;
+}
+
+VkPhysicalDevice choose_device(VkInstance instance, VkPhysicalDeviceType preferred) {
+  uint32_t count = 0;
+  vkEnumeratePhysicalDevices(instance, &count, nullptr);
+  std::vector<VkPhysicalDevice> devices(count);
+  vkEnumeratePhysicalDevices(instance, &count, devices.data());
+  VkPhysicalDevice fallback = VK_NULL_HANDLE;
+  for (VkPhysicalDevice d : devices) {
+    VkPhysicalDeviceProperties p;
+    vkGetPhysicalDeviceProperties(d, &p);
+    if (p.apiVersion < VK_API_VERSION_1_3) continue;  // dynamic rendering, synchronization2
+    if (p.deviceType == preferred) return d;
+    if (fallback == VK_NULL_HANDLE) fallback = d;
+  }
+  if (fallback == VK_NULL_HANDLE)
+    fail(ErrorKind::Device, devices.empty()
+                                ? "no Vulkan device found (is mesa-vulkan-drivers installed?)"
+                                : "no Vulkan 1.3 device found");
+  return fallback;
+}
+
+}  // namespace
+
+bool ContextOptions::validation_requested_by_environment() {
+  const char* v = std::getenv("VKPHONG_VALIDATION");
+  return v != nullptr && std::strcmp(v, "0") != 0 && *v != '\0';
+}
+
+VKAPI_ATTR VkBool32 VKAPI_CALL Context::on_message(VkDebugUtilsMessageSeverityFlagBitsEXT,
+                                                   VkDebugUtilsMessageTypeFlagsEXT,
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data,
+                                                   void* user) {
+  auto* self = static_cast<Context*>(user);
+  std::lock_guard<std::mutex> lock(self->messages_mutex_);
+  self->messages_.emplace_back(data->pMessage ? data->pMessage : "(no text)");
+  return VK_FALSE;
+}
+
+Context::Context(const ContextOptions& options) {
+  // Mesa prints a conformance banner on stderr for every lavapipe instance; the
+  // command line promises one line per error, so silence it (unless the user set it).
+  setenv("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1", 0);
+
+  VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  app.pApplicationName = "vkphong";
+  app.pEngineName = "vkphong";
+  app.apiVersion = VK_API_VERSION_1_3;
+
+  std::vector<const char*> layers, extensions;
+  VkDebugUtilsMessengerCreateInfoEXT messenger_info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+  messenger_info.messageSeverity =
+      VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+  messenger_info.messageType =
+      VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+  messenger_info.pfnUserCallback = &Context::on_message;
+  messenger_info.pUserData = this;
+  if (options.validation) {
+    if (!layer_available(kValidationLayer))
+      fail(ErrorKind::Device, "validation requested but VK_LAYER_KHRONOS_validation is not installed "
+                              "(Debian package vulkan-validationlayers)");
+    layers.push_back(kValidationLayer);
+    extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+  }
+
+  VkInstanceCreateInfo ici{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+  ici.pApplicationInfo = &app;
+  ici.enabledLayerCount = uint32_t(layers.size());
+  ici.ppEnabledLayerNames = layers.data();
+  ici.enabledExtensionCount = uint32_t(extensions.size());
+  ici.ppEnabledExtensionNames = extensions.data();
+  if (options.validation) ici.pNext = &messenger_info;  // also catch instance creation messages
+  VkResult r = vkCreateInstance(&ici, nullptr, &instance_);
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
+    fail(ErrorKind::Device, std::string("no usable Vulkan driver (") + result_name(r) +
+                                "); install mesa-vulkan-drivers or check VK_DRIVER_FILES");
+  VK_CHECK(r);
+
+  if (options.validation) {
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
+    VK_CHECK(create(instance_, &messenger_info, nullptr, &messenger_));
+  }
+
+  try {
+    physical_device_ = choose_device(instance_, options.preferred_type);
+  } catch (...) {
+    release();
+    throw;
+  }
+  vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
+  VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
+  VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+  props2.pNext = &driver;
+  vkGetPhysicalDeviceProperties2(physical_device_, &props2);
+  properties_ = props2.properties;
+  driver_info_ = std::string(driver.driverName) + " " + driver.driverInfo;
+
+  uint32_t family_count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_device_, &family_count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(family_count);
+  vkGetPhysicalDeviceQueueFamilyProperties(physical_device_, &family_count, families.data());
+  queue_family_ = UINT32_MAX;
+  for (uint32_t i = 0; i < family_count; ++i)
+    if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) { queue_family_ = i; break; }
+  if (queue_family_ == UINT32_MAX) {
+    release();
+    fail(ErrorKind::Device, "the Vulkan device has no graphics queue");
+  }
+
+  VkPhysicalDeviceFeatures supported{};
+  vkGetPhysicalDeviceFeatures(physical_device_, &supported);
+  VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  f13.dynamicRendering = VK_TRUE;
+  f13.synchronization2 = VK_TRUE;
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  features.pNext = &f13;
+  // gl_PrimitiveID in fragment shaders (the face-normal fallback) needs geometryShader.
+  if (!supported.geometryShader) {
+    release();
+    fail(ErrorKind::Device, std::string("device ") + properties_.deviceName + " lacks geometryShader");
+  }
+  features.features.geometryShader = VK_TRUE;
+  features.features.pipelineStatisticsQuery = supported.pipelineStatisticsQuery;
+
+  float priority = 1.0f;
+  VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+  qci.queueFamilyIndex = queue_family_;
+  qci.queueCount = 1;
+  qci.pQueuePriorities = &priority;
+  VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+  dci.pNext = &features;
+  dci.queueCreateInfoCount = 1;
+  dci.pQueueCreateInfos = &qci;
+  VK_CHECK(vkCreateDevice(physical_device_, &dci, nullptr, &device_));
+  vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+
+  VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pci.queueFamilyIndex = queue_family_;
+  VK_CHECK(vkCreateCommandPool(device_, &pci, nullptr, &command_pool_));
+}
+
+Context::~Context() { release(); }
+
+// Also called when the constructor fails half way, since no destructor runs then.
+void Context::release() {
+  if (command_pool_) vkDestroyCommandPool(device_, command_pool_, nullptr);
+  if (device_) vkDestroyDevice(device_, nullptr);
+  if (messenger_) {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
+    destroy(instance_, messenger_, nullptr);
+  }
+  if (instance_) vkDestroyInstance(instance_, nullptr);
+  command_pool_ = VK_NULL_HANDLE;
+  device_ = VK_NULL_HANDLE;
+  messenger_ = VK_NULL_HANDLE;
+  instance_ = VK_NULL_HANDLE;
+}
+
+std::vector<std::string> Context::validation_messages() const {
+  std::lock_guard<std::mutex> lock(messages_mutex_);
+  return messages_;
+}
+
+uint32_t Context::find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const {
+  for (uint32_t i = 0; i < memory_properties_.memoryTypeCount; ++i)
+    if ((type_bits & (1u << i)) && (memory_properties_.memoryTypes[i].propertyFlags & flags) == flags) return i;
+  fail(ErrorKind::Device, "no Vulkan memory type with the required properties");
+}
+
+VkCommandBuffer Context::begin_one_time() const {
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = command_pool_;
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  VkCommandBuffer cmd;
+  VK_CHECK(vkAllocateCommandBuffers(device_, &ai, &cmd));
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
+  return cmd;
+}
+
+void Context::end_and_wait(VkCommandBuffer cmd) const {
+  VK_CHECK(vkEndCommandBuffer(cmd));
+  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VkFence fence;
+  VK_CHECK(vkCreateFence(device_, &fci, nullptr, &fence));
+  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cmd;
+  VK_CHECK(vkQueueSubmit(queue_, 1, &si, fence));
+  VK_CHECK(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX));
+  vkDestroyFence(device_, fence, nullptr);
+  vkFreeCommandBuffers(device_, command_pool_, 1, &cmd);
+}
+
+}  // namespace vkphong::vk

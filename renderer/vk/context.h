@@ -1,0 +1,77 @@
+// The Vulkan instance, the chosen device (a CPU device, i.e. lavapipe, by
+// default) and its one graphics queue. Headless: no window-system extensions.
+// Owns everything it creates; several contexts may live in one process.
+#pragma once
+
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+namespace vkphong::vk {
+
+struct ContextOptions {
+  // Enable VK_LAYER_KHRONOS_validation and count its messages. Default: on when
+  // the environment sets VKPHONG_VALIDATION=1 (the tests do).
+  bool validation = validation_requested_by_environment();
+  // Prefer a device of this type; lavapipe reports VK_PHYSICAL_DEVICE_TYPE_CPU.
+  VkPhysicalDeviceType preferred_type = VK_PHYSICAL_DEVICE_TYPE_CPU;
+
+  static bool validation_requested_by_environment();
+};
+
+class Context {
+ public:
+  explicit Context(const ContextOptions& options = {});
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  VkInstance instance() const { return instance_; }
+  VkPhysicalDevice physical_device() const { return physical_device_; }
+  VkDevice device() const { return device_; }
+  VkQueue queue() const { return queue_; }
+  uint32_t queue_family() const { return queue_family_; }
+  VkCommandPool command_pool() const { return command_pool_; }
+  const VkPhysicalDeviceProperties& properties() const { return properties_; }
+  std::string device_name() const { return properties_.deviceName; }
+  std::string driver_info() const { return driver_info_; }
+
+  // Validation messages seen so far (warnings and errors); tests require none.
+  std::vector<std::string> validation_messages() const;
+  bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
+
+  uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
+
+  // Records with `record`, submits, and waits for the fence.
+  template <class F>
+  void submit_and_wait(F&& record) const {
+    VkCommandBuffer cmd = begin_one_time();
+    record(cmd);
+    end_and_wait(cmd);
+  }
+
+ private:
+  void release();
+  VkCommandBuffer begin_one_time() const;
+  void end_and_wait(VkCommandBuffer cmd) const;
+  static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT,
+                                                  VkDebugUtilsMessageTypeFlagsEXT,
+                                                  const VkDebugUtilsMessengerCallbackDataEXT*, void*);
+
+  VkInstance instance_ = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_device_ = VK_NULL_HANDLE;
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkQueue queue_ = VK_NULL_HANDLE;
+  uint32_t queue_family_ = 0;
+  VkCommandPool command_pool_ = VK_NULL_HANDLE;
+  VkPhysicalDeviceProperties properties_{};
+  VkPhysicalDeviceMemoryProperties memory_properties_{};
+  std::string driver_info_;
+  mutable std::mutex messages_mutex_;
+  std::vector<std::string> messages_;
+};
+
+}  // namespace vkphong::vk

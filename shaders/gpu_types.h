@@ -1,0 +1,69 @@
+// Data layouts shared by the C++ host code and the GLSL shaders (std140/std430
+// compatible: only vec4, uvec4 and mat4 members, so both sides agree on every
+// offset without padding rules). Included by GLSL and by C++.
+#ifndef VKPHONG_GPU_TYPES_H
+#define VKPHONG_GPU_TYPES_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/glm.hpp>
+namespace vkphong::gpu {
+using vec4 = glm::vec4;
+using uvec4 = glm::uvec4;
+using mat4 = glm::mat4;
+using uint = uint32_t;
+#define VKPHONG_CONST inline constexpr uint
+#else
+#define VKPHONG_CONST const uint
+#endif
+
+// Light.kind.x
+VKPHONG_CONST kLightDirectional = 0;
+VKPHONG_CONST kLightPoint = 1;
+VKPHONG_CONST kLightSpot = 2;
+// Material.flags.x and FrameConstants.options.x (0 there: no override)
+VKPHONG_CONST kSpecularNone = 0;
+VKPHONG_CONST kSpecularPhong = 1;
+VKPHONG_CONST kSpecularBlinn = 2;
+
+// Descriptor set 0.
+VKPHONG_CONST kBindingFrame = 0;
+VKPHONG_CONST kBindingLights = 1;
+VKPHONG_CONST kBindingMaterials = 2;
+VKPHONG_CONST kBindingFaceNormals = 3;
+
+struct Material {
+  vec4 ambient;   // rgb: ka x colour
+  vec4 diffuse;   // rgb: kd x colour, w: opacity
+  vec4 specular;  // rgb: ks x specular colour, w: shininess n
+  vec4 emission;  // rgb
+  uvec4 flags;    // x: specular model, y: lit (0 = CONSTANT), z: double sided
+};
+
+struct Light {
+  vec4 position;     // xyz world position (point, spot)
+  vec4 direction;    // xyz unit direction the light travels, w: range (0 = none)
+  vec4 intensity;    // rgb: colour x intensity, w: Warn exponent s
+  vec4 attenuation;  // a0, a1, a2 (used when kind.y == 1)
+  vec4 cone;         // x: cos(inner cone angle), y: cos(outer cone angle)
+  uvec4 kind;        // x: light type, y: custom attenuation, z: Warn spot model
+};
+
+struct FrameConstants {
+  mat4 view_proj;    // world to clip, Vulkan conventions (y down, depth reversed)
+  vec4 eye;          // xyz world position of the camera
+  vec4 ambient;      // rgb: the scene's Ia
+  uvec4 options;     // x: specular override, y: light count
+};
+
+// Per draw.
+struct DrawConstants {
+  uint material;
+  uint first_triangle;  // into the face-normal buffer
+};
+
+#ifdef __cplusplus
+}  // namespace vkphong::gpu
+#endif
+#undef VKPHONG_CONST
+#endif

@@ -1,0 +1,421 @@
+// Tests of renderer/image: EXR round trips, half clamping, refusal of
+// non-finite data, atomic replacement, row order, and the PNG preview.
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <dirent.h>
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+#include "image/atomic_file.h"
+#include "image/exr.h"
+#include "image/png.h"
+#include "util/error.h"
+
+#define STB_IMAGE_IMPLEMENTATION
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
+#include <stb/stb_image.h>
+#pragma GCC diagnostic pop
+
+namespace vkphong {
+namespace {
+
+// A fresh directory per test, removed afterwards, so "no file was left"
+// can be checked by listing it.
+class ImageTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string pattern = ::testing::TempDir() + "vkphong_image_XXXXXX";
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr) << std::strerror(errno);
+    dir_ = pattern;
+  }
+  void TearDown() override {
+    for (const std::string& name : list()) std::remove((dir_ + "/" + name).c_str());
+    rmdir(dir_.c_str());
+  }
+  std::string path(const std::string& name) const { return dir_ + "/" + name; }
+  std::vector<std::string> list() const {
+    std::vector<std::string> names;
+    if (DIR* d = opendir(dir_.c_str())) {
+      while (dirent* e = readdir(d))
+        if (std::strcmp(e->d_name, ".") != 0 && std::strcmp(e->d_name, "..") != 0)
+          names.push_back(e->d_name);
+      closedir(d);
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+  }
+  std::string dir_;
+};
+
+Image make_image(int w, int h, std::vector<std::string> channels) {
+  Image image;
+  image.width = w;
+  image.height = h;
+  image.channels = std::move(channels);
+  image.pixels.assign(static_cast<size_t>(w) * h * image.channels.size(), 0.0f);
+  return image;
+}
+
+float& sample(Image& image, int x, int y, int c) {
+  return image.pixels[(static_cast<size_t>(y) * image.width + x) * image.channels.size() + c];
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+void spit(const std::string& path, const std::string& contents) {
+  std::ofstream(path, std::ios::binary) << contents;
+}
+
+uint32_t bits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return u;
+}
+
+ErrorKind kind_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.kind();
+  }
+  ADD_FAILURE() << "no vkphong::Error thrown";
+  return ErrorKind::Usage;
+}
+
+TEST_F(ImageTest, FloatRoundTripIsBitExactWithAttributes) {
+  const std::vector<std::string> names = {"R", "G", "B", "A", "normal.X", "normal.Y", "depth"};
+  Image image = make_image(5, 3, names);
+  const float specials[] = {0.0f, -0.0f, 1e-40f /* denormal */, -3.25f, 1e30f, 0.1f, 65504.5f};
+  for (size_t i = 0; i < image.pixels.size(); ++i)
+    image.pixels[i] = specials[i % 7] + static_cast<float>(i) * 0.013f * (i % 7 == 2 ? 0 : 1);
+  ExrWriteOptions options;
+  options.attributes = {{"vkphong:shading", "phong"}, {"vkphong:scene", "a b/c \"d\""}};
+  const ExrWriteReport report = write_exr(path("f.exr"), image, options);
+  EXPECT_EQ(report.clamped_to_half_max, 0u);
+  EXPECT_EQ(report.non_finite, 0u);
+
+  const Image back = read_exr(path("f.exr"));
+  ASSERT_EQ(back.width, 5);
+  ASSERT_EQ(back.height, 3);
+  const std::vector<std::string> order = {"R", "G", "B", "A", "depth", "normal.X", "normal.Y"};
+  EXPECT_EQ(back.channels, order);
+  for (size_t c = 0; c < names.size(); ++c) {
+    const int bc = back.channel_index(names[c]);
+    ASSERT_GE(bc, 0) << names[c];
+    for (int y = 0; y < 3; ++y)
+      for (int x = 0; x < 5; ++x)
+        EXPECT_EQ(bits(back.at(x, y, bc)), bits(image.at(x, y, static_cast<int>(c))))
+            << names[c] << " " << x << "," << y;
+  }
+  const auto attrs = read_exr_string_attributes(path("f.exr"));
+  EXPECT_EQ(attrs.at("vkphong:shading"), "phong");
+  EXPECT_EQ(attrs.at("vkphong:scene"), "a b/c \"d\"");
+
+  Imf::InputFile file(path("f.exr").c_str());
+  EXPECT_EQ(file.header().compression(), Imf::ZIP_COMPRESSION);
+  EXPECT_EQ(file.header().pixelAspectRatio(), 1.0f);
+  EXPECT_EQ(file.header().displayWindow(), Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(4, 2)));
+  EXPECT_EQ(file.header().channels().findChannel("R")->type, Imf::FLOAT);
+  EXPECT_EQ(list(), std::vector<std::string>{"f.exr"});
+}
+
+TEST_F(ImageTest, HalfRoundTripWithinPrecisionAndClampCount) {
+  Image image = make_image(4, 4, {"Y"});
+  for (size_t i = 0; i < image.pixels.size(); ++i)
+    image.pixels[i] = (i % 2 ? -1.0f : 1.0f) * std::pow(1.7f, static_cast<float>(i) - 8.0f);
+  // Three beyond the half range, one just at it (not counted).
+  image.pixels[3] = 1e6f;
+  image.pixels[5] = -1e6f;
+  image.pixels[7] = 70000.0f;
+  image.pixels[9] = 65504.0f;
+  ExrWriteOptions options;
+  options.half = true;
+  const ExrWriteReport report = write_exr(path("h.exr"), image, options);
+  EXPECT_EQ(report.clamped_to_half_max, 3u);
+
+  const Image back = read_exr(path("h.exr"));
+  ASSERT_EQ(back.channels, std::vector<std::string>{"Y"});
+  ASSERT_EQ(back.pixels.size(), image.pixels.size());
+  EXPECT_EQ(back.pixels[3], 65504.0f);
+  EXPECT_EQ(back.pixels[5], -65504.0f);
+  EXPECT_EQ(back.pixels[7], 65504.0f);
+  EXPECT_EQ(back.pixels[9], 65504.0f);
+  for (size_t i = 0; i < image.pixels.size(); ++i) {
+    if (i == 3 || i == 5 || i == 7) continue;
+    const float v = image.pixels[i];
+    EXPECT_NEAR(back.pixels[i], v, std::fabs(v) * std::ldexp(1.0f, -11)) << i;
+  }
+  Imf::InputFile file(path("h.exr").c_str());
+  EXPECT_EQ(file.header().channels().findChannel("Y")->type, Imf::HALF);
+}
+
+TEST_F(ImageTest, NonFiniteInputThrowsAndLeavesNoFile) {
+  for (bool half : {false, true}) {
+    for (float bad : {NAN, INFINITY, -INFINITY}) {
+      Image image = make_image(2, 2, {"R", "G", "B"});
+      image.pixels[4] = bad;
+      image.pixels[7] = bad;
+      ExrWriteOptions options;
+      options.half = half;
+      try {
+        write_exr(path("nan.exr"), image, options);
+        ADD_FAILURE() << "no throw";
+      } catch (const Error& e) {
+        EXPECT_EQ(e.kind(), ErrorKind::Input);
+        EXPECT_NE(std::string(e.what()).find("2 non-finite"), std::string::npos) << e.what();
+      }
+      EXPECT_TRUE(list().empty());
+    }
+  }
+  Image image = make_image(1, 1, {"R", "G", "B"});
+  image.pixels[1] = NAN;
+  EXPECT_EQ(kind_of([&] { write_png_preview(path("nan.png"), image, 0.0); }), ErrorKind::Input);
+  EXPECT_TRUE(list().empty());
+}
+
+TEST_F(ImageTest, UnwritablePathThrowsIoErrorAndLeavesNothing) {
+  const Image image = make_image(1, 1, {"R", "G", "B"});
+  // A regular file as the "directory": fails even for root.
+  spit(path("plain"), "x");
+  const std::string targets[] = {path("plain") + "/out.exr", path("missing") + "/out.exr"};
+  for (const std::string& target : targets) {
+    try {
+      write_exr(target, image, {});
+      ADD_FAILURE() << "no throw for " << target;
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::Io);
+      EXPECT_EQ(std::string(e.what()).rfind("cannot write " + target + ": ", 0), 0u) << e.what();
+    }
+    EXPECT_EQ(kind_of([&] { write_png_preview(target + ".png", image, 0.0); }), ErrorKind::Io);
+  }
+  EXPECT_EQ(list(), std::vector<std::string>{"plain"});
+
+  // A read-only directory; root ignores the permission bits, so skip then.
+  if (geteuid() != 0) {
+    const std::string ro = path("ro");
+    ASSERT_EQ(mkdir(ro.c_str(), 0555), 0);
+    EXPECT_EQ(kind_of([&] { write_exr(ro + "/out.exr", image, {}); }), ErrorKind::Io);
+    DIR* d = opendir(ro.c_str());
+    int entries = 0;
+    while (dirent* e = readdir(d)) entries += e->d_name[0] != '.' || std::strlen(e->d_name) > 2;
+    closedir(d);
+    EXPECT_EQ(entries, 0);
+    rmdir(ro.c_str());
+  }
+}
+
+TEST_F(ImageTest, AtomicWriteKeepsTargetWhenCallbackThrows) {
+  const std::string target = path("keep.txt");
+  spit(target, "old contents");
+  std::string seen_temp;
+  EXPECT_THROW(write_file_atomically(target,
+                                     [&](const std::string& temp) {
+                                       seen_temp = temp;
+                                       spit(temp, "partial");
+                                       throw std::runtime_error("encoder broke");
+                                     }),
+               Error);
+  EXPECT_EQ(slurp(target), "old contents");
+  EXPECT_EQ(list(), std::vector<std::string>{"keep.txt"});
+  // The temporary lives beside the target, hidden, named after it.
+  EXPECT_EQ(seen_temp.rfind(path(".keep.txt.tmp." + std::to_string(getpid()) + "."), 0), 0u)
+      << seen_temp;
+
+  // A vkphong::Error from the callback arrives unchanged.
+  EXPECT_EQ(kind_of([&] {
+              write_file_atomically(target, [](const std::string&) { fail(ErrorKind::Device, "x"); });
+            }),
+            ErrorKind::Device);
+  EXPECT_EQ(slurp(target), "old contents");
+
+  write_file_atomically(target, [](const std::string& temp) { spit(temp, "new contents"); });
+  EXPECT_EQ(slurp(target), "new contents");
+  EXPECT_EQ(list(), std::vector<std::string>{"keep.txt"});
+
+  // Replacing an existing EXR with a failed write keeps the old image.
+  Image image = make_image(1, 1, {"R", "G", "B"});
+  write_exr(path("a.exr"), image, {});
+  const std::string before = slurp(path("a.exr"));
+  image.pixels[0] = NAN;
+  EXPECT_THROW(write_exr(path("a.exr"), image, {}), Error);
+  EXPECT_EQ(slurp(path("a.exr")), before);
+}
+
+TEST_F(ImageTest, RowZeroIsTheTop) {
+  Image image = make_image(3, 4, {"R", "G", "B"});
+  for (int x = 0; x < 3; ++x)
+    for (int c = 0; c < 3; ++c) sample(image, x, 0, c) = 1.0f;
+  write_exr(path("top.exr"), image, {});
+
+  const Image back = read_exr(path("top.exr"));
+  for (int x = 0; x < 3; ++x) {
+    EXPECT_EQ(back.at(x, 0, 0), 1.0f);
+    EXPECT_EQ(back.at(x, 3, 0), 0.0f);
+  }
+
+  // Independently of read_exr: the file's first scanline (data window min y,
+  // which OpenEXR defines as the top) holds the 1s.
+  Imf::InputFile file(path("top.exr").c_str());
+  const Imath::Box2i dw = file.header().dataWindow();
+  EXPECT_EQ(file.header().lineOrder(), Imf::INCREASING_Y);
+  const size_t w = static_cast<size_t>(dw.max.x - dw.min.x + 1);
+  const size_t h = static_cast<size_t>(dw.max.y - dw.min.y + 1);
+  std::vector<float> red(w * h, -1.0f);
+  Imf::FrameBuffer frame;
+  frame.insert("R", Imf::Slice::Make(Imf::FLOAT, red.data(), dw, sizeof(float), w * sizeof(float)));
+  file.setFrameBuffer(frame);
+  file.readPixels(dw.min.y, dw.max.y);
+  for (size_t x = 0; x < w; ++x) {
+    EXPECT_EQ(red[x], 1.0f);                // scanline dw.min.y
+    EXPECT_EQ(red[(h - 1) * w + x], 0.0f);  // scanline dw.max.y
+  }
+}
+
+TEST_F(ImageTest, DataWindowInsideDisplayWindowIsPlacedAndPadded) {
+  // Written with the raw API: display 4x3, data only (1,1)-(2,1).
+  Imf::Header header(Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(3, 2)),
+                     Imath::Box2i(Imath::V2i(1, 1), Imath::V2i(2, 1)));
+  header.channels().insert("G", Imf::Channel(Imf::FLOAT));
+  float values[2] = {5.0f, 6.0f};
+  {
+    Imf::OutputFile out(path("dw.exr").c_str(), header);
+    Imf::FrameBuffer frame;
+    frame.insert("G", Imf::Slice::Make(Imf::FLOAT, values, header.dataWindow(), sizeof(float), 0));
+    out.setFrameBuffer(frame);
+    out.writePixels(1);
+  }
+  const Image image = read_exr(path("dw.exr"));
+  ASSERT_EQ(image.width, 4);
+  ASSERT_EQ(image.height, 3);
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x) {
+      const float expected = y == 1 && x == 1 ? 5.0f : y == 1 && x == 2 ? 6.0f : 0.0f;
+      EXPECT_EQ(image.at(x, y, 0), expected) << x << "," << y;
+    }
+}
+
+TEST_F(ImageTest, ReadErrorsNameThePath) {
+  try {
+    read_exr(path("missing.exr"));
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Io);
+    EXPECT_NE(std::string(e.what()).find(path("missing.exr")), std::string::npos);
+  }
+  spit(path("junk.exr"), "\x76\x2f\x31\x01 truncated: magic number, then junk");
+  try {
+    read_exr(path("junk.exr"));
+    ADD_FAILURE();
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Input);
+    EXPECT_NE(std::string(e.what()).find(path("junk.exr")), std::string::npos);
+  }
+  EXPECT_EQ(kind_of([&] { read_exr_string_attributes(path("junk.exr")); }), ErrorKind::Input);
+}
+
+TEST_F(ImageTest, MalformedImagesAndReservedAttributesAreRejected) {
+  Image image = make_image(2, 2, {"R", "G", "B"});
+  image.pixels.pop_back();
+  EXPECT_EQ(kind_of([&] { write_exr(path("x.exr"), image, {}); }), ErrorKind::Input);
+  image = make_image(2, 2, {"R", "R"});
+  EXPECT_EQ(kind_of([&] { write_exr(path("x.exr"), image, {}); }), ErrorKind::Input);
+  image = make_image(2, 2, {"R", "G", "B"});
+  ExrWriteOptions options;
+  options.attributes = {{"compression", "none"}};
+  EXPECT_EQ(kind_of([&] { write_exr(path("x.exr"), image, options); }), ErrorKind::Input);
+  EXPECT_TRUE(list().empty());
+}
+
+struct Decoded {
+  int w = 0, h = 0, comp = 0;
+  std::vector<unsigned char> data;
+};
+
+Decoded decode_png(const std::string& file) {
+  Decoded d;
+  unsigned char* p = stbi_load(file.c_str(), &d.w, &d.h, &d.comp, 0);
+  if (!p) throw std::runtime_error("stbi_load failed: " + file);
+  d.data.assign(p, p + static_cast<size_t>(d.w) * d.h * d.comp);
+  stbi_image_free(p);
+  return d;
+}
+
+TEST_F(ImageTest, PngPreviewIsSrgbWithExposure) {
+  Image image = make_image(4, 2, {"R", "G", "B"});
+  // Top row: 0.5 grey, 0, 1, 2. Bottom row: tiny (linear segment), negative, 0.25 in G only.
+  const float top[4] = {0.5f, 0.0f, 1.0f, 2.0f};
+  for (int x = 0; x < 4; ++x)
+    for (int c = 0; c < 3; ++c) sample(image, x, 0, c) = top[x];
+  for (int c = 0; c < 3; ++c) sample(image, 0, 1, c) = 0.002f;
+  for (int c = 0; c < 3; ++c) sample(image, 1, 1, c) = -1.0f;
+  sample(image, 2, 1, 1) = 0.25f;
+
+  write_png_preview(path("ev0.png"), image, 0.0);
+  Decoded d = decode_png(path("ev0.png"));
+  ASSERT_EQ(d.w, 4);
+  ASSERT_EQ(d.h, 2);
+  ASSERT_EQ(d.comp, 3);
+  auto px = [&](int x, int y, int c) { return static_cast<int>(d.data[(y * d.w + x) * d.comp + c]); };
+  EXPECT_EQ(px(0, 0, 0), 188);
+  EXPECT_EQ(px(0, 0, 2), 188);
+  EXPECT_EQ(px(1, 0, 0), 0);
+  EXPECT_EQ(px(2, 0, 1), 255);
+  EXPECT_EQ(px(3, 0, 1), 255);
+  EXPECT_EQ(px(0, 1, 0), 7);  // 12.92 * 0.002 * 255 = 6.59
+  EXPECT_EQ(px(1, 1, 0), 0);
+  EXPECT_EQ(px(2, 1, 0), 0);
+  EXPECT_EQ(px(2, 1, 1), 137);  // 1.055 * 0.25^(1/2.4) - 0.055 = 0.5371
+
+  write_png_preview(path("ev1.png"), image, 1.0);
+  d = decode_png(path("ev1.png"));
+  EXPECT_EQ(px(0, 0, 0), 255);
+  EXPECT_EQ(px(2, 1, 1), 188);
+
+  write_png_preview(path("evm1.png"), image, -1.0);
+  d = decode_png(path("evm1.png"));
+  EXPECT_EQ(px(0, 0, 0), 137);
+  EXPECT_EQ(px(2, 0, 0), 188);
+  EXPECT_EQ(list(), (std::vector<std::string>{"ev0.png", "ev1.png", "evm1.png"}));
+}
+
+TEST_F(ImageTest, PngPreviewAlphaAndGrey) {
+  Image rgba = make_image(2, 1, {"R", "G", "B", "A"});
+  sample(rgba, 0, 0, 0) = 0.5f;
+  sample(rgba, 0, 0, 3) = 0.5f;  // alpha is linear and ignores the exposure
+  sample(rgba, 1, 0, 3) = 3.0f;
+  write_png_preview(path("a.png"), rgba, 1.0);
+  Decoded d = decode_png(path("a.png"));
+  ASSERT_EQ(d.comp, 4);
+  EXPECT_EQ(d.data[0], 255);
+  EXPECT_EQ(d.data[3], 128);
+  EXPECT_EQ(d.data[7], 255);
+
+  Image grey = make_image(1, 1, {"Y"});
+  grey.pixels[0] = 0.5f;
+  write_png_preview(path("y.png"), grey, 0.0);
+  d = decode_png(path("y.png"));
+  ASSERT_EQ(d.comp, 3);
+  EXPECT_EQ(d.data, (std::vector<unsigned char>{188, 188, 188}));
+
+  Image none = make_image(1, 1, {"Z"});
+  EXPECT_EQ(kind_of([&] { write_png_preview(path("z.png"), none, 0.0); }), ErrorKind::Input);
+}
+
+}  // namespace
+}  // namespace vkphong

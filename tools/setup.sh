@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages vkphong needs, only those that are missing.
+# Idempotent: on a machine that has everything it does nothing and needs no network.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config python3
+  mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
+  glslang-tools glslang-dev spirv-tools
+  libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
+  libopenexr-dev libimath-dev libgtest-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+echo "vkphong setup: installing ${missing[*]}" >&2
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+# A fresh machine has no package lists: update once before the first install.
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
