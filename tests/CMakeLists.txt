@@ -4,10 +4,24 @@ include(GoogleTest)
 
 add_executable(vkphong_unit_tests
   reference_test.cpp
-  image_test.cpp
 )
 target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main)
 gtest_discover_tests(vkphong_unit_tests DISCOVERY_MODE PRE_TEST)
 
 add_test(NAME scene_generator_reproduces_scenes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_scene_generator.sh ${CMAKE_SOURCE_DIR})
+
+# Image I/O alone: it defines the stb decoder itself, so it must not link the core (tinygltf has one too).
+add_executable(vkphong_image_tests image_test.cpp)
+target_link_libraries(vkphong_image_tests PRIVATE vkphong_image GTest::gtest_main)
+gtest_discover_tests(vkphong_image_tests DISCOVERY_MODE PRE_TEST)
+
+add_executable(vkphong_device_tests
+  gltf_writer.cpp
+  render_closed_form_test.cpp
+)
+target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main)
+target_include_directories(vkphong_device_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(vkphong_device_tests PRIVATE VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+gtest_discover_tests(vkphong_device_tests DISCOVERY_MODE PRE_TEST
+                     PROPERTIES LABELS device ENVIRONMENT "VKPHONG_VALIDATION=1")
