@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The README's first command: build, then render the shipped default scene
+# (the lecture's 15 spheres) to default.exr and a PNG preview default.png.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${VKPHONG_BUILD_DIR:-$root/build}
+bash "$root/tools/build.sh"
+"$build/vkphong" render "$root/scenes/default.gltf" -o default.exr --png default.png "$@"
+echo "wrote default.exr and default.png"

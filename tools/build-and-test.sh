@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# The README's second command (and CI's): build, then run every test with
+# ctest. Device tests run on lavapipe with the Vulkan validation layer on.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${VKPHONG_BUILD_DIR:-$root/build}
+bash "$root/tools/build.sh"
+ctest --test-dir "$build" --output-on-failure -j"$(nproc)" "$@"
