@@ -17,7 +17,9 @@ class DeviceTest : public ::testing::Test {
   void SetUp() override {
     ctx_ = std::make_unique<vk::Context>();
     // A test that silently ran without the layer could not catch a message.
-    if (vk::ContextOptions::validation_requested_by_environment()) ASSERT_TRUE(ctx_->validation_enabled());
+    if (vk::ContextOptions::validation_requested_by_environment()) {
+      ASSERT_TRUE(ctx_->validation_enabled());
+    }
     renderer_ = std::make_unique<FrameRenderer>(*ctx_);
   }
   void TearDown() override {

@@ -84,6 +84,8 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
   int width = settings.width, height = settings.height;
   if (width <= 0 || height <= 0) default_image_size(scene, settings.camera, width, height);
   result.camera = choose_camera(scene, settings.camera, double(width) / height, &result.notes);
+  if (scene.lights.empty() && scene.ambient == glm::dvec3(0.0))
+    result.notes.push_back("the scene has no lights and no extras.ambient: only emission will show");
   const Camera& camera = result.camera;
   const double aspect = effective_aspect(camera, width, height);
 
