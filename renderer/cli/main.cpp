@@ -1,6 +1,9 @@
 // vkphong's entry point: dispatch to a subcommand and turn every error into one
 // line "vkphong: error: ..." with exit status 1 (2 for usage errors).
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <string>
 #include <vector>
@@ -20,6 +23,23 @@ const char* const kHelp =
     "  render    render a scene to an EXR image (vkphong render --help)\n"
     "\n"
     "  vkphong --help | --version\n";
+
+// Lavapipe's attachments and bins are large fresh allocations; in 4 KiB pages
+// their first touch costs more page faults than the frame costs rendering
+// (measured in docs/performance.md: 39k -> 12k faults, 0.36 -> 0.28 s for the
+// default scene). glibc reads GLIBC_TUNABLES only at start-up, so a command
+// that renders sets glibc.malloc.hugetlb=1 (transparent huge pages for large
+// allocations) and re-executes itself once. VKPHONG_NO_REEXEC=1 turns it off.
+void reexec_with_huge_pages(char** argv) {
+  if (std::getenv("VKPHONG_NO_REEXEC")) return;
+  const char* current = std::getenv("GLIBC_TUNABLES");
+  std::string tunables = current ? current : "";
+  if (tunables.find("glibc.malloc.hugetlb") != std::string::npos) return;
+  tunables += (tunables.empty() ? "" : ":") + std::string("glibc.malloc.hugetlb=1");
+  setenv("GLIBC_TUNABLES", tunables.c_str(), 1);
+  execv("/proc/self/exe", argv);
+  // Not re-executed (no /proc, say): carry on with ordinary pages.
+}
 
 std::string one_line(std::string s) {
   for (char& c : s)
@@ -46,7 +66,10 @@ int main(int argc, char** argv) {
       std::printf("vkphong %s\n", VKPHONG_VERSION);
       return 0;
     }
-    if (command == "render") return vkphong::cli::render_command(rest);
+    if (command == "render") {
+      reexec_with_huge_pages(argv);
+      return vkphong::cli::render_command(rest);
+    }
     throw vkphong::Error(vkphong::ErrorKind::Usage, "unknown command \"" + command + "\" (see vkphong --help)");
   } catch (const vkphong::Error& e) {
     std::fprintf(stderr, "vkphong: error: %s\n", one_line(e.what()).c_str());

@@ -38,6 +38,25 @@ void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+void record_copy_to_buffer(VkCommandBuffer cmd, VkImage image, VkBuffer buffer, int width, int height) {
+  image_barrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {uint32_t(width), uint32_t(height), 1};
+  vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
+  VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  to_host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+  to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.memoryBarrierCount = 1;
+  dep.pMemoryBarriers = &to_host;
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
 }  // namespace
 
 void default_image_size(const Scene& scene, int camera_index, int& width, int& height) {
@@ -60,8 +79,10 @@ Camera choose_camera(const Scene& scene, int index, double viewport_aspect, std:
   return framing_camera(scene.bounds_min, scene.bounds_max, viewport_aspect);
 }
 
-FrameRenderer::FrameRenderer(const vk::Context& ctx)
-    : ctx_(ctx), pipelines_(std::make_unique<PipelineSet>(ctx, kColorFormat, kDepthFormat)) {
+FrameRenderer::FrameRenderer(const vk::Context& ctx, const FrameRendererOptions& options)
+    : ctx_(ctx),
+      in_place_readback_(options.in_place_readback && vk::Image::host_readable_attachment_supported(ctx, kColorFormat)),
+      pipelines_(std::make_unique<PipelineSet>(ctx, kColorFormat, kDepthFormat)) {
   VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.maxSets = 1;
@@ -103,12 +124,16 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
   vk::Buffer frame_buffer(ctx_, sizeof(constants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
   std::memcpy(frame_buffer.mapped(), &constants, sizeof(constants));
 
+  // Reading the attachment in place saves a 16-byte-per-pixel copy and a second
+  // allocation whose first touch costs page faults (measured in docs/performance.md).
   vk::Image color(ctx_, width, height, kColorFormat,
-                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
+                  in_place_readback_);
   vk::Image depth(ctx_, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                   VK_IMAGE_ASPECT_DEPTH_BIT);
-  const VkDeviceSize pixel_bytes = sizeof(float) * kChannels;
-  vk::Buffer readback(ctx_, VkDeviceSize(width) * height * pixel_bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+  const VkDeviceSize row_bytes = VkDeviceSize(width) * sizeof(float) * kChannels;
+  vk::Buffer readback;
+  if (!in_place_readback_) readback = vk::Buffer(ctx_, row_bytes * height, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
   VK_CHECK(vkResetDescriptorPool(ctx_.device(), descriptor_pool_, 0));
   VkDescriptorSetLayout set_layout = pipelines_->set_layout();
@@ -193,22 +218,13 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
     vkCmdEndRendering(cmd);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, timestamps_, 1);
 
-    image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                  VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                  VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {uint32_t(width), uint32_t(height), 1};
-    vkCmdCopyImageToBuffer(cmd, color.handle(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback.handle(), 1, &region);
-    VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    to_host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-    to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-    to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-    to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.memoryBarrierCount = 1;
-    dep.pMemoryBarriers = &to_host;
-    vkCmdPipelineBarrier2(cmd, &dep);
+    if (in_place_readback_) {
+      image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                    VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    } else {
+      record_copy_to_buffer(cmd, color.handle(), readback.handle(), width, height);
+    }
   });
 
   uint64_t ticks[2] = {0, 0};
@@ -222,9 +238,17 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
   image.width = width;
   image.height = height;
   image.channels = {"R", "G", "B", "A"};
-  image.pixels.resize(size_t(width) * height * kChannels);
-  // The buffer is tightly packed (bufferRowLength 0) and row 0 is the top row.
-  std::memcpy(image.pixels.data(), readback.mapped(), image.pixels.size() * sizeof(float));
+  // Row 0 is the top row in both sources; the buffer is tightly packed.
+  const char* src = static_cast<const char*>(in_place_readback_ ? color.mapped() : readback.mapped());
+  const VkDeviceSize pitch = in_place_readback_ ? color.row_pitch() : row_bytes;
+  const size_t count = size_t(width) * height * kChannels;
+  if (pitch == row_bytes) {
+    image.pixels.assign(reinterpret_cast<const float*>(src), reinterpret_cast<const float*>(src) + count);
+  } else {
+    image.pixels.resize(count);
+    for (int y = 0; y < height; ++y)
+      std::memcpy(image.pixels.data() + size_t(y) * width * kChannels, src + y * pitch, row_bytes);
+  }
   return result;
 }
 

@@ -37,9 +37,15 @@ void default_image_size(const Scene& scene, int camera_index, int& width, int& h
 // The camera a render uses: `index` (or the first) of the scene's, else one framing the bounds.
 Camera choose_camera(const Scene& scene, int index, double viewport_aspect, std::vector<std::string>* notes);
 
+struct FrameRendererOptions {
+  // Render into a linear, mapped colour image and read it in place when the
+  // device supports that (lavapipe does); false: copy through a buffer.
+  bool in_place_readback = true;
+};
+
 class FrameRenderer {
  public:
-  explicit FrameRenderer(const vk::Context& ctx);
+  explicit FrameRenderer(const vk::Context& ctx, const FrameRendererOptions& options = {});
   ~FrameRenderer();
   FrameRenderer(const FrameRenderer&) = delete;
   FrameRenderer& operator=(const FrameRenderer&) = delete;
@@ -48,6 +54,7 @@ class FrameRenderer {
 
  private:
   const vk::Context& ctx_;
+  bool in_place_readback_;
   std::unique_ptr<PipelineSet> pipelines_;
   VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
   VkQueryPool timestamps_ = VK_NULL_HANDLE;

@@ -1,5 +1,6 @@
 #include "vk/context.h"
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -41,6 +42,20 @@ VkPhysicalDevice choose_device(VkInstance instance, VkPhysicalDeviceType preferr
   return fallback;
 }
 
+// With no driver chosen by the user, point the loader at lavapipe alone: the
+// CPU device is the one vkphong picks anyway, and not loading the other ICDs
+// saves about 11 ms of every process (docs/performance.md).
+void prefer_lavapipe_manifest(VkPhysicalDeviceType preferred) {
+  if (preferred != VK_PHYSICAL_DEVICE_TYPE_CPU) return;
+  if (std::getenv("VK_DRIVER_FILES") || std::getenv("VK_ICD_FILENAMES") || std::getenv("VK_ADD_DRIVER_FILES")) return;
+  for (const char* manifest : {"/usr/share/vulkan/icd.d/lvp_icd.x86_64.json", "/usr/share/vulkan/icd.d/lvp_icd.aarch64.json"})
+    if (std::FILE* f = std::fopen(manifest, "r")) {
+      std::fclose(f);
+      setenv("VK_DRIVER_FILES", manifest, 0);
+      return;
+    }
+}
+
 }  // namespace
 
 bool ContextOptions::validation_requested_by_environment() {
@@ -62,6 +77,7 @@ Context::Context(const ContextOptions& options) {
   // Mesa prints a conformance banner on stderr for every lavapipe instance; the
   // command line promises one line per error, so silence it (unless the user set it).
   setenv("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1", 0);
+  prefer_lavapipe_manifest(options.preferred_type);
 
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "vkphong";

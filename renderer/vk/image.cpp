@@ -10,7 +10,7 @@
 namespace vkphong::vk {
 
 Image::Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage,
-             VkImageAspectFlags aspect)
+             VkImageAspectFlags aspect, bool host_readable)
     : device_(ctx.device()), format_(format) {
   VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   ici.imageType = VK_IMAGE_TYPE_2D;
@@ -19,7 +19,7 @@ Image::Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat forma
   ici.mipLevels = 1;
   ici.arrayLayers = 1;
   ici.samples = VK_SAMPLE_COUNT_1_BIT;
-  ici.tiling = VK_IMAGE_TILING_OPTIMAL;
+  ici.tiling = host_readable ? VK_IMAGE_TILING_LINEAR : VK_IMAGE_TILING_OPTIMAL;
   ici.usage = usage;
   ici.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   VK_CHECK(vkCreateImage(device_, &ici, nullptr, &image_));
@@ -27,7 +27,9 @@ Image::Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat forma
   vkGetImageMemoryRequirements(device_, image_, &req);
   VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   mai.allocationSize = req.size;
-  mai.memoryTypeIndex = ctx.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  mai.memoryTypeIndex = ctx.find_memory_type(
+      req.memoryTypeBits, host_readable ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                                        : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
   VkResult r = vkAllocateMemory(device_, &mai, nullptr, &memory_);
   if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY) {
     reset();
@@ -36,12 +38,27 @@ Image::Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat forma
   }
   VK_CHECK(r);
   VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
+  if (host_readable) {
+    VkImageSubresource sub{aspect, 0, 0};
+    VkSubresourceLayout layout;
+    vkGetImageSubresourceLayout(device_, image_, &sub, &layout);
+    row_pitch_ = layout.rowPitch;
+    void* base = nullptr;
+    VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &base));
+    mapped_ = static_cast<char*>(base) + layout.offset;
+  }
   VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   vci.image = image_;
   vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
   vci.format = format;
   vci.subresourceRange = {aspect, 0, 1, 0, 1};
   VK_CHECK(vkCreateImageView(device_, &vci, nullptr, &view_));
+}
+
+bool Image::host_readable_attachment_supported(const Context& ctx, VkFormat format) {
+  VkFormatProperties p;
+  vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), format, &p);
+  return (p.linearTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT) != 0;
 }
 
 Image::~Image() { reset(); }
@@ -56,6 +73,8 @@ Image& Image::operator=(Image&& o) noexcept {
     memory_ = std::exchange(o.memory_, VK_NULL_HANDLE);
     view_ = std::exchange(o.view_, VK_NULL_HANDLE);
     format_ = o.format_;
+    mapped_ = std::exchange(o.mapped_, nullptr);
+    row_pitch_ = o.row_pitch_;
   }
   return *this;
 }
@@ -67,6 +86,7 @@ void Image::reset() {
   view_ = VK_NULL_HANDLE;
   image_ = VK_NULL_HANDLE;
   memory_ = VK_NULL_HANDLE;
+  mapped_ = nullptr;
 }
 
 }  // namespace vkphong::vk

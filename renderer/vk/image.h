@@ -1,4 +1,6 @@
 // A 2D VkImage with its memory and one view: the colour and depth attachments.
+// A host-readable image is linear and mapped, so the CPU reads the rendered
+// pixels in place (on lavapipe every image lives in host memory anyway).
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -11,7 +13,10 @@ class Image {
  public:
   Image() = default;
   Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage,
-        VkImageAspectFlags aspect);
+        VkImageAspectFlags aspect, bool host_readable = false);
+
+  // Whether `format` can be a linear, host-visible colour attachment here.
+  static bool host_readable_attachment_supported(const Context& ctx, VkFormat format);
   ~Image();
   Image(Image&& other) noexcept;
   Image& operator=(Image&& other) noexcept;
@@ -21,6 +26,8 @@ class Image {
   VkImage handle() const { return image_; }
   VkImageView view() const { return view_; }
   VkFormat format() const { return format_; }
+  const void* mapped() const { return mapped_; }       // host-readable images only
+  VkDeviceSize row_pitch() const { return row_pitch_; }  // bytes between rows of mapped()
 
  private:
   void reset();
@@ -29,6 +36,8 @@ class Image {
   VkDeviceMemory memory_ = VK_NULL_HANDLE;
   VkImageView view_ = VK_NULL_HANDLE;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
+  void* mapped_ = nullptr;
+  VkDeviceSize row_pitch_ = 0;
 };
 
 }  // namespace vkphong::vk
