@@ -1,6 +1,8 @@
 #include "scene/gltf_loader.h"
 
 #include <algorithm>
+#include <cctype>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -41,9 +43,13 @@ bool inside(const Sandbox& box, const std::string& path, fs::path& resolved) {
   return r == box.root.end();
 }
 
+// A file outside the folder still "exists", so that tinygltf goes on to
+// sandboxed_read, whose refusal names the rule ("File not found" would not).
 bool sandboxed_exists(const std::string& path, void* user) {
   fs::path resolved;
-  return inside(*static_cast<Sandbox*>(user), path, resolved) && fs::is_regular_file(resolved);
+  inside(*static_cast<Sandbox*>(user), path, resolved);
+  std::error_code ec;
+  return !resolved.empty() && fs::is_regular_file(resolved, ec);
 }
 
 bool sandboxed_read(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
@@ -64,6 +70,25 @@ bool sandboxed_read(std::vector<unsigned char>* out, std::string* err, const std
 bool refuse_write(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
   *err = "vkphong never writes through the loader";
   return false;
+}
+
+// tinygltf's base64 decoder stops at the first character outside the alphabet
+// and keeps the prefix; accept only a payload that is base64 throughout.
+bool strict_base64(const std::string& uri) {
+  const size_t comma = uri.find(',');
+  if (comma == std::string::npos) return false;
+  const std::string data = uri.substr(comma + 1);
+  if (data.empty() || data.size() % 4 != 0) return false;
+  size_t pad = 0;
+  for (size_t i = 0; i < data.size(); ++i) {
+    const unsigned char c = static_cast<unsigned char>(data[i]);
+    if (c == '=') {
+      ++pad;
+      continue;
+    }
+    if (pad || !(std::isalnum(c) || c == '+' || c == '/')) return false;
+  }
+  return pad <= 2;
 }
 
 glm::dmat4 local_transform(const tinygltf::Node& node, const std::string& where) {
@@ -309,13 +334,20 @@ tinygltf::Model parse_file(const std::string& path) {
   tinygltf::FsCallbacks callbacks{&sandboxed_exists, &no_expansion, &sandboxed_read, &refuse_write, &box};
   loader.SetFsCallbacks(callbacks);
 
-  char magic[4] = {0, 0, 0, 0};
+  unsigned char header[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  size_t got = 0;
   if (std::FILE* f = std::fopen(path.c_str(), "rb")) {
-    size_t got = std::fread(magic, 1, 4, f);
+    got = std::fread(header, 1, 8, f);
     std::fclose(f);
-    if (got < 4) std::fill(magic, magic + 4, 0);
   }
-  const bool binary = std::equal(magic, magic + 4, "glTF");
+  const bool binary = got >= 4 && std::equal(header, header + 4, "glTF");
+  if (binary) {
+    // tinygltf does not check the container version.
+    const uint32_t version = got < 8 ? 0 : uint32_t(header[4]) | uint32_t(header[5]) << 8 |
+                                                uint32_t(header[6]) << 16 | uint32_t(header[7]) << 24;
+    if (version != 2)
+      fail(ErrorKind::Input, path + ": GLB container version " + std::to_string(version) + " (vkphong reads version 2)");
+  }
   tinygltf::Model model;
   std::string err, warn;
   bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
@@ -327,6 +359,9 @@ tinygltf::Model parse_file(const std::string& path) {
     while (!msg.empty() && msg.back() == ' ') msg.pop_back();
     fail(ErrorKind::Input, path + ": " + msg);
   }
+  for (size_t i = 0; i < model.buffers.size(); ++i)
+    if (tinygltf::IsDataURI(model.buffers[i].uri) && !strict_base64(model.buffers[i].uri))
+      fail(ErrorKind::Input, path + ": buffers[" + std::to_string(i) + "].uri: the data: URI is not valid base64");
   return model;
 }
 

@@ -1,0 +1,218 @@
+#!/usr/bin/env bash
+# The command line end to end: usage and exit statuses, renders of the shipped
+# scene (with the validation layer on: any message fails the render), and clean
+# failures (one "vkphong: error: " line, no output, no temporary file left).
+# usage: cli_test.sh VKPHONG_BINARY REPO_ROOT
+# Exit 0: all passed; 1: the first failure; 77: no Vulkan device (ctest skip).
+set -u
+
+if [ $# -ne 2 ]; then
+  echo "usage: $0 VKPHONG_BINARY REPO_ROOT" >&2
+  exit 1
+fi
+BIN=$1
+ROOT=$2
+SCENE=$ROOT/scenes/default.gltf
+ASSETS=${VKPHONG_ASSETS:-$ROOT/../shared/assets}
+export VKPHONG_VALIDATION=${VKPHONG_VALIDATION:-1}
+
+TMP=$(mktemp -d)
+trap 'chmod -R u+w "$TMP" 2>/dev/null; rm -rf "$TMP"' EXIT
+OUT=$TMP/out
+mkdir -p "$OUT"
+passed=0
+
+pass() { passed=$((passed + 1)); echo "ok: $1"; }
+die() {
+  echo "FAIL: $1" >&2
+  if [ -s "$TMP/stderr" ]; then sed 's/^/  stderr: /' "$TMP/stderr" | head -5 >&2; fi
+  echo "$passed passed, 1 failed"
+  exit 1
+}
+
+# run ARGS...: runs vkphong under a timeout; sets $status, stdout/stderr in files.
+run() {
+  timeout 120 "$BIN" "$@" >"$TMP/stdout" 2>"$TMP/stderr"
+  status=$?
+  if [ $status -eq 124 ]; then die "timed out: vkphong $*"; fi
+}
+
+stderr_lines() { wc -l <"$TMP/stderr" | tr -d ' '; }
+
+# expect_one_error STATUS DESCRIPTION: exit status and exactly one error line.
+expect_one_error() {
+  local want=$1 what=$2
+  [ "$status" -eq "$want" ] || die "$what: exit status $status, expected $want"
+  [ "$(stderr_lines)" -eq 1 ] || die "$what: expected exactly one stderr line, got $(stderr_lines)"
+  grep -q '^vkphong: error: ' "$TMP/stderr" || die "$what: stderr does not start with 'vkphong: error: '"
+}
+
+# no_leftovers DIR DESCRIPTION: no temporary file (.*.tmp.*) in DIR.
+no_leftovers() {
+  local dir=$1 what=$2
+  if compgen -G "$dir/.*.tmp.*" >/dev/null; then die "$what: temporary file left in $dir"; fi
+}
+
+[ -x "$BIN" ] || die "not an executable: $BIN"
+[ -f "$SCENE" ] || die "no scene at $SCENE"
+
+# ---------------------------------------------------------------- usage
+run --help
+[ $status -eq 0 ] || die "vkphong --help: exit status $status"
+grep -q '^usage: vkphong' "$TMP/stdout" || die "vkphong --help: no usage on stdout"
+pass "vkphong --help"
+
+run render --help
+[ $status -eq 0 ] || die "vkphong render --help: exit status $status"
+grep -q '^usage: vkphong render' "$TMP/stdout" || die "vkphong render --help: no usage on stdout"
+pass "vkphong render --help"
+
+run
+[ $status -eq 2 ] || die "vkphong (no command): exit status $status, expected 2"
+pass "vkphong alone exits 2"
+
+run frobnicate
+expect_one_error 2 "vkphong frobnicate"
+pass "unknown command exits 2"
+
+run render "$SCENE" -o "$OUT/x.exr" --frobnicate
+expect_one_error 2 "render --frobnicate"
+pass "unknown option exits 2"
+
+for size in 0x5 abc 64x 64x0 -3x4; do
+  run render "$SCENE" -o "$OUT/x.exr" --size "$size"
+  expect_one_error 2 "render --size $size"
+done
+pass "bad --size values exit 2"
+
+run render "$SCENE" -o "$OUT/x.exr" --shading glossy
+expect_one_error 2 "render --shading glossy"
+run render "$SCENE" -o "$OUT/x.exr" --specular cook-torrance
+expect_one_error 2 "render --specular cook-torrance"
+pass "bad --shading / --specular exit 2"
+
+run render -o "$OUT/x.exr"
+expect_one_error 2 "render without a scene"
+run render "$SCENE"
+expect_one_error 2 "render without -o"
+pass "missing scene / -o exit 2"
+[ -z "$(ls -A "$OUT")" ] || die "usage errors left files in the output directory: $(ls -A "$OUT")"
+
+# ---------------------------------------------------------------- renders
+run render "$SCENE" -o "$OUT/probe.exr" --size 64x48
+if [ $status -ne 0 ] && grep -qiE 'no usable Vulkan|no Vulkan|Vulkan driver|VK_LAYER_KHRONOS_validation is not installed' "$TMP/stderr"; then
+  echo "SKIP: no usable Vulkan device: $(head -1 "$TMP/stderr")"
+  exit 77
+fi
+
+is_exr() { [ "$(head -c 4 "$1" | od -An -tx1 | tr -d ' \n')" = "762f3101" ]; }
+
+for shading in flat gouraud phong; do
+  run render "$SCENE" -o "$OUT/$shading.exr" --size 64x48 --shading "$shading"
+  [ $status -eq 0 ] || die "render --shading $shading: exit status $status"
+  [ ! -s "$TMP/stderr" ] || die "render --shading $shading: printed on stderr"
+  is_exr "$OUT/$shading.exr" || die "render --shading $shading: $OUT/$shading.exr is not an EXR"
+  pass "render --shading $shading"
+done
+
+run render "$SCENE" -o "$OUT/blinn.exr" --size 64x48 --specular blinn
+[ $status -eq 0 ] || die "render --specular blinn: exit status $status"
+[ ! -s "$TMP/stderr" ] || die "render --specular blinn: printed on stderr"
+is_exr "$OUT/blinn.exr" || die "render --specular blinn: not an EXR"
+pass "render --specular blinn"
+
+run render "$SCENE" -o "$OUT/preview.exr" --size 64x48 --png "$OUT/preview.png"
+[ $status -eq 0 ] || die "render --png: exit status $status"
+[ ! -s "$TMP/stderr" ] || die "render --png: printed on stderr"
+is_exr "$OUT/preview.exr" || die "render --png: no EXR"
+sig=$(head -c 8 "$OUT/preview.png" | od -An -tx1 | tr -d ' \n')
+[ "$sig" = "89504e470d0a1a0a" ] || die "render --png: $OUT/preview.png lacks the PNG signature (got $sig)"
+pass "render --png writes a PNG"
+no_leftovers "$OUT" "successful renders"
+
+# ---------------------------------------------------------------- failures
+FAIL=$TMP/fail
+mkdir -p "$FAIL"
+
+# expect_failed_render DESCRIPTION OUTPUT_DIR ARGS...: exit 1, one error line,
+# and the output directory holds no new file and no temporary file.
+expect_failed_render() {
+  local what=$1 dir=$2
+  shift 2
+  local before=
+  [ "$dir" = /proc ] || before=$(ls -A "$dir" 2>/dev/null | sort)
+  run render "$@"
+  expect_one_error 1 "$what"
+  # /proc's listing changes with every process: check only the files vkphong could leave there.
+  if [ "$dir" != /proc ]; then
+    [ "$(ls -A "$dir" 2>/dev/null | sort)" = "$before" ] || die "$what: files left in $dir: $(ls -A "$dir")"
+  fi
+  no_leftovers "$dir" "$what"
+}
+
+expect_failed_render "missing scene file" "$FAIL" "$TMP/no-such-scene.gltf" -o "$FAIL/x.exr" --size 64x48
+pass "missing scene file exits 1"
+
+if [ -d "$ASSETS/malformed" ]; then
+  n=0
+  while IFS= read -r -d '' f; do
+    expect_failed_render "malformed asset $f" "$FAIL" "$f" -o "$FAIL/x.exr" --size 64x48
+    grep -qF "$f" "$TMP/stderr" || die "malformed asset $f: the error does not name the file"
+    n=$((n + 1))
+  done < <(find "$ASSETS/malformed" -name '*.gltf' -print0 -o -name '*.glb' -print0)
+  [ $n -gt 0 ] || die "no malformed assets found under $ASSETS/malformed"
+  pass "each malformed asset ($n) exits 1"
+else
+  echo "SKIP: malformed assets: $ASSETS/malformed not found (set VKPHONG_ASSETS)"
+fi
+
+expect_failed_render "output in a missing directory" "$FAIL" "$SCENE" -o "$FAIL/no/such/dir/x.exr" --size 64x48
+[ ! -e "$FAIL/no" ] || die "output in a missing directory: the directory was created"
+pass "output in a directory that does not exist exits 1"
+
+mkdir -p "$FAIL/adir"
+expect_failed_render "output is a directory" "$FAIL" "$SCENE" -o "$FAIL/adir" --size 64x48
+[ -d "$FAIL/adir" ] && [ -z "$(ls -A "$FAIL/adir")" ] || die "output is a directory: the directory changed"
+pass "output path that is a directory exits 1"
+
+if [ "$(id -u)" -ne 0 ]; then
+  RO=$TMP/readonly
+  mkdir -p "$RO"
+  chmod a-w "$RO"
+  expect_failed_render "read-only output directory" "$RO" "$SCENE" -o "$RO/x.exr" --size 64x48
+  chmod u+w "$RO"
+  pass "read-only output directory exits 1"
+else
+  # Root ignores permission bits; /proc accepts no new files even for root.
+  expect_failed_render "unwritable output directory (/proc)" /proc "$SCENE" -o /proc/vkphong-cli-test.exr --size 64x48
+  [ ! -e /proc/vkphong-cli-test.exr ] || die "wrote into /proc"
+  pass "unwritable output directory (/proc, running as root) exits 1"
+fi
+
+# A failed render leaves an existing output untouched.
+printf 'precious\n' >"$FAIL/existing.exr"
+cp "$FAIL/existing.exr" "$TMP/existing.copy"
+printf '{ not json' >"$TMP/bad.gltf"
+run render "$TMP/bad.gltf" -o "$FAIL/existing.exr" --size 64x48 --png "$FAIL/existing.png"
+expect_one_error 1 "bad scene over an existing output"
+cmp -s "$FAIL/existing.exr" "$TMP/existing.copy" || die "bad scene over an existing output: the file changed"
+[ ! -e "$FAIL/existing.png" ] || die "bad scene: a PNG was written"
+no_leftovers "$FAIL" "bad scene over an existing output"
+pass "a failed render leaves an existing output unchanged"
+
+# No Vulkan driver: a clean error, no hang.
+before=$(ls -A "$FAIL" | sort)
+VK_DRIVER_FILES=/nonexistent.json VK_ICD_FILENAMES=/nonexistent.json timeout 60 "$BIN" render "$SCENE" \
+  -o "$FAIL/nodriver.exr" --size 64x48 >"$TMP/stdout" 2>"$TMP/stderr"
+status=$?
+[ $status -ne 124 ] || die "no Vulkan driver: hung (timeout 60 s)"
+expect_one_error 1 "no Vulkan driver"
+[ "$(ls -A "$FAIL" | sort)" = "$before" ] || die "no Vulkan driver: files left in $FAIL"
+pass "no Vulkan driver exits 1 with one error line"
+
+# Determinism: the EXR header records the render time, so the files differ by
+# design; comparing pixel data needs an EXR reader, which the device tests have.
+echo "note: determinism of pixel data is not checked here (the header holds a render time; see the device tests)"
+
+echo "$passed passed, 0 failed"
+exit 0
