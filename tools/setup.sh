@@ -8,7 +8,7 @@ packages=(
   mesa-vulkan-drivers libvulkan-dev vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev spirv-tools
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
-  libopenexr-dev libimath-dev libgtest-dev
+  libopenexr-dev libimath-dev zlib1g-dev libgtest-dev
 )
 
 missing=()

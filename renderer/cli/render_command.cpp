@@ -82,11 +82,16 @@ int render_command(const std::vector<std::string>& argv) {
   require_writable_directory(*output);
   if (png) require_writable_directory(*png);
 
+  auto since_start = [&] {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  };
   Scene scene = load_gltf(scene_path, load);
+  const double loaded_ms = since_start();
   for (const auto& w : scene.warnings) std::fprintf(stderr, "vkphong: warning: %s: %s\n", scene_path.c_str(), w.c_str());
 
   vk::Context ctx;
   FrameRenderer renderer(ctx);
+  const double device_ms = since_start();
   RenderResult result = renderer.render(scene, settings);
   for (const auto& n : result.notes) std::fprintf(stderr, "vkphong: note: %s\n", n.c_str());
   auto messages = ctx.validation_messages();
@@ -94,7 +99,7 @@ int render_command(const std::vector<std::string>& argv) {
     fail(ErrorKind::Device, "Vulkan validation reported " + std::to_string(messages.size()) +
                                 " message(s), the first: " + messages.front());
 
-  const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  const double render_ms = since_start();
   ExrWriteOptions exr;
   exr.half = args.flag("--half");
   const bool one_model = settings.shading.has_value();
@@ -111,11 +116,15 @@ int render_command(const std::vector<std::string>& argv) {
   if (report.clamped_to_half_max)
     std::fprintf(stderr, "vkphong: warning: %zu value(s) above the half-float range clamped to 65504 in %s\n",
                  report.clamped_to_half_max, output->c_str());
+  const double exr_ms = since_start();
   if (png) write_png_preview(*png, result.image, exposure);
-  if (args.flag("--timings"))
-    std::fprintf(stderr, "vkphong: %dx%d, %zu triangles, %zu lights: gpu draw %.3f ms, %d pipeline(s) in %.1f ms, %.1f ms to the image\n",
+  if (args.flag("--timings")) {
+    std::fprintf(stderr, "vkphong: %dx%d, %zu triangles, %zu lights: gpu draw %.3f ms, %d pipeline(s) in %.1f ms\n",
                  result.image.width, result.image.height, scene.triangle_count(), scene.lights.size(),
-                 result.gpu_draw_ms, result.pipelines_created, result.pipeline_creation_ms, render_ms);
+                 result.gpu_draw_ms, result.pipelines_created, result.pipeline_creation_ms);
+    std::fprintf(stderr, "vkphong: ms since start: scene loaded %.1f, device ready %.1f, image read back %.1f, "
+                 "exr written %.1f, png written %.1f\n", loaded_ms, device_ms, render_ms, exr_ms, since_start());
+  }
   return 0;
 }
 

@@ -3,6 +3,7 @@
 # tests are defined there, not here.
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(Imath CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
 
 add_library(vkphong_image STATIC
   atomic_file.cpp
@@ -12,4 +13,4 @@ add_library(vkphong_image STATIC
 # Users include "image/exr.h", "util/error.h": the include root is renderer/.
 target_include_directories(vkphong_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_features(vkphong_image PUBLIC cxx_std_17)
-target_link_libraries(vkphong_image PUBLIC OpenEXR::OpenEXR Imath::Imath)
+target_link_libraries(vkphong_image PUBLIC OpenEXR::OpenEXR Imath::Imath PRIVATE ZLIB::ZLIB)

@@ -8,17 +8,7 @@
 #include "image/atomic_file.h"
 #include "util/error.h"
 
-// stb writes through our callback into memory so that the bytes go out via
-// write_bytes_atomically with checked I/O; stdio support is not needed.
-// STATIC keeps the implementation private to this file.
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#define STB_IMAGE_WRITE_STATIC
-#define STBI_WRITE_NO_STDIO
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#include <stb/stb_image_write.h>
-#pragma GCC diagnostic pop
+#include <zlib.h>
 
 namespace vkphong {
 
@@ -34,15 +24,79 @@ unsigned char linear_to_8(double v) {
   return static_cast<unsigned char>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
 }
 
-void append_bytes(void* context, void* data, int size) {
-  auto* out = static_cast<std::vector<unsigned char>*>(context);
-  const auto* bytes = static_cast<const unsigned char*>(data);
-  out->insert(out->end(), bytes, bytes + size);
+
+}  // namespace
+
+namespace {
+
+void put_u32(std::vector<unsigned char>& out, uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<unsigned char>(v >> shift));
 }
+
+void put_chunk(std::vector<unsigned char>& out, const char type[4], const unsigned char* data, size_t size) {
+  put_u32(out, static_cast<uint32_t>(size));
+  const size_t start = out.size();
+  out.insert(out.end(), type, type + 4);
+  out.insert(out.end(), data, data + size);
+  put_u32(out, static_cast<uint32_t>(crc32(0L, out.data() + start, static_cast<uInt>(size + 4))));
+}
+
+// An 8-bit RGB or RGBA PNG: each row "Sub"-filtered, deflated by zlib at a fast
+// level. Written here rather than with stb_image_write, whose deflate took
+// ~50 ms for a 1024x768 preview (zlib: a fraction of that).
+std::vector<unsigned char> encode_png(const std::vector<unsigned char>& pixels, int width, int height, int comp,
+                                      const std::string& path) {
+  const size_t row = size_t(width) * comp;
+  std::vector<unsigned char> filtered((row + 1) * height);
+  for (int y = 0; y < height; ++y) {
+    const unsigned char* src = pixels.data() + y * row;
+    unsigned char* dst = filtered.data() + y * (row + 1);
+    dst[0] = 1;  // Sub: each byte minus the same channel of the pixel to its left
+    for (size_t i = 0; i < row; ++i) dst[1 + i] = static_cast<unsigned char>(src[i] - (i >= size_t(comp) ? src[i - comp] : 0));
+  }
+  uLongf packed_size = compressBound(static_cast<uLong>(filtered.size()));
+  std::vector<unsigned char> packed(packed_size);
+  if (compress2(packed.data(), &packed_size, filtered.data(), static_cast<uLong>(filtered.size()), 3) != Z_OK)
+    fail(ErrorKind::Io, "cannot write " + path + ": PNG compression failed");
+
+  std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  std::vector<unsigned char> ihdr;
+  put_u32(ihdr, static_cast<uint32_t>(width));
+  put_u32(ihdr, static_cast<uint32_t>(height));
+  ihdr.insert(ihdr.end(), {8, static_cast<unsigned char>(comp == 4 ? 6 : 2), 0, 0, 0});  // 8-bit RGBA / RGB
+  put_chunk(out, "IHDR", ihdr.data(), ihdr.size());
+  put_chunk(out, "IDAT", packed.data(), packed_size);
+  put_chunk(out, "IEND", nullptr, 0);
+  return out;
+}
+
+// linear_to_srgb8 without a pow per sample: the 255 linear values where the
+// 8-bit code steps up, found by bisection on linear_to_srgb8 itself, so every
+// input maps to exactly the code the formula gives (it is monotonic).
+class Srgb8Encoder {
+ public:
+  Srgb8Encoder() {
+    for (int k = 1; k <= 255; ++k) {
+      double lo = 0.0, hi = 1.0;  // linear_to_srgb8(lo) < k <= linear_to_srgb8(hi)
+      for (int i = 0; i < 64; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (linear_to_srgb8(mid) >= k ? hi : lo) = mid;
+      }
+      steps_[k - 1] = hi;
+    }
+  }
+  unsigned char operator()(double v) const {
+    return static_cast<unsigned char>(std::upper_bound(steps_, steps_ + 255, v) - steps_);
+  }
+
+ private:
+  double steps_[255];
+};
 
 }  // namespace
 
 void write_png_preview(const std::string& path, const Image& image, double exposure_ev) {
+  static const Srgb8Encoder encode;
   if (!std::isfinite(exposure_ev)) fail(ErrorKind::Usage, "exposure must be a finite number of stops");
   const size_t nc = image.channels.size();
   if (image.width <= 0 || image.height <= 0 ||
@@ -69,7 +123,7 @@ void write_png_preview(const std::string& path, const Image& image, double expos
     const float* px = &image.pixels[i * nc];
     for (int c = 0; c < 3; ++c) {
       if (!std::isfinite(px[rgb[c]])) ++non_finite;
-      rgba[i * comp + c] = linear_to_srgb8(px[rgb[c]] * scale);
+      rgba[i * comp + c] = encode(px[rgb[c]] * scale);
     }
     if (alpha >= 0) {
       if (!std::isfinite(px[alpha])) ++non_finite;
@@ -80,11 +134,7 @@ void write_png_preview(const std::string& path, const Image& image, double expos
     fail(ErrorKind::Input, "image holds " + std::to_string(non_finite) +
                                " non-finite values, not writing " + path);
 
-  std::vector<unsigned char> png;
-  if (!stbi_write_png_to_func(append_bytes, &png, image.width, image.height, comp, rgba.data(),
-                              image.width * comp))
-    fail(ErrorKind::Io, "cannot write " + path + ": PNG encoding failed");
-  write_bytes_atomically(path, png);
+  write_bytes_atomically(path, encode_png(rgba, image.width, image.height, comp, path));
 }
 
 }  // namespace vkphong
