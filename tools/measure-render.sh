@@ -14,7 +14,7 @@ trap 'rm -rf "$out"' EXIT
 wall=() gpu=()
 for ((i = 0; i < runs; i++)); do
   start=$(date +%s%N)
-  line=$("$bin" render "$root/scenes/default.gltf" -o "$out/x.exr" --size 1024x768 --timings "$@" 2>&1 >/dev/null | tail -1)
+  line=$("$bin" render "$root/scenes/default.gltf" -o "$out/x.exr" --size 1024x768 --timings "$@" 2>&1 >/dev/null | grep "gpu draw")
   end=$(date +%s%N)
   wall+=($(( (end - start) / 1000000 )))
   gpu+=("$(sed -n 's/.*gpu draw \([0-9.]*\) ms.*/\1/p' <<<"$line")")
