@@ -13,10 +13,32 @@ layout(location = 3) in vec4 in_color;  // the mean of the triangle's vertex col
 
 layout(location = 0) flat out vec3 out_front;
 layout(location = 1) flat out vec3 out_back;
+#ifdef VKPHONG_AOV
+layout(location = 2) flat out vec3 out_front_terms[5];  // emission, ambient, diffuse, specular, transmitted
+layout(location = 7) flat out vec3 out_back_terms[5];
+layout(location = 12) flat out vec3 out_normal;
+layout(location = 13) out float out_depth;  // per pixel: depth is geometry, not shading
+
+void write_terms(LightingTerms t, bool back) {
+  vec3 terms[5] = vec3[5](t.emission, t.ambient, t.diffuse, t.specular, t.transmitted);
+  for (int i = 0; i < 5; ++i) {
+    if (back) out_back_terms[i] = terms[i];
+    else out_front_terms[i] = terms[i];
+  }
+}
+#endif
 
 void main() {
   Material m = materials[draw.material];
-  out_front = total(shade(m, in_centroid, in_face_normal, frame.eye.xyz, in_color.rgb));
-  out_back = m.flags.z != 0u ? total(shade(m, in_centroid, -in_face_normal, frame.eye.xyz, in_color.rgb)) : out_front;
+  LightingTerms front = shade(m, in_centroid, in_face_normal, frame.eye.xyz, in_color.rgb);
+  LightingTerms back = m.flags.z != 0u ? shade(m, in_centroid, -in_face_normal, frame.eye.xyz, in_color.rgb) : front;
+  out_front = total(front);
+  out_back = total(back);
+#ifdef VKPHONG_AOV
+  write_terms(front, false);
+  write_terms(back, true);
+  out_normal = in_face_normal;
+  out_depth = dot(in_position - frame.eye.xyz, frame.view_axis.xyz);
+#endif
   gl_Position = frame.view_proj * vec4(in_position, 1.0);
 }

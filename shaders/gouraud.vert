@@ -10,12 +10,34 @@ layout(location = 2) in vec4 in_color;
 
 layout(location = 0) out vec3 out_front;
 layout(location = 1) out vec3 out_back;
+#ifdef VKPHONG_AOV
+layout(location = 2) out vec3 out_front_terms[5];  // emission, ambient, diffuse, specular, transmitted
+layout(location = 7) out vec3 out_back_terms[5];
+layout(location = 12) out vec3 out_normal;
+layout(location = 13) out float out_depth;
+
+void write_terms(LightingTerms t, bool back) {
+  vec3 terms[5] = vec3[5](t.emission, t.ambient, t.diffuse, t.specular, t.transmitted);
+  for (int i = 0; i < 5; ++i) {
+    if (back) out_back_terms[i] = terms[i];
+    else out_front_terms[i] = terms[i];
+  }
+}
+#endif
 
 void main() {
   Material m = materials[draw.material];
   vec3 N = normalize(in_normal);  // the loader guarantees a usable vertex normal
-  out_front = total(shade(m, in_position, N, frame.eye.xyz, in_color.rgb));
+  LightingTerms front = shade(m, in_position, N, frame.eye.xyz, in_color.rgb);
   // A back face is only drawn for double-sided materials, lit with the flipped normal.
-  out_back = m.flags.z != 0u ? total(shade(m, in_position, -N, frame.eye.xyz, in_color.rgb)) : out_front;
+  LightingTerms back = m.flags.z != 0u ? shade(m, in_position, -N, frame.eye.xyz, in_color.rgb) : front;
+  out_front = total(front);
+  out_back = total(back);
+#ifdef VKPHONG_AOV
+  write_terms(front, false);
+  write_terms(back, true);
+  out_normal = N;
+  out_depth = dot(in_position - frame.eye.xyz, frame.view_axis.xyz);
+#endif
   gl_Position = frame.view_proj * vec4(in_position, 1.0);
 }

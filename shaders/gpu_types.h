@@ -33,11 +33,13 @@ VKPHONG_CONST kBindingMaterials = 2;
 VKPHONG_CONST kBindingFaceNormals = 3;
 
 struct Material {
-  vec4 ambient;   // rgb: ka x colour
-  vec4 diffuse;   // rgb: kd x colour, w: opacity
-  vec4 specular;  // rgb: ks x specular colour, w: shininess n
-  vec4 emission;  // rgb
-  uvec4 flags;    // x: specular model, y: lit (0 = CONSTANT), z: double sided
+  vec4 ambient;       // rgb: ka x colour
+  vec4 diffuse;       // rgb: kd x colour, w: opacity
+  vec4 specular;      // rgb: ks x specular colour, w: shininess n
+  vec4 emission;      // rgb
+  vec4 transmission;  // rgb: kt, w: nt
+  vec4 refraction;    // x: eta2 / eta1
+  uvec4 flags;        // x: specular model, y: lit (0 = CONSTANT), z: double sided, w: Schlick W(theta)
 };
 
 struct Light {
@@ -52,6 +54,7 @@ struct Light {
 struct FrameConstants {
   mat4 view_proj;    // world to clip, Vulkan conventions (y down, depth reversed)
   vec4 eye;          // xyz world position of the camera
+  vec4 view_axis;    // xyz unit direction the camera looks along (for the depth AOV)
   vec4 ambient;      // rgb: the scene's Ia
   uvec4 options;     // x: specular override, y: light count
 };

@@ -1,14 +1,24 @@
 // The lighting model, written once for every shader. Its independent twin in
 // double precision is renderer/reference/lighting.cpp; docs/lighting.md states
 // the conventions both follow. Vectors: L towards the light, V towards the eye.
+#include "precision.glsl"
 
+// 1e-12 in fp32 and fp64; fp16 cannot hold it (its smallest normal number is
+// 6.1e-5), so there the guards below use that instead.
+#if VKPHONG_PRECISION == 16
+const real kTiny = real(6.103515625e-5);
+#else
+const real kTiny = real(1e-12);
+#endif
 // Closer than this, a light is "on the surface": L := N, so the point is lit
 // head-on instead of getting a NaN direction.
-const float kLightOnSurface = 1e-12;
+const real kLightOnSurface = kTiny;
 // The attenuation denominator never falls below this, so f(d) stays finite as d -> 0.
-const float kMinAttenuationDenominator = 1e-12;
+const real kMinAttenuationDenominator = kTiny;
 // A half vector shorter than this means L = -V: no highlight rather than NaN.
-const float kMinHalfVector = 1e-12;
+const real kMinHalfVector = kTiny;
+// The highlight fades in over 0 < N.L < this, so it does not pop at the terminator.
+const real kTerminatorWidth = real(0.01);
 const float kFloatMax = 3.402823466e38;
 
 struct LightingTerms {
@@ -16,99 +26,132 @@ struct LightingTerms {
   vec3 ambient;
   vec3 diffuse;
   vec3 specular;
+  vec3 transmitted;
 };
 
 // max(c, 0)^n without pow's undefined cases: 0 for c <= 0 whatever n (also
 // n = 0), so a negative base or 0^0 never reaches pow.
-float specular_power(float c, float n) {
-  return c > 0.0 ? exp2(n * log2(c)) : 0.0;
+real specular_power(real c, real n) {
+  return c > real(0) ? real_exp2(n * real_log2(c)) : real(0);
 }
 
-float attenuation(Light light, float d) {
-  if (light.kind.x == kLightDirectional) return 1.0;
-  float denom = light.kind.y != 0u
-      ? light.attenuation.x + light.attenuation.y * d + light.attenuation.z * d * d
-      : d * d;
-  float f = 1.0 / max(denom, kMinAttenuationDenominator);
-  float range = light.direction.w;
-  if (light.kind.y == 0u && range > 0.0) {
-    float r = d / range;
-    float window = clamp(1.0 - r * r * r * r, 0.0, 1.0);
+real attenuation(Light light, real d) {
+  if (light.kind.x == kLightDirectional) return real(1);
+  real3 a = real3(light.attenuation.xyz);
+  real denom = light.kind.y != 0u ? a.x + a.y * d + a.z * d * d : d * d;
+  real f = real(1) / max(denom, kMinAttenuationDenominator);
+  real range = real(light.direction.w);
+  if (light.kind.y == 0u && range > real(0)) {
+    real r = d / range;
+    real window = clamp(real(1) - r * r * r * r, real(0), real(1));
     f *= window * window;
   }
   return f;
 }
 
-float spot_factor(Light light, vec3 L) {
-  if (light.kind.x != kLightSpot) return 1.0;
-  float cd = dot(light.direction.xyz, -L);
-  float cos_inner = light.cone.x, cos_outer = light.cone.y;
-  if (light.kind.z != 0u) return cd >= cos_outer ? specular_power(cd, light.intensity.w) : 0.0;
+real spot_factor(Light light, real3 L) {
+  if (light.kind.x != kLightSpot) return real(1);
+  real cd = dot(real3(light.direction.xyz), -L);
+  real cos_inner = real(light.cone.x), cos_outer = real(light.cone.y);
+  if (light.kind.z != 0u) return cd >= cos_outer ? specular_power(cd, real(light.intensity.w)) : real(0);
   // KHR_lights_punctual's recommended smooth falloff, verbatim.
-  float scale = 1.0 / max(0.001, cos_inner - cos_outer);
-  float t = clamp(cd * scale - cos_outer * scale, 0.0, 1.0);
+  real scale = real(1) / max(real(0.001), cos_inner - cos_outer);
+  real t = clamp(cd * scale - cos_outer * scale, real(0), real(1));
   return t * t;
 }
 
-float phong_specular(vec3 N, vec3 L, vec3 V, float n) {
-  vec3 R = 2.0 * dot(N, L) * N - L;  // reflect(-L, N)
+real phong_specular(real3 N, real3 L, real3 V, real n) {
+  real3 R = real(2) * dot(N, L) * N - L;  // reflect(-L, N)
   return specular_power(dot(R, V), n);
 }
 
-float blinn_specular(vec3 N, vec3 L, vec3 V, float n) {
-  vec3 h = L + V;
-  float len = length(h);
-  return len > kMinHalfVector ? specular_power(dot(N, h / len), n) : 0.0;
+real blinn_specular(real3 N, real3 L, real3 V, real n) {
+  real3 h = L + V;
+  real len = length(h);
+  return len > kMinHalfVector ? specular_power(dot(N, h / len), n) : real(0);
+}
+
+// smoothstep(0, kTerminatorWidth, N.L), written out so every precision agrees.
+real terminator_fade(real n_dot_l) {
+  real t = clamp(n_dot_l / kTerminatorWidth, real(0), real(1));
+  return t * t * (real(3) - real(2) * t);
+}
+
+// Schlick: W = ks + (1 - ks)(1 - N.L)^5 in place of ks.
+real3 schlick_weight(real3 ks, real n_dot_l) {
+  real m = real(1) - clamp(n_dot_l, real(0), real(1));
+  return ks + (real3(1) - ks) * (m * m * m * m * m);
+}
+
+// The lecture's H' = (-L - eta V)/(eta - 1), normalised; the division only
+// scales (and for eta < 1 flips) it, so normalising the numerator keeps the
+// direction for eta > 1 and stays continuous through eta = 1. Where the
+// numerator vanishes (eta = 1, V = -L) H' is its limit from eta > 1: L.
+real3 transmitted_half_vector(real3 L, real3 V, real eta) {
+  real3 h = -L - eta * V;
+  real len = length(h);
+  return len > kMinHalfVector ? h / len : L;
+}
+
+// Non-finite intermediate values (an fp16 overflow, say) must not reach the image.
+vec3 sanitize(vec3 c) {
+  c = mix(c, vec3(0.0), isnan(c));
+  return clamp(c, vec3(0.0), vec3(kFloatMax));
 }
 
 // The whole model at world point P with unit normal N, seen from E. `color`
 // is the vertex colour; it multiplies the ambient and diffuse terms only.
-LightingTerms shade(Material m, vec3 P, vec3 N, vec3 E, vec3 color) {
-  LightingTerms t;
-  t.emission = m.emission.rgb;
-  t.ambient = frame.ambient.rgb * m.ambient.rgb * color;
-  t.diffuse = vec3(0.0);
-  t.specular = vec3(0.0);
-  if (m.flags.y == 0u) return t;  // CONSTANT: emission and ambient only
+// Each term is sanitised, so the AOVs are finite and sum to the beauty value.
+LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) {
+  real3 P = real3(P_in), N = real3(N_in), E = real3(E_in), color = real3(color_in);
+  real3 ambient = real3(frame.ambient.rgb) * real3(m.ambient.rgb) * color;
+  real3 diffuse = real3(0), specular = real3(0), transmitted = real3(0);
 
-  uint model = m.flags.x;
-  if (model != kSpecularNone && frame.options.x != kSpecularNone) model = frame.options.x;
-  vec3 V = normalize(E - P);
-  float n = m.specular.w;
+  if (m.flags.y != 0u) {  // not CONSTANT (emission and ambient only)
+    uint model = m.flags.x;
+    if (model != kSpecularNone && frame.options.x != kSpecularNone) model = frame.options.x;
+    real3 V = normalize(E - P);
+    real n = real(m.specular.w);
+    real3 kd = real3(m.diffuse.rgb) * color, ks = real3(m.specular.rgb), kt = real3(m.transmission.rgb);
+    bool transmits = any(greaterThan(m.transmission.rgb, vec3(0.0)));
 
-  for (uint i = 0u; i < frame.options.y; ++i) {
-    Light light = lights[i];
-    vec3 L;
-    float d;
-    if (light.kind.x == kLightDirectional) {
-      L = -light.direction.xyz;
-      d = 0.0;
-    } else {
-      vec3 to_light = light.position.xyz - P;
-      d = length(to_light);
-      L = d > kLightOnSurface ? to_light / d : N;
-    }
-    vec3 w = attenuation(light, d) * spot_factor(light, L) * light.intensity.rgb;
-    float NdotL = dot(N, L);
-    t.diffuse += w * m.diffuse.rgb * color * max(NdotL, 0.0);
-    if (NdotL > 0.0 && model != kSpecularNone) {
-      float s = model == kSpecularPhong ? phong_specular(N, L, V, n) : blinn_specular(N, L, V, n);
-      t.specular += w * m.specular.rgb * s;
+    for (uint i = 0u; i < frame.options.y; ++i) {
+      Light light = lights[i];
+      real3 L;
+      real d;
+      if (light.kind.x == kLightDirectional) {
+        L = -real3(light.direction.xyz);
+        d = real(0);
+      } else {
+        real3 to_light = real3(light.position.xyz) - P;
+        d = length(to_light);
+        L = d > kLightOnSurface ? to_light / d : N;
+      }
+      real3 w = attenuation(light, d) * spot_factor(light, L) * real3(light.intensity.rgb);
+      real NdotL = dot(N, L);
+      diffuse += w * kd * max(NdotL, real(0));
+      if (NdotL > real(0) && model != kSpecularNone) {
+        real s = model == kSpecularPhong ? phong_specular(N, L, V, n) : blinn_specular(N, L, V, n);
+        real3 weight = m.flags.w != 0u ? schlick_weight(ks, NdotL) : ks;
+        specular += w * weight * (s * terminator_fade(NdotL));
+      }
+      if (transmits) {
+        real3 H = transmitted_half_vector(L, V, real(m.refraction.x));
+        transmitted += w * kt * specular_power(dot(N, H), real(m.transmission.w));
+      }
     }
   }
+  LightingTerms t;
+  t.emission = sanitize(m.emission.rgb);
+  t.ambient = sanitize(vec3(ambient));
+  t.diffuse = sanitize(vec3(diffuse));
+  t.specular = sanitize(vec3(specular));
+  t.transmitted = sanitize(vec3(transmitted));
   return t;
 }
 
-// What the image may hold: finite and non-negative. NaN becomes 0 and +Inf the
-// largest float, so one degenerate input cannot poison a pixel or a sum over it.
-vec3 sanitize(vec3 c) {
-  bvec3 bad = isnan(c);
-  c = mix(c, vec3(0.0), bad);
-  return clamp(c, vec3(0.0), vec3(kFloatMax));
-}
-
 vec3 total(LightingTerms t) {
-  return sanitize(t.emission + t.ambient + t.diffuse + t.specular);
+  return sanitize(t.emission + t.ambient + t.diffuse + t.specular + t.transmitted);
 }
 
 // A normal that cannot be normalised (zero length, NaN) falls back to the

@@ -3,17 +3,18 @@
 #extension GL_GOOGLE_include_directive : require
 #include "bindings.glsl"
 #include "lighting.glsl"
+#include "outputs.glsl"
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec3 in_color;
-
-layout(location = 0) out vec4 out_color;
 
 void main() {
   Material m = materials[draw.material];
   vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
   vec3 N = usable_normal(in_normal, face);
   if (!gl_FrontFacing) N = -N;  // only double-sided materials draw back faces
-  out_color = vec4(total(shade(m, in_position, N, frame.eye.xyz, in_color)), 1.0);
+  LightingTerms t = shade(m, in_position, N, frame.eye.xyz, in_color);
+  float depth = dot(in_position - frame.eye.xyz, frame.view_axis.xyz);
+  write_outputs(total(t), t.emission, t.ambient, t.diffuse, t.specular, t.transmitted, N, depth);
 }

@@ -425,32 +425,42 @@ TEST(ReferenceGrazing, NoHighlightAtOrBelowTheTerminator) {
 
 TEST(ReferenceGrazing, PhongViewedAlongNormalIsContinuous) {
   // V = N, L = (sqrt(1-e^2), 0, e): R = 2N e - L = (-sqrt(1-e^2), 0, e), R.V = e.
-  // n = 1: spec = e -> 0 as e -> 0+, and 0 at/below: no jump, like the diffuse term.
+  // n = 1: spec = e, times the terminator fade smoothstep(0, 0.01, e) below
+  // N.L = 0.01; 0 at/below the terminator: no jump, like the diffuse term.
   const Material m = material_with(glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(1.0), 1.0, SpecularModel::Phong);
-  for (double e : {1e-3, 1e-6, 1e-9}) {
+  for (double e : {0.5, 0.02, 1e-3, 1e-6, 1e-9}) {
     const Light light = directional_towards({std::sqrt(1.0 - e * e), 0.0, e});
-    EXPECT_NEAR(shade(m, {light}, glm::dvec3(0.0), point_up(), {0, 0, 5}).specular.x, e, 1e-15) << "e = " << e;
+    const double t = std::min(e / kTerminatorWidth, 1.0), fade = t * t * (3 - 2 * t);
+    EXPECT_NEAR(shade(m, {light}, glm::dvec3(0.0), point_up(), {0, 0, 5}).specular.x, e * fade, 1e-15) << "e = " << e;
   }
 }
 
-TEST(ReferenceGrazing, BlinnConvergesFromAboveAndJumpsToZeroAtTheTerminator) {
-  // Pins the specified behaviour, which is NOT continuous for Blinn (see report):
-  // V = N, L = (sqrt(1-e^2), 0, e): H = normalize(L + N), N.H = (1+e)/sqrt(2+2e)
-  // = sqrt((1+e)/2) -> 1/sqrt2 as e -> 0+. n = 1: spec -> 0.7071 from above, no
-  // popping on the way (monotone, converging), but 0 at N.L = 0 and below.
-  // The jump (ks Il / sqrt2 here) shrinks as (1/sqrt2)^n: at n = 100 it is 8.9e-16.
+TEST(ReferenceGrazing, BlinnFadesContinuouslyToZeroAtTheTerminator) {
+  // V = N, L = (sqrt(1-e^2), 0, e): N.H = sqrt((1+e)/2) -> 1/sqrt2 as e -> 0+.
+  // The lecture's gate alone would drop the n = 1 highlight from 0.7071 to 0 at
+  // N.L = 0; the fade smoothstep(0, 0.01, N.L) takes it there continuously.
   const Material m = material_with(glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(1.0), 1.0, SpecularModel::Blinn);
-  double previous = 1.0;
-  for (double e : {1e-3, 1e-6, 1e-9, 1e-12}) {
-    const Light light = directional_towards({std::sqrt(1.0 - e * e), 0.0, e});
-    const double spec = shade(m, {light}, glm::dvec3(0.0), point_up(), {0, 0, 5}).specular.x;
-    EXPECT_NEAR(spec, std::sqrt((1.0 + e) / 2.0), 1e-12) << "e = " << e;
-    EXPECT_LT(spec, previous);
-    previous = spec;
+  auto spec_at = [&](double e) {
+    return shade(m, {directional_towards({std::sqrt(1.0 - e * e), 0.0, e})}, glm::dvec3(0.0), point_up(), {0, 0, 5})
+        .specular.x;
+  };
+  // Above the band: exactly the lecture's Blinn term.
+  EXPECT_NEAR(spec_at(0.02), std::sqrt(1.02 / 2.0), 1e-12);
+  EXPECT_NEAR(spec_at(0.01), std::sqrt(1.01 / 2.0), 1e-12);
+  // Inside: the lobe times the fade; 0.005 is the middle of the band, fade 1/2.
+  EXPECT_NEAR(spec_at(0.005), std::sqrt(1.005 / 2.0) * 0.5, 1e-12);
+  // Continuous: consecutive samples 1e-4 apart in N.L never differ by more than
+  // the fade's steepest slope (1.5/0.01 per unit N.L) allows, and it reaches 0.
+  double previous = spec_at(0.02);
+  for (double e = 0.02; e >= 0.0; e -= 1e-4) {
+    const double s = spec_at(std::max(e, 0.0));
+    EXPECT_LE(std::abs(s - previous), 150.0 * 1e-4 + 1e-12) << "e = " << e;
+    previous = s;
   }
-  EXPECT_NEAR(previous, kInvSqrt2, 1e-12);
-  EXPECT_EQ(shade(m, {directional_towards({1, 0, 0})}, glm::dvec3(0.0), point_up(), {0, 0, 5}).specular.x, 0.0);
-  EXPECT_LT(std::pow(kInvSqrt2, 100.0), 1e-15);
+  EXPECT_NEAR(spec_at(1e-9), 0.0, 1e-12);
+  EXPECT_EQ(spec_at(0.0), 0.0);
+  EXPECT_EQ(terminator_fade(-1.0), 0.0);
+  EXPECT_EQ(terminator_fade(kTerminatorWidth), 1.0);
 }
 
 // ---------------------------------------------------------------- materials, colours, lights

@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "frame/frame_renderer.h"
 #include "image/exr.h"
+#include "image/luminance.h"
 #include "image/png.h"
 #include "scene/gltf_loader.h"
 #include "util/error.h"
@@ -30,6 +31,12 @@ const char* const kRenderHelp =
     "  --camera N            the scene's N-th camera in node-tree order (default:\n"
     "                        the first; none: one that frames the scene)\n"
     "  --scene N             the glTF scene to draw (default: the file's default)\n"
+    "  --precision P         fp16 | fp32 | fp64: the lighting arithmetic's floats\n"
+    "                        (default fp32; the CPU reference is always double)\n"
+    "  --aov                 also write layers normal.X/Y/Z, depth.Z (distance along\n"
+    "                        the view axis) and each term: emission.*, ambient.*,\n"
+    "                        diffuse.*, specular.*, transmitted.* (they sum to R,G,B)\n"
+    "  --gray                one channel Y (Rec. 709 luminance) instead of R,G,B,A\n"
     "  --half                16-bit half-float channels; values above 65504 are\n"
     "                        clamped to 65504 with a warning\n"
     "  --png FILE            also write an sRGB 8-bit preview\n"
@@ -51,8 +58,9 @@ void require_writable_directory(const std::string& file) {
 }  // namespace
 
 int render_command(const std::vector<std::string>& argv) {
-  OptionSpec spec{{"-o", "--output", "--size", "--shading", "--specular", "--camera", "--scene", "--png", "--exposure"},
-                  {"--half", "--timings", "-h", "--help"}};
+  OptionSpec spec{{"-o", "--output", "--size", "--shading", "--specular", "--camera", "--scene", "--png", "--exposure",
+                   "--precision"},
+                  {"--half", "--timings", "--aov", "--gray", "-h", "--help"}};
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
     std::fputs(kRenderHelp, stdout);
@@ -75,6 +83,12 @@ int render_command(const std::vector<std::string>& argv) {
     if (!settings.specular) fail(ErrorKind::Usage, "--specular " + *s + ": expected phong or blinn");
   }
   settings.camera = args.integer("--camera", 0, 1 << 20).value_or(-1);
+  if (auto p = args.value("--precision")) {
+    auto precision = parse_precision(*p);
+    if (!precision) fail(ErrorKind::Usage, "--precision " + *p + ": expected fp16, fp32 or fp64");
+    settings.precision = *precision;
+  }
+  settings.aov = args.flag("--aov");
   LoadOptions load;
   load.scene = args.integer("--scene", 0, 1 << 20).value_or(-1);
   const double exposure = args.real("--exposure").value_or(0.0);
@@ -106,12 +120,13 @@ int render_command(const std::vector<std::string>& argv) {
   exr.attributes = {{"vkphong:scene", scene_path},
                     {"vkphong:shading", one_model ? to_string(*settings.shading) : "per material"},
                     {"vkphong:specular", settings.specular ? to_string(*settings.specular) : "per material"},
-                    {"vkphong:precision", "fp32"},
+                    {"vkphong:precision", to_string(settings.precision)},
                     {"vkphong:size", std::to_string(result.image.width) + "x" + std::to_string(result.image.height)},
                     {"vkphong:version", VKPHONG_VERSION},
                     {"vkphong:device", ctx.device_name() + " (" + ctx.driver_info() + ")"},
                     {"vkphong:render_ms", std::to_string(render_ms)},
                     {"vkphong:gpu_draw_ms", std::to_string(result.gpu_draw_ms)}};
+  if (args.flag("--gray")) result.image = to_luminance(result.image);
   ExrWriteReport report = write_exr(*output, result.image, exr);
   if (report.clamped_to_half_max)
     std::fprintf(stderr, "vkphong: warning: %zu value(s) above the half-float range clamped to 65504 in %s\n",

@@ -5,6 +5,7 @@
 #include "frame/gpu_scene.h"
 #include "scene/camera.h"
 #include "shaders/gpu_types.h"
+#include "shading/attachments.h"
 #include "shading/pipelines.h"
 #include "util/error.h"
 #include "vk/buffer.h"
@@ -17,7 +18,7 @@ namespace {
 
 constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
-constexpr int kChannels = 4;
+constexpr int kChannels = 4;  // per attachment
 
 void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
                    VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
@@ -55,6 +56,42 @@ void record_copy_to_buffer(VkCommandBuffer cmd, VkImage image, VkBuffer buffer, 
   dep.memoryBarrierCount = 1;
   dep.pMemoryBarriers = &to_host;
   vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+// The attachments as one interleaved image: R, G, B, A, then each AOV layer's
+// named channels (attachments.h). Row 0 is the top row in every source.
+Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<vk::Buffer>& readbacks, int width,
+                       int height) {
+  Image image;
+  image.width = width;
+  image.height = height;
+  std::vector<std::pair<size_t, int>> sources;  // (attachment, component) per output channel
+  for (size_t a = 0; a < colors.size(); ++a)
+    for (int c = 0; c < kChannels; ++c)
+      if (const char* name = kAttachments[a].channels[size_t(c)]) {
+        image.channels.push_back(name);
+        sources.emplace_back(a, c);
+      }
+  const size_t nc = image.channels.size();
+  const VkDeviceSize row_bytes = VkDeviceSize(width) * sizeof(float) * kChannels;
+  if (colors.size() == 1 && readbacks.empty() && colors[0].row_pitch() == row_bytes) {
+    // The common case, the beauty image alone and tightly packed: one copy.
+    const float* src = static_cast<const float*>(colors[0].mapped());
+    image.pixels.assign(src, src + size_t(width) * height * kChannels);
+    return image;
+  }
+  image.pixels.resize(size_t(width) * height * nc);
+  for (size_t k = 0; k < nc; ++k) {
+    const auto [a, c] = sources[k];
+    const char* base = static_cast<const char*>(readbacks.empty() ? colors[a].mapped() : readbacks[a].mapped());
+    const VkDeviceSize pitch = readbacks.empty() ? colors[a].row_pitch() : row_bytes;
+    for (int y = 0; y < height; ++y) {
+      const float* row = reinterpret_cast<const float*>(base + y * pitch);
+      float* out = image.pixels.data() + size_t(y) * width * nc + k;
+      for (int x = 0; x < width; ++x) out[size_t(x) * nc] = row[x * kChannels + c];
+    }
+  }
+  return image;
 }
 
 }  // namespace
@@ -110,14 +147,21 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
   const Camera& camera = result.camera;
   const double aspect = effective_aspect(camera, width, height);
 
+  if (settings.precision == Precision::Fp16 && !ctx_.has_float16())
+    fail(ErrorKind::Device, "--precision fp16 needs shaderFloat16, which " + ctx_.device_name() + " lacks");
+  if (settings.precision == Precision::Fp64 && !ctx_.has_float64())
+    fail(ErrorKind::Device, "--precision fp64 needs shaderFloat64, which " + ctx_.device_name() + " lacks");
   GpuScene gpu_scene(ctx_, scene, settings.shading);
   VkPipeline pipelines[kShadingModelCount] = {};
   for (int m = 0; m < kShadingModelCount; ++m)
-    if (gpu_scene.uses(ShadingModel(m))) pipelines[m] = pipelines_->get(ShadingModel(m));
+    if (gpu_scene.uses(ShadingModel(m)))
+      pipelines[m] = pipelines_->get({ShadingModel(m), settings.precision, settings.aov});
 
   gpu::FrameConstants constants{};
   constants.view_proj = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera));
   constants.eye = glm::vec4(glm::vec3(camera.eye()), 1.0f);
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(camera.camera_to_world * glm::dvec4(0.0, 0.0, -1.0, 0.0)));
+  constants.view_axis = glm::vec4(glm::vec3(axis), 0.0f);
   constants.ambient = glm::vec4(glm::vec3(scene.ambient), 0.0f);
   constants.options = glm::uvec4(settings.specular ? uint32_t(*settings.specular) : gpu::kSpecularNone,
                                  gpu_scene.light_count(), 0u, 0u);
@@ -126,14 +170,19 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
 
   // Reading the attachment in place saves a 16-byte-per-pixel copy and a second
   // allocation whose first touch costs page faults (measured in docs/performance.md).
-  vk::Image color(ctx_, width, height, kColorFormat,
-                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT,
-                  in_place_readback_);
+  const int attachment_count = settings.aov ? kAovAttachmentCount : kBeautyAttachmentCount;
+  std::vector<vk::Image> colors;
+  for (int a = 0; a < attachment_count; ++a)
+    colors.emplace_back(ctx_, width, height, kColorFormat,
+                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                        VK_IMAGE_ASPECT_COLOR_BIT, in_place_readback_);
   vk::Image depth(ctx_, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                   VK_IMAGE_ASPECT_DEPTH_BIT);
   const VkDeviceSize row_bytes = VkDeviceSize(width) * sizeof(float) * kChannels;
-  vk::Buffer readback;
-  if (!in_place_readback_) readback = vk::Buffer(ctx_, row_bytes * height, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+  std::vector<vk::Buffer> readbacks;
+  if (!in_place_readback_)
+    for (int a = 0; a < attachment_count; ++a)
+      readbacks.emplace_back(ctx_, row_bytes * height, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
   VK_CHECK(vkResetDescriptorPool(ctx_.device(), descriptor_pool_, 0));
   VkDescriptorSetLayout set_layout = pipelines_->set_layout();
@@ -160,9 +209,10 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
   vkUpdateDescriptorSets(ctx_.device(), 4, writes, 0, nullptr);
 
   ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
-    image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
-                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    for (const vk::Image& color : colors)
+      image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
     image_barrier(cmd, depth.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
                   VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
@@ -170,12 +220,16 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
     vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
 
-    VkRenderingAttachmentInfo color_att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    color_att.imageView = color.view();
-    color_att.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    color_att.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    color_att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    color_att.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};  // alpha 0: not covered
+    std::vector<VkRenderingAttachmentInfo> color_atts;
+    for (const vk::Image& color : colors) {
+      VkRenderingAttachmentInfo att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+      att.imageView = color.view();
+      att.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+      att.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+      att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+      att.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};  // alpha 0: not covered; AOVs 0 where nothing is drawn
+      color_atts.push_back(att);
+    }
     VkRenderingAttachmentInfo depth_att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     depth_att.imageView = depth.view();
     depth_att.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
@@ -185,8 +239,8 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
     VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
     ri.renderArea = {{0, 0}, {uint32_t(width), uint32_t(height)}};
     ri.layerCount = 1;
-    ri.colorAttachmentCount = 1;
-    ri.pColorAttachments = &color_att;
+    ri.colorAttachmentCount = uint32_t(color_atts.size());
+    ri.pColorAttachments = color_atts.data();
     ri.pDepthAttachment = &depth_att;
     vkCmdBeginRendering(cmd, &ri);
 
@@ -218,12 +272,13 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
     vkCmdEndRendering(cmd);
     vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, timestamps_, 1);
 
-    if (in_place_readback_) {
-      image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                    VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-    } else {
-      record_copy_to_buffer(cmd, color.handle(), readback.handle(), width, height);
+    for (size_t a = 0; a < colors.size(); ++a) {
+      if (in_place_readback_)
+        image_barrier(cmd, colors[a].handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                      VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+      else
+        record_copy_to_buffer(cmd, colors[a].handle(), readbacks[a].handle(), width, height);
     }
   });
 
@@ -234,21 +289,7 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
   result.pipelines_created = pipelines_->created_count();
   result.pipeline_creation_ms = pipelines_->creation_ms();
 
-  Image& image = result.image;
-  image.width = width;
-  image.height = height;
-  image.channels = {"R", "G", "B", "A"};
-  // Row 0 is the top row in both sources; the buffer is tightly packed.
-  const char* src = static_cast<const char*>(in_place_readback_ ? color.mapped() : readback.mapped());
-  const VkDeviceSize pitch = in_place_readback_ ? color.row_pitch() : row_bytes;
-  const size_t count = size_t(width) * height * kChannels;
-  if (pitch == row_bytes) {
-    image.pixels.assign(reinterpret_cast<const float*>(src), reinterpret_cast<const float*>(src) + count);
-  } else {
-    image.pixels.resize(count);
-    for (int y = 0; y < height; ++y)
-      std::memcpy(image.pixels.data() + size_t(y) * width * kChannels, src + y * pitch, row_bytes);
-  }
+  result.image = read_attachments(colors, readbacks, width, height);
   return result;
 }
 

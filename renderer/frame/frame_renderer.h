@@ -21,10 +21,12 @@ struct RenderSettings {
   std::optional<ShadingModel> shading;       // overrides every material's
   std::optional<SpecularModel> specular;     // overrides every lit material's
   int camera = -1;                           // -1: the scene's first, or a framing one
+  Precision precision = Precision::Fp32;     // of the lighting arithmetic
+  bool aov = false;                          // also the normal, depth and each term as layers
 };
 
 struct RenderResult {
-  Image image;                  // R, G, B, A (coverage), row 0 at the top
+  Image image;                  // R, G, B, A (coverage) [+ AOV layers], row 0 at the top
   Camera camera;                // the camera used
   double gpu_draw_ms = 0.0;     // timestamp queries around the draws
   int pipelines_created = 0;

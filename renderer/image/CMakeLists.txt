@@ -8,6 +8,7 @@ find_package(ZLIB REQUIRED)
 add_library(vkphong_image STATIC
   atomic_file.cpp
   exr.cpp
+  luminance.cpp
   png.cpp
 )
 # Users include "image/exr.h", "util/error.h": the include root is renderer/.

@@ -9,7 +9,7 @@
 
 namespace vkphong::reference {
 
-glm::dvec3 LightingTerms::total() const { return emission + ambient + diffuse + specular; }
+glm::dvec3 LightingTerms::total() const { return emission + ambient + diffuse + specular + transmitted; }
 
 double specular_power(double cosine, double n) {
   // Testing c > 0 before pow() keeps a negative base (undefined in GLSL, NaN in
@@ -33,6 +33,29 @@ double blinn_specular(const glm::dvec3& N, const glm::dvec3& L, const glm::dvec3
   const double length = glm::length(h);
   if (length <= kZeroLength) return 0.0;
   return specular_power(glm::dot(N, h / length), n);
+}
+
+double terminator_fade(double n_dot_l) {
+  // smoothstep(0, w, N.L): 0 at and below the terminator, 1 from N.L = w on.
+  const double t = std::clamp(n_dot_l / kTerminatorWidth, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+
+glm::dvec3 schlick_weight(const glm::dvec3& ks, double n_dot_l) {
+  const double m = 1.0 - std::clamp(n_dot_l, 0.0, 1.0);
+  return ks + (glm::dvec3(1.0) - ks) * (m * m * m * m * m);
+}
+
+glm::dvec3 transmitted_half_vector(const glm::dvec3& L, const glm::dvec3& V, double eta) {
+  // The lecture's H' = (-L - eta V) / (eta - 1), normalised. Dividing by
+  // (eta - 1) only scales the vector (and flips it for eta < 1); normalising the
+  // numerator alone gives the same direction for eta > 1 and stays defined and
+  // continuous through eta = 1. The numerator vanishes only for eta = 1 and
+  // V = -L (light passing straight through): there H' is the limit from
+  // eta > 1 along V = -L, which is L.
+  const glm::dvec3 h = -L - eta * V;
+  const double length = glm::length(h);
+  return length > kZeroLength ? h / length : L;
 }
 
 double attenuation(const Light& light, double distance) {
@@ -121,10 +144,19 @@ glm::dvec3 diffuse_term(const Material& material, const glm::dvec3& weight, cons
 // specular colour is not multiplied by the vertex colour.
 glm::dvec3 specular_term(const Material& material, SpecularModel model, const glm::dvec3& weight,
                          const glm::dvec3& N, const glm::dvec3& L, const glm::dvec3& V) {
-  if (model == SpecularModel::None || !(glm::dot(N, L) > 0.0)) return glm::dvec3(0.0);
+  const double n_dot_l = glm::dot(N, L);
+  if (model == SpecularModel::None || !(n_dot_l > 0.0)) return glm::dvec3(0.0);
   const double spec = model == SpecularModel::Phong ? phong_specular(N, L, V, material.shininess)
                                                     : blinn_specular(N, L, V, material.shininess);
-  return weight * material.specular * spec;
+  const glm::dvec3 ks = material.schlick_weight ? schlick_weight(material.specular, n_dot_l) : material.specular;
+  return weight * ks * spec * terminator_fade(n_dot_l);
+}
+
+glm::dvec3 transmitted_term(const Material& material, const glm::dvec3& weight, const glm::dvec3& N,
+                            const glm::dvec3& L, const glm::dvec3& V) {
+  if (material.transmission == glm::dvec3(0.0)) return glm::dvec3(0.0);
+  const glm::dvec3 H = transmitted_half_vector(L, V, material.eta2 / material.eta1);
+  return weight * material.transmission * specular_power(glm::dot(N, H), material.transmission_exponent);
 }
 
 }  // namespace
@@ -146,6 +178,7 @@ LightingTerms shade(const Material& material, const std::vector<Light>& lights, 
     const glm::dvec3 weight = sample.attenuation * sample.spot * light.intensity;
     terms.diffuse += diffuse_term(material, weight, color, glm::dot(N, sample.L));
     terms.specular += specular_term(material, model, weight, N, sample.L, V);
+    terms.transmitted += transmitted_term(material, weight, N, sample.L, V);
   }
   return terms;
 }

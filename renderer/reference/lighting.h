@@ -24,6 +24,12 @@ inline constexpr double kZeroLength = 1e-12;
 // The smallest attenuation denominator: keeps f(d) = 1/denominator finite as
 // d -> 0 (at most 1e12), and for custom coefficients that sum to <= 0.
 inline constexpr double kMinAttenuationDenominator = 1e-12;
+// The highlight fades in over 0 < N.L < this (smoothstep), so it does not pop
+// on at the terminator: the lecture's model switches it off at N.L = 0 while
+// R.V (or N.H) is still positive there. The band is where the diffuse term is
+// under 1% of its peak; above it the model is exactly the lecture's.
+inline constexpr double kTerminatorWidth = 0.01;
+
 // KHR_lights_punctual's guard against inner == outer cone angles.
 inline constexpr double kMinSpotCosineSpan = 0.001;
 
@@ -35,8 +41,8 @@ struct SurfacePoint {
 
 // Each term separately, linear RGB; they sum to the beauty value.
 struct LightingTerms {
-  glm::dvec3 emission{0.0}, ambient{0.0}, diffuse{0.0}, specular{0.0};
-  glm::dvec3 total() const;  // emission + ambient + diffuse + specular
+  glm::dvec3 emission{0.0}, ambient{0.0}, diffuse{0.0}, specular{0.0}, transmitted{0.0};
+  glm::dvec3 total() const;  // emission + ambient + diffuse + specular + transmitted
 };
 
 // One light as seen from a surface point.
@@ -72,6 +78,17 @@ double phong_specular(const glm::dvec3& N, const glm::dvec3& L, const glm::dvec3
 // Blinn: h = L + V; 0 when |h| <= kZeroLength (L = -V), else specular_power(N.h/|h|, n).
 double blinn_specular(const glm::dvec3& N, const glm::dvec3& L, const glm::dvec3& V, double n);
 
+// smoothstep(0, kTerminatorWidth, N.L): multiplies each light's highlight.
+double terminator_fade(double n_dot_l);
+
+// Schlick's angle-dependent weight W = ks + (1 - ks)(1 - N.L)^5, per channel.
+glm::dvec3 schlick_weight(const glm::dvec3& ks, double n_dot_l);
+
+// H' for the transmitted term, eta = eta2/eta1: normalize(-L - eta V), which
+// is the lecture's (-L - eta V)/(eta - 1) normalised for eta > 1, continuous
+// through eta = 1; L where -L - eta V vanishes (eta = 1, V = -L).
+glm::dvec3 transmitted_half_vector(const glm::dvec3& L, const glm::dvec3& V, double eta);
+
 // The specular model a material is shaded with: None stays None (LAMBERT and
 // CONSTANT materials), otherwise the override (the command line's --specular)
 // when given, else the material's own model.
@@ -82,7 +99,9 @@ SpecularModel effective_specular_model(const Material& material, std::optional<S
 //   ambient  = scene_ambient * material.ambient * color.rgb
 //   per light, w = attenuation * spot * intensity:
 //     diffuse  += w * material.diffuse * color.rgb * max(N.L, 0)
-//     specular += w * material.specular * spec   (spec = 0 unless N.L > 0)
+//     specular += w * ks * spec * terminator_fade(N.L)   (spec = 0 unless N.L > 0;
+//                 ks = material.specular, or Schlick's W(theta) with schlick_weight)
+//     transmitted += w * material.transmission * specular_power(N.H', nt)
 // An unlit (CONSTANT) material gets emission and ambient only.
 LightingTerms shade(const Material& material, const std::vector<Light>& lights, const glm::dvec3& scene_ambient,
                     const SurfacePoint& point, const glm::dvec3& eye,

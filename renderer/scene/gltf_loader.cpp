@@ -218,13 +218,8 @@ class SceneBuilder {
     int li = ext.Get("light").Get<int>();
     if (li < 0 || size_t(li) >= model_.lights.size()) fail(ErrorKind::Input, at + ": light " + std::to_string(li) +
                                                                                " does not exist");
-    Light l = convert_light(model_.lights[size_t(li)], li);
-    l.position = glm::dvec3(world[3]);
-    glm::dvec3 dir = glm::dvec3(world * glm::dvec4(0.0, 0.0, -1.0, 0.0));
-    double len = glm::length(dir);
-    if (!(len > 0.0) && l.type != LightType::Point) fail(ErrorKind::Input, where + ": transform collapses the light's direction");
-    l.direction = len > 0.0 ? dir / len : glm::dvec3(0, 0, -1);
-    scene_.lights.push_back(l);
+    for (const Light& l : place_light(convert_light(model_.lights[size_t(li)], li), world, where))
+      scene_.lights.push_back(l);
   }
 
   void add_mesh(int mesh_index, const glm::dmat4& world, const std::string& node_where) {

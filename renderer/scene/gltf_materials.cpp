@@ -104,6 +104,35 @@ std::optional<ShadingModel> shading_extra(const tinygltf::Value& extras, const s
   return model;
 }
 
+// extras.kt / nt / eta (the transmitted term) and extras.specularWeight.
+void apply_lighting_extras(const tinygltf::Value& extras, Material& m, const std::string& where) {
+  if (!extras.IsObject()) return;
+  const std::string at = where + ".extras";
+  if (extras.Has("kt")) {
+    const tinygltf::Value& kt = extras.Get("kt");
+    m.transmission = kt.IsArray() ? rgb(numbers(kt, 3, at + ".kt")) : glm::dvec3(number(kt, at + ".kt"));
+    if (m.transmission.x < 0.0 || m.transmission.y < 0.0 || m.transmission.z < 0.0)
+      fail(ErrorKind::Input, at + ".kt: must be non-negative");
+  }
+  if (extras.Has("nt")) {
+    m.transmission_exponent = number(extras.Get("nt"), at + ".nt");
+    if (m.transmission_exponent < 0.0) fail(ErrorKind::Input, at + ".nt: must be non-negative");
+  }
+  if (extras.Has("eta")) {
+    auto eta = numbers(extras.Get("eta"), 2, at + ".eta");
+    if (!(eta[0] > 0.0) || !(eta[1] > 0.0)) fail(ErrorKind::Input, at + ".eta: refraction indices must be positive");
+    m.eta1 = eta[0];
+    m.eta2 = eta[1];
+  }
+  if (extras.Has("specularWeight")) {
+    const tinygltf::Value& w = extras.Get("specularWeight");
+    const std::string value = w.IsString() ? w.Get<std::string>() : std::string();
+    if (value == "schlick") m.schlick_weight = true;
+    else if (value == "constant") m.schlick_weight = false;
+    else fail(ErrorKind::Input, at + ".specularWeight: unknown value \"" + value + "\" (constant, schlick)");
+  }
+}
+
 }  // namespace
 
 double shininess_from_roughness(double roughness) {
@@ -132,12 +161,75 @@ Material convert_material(const tinygltf::Model& model, int index, std::vector<s
   }
   m.double_sided = src.doubleSided;
   m.shading = shading_extra(src.extras, where);
+  apply_lighting_extras(src.extras, m, where);
   return m;
 }
 
-Light convert_light(const tinygltf::Light& src, int index) {
+namespace {
+
+int sample_count(const tinygltf::Value& v, const std::string& where) {
+  const double n = number(v, where);
+  if (n < 1.0 || n > 4096.0 || n != std::floor(n)) fail(ErrorKind::Input, where + ": must be an integer from 1 to 4096");
+  return int(n);
+}
+
+LightShape parse_shape(const tinygltf::Value& shape, LightType type, const std::string& where) {
+  LightShape out;
+  if (!shape.IsObject() || !shape.Has("type") || !shape.Get("type").IsString())
+    fail(ErrorKind::Input, where + ": expected an object with a \"type\" (rect, tube)");
+  if (type == LightType::Directional) fail(ErrorKind::Input, where + ": a directional light has no shape");
+  const std::string kind = shape.Get("type").Get<std::string>();
+  if (kind == "rect") {
+    out.type = LightShape::Type::Rect;
+    auto size = numbers(shape.Get("size"), 2, where + ".size");
+    if (size[0] < 0.0 || size[1] < 0.0) fail(ErrorKind::Input, where + ".size: must be non-negative");
+    out.size = {size[0], size[1]};
+    if (shape.Has("samples")) {
+      const tinygltf::Value& s = shape.Get("samples");
+      if (!s.IsArray() || s.ArrayLen() != 2) fail(ErrorKind::Input, where + ".samples: expected [u, v]");
+      out.samples = {sample_count(s.Get(0), where + ".samples[0]"), sample_count(s.Get(1), where + ".samples[1]")};
+    }
+  } else if (kind == "tube") {
+    out.type = LightShape::Type::Tube;
+    out.size = {number(shape.Get("length"), where + ".length"), 0.0};
+    if (out.size.x < 0.0) fail(ErrorKind::Input, where + ".length: must be non-negative");
+    if (shape.Has("samples")) out.samples = {sample_count(shape.Get("samples"), where + ".samples"), 1};
+  } else {
+    fail(ErrorKind::Input, where + ".type: unknown value \"" + kind + "\" (rect, tube)");
+  }
+  if (out.samples.x * out.samples.y > 4096) fail(ErrorKind::Input, where + ".samples: more than 4096 in all");
+  return out;
+}
+
+}  // namespace
+
+std::vector<Light> place_light(const FileLight& file, const glm::dmat4& world, const std::string& where) {
+  Light l = file.light;
+  glm::dvec3 dir = glm::dvec3(world * glm::dvec4(0.0, 0.0, -1.0, 0.0));
+  const double len = glm::length(dir);
+  if (!(len > 0.0) && l.type != LightType::Point) fail(ErrorKind::Input, where + ": transform collapses the light's direction");
+  l.direction = len > 0.0 ? dir / len : glm::dvec3(0, 0, -1);
+
+  // Sample k of n along an axis of extent e: cell centres, symmetric about 0.
+  auto offset = [](int k, int n, double e) { return ((k + 0.5) / n - 0.5) * e; };
+  const glm::ivec2 n = file.shape.samples;
+  const double count = double(n.x) * n.y;
+  std::vector<Light> out;
+  for (int j = 0; j < n.y; ++j)
+    for (int i = 0; i < n.x; ++i) {
+      Light sample = l;
+      const glm::dvec3 local(offset(i, n.x, file.shape.size.x), offset(j, n.y, file.shape.size.y), 0.0);
+      sample.position = glm::dvec3(world * glm::dvec4(local, 1.0));
+      sample.intensity = l.intensity / count;
+      out.push_back(sample);
+    }
+  return out;
+}
+
+FileLight convert_light(const tinygltf::Light& src, int index) {
   const std::string where = "KHR_lights_punctual.lights[" + std::to_string(index) + "]";
-  Light l;
+  FileLight file;
+  Light& l = file.light;
   l.name = src.name.empty() ? where : src.name;
   if (src.type == "directional") l.type = LightType::Directional;
   else if (src.type == "point") l.type = LightType::Point;
@@ -172,7 +264,8 @@ Light convert_light(const tinygltf::Light& src, int index) {
     if (s < 0.0) fail(ErrorKind::Input, where + ".extras.spotExponent: must be non-negative");
     l.spot_exponent = s;
   }
-  return l;
+  if (extras.IsObject() && extras.Has("shape")) file.shape = parse_shape(extras.Get("shape"), l.type, where + ".extras.shape");
+  return file;
 }
 
 glm::dvec3 scene_ambient(const tinygltf::Value& extras, const std::string& where) {

@@ -34,6 +34,21 @@ std::optional<SpecularModel> parse_specular_model(const std::string& s) {
   return std::nullopt;
 }
 
+const char* to_string(Precision p) {
+  switch (p) {
+    case Precision::Fp16: return "fp16";
+    case Precision::Fp32: return "fp32";
+    case Precision::Fp64: return "fp64";
+  }
+  return "?";
+}
+
+std::optional<Precision> parse_precision(const std::string& s) {
+  for (Precision p : {Precision::Fp16, Precision::Fp32, Precision::Fp64})
+    if (s == to_string(p)) return p;
+  return std::nullopt;
+}
+
 Material default_material() {
   // glTF 2.0's default: baseColor 1, metallic 1, roughness 1, mapped as every pbr material.
   Material m;

@@ -38,7 +38,19 @@ struct Material {
   std::optional<ShadingModel> shading; // extras.shading; --shading overrides
   bool double_sided = false;
   double opacity = 1.0;
+  // Transmitted light kt * max(N.H', 0)^nt, H' from eta = eta2/eta1
+  // (material extras "kt", "nt", "eta": [eta1, eta2]).
+  glm::dvec3 transmission{0.0};  // kt (a number is grey)
+  double transmission_exponent = 1.0;  // nt
+  double eta1 = 1.0, eta2 = 1.0;
+  // extras.specularWeight "schlick": W(theta) = ks + (1 - ks)(1 - N.L)^5 replaces ks.
+  bool schlick_weight = false;
 };
+
+// Which floating-point width the lighting arithmetic uses on the GPU.
+enum class Precision : uint8_t { Fp16, Fp32, Fp64 };
+const char* to_string(Precision p);
+std::optional<Precision> parse_precision(const std::string& s);
 
 enum class LightType : uint8_t { Directional, Point, Spot };
 

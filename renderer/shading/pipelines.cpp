@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "shaders/gpu_types.h"
@@ -9,13 +10,10 @@
 #include "vk/check.h"
 #include "vk/context.h"
 
-// SPIR-V compiled by CMake from shaders/ (one custom command per shader).
-#include "flat_frag.spv.h"
-#include "flat_vert.spv.h"
-#include "gouraud_frag.spv.h"
-#include "gouraud_vert.spv.h"
-#include "phong_frag.spv.h"
-#include "phong_vert.spv.h"
+// Every SPIR-V permutation compiled by CMake from shaders/.
+#include "spirv_table.h"
+#include "shading/attachments.h"
+#include "util/error.h"
 
 namespace vkphong {
 namespace {
@@ -24,8 +22,13 @@ struct Spirv {
   const uint32_t* code;
   size_t bytes;
 };
-template <size_t N>
-Spirv spirv(const uint32_t (&a)[N]) { return {a, N * sizeof(uint32_t)}; }
+
+Spirv spirv(const char* file, const PipelineVariant& v) {
+  for (const SpirvEntry& e : kSpirv)
+    if (std::string(e.file) == file && e.precision == precision_bits(v.precision) && e.aov == int(v.aov))
+      return {e.code, e.bytes};
+  fail(ErrorKind::Device, std::string("no SPIR-V for ") + file + " " + v.name());
+}
 
 // What distinguishes one shading model's pipeline from another's.
 struct ShadingModelProgram {
@@ -34,23 +37,23 @@ struct ShadingModelProgram {
   std::vector<VkVertexInputAttributeDescription> attributes;
 };
 
-ShadingModelProgram program_for(ShadingModel model) {
+ShadingModelProgram program_for(const PipelineVariant& v) {
   constexpr VkFormat v3 = VK_FORMAT_R32G32B32_SFLOAT, v4 = VK_FORMAT_R32G32B32A32_SFLOAT;
   const std::vector<VkVertexInputAttributeDescription> smooth = {
       {0, 0, v3, offsetof(SmoothVertex, position)},
       {1, 0, v3, offsetof(SmoothVertex, normal)},
       {2, 0, v4, offsetof(SmoothVertex, color)}};
-  switch (model) {
+  switch (v.model) {
     case ShadingModel::Flat:
-      return {spirv(spv_flat_vert), spirv(spv_flat_frag), sizeof(FlatVertex),
+      return {spirv("flat.vert", v), spirv("flat.frag", v), sizeof(FlatVertex),
               {{0, 0, v3, offsetof(FlatVertex, position)},
                {1, 0, v3, offsetof(FlatVertex, centroid)},
                {2, 0, v3, offsetof(FlatVertex, face_normal)},
                {3, 0, v4, offsetof(FlatVertex, color)}}};
     case ShadingModel::Gouraud:
-      return {spirv(spv_gouraud_vert), spirv(spv_gouraud_frag), sizeof(SmoothVertex), smooth};
+      return {spirv("gouraud.vert", v), spirv("gouraud.frag", v), sizeof(SmoothVertex), smooth};
     case ShadingModel::Phong:
-      return {spirv(spv_phong_vert), spirv(spv_phong_frag), sizeof(SmoothVertex), smooth};
+      return {spirv("phong.vert", v), spirv("phong.frag", v), sizeof(SmoothVertex), smooth};
   }
   return {};
 }
@@ -101,18 +104,18 @@ int PipelineSet::created_count() const {
   return n;
 }
 
-VkPipeline PipelineSet::get(ShadingModel model) {
-  VkPipeline& p = pipelines_[size_t(model)];
+VkPipeline PipelineSet::get(const PipelineVariant& variant) {
+  VkPipeline& p = pipelines_[size_t(variant.key())];
   if (!p) {
     auto start = std::chrono::steady_clock::now();
-    p = create(model);
+    p = create(variant);
     creation_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
   return p;
 }
 
-VkPipeline PipelineSet::create(ShadingModel model) const {
-  ShadingModelProgram program = program_for(model);
+VkPipeline PipelineSet::create(const PipelineVariant& variant) const {
+  ShadingModelProgram program = program_for(variant);
   VkShaderModule vs = make_module(device_, program.vertex);
   VkShaderModule fs = make_module(device_, program.fragment);
 
@@ -146,20 +149,23 @@ VkPipeline PipelineSet::create(ShadingModel model) const {
   depth.depthTestEnable = VK_TRUE;
   depth.depthWriteEnable = VK_TRUE;
   depth.depthCompareOp = VK_COMPARE_OP_GREATER;  // reversed depth: 1 at znear, 0 at infinity
+  const uint32_t attachments = variant.aov ? kAovAttachmentCount : kBeautyAttachmentCount;
   VkPipelineColorBlendAttachmentState attachment{};
   attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
                               VK_COLOR_COMPONENT_A_BIT;
+  std::vector<VkPipelineColorBlendAttachmentState> blend_states(attachments, attachment);
+  std::vector<VkFormat> formats(attachments, color_format_);
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-  blend.attachmentCount = 1;
-  blend.pAttachments = &attachment;
+  blend.attachmentCount = attachments;
+  blend.pAttachments = blend_states.data();
   VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_CULL_MODE};
   VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
   dynamic.dynamicStateCount = 3;
   dynamic.pDynamicStates = dynamic_states;
 
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-  rendering.colorAttachmentCount = 1;
-  rendering.pColorAttachmentFormats = &color_format_;
+  rendering.colorAttachmentCount = attachments;
+  rendering.pColorAttachmentFormats = formats.data();
   rendering.depthAttachmentFormat = depth_format_;
 
   VkGraphicsPipelineCreateInfo pci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};

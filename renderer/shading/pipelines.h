@@ -1,6 +1,7 @@
-// One graphics pipeline per shading model, created only when a frame first
-// needs it (a scene pays only for the models it uses), all sharing one layout:
-// descriptor set 0 (gpu_types.h bindings) and the per-draw push constants.
+// One graphics pipeline per variant (shading model x precision x AOV outputs),
+// created only when a frame first needs it (a scene pays only for what it
+// uses), all sharing one layout: descriptor set 0 (gpu_types.h bindings) and
+// the per-draw push constants.
 #pragma once
 
 #include <array>
@@ -8,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include "scene/scene.h"
+#include "shading/pipeline_variant.h"
 
 namespace vkphong {
 namespace vk { class Context; }
@@ -19,20 +21,20 @@ class PipelineSet {
   PipelineSet(const PipelineSet&) = delete;
   PipelineSet& operator=(const PipelineSet&) = delete;
 
-  VkPipeline get(ShadingModel model);  // creates it on first use
+  VkPipeline get(const PipelineVariant& variant);  // creates it on first use
   VkPipelineLayout layout() const { return layout_; }
   VkDescriptorSetLayout set_layout() const { return set_layout_; }
   int created_count() const;
   double creation_ms() const { return creation_ms_; }  // total time spent creating pipelines
 
  private:
-  VkPipeline create(ShadingModel model) const;
+  VkPipeline create(const PipelineVariant& variant) const;
 
   VkDevice device_;
   VkFormat color_format_, depth_format_;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  std::array<VkPipeline, kShadingModelCount> pipelines_{};
+  std::array<VkPipeline, kPipelineVariantCount> pipelines_{};
   double creation_ms_ = 0.0;
 };
 

@@ -147,11 +147,22 @@ Context::Context(const ContextOptions& options) {
 
   VkPhysicalDeviceFeatures supported{};
   vkGetPhysicalDeviceFeatures(physical_device_, &supported);
+  VkPhysicalDeviceVulkan12Features supported12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceFeatures2 query{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  query.pNext = &supported12;
+  vkGetPhysicalDeviceFeatures2(physical_device_, &query);
+  float16_ = supported12.shaderFloat16;
+  float64_ = supported.shaderFloat64;
+  pipeline_statistics_ = supported.pipelineStatisticsQuery;
+
   VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   f13.dynamicRendering = VK_TRUE;
   f13.synchronization2 = VK_TRUE;
+  VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  f12.pNext = &f13;
+  f12.shaderFloat16 = supported12.shaderFloat16;  // --precision fp16
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-  features.pNext = &f13;
+  features.pNext = &f12;
   // gl_PrimitiveID in fragment shaders (the face-normal fallback) needs geometryShader.
   if (!supported.geometryShader) {
     release();
@@ -159,6 +170,7 @@ Context::Context(const ContextOptions& options) {
   }
   features.features.geometryShader = VK_TRUE;
   features.features.pipelineStatisticsQuery = supported.pipelineStatisticsQuery;
+  features.features.shaderFloat64 = supported.shaderFloat64;  // --precision fp64
 
   float priority = 1.0f;
   VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

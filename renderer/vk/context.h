@@ -37,6 +37,10 @@ class Context {
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   std::string device_name() const { return properties_.deviceName; }
   std::string driver_info() const { return driver_info_; }
+  // Whether the lighting may run in 16- or 64-bit floats here (enabled when supported).
+  bool has_float16() const { return float16_; }
+  bool has_float64() const { return float64_; }
+  bool has_pipeline_statistics() const { return pipeline_statistics_; }
 
   // Validation messages seen so far (warnings and errors); tests require none.
   std::vector<std::string> validation_messages() const;
@@ -70,6 +74,7 @@ class Context {
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_properties_{};
   std::string driver_info_;
+  bool float16_ = false, float64_ = false, pipeline_statistics_ = false;
   mutable std::mutex messages_mutex_;
   std::vector<std::string> messages_;
 };
