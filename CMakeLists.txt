@@ -79,6 +79,11 @@ add_library(vkphong_core STATIC
   renderer/shading/pipelines.cpp
   renderer/frame/gpu_scene.cpp
   renderer/frame/frame_renderer.cpp
+  renderer/regress/figures.cpp
+  renderer/regress/manifest.cpp
+  renderer/regress/runner.cpp
+  renderer/regress/junit.cpp
+  renderer/regress/html.cpp
 )
 add_dependencies(vkphong_core vkphong_shaders)
 target_include_directories(vkphong_core PUBLIC renderer ${CMAKE_SOURCE_DIR} ${SHADER_OUT})
@@ -91,6 +96,8 @@ add_executable(vkphong
   renderer/cli/main.cpp
   renderer/cli/args.cpp
   renderer/cli/render_command.cpp
+  renderer/cli/diff_command.cpp
+  renderer/cli/regress_command.cpp
 )
 target_link_libraries(vkphong PRIVATE vkphong_core)
 

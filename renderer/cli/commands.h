@@ -9,5 +9,9 @@ namespace vkphong::cli {
 
 int render_command(const std::vector<std::string>& args);
 extern const char* const kRenderHelp;
+int diff_command(const std::vector<std::string>& args);
+extern const char* const kDiffHelp;
+int regress_command(const std::vector<std::string>& args);
+extern const char* const kRegressHelp;
 
 }  // namespace vkphong::cli

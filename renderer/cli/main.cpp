@@ -21,6 +21,9 @@ const char* const kHelp =
     "\n"
     "commands:\n"
     "  render    render a scene to an EXR image (vkphong render --help)\n"
+    "  diff      compare two EXR images as idiff does (vkphong diff --help)\n"
+    "  regress   render a manifest's cases and compare them with goldens\n"
+    "            (vkphong regress --help)\n"
     "\n"
     "  vkphong --help | --version\n";
 
@@ -70,6 +73,8 @@ int main(int argc, char** argv) {
       reexec_with_huge_pages(argv);
       return vkphong::cli::render_command(rest);
     }
+    if (command == "diff") return vkphong::cli::diff_command(rest);
+    if (command == "regress") return vkphong::cli::regress_command(rest);
     throw vkphong::Error(vkphong::ErrorKind::Usage, "unknown command \"" + command + "\" (see vkphong --help)");
   } catch (const vkphong::Error& e) {
     std::fprintf(stderr, "vkphong: error: %s\n", one_line(e.what()).c_str());

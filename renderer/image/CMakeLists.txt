@@ -10,6 +10,8 @@ add_library(vkphong_image STATIC
   exr.cpp
   luminance.cpp
   png.cpp
+  compare.cpp
+  heatmap.cpp
 )
 # Users include "image/exr.h", "util/error.h": the include root is renderer/.
 target_include_directories(vkphong_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -137,4 +137,10 @@ void write_png_preview(const std::string& path, const Image& image, double expos
   write_bytes_atomically(path, encode_png(rgba, image.width, image.height, comp, path));
 }
 
+void write_png_rgb8(const std::string& path, int width, int height, const std::vector<unsigned char>& rgb) {
+  if (width <= 0 || height <= 0 || rgb.size() != size_t(width) * size_t(height) * 3)
+    fail(ErrorKind::Input, "malformed RGB8 image, not writing " + path);
+  write_bytes_atomically(path, encode_png(rgb, width, height, 3, path));
+}
+
 }  // namespace vkphong

@@ -1,0 +1,170 @@
+#include "image/compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "util/error.h"
+
+namespace vkphong {
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::Pass: return "pass";
+    case Verdict::Warn: return "warn";
+    case Verdict::Fail: return "fail";
+  }
+  return "?";
+}
+
+namespace {
+
+std::string join(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ",") + n;
+  return s.empty() ? "(none)" : s;
+}
+
+void check_well_formed(const Image& im, const char* which) {
+  if (im.width <= 0 || im.height <= 0 || im.channels.empty() ||
+      im.pixels.size() != size_t(im.width) * size_t(im.height) * im.channels.size())
+    fail(ErrorKind::Input, std::string("image ") + which + " is malformed or empty");
+}
+
+void check_threshold(double v, const char* name) {
+  if (!(v >= 0)) fail(ErrorKind::Usage, std::string(name) + " must be a number >= 0");
+}
+
+}  // namespace
+
+Verdict decide_verdict(const CompareResult& r, const CompareThresholds& t) {
+  const double n = double(r.pixels);
+  if (r.fail_pixels > size_t(std::max<long long>(0, t.allow_failures))) {
+    if (double(r.fail_pixels) > t.fail_percent / 100.0 * n || r.max_error > t.hard_fail) return Verdict::Fail;
+    if (double(r.warn_pixels) > t.warn_percent / 100.0 * n || r.max_error > t.hard_warn) return Verdict::Warn;
+  }
+  return Verdict::Pass;
+}
+
+CompareResult compare_images(const Image& a, const Image& b, const CompareThresholds& t,
+                             const std::vector<std::string>& channels) {
+  check_threshold(t.fail, "fail threshold");
+  check_threshold(t.fail_relative, "fail relative threshold");
+  check_threshold(t.fail_percent, "fail percent");
+  check_threshold(t.hard_fail, "hard fail threshold");
+  check_threshold(t.warn, "warn threshold");
+  check_threshold(t.warn_relative, "warn relative threshold");
+  check_threshold(t.warn_percent, "warn percent");
+  check_threshold(t.hard_warn, "hard warn threshold");
+  check_well_formed(a, "A");
+  check_well_formed(b, "B");
+  if (a.width != b.width || a.height != b.height)
+    fail(ErrorKind::Input, "different sizes: " + std::to_string(a.width) + "x" + std::to_string(a.height) + " vs " +
+                               std::to_string(b.width) + "x" + std::to_string(b.height));
+
+  CompareResult r;
+  r.width = a.width;
+  r.height = a.height;
+  r.pixels = size_t(a.width) * size_t(a.height);
+  if (channels.empty()) {
+    std::set<std::string> sa(a.channels.begin(), a.channels.end()), sb(b.channels.begin(), b.channels.end());
+    if (sa != sb) {
+      std::vector<std::string> only_a, only_b;
+      for (const auto& c : a.channels)
+        if (!sb.count(c)) only_a.push_back(c);
+      for (const auto& c : b.channels)
+        if (!sa.count(c)) only_b.push_back(c);
+      fail(ErrorKind::Input, "different channels: only in A: " + join(only_a) + "; only in B: " + join(only_b) +
+                                 " (choose the shared ones with --channels)");
+    }
+    r.channels = a.channels;
+  } else {
+    for (const auto& c : channels) {
+      if (a.channel_index(c) < 0) fail(ErrorKind::Input, "channel " + c + " is not in A (" + join(a.channels) + ")");
+      if (b.channel_index(c) < 0) fail(ErrorKind::Input, "channel " + c + " is not in B (" + join(b.channels) + ")");
+      if (std::count(channels.begin(), channels.end(), c) > 1) fail(ErrorKind::Usage, "channel " + c + " named twice");
+    }
+    r.channels = channels;
+  }
+
+  const size_t nc = r.channels.size(), na = a.channels.size(), nb = b.channels.size();
+  std::vector<int> ia(nc), ib(nc);
+  for (size_t c = 0; c < nc; ++c) {
+    ia[c] = a.channel_index(r.channels[c]);
+    ib[c] = b.channel_index(r.channels[c]);
+  }
+  r.pixel_error.assign(r.pixels, 0.0f);
+  double sum = 0, sum_sq = 0, sum_rel = 0, peak = 1.0;
+  double max_error = 0;
+  size_t max_pixel = 0;
+  int max_c = 0;
+  for (size_t p = 0; p < r.pixels; ++p) {
+    const float* pa = &a.pixels[p * na];
+    const float* pb = &b.pixels[p * nb];
+    bool warned = false, failed = false;
+    float pixel_max = 0;
+    for (size_t c = 0; c < nc; ++c) {
+      const double va = pa[ia[c]], vb = pb[ib[c]];
+      if (!std::isfinite(va) || !std::isfinite(vb)) {
+        // As idiff: NaN matches NaN and Inf matches Inf; any other mix is an infinite error.
+        if (std::isnan(va) == std::isnan(vb) && std::isinf(va) == std::isinf(vb)) continue;
+        // Unlike idiff (which counts only some of them), every such value fails
+        // and warns, and is left out of the mean, RMS and relative figures.
+        ++r.nonfinite_mismatches;
+        pixel_max = std::numeric_limits<float>::infinity();
+        if (!warned) ++r.warn_pixels, warned = true;
+        if (!failed) ++r.fail_pixels, failed = true;
+        if (std::isfinite(max_error)) {
+          max_error = std::numeric_limits<double>::infinity();
+          max_pixel = p;
+          max_c = int(c);
+        }
+        continue;
+      }
+      peak = std::max(peak, std::max(va, vb));
+      // idiff computes the difference of two floats in float, then widens it.
+      const double f = std::fabs(double(float(va) - float(vb)));
+      sum += f;
+      sum_sq += f * f;
+      const double mean_abs = 0.5 * (std::fabs(va) + std::fabs(vb));
+      const double rel = mean_abs > 0 ? f / mean_abs : 0.0;
+      sum_rel += rel;
+      r.max_relative_error = std::max(r.max_relative_error, rel);
+      if (f > max_error) {
+        max_error = f;
+        max_pixel = p;
+        max_c = int(c);
+      }
+      pixel_max = std::max(pixel_max, float(f));
+      if (!warned && f > t.warn && f > t.warn_relative * mean_abs) {
+        ++r.warn_pixels;
+        warned = true;
+      }
+      if (!failed && f > t.fail && f > t.fail_relative * mean_abs) {
+        ++r.fail_pixels;
+        failed = true;
+      }
+    }
+    r.pixel_error[p] = pixel_max;
+  }
+  const double nvals = double(r.pixels) * double(nc);
+  r.mean_error = sum / nvals;
+  r.rms_error = std::sqrt(sum_sq / nvals);
+  r.peak = peak;
+  r.psnr = r.rms_error > 0 ? 20.0 * std::log10(peak / r.rms_error) : std::numeric_limits<double>::infinity();
+  r.mean_relative_error = sum_rel / nvals;
+  r.max_error = max_error;
+  r.max_x = int(max_pixel % size_t(r.width));
+  r.max_y = int(max_pixel / size_t(r.width));
+  r.max_channel = r.channels[size_t(max_c)];
+  for (size_t c = 0; c < nc; ++c) {
+    r.max_a.push_back(a.pixels[max_pixel * na + size_t(ia[c])]);
+    r.max_b.push_back(b.pixels[max_pixel * nb + size_t(ib[c])]);
+  }
+  r.warn_pixel_percent = 100.0 * double(r.warn_pixels) / double(r.pixels);
+  r.fail_pixel_percent = 100.0 * double(r.fail_pixels) / double(r.pixels);
+  r.verdict = decide_verdict(r, t);
+  return r;
+}
+
+}  // namespace vkphong

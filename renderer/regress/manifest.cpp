@@ -1,0 +1,200 @@
+#include "regress/manifest.h"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "util/error.h"
+
+namespace vkphong::regress {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+struct Context {
+  std::string file;
+  [[noreturn]] void bad(const std::string& where, const std::string& what) const {
+    fail(ErrorKind::Input, file + ": " + where + ": " + what);
+  }
+};
+
+void check_keys(const Context& cx, const json& obj, const std::string& where, const std::set<std::string>& allowed) {
+  if (!obj.is_object()) cx.bad(where, "expected an object");
+  for (auto it = obj.begin(); it != obj.end(); ++it)
+    if (!allowed.count(it.key())) cx.bad(where + "." + it.key(), "unknown key");
+}
+
+std::string get_string(const Context& cx, const json& obj, const std::string& key, const std::string& where,
+                       const std::string& fallback) {
+  if (!obj.contains(key)) return fallback;
+  if (!obj[key].is_string()) cx.bad(where + "." + key, "expected a string");
+  return obj[key].get<std::string>();
+}
+
+bool get_bool(const Context& cx, const json& obj, const std::string& key, const std::string& where, bool fallback) {
+  if (!obj.contains(key)) return fallback;
+  if (!obj[key].is_boolean()) cx.bad(where + "." + key, "expected true or false");
+  return obj[key].get<bool>();
+}
+
+double get_threshold(const Context& cx, const json& obj, const std::string& key, const std::string& where,
+                     double fallback) {
+  if (!obj.contains(key)) return fallback;
+  const json& v = obj[key];
+  if (v.is_string() && v.get<std::string>() == "inf") return std::numeric_limits<double>::infinity();
+  if (!v.is_number() || v.get<double>() < 0) cx.bad(where + "." + key, "expected a number >= 0 or \"inf\"");
+  return v.get<double>();
+}
+
+CompareThresholds read_thresholds(const Context& cx, const json& obj, const std::string& where,
+                                  CompareThresholds t) {
+  check_keys(cx, obj, where,
+             {"fail", "fail_percent", "hard_fail", "fail_relative", "allow_failures", "warn", "warn_percent",
+              "hard_warn", "warn_relative"});
+  t.fail = get_threshold(cx, obj, "fail", where, t.fail);
+  t.fail_percent = get_threshold(cx, obj, "fail_percent", where, t.fail_percent);
+  t.hard_fail = get_threshold(cx, obj, "hard_fail", where, t.hard_fail);
+  t.fail_relative = get_threshold(cx, obj, "fail_relative", where, t.fail_relative);
+  t.allow_failures = (long long)get_threshold(cx, obj, "allow_failures", where, double(t.allow_failures));
+  t.warn = get_threshold(cx, obj, "warn", where, t.warn);
+  t.warn_percent = get_threshold(cx, obj, "warn_percent", where, t.warn_percent);
+  t.hard_warn = get_threshold(cx, obj, "hard_warn", where, t.hard_warn);
+  t.warn_relative = get_threshold(cx, obj, "warn_relative", where, t.warn_relative);
+  return t;
+}
+
+std::vector<std::string> get_strings(const Context& cx, const json& obj, const std::string& key,
+                                     const std::string& where, std::vector<std::string> fallback) {
+  if (!obj.contains(key)) return fallback;
+  const json& v = obj[key];
+  if (!v.is_array()) cx.bad(where + "." + key, "expected an array of strings");
+  std::vector<std::string> out;
+  for (const auto& e : v) {
+    if (!e.is_string()) cx.bad(where + "." + key, "expected an array of strings");
+    out.push_back(e.get<std::string>());
+  }
+  return out;
+}
+
+void check_size(const Context& cx, const std::string& s, const std::string& where) {
+  const auto x = s.find('x');
+  auto positive = [](const std::string& n) {
+    return !n.empty() && n.size() <= 5 && n.find_first_not_of("0123456789") == std::string::npos && std::stoi(n) > 0;
+  };
+  if (x == std::string::npos || !positive(s.substr(0, x)) || !positive(s.substr(x + 1)))
+    cx.bad(where, "\"" + s + "\": expected WxH, e.g. 160x120");
+}
+
+std::string resolve(const std::string& dir, const std::string& p) {
+  if (p.empty() || fs::path(p).is_absolute()) return p;
+  return (fs::path(dir) / p).lexically_normal().string();
+}
+
+}  // namespace
+
+Manifest load_manifest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(ErrorKind::Io, "cannot read manifest " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  Context cx{path};
+  json root;
+  try {
+    root = json::parse(ss.str());
+  } catch (const json::parse_error& e) {
+    fail(ErrorKind::Input, path + ": not valid JSON: " + e.what());
+  }
+  check_keys(cx, root, "manifest", {"vkphong_regress", "assets", "defaults", "cases", "comment"});
+  if (!root.contains("vkphong_regress") || root["vkphong_regress"] != 1)
+    cx.bad("vkphong_regress", "expected 1 (the manifest format version)");
+
+  Manifest m;
+  m.path = path;
+  m.dir = fs::path(path).parent_path().string();
+  if (m.dir.empty()) m.dir = ".";
+  const char* env_assets = std::getenv("VKPHONG_ASSETS");
+  if (env_assets && *env_assets)
+    m.assets_dir = env_assets;
+  else
+    m.assets_dir = resolve(m.dir, get_string(cx, root, "assets", "manifest", "assets"));
+
+  Case defaults;
+  defaults.size = "160x120";
+  if (root.contains("defaults")) {
+    const json& d = root["defaults"];
+    check_keys(cx, d, "defaults", {"shading", "specular", "size", "precision", "half", "options", "thresholds", "channels"});
+    defaults.shading = get_string(cx, d, "shading", "defaults", "");
+    defaults.specular = get_string(cx, d, "specular", "defaults", "");
+    defaults.size = get_string(cx, d, "size", "defaults", defaults.size);
+    defaults.precision = get_string(cx, d, "precision", "defaults", defaults.precision);
+    defaults.half = get_bool(cx, d, "half", "defaults", defaults.half);
+    defaults.options = get_strings(cx, d, "options", "defaults", {});
+    defaults.channels = get_strings(cx, d, "channels", "defaults", {});
+    if (d.contains("thresholds"))
+      defaults.thresholds = read_thresholds(cx, d["thresholds"], "defaults.thresholds", defaults.thresholds);
+  }
+
+  if (!root.contains("cases") || !root["cases"].is_array()) cx.bad("cases", "expected an array of cases");
+  std::set<std::string> names;
+  for (size_t i = 0; i < root["cases"].size(); ++i) {
+    const json& c = root["cases"][i];
+    const std::string where = "cases[" + std::to_string(i) + "]";
+    check_keys(cx, c, where,
+               {"name", "scene", "shading", "specular", "size", "precision", "half", "options", "golden",
+                "thresholds", "channels", "comment"});
+    Case k = defaults;
+    k.name = get_string(cx, c, "name", where, "");
+    if (k.name.empty() || k.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") !=
+                              std::string::npos || k.name[0] == '.')
+      cx.bad(where + ".name", "expected a name of letters, digits, '.', '_' and '-' (not starting with '.')");
+    if (!names.insert(k.name).second) cx.bad(where + ".name", "\"" + k.name + "\" is used twice");
+    k.scene_as_written = get_string(cx, c, "scene", where, "");
+    if (k.scene_as_written.empty()) cx.bad(where + ".scene", "missing");
+    const std::string var = "${assets}";
+    if (k.scene_as_written.rfind(var, 0) == 0) {
+      k.uses_assets = true;
+      std::string rest = k.scene_as_written.substr(var.size());
+      while (!rest.empty() && rest[0] == '/') rest.erase(0, 1);
+      k.scene = (fs::path(m.assets_dir) / rest).lexically_normal().string();
+    } else {
+      k.scene = resolve(m.dir, k.scene_as_written);
+    }
+    k.shading = get_string(cx, c, "shading", where, k.shading);
+    if (!k.shading.empty() && k.shading != "flat" && k.shading != "gouraud" && k.shading != "phong")
+      cx.bad(where + ".shading", "\"" + k.shading + "\": expected flat, gouraud or phong");
+    k.specular = get_string(cx, c, "specular", where, k.specular);
+    if (!k.specular.empty() && k.specular != "phong" && k.specular != "blinn")
+      cx.bad(where + ".specular", "\"" + k.specular + "\": expected phong or blinn");
+    k.size = get_string(cx, c, "size", where, k.size);
+    check_size(cx, k.size, where + ".size");
+    k.precision = get_string(cx, c, "precision", where, k.precision);
+    if (!k.precision.empty() && k.precision != "fp16" && k.precision != "fp32" && k.precision != "fp64")
+      cx.bad(where + ".precision", "\"" + k.precision + "\": expected fp16, fp32 or fp64");
+    k.half = get_bool(cx, c, "half", where, k.half);
+    k.options = get_strings(cx, c, "options", where, k.options);
+    k.channels = get_strings(cx, c, "channels", where, k.channels);
+    k.golden_as_written = get_string(cx, c, "golden", where, k.name + ".exr");
+    k.golden = resolve(m.dir, k.golden_as_written);
+    if (c.contains("thresholds")) k.thresholds = read_thresholds(cx, c["thresholds"], where + ".thresholds", k.thresholds);
+    m.cases.push_back(k);
+  }
+  return m;
+}
+
+std::vector<size_t> shard_cases(size_t case_count, int index, int count) {
+  if (count < 1 || index < 0 || index >= count)
+    fail(ErrorKind::Usage, "shard " + std::to_string(index) + "/" + std::to_string(count) +
+                               ": expected 0 <= index < count");
+  std::vector<size_t> out;
+  for (size_t i = size_t(index); i < case_count; i += size_t(count)) out.push_back(i);
+  return out;
+}
+
+}  // namespace vkphong::regress

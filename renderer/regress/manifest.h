@@ -1,0 +1,44 @@
+// A regression manifest (JSON, format in docs/regression.md): the cases that
+// `vkphong regress` renders and compares with their goldens.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "image/compare.h"
+
+namespace vkphong::regress {
+
+struct Case {
+  std::string name;            // unique, [A-Za-z0-9._-]+: names the output folder and the JUnit test
+  std::string scene;           // the scene path, resolved (relative to the manifest's folder)
+  std::string scene_as_written;
+  bool uses_assets = false;    // the scene path starts with ${assets}
+  std::string shading;         // flat | gouraud | phong | "" (the materials' own)
+  std::string specular;        // phong | blinn | "" (the materials' own)
+  std::string size;            // WxH
+  std::string precision;       // fp16 | fp32 | fp64 (render --precision) | "" (not passed: the renderer's default)
+  bool half = false;           // render --half: 16-bit EXR channels (the golden is stored the same way)
+  std::vector<std::string> options;  // more `vkphong render` options, passed through as they are
+  std::string golden;          // resolved path of the golden EXR
+  std::string golden_as_written;
+  CompareThresholds thresholds;
+  std::vector<std::string> channels;  // empty: all
+};
+
+struct Manifest {
+  std::string path;
+  std::string dir;         // the manifest's folder: relative paths start here
+  std::string assets_dir;  // ${assets}: $VKPHONG_ASSETS, else the manifest's "assets" (relative to dir)
+  std::vector<Case> cases;
+};
+
+// Parses and checks the whole manifest. Throws Error(Input) naming the file
+// and the key, e.g. "m.json: cases[2].thresholds.fail: expected a number >= 0".
+Manifest load_manifest(const std::string& path);
+
+// The indices of the cases in shard `index` of `count` (0 <= index < count):
+// case i belongs to shard i mod count, in manifest order.
+std::vector<size_t> shard_cases(size_t case_count, int index, int count);
+
+}  // namespace vkphong::regress

@@ -1,0 +1,227 @@
+#include "regress/runner.h"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "image/exr.h"
+#include "image/heatmap.h"
+#include "image/png.h"
+#include "regress/figures.h"
+#include "util/error.h"
+
+extern char** environ;
+
+namespace vkphong::regress {
+
+namespace fs = std::filesystem;
+
+const char* to_string(Outcome o) {
+  switch (o) {
+    case Outcome::Error: return "error";
+    case Outcome::Missing: return "missing";
+    case Outcome::Fail: return "fail";
+    case Outcome::Updated: return "updated";
+    case Outcome::Warn: return "warn";
+    case Outcome::Pass: return "pass";
+    case Outcome::Skipped: return "skipped";
+  }
+  return "?";
+}
+
+int report_rank(Outcome o) { return int(o); }
+bool is_failure(Outcome o) { return o == Outcome::Error || o == Outcome::Missing || o == Outcome::Fail; }
+
+std::vector<std::string> render_arguments(const Case& c, const std::string& output) {
+  std::vector<std::string> a = {"render", c.scene, "-o", output, "--size", c.size};
+  if (!c.shading.empty()) a.insert(a.end(), {"--shading", c.shading});
+  if (!c.specular.empty()) a.insert(a.end(), {"--specular", c.specular});
+  if (!c.precision.empty()) a.insert(a.end(), {"--precision", c.precision});
+  if (c.half) a.push_back("--half");
+  a.insert(a.end(), c.options.begin(), c.options.end());
+  return a;
+}
+
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// Runs `binary args...` with stdout and stderr to `log`; returns the exit status (or 128+signal).
+int run_child(const std::string& binary, const std::vector<std::string>& args, const std::string& log) {
+  std::vector<std::string> all = {binary};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& s : all) argv.push_back(s.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) fail(ErrorKind::Io, "cannot run " + binary + ": " + std::strerror(rc));
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) fail(ErrorKind::Io, "waitpid failed for " + binary);
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+}
+
+// The render's error line (or its last line), for the one-line message.
+std::string log_summary(const std::string& log) {
+  std::ifstream in(log);
+  std::string line, error, last;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    last = line;
+    if (error.empty() && line.rfind("vkphong: error: ", 0) == 0) error = line;
+  }
+  return !error.empty() ? error : last;
+}
+
+void write_golden(const Case& c, const Image& image) {
+  fs::create_directories(fs::path(c.golden).parent_path().empty() ? "." : fs::path(c.golden).parent_path());
+  ExrWriteOptions o;
+  o.half = c.half;
+  o.attributes = {{"vkphong:case", c.name},
+                  {"vkphong:scene", c.scene_as_written},
+                  {"vkphong:shading", c.shading.empty() ? "per material" : c.shading},
+                  {"vkphong:specular", c.specular.empty() ? "per material" : c.specular},
+                  {"vkphong:precision", c.precision.empty() ? "default" : c.precision},
+                  {"vkphong:size", c.size}};
+  write_exr(c.golden, image, o);
+}
+
+CaseResult run_case(const Case& c, const RunOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  CaseResult r;
+  r.c = &c;
+  if (c.uses_assets && !fs::exists(c.scene)) {
+    r.outcome = Outcome::Skipped;
+    r.message = "asset not found: " + c.scene + " (set VKPHONG_ASSETS to the assets folder)";
+    return r;
+  }
+  const fs::path dir = fs::path(o.out_dir) / "cases" / c.name;
+  const std::string rel = "cases/" + c.name + "/";
+  fs::create_directories(dir);
+  r.render_log = rel + "render.log";
+  const std::string new_exr = (dir / "new.exr").string();
+  fs::remove(new_exr);
+  try {
+    const int status = run_child(o.vkphong, render_arguments(c, new_exr), (dir / "render.log").string());
+    r.render_seconds = seconds_since(start);
+    if (status != 0) {
+      r.outcome = Outcome::Error;
+      r.message = "render failed (exit " + std::to_string(status) + "): " + log_summary((dir / "render.log").string());
+      r.seconds = seconds_since(start);
+      return r;
+    }
+    r.new_exr = rel + "new.exr";
+    const Image fresh = read_exr(new_exr);
+    write_png_preview((dir / "new.png").string(), fresh, 0.0);
+    r.new_png = rel + "new.png";
+
+    if (!fs::exists(c.golden)) {
+      if (o.update) {
+        write_golden(c, fresh);
+        r.outcome = Outcome::Updated;
+        r.was = "missing";
+        r.message = "golden written: " + c.golden;
+      } else {
+        r.outcome = Outcome::Missing;
+        r.message = "no golden at " + c.golden + " (vkphong regress --update writes it)";
+      }
+      r.seconds = seconds_since(start);
+      return r;
+    }
+    Image golden;
+    try {
+      golden = read_exr(c.golden);
+      write_png_preview((dir / "golden.png").string(), golden, 0.0);
+      r.golden_png = rel + "golden.png";
+      r.compare = compare_images(golden, fresh, c.thresholds, c.channels);
+    } catch (const Error& e) {
+      if (!o.update) throw;
+      write_golden(c, fresh);
+      r.outcome = Outcome::Updated;
+      r.was = std::string("cannot compare: ") + e.what();
+      r.message = "golden rewritten: " + c.golden;
+      r.seconds = seconds_since(start);
+      return r;
+    }
+    HeatmapOptions heat;
+    heat.mark = c.thresholds.fail;
+    // The scale reaches at least twice the fail threshold, so that noise below it stays dark.
+    heat.scale_max = std::max(heatmap_scale(*r.compare, {}), 2 * c.thresholds.fail);
+    r.heatmap_scale = heat.scale_max;
+    write_heatmap((dir / "heatmap.png").string(), *r.compare, heat);
+    r.heatmap_png = rel + "heatmap.png";
+    r.message = verdict_line(*r.compare, c.thresholds);
+    switch (r.compare->verdict) {
+      case Verdict::Pass: r.outcome = Outcome::Pass; break;
+      case Verdict::Warn: r.outcome = Outcome::Warn; break;
+      case Verdict::Fail:
+        if (o.update) {
+          write_golden(c, fresh);
+          r.outcome = Outcome::Updated;
+          r.was = r.message;
+          r.message = "golden rewritten: " + c.golden;
+        } else {
+          r.outcome = Outcome::Fail;
+        }
+        break;
+    }
+  } catch (const std::exception& e) {
+    r.outcome = Outcome::Error;
+    r.message = e.what();
+  }
+  r.seconds = seconds_since(start);
+  return r;
+}
+
+}  // namespace
+
+std::vector<CaseResult> run_cases(const Manifest& m, const std::vector<size_t>& selected, const RunOptions& o) {
+  std::vector<CaseResult> results(selected.size());
+  std::atomic<size_t> next{0};
+  std::mutex progress_mutex;
+  size_t done = 0, failed = 0;
+  auto worker = [&] {
+    for (size_t i; (i = next++) < selected.size();) {
+      results[i] = run_case(m.cases[selected[i]], o);
+      if (o.progress) {
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        ++done;
+        failed += is_failure(results[i].outcome) ? 1 : 0;
+        std::fprintf(stderr, "\r\033[K[%zu/%zu] %zu failing; %s: %s", done, selected.size(), failed,
+                     m.cases[selected[i]].name.c_str(), to_string(results[i].outcome));
+        if (done == selected.size()) std::fputc('\n', stderr);
+        std::fflush(stderr);
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  const int n = std::max(1, std::min<int>(o.jobs, int(selected.size())));
+  for (int k = 0; k < n; ++k) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  return results;
+}
+
+}  // namespace vkphong::regress
