@@ -36,3 +36,18 @@ gtest_discover_tests(vkphong_device_tests DISCOVERY_MODE PRE_TEST
 add_test(NAME cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
+
+# Image comparison, heatmap, regress manifest and reports: no device.
+add_executable(vkphong_compare_tests compare_test.cpp)
+target_link_libraries(vkphong_compare_tests PRIVATE vkphong_core GTest::gtest_main)
+gtest_discover_tests(vkphong_compare_tests DISCOVERY_MODE PRE_TEST)
+
+# vkphong diff against OpenImageIO's idiff (openimageio-tools) on the same pairs: exit 77 (skip) without idiff.
+add_test(NAME diff_vs_idiff
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/diff_vs_idiff_test.py $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
+set_tests_properties(diff_vs_idiff PROPERTIES SKIP_RETURN_CODE 77)
+# vkphong regress: our goldens, --update, shards, reports; the thresholds' sensitivity; the HTML report in Chromium.
+foreach(t regress regress_sensitivity report_chromium)
+  add_test(NAME ${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(${t} PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
+endforeach()

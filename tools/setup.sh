@@ -9,6 +9,7 @@ packages=(
   glslang-tools glslang-dev spirv-tools
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libopenexr-dev libimath-dev zlib1g-dev libgtest-dev
+  openimageio-tools chromium  # vkphong diff vs idiff; the regress HTML report in a browser (~300 MB)
 )
 
 missing=()

@@ -138,7 +138,12 @@ int regress_command(const std::vector<std::string>& raw_argv) {
   run.progress = args.flag("--progress") || (!args.flag("--no-progress") && isatty(2));
   run.vkphong = args.value("--vkphong").value_or(self_binary());
 
-  const Manifest m = load_manifest(args.positionals()[0]);
+  Manifest m;
+  try {
+    m = load_manifest(args.positionals()[0]);
+  } catch (const Error& e) {
+    throw Error(ErrorKind::Usage, e.what());  // a broken manifest is the caller's mistake: exit 2
+  }
   std::vector<size_t> selected = shard_cases(m.cases.size(), shard_index, shard_count);
   if (auto only = args.value("--only")) {
     std::vector<std::string> names;

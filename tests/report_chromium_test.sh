@@ -1,0 +1,120 @@
+#!/usr/bin/env bash
+# The HTML report of `vkphong regress` in a real browser: headless Chromium
+# (Debian's chromium) loads a report with a failing, a passing and a skipped
+# case; the DOM must hold every case (with its golden, new image and heatmap
+# where rendered), the failure first, and the screenshot must show each case's
+# badge and the images (their pixels, not just the page's background).
+# usage: report_chromium_test.sh VKPHONG_BINARY REPO_ROOT
+# Exit 0: passed; 1: failed; 77: no chromium or no Vulkan device (ctest skip).
+set -u
+BIN=$1
+ROOT=$2
+CHROMIUM=$(command -v chromium || command -v chromium-browser || true)
+[ -n "$CHROMIUM" ] || { echo "SKIP: chromium not installed (tools/setup.sh installs Debian's chromium)"; exit 77; }
+TMP=$(mktemp -d)
+trap '[ -n "${KEEP_SHOT:-}" ] && cp "$TMP/shot.png" "$KEEP_SHOT"; rm -rf "$TMP"' EXIT
+die() { echo "FAIL: $1" >&2; exit 1; }
+if ! "$BIN" render "$ROOT/scenes/shading_compare.gltf" -o "$TMP/probe.exr" --size 16x8 >"$TMP/err" 2>&1; then
+  if grep -qi "vulkan\|device" "$TMP/err"; then echo "SKIP: no Vulkan device: $(head -1 "$TMP/err")"; exit 77; fi
+  die "cannot render: $(head -1 "$TMP/err")"
+fi
+
+cat >"$TMP/m.json" <<JSON
+{"vkphong_regress": 1, "assets": "no-such-assets",
+ "defaults": {"size": "96x48", "half": true, "thresholds": {"fail": 0.001}},
+ "cases": [
+  {"name": "passing-phong", "scene": "$ROOT/scenes/shading_compare.gltf", "shading": "phong"},
+  {"name": "failing-gouraud", "scene": "$ROOT/scenes/shading_compare.gltf", "shading": "gouraud"},
+  {"name": "skipped-asset", "scene": "\${assets}/none.gltf"}]}
+JSON
+env -u VKPHONG_ASSETS "$BIN" regress "$TMP/m.json" -o "$TMP/setup" --update >/dev/null 2>&1 || die "writing the goldens"
+cp "$TMP/passing-phong.exr" "$TMP/failing-gouraud.exr"  # Phong where Gouraud is expected
+env -u VKPHONG_ASSETS "$BIN" regress "$TMP/m.json" -o "$TMP/out" >"$TMP/stdout" 2>&1
+[ $? -eq 1 ] || die "the report's run should fail (one failing case): $(tail -1 "$TMP/stdout")"
+
+run_chromium() {
+  timeout 90 "$CHROMIUM" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+    --disable-background-networking --disable-component-update --disable-sync \
+    --user-data-dir="$(mktemp -d -p "$TMP")" --allow-file-access-from-files "$@" 2>>"$TMP/chromium.log"
+}
+run_chromium --dump-dom "file://$TMP/out/report.html" >"$TMP/dom.html" || die "chromium --dump-dom failed: $(tail -3 "$TMP/chromium.log")"
+run_chromium --window-size=1280,2400 --hide-scrollbars --screenshot="$TMP/shot.png" "file://$TMP/out/report.html" >/dev/null ||
+  die "chromium --screenshot failed: $(tail -3 "$TMP/chromium.log")"
+[ -s "$TMP/shot.png" ] || die "no screenshot"
+
+python3 - "$TMP/dom.html" "$TMP/shot.png" "$TMP/out" <<'PY' || exit 1
+import os, re, struct, sys, zlib
+dom, shot, out = sys.argv[1:4]
+html = open(dom).read()
+def fail(msg):
+    print("FAIL: " + msg); sys.exit(1)
+sections = re.findall(r'<section class="case [^"]*" id="case-([^"]+)" data-case="[^"]+" data-outcome="([^"]+)">(.*?)</section>', html, re.S)
+got = [(n, o) for n, o, _ in sections]
+if got != [("failing-gouraud", "fail"), ("passing-phong", "pass"), ("skipped-asset", "skipped")]:
+    fail("DOM cases/order: %s" % got)
+for name, outcome, body in sections:
+    imgs = re.findall(r'<img src="([^"]+)"', body)
+    want = 0 if outcome == "skipped" else 3
+    if len(imgs) != want:
+        fail("%s: %d images in the DOM, expected %d" % (name, len(imgs), want))
+    for src in imgs:
+        if not os.path.getsize(os.path.join(out, src)):
+            fail("%s: %s is empty" % (name, src))
+    if outcome != "skipped" and "max error" not in body:
+        fail("%s: no figures" % name)
+print("ok: DOM shows the 3 cases, failure first, with their images and figures")
+
+# Decode the screenshot (8-bit RGB or RGBA PNG).
+data = open(shot, "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n"
+pos, idat, w = 8, b"", 0
+while pos < len(data):
+    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
+    body = data[pos + 8:pos + 8 + n]
+    if kind == b"IHDR":
+        w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
+        assert depth == 8 and ctype in (2, 6), (depth, ctype)
+        bpp = 3 if ctype == 2 else 4
+    elif kind == b"IDAT":
+        idat += body
+    pos += 12 + n
+raw = zlib.decompress(idat)
+stride = w * bpp
+rows, prev = [], bytearray(stride)
+for y in range(h):
+    f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+    for i in range(stride):
+        a = line[i - bpp] if i >= bpp else 0
+        b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+        if f == 1: line[i] = (line[i] + a) & 255
+        elif f == 2: line[i] = (line[i] + b) & 255
+        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+        elif f == 4:
+            p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+    rows.append(line); prev = line
+def count(rgb, tol=3):
+    n = 0
+    for line in rows:
+        for x in range(0, stride, bpp):
+            if abs(line[x] - rgb[0]) <= tol and abs(line[x + 1] - rgb[1]) <= tol and abs(line[x + 2] - rgb[2]) <= tol:
+                n += 1
+    return n
+checks = {"fail badge": (198, 40, 40), "pass badge": (46, 125, 50), "skipped case border": (158, 158, 158),
+          "heatmap top colour (legend and the failing pixels)": (252, 255, 164)}
+for what, rgb in checks.items():
+    n = count(rgb)
+    if n < 40:
+        fail("screenshot (%dx%d): %s %s: only %d pixels" % (w, h, what, rgb, n))
+    print("ok: screenshot shows the %s (%d pixels)" % (what, n))
+# The renders: lit grey spheres, i.e. many distinct neutral tones beyond the page's few.
+greys = set()
+for line in rows:
+    for x in range(0, stride, bpp):
+        r, g, b = line[x], line[x + 1], line[x + 2]
+        if abs(r - g) <= 2 and abs(g - b) <= 2 and 30 < r < 230:
+            greys.add(r)
+if len(greys) < 60:
+    fail("screenshot: only %d grey levels: the renders are not shown" % len(greys))
+print("ok: screenshot shows the renders (%d grey levels)" % len(greys))
+PY
