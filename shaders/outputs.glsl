@@ -11,15 +11,22 @@ layout(location = 5) out vec4 out_specular;
 layout(location = 6) out vec4 out_transmitted;
 #endif
 
+// Interpolating values near the largest float (a saturated HDR vertex colour)
+// can round past it: clamp what reaches the attachment once more.
+vec3 finite_non_negative(vec3 c) {
+  c = mix(c, vec3(0.0), isnan(c));
+  return clamp(c, vec3(0.0), vec3(3.402823466e38));
+}
+
 void write_outputs(vec3 beauty, vec3 emission, vec3 ambient, vec3 diffuse, vec3 specular, vec3 transmitted,
                    vec3 normal, float depth) {
-  out_color = vec4(beauty, 1.0);
+  out_color = vec4(finite_non_negative(beauty), 1.0);
 #ifdef VKPHONG_AOV
   out_normal_depth = vec4(normal, depth);
-  out_emission = vec4(emission, 1.0);
-  out_ambient = vec4(ambient, 1.0);
-  out_diffuse = vec4(diffuse, 1.0);
-  out_specular = vec4(specular, 1.0);
-  out_transmitted = vec4(transmitted, 1.0);
+  out_emission = vec4(finite_non_negative(emission), 1.0);
+  out_ambient = vec4(finite_non_negative(ambient), 1.0);
+  out_diffuse = vec4(finite_non_negative(diffuse), 1.0);
+  out_specular = vec4(finite_non_negative(specular), 1.0);
+  out_transmitted = vec4(finite_non_negative(transmitted), 1.0);
 #endif
 }

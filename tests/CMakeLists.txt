@@ -25,6 +25,9 @@ add_executable(vkphong_device_tests
   gltf_writer.cpp
   render_closed_form_test.cpp
   render_scenes_test.cpp
+  plane_scene.cpp
+  lighting_model_test.cpp
+  extremes_test.cpp
 )
 target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main)
 target_include_directories(vkphong_device_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

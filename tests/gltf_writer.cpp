@@ -97,8 +97,8 @@ int GltfWriter::add_material(const nlohmann::json& material) {
   return int(doc_["materials"].size() - 1);
 }
 
-int GltfWriter::add_common_material(const std::string& technique, glm::vec3 a, glm::vec3 d, glm::vec3 s,
-                                    double shininess, const nlohmann::json& extras) {
+nlohmann::json common_material(const std::string& technique, glm::vec3 a, glm::vec3 d, glm::vec3 s,
+                               double shininess, const nlohmann::json& extras) {
   nlohmann::json m = {{"extensions",
                        {{"KHR_materials_common",
                          {{"technique", technique},
@@ -108,7 +108,12 @@ int GltfWriter::add_common_material(const std::string& technique, glm::vec3 a, g
                             {"specular", {s.x, s.y, s.z, 1}},
                             {"shininess", shininess}}}}}}}};
   if (!extras.is_null()) m["extras"] = extras;
-  return add_material(m);
+  return m;
+}
+
+int GltfWriter::add_common_material(const std::string& technique, glm::vec3 a, glm::vec3 d, glm::vec3 s,
+                                    double shininess, const nlohmann::json& extras) {
+  return add_material(common_material(technique, a, d, s, shininess, extras));
 }
 
 int GltfWriter::add_light(const nlohmann::json& light) {

@@ -20,6 +20,10 @@ struct TestMesh {
 // A square [-h, h]^2 in the plane z = z0 facing +Z, as an n x n grid of quads.
 TestMesh grid_plane(float half_size, int n, float z0 = 0.0f);
 
+// A KHR_materials_common material object.
+nlohmann::json common_material(const std::string& technique, glm::vec3 ambient, glm::vec3 diffuse, glm::vec3 specular,
+                               double shininess, const nlohmann::json& extras = nullptr);
+
 class GltfWriter {
  public:
   GltfWriter();

@@ -591,3 +591,65 @@ TEST(ReferenceRobustness, ThousandRandomInputsAreFinite) {
 
 }  // namespace
 }  // namespace vkphong::reference
+
+// ---------------------------------------------------------------- the rest of the lecture's model
+namespace vkphong::reference {
+namespace {
+
+TEST(ReferenceTransmission, HalfVectorIsTheLecturesForEtaAboveOne) {
+  // L = N = +Z, V = -Z (the eye below the surface, light straight through):
+  // lecture H' = (-L - eta V)/(eta - 1) = (-1 + eta)Z/(eta - 1) = +Z for every eta != 1.
+  for (double eta : {1.5, 1.01, 2.0})
+    expect_near(transmitted_half_vector({0, 0, 1}, {0, 0, -1}, eta), {0, 0, 1});
+  // A slanted case: L = (0.6, 0, 0.8), V = (0, 0, -1), eta = 1.5:
+  // -L - eta V = (-0.6, 0, 0.7); the lecture divides by 0.5, same direction.
+  const glm::dvec3 h = transmitted_half_vector({0.6, 0, 0.8}, {0, 0, -1}, 1.5);
+  expect_near(h, glm::dvec3(-0.6, 0, 0.7) / std::sqrt(0.36 + 0.49));
+}
+
+TEST(ReferenceTransmission, ContinuousThroughEtaOne) {
+  // The lecture's formula divides by eta - 1; the normalised numerator does not
+  // care: values at 1 - 1e-9, 1 and 1 + 1e-9 agree to 1e-8.
+  const glm::dvec3 L = glm::normalize(glm::dvec3(0.3, 0.1, 0.9)), V = glm::normalize(glm::dvec3(0.2, -0.4, -0.8));
+  const glm::dvec3 at_one = transmitted_half_vector(L, V, 1.0);
+  EXPECT_TRUE(is_finite(at_one));
+  for (double eta : {1.0 - 1e-9, 1.0 + 1e-9}) expect_near(transmitted_half_vector(L, V, eta), at_one, 1e-8);
+  // Straight through at eta = 1 (V = -L): the numerator vanishes; H' = L, finite.
+  expect_near(transmitted_half_vector(L, -L, 1.0), L);
+}
+
+TEST(ReferenceTransmission, TermIsKtTimesPowerOfNDotHPrime) {
+  // N = +Z, directional light from below-behind: L = (0.6, 0, -0.8) (N.L < 0, no
+  // diffuse), eye above: V = +Z, eta = 1.5: h = -L - 1.5V = (-0.6, 0, -0.7):
+  // N.H' = -0.7/sqrt(0.85) < 0 -> 0. With the eye below instead (V = -Z):
+  // h = (-0.6, 0, 2.3), N.H' = 2.3/sqrt(0.36 + 5.29) = 0.967566; nt = 10, kt = 0.5.
+  Material m = material_with(glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0), 1.0, SpecularModel::None);
+  m.transmission = glm::dvec3(0.5);
+  m.transmission_exponent = 10.0;
+  m.eta1 = 1.0;
+  m.eta2 = 1.5;
+  const Light light = directional_towards({0.6, 0, -0.8});
+  EXPECT_EQ(shade(m, {light}, glm::dvec3(0.0), point_up(), {0, 0, 5}).transmitted.x, 0.0);
+  const double c = 2.3 / std::sqrt(0.36 + 5.29);
+  const LightingTerms below = shade(m, {light}, glm::dvec3(0.0), point_up(), {0, 0, -5});
+  EXPECT_NEAR(below.transmitted.x, 0.5 * std::pow(c, 10.0), kEps);
+  EXPECT_NEAR(below.total().x, below.transmitted.x, kEps) << "transmitted light is part of the total";
+}
+
+TEST(ReferenceSchlick, WeightGoesFromKsHeadOnToOneAtGrazing) {
+  // W = ks + (1 - ks)(1 - N.L)^5: ks at N.L = 1, 1 at N.L = 0, and at N.L = 0.5
+  // ks = 0.2: 0.2 + 0.8/32 = 0.225.
+  expect_near(schlick_weight(glm::dvec3(0.2), 1.0), glm::dvec3(0.2));
+  expect_near(schlick_weight(glm::dvec3(0.2), 0.0), glm::dvec3(1.0));
+  expect_near(schlick_weight(glm::dvec3(0.2), 0.5), glm::dvec3(0.225));
+  // In shade(): light and eye at 60 degrees mirror-symmetric (R = V, spec = 1),
+  // N.L = 0.5, so specular = W = 0.225 instead of ks = 0.2.
+  Material m = material_with(glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.2), 10.0, SpecularModel::Phong);
+  m.schlick_weight = true;
+  const double s = std::sqrt(3.0) / 2.0;
+  const Light light = directional_towards({s, 0, 0.5});
+  expect_near(shade(m, {light}, glm::dvec3(0.0), point_up(), {-5 * s, 0, 5 * 0.5}).specular, glm::dvec3(0.225), 1e-12);
+}
+
+}  // namespace
+}  // namespace vkphong::reference

@@ -14,6 +14,7 @@
 
 #include "device_fixture.h"
 #include "gltf_writer.h"
+#include "plane_scene.h"
 #include "reference/lighting.h"
 #include "scene/gltf_loader.h"
 
@@ -56,7 +57,7 @@ struct PlaneScene {
   std::string path;
 };
 
-PlaneScene write_plane_scene(const std::string& dir, const std::string& technique) {
+PlaneScene write_closed_form_plane(const std::string& dir, const std::string& technique) {
   PlaneScene s;
   s.mesh = grid_plane(1.0f, kGrid);
   for (size_t i = 0; i < s.mesh.positions.size(); ++i) s.mesh.normals[i] = tilted_normal(s.mesh.positions[i]);
@@ -83,31 +84,6 @@ glm::dvec3 pixel_hit(int x, int y) {
   const double ndc_x = 2.0 * (x + 0.5) / kW - 1.0, ndc_y = 2.0 * (y + 0.5) / kH - 1.0;
   glm::dvec3 dir(ndc_x * aspect * t, -ndc_y * t, -1.0);  // row 0 at the top: +Y
   return kEye + dir * kCamZ;
-}
-
-// The triangle of the grid holding p (x, y in [-1, 1]) and p's barycentrics.
-struct Hit {
-  uint32_t tri[3];
-  glm::dvec3 bary;
-};
-Hit locate(const TestMesh& mesh, const glm::dvec3& p) {
-  Hit best{};
-  double best_min = -1e9;
-  for (size_t t = 0; t < mesh.indices.size() / 3; ++t) {
-    glm::dvec2 a(mesh.positions[mesh.indices[3 * t]]), b(mesh.positions[mesh.indices[3 * t + 1]]),
-        c(mesh.positions[mesh.indices[3 * t + 2]]);
-    glm::dvec2 q(p);
-    double area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
-    double l1 = ((b.x - q.x) * (c.y - q.y) - (c.x - q.x) * (b.y - q.y)) / area;
-    double l2 = ((c.x - q.x) * (a.y - q.y) - (a.x - q.x) * (c.y - q.y)) / area;
-    double l3 = 1.0 - l1 - l2;
-    double mn = std::min({l1, l2, l3});
-    if (mn > best_min) {
-      best_min = mn;
-      best = {{mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]}, {l1, l2, l3}};
-    }
-  }
-  return best;
 }
 
 glm::dvec3 shade_at(const glm::dvec3& p, const glm::dvec3& n) {
@@ -151,7 +127,7 @@ class ClosedFormTest : public DeviceTest {
 };
 
 TEST_F(ClosedFormTest, PhongEqualsReferenceAtEachPixelCentreHit) {
-  PlaneScene plane = write_plane_scene(dir_, "PHONG");
+  PlaneScene plane = write_closed_form_plane(dir_, "PHONG");
   RenderResult r = render_plane(ShadingModel::Phong, plane);
   int checked = 0;
   double worst = 0.0;
@@ -159,7 +135,7 @@ TEST_F(ClosedFormTest, PhongEqualsReferenceAtEachPixelCentreHit) {
     for (int x = 0; x < kW; ++x) {
       glm::dvec3 p = pixel_hit(x, y);
       if (!well_inside(p, 0.03)) continue;
-      Hit h = locate(plane.mesh, p);
+      TriangleHit h = locate(plane.mesh, p);
       glm::dvec3 n(0.0);
       for (int k = 0; k < 3; ++k) n += h.bary[k] * glm::dvec3(plane.mesh.normals[h.tri[k]]);
       expect_close(pixel(r.image, x, y), shade_at(p, n), x, y, worst);
@@ -171,7 +147,7 @@ TEST_F(ClosedFormTest, PhongEqualsReferenceAtEachPixelCentreHit) {
 }
 
 TEST_F(ClosedFormTest, GouraudEqualsBarycentricInterpolationOfVertexReference) {
-  PlaneScene plane = write_plane_scene(dir_, "PHONG");
+  PlaneScene plane = write_closed_form_plane(dir_, "PHONG");
   RenderResult r = render_plane(ShadingModel::Gouraud, plane);
   int checked = 0;
   double worst = 0.0;
@@ -179,7 +155,7 @@ TEST_F(ClosedFormTest, GouraudEqualsBarycentricInterpolationOfVertexReference) {
     for (int x = 0; x < kW; ++x) {
       glm::dvec3 p = pixel_hit(x, y);
       if (!well_inside(p, 0.03)) continue;
-      Hit h = locate(plane.mesh, p);
+      TriangleHit h = locate(plane.mesh, p);
       glm::dvec3 want(0.0);
       for (int k = 0; k < 3; ++k)
         want += h.bary[k] * shade_at(glm::dvec3(plane.mesh.positions[h.tri[k]]), glm::dvec3(plane.mesh.normals[h.tri[k]]));
@@ -191,7 +167,7 @@ TEST_F(ClosedFormTest, GouraudEqualsBarycentricInterpolationOfVertexReference) {
 }
 
 TEST_F(ClosedFormTest, FlatGivesEachTriangleTheReferenceAtItsCentroid) {
-  PlaneScene plane = write_plane_scene(dir_, "PHONG");
+  PlaneScene plane = write_closed_form_plane(dir_, "PHONG");
   RenderResult r = render_plane(ShadingModel::Flat, plane);
   int checked = 0;
   double worst = 0.0;
@@ -199,7 +175,7 @@ TEST_F(ClosedFormTest, FlatGivesEachTriangleTheReferenceAtItsCentroid) {
     for (int x = 0; x < kW; ++x) {
       glm::dvec3 p = pixel_hit(x, y);
       if (!well_inside(p, 0.03)) continue;
-      Hit h = locate(plane.mesh, p);
+      TriangleHit h = locate(plane.mesh, p);
       if (std::min({h.bary.x, h.bary.y, h.bary.z}) < 0.02) continue;  // on an edge: either triangle may own it
       glm::dvec3 centroid(0.0);
       for (int k = 0; k < 3; ++k) centroid += glm::dvec3(plane.mesh.positions[h.tri[k]]) / 3.0;
@@ -212,7 +188,7 @@ TEST_F(ClosedFormTest, FlatGivesEachTriangleTheReferenceAtItsCentroid) {
 }
 
 TEST_F(ClosedFormTest, BlinnOverrideMatchesReferenceBlinn) {
-  PlaneScene plane = write_plane_scene(dir_, "PHONG");
+  PlaneScene plane = write_closed_form_plane(dir_, "PHONG");
   Scene scene = load_gltf(plane.path);
   RenderSettings s;
   s.width = kW;
@@ -225,7 +201,7 @@ TEST_F(ClosedFormTest, BlinnOverrideMatchesReferenceBlinn) {
     for (int x = 0; x < kW; x += 3) {
       glm::dvec3 p = pixel_hit(x, y);
       if (!well_inside(p, 0.03)) continue;
-      Hit h = locate(plane.mesh, p);
+      TriangleHit h = locate(plane.mesh, p);
       glm::dvec3 n(0.0);
       for (int k = 0; k < 3; ++k) n += h.bary[k] * glm::dvec3(plane.mesh.normals[h.tri[k]]);
       reference::SurfacePoint sp;
