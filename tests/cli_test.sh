@@ -128,6 +128,28 @@ is_exr "$OUT/preview.exr" || die "render --png: no EXR"
 sig=$(head -c 8 "$OUT/preview.png" | od -An -tx1 | tr -d ' \n')
 [ "$sig" = "89504e470d0a1a0a" ] || die "render --png: $OUT/preview.png lacks the PNG signature (got $sig)"
 pass "render --png writes a PNG"
+
+for option in "--aov" "--gray" "--precision fp16" "--precision fp64"; do
+  run render "$SCENE" -o "$OUT/option.exr" --size 64x48 $option
+  [ $status -eq 0 ] || die "render $option: exit status $status"
+  [ ! -s "$TMP/stderr" ] || die "render $option: printed on stderr: $(head -1 "$TMP/stderr")"
+  is_exr "$OUT/option.exr" || die "render $option: not an EXR"
+  pass "render $option"
+done
+run render "$SCENE" -o "$OUT/x.exr" --precision fp8
+[ $status -eq 2 ] || die "--precision fp8 must be a usage error"
+pass "bad --precision exits 2"
+
+# Values past the half-float range: clamped to 65504 with one warning line.
+sed 's/"intensity": 1.0,/"intensity": 1e7,/' "$SCENE" >"$TMP/hdr.gltf"
+grep -q '"intensity": 1e7' "$TMP/hdr.gltf" || die "could not make the HDR scene"
+run render "$TMP/hdr.gltf" -o "$OUT/hdr.exr" --size 64x48 --half
+[ $status -eq 0 ] || die "render --half of an HDR scene: exit status $status"
+[ "$(stderr_lines)" = 1 ] && grep -q "^vkphong: warning: .*clamped to 65504" "$TMP/stderr" ||
+  die "render --half of an HDR scene: expected one clamping warning, got: $(cat "$TMP/stderr")"
+run render "$SCENE" -o "$OUT/ldr.exr" --size 64x48 --half
+[ ! -s "$TMP/stderr" ] || die "render --half of an ordinary scene warned: $(head -1 "$TMP/stderr")"
+pass "--half clamps values past 65504 with a warning, and only then"
 no_leftovers "$OUT" "successful renders"
 
 # ---------------------------------------------------------------- failures
