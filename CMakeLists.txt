@@ -79,6 +79,7 @@ add_library(vkphong_core STATIC
   renderer/shading/pipelines.cpp
   renderer/frame/gpu_scene.cpp
   renderer/frame/frame_renderer.cpp
+  renderer/frame/prepared_frame.cpp
   renderer/regress/figures.cpp
   renderer/regress/manifest.cpp
   renderer/regress/runner.cpp

@@ -1,5 +1,6 @@
-// Records and submits one frame of a scene and reads it back: the path that
-// `render` (and later `bench`) share. Creates only the pipelines the scene uses.
+// Renders a scene: resolves the camera and image size, prepares the frame
+// (prepared_frame.h), draws it and reads it back. `render` and `bench` share
+// it. Creates only the pipelines the scene uses, and keeps them for later frames.
 #pragma once
 
 #include <memory>
@@ -9,21 +10,14 @@
 
 #include <vulkan/vulkan.h>
 
+#include "frame/prepared_frame.h"
+#include "frame/render_settings.h"
 #include "image/image.h"
 #include "scene/scene.h"
 
 namespace vkphong {
 namespace vk { class Context; }
 class PipelineSet;
-
-struct RenderSettings {
-  int width = 0, height = 0;                 // 0: default_image_size()
-  std::optional<ShadingModel> shading;       // overrides every material's
-  std::optional<SpecularModel> specular;     // overrides every lit material's
-  int camera = -1;                           // -1: the scene's first, or a framing one
-  Precision precision = Precision::Fp32;     // of the lighting arithmetic
-  bool aov = false;                          // also the normal, depth and each term as layers
-};
 
 struct RenderResult {
   Image image;                  // R, G, B, A (coverage) [+ AOV layers], row 0 at the top
@@ -54,12 +48,17 @@ class FrameRenderer {
 
   RenderResult render(const Scene& scene, const RenderSettings& settings);
 
+  // The frame ready to be drawn repeatedly; `camera`, `width` and `height` are
+  // resolved as render() does, and `notes` receives what render() would say.
+  std::unique_ptr<PreparedFrame> prepare(const Scene& scene, const RenderSettings& settings, Camera* camera = nullptr,
+                                         std::vector<std::string>* notes = nullptr);
+  int pipelines_created() const;
+  double pipeline_creation_ms() const;
+
  private:
   const vk::Context& ctx_;
   bool in_place_readback_;
   std::unique_ptr<PipelineSet> pipelines_;
-  VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
-  VkQueryPool timestamps_ = VK_NULL_HANDLE;
 };
 
 }  // namespace vkphong

@@ -1,0 +1,320 @@
+#include "frame/prepared_frame.h"
+
+#include <chrono>
+#include <cstring>
+
+#include "frame/gpu_scene.h"
+#include "scene/camera.h"
+#include "shaders/gpu_types.h"
+#include "shading/attachments.h"
+#include "shading/pipelines.h"
+#include "util/error.h"
+#include "vk/check.h"
+#include "vk/context.h"
+
+namespace vkphong {
+namespace {
+
+constexpr int kChannels = 4;  // per attachment
+
+// The exact counts the bench reports, in this order (VkQueryPipelineStatisticFlagBits order).
+constexpr VkQueryPipelineStatisticFlags kStatistics =
+    VK_QUERY_PIPELINE_STATISTIC_INPUT_ASSEMBLY_VERTICES_BIT | VK_QUERY_PIPELINE_STATISTIC_INPUT_ASSEMBLY_PRIMITIVES_BIT |
+    VK_QUERY_PIPELINE_STATISTIC_VERTEX_SHADER_INVOCATIONS_BIT | VK_QUERY_PIPELINE_STATISTIC_CLIPPING_INVOCATIONS_BIT |
+    VK_QUERY_PIPELINE_STATISTIC_CLIPPING_PRIMITIVES_BIT | VK_QUERY_PIPELINE_STATISTIC_FRAGMENT_SHADER_INVOCATIONS_BIT;
+
+void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
+                   VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                   VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
+  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
+  b.srcStageMask = src_stage;
+  b.srcAccessMask = src_access;
+  b.dstStageMask = dst_stage;
+  b.dstAccessMask = dst_access;
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = image;
+  b.subresourceRange = {aspect, 0, 1, 0, 1};
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.imageMemoryBarrierCount = 1;
+  dep.pImageMemoryBarriers = &b;
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+void record_copy_to_buffer(VkCommandBuffer cmd, VkImage image, VkBuffer buffer, int width, int height) {
+  image_barrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+  VkBufferImageCopy region{};
+  region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+  region.imageExtent = {uint32_t(width), uint32_t(height), 1};
+  vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
+  VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  to_host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+  to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+  to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+  to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.memoryBarrierCount = 1;
+  dep.pMemoryBarriers = &to_host;
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+// The attachments as one interleaved image: R, G, B, A, then each AOV layer's
+// named channels (attachments.h). Row 0 is the top row in every source.
+Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<vk::Buffer>& readbacks, int width,
+                       int height) {
+  Image image;
+  image.width = width;
+  image.height = height;
+  std::vector<std::pair<size_t, int>> sources;  // (attachment, component) per output channel
+  for (size_t a = 0; a < colors.size(); ++a)
+    for (int c = 0; c < kChannels; ++c)
+      if (const char* name = kAttachments[a].channels[size_t(c)]) {
+        image.channels.push_back(name);
+        sources.emplace_back(a, c);
+      }
+  const size_t nc = image.channels.size();
+  const VkDeviceSize row_bytes = VkDeviceSize(width) * sizeof(float) * kChannels;
+  if (colors.size() == 1 && readbacks.empty() && colors[0].row_pitch() == row_bytes) {
+    // The common case, the beauty image alone and tightly packed: one copy.
+    const float* src = static_cast<const float*>(colors[0].mapped());
+    image.pixels.assign(src, src + size_t(width) * height * kChannels);
+    return image;
+  }
+  image.pixels.resize(size_t(width) * height * nc);
+  for (size_t k = 0; k < nc; ++k) {
+    const auto [a, c] = sources[k];
+    const char* base = static_cast<const char*>(readbacks.empty() ? colors[a].mapped() : readbacks[a].mapped());
+    const VkDeviceSize pitch = readbacks.empty() ? colors[a].row_pitch() : row_bytes;
+    for (int y = 0; y < height; ++y) {
+      const float* row = reinterpret_cast<const float*>(base + y * pitch);
+      float* out = image.pixels.data() + size_t(y) * width * nc + k;
+      for (int x = 0; x < width; ++x) out[size_t(x) * nc] = row[x * kChannels + c];
+    }
+  }
+  return image;
+}
+
+}  // namespace
+
+PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, const Scene& scene,
+                             const RenderSettings& settings, const Camera& camera, int width, int height,
+                             bool in_place_readback)
+    : ctx_(ctx), width_(width), height_(height), in_place_readback_(in_place_readback) {
+  if (settings.precision == Precision::Fp16 && !ctx.has_float16())
+    fail(ErrorKind::Device, "--precision fp16 needs shaderFloat16, which " + ctx.device_name() + " lacks");
+  if (settings.precision == Precision::Fp64 && !ctx.has_float64())
+    fail(ErrorKind::Device, "--precision fp64 needs shaderFloat64, which " + ctx.device_name() + " lacks");
+  gpu_scene_ = std::make_unique<GpuScene>(ctx, scene, settings.shading);
+  VkPipeline by_model[kShadingModelCount] = {};
+  for (int m = 0; m < kShadingModelCount; ++m)
+    if (gpu_scene_->uses(ShadingModel(m))) by_model[m] = pipelines.get({ShadingModel(m), settings.precision, settings.aov});
+
+  const double aspect = effective_aspect(camera, width, height);
+  gpu::FrameConstants constants{};
+  constants.view_proj = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera));
+  constants.eye = glm::vec4(glm::vec3(camera.eye()), 1.0f);
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(camera.camera_to_world * glm::dvec4(0.0, 0.0, -1.0, 0.0)));
+  constants.view_axis = glm::vec4(glm::vec3(axis), 0.0f);
+  constants.ambient = glm::vec4(glm::vec3(scene.ambient), 0.0f);
+  constants.options = glm::uvec4(settings.specular ? uint32_t(*settings.specular) : gpu::kSpecularNone,
+                                 gpu_scene_->light_count(), 0u, 0u);
+  frame_constants_ = vk::Buffer(ctx, sizeof(constants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+  std::memcpy(frame_constants_.mapped(), &constants, sizeof(constants));
+
+  // Reading the attachment in place saves a 16-byte-per-pixel copy and a second
+  // allocation whose first touch costs page faults (measured in docs/performance.md).
+  const int attachment_count = settings.aov ? kAovAttachmentCount : kBeautyAttachmentCount;
+  for (int a = 0; a < attachment_count; ++a)
+    colors_.emplace_back(ctx, width, height, kColorFormat,
+                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                         VK_IMAGE_ASPECT_COLOR_BIT, in_place_readback);
+  depth_ = vk::Image(ctx, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+                     VK_IMAGE_ASPECT_DEPTH_BIT);
+  const VkDeviceSize row_bytes = VkDeviceSize(width) * sizeof(float) * kChannels;
+  if (!in_place_readback)
+    for (int a = 0; a < attachment_count; ++a)
+      readbacks_.emplace_back(ctx, row_bytes * height, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+
+  create_descriptors(pipelines.set_layout());
+  create_queries();
+  record(pipelines.layout(), by_model);
+}
+
+PreparedFrame::~PreparedFrame() {
+  VkDevice device = ctx_.device();
+  if (fence_) vkDestroyFence(device, fence_, nullptr);
+  if (cmd_) vkFreeCommandBuffers(device, ctx_.command_pool(), 1, &cmd_);
+  if (statistics_) vkDestroyQueryPool(device, statistics_, nullptr);
+  if (timestamps_) vkDestroyQueryPool(device, timestamps_, nullptr);
+  if (descriptor_pool_) vkDestroyDescriptorPool(device, descriptor_pool_, nullptr);
+}
+
+void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout) {
+  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}};
+  VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  dpi.maxSets = 1;
+  dpi.poolSizeCount = 2;
+  dpi.pPoolSizes = sizes;
+  VK_CHECK(vkCreateDescriptorPool(ctx_.device(), &dpi, nullptr, &descriptor_pool_));
+  VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  dsai.descriptorPool = descriptor_pool_;
+  dsai.descriptorSetCount = 1;
+  dsai.pSetLayouts = &set_layout;
+  VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &dsai, &set_));
+  VkDescriptorBufferInfo infos[] = {{frame_constants_.handle(), 0, VK_WHOLE_SIZE},
+                                    {gpu_scene_->lights().handle(), 0, VK_WHOLE_SIZE},
+                                    {gpu_scene_->materials().handle(), 0, VK_WHOLE_SIZE},
+                                    {gpu_scene_->face_normals().handle(), 0, VK_WHOLE_SIZE}};
+  VkWriteDescriptorSet writes[4];
+  for (uint32_t i = 0; i < 4; ++i) {
+    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[i].dstSet = set_;
+    writes[i].dstBinding = i;  // bindings 0..3 in gpu_types.h order
+    writes[i].descriptorCount = 1;
+    writes[i].descriptorType = i == gpu::kBindingFrame ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
+                                                       : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[i].pBufferInfo = &infos[i];
+  }
+  vkUpdateDescriptorSets(ctx_.device(), 4, writes, 0, nullptr);
+}
+
+void PreparedFrame::create_queries() {
+  VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+  qpi.queryType = VK_QUERY_TYPE_TIMESTAMP;
+  qpi.queryCount = 2;
+  VK_CHECK(vkCreateQueryPool(ctx_.device(), &qpi, nullptr, &timestamps_));
+  if (ctx_.has_pipeline_statistics()) {
+    VkQueryPoolCreateInfo spi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    spi.queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS;
+    spi.queryCount = 1;
+    spi.pipelineStatistics = kStatistics;
+    VK_CHECK(vkCreateQueryPool(ctx_.device(), &spi, nullptr, &statistics_));
+  }
+}
+
+// Recorded once; draw() submits it again for every frame.
+void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines) {
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = ctx_.command_pool();
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &ai, &cmd_));
+  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VK_CHECK(vkCreateFence(ctx_.device(), &fci, nullptr, &fence_));
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  VK_CHECK(vkBeginCommandBuffer(cmd_, &bi));
+  VkCommandBuffer cmd = cmd_;
+  const int width = width_, height = height_;
+  const GpuScene& gpu_scene = *gpu_scene_;
+
+  for (const vk::Image& color : colors_)
+    image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+  vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
+  if (statistics_) vkCmdResetQueryPool(cmd, statistics_, 0, 1);
+  vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
+  if (statistics_) vkCmdBeginQuery(cmd, statistics_, 0, 0);
+
+  std::vector<VkRenderingAttachmentInfo> color_atts;
+  for (const vk::Image& color : colors_) {
+    VkRenderingAttachmentInfo att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    att.imageView = color.view();
+    att.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    att.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    att.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};  // alpha 0: not covered; AOVs 0 where nothing is drawn
+    color_atts.push_back(att);
+  }
+  VkRenderingAttachmentInfo depth_att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth_att.imageView = depth_.view();
+  depth_att.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth_att.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth_att.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth_att.clearValue.depthStencil = {0.0f, 0};  // reversed depth: 0 is infinitely far
+  VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  ri.renderArea = {{0, 0}, {uint32_t(width), uint32_t(height)}};
+  ri.layerCount = 1;
+  ri.colorAttachmentCount = uint32_t(color_atts.size());
+  ri.pColorAttachments = color_atts.data();
+  ri.pDepthAttachment = &depth_att;
+  vkCmdBeginRendering(cmd, &ri);
+
+    VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
+    VkRect2D scissor{{0, 0}, {uint32_t(width), uint32_t(height)}};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set_, 0, nullptr);
+    for (int m = 0; m < kShadingModelCount; ++m) {
+      if (!pipelines[m]) continue;
+      const bool flat = ShadingModel(m) == ShadingModel::Flat;
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines[m]);
+      VkDeviceSize offset = 0;
+      VkBuffer vb = flat ? gpu_scene.flat_vertices().handle() : gpu_scene.smooth_vertices().handle();
+      vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+      if (!flat) vkCmdBindIndexBuffer(cmd, gpu_scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
+      for (const DrawItem& d : gpu_scene.draws()) {
+        if (d.model != ShadingModel(m)) continue;
+        vkCmdSetCullMode(cmd, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+        gpu::DrawConstants dc{d.material, d.first_triangle};
+        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                           sizeof(dc), &dc);
+        if (flat)
+          vkCmdDraw(cmd, d.index_count, 1, uint32_t(d.vertex_offset), 0);
+        else
+          vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, d.vertex_offset, 0);
+      }
+    }
+    vkCmdEndRendering(cmd);
+  if (statistics_) vkCmdEndQuery(cmd, statistics_, 0);
+  vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, timestamps_, 1);
+  for (size_t a = 0; a < colors_.size(); ++a) {
+    if (in_place_readback_)
+      image_barrier(cmd, colors_[a].handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                    VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    else
+      record_copy_to_buffer(cmd, colors_[a].handle(), readbacks_[a].handle(), width, height);
+  }
+  VK_CHECK(vkEndCommandBuffer(cmd));
+}
+
+FrameStats PreparedFrame::draw() {
+  VK_CHECK(vkResetFences(ctx_.device(), 1, &fence_));
+  VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+  si.commandBufferCount = 1;
+  si.pCommandBuffers = &cmd_;
+  const auto start = std::chrono::steady_clock::now();
+  VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, fence_));
+  VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
+  FrameStats stats;
+  stats.cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  uint64_t ticks[2] = {0, 0};
+  VK_CHECK(vkGetQueryPoolResults(ctx_.device(), timestamps_, 0, 2, sizeof(ticks), ticks, sizeof(uint64_t),
+                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+  stats.gpu_ms = double(ticks[1] - ticks[0]) * ctx_.properties().limits.timestampPeriod * 1e-6;
+  if (statistics_) {
+    uint64_t counts[6] = {};
+    VK_CHECK(vkGetQueryPoolResults(ctx_.device(), statistics_, 0, 1, sizeof(counts), counts, sizeof(counts),
+                                   VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+    stats.has_statistics = true;
+    stats.input_vertices = counts[0];
+    stats.input_primitives = counts[1];
+    stats.vs_invocations = counts[2];
+    stats.clipping_invocations = counts[3];
+    stats.clipping_primitives = counts[4];
+    stats.fs_invocations = counts[5];
+  }
+  return stats;
+}
+
+Image PreparedFrame::read_image() const { return read_attachments(colors_, readbacks_, width_, height_); }
+
+}  // namespace vkphong

@@ -1,0 +1,66 @@
+// One scene drawn with one set of settings, with every GPU resource ready:
+// vertex streams, pipelines, attachments and a recorded command buffer, so the
+// same frame can be submitted again and again (the bench) or once (render).
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "frame/render_settings.h"
+#include "image/image.h"
+#include "scene/scene.h"
+#include "vk/buffer.h"
+#include "vk/image.h"
+
+namespace vkphong {
+namespace vk { class Context; }
+class GpuScene;
+class PipelineSet;
+
+inline constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
+inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
+
+// One submitted frame: timestamps around the draws, the CPU time from submit
+// to fence, and the exact pipeline-statistics counts.
+struct FrameStats {
+  double gpu_ms = 0.0;
+  double cpu_ms = 0.0;
+  bool has_statistics = false;
+  uint64_t input_vertices = 0, input_primitives = 0, vs_invocations = 0;
+  uint64_t clipping_invocations = 0, clipping_primitives = 0, fs_invocations = 0;
+};
+
+class PreparedFrame {
+ public:
+  PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, const Scene& scene, const RenderSettings& settings,
+                const Camera& camera, int width, int height, bool in_place_readback);
+  ~PreparedFrame();
+  PreparedFrame(const PreparedFrame&) = delete;
+  PreparedFrame& operator=(const PreparedFrame&) = delete;
+
+  FrameStats draw();          // submit, wait, read the queries
+  Image read_image() const;   // the attachments of the last draw
+
+ private:
+  void create_descriptors(VkDescriptorSetLayout set_layout);
+  void create_queries();
+  void record(VkPipelineLayout layout, const VkPipeline* pipelines_by_model);
+
+  const vk::Context& ctx_;
+  int width_, height_;
+  bool in_place_readback_;
+  std::unique_ptr<GpuScene> gpu_scene_;
+  vk::Buffer frame_constants_;
+  std::vector<vk::Image> colors_;
+  vk::Image depth_;
+  std::vector<vk::Buffer> readbacks_;
+  VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
+  VkDescriptorSet set_ = VK_NULL_HANDLE;
+  VkQueryPool timestamps_ = VK_NULL_HANDLE, statistics_ = VK_NULL_HANDLE;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+  VkFence fence_ = VK_NULL_HANDLE;
+};
+
+}  // namespace vkphong
