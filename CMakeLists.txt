@@ -85,6 +85,12 @@ add_library(vkphong_core STATIC
   renderer/regress/runner.cpp
   renderer/regress/junit.cpp
   renderer/regress/html.cpp
+  renderer/bench/procedural.cpp
+  renderer/bench/error_metrics.cpp
+  renderer/bench/exact_sphere.cpp
+  renderer/bench/cost_model.cpp
+  renderer/bench/runner.cpp
+  renderer/bench/report.cpp
 )
 add_dependencies(vkphong_core vkphong_shaders)
 target_include_directories(vkphong_core PUBLIC renderer ${CMAKE_SOURCE_DIR} ${SHADER_OUT})
@@ -92,6 +98,12 @@ target_include_directories(vkphong_core SYSTEM PUBLIC /usr/include/stb)
 target_compile_definitions(vkphong_core PUBLIC VKPHONG_VERSION="${PROJECT_VERSION}"
                                                TINYGLTF_NO_STB_IMAGE_WRITE)
 target_link_libraries(vkphong_core PUBLIC Vulkan::Vulkan glm::glm vkphong_image)
+# The bench's --vertex-cache (Debian libmeshoptimizer-dev); optional.
+find_package(meshoptimizer CONFIG QUIET)
+if(meshoptimizer_FOUND)
+  target_link_libraries(vkphong_core PUBLIC meshoptimizer::meshoptimizer)
+  target_compile_definitions(vkphong_core PRIVATE VKPHONG_HAVE_MESHOPTIMIZER)
+endif()
 
 add_executable(vkphong
   renderer/cli/main.cpp
@@ -99,6 +111,7 @@ add_executable(vkphong
   renderer/cli/render_command.cpp
   renderer/cli/diff_command.cpp
   renderer/cli/regress_command.cpp
+  renderer/cli/bench_command.cpp
 )
 target_link_libraries(vkphong PRIVATE vkphong_core)
 

@@ -13,5 +13,7 @@ int diff_command(const std::vector<std::string>& args);
 extern const char* const kDiffHelp;
 int regress_command(const std::vector<std::string>& args);
 extern const char* const kRegressHelp;
+int bench_command(const std::vector<std::string>& args);
+extern const char* const kBenchHelp;
 
 }  // namespace vkphong::cli

@@ -24,6 +24,8 @@ const char* const kHelp =
     "  diff      compare two EXR images as idiff does (vkphong diff --help)\n"
     "  regress   render a manifest's cases and compare them with goldens\n"
     "            (vkphong regress --help)\n"
+    "  bench     measure flat, Gouraud and Phong: time, exact counts, error\n"
+    "            (vkphong bench --help)\n"
     "\n"
     "  vkphong --help | --version\n";
 
@@ -75,6 +77,10 @@ int main(int argc, char** argv) {
     }
     if (command == "diff") return vkphong::cli::diff_command(rest);
     if (command == "regress") return vkphong::cli::regress_command(rest);
+    if (command == "bench") {
+      reexec_with_huge_pages(argv);
+      return vkphong::cli::bench_command(rest);
+    }
     throw vkphong::Error(vkphong::ErrorKind::Usage, "unknown command \"" + command + "\" (see vkphong --help)");
   } catch (const vkphong::Error& e) {
     std::fprintf(stderr, "vkphong: error: %s\n", one_line(e.what()).c_str());

@@ -1,0 +1,129 @@
+#include "bench/report.h"
+
+#include <cstdio>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+namespace vkphong::bench {
+namespace {
+
+nlohmann::json stats_json(const TimeStats& s) { return {{"median", s.median}, {"min", s.min}, {"max", s.max}}; }
+
+nlohmann::json error_json(const ErrorStats& e) {
+  return {{"reference", e.reference}, {"rmse", e.rmse}, {"max_rel", e.max_rel}, {"p99_rel", e.p99_rel},
+          {"compared_pixels", e.compared_pixels}, {"coverage_mismatch", e.coverage_mismatch}};
+}
+
+}  // namespace
+
+std::string to_json(const BenchReport& report) {
+  nlohmann::json j;
+  j["device"] = report.device;
+  j["driver"] = report.driver;
+  j["vkphong_version"] = report.version;
+  j["runs"] = nlohmann::json::array();
+  for (const auto& r : report.runs) {
+    nlohmann::json run = {
+        {"scene", r.scene}, {"shading", r.shading}, {"specular", r.specular}, {"precision", r.precision},
+        {"width", r.width}, {"height", r.height}, {"vertices", r.vertices}, {"triangles", r.triangles},
+        {"lights", r.lights}, {"covered_pixels", r.covered_pixels}, {"frames", r.frames},
+        {"gpu_ms", stats_json(r.gpu_ms)}, {"cpu_ms", stats_json(r.cpu_ms)},
+        {"gpu_ms_frames", r.gpu_ms_frames}, {"cpu_ms_frames", r.cpu_ms_frames},
+        {"vs_invocations", r.vs_invocations}, {"fs_invocations", r.fs_invocations},
+        {"primitives", r.input_primitives}, {"input_vertices", r.input_vertices},
+        {"clipping_invocations", r.clipping_invocations}, {"clipping_primitives", r.clipping_primitives},
+        {"statistics", r.has_statistics}, {"vertex_cache_optimised", r.vertex_cache},
+        {"bytes_written", r.bytes_written}, {"flops_estimate", r.flops_estimate}};
+    run["sweep"] = r.sweep_name.empty() ? nlohmann::json(nullptr)
+                                        : nlohmann::json{{"name", r.sweep_name}, {"value", r.sweep_value}};
+    run["error"] = r.errors.empty() ? nlohmann::json(nullptr) : error_json(r.errors.front());
+    run["errors"] = nlohmann::json::array();
+    for (const auto& e : r.errors) run["errors"].push_back(error_json(e));
+    j["runs"].push_back(run);
+  }
+  j["fits"] = nlohmann::json::array();
+  for (const auto& f : report.fits)
+    j["fits"].push_back({{"shading", f.shading},
+                         {"form", f.fit.per_light_vertex_term ? "t0 + a*V + c*V*L + b*F*L" : "t0 + a*V + b*F*L"},
+                         {"t0_ms", f.fit.t0}, {"a_ms_per_vertex", f.fit.a}, {"c_ms_per_vertex_light", f.fit.c},
+                         {"b_ms_per_fragment_light", f.fit.b}, {"rms_residual_ms", f.fit.rms_residual},
+                         {"max_abs_residual_ms", f.fit.max_abs_residual}, {"r2", f.fit.r2},
+                         {"residuals_ms", f.fit.residuals}, {"samples", f.fit.samples}});
+  return j.dump(2) + "\n";
+}
+
+std::string to_csv(const BenchReport& report) {
+  std::ostringstream o;
+  o << "scene,shading,specular,precision,sweep,sweep_value,width,height,vertices,triangles,lights,covered_pixels,"
+       "frames,gpu_ms_median,gpu_ms_min,gpu_ms_max,cpu_ms_median,cpu_ms_min,cpu_ms_max,input_vertices,primitives,"
+       "vs_invocations,clipping_invocations,clipping_primitives,fs_invocations,error_reference,rmse,max_rel,p99_rel\n";
+  for (const auto& r : report.runs) {
+    o << '"' << r.scene << "\"," << r.shading << ',' << r.specular << ',' << r.precision << ',' << r.sweep_name << ','
+      << r.sweep_value << ',' << r.width << ',' << r.height << ',' << r.vertices << ',' << r.triangles << ','
+      << r.lights << ',' << r.covered_pixels << ',' << r.frames << ',' << r.gpu_ms.median << ',' << r.gpu_ms.min << ','
+      << r.gpu_ms.max << ',' << r.cpu_ms.median << ',' << r.cpu_ms.min << ',' << r.cpu_ms.max << ','
+      << r.input_vertices << ',' << r.input_primitives << ',' << r.vs_invocations << ',' << r.clipping_invocations
+      << ',' << r.clipping_primitives << ',' << r.fs_invocations << ',';
+    if (r.errors.empty())
+      o << ",,,\n";
+    else
+      o << r.errors[0].reference << ',' << r.errors[0].rmse << ',' << r.errors[0].max_rel << ','
+        << r.errors[0].p99_rel << '\n';
+  }
+  return o.str();
+}
+
+std::string to_table(const BenchReport& report) {
+  std::ostringstream o;
+  o << "device: " << report.device << " (" << report.driver << ")\n";
+  char line[512];
+  std::snprintf(line, sizeof line, "%-18s %-8s %9s %9s %5s %9s  %-22s %-22s %10s %10s  %-13s %9s %9s\n", "scene", "shading",
+                "size", "tris", "lights", "covered", "gpu ms med [min-max]", "cpu ms med [min-max]", "vs inv",
+                "fs inv", "reference", "rmse", "p99 rel");
+  o << line;
+  for (const auto& r : report.runs) {
+    char gpu[64], cpu[64], size[32];
+    std::snprintf(gpu, sizeof gpu, "%.3f [%.3f-%.3f]", r.gpu_ms.median, r.gpu_ms.min, r.gpu_ms.max);
+    std::snprintf(cpu, sizeof cpu, "%.3f [%.3f-%.3f]", r.cpu_ms.median, r.cpu_ms.min, r.cpu_ms.max);
+    std::snprintf(size, sizeof size, "%dx%d", r.width, r.height);
+    std::snprintf(line, sizeof line, "%-18s %-8s %9s %9zu %5zu %9zu  %-22s %-22s %10llu %10llu  %-13s %9.3g %9.3g\n",
+                  r.scene.c_str(), r.shading.c_str(), size, r.triangles, r.lights, r.covered_pixels, gpu, cpu,
+                  (unsigned long long)r.vs_invocations, (unsigned long long)r.fs_invocations,
+                  r.errors.empty() ? "-" : r.errors[0].reference.c_str(), r.errors.empty() ? 0.0 : r.errors[0].rmse,
+                  r.errors.empty() ? 0.0 : r.errors[0].p99_rel);
+    o << line;
+  }
+  for (const auto& f : report.fits) {
+    std::snprintf(line, sizeof line,
+                  "fit %-8s %s: t0 %.4g ms, a %.4g ns/vertex, c %.4g ns/(vertex*light), b %.4g ns/(fragment*light); "
+                  "rms residual %.3g ms, max %.3g ms, R^2 %.4f (%zu runs)\n",
+                  f.shading.c_str(), f.fit.per_light_vertex_term ? "[t0+aV+cVL+bFL]" : "[t0+aV+bFL]", f.fit.t0,
+                  f.fit.a * 1e6, f.fit.c * 1e6, f.fit.b * 1e6, f.fit.rms_residual, f.fit.max_abs_residual, f.fit.r2,
+                  f.fit.samples);
+    o << line;
+  }
+  // Crossover: Gouraud against Phong at the median run's fragments and lights, extended form.
+  const CostFit *g = nullptr, *p = nullptr;
+  for (const auto& f : report.fits)
+    if (f.fit.per_light_vertex_term) {
+      if (f.shading == "gouraud") g = &f.fit;
+      if (f.shading == "phong") p = &f.fit;
+    }
+  if (g && p && !report.runs.empty()) {
+    const RunResult& r = report.runs[report.runs.size() / 2];
+    auto v = crossover_vertices(*g, *p, double(r.fs_invocations), double(r.lights));
+    if (v)
+      std::snprintf(line, sizeof line,
+                    "crossover: at %llu fragments and %zu lights, Gouraud stops being cheaper than Phong at %.4g "
+                    "vertex-shader invocations\n",
+                    (unsigned long long)r.fs_invocations, r.lights, *v);
+    else
+      std::snprintf(line, sizeof line, "crossover: none at %llu fragments and %zu lights (the fits do not cross)\n",
+                    (unsigned long long)r.fs_invocations, r.lights);
+    o << line;
+  }
+  return o.str();
+}
+
+}  // namespace vkphong::bench

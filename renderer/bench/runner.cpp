@@ -1,0 +1,227 @@
+#include "bench/runner.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+#include "bench/exact_sphere.h"
+#include "bench/procedural.h"
+#include "frame/frame_renderer.h"
+#include "scene/gltf_loader.h"
+#include "util/error.h"
+#include "vk/context.h"
+
+#ifdef VKPHONG_HAVE_MESHOPTIMIZER
+#include <meshoptimizer.h>
+#endif
+
+namespace vkphong::bench {
+namespace {
+
+// Lighting arithmetic per evaluation, counted by hand from shaders/lighting.glsl
+// for a single-sided Phong material and a point light without a cone (an FMA
+// counts as 2): per light L, distance and attenuation ~20, N.L and diffuse ~12,
+// R, R.V and pow ~26, terminator fade and accumulation ~12; per evaluation
+// normalising N and V, ambient and emission ~24.
+constexpr double kFlopsPerLight = 70.0;
+constexpr double kFlopsPerEvaluation = 24.0;
+
+struct Variant {
+  std::string label;
+  Scene scene;
+  bool exact_sphere = false;
+  int width = 0, height = 0;
+  std::string sweep_value;
+};
+
+void optimise_vertex_cache(Scene& scene) {
+#ifdef VKPHONG_HAVE_MESHOPTIMIZER
+  for (Primitive& p : scene.primitives)
+    meshopt_optimizeVertexCache(p.indices.data(), p.indices.data(), p.indices.size(), p.positions.size());
+#else
+  (void)scene;
+  fail(ErrorKind::Usage, "--vertex-cache: this build has no meshoptimizer (install libmeshoptimizer-dev and rebuild)");
+#endif
+}
+
+std::vector<Variant> variants_of(const std::string& spec_text, const BenchOptions& o) {
+  ProceduralSpec spec;
+  spec.lights = o.lights;
+  const bool procedural = parse_procedural(spec_text, spec);
+  const std::string& sweep = o.sweep.name;
+  if (!procedural && (sweep == "tessellation" || sweep == "lights" || sweep == "samples"))
+    fail(ErrorKind::Usage, "--sweep " + sweep + " needs procedural scenes (sphere[:T] or torus[:T]), not " + spec_text);
+  std::vector<Variant> out;
+  auto make = [&](const ProceduralSpec& s, int w, int h, const std::string& value) {
+    Variant v;
+    if (procedural) {
+      v.scene = make_procedural_scene(s);
+      v.label = describe(s);
+      v.exact_sphere = s.shape == Shape::Sphere;
+    } else {
+      v.scene = load_gltf(spec_text);
+      v.label = spec_text;
+    }
+    v.width = w;
+    v.height = h;
+    v.sweep_value = value;
+    return v;
+  };
+  if (sweep.empty()) {
+    out.push_back(make(spec, o.width, o.height, ""));
+    return out;
+  }
+  for (const std::string& value : o.sweep.values) {
+    ProceduralSpec s = spec;
+    int w = o.width, h = o.height;
+    char* end = nullptr;
+    if (sweep == "size") {
+      if (std::sscanf(value.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384)
+        fail(ErrorKind::Usage, "--sweep size=" + value + ": expected WxH");
+    } else {
+      const double x = std::strtod(value.c_str(), &end);
+      if (end == value.c_str() || *end != '\0' || !(x >= 1 && x <= 1e8))
+        fail(ErrorKind::Usage, "--sweep " + sweep + ": bad value \"" + value + "\"");
+      if (sweep == "tessellation") s.triangles = size_t(x);
+      else if (sweep == "lights") {
+        if (x > 256) fail(ErrorKind::Usage, "--sweep lights: at most 256");
+        s.lights = int(x);
+      } else if (sweep == "samples") s.samples = int(x);
+      else fail(ErrorKind::Usage, "--sweep " + sweep + ": expected tessellation, lights, size or samples");
+    }
+    Variant v = make(s, w, h, value);
+    if (sweep == "tessellation") v.sweep_value = std::to_string(v.scene.triangle_count());
+    if (sweep == "samples") v.sweep_value = std::to_string(v.scene.lights.size());
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+}  // namespace
+
+TimeStats summarize(std::vector<double> v) {
+  TimeStats s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.min = v.front();
+  s.max = v.back();
+  const size_t n = v.size();
+  s.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  return s;
+}
+
+double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t lights) {
+  const double evaluations = model == ShadingModel::Phong ? double(fs) : double(vs);
+  return evaluations * (kFlopsPerEvaluation + kFlopsPerLight * double(lights));
+}
+
+std::vector<BenchReport::Fit> fit_runs(const std::vector<RunResult>& runs) {
+  std::vector<BenchReport::Fit> fits;
+  for (const char* model : {"flat", "gouraud", "phong"}) {
+    std::vector<CostSample> samples;
+    for (const auto& r : runs)
+      if (r.shading == model)
+        samples.push_back({r.gpu_ms.median, double(r.vs_invocations), double(r.fs_invocations), double(r.lights)});
+    for (bool extended : {false, true}) {
+      if (samples.size() < (extended ? 5u : 4u)) continue;
+      if (auto f = fit_cost_model(samples, extended)) fits.push_back({model, *f});
+    }
+  }
+  return fits;
+}
+
+BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
+  if (o.scenes.empty()) fail(ErrorKind::Usage, "bench needs at least one scene (a .gltf/.glb, sphere[:T] or torus[:T])");
+  BenchReport report;
+  report.device = ctx.device_name();
+  report.driver = ctx.driver_info();
+  report.version = VKPHONG_VERSION;
+  FrameRenderer renderer(ctx);
+  const bool tty = isatty(2);
+  // Count the runs for the progress line.
+  size_t total = 0, done = 0;
+  std::vector<std::vector<Variant>> all;
+  for (const auto& s : o.scenes) {
+    all.push_back(variants_of(s, o));
+    total += all.back().size() * o.models.size();
+  }
+  for (auto& variants : all)
+    for (Variant& v : variants) {
+      if (o.vertex_cache) optimise_vertex_cache(v.scene);
+      RenderSettings base;
+      base.width = v.width;
+      base.height = v.height;
+      base.specular = o.specular;
+      base.precision = o.precision;
+      // The references, once per variant.
+      std::vector<std::pair<std::string, Image>> references;
+      Camera camera;
+      if (o.error) {
+        RenderSettings ref = base;
+        ref.shading = ShadingModel::Phong;
+        ref.precision = Precision::Fp64;
+        auto frame = renderer.prepare(v.scene, ref, &camera);
+        frame->draw();
+        references.emplace_back("phong-fp64-mesh", frame->read_image());
+        if (v.exact_sphere) {
+          auto spec = o.specular;
+          references.insert(references.begin(),
+                            {"exact-sphere", exact_sphere_image(v.scene, camera, v.width, v.height, spec)});
+        }
+      }
+      for (ShadingModel model : o.models) {
+        ++done;
+        if (o.progress)
+          std::fprintf(stderr, "%sbench: [%zu/%zu] %s %s %dx%d%s%s%s", tty ? "\r\033[K" : "", done, total, v.label.c_str(),
+                       to_string(model), v.width, v.height, o.sweep.name.empty() ? "" : " ",
+                       o.sweep.name.empty() ? "" : (o.sweep.name + "=" + v.sweep_value).c_str(), tty ? "" : "\n");
+        RenderSettings settings = base;
+        settings.shading = model;
+        std::vector<std::string> notes;
+        auto frame = renderer.prepare(v.scene, settings, &camera, &notes);
+        RunResult r;
+        r.scene = v.label;
+        r.shading = to_string(model);
+        r.specular = o.specular ? to_string(*o.specular) : "per material";
+        r.precision = to_string(o.precision);
+        r.sweep_name = o.sweep.name;
+        r.sweep_value = v.sweep_value;
+        r.width = v.width;
+        r.height = v.height;
+        r.vertices = v.scene.vertex_count();
+        r.triangles = v.scene.triangle_count();
+        r.lights = v.scene.lights.size();
+        r.frames = o.frames;
+        r.vertex_cache = o.vertex_cache;
+        for (int i = 0; i < o.warmup; ++i) frame->draw();
+        FrameStats last;
+        for (int i = 0; i < o.frames; ++i) {
+          last = frame->draw();
+          r.gpu_ms_frames.push_back(last.gpu_ms);
+          r.cpu_ms_frames.push_back(last.cpu_ms);
+        }
+        r.gpu_ms = summarize(r.gpu_ms_frames);
+        r.cpu_ms = summarize(r.cpu_ms_frames);
+        r.has_statistics = last.has_statistics;
+        r.input_vertices = last.input_vertices;
+        r.input_primitives = last.input_primitives;
+        r.vs_invocations = last.vs_invocations;
+        r.clipping_invocations = last.clipping_invocations;
+        r.clipping_primitives = last.clipping_primitives;
+        r.fs_invocations = last.fs_invocations;
+        const Image image = frame->read_image();
+        r.covered_pixels = covered_pixels(image);
+        for (const auto& [name, ref] : references) r.errors.push_back(compare_images(image, ref, name));
+        r.bytes_written = double(v.width) * v.height * (16.0 + 4.0);  // RGBA32F colour + D32 depth, once each
+        r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights);
+        report.runs.push_back(std::move(r));
+      }
+    }
+  if (o.progress && tty) std::fputs("\n", stderr);
+  report.fits = fit_runs(report.runs);
+  return report;
+}
+
+}  // namespace vkphong::bench

@@ -1,0 +1,80 @@
+// The bench: for each scene (a glTF file or a procedural "sphere:T"/"torus:T"),
+// sweep point and shading model, one PreparedFrame is prepared once and drawn
+// `warmup` + `frames` times; the frames after the warm-up give the GPU time
+// (timestamps around the draws) and the CPU time (submit to fence), reported
+// as median, min and max, and the exact pipeline-statistics counts. The last
+// frame's image is compared with the references (error_metrics.h).
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bench/cost_model.h"
+#include "bench/error_metrics.h"
+#include "scene/scene.h"
+
+namespace vkphong { namespace vk { class Context; } }
+
+namespace vkphong::bench {
+
+struct Sweep {
+  std::string name;                 // "", "tessellation", "lights", "size", "samples"
+  std::vector<std::string> values;  // as given, e.g. "20000" or "640x480"
+};
+
+struct BenchOptions {
+  std::vector<std::string> scenes;  // paths or procedural specs
+  std::vector<ShadingModel> models{ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong};
+  std::optional<SpecularModel> specular;
+  int width = 1920, height = 1080;
+  int frames = 10, warmup = 2;
+  Precision precision = Precision::Fp32;
+  Sweep sweep;
+  int lights = 4;                   // procedural scenes, when not swept
+  bool error = true;                // compute the references and the error
+  bool vertex_cache = false;        // reorder indices with meshoptimizer's vertex-cache optimiser
+  bool progress = true;             // a progress line on stderr
+};
+
+struct TimeStats { double median = 0, min = 0, max = 0; };
+TimeStats summarize(std::vector<double> values);
+
+struct RunResult {
+  std::string scene, shading, specular, precision;
+  std::string sweep_name, sweep_value;
+  int width = 0, height = 0;
+  size_t vertices = 0, triangles = 0, lights = 0, covered_pixels = 0;
+  int frames = 0;
+  TimeStats gpu_ms, cpu_ms;
+  std::vector<double> gpu_ms_frames, cpu_ms_frames;
+  bool has_statistics = false;
+  uint64_t input_vertices = 0, input_primitives = 0, vs_invocations = 0;
+  uint64_t clipping_invocations = 0, clipping_primitives = 0, fs_invocations = 0;
+  bool vertex_cache = false;
+  std::vector<ErrorStats> errors;   // [0] is the primary ("error" in the JSON)
+  double bytes_written = 0;         // colour + depth attachments, once each
+  double flops_estimate = 0;        // lighting arithmetic, see docs/bench.md
+};
+
+struct BenchReport {
+  std::string device, driver, version;
+  std::vector<RunResult> runs;
+  struct Fit {
+    std::string shading;
+    CostFit fit;
+  };
+  std::vector<Fit> fits;            // per shading model, both forms, when enough runs
+};
+
+// Throws vkphong::Error (Usage for bad sweeps or scenes).
+BenchReport run_bench(const vk::Context& ctx, const BenchOptions& options);
+
+// The fits of the report's runs, per shading model (needs >= 4 runs of a model).
+std::vector<BenchReport::Fit> fit_runs(const std::vector<RunResult>& runs);
+
+// Estimated flops of the lighting per frame (see docs/bench.md, "The limit").
+double estimate_flops(ShadingModel model, uint64_t vs_invocations, uint64_t fs_invocations, size_t lights);
+
+}  // namespace vkphong::bench

@@ -1,0 +1,122 @@
+// vkphong bench: the measured cost of flat, Gouraud and Phong shading, their
+// error against a reference, sweeps, and the fitted cost model (docs/bench.md).
+#include <cstdio>
+#include <sstream>
+
+#include "bench/report.h"
+#include "bench/runner.h"
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "image/atomic_file.h"
+#include "util/error.h"
+#include "vk/context.h"
+
+namespace vkphong::cli {
+
+const char* const kBenchHelp =
+    "usage: vkphong bench SCENE... [options]\n"
+    "\n"
+    "Draws each scene with each shading model: one prepared frame, --warmup\n"
+    "frames discarded, then --frames frames timed (GPU timestamps around the\n"
+    "draws; CPU submit to fence), with the exact pipeline-statistics counts and\n"
+    "the error against references (per-fragment Phong in fp64 on the same mesh;\n"
+    "for sphere scenes also the exact sphere, ray-traced per pixel on the CPU).\n"
+    "\n"
+    "SCENE: a .gltf/.glb file, or procedural: sphere[:TRIANGLES] | torus[:TRIANGLES]\n"
+    "\n"
+    "options:\n"
+    "  --shading LIST        of flat, gouraud, phong (default: all three)\n"
+    "  --specular MODEL      phong | blinn (default: each material's)\n"
+    "  --size WxH            image size (default 1920x1080)\n"
+    "  --frames N            timed frames (default 10)\n"
+    "  --warmup N            untimed frames first (default 2)\n"
+    "  --precision P         fp16 | fp32 | fp64 (default fp32)\n"
+    "  --lights N            point lights of procedural scenes (default 4)\n"
+    "  --sweep NAME=V1,V2..  tessellation=20,...,2000000 | lights=1,...,256 |\n"
+    "                        size=WxH,... | samples=1,4,16,... (a rect light's samples)\n"
+    "  --no-error            skip the references and the error\n"
+    "  --vertex-cache        reorder indices with meshoptimizer's vertex-cache optimiser\n"
+    "  --json FILE           the report as JSON (schema: docs/bench.md)\n"
+    "  --csv FILE            one row per run\n"
+    "  --quiet               no progress line on stderr\n"
+    "  -h, --help            this text\n";
+
+namespace {
+
+std::vector<std::string> split(const std::string& s, char sep) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, sep))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+}  // namespace
+
+int bench_command(const std::vector<std::string>& argv) {
+  OptionSpec spec{{"--shading", "--specular", "--size", "--frames", "--warmup", "--precision", "--lights", "--sweep",
+                   "--json", "--csv"},
+                  {"--no-error", "--vertex-cache", "--quiet", "-h", "--help"}};
+  Args args(argv, spec);
+  if (args.flag("-h") || args.flag("--help")) {
+    std::fputs(kBenchHelp, stdout);
+    return 0;
+  }
+  bench::BenchOptions o;
+  o.scenes = args.positionals();
+  if (o.scenes.empty()) fail(ErrorKind::Usage, "bench needs at least one scene (see vkphong bench --help)");
+  if (auto s = args.value("--shading")) {
+    o.models.clear();
+    for (const auto& name : split(*s, ',')) {
+      auto m = parse_shading_model(name);
+      if (!m) fail(ErrorKind::Usage, "--shading " + name + ": expected flat, gouraud or phong");
+      o.models.push_back(*m);
+    }
+    if (o.models.empty()) fail(ErrorKind::Usage, "--shading: empty list");
+  }
+  if (auto s = args.value("--specular")) {
+    o.specular = parse_specular_model(*s);
+    if (!o.specular || *o.specular == SpecularModel::None)
+      fail(ErrorKind::Usage, "--specular " + *s + ": expected phong or blinn");
+  }
+  if (auto size = args.size("--size", 16384)) std::tie(o.width, o.height) = *size;
+  o.frames = args.integer("--frames", 1, 100000).value_or(o.frames);
+  o.warmup = args.integer("--warmup", 0, 100000).value_or(o.warmup);
+  o.lights = args.integer("--lights", 0, 256).value_or(o.lights);
+  if (auto p = args.value("--precision")) {
+    auto precision = parse_precision(*p);
+    if (!precision) fail(ErrorKind::Usage, "--precision " + *p + ": expected fp16, fp32 or fp64");
+    o.precision = *precision;
+  }
+  if (auto s = args.value("--sweep")) {
+    const auto eq = s->find('=');
+    if (eq == std::string::npos) fail(ErrorKind::Usage, "--sweep " + *s + ": expected NAME=V1,V2,...");
+    o.sweep.name = s->substr(0, eq);
+    o.sweep.values = split(s->substr(eq + 1), ',');
+    if (o.sweep.name != "tessellation" && o.sweep.name != "lights" && o.sweep.name != "size" &&
+        o.sweep.name != "samples")
+      fail(ErrorKind::Usage, "--sweep " + o.sweep.name + ": expected tessellation, lights, size or samples");
+    if (o.sweep.values.empty()) fail(ErrorKind::Usage, "--sweep " + o.sweep.name + ": no values");
+  }
+  o.error = !args.flag("--no-error");
+  o.vertex_cache = args.flag("--vertex-cache");
+  o.progress = !args.flag("--quiet");
+  const auto json = args.value("--json"), csv = args.value("--csv");
+
+  vk::Context ctx;
+  bench::BenchReport report = bench::run_bench(ctx, o);
+  auto messages = ctx.validation_messages();
+  if (!messages.empty())
+    fail(ErrorKind::Device, "Vulkan validation reported " + std::to_string(messages.size()) +
+                                " message(s), the first: " + messages.front());
+  std::fputs(bench::to_table(report).c_str(), stdout);
+  auto write_text = [](const std::string& file, const std::string& text) {
+    write_bytes_atomically(file, std::vector<unsigned char>(text.begin(), text.end()));
+  };
+  if (json) write_text(*json, bench::to_json(report));
+  if (csv) write_text(*csv, bench::to_csv(report));
+  return 0;
+}
+
+}  // namespace vkphong::cli
