@@ -7,6 +7,7 @@ add_executable(vkphong_unit_tests
   loader_test.cpp
   gltf_writer.cpp
   assets.cpp
+  bench_fit_test.cpp
 )
 target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main)
 target_include_directories(vkphong_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -28,6 +29,7 @@ add_executable(vkphong_device_tests
   plane_scene.cpp
   lighting_model_test.cpp
   extremes_test.cpp
+  bench_test.cpp
 )
 target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main)
 target_include_directories(vkphong_device_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

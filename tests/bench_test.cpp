@@ -1,0 +1,184 @@
+// vkphong bench on the device: the JSON's fields, the exact pipeline-statistics
+// counts in closed form (as lavapipe reports them), the error of Phong fp64
+// against itself, and Gouraud's error against the exact sphere falling with
+// tessellation. No timing assertions: timings are measured, not tested.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/procedural.h"
+#include "bench/report.h"
+#include "bench/runner.h"
+#include "device_fixture.h"
+
+namespace vkphong::bench {
+namespace {
+
+class BenchTest : public test::DeviceTest {
+ protected:
+  BenchOptions small(std::vector<std::string> scenes) {
+    BenchOptions o;
+    o.scenes = std::move(scenes);
+    o.width = 64;
+    o.height = 48;
+    o.frames = 3;
+    o.warmup = 1;
+    o.progress = false;
+    return o;
+  }
+  const RunResult& find(const BenchReport& r, const std::string& scene, const std::string& shading) {
+    for (const auto& run : r.runs)
+      if (run.scene == scene && run.shading == shading) return run;
+    ADD_FAILURE() << "no run " << scene << " " << shading;
+    return r.runs.front();
+  }
+};
+
+TEST_F(BenchTest, JsonHasEveryDocumentedFieldWithSaneValues) {
+  BenchOptions o = small({"sphere:500"});
+  BenchReport report = run_bench(*ctx_, o);
+  auto j = nlohmann::json::parse(to_json(report));
+  for (const char* k : {"device", "driver", "vkphong_version", "runs", "fits"}) EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_FALSE(j["device"].get<std::string>().empty());
+  ASSERT_EQ(j["runs"].size(), 3u);
+  for (const auto& r : j["runs"]) {
+    for (const char* k : {"scene", "shading", "specular", "precision", "width", "height", "vertices", "triangles",
+                          "lights", "covered_pixels", "frames", "gpu_ms", "cpu_ms", "vs_invocations",
+                          "fs_invocations", "primitives", "error"})
+      EXPECT_TRUE(r.contains(k)) << k;
+    EXPECT_EQ(r["width"], 64);
+    EXPECT_EQ(r["height"], 48);
+    EXPECT_EQ(r["frames"], 3);
+    EXPECT_EQ(r["lights"], 4);
+    EXPECT_EQ(r["precision"], "fp32");
+    EXPECT_GT(r["covered_pixels"].get<int>(), 64 * 48 / 5);
+    EXPECT_LT(r["covered_pixels"].get<int>(), 64 * 48);
+    for (const char* t : {"gpu_ms", "cpu_ms"}) {
+      EXPECT_GT(r[t]["min"].get<double>(), 0);
+      EXPECT_LE(r[t]["min"].get<double>(), r[t]["median"].get<double>());
+      EXPECT_LE(r[t]["median"].get<double>(), r[t]["max"].get<double>());
+    }
+    EXPECT_EQ(r["gpu_ms_frames"].size(), 3u);
+    const auto& e = r["error"];
+    for (const char* k : {"reference", "rmse", "max_rel", "p99_rel"}) EXPECT_TRUE(e.contains(k)) << k;
+    EXPECT_EQ(e["reference"], "exact-sphere");
+    EXPECT_GE(e["rmse"].get<double>(), 0);
+    EXPECT_LE(e["p99_rel"].get<double>(), e["max_rel"].get<double>());
+    EXPECT_EQ(r["errors"].size(), 2u);
+    EXPECT_EQ(r["errors"][1]["reference"], "phong-fp64-mesh");
+  }
+  EXPECT_FALSE(to_csv(report).empty());
+}
+
+// What lavapipe (Mesa 22.3) reports, checked here so the bench's counts can be read exactly:
+// input assembly counts every index (3T) and every triangle (T), clipping sees T, the
+// vertex shader runs 3T times for flat (non-indexed) and once per unique vertex for
+// indexed draws of small meshes; the fragment count is in units of llvmpipe's 4x4 blocks.
+TEST_F(BenchTest, PipelineStatisticsAreExact) {
+  BenchOptions o = small({"sphere:200", "torus:200"});
+  o.error = false;
+  BenchReport report = run_bench(*ctx_, o);
+  for (const auto& r : report.runs) {
+    SCOPED_TRACE(r.scene + " " + r.shading);
+    ASSERT_TRUE(r.has_statistics);
+    const uint64_t t = r.triangles;
+    EXPECT_EQ(r.input_primitives, t);
+    EXPECT_EQ(r.input_vertices, 3 * t);
+    EXPECT_EQ(r.clipping_invocations, t);
+    EXPECT_EQ(r.clipping_primitives, t);
+    if (r.shading == "flat")
+      EXPECT_EQ(r.vs_invocations, 3 * t);
+    else
+      EXPECT_EQ(r.vs_invocations, r.vertices);
+    EXPECT_EQ(r.fs_invocations % 16, 0u);
+    EXPECT_GE(r.fs_invocations, r.covered_pixels);
+  }
+  // The sphere's closed form: stacks s, slices 2s... for 200: 196 triangles, 100 vertices.
+  EXPECT_EQ(find(report, "sphere:200", "phong").triangles, 196u);
+  EXPECT_EQ(find(report, "sphere:200", "phong").vertices, 100u);
+  // The same mesh, the same rasterisation: every model covers the same pixels with the same fragment count.
+  for (const char* scene : {"sphere:200", "torus:200"}) {
+    EXPECT_EQ(find(report, scene, "flat").fs_invocations, find(report, scene, "phong").fs_invocations);
+    EXPECT_EQ(find(report, scene, "gouraud").covered_pixels, find(report, scene, "phong").covered_pixels);
+  }
+}
+
+// A screen-filling rectangle of two triangles (orthographic): llvmpipe counts
+// 16 fragment-shader invocations per 4x4 block a triangle touches, so the count
+// is 16 x (blocks touched by the first + by the second), counted here on the CPU
+// from the pixel centres (none lies on the diagonal at 64x48), not the pixel count.
+TEST_F(BenchTest, FragmentCountIsSixteenPerTouchedBlockPerTriangle) {
+  const int w = 64, h = 48;
+  const double xm = 1.6, ym = 1.2;
+  Scene scene = make_procedural_scene({Shape::Sphere, 20, 1, 0});
+  Primitive p;
+  p.name = "rect";
+  p.positions = {{-xm, -ym, 0}, {xm, -ym, 0}, {xm, ym, 0}, {-xm, ym, 0}};
+  p.normals.assign(4, {0, 0, 1});
+  p.indices = {0, 1, 2, 0, 2, 3};
+  scene.primitives = {p};
+  scene.cameras[0].projection = Camera::Projection::Orthographic;
+  scene.cameras[0].xmag = xm;
+  scene.cameras[0].ymag = ym;
+  scene.cameras[0].zfar = 100;
+  auto inside = [](glm::dvec2 a, glm::dvec2 b, glm::dvec2 c, glm::dvec2 q) {
+    auto edge = [](glm::dvec2 u, glm::dvec2 v, glm::dvec2 r) { return (v.x - u.x) * (r.y - u.y) - (v.y - u.y) * (r.x - u.x); };
+    return edge(a, b, q) > 0 && edge(b, c, q) > 0 && edge(c, a, q) > 0;
+  };
+  uint64_t blocks = 0;
+  for (int t = 0; t < 2; ++t) {
+    glm::dvec2 v[3];
+    for (int k = 0; k < 3; ++k) v[k] = glm::dvec2(p.positions[p.indices[3 * t + k]]);
+    for (int by = 0; by < h / 4; ++by)
+      for (int bx = 0; bx < w / 4; ++bx) {
+        bool touched = false;
+        for (int y = 4 * by; y < 4 * by + 4; ++y)
+          for (int x = 4 * bx; x < 4 * bx + 4; ++x)
+            touched |= inside(v[0], v[1], v[2], {-xm + 2 * xm * (x + 0.5) / w, ym - 2 * ym * (y + 0.5) / h});
+        blocks += touched;
+      }
+  }
+  RenderSettings s;
+  s.width = w;
+  s.height = h;
+  s.shading = ShadingModel::Phong;
+  auto frame = renderer_->prepare(scene, s);
+  FrameStats st = frame->draw();
+  EXPECT_EQ(st.input_primitives, 2u);
+  EXPECT_EQ(st.vs_invocations, 4u);
+  EXPECT_EQ(st.fs_invocations, 16 * blocks);
+  EXPECT_GT(st.fs_invocations, uint64_t(w) * h);  // the diagonal's blocks count twice
+}
+
+TEST_F(BenchTest, PhongFp64AgainstItselfIsZero) {
+  BenchOptions o = small({"sphere:2000"});
+  o.models = {ShadingModel::Phong};
+  o.precision = Precision::Fp64;
+  BenchReport report = run_bench(*ctx_, o);
+  ASSERT_EQ(report.runs.size(), 1u);
+  const auto& errors = report.runs[0].errors;
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[1].reference, "phong-fp64-mesh");
+  EXPECT_EQ(errors[1].rmse, 0);
+  EXPECT_EQ(errors[1].max_rel, 0);
+  EXPECT_EQ(errors[1].coverage_mismatch, 0u);
+  EXPECT_GT(errors[0].rmse, 0);  // the exact sphere is another surface
+}
+
+TEST_F(BenchTest, GouraudErrorAgainstTheExactSphereFallsWithTessellation) {
+  BenchOptions o = small({"sphere"});
+  o.width = 128;
+  o.height = 96;
+  o.models = {ShadingModel::Gouraud};
+  o.sweep = {"tessellation", {"80", "800", "8000", "80000"}};
+  BenchReport report = run_bench(*ctx_, o);
+  ASSERT_EQ(report.runs.size(), 4u);
+  for (size_t i = 1; i < report.runs.size(); ++i) {
+    EXPECT_EQ(report.runs[i].errors[0].reference, "exact-sphere");
+    EXPECT_LT(report.runs[i].errors[0].rmse, report.runs[i - 1].errors[0].rmse) << i;
+    EXPECT_GT(report.runs[i].triangles, report.runs[i - 1].triangles);
+  }
+}
+
+}  // namespace
+}  // namespace vkphong::bench
