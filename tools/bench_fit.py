@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""Fit t ~ t0 + a*V + b*F*L (and t0 + a*V + c*V*L + b*F*L) per shading model over
+the runs of one or more `vkphong bench --json` files (V = vs_invocations,
+F = fs_invocations, L = lights, t = gpu_ms median), print the coefficients, the
+residuals and the Gouraud/Phong crossover; --plots DIR also draws the plots
+(python3-matplotlib): time vs triangles (log-log), error vs time, time vs lights.
+
+usage: tools/bench_fit.py A.json [B.json ...] [--plots DIR]
+"""
+import json
+import sys
+
+import numpy as np
+
+
+def load(paths):
+    runs = []
+    for p in paths:
+        runs += json.load(open(p))["runs"]
+    return runs
+
+
+def fit(runs, extended):
+    x, y = [], []
+    for r in runs:
+        v, f, l = r["vs_invocations"], r["fs_invocations"], r["lights"]
+        x.append([1.0, v, v * l, f * l] if extended else [1.0, v, f * l])
+        y.append(r["gpu_ms"]["median"])
+    x, y = np.array(x, float), np.array(y, float)
+    scale = np.abs(x).max(axis=0)
+    scale[scale == 0] = 1
+    beta, *_ = np.linalg.lstsq(x / scale, y, rcond=None)
+    beta /= scale
+    res = y - x @ beta
+    return beta, res, y
+
+
+def main(argv):
+    plots = None
+    if "--plots" in argv:
+        i = argv.index("--plots")
+        plots = argv[i + 1]
+        argv = argv[:i] + argv[i + 2:]
+    runs = load(argv)
+    fits = {}
+    for model in ("flat", "gouraud", "phong"):
+        rs = [r for r in runs if r["shading"] == model]
+        for extended in (False, True):
+            if len(rs) < (5 if extended else 4):
+                continue
+            beta, res, y = fit(rs, extended)
+            fits[(model, extended)] = beta
+            form = "t0 + a*V + c*V*L + b*F*L" if extended else "t0 + a*V + b*F*L"
+            if extended:
+                t0, a, c, b = beta
+            else:
+                (t0, a, b), c = beta, 0.0
+            rel = np.abs(res) / y
+            print(f"{model:8s} {form:26s} t0 {t0:8.3f} ms  a {a*1e6:8.2f} ns/V  c {c*1e6:7.3f} ns/(V*L)  "
+                  f"b {b*1e6:7.3f} ns/(F*L)  rms residual {np.sqrt(np.mean(res**2)):.2f} ms, "
+                  f"median |res|/t {np.median(rel)*100:.0f}%, max {rel.max()*100:.0f}% ({len(rs)} runs)")
+            print("   residuals ms: " + " ".join(f"{v:+.1f}" for v in res))
+    if ("gouraud", True) in fits and ("phong", True) in fits:
+        g, p = fits[("gouraud", True)], fits[("phong", True)]
+        for f, l in ((458216 * 2, 1), (979184, 4), (979184, 32)):
+            slope = (g[1] + g[2] * l) - (p[1] + p[2] * l)
+            offset = (p[0] - g[0]) + (p[3] - g[3]) * f * l
+            if slope > 0 and offset > 0:
+                print(f"crossover at F={f}, L={l}: Gouraud stops being cheaper at V = {offset/slope:.3g} vs invocations")
+            else:
+                print(f"crossover at F={f}, L={l}: none (Gouraud cheaper at every V > 0 under these fits)")
+    if plots:
+        import os
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        os.makedirs(plots, exist_ok=True)
+        sweep = lambda r: (r.get("sweep") or {}).get("name")
+        for name, xkey, fname, logx in (("tessellation", "triangles", "time_vs_triangles.png", True),
+                                        ("lights", "lights", "time_vs_lights.png", True)):
+            plt.figure()
+            for model in ("flat", "gouraud", "phong"):
+                rs = sorted([r for r in runs if sweep(r) == name and r["shading"] == model], key=lambda r: r[xkey])
+                if rs:
+                    plt.plot([r[xkey] for r in rs], [r["gpu_ms"]["median"] for r in rs], "o-", label=model)
+            plt.xscale("log"); plt.yscale("log"); plt.xlabel(xkey); plt.ylabel("GPU ms (median)"); plt.legend()
+            plt.savefig(os.path.join(plots, fname), dpi=100); plt.close()
+        plt.figure()
+        for model in ("flat", "gouraud", "phong"):
+            rs = [r for r in runs if sweep(r) == "tessellation" and r["shading"] == model and r.get("error")]
+            plt.plot([r["gpu_ms"]["median"] for r in rs], [r["error"]["rmse"] for r in rs], "o-", label=model)
+        plt.xscale("log"); plt.yscale("log"); plt.xlabel("GPU ms (median)"); plt.ylabel("RMSE vs exact sphere")
+        plt.legend(); plt.savefig(os.path.join(plots, "error_vs_time.png"), dpi=100); plt.close()
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
