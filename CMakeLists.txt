@@ -18,7 +18,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # --- Shaders: GLSL -> SPIR-V at build time, one custom command per shader and
 # permutation (precision fp16/fp32/fp64 x with/without AOV outputs), embedded
 # as C arrays in headers in the build tree; spirv_table.h indexes them all.
-set(SHADER_INCLUDES shaders/gpu_types.h shaders/bindings.glsl shaders/precision.glsl shaders/lighting.glsl
+set(SHADER_INCLUDES shaders/gpu_types.h shaders/bindings.glsl shaders/precision.glsl shaders/specialization.glsl shaders/lighting.glsl
                     shaders/outputs.glsl)
 set(SHADER_SOURCES shaders/flat.vert shaders/flat.frag shaders/gouraud.vert shaders/gouraud.frag
                    shaders/phong.vert shaders/phong.frag)
@@ -77,9 +77,11 @@ add_library(vkphong_core STATIC
   renderer/vk/buffer.cpp
   renderer/vk/image.cpp
   renderer/shading/pipelines.cpp
+  renderer/shading/pipeline_cache.cpp
   renderer/frame/gpu_scene.cpp
   renderer/frame/frame_renderer.cpp
   renderer/frame/prepared_frame.cpp
+  renderer/requirements/requirements.cpp
   renderer/regress/figures.cpp
   renderer/regress/manifest.cpp
   renderer/regress/runner.cpp
@@ -97,7 +99,8 @@ target_include_directories(vkphong_core PUBLIC renderer ${CMAKE_SOURCE_DIR} ${SH
 target_include_directories(vkphong_core SYSTEM PUBLIC /usr/include/stb)
 target_compile_definitions(vkphong_core PUBLIC VKPHONG_VERSION="${PROJECT_VERSION}"
                                                TINYGLTF_NO_STB_IMAGE_WRITE)
-target_link_libraries(vkphong_core PUBLIC Vulkan::Vulkan glm::glm vkphong_image)
+find_package(ZLIB REQUIRED)
+target_link_libraries(vkphong_core PUBLIC Vulkan::Vulkan glm::glm vkphong_image PRIVATE ZLIB::ZLIB)
 # The bench's --vertex-cache (Debian libmeshoptimizer-dev); optional.
 find_package(meshoptimizer CONFIG QUIET)
 if(meshoptimizer_FOUND)
@@ -109,6 +112,8 @@ add_executable(vkphong
   renderer/cli/main.cpp
   renderer/cli/args.cpp
   renderer/cli/render_command.cpp
+  renderer/cli/render_options.cpp
+  renderer/cli/info_command.cpp
   renderer/cli/diff_command.cpp
   renderer/cli/regress_command.cpp
   renderer/cli/bench_command.cpp

@@ -31,7 +31,7 @@ void write_terms(LightingTerms t, bool back) {
 void main() {
   Material m = materials[draw.material];
   LightingTerms front = shade(m, in_centroid, in_face_normal, frame.eye.xyz, in_color.rgb);
-  LightingTerms back = m.flags.z != 0u ? shade(m, in_centroid, -in_face_normal, frame.eye.xyz, in_color.rgb) : front;
+  LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, in_centroid, -in_face_normal, frame.eye.xyz, in_color.rgb) : front;
   out_front = total(front);
   out_back = total(back);
 #ifdef VKPHONG_AOV

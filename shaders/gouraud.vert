@@ -30,7 +30,7 @@ void main() {
   vec3 N = normalize(in_normal);  // the loader guarantees a usable vertex normal
   LightingTerms front = shade(m, in_position, N, frame.eye.xyz, in_color.rgb);
   // A back face is only drawn for double-sided materials, lit with the flipped normal.
-  LightingTerms back = m.flags.z != 0u ? shade(m, in_position, -N, frame.eye.xyz, in_color.rgb) : front;
+  LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, in_position, -N, frame.eye.xyz, in_color.rgb) : front;
   out_front = total(front);
   out_back = total(back);
 #ifdef VKPHONG_AOV

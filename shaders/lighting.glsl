@@ -2,6 +2,7 @@
 // double precision is renderer/reference/lighting.cpp; docs/lighting.md states
 // the conventions both follow. Vectors: L towards the light, V towards the eye.
 #include "precision.glsl"
+#include "specialization.glsl"
 
 // 1e-12 in fp32 and fp64; fp16 cannot hold it (its smallest normal number is
 // 6.1e-5), so there the guards below use that instead.
@@ -35,13 +36,16 @@ real specular_power(real c, real n) {
   return c > real(0) ? real_exp2(n * real_log2(c)) : real(0);
 }
 
-real attenuation(Light light, real d) {
-  if (light.kind.x == kLightDirectional) return real(1);
+real attenuation(Light light, uint type, real d) {
+  if (type == kLightDirectional) return real(1);
+  // In specialised builds a law the scene does not use is never tested for.
+  bool custom = kUber ? light.kind.y != 0u
+                      : kCustomAttenuation && (!(kInverseSquare || kRangeWindow) || light.kind.y != 0u);
   real3 a = real3(light.attenuation.xyz);
-  real denom = light.kind.y != 0u ? a.x + a.y * d + a.z * d * d : d * d;
+  real denom = custom ? a.x + a.y * d + a.z * d * d : d * d;
   real f = real(1) / max(denom, kMinAttenuationDenominator);
   real range = real(light.direction.w);
-  if (light.kind.y == 0u && range > real(0)) {
+  if ((kUber || kRangeWindow) && !custom && range > real(0)) {
     real r = d / range;
     real window = clamp(real(1) - r * r * r * r, real(0), real(1));
     f *= window * window;
@@ -49,11 +53,12 @@ real attenuation(Light light, real d) {
   return f;
 }
 
-real spot_factor(Light light, real3 L) {
-  if (light.kind.x != kLightSpot) return real(1);
+real spot_factor(Light light, uint type, real3 L) {
+  if (type != kLightSpot) return real(1);
   real cd = dot(real3(light.direction.xyz), -L);
   real cos_inner = real(light.cone.x), cos_outer = real(light.cone.y);
-  if (light.kind.z != 0u) return cd >= cos_outer ? specular_power(cd, real(light.intensity.w)) : real(0);
+  bool warn = kUber ? light.kind.z != 0u : kWarnSpot && (!kSmoothSpot || light.kind.z != 0u);
+  if (warn) return cd >= cos_outer ? specular_power(cd, real(light.intensity.w)) : real(0);
   // KHR_lights_punctual's recommended smooth falloff, verbatim.
   real scale = real(1) / max(real(0.001), cos_inner - cos_outer);
   real t = clamp(cd * scale - cos_outer * scale, real(0), real(1));
@@ -99,46 +104,76 @@ vec3 sanitize(vec3 c) {
   return clamp(c, vec3(0.0), vec3(kFloatMax));
 }
 
+// What the light loop needs besides the light: the point, the material's
+// parameters and the running sums.
+struct Surface {
+  real3 P, N, V, kd, ks, kt;
+  real n, eta, nt;
+  uint specular_model;
+  bool schlick, transmits;
+};
+
+// One light's contribution. `type` is a constant in specialised builds (one
+// loop per light type), so the branches on it fold away.
+void accumulate(Light light, uint type, Surface s, inout real3 diffuse, inout real3 specular,
+                inout real3 transmitted) {
+  real3 L;
+  real d;
+  if (type == kLightDirectional) {
+    L = -real3(light.direction.xyz);
+    d = real(0);
+  } else {
+    real3 to_light = real3(light.position.xyz) - s.P;
+    d = length(to_light);
+    L = d > kLightOnSurface ? to_light / d : s.N;
+  }
+  real3 w = attenuation(light, type, d) * spot_factor(light, type, L) * real3(light.intensity.rgb);
+  real NdotL = dot(s.N, L);
+  diffuse += w * s.kd * max(NdotL, real(0));
+  if ((kUber || kSpecular) && NdotL > real(0) && s.specular_model != kSpecularNone) {
+    real spec = s.specular_model == kSpecularPhong ? phong_specular(s.N, L, s.V, s.n) : blinn_specular(s.N, L, s.V, s.n);
+    real3 weight = (kUber || kSchlick) && s.schlick ? schlick_weight(s.ks, NdotL) : s.ks;
+    specular += w * weight * (spec * terminator_fade(NdotL));
+  }
+  if ((kUber || kTransmission) && s.transmits) {
+    real3 H = transmitted_half_vector(L, s.V, s.eta);
+    transmitted += w * s.kt * specular_power(dot(s.N, H), s.nt);
+  }
+}
+
 // The whole model at world point P with unit normal N, seen from E. `color`
 // is the vertex colour; it multiplies the ambient and diffuse terms only.
 // Each term is sanitised, so the AOVs are finite and sum to the beauty value.
 LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) {
-  real3 P = real3(P_in), N = real3(N_in), E = real3(E_in), color = real3(color_in);
+  real3 color = real3(color_in);
   real3 ambient = real3(frame.ambient.rgb) * real3(m.ambient.rgb) * color;
   real3 diffuse = real3(0), specular = real3(0), transmitted = real3(0);
 
   if (m.flags.y != 0u) {  // not CONSTANT (emission and ambient only)
-    uint model = m.flags.x;
-    if (model != kSpecularNone && frame.options.x != kSpecularNone) model = frame.options.x;
-    real3 V = normalize(E - P);
-    real n = real(m.specular.w);
-    real3 kd = real3(m.diffuse.rgb) * color, ks = real3(m.specular.rgb), kt = real3(m.transmission.rgb);
-    bool transmits = any(greaterThan(m.transmission.rgb, vec3(0.0)));
+    Surface s;
+    s.P = real3(P_in);
+    s.N = real3(N_in);
+    s.V = normalize(real3(E_in) - s.P);
+    s.kd = real3(m.diffuse.rgb) * color;
+    s.ks = real3(m.specular.rgb);
+    s.kt = real3(m.transmission.rgb);
+    s.n = real(m.specular.w);
+    s.nt = real(m.transmission.w);
+    s.eta = real(m.refraction.x);
+    s.specular_model = m.flags.x;
+    if (s.specular_model != kSpecularNone && frame.options.x != kSpecularNone) s.specular_model = frame.options.x;
+    s.schlick = m.flags.w != 0u;
+    s.transmits = any(greaterThan(m.transmission.rgb, vec3(0.0)));
 
-    for (uint i = 0u; i < frame.options.y; ++i) {
-      Light light = lights[i];
-      real3 L;
-      real d;
-      if (light.kind.x == kLightDirectional) {
-        L = -real3(light.direction.xyz);
-        d = real(0);
-      } else {
-        real3 to_light = real3(light.position.xyz) - P;
-        d = length(to_light);
-        L = d > kLightOnSurface ? to_light / d : N;
-      }
-      real3 w = attenuation(light, d) * spot_factor(light, L) * real3(light.intensity.rgb);
-      real NdotL = dot(N, L);
-      diffuse += w * kd * max(NdotL, real(0));
-      if (NdotL > real(0) && model != kSpecularNone) {
-        real s = model == kSpecularPhong ? phong_specular(N, L, V, n) : blinn_specular(N, L, V, n);
-        real3 weight = m.flags.w != 0u ? schlick_weight(ks, NdotL) : ks;
-        specular += w * weight * (s * terminator_fade(NdotL));
-      }
-      if (transmits) {
-        real3 H = transmitted_half_vector(L, V, real(m.refraction.x));
-        transmitted += w * kt * specular_power(dot(N, H), real(m.transmission.w));
-      }
+    if (kUber) {
+      for (uint i = 0u; i < frame.options.y; ++i) accumulate(lights[i], lights[i].kind.x, s, diffuse, specular, transmitted);
+    } else {  // the light buffer holds the directional lights, then the point lights, then the spots
+      for (uint i = 0u; i < kDirectionalLights; ++i)
+        accumulate(lights[i], kLightDirectional, s, diffuse, specular, transmitted);
+      for (uint i = 0u; i < kPointLights; ++i)
+        accumulate(lights[kDirectionalLights + i], kLightPoint, s, diffuse, specular, transmitted);
+      for (uint i = 0u; i < kSpotLights; ++i)
+        accumulate(lights[kDirectionalLights + kPointLights + i], kLightSpot, s, diffuse, specular, transmitted);
     }
   }
   LightingTerms t;

@@ -29,9 +29,10 @@ add_executable(vkphong_device_tests
   plane_scene.cpp
   lighting_model_test.cpp
   extremes_test.cpp
+  specialization_test.cpp
   bench_test.cpp
 )
-target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main)
+target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main ZLIB::ZLIB)
 target_include_directories(vkphong_device_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(vkphong_device_tests PRIVATE VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(vkphong_device_tests DISCOVERY_MODE PRE_TEST

@@ -25,7 +25,7 @@ std::string to_json(const BenchReport& report) {
   j["runs"] = nlohmann::json::array();
   for (const auto& r : report.runs) {
     nlohmann::json run = {
-        {"scene", r.scene}, {"shading", r.shading}, {"specular", r.specular}, {"precision", r.precision},
+        {"scene", r.scene}, {"shading", r.shading}, {"pipeline", r.pipeline}, {"specular", r.specular}, {"precision", r.precision},
         {"width", r.width}, {"height", r.height}, {"vertices", r.vertices}, {"triangles", r.triangles},
         {"lights", r.lights}, {"covered_pixels", r.covered_pixels}, {"frames", r.frames},
         {"gpu_ms", stats_json(r.gpu_ms)}, {"cpu_ms", stats_json(r.cpu_ms)},
@@ -78,7 +78,7 @@ std::string to_table(const BenchReport& report) {
   std::ostringstream o;
   o << "device: " << report.device << " (" << report.driver << ")\n";
   char line[512];
-  std::snprintf(line, sizeof line, "%-18s %-8s %9s %9s %5s %9s  %-22s %-22s %10s %10s  %-13s %9s %9s\n", "scene", "shading",
+  std::snprintf(line, sizeof line, "%-18s %-13s %9s %9s %5s %9s  %-22s %-22s %10s %10s  %-13s %9s %9s\n", "scene", "shading",
                 "size", "tris", "lights", "covered", "gpu ms med [min-max]", "cpu ms med [min-max]", "vs inv",
                 "fs inv", "reference", "rmse", "p99 rel");
   o << line;
@@ -87,8 +87,8 @@ std::string to_table(const BenchReport& report) {
     std::snprintf(gpu, sizeof gpu, "%.3f [%.3f-%.3f]", r.gpu_ms.median, r.gpu_ms.min, r.gpu_ms.max);
     std::snprintf(cpu, sizeof cpu, "%.3f [%.3f-%.3f]", r.cpu_ms.median, r.cpu_ms.min, r.cpu_ms.max);
     std::snprintf(size, sizeof size, "%dx%d", r.width, r.height);
-    std::snprintf(line, sizeof line, "%-18s %-8s %9s %9zu %5zu %9zu  %-22s %-22s %10llu %10llu  %-13s %9.3g %9.3g\n",
-                  r.scene.c_str(), r.shading.c_str(), size, r.triangles, r.lights, r.covered_pixels, gpu, cpu,
+    std::snprintf(line, sizeof line, "%-18s %-13s %9s %9zu %5zu %9zu  %-22s %-22s %10llu %10llu  %-13s %9.3g %9.3g\n",
+                  r.scene.c_str(), (r.shading + (r.pipeline == "uber" ? "/uber" : "")).c_str(), size, r.triangles, r.lights, r.covered_pixels, gpu, cpu,
                   (unsigned long long)r.vs_invocations, (unsigned long long)r.fs_invocations,
                   r.errors.empty() ? "-" : r.errors[0].reference.c_str(), r.errors.empty() ? 0.0 : r.errors[0].rmse,
                   r.errors.empty() ? 0.0 : r.errors[0].p99_rel);

@@ -122,7 +122,7 @@ std::vector<BenchReport::Fit> fit_runs(const std::vector<RunResult>& runs) {
   for (const char* model : {"flat", "gouraud", "phong"}) {
     std::vector<CostSample> samples;
     for (const auto& r : runs)
-      if (r.shading == model)
+      if (r.shading == model && r.pipeline != "uber")  // the cost model is of the specialised pipelines
         samples.push_back({r.gpu_ms.median, double(r.vs_invocations), double(r.fs_invocations), double(r.lights)});
     for (bool extended : {false, true}) {
       if (samples.size() < (extended ? 5u : 4u)) continue;
@@ -145,7 +145,7 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
   std::vector<std::vector<Variant>> all;
   for (const auto& s : o.scenes) {
     all.push_back(variants_of(s, o));
-    total += all.back().size() * o.models.size();
+    total += all.back().size() * o.models.size();  // progress counts models; pipeline kinds share a step
   }
   for (auto& variants : all)
     for (Variant& v : variants) {
@@ -177,46 +177,60 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           std::fprintf(stderr, "%sbench: [%zu/%zu] %s %s %dx%d%s%s%s", tty ? "\r\033[K" : "", done, total, v.label.c_str(),
                        to_string(model), v.width, v.height, o.sweep.name.empty() ? "" : " ",
                        o.sweep.name.empty() ? "" : (o.sweep.name + "=" + v.sweep_value).c_str(), tty ? "" : "\n");
-        RenderSettings settings = base;
-        settings.shading = model;
-        std::vector<std::string> notes;
-        auto frame = renderer.prepare(v.scene, settings, &camera, &notes);
-        RunResult r;
-        r.scene = v.label;
-        r.shading = to_string(model);
-        r.specular = o.specular ? to_string(*o.specular) : "per material";
-        r.precision = to_string(o.precision);
-        r.sweep_name = o.sweep.name;
-        r.sweep_value = v.sweep_value;
-        r.width = v.width;
-        r.height = v.height;
-        r.vertices = v.scene.vertex_count();
-        r.triangles = v.scene.triangle_count();
-        r.lights = v.scene.lights.size();
-        r.frames = o.frames;
-        r.vertex_cache = o.vertex_cache;
-        for (int i = 0; i < o.warmup; ++i) frame->draw();
-        FrameStats last;
-        for (int i = 0; i < o.frames; ++i) {
-          last = frame->draw();
-          r.gpu_ms_frames.push_back(last.gpu_ms);
-          r.cpu_ms_frames.push_back(last.cpu_ms);
+        // One prepared frame per pipeline kind (specialised, --uber), their
+        // frames interleaved so both see the same machine noise.
+        std::vector<std::unique_ptr<PreparedFrame>> frames;
+        std::vector<RunResult> results;
+        for (bool uber : o.uber_modes) {
+          RenderSettings settings = base;
+          settings.shading = model;
+          settings.uber = uber;
+          std::vector<std::string> notes;
+          frames.push_back(renderer.prepare(v.scene, settings, &camera, &notes));
+          RunResult r;
+          r.scene = v.label;
+          r.shading = to_string(model);
+          r.pipeline = uber ? "uber" : "specialised";
+          r.specular = o.specular ? to_string(*o.specular) : "per material";
+          r.precision = to_string(o.precision);
+          r.sweep_name = o.sweep.name;
+          r.sweep_value = v.sweep_value;
+          r.width = v.width;
+          r.height = v.height;
+          r.vertices = v.scene.vertex_count();
+          r.triangles = v.scene.triangle_count();
+          r.lights = v.scene.lights.size();
+          r.frames = o.frames;
+          r.vertex_cache = o.vertex_cache;
+          results.push_back(std::move(r));
         }
-        r.gpu_ms = summarize(r.gpu_ms_frames);
-        r.cpu_ms = summarize(r.cpu_ms_frames);
-        r.has_statistics = last.has_statistics;
-        r.input_vertices = last.input_vertices;
-        r.input_primitives = last.input_primitives;
-        r.vs_invocations = last.vs_invocations;
-        r.clipping_invocations = last.clipping_invocations;
-        r.clipping_primitives = last.clipping_primitives;
-        r.fs_invocations = last.fs_invocations;
-        const Image image = frame->read_image();
-        r.covered_pixels = covered_pixels(image);
-        for (const auto& [name, ref] : references) r.errors.push_back(compare_images(image, ref, name));
-        r.bytes_written = double(v.width) * v.height * (16.0 + 4.0);  // RGBA32F colour + D32 depth, once each
-        r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights);
-        report.runs.push_back(std::move(r));
+        for (int i = 0; i < o.warmup; ++i)
+          for (auto& frame : frames) frame->draw();
+        std::vector<FrameStats> last(frames.size());
+        for (int i = 0; i < o.frames; ++i)
+          for (size_t k = 0; k < frames.size(); ++k) {
+            last[k] = frames[k]->draw();
+            results[k].gpu_ms_frames.push_back(last[k].gpu_ms);
+            results[k].cpu_ms_frames.push_back(last[k].cpu_ms);
+          }
+        for (size_t k = 0; k < frames.size(); ++k) {
+          RunResult& r = results[k];
+          r.gpu_ms = summarize(r.gpu_ms_frames);
+          r.cpu_ms = summarize(r.cpu_ms_frames);
+          r.has_statistics = last[k].has_statistics;
+          r.input_vertices = last[k].input_vertices;
+          r.input_primitives = last[k].input_primitives;
+          r.vs_invocations = last[k].vs_invocations;
+          r.clipping_invocations = last[k].clipping_invocations;
+          r.clipping_primitives = last[k].clipping_primitives;
+          r.fs_invocations = last[k].fs_invocations;
+          const Image image = frames[k]->read_image();
+          r.covered_pixels = covered_pixels(image);
+          for (const auto& [name, ref] : references) r.errors.push_back(compare_images(image, ref, name));
+          r.bytes_written = double(v.width) * v.height * (16.0 + 4.0);  // RGBA32F colour + D32 depth, once each
+          r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights);
+          report.runs.push_back(std::move(r));
+        }
       }
     }
   if (o.progress && tty) std::fputs("\n", stderr);

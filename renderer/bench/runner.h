@@ -36,13 +36,16 @@ struct BenchOptions {
   bool error = true;                // compute the references and the error
   bool vertex_cache = false;        // reorder indices with meshoptimizer's vertex-cache optimiser
   bool progress = true;             // a progress line on stderr
+  // Which pipelines to time: specialised to the scene (false) and/or --uber
+  // (true); with both, their frames are interleaved.
+  std::vector<bool> uber_modes{false};
 };
 
 struct TimeStats { double median = 0, min = 0, max = 0; };
 TimeStats summarize(std::vector<double> values);
 
 struct RunResult {
-  std::string scene, shading, specular, precision;
+  std::string scene, shading, pipeline, specular, precision;  // pipeline: "specialised" or "uber"
   std::string sweep_name, sweep_value;
   int width = 0, height = 0;
   size_t vertices = 0, triangles = 0, lights = 0, covered_pixels = 0;

@@ -36,6 +36,9 @@ const char* const kBenchHelp =
     "                        size=WxH,... | samples=1,4,16,... (a rect light's samples)\n"
     "  --no-error            skip the references and the error\n"
     "  --vertex-cache        reorder indices with meshoptimizer's vertex-cache optimiser\n"
+    "  --pipelines LIST      specialised,uber: time the scene-specialised pipelines\n"
+    "                        and/or the --uber ones (all terms, runtime switches),\n"
+    "                        frames interleaved (default specialised)\n"
     "  --json FILE           the report as JSON (schema: docs/bench.md)\n"
     "  --csv FILE            one row per run\n"
     "  --quiet               no progress line on stderr\n"
@@ -56,7 +59,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 
 int bench_command(const std::vector<std::string>& argv) {
   OptionSpec spec{{"--shading", "--specular", "--size", "--frames", "--warmup", "--precision", "--lights", "--sweep",
-                   "--json", "--csv"},
+                   "--json", "--csv", "--pipelines"},
                   {"--no-error", "--vertex-cache", "--quiet", "-h", "--help"}};
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
@@ -98,6 +101,13 @@ int bench_command(const std::vector<std::string>& argv) {
         o.sweep.name != "samples")
       fail(ErrorKind::Usage, "--sweep " + o.sweep.name + ": expected tessellation, lights, size or samples");
     if (o.sweep.values.empty()) fail(ErrorKind::Usage, "--sweep " + o.sweep.name + ": no values");
+  }
+  if (auto s = args.value("--pipelines")) {
+    o.uber_modes.clear();
+    for (const auto& name : split(*s, ',')) {
+      if (name != "specialised" && name != "uber") fail(ErrorKind::Usage, "--pipelines " + name + ": expected specialised or uber");
+      o.uber_modes.push_back(name == "uber");
+    }
   }
   o.error = !args.flag("--no-error");
   o.vertex_cache = args.flag("--vertex-cache");

@@ -13,6 +13,8 @@ int diff_command(const std::vector<std::string>& args);
 extern const char* const kDiffHelp;
 int regress_command(const std::vector<std::string>& args);
 extern const char* const kRegressHelp;
+int info_command(const std::vector<std::string>& args);
+extern const char* const kInfoHelp;
 int bench_command(const std::vector<std::string>& args);
 extern const char* const kBenchHelp;
 

@@ -24,6 +24,8 @@ const char* const kHelp =
     "  diff      compare two EXR images as idiff does (vkphong diff --help)\n"
     "  regress   render a manifest's cases and compare them with goldens\n"
     "            (vkphong regress --help)\n"
+    "  info      what a scene requires and the pipelines a render builds\n"
+    "            (vkphong info --help)\n"
     "  bench     measure flat, Gouraud and Phong: time, exact counts, error\n"
     "            (vkphong bench --help)\n"
     "\n"
@@ -76,6 +78,7 @@ int main(int argc, char** argv) {
       return vkphong::cli::render_command(rest);
     }
     if (command == "diff") return vkphong::cli::diff_command(rest);
+    if (command == "info") return vkphong::cli::info_command(rest);
     if (command == "regress") return vkphong::cli::regress_command(rest);
     if (command == "bench") {
       reexec_with_huge_pages(argv);

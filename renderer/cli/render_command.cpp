@@ -4,11 +4,13 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/render_options.h"
 #include "frame/frame_renderer.h"
 #include "image/exr.h"
 #include "image/luminance.h"
 #include "image/png.h"
 #include "scene/gltf_loader.h"
+#include "shading/pipeline_cache.h"
 #include "util/error.h"
 #include "vk/context.h"
 
@@ -37,11 +39,15 @@ const char* const kRenderHelp =
     "                        the view axis) and each term: emission.*, ambient.*,\n"
     "                        diffuse.*, specular.*, transmitted.* (they sum to R,G,B)\n"
     "  --gray                one channel Y (Rec. 709 luminance) instead of R,G,B,A\n"
+    "  --uber                one pipeline with every term and runtime switches,\n"
+    "                        instead of one specialised to the scene (to measure)\n"
     "  --half                16-bit half-float channels; values above 65504 are\n"
     "                        clamped to 65504 with a warning\n"
     "  --png FILE            also write an sRGB 8-bit preview\n"
     "  --exposure EV         preview exposure in stops (default 0)\n"
     "  --timings             print GPU draw time and pipeline creation to stderr\n"
+    "  --no-cache            neither read nor write the pipeline cache\n"
+    "                        ($XDG_CACHE_HOME/vkphong, else ~/.cache/vkphong)\n"
     "  -h, --help            this text\n";
 
 namespace {
@@ -58,9 +64,8 @@ void require_writable_directory(const std::string& file) {
 }  // namespace
 
 int render_command(const std::vector<std::string>& argv) {
-  OptionSpec spec{{"-o", "--output", "--size", "--shading", "--specular", "--camera", "--scene", "--png", "--exposure",
-                   "--precision"},
-                  {"--half", "--timings", "--aov", "--gray", "-h", "--help"}};
+  OptionSpec spec{{"-o", "--output", "--png", "--exposure"}, {"--half", "--timings", "--gray", "--no-cache", "-h", "--help"}};
+  add_render_options(spec);
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
     std::fputs(kRenderHelp, stdout);
@@ -72,25 +77,8 @@ int render_command(const std::vector<std::string>& argv) {
   auto output = args.value("-o") ? args.value("-o") : args.value("--output");
   if (!output) fail(ErrorKind::Usage, "render needs -o OUT.exr");
 
-  RenderSettings settings;
-  if (auto size = args.size("--size", 16384)) std::tie(settings.width, settings.height) = *size;
-  if (auto s = args.value("--shading")) {
-    settings.shading = parse_shading_model(*s);
-    if (!settings.shading) fail(ErrorKind::Usage, "--shading " + *s + ": expected flat, gouraud or phong");
-  }
-  if (auto s = args.value("--specular")) {
-    settings.specular = parse_specular_model(*s);
-    if (!settings.specular) fail(ErrorKind::Usage, "--specular " + *s + ": expected phong or blinn");
-  }
-  settings.camera = args.integer("--camera", 0, 1 << 20).value_or(-1);
-  if (auto p = args.value("--precision")) {
-    auto precision = parse_precision(*p);
-    if (!precision) fail(ErrorKind::Usage, "--precision " + *p + ": expected fp16, fp32 or fp64");
-    settings.precision = *precision;
-  }
-  settings.aov = args.flag("--aov");
-  LoadOptions load;
-  load.scene = args.integer("--scene", 0, 1 << 20).value_or(-1);
+  const RenderSettings settings = render_settings_from(args);
+  const LoadOptions load = load_options_from(args);
   const double exposure = args.real("--exposure").value_or(0.0);
   const auto png = args.value("--png");
   require_writable_directory(*output);
@@ -104,10 +92,13 @@ int render_command(const std::vector<std::string>& argv) {
   for (const auto& w : scene.warnings) std::fprintf(stderr, "vkphong: warning: %s: %s\n", scene_path.c_str(), w.c_str());
 
   vk::Context ctx;
-  FrameRenderer renderer(ctx);
+  FrameRendererOptions options;
+  if (!args.flag("--no-cache")) options.pipeline_cache_path = PipelineCache::default_path(ctx);
+  FrameRenderer renderer(ctx, options);
   const double device_ms = since_start();
   RenderResult result = renderer.render(scene, settings);
   for (const auto& n : result.notes) std::fprintf(stderr, "vkphong: note: %s\n", n.c_str());
+  for (const auto& w : renderer.save_pipeline_cache()) std::fprintf(stderr, "vkphong: warning: %s\n", w.c_str());
   auto messages = ctx.validation_messages();
   if (!messages.empty())
     fail(ErrorKind::Device, "Vulkan validation reported " + std::to_string(messages.size()) +

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "scene/camera.h"
+#include "shading/pipeline_cache.h"
 #include "shading/pipelines.h"
 #include "util/error.h"
 #include "vk/context.h"
@@ -33,12 +34,21 @@ Camera choose_camera(const Scene& scene, int index, double viewport_aspect, std:
 FrameRenderer::FrameRenderer(const vk::Context& ctx, const FrameRendererOptions& options)
     : ctx_(ctx),
       in_place_readback_(options.in_place_readback && vk::Image::host_readable_attachment_supported(ctx, kColorFormat)),
-      pipelines_(std::make_unique<PipelineSet>(ctx, kColorFormat, kDepthFormat)) {}
+      cache_(std::make_unique<PipelineCache>(ctx, options.pipeline_cache_path, &cache_warnings_)),
+      pipelines_(std::make_unique<PipelineSet>(ctx, kColorFormat, kDepthFormat, cache_->handle())) {}
 
 FrameRenderer::~FrameRenderer() = default;
 
 int FrameRenderer::pipelines_created() const { return pipelines_->created_count(); }
 double FrameRenderer::pipeline_creation_ms() const { return pipelines_->creation_ms(); }
+bool FrameRenderer::pipeline_cache_loaded() const { return cache_->loaded(); }
+
+std::vector<std::string> FrameRenderer::save_pipeline_cache() {
+  std::vector<std::string> warnings = std::move(cache_warnings_);
+  cache_warnings_.clear();
+  cache_->save(&warnings);
+  return warnings;
+}
 
 std::unique_ptr<PreparedFrame> FrameRenderer::prepare(const Scene& scene, const RenderSettings& settings,
                                                       Camera* camera_out, std::vector<std::string>* notes) {

@@ -18,6 +18,7 @@
 namespace vkphong {
 namespace vk { class Context; }
 class PipelineSet;
+class PipelineCache;
 
 struct RenderResult {
   Image image;                  // R, G, B, A (coverage) [+ AOV layers], row 0 at the top
@@ -37,6 +38,9 @@ struct FrameRendererOptions {
   // Render into a linear, mapped colour image and read it in place when the
   // device supports that (lavapipe does); false: copy through a buffer.
   bool in_place_readback = true;
+  // Where the pipeline cache lives between runs (PipelineCache::default_path);
+  // none: in memory only. Problems with the file become `warnings`.
+  std::optional<std::string> pipeline_cache_path;
 };
 
 class FrameRenderer {
@@ -54,10 +58,15 @@ class FrameRenderer {
                                          std::vector<std::string>* notes = nullptr);
   int pipelines_created() const;
   double pipeline_creation_ms() const;
+  bool pipeline_cache_loaded() const;
+  // Saves the pipeline cache if it has anything new; returns warnings (and the load's).
+  std::vector<std::string> save_pipeline_cache();
 
  private:
   const vk::Context& ctx_;
   bool in_place_readback_;
+  std::vector<std::string> cache_warnings_;
+  std::unique_ptr<PipelineCache> cache_;
   std::unique_ptr<PipelineSet> pipelines_;
 };
 

@@ -83,8 +83,12 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
 
   std::vector<gpu::Material> materials;
   for (const Material& m : scene.materials) materials.push_back(to_gpu(m));
+  // Directional lights first, then point lights, then spots: the specialised
+  // shaders loop over each type with a constant count (shaders/lighting.glsl).
   std::vector<gpu::Light> lights;
-  for (const Light& l : scene.lights) lights.push_back(to_gpu(l));
+  for (LightType type : {LightType::Directional, LightType::Point, LightType::Spot})
+    for (const Light& l : scene.lights)
+      if (l.type == type) lights.push_back(to_gpu(l));
   light_count_ = uint32_t(lights.size());
 
   constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;

@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "frame/gpu_scene.h"
+#include "requirements/requirements.h"
 #include "scene/camera.h"
 #include "shaders/gpu_types.h"
 #include "shading/attachments.h"
@@ -108,9 +109,12 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   if (settings.precision == Precision::Fp64 && !ctx.has_float64())
     fail(ErrorKind::Device, "--precision fp64 needs shaderFloat64, which " + ctx.device_name() + " lacks");
   gpu_scene_ = std::make_unique<GpuScene>(ctx, scene, settings.shading);
+  // Specialised to what the scene uses, or every term with runtime switches (--uber).
+  const Specialization specialization = analyse(scene, settings).specialization();
   VkPipeline by_model[kShadingModelCount] = {};
   for (int m = 0; m < kShadingModelCount; ++m)
-    if (gpu_scene_->uses(ShadingModel(m))) by_model[m] = pipelines.get({ShadingModel(m), settings.precision, settings.aov});
+    if (gpu_scene_->uses(ShadingModel(m)))
+      by_model[m] = pipelines.get({ShadingModel(m), settings.precision, settings.aov, specialization});
 
   const double aspect = effective_aspect(camera, width, height);
   gpu::FrameConstants constants{};

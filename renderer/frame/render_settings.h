@@ -14,6 +14,7 @@ struct RenderSettings {
   int camera = -1;                           // -1: the scene's first, or a framing one
   Precision precision = Precision::Fp32;     // of the lighting arithmetic
   bool aov = false;                          // also the normal, depth and each term as layers
+  bool uber = false;                         // every term, runtime switches: to measure specialisation
 };
 
 }  // namespace vkphong

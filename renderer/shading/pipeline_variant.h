@@ -4,23 +4,51 @@
 // permutations of the same sources, see CMakeLists.txt).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "scene/scene.h"
 
 namespace vkphong {
 
+// The specialization constants of the lighting code (shaders/specialization.glsl,
+// same order). `uber` keeps every term and a runtime loop over all lights with a
+// type switch per light: the unspecialised pipeline, kept to measure the saving.
+struct Specialization {
+  bool uber = true;
+  uint32_t directional_lights = 0, point_lights = 0, spot_lights = 0;
+  bool inverse_square = true, range_window = true, custom_attenuation = true;
+  bool smooth_spot = true, warn_spot = true;
+  bool specular = true, schlick = true, transmission = true, double_sided = true;
+
+  std::vector<uint32_t> values() const {
+    return {uber, directional_lights, point_lights, spot_lights, inverse_square, range_window, custom_attenuation,
+            smooth_spot, warn_spot, specular, schlick, transmission, double_sided};
+  }
+  static std::vector<const char*> names() {
+    return {"uber", "directional_lights", "point_lights", "spot_lights", "inverse_square", "range_window",
+            "custom_attenuation", "smooth_spot", "warn_spot", "specular", "schlick", "transmission", "double_sided"};
+  }
+};
+
 struct PipelineVariant {
   ShadingModel model = ShadingModel::Phong;
   Precision precision = Precision::Fp32;
   bool aov = false;
+  Specialization specialization;
 
-  int key() const { return (int(model) * 3 + int(precision)) * 2 + int(aov); }
+  // Identifies the pipeline: every field that changes the compiled code.
+  std::vector<uint32_t> key() const {
+    std::vector<uint32_t> k = {uint32_t(model), uint32_t(precision), uint32_t(aov)};
+    for (uint32_t v : specialization.values()) k.push_back(v);
+    return k;
+  }
   std::string name() const {
-    return std::string(to_string(model)) + "/" + to_string(precision) + (aov ? "/aov" : "");
+    return std::string(to_string(model)) + "/" + to_string(precision) + (aov ? "/aov" : "") +
+           (specialization.uber ? "/uber" : "/specialised");
   }
 };
-inline constexpr int kPipelineVariantCount = kShadingModelCount * 3 * 2;
 
 inline int precision_bits(Precision p) { return p == Precision::Fp16 ? 16 : p == Precision::Fp64 ? 64 : 32; }
 

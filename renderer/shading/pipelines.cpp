@@ -69,8 +69,8 @@ VkShaderModule make_module(VkDevice device, const Spirv& s) {
 
 }  // namespace
 
-PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat depth_format)
-    : device_(ctx.device()), color_format_(color_format), depth_format_(depth_format) {
+PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat depth_format, VkPipelineCache cache)
+    : device_(ctx.device()), color_format_(color_format), depth_format_(depth_format), cache_(cache) {
   constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   VkDescriptorSetLayoutBinding bindings[] = {
       {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
@@ -92,20 +92,15 @@ PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat
 }
 
 PipelineSet::~PipelineSet() {
-  for (VkPipeline p : pipelines_)
-    if (p) vkDestroyPipeline(device_, p, nullptr);
+  for (auto& [key, p] : pipelines_) vkDestroyPipeline(device_, p, nullptr);
   vkDestroyPipelineLayout(device_, layout_, nullptr);
   vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
 }
 
-int PipelineSet::created_count() const {
-  int n = 0;
-  for (VkPipeline p : pipelines_) n += p != VK_NULL_HANDLE;
-  return n;
-}
+int PipelineSet::created_count() const { return int(pipelines_.size()); }
 
 VkPipeline PipelineSet::get(const PipelineVariant& variant) {
-  VkPipeline& p = pipelines_[size_t(variant.key())];
+  VkPipeline& p = pipelines_[variant.key()];
   if (!p) {
     auto start = std::chrono::steady_clock::now();
     p = create(variant);
@@ -119,9 +114,18 @@ VkPipeline PipelineSet::create(const PipelineVariant& variant) const {
   VkShaderModule vs = make_module(device_, program.vertex);
   VkShaderModule fs = make_module(device_, program.fragment);
 
+  // Both stages get every constant (shaders/specialization.glsl); a stage that
+  // does not declare one ignores it.
+  const std::vector<uint32_t> values = variant.specialization.values();
+  std::vector<VkSpecializationMapEntry> entries;
+  for (uint32_t i = 0; i < values.size(); ++i) entries.push_back({i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)});
+  VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(), values.size() * sizeof(uint32_t),
+                                      values.data()};
   VkPipelineShaderStageCreateInfo stages[2] = {
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main", nullptr},
-      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main", nullptr}};
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main",
+       &specialization},
+      {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main",
+       &specialization}};
 
   VkVertexInputBindingDescription binding{0, program.stride, VK_VERTEX_INPUT_RATE_VERTEX};
   VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
@@ -182,7 +186,7 @@ VkPipeline PipelineSet::create(const PipelineVariant& variant) const {
   pci.pDynamicState = &dynamic;
   pci.layout = layout_;
   VkPipeline pipeline;
-  VK_CHECK(vkCreateGraphicsPipelines(device_, VK_NULL_HANDLE, 1, &pci, nullptr, &pipeline));
+  VK_CHECK(vkCreateGraphicsPipelines(device_, cache_, 1, &pci, nullptr, &pipeline));
   vkDestroyShaderModule(device_, vs, nullptr);
   vkDestroyShaderModule(device_, fs, nullptr);
   return pipeline;

@@ -4,7 +4,8 @@
 // the per-draw push constants.
 #pragma once
 
-#include <array>
+#include <map>
+#include <vector>
 
 #include <vulkan/vulkan.h>
 
@@ -16,7 +17,8 @@ namespace vk { class Context; }
 
 class PipelineSet {
  public:
-  PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat depth_format);
+  // `cache` (may be VK_NULL_HANDLE) speeds up creation; PipelineSet does not own it.
+  PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat depth_format, VkPipelineCache cache);
   ~PipelineSet();
   PipelineSet(const PipelineSet&) = delete;
   PipelineSet& operator=(const PipelineSet&) = delete;
@@ -32,9 +34,10 @@ class PipelineSet {
 
   VkDevice device_;
   VkFormat color_format_, depth_format_;
+  VkPipelineCache cache_;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  std::array<VkPipeline, kPipelineVariantCount> pipelines_{};
+  std::map<std::vector<uint32_t>, VkPipeline> pipelines_;  // by PipelineVariant::key()
   double creation_ms_ = 0.0;
 };
 

@@ -1,0 +1,50 @@
+#include <cstdio>
+
+#include "cli/args.h"
+#include "cli/commands.h"
+#include "cli/render_options.h"
+#include "requirements/requirements.h"
+#include "scene/gltf_loader.h"
+#include "util/error.h"
+
+namespace vkphong::cli {
+
+const char* const kInfoHelp =
+    "usage: vkphong info SCENE.gltf|SCENE.glb [--json] [render options]\n"
+    "\n"
+    "Prints what the scene requires of the shaders: light types and counts,\n"
+    "attenuation and spot models, the terms in use (specular models, Schlick,\n"
+    "transmission, emission, ambient), vertex colours, double-sided materials,\n"
+    "and the pipeline variants a render would build, with why. No Vulkan device\n"
+    "is created.\n"
+    "\n"
+    "options:\n"
+    "  --json                print JSON instead of text\n"
+    "  --shading, --specular, --precision, --aov, --uber, --scene: as for render\n"
+    "  -h, --help            this text\n";
+
+int info_command(const std::vector<std::string>& argv) {
+  OptionSpec spec{{}, {"--json", "-h", "--help"}};
+  add_render_options(spec);
+  Args args(argv, spec);
+  if (args.flag("-h") || args.flag("--help")) {
+    std::fputs(kInfoHelp, stdout);
+    return 0;
+  }
+  if (args.positionals().size() != 1) fail(ErrorKind::Usage, "info needs exactly one scene file (see vkphong info --help)");
+  const std::string path = args.positionals()[0];
+  const RenderSettings settings = render_settings_from(args);
+  const Scene scene = load_gltf(path, load_options_from(args));
+  for (const auto& w : scene.warnings) std::fprintf(stderr, "vkphong: warning: %s: %s\n", path.c_str(), w.c_str());
+  const SceneRequirements r = analyse(scene, settings);
+  if (args.flag("--json")) {
+    std::fputs(to_json(r, scene).c_str(), stdout);
+  } else {
+    std::printf("%s: %zu vertices, %zu triangles, %zu materials\n", path.c_str(), scene.vertex_count(),
+                scene.triangle_count(), scene.materials.size());
+    std::fputs(describe(r).c_str(), stdout);
+  }
+  return 0;
+}
+
+}  // namespace vkphong::cli

@@ -1,0 +1,40 @@
+#include "cli/render_options.h"
+
+#include "util/error.h"
+
+namespace vkphong::cli {
+
+void add_render_options(OptionSpec& spec) {
+  spec.with_value.insert({"--size", "--shading", "--specular", "--camera", "--scene", "--precision"});
+  spec.flags.insert({"--aov", "--uber"});
+}
+
+RenderSettings render_settings_from(const Args& args) {
+  RenderSettings settings;
+  if (auto size = args.size("--size", 16384)) std::tie(settings.width, settings.height) = *size;
+  if (auto s = args.value("--shading")) {
+    settings.shading = parse_shading_model(*s);
+    if (!settings.shading) fail(ErrorKind::Usage, "--shading " + *s + ": expected flat, gouraud or phong");
+  }
+  if (auto s = args.value("--specular")) {
+    settings.specular = parse_specular_model(*s);
+    if (!settings.specular) fail(ErrorKind::Usage, "--specular " + *s + ": expected phong or blinn");
+  }
+  settings.camera = args.integer("--camera", 0, 1 << 20).value_or(-1);
+  if (auto p = args.value("--precision")) {
+    auto precision = parse_precision(*p);
+    if (!precision) fail(ErrorKind::Usage, "--precision " + *p + ": expected fp16, fp32 or fp64");
+    settings.precision = *precision;
+  }
+  settings.aov = args.flag("--aov");
+  settings.uber = args.flag("--uber");
+  return settings;
+}
+
+LoadOptions load_options_from(const Args& args) {
+  LoadOptions load;
+  load.scene = args.integer("--scene", 0, 1 << 20).value_or(-1);
+  return load;
+}
+
+}  // namespace vkphong::cli

@@ -1,0 +1,19 @@
+// The options that say what to render, shared by the subcommands that render
+// or analyse a scene (render, info), so they parse and mean the same.
+#pragma once
+
+#include <set>
+#include <string>
+
+#include "cli/args.h"
+#include "frame/render_settings.h"
+#include "scene/gltf_loader.h"
+
+namespace vkphong::cli {
+
+// --size --shading --specular --camera --scene --precision (with a value), --aov --uber (flags).
+void add_render_options(OptionSpec& spec);
+RenderSettings render_settings_from(const Args& args);
+LoadOptions load_options_from(const Args& args);
+
+}  // namespace vkphong::cli

@@ -1,0 +1,165 @@
+#include "requirements/requirements.h"
+
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "frame/gpu_scene.h"
+
+namespace vkphong {
+
+SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
+  SceneRequirements r;
+  r.aov = settings.aov;
+  r.uber = settings.uber;
+  r.precision = settings.precision;
+  r.ambient = scene.ambient != glm::dvec3(0.0);
+  for (const Light& l : scene.lights) {
+    if (l.type == LightType::Directional) {
+      ++r.directional_lights;
+      continue;
+    }
+    (l.type == LightType::Point ? r.point_lights : r.spot_lights)++;
+    if (l.custom_attenuation) r.custom_attenuation = true;
+    else if (l.range > 0.0) r.range_window = true;
+    else r.inverse_square = true;
+    if (l.type == LightType::Spot) (l.spot_exponent ? r.warn_spot : r.smooth_spot) = true;
+  }
+  std::set<ShadingModel> models;
+  // Per shading model: how many primitives chose it, and through what.
+  std::map<ShadingModel, std::map<std::string, std::set<std::string>>> why;
+  for (const Primitive& p : scene.primitives) {
+    if (p.indices.empty()) continue;
+    const Material& m = scene.materials[p.material];
+    const ShadingModel model = shading_of(scene, p, settings.shading);
+    models.insert(model);
+    why[model][settings.shading ? "--shading" : m.shading ? "extras.shading" : "the default"].insert(m.name);
+    if (!p.colors.empty()) r.vertex_colors = true;
+    if (p.generated_normals) r.generated_normals = true;
+    if (m.emission != glm::dvec3(0.0)) r.emission = true;
+    if (m.double_sided) r.double_sided = true;
+    if (!m.lit) {
+      r.constant_materials = true;
+      continue;
+    }
+    if (m.specular_model != SpecularModel::None && m.specular != glm::dvec3(0.0)) {
+      const SpecularModel used = settings.specular ? *settings.specular : m.specular_model;
+      (used == SpecularModel::Phong ? r.phong_specular : r.blinn_specular) = true;
+      if (m.schlick_weight) r.schlick = true;
+    }
+    if (m.transmission != glm::dvec3(0.0)) r.transmission = true;
+  }
+  r.shading_models.assign(models.begin(), models.end());
+  for (const auto& [model, sources] : why) {
+    std::string line = std::string(to_string(model)) + ":";
+    for (const auto& [source, materials] : sources) {
+      line += " " + source + " (" + std::to_string(materials.size()) + " material" + (materials.size() == 1 ? "" : "s");
+      if (materials.size() == 1) line += " \"" + *materials.begin() + "\"";
+      line += ")";
+    }
+    r.reasons.push_back(line);
+  }
+  return r;
+}
+
+Specialization SceneRequirements::specialization() const {
+  if (uber) return Specialization{};
+  Specialization s;
+  s.uber = false;
+  s.directional_lights = directional_lights;
+  s.point_lights = point_lights;
+  s.spot_lights = spot_lights;
+  s.inverse_square = inverse_square;
+  s.range_window = range_window;
+  s.custom_attenuation = custom_attenuation;
+  s.smooth_spot = smooth_spot;
+  s.warn_spot = warn_spot;
+  s.specular = phong_specular || blinn_specular;
+  s.schlick = schlick;
+  s.transmission = transmission;
+  s.double_sided = double_sided;
+  return s;
+}
+
+std::vector<PipelineVariant> SceneRequirements::pipeline_variants() const {
+  std::vector<PipelineVariant> v;
+  for (ShadingModel m : shading_models) v.push_back({m, precision, aov, specialization()});
+  return v;
+}
+
+namespace {
+
+const char* yes(bool b) { return b ? "yes" : "no"; }
+
+}  // namespace
+
+std::string describe(const SceneRequirements& r) {
+  char buf[1024];
+  std::string out;
+  std::snprintf(buf, sizeof buf,
+                "lights: %u directional, %u point, %u spot\n"
+                "attenuation: inverse square %s, range window %s, custom %s\n"
+                "spot models: smooth %s, Warn %s\n"
+                "specular: Phong %s, Blinn %s, Schlick W(theta) %s\n"
+                "transmission %s, emission %s, ambient %s, CONSTANT materials %s\n"
+                "vertex colours %s, double-sided %s, generated normals %s, textures no, alpha modes OPAQUE only\n"
+                "precision %s, AOVs %s\n",
+                r.directional_lights, r.point_lights, r.spot_lights, yes(r.inverse_square), yes(r.range_window),
+                yes(r.custom_attenuation), yes(r.smooth_spot), yes(r.warn_spot), yes(r.phong_specular),
+                yes(r.blinn_specular), yes(r.schlick), yes(r.transmission), yes(r.emission), yes(r.ambient),
+                yes(r.constant_materials), yes(r.vertex_colors), yes(r.double_sided), yes(r.generated_normals),
+                to_string(r.precision), yes(r.aov));
+  out += buf;
+  out += "shading models in use:\n";
+  for (const std::string& reason : r.reasons) out += "  " + reason + "\n";
+  out += "pipelines a render builds:\n";
+  for (const PipelineVariant& v : r.pipeline_variants()) {
+    out += "  " + v.name() + ":";
+    const auto values = v.specialization.values();
+    const auto names = Specialization::names();
+    for (size_t i = 1; i < values.size(); ++i) out += " " + std::string(names[i]) + "=" + std::to_string(values[i]);
+    out += "\n";
+  }
+  return out;
+}
+
+std::string to_json(const SceneRequirements& r, const Scene& scene) {
+  auto b = [](bool v) { return v ? std::string("true") : std::string("false"); };
+  std::string out = "{\n";
+  out += "  \"vertices\": " + std::to_string(scene.vertex_count()) + ",\n";
+  out += "  \"triangles\": " + std::to_string(scene.triangle_count()) + ",\n";
+  out += "  \"lights\": {\"directional\": " + std::to_string(r.directional_lights) + ", \"point\": " +
+         std::to_string(r.point_lights) + ", \"spot\": " + std::to_string(r.spot_lights) + "},\n";
+  out += "  \"attenuation\": {\"inverse_square\": " + b(r.inverse_square) + ", \"range_window\": " + b(r.range_window) +
+         ", \"custom\": " + b(r.custom_attenuation) + "},\n";
+  out += "  \"spot_models\": {\"smooth\": " + b(r.smooth_spot) + ", \"warn\": " + b(r.warn_spot) + "},\n";
+  out += "  \"terms\": {\"phong_specular\": " + b(r.phong_specular) + ", \"blinn_specular\": " + b(r.blinn_specular) +
+         ", \"schlick\": " + b(r.schlick) + ", \"transmission\": " + b(r.transmission) + ", \"emission\": " +
+         b(r.emission) + ", \"ambient\": " + b(r.ambient) + ", \"constant_materials\": " + b(r.constant_materials) +
+         "},\n";
+  out += "  \"vertex_colors\": " + b(r.vertex_colors) + ", \"double_sided\": " + b(r.double_sided) +
+         ", \"generated_normals\": " + b(r.generated_normals) + ", \"textures\": false, \"alpha_modes\": [\"OPAQUE\"],\n";
+  out += "  \"precision\": \"" + std::string(to_string(r.precision)) + "\", \"aov\": " + b(r.aov) + ",\n";
+  out += "  \"pipelines\": [";
+  const auto variants = r.pipeline_variants();
+  for (size_t i = 0; i < variants.size(); ++i) {
+    const PipelineVariant& v = variants[i];
+    out += std::string(i ? ", " : "") + "{\"shading\": \"" + to_string(v.model) + "\", \"name\": \"" + v.name() +
+           "\", \"reason\": \"";
+    for (const std::string& reason : r.reasons)
+      if (reason.rfind(std::string(to_string(v.model)) + ":", 0) == 0) {
+        for (char c : reason.substr(reason.find(':') + 2)) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+        break;
+      }
+    out += "\", \"specialization\": {";
+    const auto values = v.specialization.values();
+    const auto names = Specialization::names();
+    for (size_t k = 0; k < values.size(); ++k)
+      out += std::string(k ? ", " : "") + "\"" + names[k] + "\": " + std::to_string(values[k]);
+    out += "}}";
+  }
+  out += "]\n}\n";
+  return out;
+}
+
+}  // namespace vkphong

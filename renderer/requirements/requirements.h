@@ -1,0 +1,42 @@
+// What a scene needs from the shaders, found once after loading: which light
+// types and how many, which attenuation and spot models, which terms. The
+// pipelines are specialised from it (specialization constants), so lavapipe's
+// compiler drops every term and light loop the scene does not use.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "frame/render_settings.h"
+#include "scene/scene.h"
+#include "shading/pipeline_variant.h"
+
+namespace vkphong {
+
+struct SceneRequirements {
+  // Lights, by type (the light buffer is ordered directional, point, spot).
+  uint32_t directional_lights = 0, point_lights = 0, spot_lights = 0;
+  bool inverse_square = false, range_window = false, custom_attenuation = false;  // point and spot lights
+  bool smooth_spot = false, warn_spot = false;
+  // Terms and material features, over the materials the primitives use.
+  bool phong_specular = false, blinn_specular = false, schlick = false, transmission = false;
+  bool emission = false, ambient = false, constant_materials = false;
+  bool vertex_colors = false, double_sided = false, generated_normals = false;
+  // Requested by the render.
+  bool aov = false;
+  bool uber = false;  // --uber: every pipeline keeps every term (Specialization{})
+  Precision precision = Precision::Fp32;
+  std::vector<ShadingModel> shading_models;  // in use, in enum order
+  std::vector<std::string> reasons;          // one line per shading model: why it is in use
+
+  Specialization specialization() const;  // the constants every pipeline of this render gets
+  std::vector<PipelineVariant> pipeline_variants() const;
+};
+
+SceneRequirements analyse(const Scene& scene, const RenderSettings& settings);
+
+// Human-readable and JSON forms, for `vkphong info`.
+std::string describe(const SceneRequirements& r);
+std::string to_json(const SceneRequirements& r, const Scene& scene);
+
+}  // namespace vkphong

@@ -1,0 +1,18 @@
+// Specialization constants of the lighting code, set per pipeline from the
+// scene's requirements (renderer/requirements; same order as
+// Specialization::values()). With kUber the pipeline keeps every term and loops
+// over frame.options.y lights with a type switch per light; otherwise the light
+// loops have constant trip counts per type and unused terms fold away.
+layout(constant_id = 0) const bool kUber = true;
+layout(constant_id = 1) const uint kDirectionalLights = 0u;
+layout(constant_id = 2) const uint kPointLights = 0u;
+layout(constant_id = 3) const uint kSpotLights = 0u;
+layout(constant_id = 4) const bool kInverseSquare = true;
+layout(constant_id = 5) const bool kRangeWindow = true;
+layout(constant_id = 6) const bool kCustomAttenuation = true;
+layout(constant_id = 7) const bool kSmoothSpot = true;
+layout(constant_id = 8) const bool kWarnSpot = true;
+layout(constant_id = 9) const bool kSpecular = true;
+layout(constant_id = 10) const bool kSchlick = true;
+layout(constant_id = 11) const bool kTransmission = true;
+layout(constant_id = 12) const bool kDoubleSided = true;
