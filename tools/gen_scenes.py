@@ -330,8 +330,114 @@ def shading_compare_scene():
     return doc, info
 
 
+def sphere_grid(g, sph, cols, rows, spacing, make_material):
+    """rows x cols spheres in the XY plane, row 0 on top; one material each."""
+    materials, meshes, nodes, centres = [], [], [], []
+    for r in range(rows):
+        for c in range(cols):
+            x = (c - (cols - 1) / 2.0) * spacing
+            y = ((rows - 1) / 2.0 - r) * spacing
+            centres.append((x, y, 0.0))
+            materials.append(make_material(r, c))
+            meshes.append({"name": "sphere_r%d_c%d" % (r, c), "primitives": [{
+                "attributes": dict(sph["attributes"]), "indices": sph["indices"],
+                "material": len(materials) - 1, "mode": 4}]})
+            nodes.append({"name": "sphere_r%d_c%d" % (r, c), "mesh": len(meshes) - 1,
+                          "translation": [rnd(x), rnd(y), 0.0]})
+    return materials, meshes, nodes, centres
+
+
+def lambert_scene():
+    """The default scene's 15 spheres, LAMBERT only, one directional light:
+    the cheapest lighting there is, for measuring what specialisation saves."""
+    g = Gltf()
+    sph = g.sphere(64, 32)
+    eye_z, aspect = 16.0, 1.3333333
+
+    def material(r, c):
+        m = phong_material("lambert_r%d_c%d" % (r, c), [0.1, 0.1, 0.1, 1.0],
+                           [0.45, 0.45, 0.45, 1.0], [0.0, 0.0, 0.0, 1.0], 1)
+        m["extensions"]["KHR_materials_common"]["technique"] = "LAMBERT"
+        return m
+    materials, meshes, nodes, centres = sphere_grid(g, sph, 5, 3, 2.5, material)
+    yfov = yfov_for(centres, 1.0, eye_z, aspect, 1.1)
+    sun = {"name": "sun", "type": "directional", "color": [1.0, 1.0, 1.0], "intensity": 1.0}
+    sun_node = {"name": "sun", "rotation": [-0.2126311, -0.2126311, 0.0, 0.9537169],
+                "extensions": {"KHR_lights_punctual": {"light": 0}}}
+    doc = document(g, materials, meshes, [camera_node("camera", (0.0, 0.0, eye_z), yfov, aspect), sun_node] + nodes,
+                   [sun], "lambert", [1.0, 1.0, 1.0],
+                   "The default scene's 15 spheres with LAMBERT materials (ka 0.1, kd 0.45) "
+                   "and one directional light: diffuse and ambient only.")
+    return doc, {"vertices": sph["vcount"], "triangles": sph["tcount"],
+                 "instances": len(meshes), "yfov": yfov}
+
+
+def every_term_scene():
+    """Nine spheres using every term and light type vkphong has: Phong and
+    Blinn highlights, Schlick W(theta), transmission, emission, a double-sided
+    material; point (1/d^2 with range), smooth and Warn spots with custom
+    attenuation, a directional light and a 2x2-sample rectangle light."""
+    g = Gltf()
+    sph = g.sphere(64, 32)
+    eye_z, aspect = 12.0, 1.3333333
+
+    def material(r, c):
+        k = r * 3 + c
+        m = phong_material("every_term_%d" % k, [0.1, 0.1, 0.1, 1.0],
+                           [0.3 + 0.05 * c, 0.35, 0.45 - 0.05 * r, 1.0], [0.5, 0.5, 0.5, 1.0],
+                           [10, 40, 120][c])
+        if k % 2:
+            m["extensions"]["KHR_materials_common"]["technique"] = "BLINN"
+        extras = {}
+        if k in (1, 4, 7):
+            extras["specularWeight"] = "schlick"
+        if k in (2, 5, 8):
+            extras.update({"kt": 0.4, "nt": 8.0, "eta": [1.0, 1.05]})
+        if k == 3:
+            m["extensions"]["KHR_materials_common"]["values"]["emission"] = [0.05, 0.02, 0.0, 1.0]
+        if k == 6:
+            m["doubleSided"] = True
+        if extras:
+            m["extras"] = extras
+        return m
+    materials, meshes, nodes, centres = sphere_grid(g, sph, 3, 3, 2.5, material)
+    yfov = yfov_for(centres, 1.0, eye_z, aspect, 1.1)
+    lights = [
+        {"name": "point", "type": "point", "color": [1.0, 0.9, 0.8], "intensity": 60.0, "range": 30.0},
+        {"name": "smooth_spot", "type": "spot", "color": [0.8, 0.9, 1.0], "intensity": 80.0,
+         "spot": {"innerConeAngle": 0.2, "outerConeAngle": 0.5}},
+        {"name": "warn_spot", "type": "spot", "color": [1.0, 1.0, 1.0], "intensity": 1.0,
+         "spot": {"outerConeAngle": 0.7}, "extras": {"spotExponent": 20.0, "attenuation": [1.0, 0.05, 0.0]}},
+        {"name": "sun", "type": "directional", "color": [1.0, 1.0, 1.0], "intensity": 0.3},
+        {"name": "panel", "type": "point", "color": [1.0, 1.0, 1.0], "intensity": 40.0,
+         "extras": {"shape": {"type": "rect", "size": [2.0, 1.0], "samples": [2, 2]}}},
+        {"name": "backlight", "type": "point", "color": [1.0, 1.0, 1.0], "intensity": 200.0},
+    ]
+    def node(name, light, translation, rotation=None):
+        n = {"name": name, "translation": [rnd(v) for v in translation],
+             "extensions": {"KHR_lights_punctual": {"light": light}}}
+        if rotation:
+            n["rotation"] = rotation
+        return n
+    light_nodes = [node("point", 0, (-5.0, 5.0, 8.0)),
+                   node("smooth_spot", 1, (0.0, 0.0, 10.0)),
+                   node("warn_spot", 2, (3.0, -3.0, 6.0), [0.2297529, 0.2297529, 0.0, 0.9457]),
+                   node("sun", 3, (0.0, 0.0, 0.0), [-0.1, 0.2, 0.0, 0.9746794]),
+                   node("panel", 4, (4.0, 4.0, 6.0)),
+                   node("backlight", 5, (0.0, 0.0, -10.0))]
+    doc = document(g, materials, meshes, [camera_node("camera", (0.0, 0.0, eye_z), yfov, aspect)] + light_nodes + nodes,
+                   lights, "every_term", [0.3, 0.3, 0.3],
+                   "Nine spheres using every term and light type: Phong and Blinn, Schlick, "
+                   "transmission, emission, double-sided; point with range, smooth spot, Warn spot "
+                   "with custom attenuation, directional, a 2x2 rectangle light, a back light.")
+    return doc, {"vertices": sph["vcount"], "triangles": sph["tcount"],
+                 "instances": len(meshes), "yfov": yfov}
+
+
 SCENES = [("default.gltf", default_scene),
-          ("shading_compare.gltf", shading_compare_scene)]
+          ("shading_compare.gltf", shading_compare_scene),
+          ("lambert.gltf", lambert_scene),
+          ("every_term.gltf", every_term_scene)]
 
 
 def main(argv):
