@@ -9,6 +9,7 @@
 // interpolated, so errors reach ~1e-6. 1e-4 leaves margin without hiding a
 // wrong convention, which shifts values by percents.
 #include <cmath>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -123,24 +124,39 @@ class ClosedFormTest : public DeviceTest {
                                             << ", reference " << want[c];
     }
   }
+  // Compares every `step`-th pixel whose hit lies well inside the square with
+  // `want(hit, triangle)` (nullopt: skip that pixel); returns how many it compared.
+  template <class Want>
+  int compare_inside(const RenderResult& r, const PlaneScene& plane, int step, double& worst, Want want) {
+    int checked = 0;
+    for (int y = 0; y < kH; y += step)
+      for (int x = 0; x < kW; x += step) {
+        const glm::dvec3 p = pixel_hit(x, y);
+        if (!well_inside(p, 0.03)) continue;
+        const std::optional<glm::dvec3> w = want(p, locate(plane.mesh, p));
+        if (!w) continue;
+        expect_close(pixel(r.image, x, y), *w, x, y, worst);
+        ++checked;
+      }
+    return checked;
+  }
   std::string dir_;
 };
+
+// The interpolated file normal at the hit (the Phong model's, before renormalising).
+glm::dvec3 interpolated_normal(const PlaneScene& plane, const TriangleHit& h) {
+  glm::dvec3 n(0.0);
+  for (int k = 0; k < 3; ++k) n += h.bary[k] * glm::dvec3(plane.mesh.normals[h.tri[k]]);
+  return n;
+}
 
 TEST_F(ClosedFormTest, PhongEqualsReferenceAtEachPixelCentreHit) {
   PlaneScene plane = write_closed_form_plane(dir_, "PHONG");
   RenderResult r = render_plane(ShadingModel::Phong, plane);
-  int checked = 0;
   double worst = 0.0;
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) {
-      glm::dvec3 p = pixel_hit(x, y);
-      if (!well_inside(p, 0.03)) continue;
-      TriangleHit h = locate(plane.mesh, p);
-      glm::dvec3 n(0.0);
-      for (int k = 0; k < 3; ++k) n += h.bary[k] * glm::dvec3(plane.mesh.normals[h.tri[k]]);
-      expect_close(pixel(r.image, x, y), shade_at(p, n), x, y, worst);
-      ++checked;
-    }
+  int checked = compare_inside(r, plane, 1, worst, [&](const glm::dvec3& p, const TriangleHit& h) {
+    return std::optional<glm::dvec3>(shade_at(p, interpolated_normal(plane, h)));
+  });
   EXPECT_GT(checked, kW * kH / 4);
   RecordProperty("max_relative_error", std::to_string(worst));
   std::printf("phong: %d pixels, max relative error %.3g\n", checked, worst);
@@ -149,19 +165,13 @@ TEST_F(ClosedFormTest, PhongEqualsReferenceAtEachPixelCentreHit) {
 TEST_F(ClosedFormTest, GouraudEqualsBarycentricInterpolationOfVertexReference) {
   PlaneScene plane = write_closed_form_plane(dir_, "PHONG");
   RenderResult r = render_plane(ShadingModel::Gouraud, plane);
-  int checked = 0;
   double worst = 0.0;
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) {
-      glm::dvec3 p = pixel_hit(x, y);
-      if (!well_inside(p, 0.03)) continue;
-      TriangleHit h = locate(plane.mesh, p);
-      glm::dvec3 want(0.0);
-      for (int k = 0; k < 3; ++k)
-        want += h.bary[k] * shade_at(glm::dvec3(plane.mesh.positions[h.tri[k]]), glm::dvec3(plane.mesh.normals[h.tri[k]]));
-      expect_close(pixel(r.image, x, y), want, x, y, worst);
-      ++checked;
-    }
+  int checked = compare_inside(r, plane, 1, worst, [&](const glm::dvec3&, const TriangleHit& h) {
+    glm::dvec3 want(0.0);
+    for (int k = 0; k < 3; ++k)
+      want += h.bary[k] * shade_at(glm::dvec3(plane.mesh.positions[h.tri[k]]), glm::dvec3(plane.mesh.normals[h.tri[k]]));
+    return std::optional<glm::dvec3>(want);
+  });
   EXPECT_GT(checked, kW * kH / 4);
   std::printf("gouraud: %d pixels, max relative error %.3g\n", checked, worst);
 }
@@ -169,20 +179,14 @@ TEST_F(ClosedFormTest, GouraudEqualsBarycentricInterpolationOfVertexReference) {
 TEST_F(ClosedFormTest, FlatGivesEachTriangleTheReferenceAtItsCentroid) {
   PlaneScene plane = write_closed_form_plane(dir_, "PHONG");
   RenderResult r = render_plane(ShadingModel::Flat, plane);
-  int checked = 0;
   double worst = 0.0;
-  for (int y = 0; y < kH; ++y)
-    for (int x = 0; x < kW; ++x) {
-      glm::dvec3 p = pixel_hit(x, y);
-      if (!well_inside(p, 0.03)) continue;
-      TriangleHit h = locate(plane.mesh, p);
-      if (std::min({h.bary.x, h.bary.y, h.bary.z}) < 0.02) continue;  // on an edge: either triangle may own it
-      glm::dvec3 centroid(0.0);
-      for (int k = 0; k < 3; ++k) centroid += glm::dvec3(plane.mesh.positions[h.tri[k]]) / 3.0;
-      // The geometric normal of every triangle of the plane is +Z, whatever the vertex normals say.
-      expect_close(pixel(r.image, x, y), shade_at(centroid, {0, 0, 1}), x, y, worst);
-      ++checked;
-    }
+  int checked = compare_inside(r, plane, 1, worst, [&](const glm::dvec3&, const TriangleHit& h) {
+    if (std::min({h.bary.x, h.bary.y, h.bary.z}) < 0.02) return std::optional<glm::dvec3>();  // on an edge: either triangle may own it
+    glm::dvec3 centroid(0.0);
+    for (int k = 0; k < 3; ++k) centroid += glm::dvec3(plane.mesh.positions[h.tri[k]]) / 3.0;
+    // The geometric normal of every triangle of the plane is +Z, whatever the vertex normals say.
+    return std::optional<glm::dvec3>(shade_at(centroid, {0, 0, 1}));
+  });
   EXPECT_GT(checked, kW * kH / 5);
   std::printf("flat: %d pixels, max relative error %.3g\n", checked, worst);
 }
@@ -197,20 +201,14 @@ TEST_F(ClosedFormTest, BlinnOverrideMatchesReferenceBlinn) {
   s.specular = SpecularModel::Blinn;
   RenderResult r = render(scene, s);
   double worst = 0.0;
-  for (int y = 0; y < kH; y += 3)
-    for (int x = 0; x < kW; x += 3) {
-      glm::dvec3 p = pixel_hit(x, y);
-      if (!well_inside(p, 0.03)) continue;
-      TriangleHit h = locate(plane.mesh, p);
-      glm::dvec3 n(0.0);
-      for (int k = 0; k < 3; ++k) n += h.bary[k] * glm::dvec3(plane.mesh.normals[h.tri[k]]);
-      reference::SurfacePoint sp;
-      sp.position = p;
-      sp.normal = glm::normalize(n);
-      glm::dvec3 want =
-          reference::shade(expected_material(), expected_lights(), kSceneAmbient, sp, kEye, SpecularModel::Blinn).total();
-      expect_close(pixel(r.image, x, y), want, x, y, worst);
-    }
+  int checked = compare_inside(r, plane, 3, worst, [&](const glm::dvec3& p, const TriangleHit& h) {
+    reference::SurfacePoint sp;
+    sp.position = p;
+    sp.normal = glm::normalize(interpolated_normal(plane, h));
+    return std::optional<glm::dvec3>(
+        reference::shade(expected_material(), expected_lights(), kSceneAmbient, sp, kEye, SpecularModel::Blinn).total());
+  });
+  EXPECT_GT(checked, kW * kH / 40);
 }
 
 TEST_F(ClosedFormTest, RowZeroIsTheTopAndAlphaIsCoverage) {
