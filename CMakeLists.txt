@@ -18,7 +18,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # --- Shaders: GLSL -> SPIR-V at build time, one custom command per shader and
 # permutation (precision fp16/fp32/fp64 x with/without AOV outputs), embedded
 # as C arrays in headers in the build tree; spirv_table.h indexes them all.
-set(SHADER_INCLUDES shaders/gpu_types.h shaders/bindings.glsl shaders/precision.glsl shaders/specialization.glsl shaders/lighting.glsl
+set(SHADER_INCLUDES shaders/gpu_types.h shaders/bindings.glsl shaders/precision.glsl shaders/specialization.glsl shaders/lighting.glsl shaders/texturing.glsl
                     shaders/outputs.glsl)
 set(SHADER_SOURCES shaders/flat.vert shaders/flat.frag shaders/gouraud.vert shaders/gouraud.frag
                    shaders/phong.vert shaders/phong.frag)
@@ -79,6 +79,7 @@ add_library(vkphong_core STATIC
   renderer/shading/pipelines.cpp
   renderer/shading/pipeline_cache.cpp
   renderer/frame/gpu_scene.cpp
+  renderer/frame/gpu_textures.cpp
   renderer/frame/frame_renderer.cpp
   renderer/frame/prepared_frame.cpp
   renderer/requirements/requirements.cpp

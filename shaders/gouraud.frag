@@ -1,10 +1,17 @@
 #version 450
 // Gouraud shading: the interpolated vertex colour, nothing else per fragment.
 #extension GL_GOOGLE_include_directive : require
+#include "bindings.glsl"
+#include "specialization.glsl"
+#include "texturing.glsl"
 #include "outputs.glsl"
 
 layout(location = 0) in vec3 in_front;
 layout(location = 1) in vec3 in_back;
+layout(location = 14) in vec3 in_front_textured;
+layout(location = 15) in vec3 in_back_textured;
+layout(location = 16) in vec2 in_uv;
+layout(location = 17) in float in_alpha;
 #ifdef VKPHONG_AOV
 layout(location = 2) in vec3 in_front_terms[5];
 layout(location = 7) in vec3 in_back_terms[5];
@@ -13,12 +20,21 @@ layout(location = 13) in float in_depth;
 #endif
 
 void main() {
+  Material m = materials[draw.material];
+  vec4 texel = base_texel(m, in_uv);
+  g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_alpha);
+  // The vertices shaded with the untextured colour; the texel scales the
+  // ambient and diffuse part per fragment (nothing added without a texture).
+  vec3 beauty = gl_FrontFacing ? in_front : in_back;
+  if (has_texture(m)) beauty += (texel.rgb - 1.0) * (gl_FrontFacing ? in_front_textured : in_back_textured);
 #ifdef VKPHONG_AOV
   vec3 t[5];
   for (int i = 0; i < 5; ++i) t[i] = gl_FrontFacing ? in_front_terms[i] : in_back_terms[i];
+  t[1] *= texel.rgb;
+  t[2] *= texel.rgb;
   vec3 N = normalize(gl_FrontFacing ? in_normal : -in_normal);
-  write_outputs(gl_FrontFacing ? in_front : in_back, t[0], t[1], t[2], t[3], t[4], N, in_depth);
+  write_outputs(beauty, t[0], t[1], t[2], t[3], t[4], N, in_depth);
 #else
-  write_outputs(gl_FrontFacing ? in_front : in_back, vec3(0), vec3(0), vec3(0), vec3(0), vec3(0), vec3(0), 0.0);
+  write_outputs(beauty, vec3(0), vec3(0), vec3(0), vec3(0), vec3(0), vec3(0), 0.0);
 #endif
 }

@@ -7,9 +7,15 @@
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec4 in_color;
+layout(location = 3) in vec2 in_uv;
 
 layout(location = 0) out vec3 out_front;
 layout(location = 1) out vec3 out_back;
+// What the texel multiplies (ambient + diffuse), its coordinates, COLOR_0's alpha.
+layout(location = 14) out vec3 out_front_textured;
+layout(location = 15) out vec3 out_back_textured;
+layout(location = 16) out vec2 out_uv;
+layout(location = 17) out float out_alpha;
 #ifdef VKPHONG_AOV
 layout(location = 2) out vec3 out_front_terms[5];  // emission, ambient, diffuse, specular, transmitted
 layout(location = 7) out vec3 out_back_terms[5];
@@ -33,6 +39,10 @@ void main() {
   LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, in_position, -N, frame.eye.xyz, in_color.rgb) : front;
   out_front = total(front);
   out_back = total(back);
+  out_front_textured = front.ambient + front.diffuse;
+  out_back_textured = back.ambient + back.diffuse;
+  out_uv = in_uv;
+  out_alpha = in_color.a;
 #ifdef VKPHONG_AOV
   write_terms(front, false);
   write_terms(back, true);

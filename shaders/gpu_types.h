@@ -31,15 +31,29 @@ VKPHONG_CONST kBindingFrame = 0;
 VKPHONG_CONST kBindingLights = 1;
 VKPHONG_CONST kBindingMaterials = 2;
 VKPHONG_CONST kBindingFaceNormals = 3;
+// Descriptor set 1 (kSetTexture), bound per draw: binding 0 is the draw's
+// base colour texture, or a 1x1 white one. (Not an array indexed by material:
+// lavapipe lacks shaderSampledImageArrayDynamicIndexing.)
+VKPHONG_CONST kSetTexture = 1;
+VKPHONG_CONST kBindingBaseTexture = 0;
+// Material.texture.x when the material has no base colour texture.
+VKPHONG_CONST kNoTexture = 0xffffffffu;
+// Material.texture.y: glTF alphaMode.
+VKPHONG_CONST kAlphaOpaque = 0;
+VKPHONG_CONST kAlphaMask = 1;
+VKPHONG_CONST kAlphaBlend = 2;
 
 struct Material {
-  vec4 ambient;       // rgb: ka x colour
+  vec4 ambient;       // rgb: ka x colour, w: alphaCutoff (MASK)
   vec4 diffuse;       // rgb: kd x colour, w: opacity
   vec4 specular;      // rgb: ks x specular colour, w: shininess n
   vec4 emission;      // rgb
   vec4 transmission;  // rgb: kt, w: nt
   vec4 refraction;    // x: eta2 / eta1
   uvec4 flags;        // x: specular model, y: lit (0 = CONSTANT), z: double sided, w: Schlick W(theta)
+  uvec4 texture;      // x: base colour texture (kNoTexture: none), y: alpha mode
+  vec4 uv_row0;       // KHR_texture_transform's matrix, first row: u' = dot(uv_row0.xyz, (u, v, 1))
+  vec4 uv_row1;       // second row: v' = dot(uv_row1.xyz, (u, v, 1))
 };
 
 struct Light {

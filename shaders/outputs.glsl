@@ -11,6 +11,10 @@ layout(location = 5) out vec4 out_specular;
 layout(location = 6) out vec4 out_transmitted;
 #endif
 
+// The beauty's alpha (and the term layers', so that BLEND materials blend
+// every layer alike); set before write_outputs, 1 unless alpha modes apply.
+float g_alpha = 1.0;
+
 // Interpolating values near the largest float (a saturated HDR vertex colour)
 // can round past it: clamp what reaches the attachment once more.
 vec3 finite_non_negative(vec3 c) {
@@ -20,13 +24,13 @@ vec3 finite_non_negative(vec3 c) {
 
 void write_outputs(vec3 beauty, vec3 emission, vec3 ambient, vec3 diffuse, vec3 specular, vec3 transmitted,
                    vec3 normal, float depth) {
-  out_color = vec4(finite_non_negative(beauty), 1.0);
+  out_color = vec4(finite_non_negative(beauty), g_alpha);
 #ifdef VKPHONG_AOV
   out_normal_depth = vec4(normal, depth);
-  out_emission = vec4(finite_non_negative(emission), 1.0);
-  out_ambient = vec4(finite_non_negative(ambient), 1.0);
-  out_diffuse = vec4(finite_non_negative(diffuse), 1.0);
-  out_specular = vec4(finite_non_negative(specular), 1.0);
-  out_transmitted = vec4(finite_non_negative(transmitted), 1.0);
+  out_emission = vec4(finite_non_negative(emission), g_alpha);
+  out_ambient = vec4(finite_non_negative(ambient), g_alpha);
+  out_diffuse = vec4(finite_non_negative(diffuse), g_alpha);
+  out_specular = vec4(finite_non_negative(specular), g_alpha);
+  out_transmitted = vec4(finite_non_negative(transmitted), g_alpha);
 #endif
 }

@@ -3,18 +3,22 @@
 #extension GL_GOOGLE_include_directive : require
 #include "bindings.glsl"
 #include "lighting.glsl"
+#include "texturing.glsl"
 #include "outputs.glsl"
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
-layout(location = 2) in vec3 in_color;
+layout(location = 2) in vec4 in_color;
+layout(location = 3) in vec2 in_uv;
 
 void main() {
   Material m = materials[draw.material];
+  vec4 texel = base_texel(m, in_uv);
+  g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_color.a);
   vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
   vec3 N = usable_normal(in_normal, face);
   if (!gl_FrontFacing) N = -N;  // only double-sided materials draw back faces
-  LightingTerms t = shade(m, in_position, N, frame.eye.xyz, in_color);
+  LightingTerms t = shade(m, in_position, N, frame.eye.xyz, in_color.rgb * texel.rgb);
   float depth = dot(in_position - frame.eye.xyz, frame.view_axis.xyz);
   write_outputs(total(t), t.emission, t.ambient, t.diffuse, t.specular, t.transmitted, N, depth);
 }

@@ -16,3 +16,7 @@ layout(constant_id = 9) const bool kSpecular = true;
 layout(constant_id = 10) const bool kSchlick = true;
 layout(constant_id = 11) const bool kTransmission = true;
 layout(constant_id = 12) const bool kDoubleSided = true;
+// Appended (ids stay stable): whether any material samples a base colour
+// texture, and whether any is MASK or BLEND (alpha is read at all).
+layout(constant_id = 13) const bool kTextures = true;
+layout(constant_id = 14) const bool kAlphaModes = true;

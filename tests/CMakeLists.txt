@@ -31,6 +31,8 @@ add_executable(vkphong_device_tests
   extremes_test.cpp
   specialization_test.cpp
   bench_test.cpp
+  texture_alpha_test.cpp
+  assets.cpp
 )
 target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main ZLIB::ZLIB)
 target_include_directories(vkphong_device_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -19,6 +19,14 @@ gpu::Material to_gpu(const Material& m) {
   g.refraction = glm::vec4(float(m.eta2 / m.eta1), 0.0f, 0.0f, 0.0f);
   g.flags = glm::uvec4(uint32_t(m.specular_model), m.lit ? 1u : 0u, m.double_sided ? 1u : 0u,
                        m.schlick_weight ? 1u : 0u);
+  g.ambient.w = float(m.alpha_cutoff);
+  const uint32_t alpha = m.alpha_mode == AlphaMode::Mask    ? gpu::kAlphaMask
+                         : m.alpha_mode == AlphaMode::Blend ? gpu::kAlphaBlend
+                                                            : gpu::kAlphaOpaque;
+  g.texture = glm::uvec4(m.base_texture >= 0 ? uint32_t(m.base_texture) : gpu::kNoTexture, alpha, 0u, 0u);
+  const glm::dmat3& t = m.uv_transform;  // column-major: t[column][row]
+  g.uv_row0 = glm::vec4(float(t[0][0]), float(t[1][0]), float(t[2][0]), 0.0f);
+  g.uv_row1 = glm::vec4(float(t[0][1]), float(t[1][1]), float(t[2][1]), 0.0f);
   return g;
 }
 
@@ -37,6 +45,7 @@ gpu::Light to_gpu(const Light& l) {
 }
 
 glm::vec4 color_at(const Primitive& p, uint32_t i) { return p.colors.empty() ? glm::vec4(1.0f) : p.colors[i]; }
+glm::vec2 uv_at(const Primitive& p, uint32_t i) { return p.texcoords.empty() ? glm::vec2(0.0f) : p.texcoords[i]; }
 
 }  // namespace
 
@@ -56,6 +65,13 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
     d.model = shading_of(scene, p, override_model);
     d.material = p.material;
     d.double_sided = scene.materials[p.material].double_sided;
+    d.blend = scene.materials[p.material].alpha_mode == AlphaMode::Blend;
+    glm::dvec3 lo(INFINITY), hi(-INFINITY);
+    for (const glm::vec3& v : p.positions) {
+      lo = glm::min(lo, glm::dvec3(v));
+      hi = glm::max(hi, glm::dvec3(v));
+    }
+    if (!p.positions.empty()) d.center = (lo + hi) * 0.5;
     d.first_triangle = uint32_t(face_normals.size());
     for (size_t t = 0; t < p.triangle_count(); ++t)
       face_normals.emplace_back(triangle_normal(p, t), 0.0f);
@@ -67,15 +83,16 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
         const uint32_t* tri = &p.indices[3 * t];
         glm::vec3 centroid = (p.positions[tri[0]] + p.positions[tri[1]] + p.positions[tri[2]]) / 3.0f;
         glm::vec4 color = (color_at(p, tri[0]) + color_at(p, tri[1]) + color_at(p, tri[2])) / 3.0f;
+        glm::vec2 uv = (uv_at(p, tri[0]) + uv_at(p, tri[1]) + uv_at(p, tri[2])) / 3.0f;
         glm::vec3 n = glm::vec3(face_normals[d.first_triangle + t]);
-        for (int k = 0; k < 3; ++k) flat.push_back({p.positions[tri[k]], centroid, n, color});
+        for (int k = 0; k < 3; ++k) flat.push_back({p.positions[tri[k]], centroid, n, color, uv});
       }
     } else {
       d.vertex_offset = int32_t(smooth.size());
       d.first_index = uint32_t(indices.size());
       d.index_count = uint32_t(p.indices.size());
       for (size_t i = 0; i < p.positions.size(); ++i)
-        smooth.push_back({p.positions[i], p.normals[i], color_at(p, uint32_t(i))});
+        smooth.push_back({p.positions[i], p.normals[i], color_at(p, uint32_t(i)), uv_at(p, uint32_t(i))});
       indices.insert(indices.end(), p.indices.begin(), p.indices.end());
     }
     if (d.index_count) draws_.push_back(d);
@@ -100,6 +117,7 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
   face_normals_ = vk::Buffer::with_data(ctx, face_normals, storage);
   materials_ = vk::Buffer::with_data(ctx, materials, storage);
   lights_ = vk::Buffer::with_data(ctx, lights, storage);
+  textures_ = std::make_unique<GpuTextures>(ctx, scene.textures);
 }
 
 bool GpuScene::uses(ShadingModel m) const {

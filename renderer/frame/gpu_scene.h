@@ -2,9 +2,11 @@
 // models in use), materials, lights, face normals, and one draw per primitive.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
+#include "frame/gpu_textures.h"
 #include "scene/scene.h"
 #include "vk/buffer.h"
 
@@ -18,6 +20,8 @@ struct DrawItem {
   uint32_t index_count;      // smooth models; flat: vertex count
   int32_t vertex_offset;     // smooth models: into the smooth stream; flat: first flat vertex
   uint32_t first_triangle;   // into the face-normal buffer
+  bool blend = false;        // alphaMode BLEND: drawn after the opaque draws, back to front
+  glm::dvec3 center{0.0};    // of the primitive's bounding box (the BLEND sort key's point)
 };
 
 // Which model shades a primitive: the command line's choice, else the
@@ -37,11 +41,13 @@ class GpuScene {
   const vk::Buffer& materials() const { return materials_; }
   const vk::Buffer& lights() const { return lights_; }
   uint32_t light_count() const { return light_count_; }
+  const GpuTextures& textures() const { return *textures_; }
 
  private:
   std::vector<DrawItem> draws_;
   vk::Buffer smooth_vertices_, flat_vertices_, indices_, face_normals_, materials_, lights_;
   uint32_t light_count_ = 0;
+  std::unique_ptr<GpuTextures> textures_;
 };
 
 }  // namespace vkphong

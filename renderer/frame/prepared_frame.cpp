@@ -1,5 +1,6 @@
 #include "frame/prepared_frame.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
 
@@ -109,12 +110,14 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   if (settings.precision == Precision::Fp64 && !ctx.has_float64())
     fail(ErrorKind::Device, "--precision fp64 needs shaderFloat64, which " + ctx.device_name() + " lacks");
   gpu_scene_ = std::make_unique<GpuScene>(ctx, scene, settings.shading);
+  for (const Material& m : scene.materials) materials_texture_.push_back(m.base_texture);
   // Specialised to what the scene uses, or every term with runtime switches (--uber).
   const Specialization specialization = analyse(scene, settings).specialization();
-  VkPipeline by_model[kShadingModelCount] = {};
-  for (int m = 0; m < kShadingModelCount; ++m)
-    if (gpu_scene_->uses(ShadingModel(m)))
-      by_model[m] = pipelines.get({ShadingModel(m), settings.precision, settings.aov, specialization});
+  VkPipeline by_model[kShadingModelCount] = {}, blend_by_model[kShadingModelCount] = {};
+  for (const DrawItem& d : gpu_scene_->draws()) {
+    VkPipeline* slot = &(d.blend ? blend_by_model : by_model)[int(d.model)];
+    if (!*slot) *slot = pipelines.get({d.model, settings.precision, settings.aov, specialization, d.blend});
+  }
 
   const double aspect = effective_aspect(camera, width, height);
   gpu::FrameConstants constants{};
@@ -142,9 +145,9 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
     for (int a = 0; a < attachment_count; ++a)
       readbacks_.emplace_back(ctx, row_bytes * height, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
-  create_descriptors(pipelines.set_layout());
+  create_descriptors(pipelines.set_layout(), pipelines.texture_set_layout());
   create_queries();
-  record(pipelines.layout(), by_model);
+  record(pipelines.layout(), by_model, blend_by_model, camera.eye());
 }
 
 PreparedFrame::~PreparedFrame() {
@@ -156,11 +159,15 @@ PreparedFrame::~PreparedFrame() {
   if (descriptor_pool_) vkDestroyDescriptorPool(device, descriptor_pool_, nullptr);
 }
 
-void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout) {
-  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3}};
+void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout) {
+  const auto& textures = gpu_scene_->textures().descriptors();
+  const uint32_t texture_count = uint32_t(textures.size());
+  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
+                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3},
+                                  {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, texture_count}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  dpi.maxSets = 1;
-  dpi.poolSizeCount = 2;
+  dpi.maxSets = 1 + texture_count;
+  dpi.poolSizeCount = 3;
   dpi.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(ctx_.device(), &dpi, nullptr, &descriptor_pool_));
   VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
@@ -183,6 +190,21 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout) {
     writes[i].pBufferInfo = &infos[i];
   }
   vkUpdateDescriptorSets(ctx_.device(), 4, writes, 0, nullptr);
+  // Set 1, one per texture (the white one last), bound per draw.
+  texture_sets_.resize(texture_count);
+  std::vector<VkDescriptorSetLayout> layouts(texture_count, texture_set_layout);
+  dsai.descriptorSetCount = texture_count;
+  dsai.pSetLayouts = layouts.data();
+  VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &dsai, texture_sets_.data()));
+  std::vector<VkWriteDescriptorSet> tw(texture_count, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET});
+  for (uint32_t i = 0; i < texture_count; ++i) {
+    tw[i].dstSet = texture_sets_[i];
+    tw[i].dstBinding = gpu::kBindingBaseTexture;
+    tw[i].descriptorCount = 1;
+    tw[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    tw[i].pImageInfo = &textures[i];
+  }
+  vkUpdateDescriptorSets(ctx_.device(), texture_count, tw.data(), 0, nullptr);
 }
 
 void PreparedFrame::create_queries() {
@@ -200,7 +222,8 @@ void PreparedFrame::create_queries() {
 }
 
 // Recorded once; draw() submits it again for every frame.
-void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines) {
+void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines, const VkPipeline* blend_pipelines,
+                           const glm::dvec3& eye) {
   VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   ai.commandPool = ctx_.command_pool();
   ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
@@ -256,25 +279,53 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines)
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdSetScissor(cmd, 0, 1, &scissor);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set_, 0, nullptr);
-    for (int m = 0; m < kShadingModelCount; ++m) {
-      if (!pipelines[m]) continue;
-      const bool flat = ShadingModel(m) == ShadingModel::Flat;
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines[m]);
+    auto bind = [&](VkPipeline pipeline, ShadingModel model) {
+      const bool flat = model == ShadingModel::Flat;
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
       VkDeviceSize offset = 0;
       VkBuffer vb = flat ? gpu_scene.flat_vertices().handle() : gpu_scene.smooth_vertices().handle();
       vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
       if (!flat) vkCmdBindIndexBuffer(cmd, gpu_scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
-      for (const DrawItem& d : gpu_scene.draws()) {
-        if (d.model != ShadingModel(m)) continue;
-        vkCmdSetCullMode(cmd, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-        gpu::DrawConstants dc{d.material, d.first_triangle};
-        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                           sizeof(dc), &dc);
-        if (flat)
-          vkCmdDraw(cmd, d.index_count, 1, uint32_t(d.vertex_offset), 0);
-        else
-          vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, d.vertex_offset, 0);
+    };
+    VkDescriptorSet bound_texture = VK_NULL_HANDLE;
+    auto draw = [&](const DrawItem& d) {
+      const int texture = materials_texture_[d.material];
+      VkDescriptorSet ts = texture_sets_[texture >= 0 ? size_t(texture) : texture_sets_.size() - 1];
+      if (ts != bound_texture) {
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, gpu::kSetTexture, 1, &ts, 0, nullptr);
+        bound_texture = ts;
       }
+      vkCmdSetCullMode(cmd, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+      gpu::DrawConstants dc{d.material, d.first_triangle};
+      vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                         sizeof(dc), &dc);
+      if (d.model == ShadingModel::Flat)
+        vkCmdDraw(cmd, d.index_count, 1, uint32_t(d.vertex_offset), 0);
+      else
+        vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, d.vertex_offset, 0);
+    };
+    // Opaque and MASK draws first, grouped by shading model.
+    for (int m = 0; m < kShadingModelCount; ++m) {
+      if (!pipelines[m]) continue;
+      bind(pipelines[m], ShadingModel(m));
+      for (const DrawItem& d : gpu_scene.draws())
+        if (d.model == ShadingModel(m) && !d.blend) draw(d);
+    }
+    // Then BLEND draws, back to front by the distance of their bounding-box
+    // centre from the eye (ties keep file order).
+    std::vector<const DrawItem*> blended;
+    for (const DrawItem& d : gpu_scene.draws())
+      if (d.blend) blended.push_back(&d);
+    std::stable_sort(blended.begin(), blended.end(), [&](const DrawItem* a, const DrawItem* b) {
+      return glm::distance(a->center, eye) > glm::distance(b->center, eye);
+    });
+    int bound = -1;
+    for (const DrawItem* d : blended) {
+      if (int(d->model) != bound) {
+        bind(blend_pipelines[int(d->model)], d->model);
+        bound = int(d->model);
+      }
+      draw(*d);
     }
     vkCmdEndRendering(cmd);
   if (statistics_) vkCmdEndQuery(cmd, statistics_, 0);

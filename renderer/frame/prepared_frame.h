@@ -44,14 +44,18 @@ class PreparedFrame {
   Image read_image() const;   // the attachments of the last draw
 
  private:
-  void create_descriptors(VkDescriptorSetLayout set_layout);
+  void create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout);
   void create_queries();
-  void record(VkPipelineLayout layout, const VkPipeline* pipelines_by_model);
+  // `opaque` and `blend`: one pipeline per shading model (null where unused);
+  // BLEND draws go last, sorted back to front from `eye`.
+  void record(VkPipelineLayout layout, const VkPipeline* opaque, const VkPipeline* blend, const glm::dvec3& eye);
 
   const vk::Context& ctx_;
   int width_, height_;
   bool in_place_readback_;
   std::unique_ptr<GpuScene> gpu_scene_;
+  std::vector<VkDescriptorSet> texture_sets_;  // set 1 per texture, the white one last
+  std::vector<int> materials_texture_;         // per material: its texture, -1 for none
   vk::Buffer frame_constants_;
   std::vector<vk::Image> colors_;
   vk::Image depth_;

@@ -26,6 +26,8 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     if (l.type == LightType::Spot) (l.spot_exponent ? r.warn_spot : r.smooth_spot) = true;
   }
   std::set<ShadingModel> models;
+  std::set<int> textures;
+  std::set<std::pair<ShadingModel, bool>> draws;
   // Per shading model: how many primitives chose it, and through what.
   std::map<ShadingModel, std::map<std::string, std::set<std::string>>> why;
   for (const Primitive& p : scene.primitives) {
@@ -33,11 +35,14 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     const Material& m = scene.materials[p.material];
     const ShadingModel model = shading_of(scene, p, settings.shading);
     models.insert(model);
+    draws.insert({model, m.alpha_mode == AlphaMode::Blend});
     why[model][settings.shading ? "--shading" : m.shading ? "extras.shading" : "the default"].insert(m.name);
     if (!p.colors.empty()) r.vertex_colors = true;
     if (p.generated_normals) r.generated_normals = true;
     if (m.emission != glm::dvec3(0.0)) r.emission = true;
     if (m.double_sided) r.double_sided = true;
+    if (m.base_texture >= 0) textures.insert(m.base_texture);
+    (m.alpha_mode == AlphaMode::Mask ? r.alpha_mask : m.alpha_mode == AlphaMode::Blend ? r.alpha_blend : r.alpha_opaque) = true;
     if (!m.lit) {
       r.constant_materials = true;
       continue;
@@ -50,6 +55,8 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     if (m.transmission != glm::dvec3(0.0)) r.transmission = true;
   }
   r.shading_models.assign(models.begin(), models.end());
+  r.textures = uint32_t(textures.size());
+  r.draws.assign(draws.begin(), draws.end());
   for (const auto& [model, sources] : why) {
     std::string line = std::string(to_string(model)) + ":";
     for (const auto& [source, materials] : sources) {
@@ -78,12 +85,14 @@ Specialization SceneRequirements::specialization() const {
   s.schlick = schlick;
   s.transmission = transmission;
   s.double_sided = double_sided;
+  s.textures = textures > 0;
+  s.alpha_modes = alpha_mask || alpha_blend;
   return s;
 }
 
 std::vector<PipelineVariant> SceneRequirements::pipeline_variants() const {
   std::vector<PipelineVariant> v;
-  for (ShadingModel m : shading_models) v.push_back({m, precision, aov, specialization()});
+  for (const auto& [m, blend] : draws) v.push_back({m, precision, aov, specialization(), blend});
   return v;
 }
 
@@ -91,24 +100,35 @@ namespace {
 
 const char* yes(bool b) { return b ? "yes" : "no"; }
 
+std::vector<std::string> alpha_modes(const SceneRequirements& r) {
+  std::vector<std::string> out;
+  if (r.alpha_opaque) out.push_back("OPAQUE");
+  if (r.alpha_mask) out.push_back("MASK");
+  if (r.alpha_blend) out.push_back("BLEND");
+  return out;
+}
+
 }  // namespace
 
 std::string describe(const SceneRequirements& r) {
   char buf[1024];
   std::string out;
+  std::string modes;
+  for (const std::string& m : alpha_modes(r)) modes += (modes.empty() ? "" : ", ") + m;
+  if (modes.empty()) modes = "none";
   std::snprintf(buf, sizeof buf,
                 "lights: %u directional, %u point, %u spot\n"
                 "attenuation: inverse square %s, range window %s, custom %s\n"
                 "spot models: smooth %s, Warn %s\n"
                 "specular: Phong %s, Blinn %s, Schlick W(theta) %s\n"
                 "transmission %s, emission %s, ambient %s, CONSTANT materials %s\n"
-                "vertex colours %s, double-sided %s, generated normals %s, textures no, alpha modes OPAQUE only\n"
+                "vertex colours %s, double-sided %s, generated normals %s, textures %u, alpha modes %s\n"
                 "precision %s, AOVs %s\n",
                 r.directional_lights, r.point_lights, r.spot_lights, yes(r.inverse_square), yes(r.range_window),
                 yes(r.custom_attenuation), yes(r.smooth_spot), yes(r.warn_spot), yes(r.phong_specular),
                 yes(r.blinn_specular), yes(r.schlick), yes(r.transmission), yes(r.emission), yes(r.ambient),
                 yes(r.constant_materials), yes(r.vertex_colors), yes(r.double_sided), yes(r.generated_normals),
-                to_string(r.precision), yes(r.aov));
+                r.textures, modes.c_str(), to_string(r.precision), yes(r.aov));
   out += buf;
   out += "shading models in use:\n";
   for (const std::string& reason : r.reasons) out += "  " + reason + "\n";
@@ -138,7 +158,10 @@ std::string to_json(const SceneRequirements& r, const Scene& scene) {
          b(r.emission) + ", \"ambient\": " + b(r.ambient) + ", \"constant_materials\": " + b(r.constant_materials) +
          "},\n";
   out += "  \"vertex_colors\": " + b(r.vertex_colors) + ", \"double_sided\": " + b(r.double_sided) +
-         ", \"generated_normals\": " + b(r.generated_normals) + ", \"textures\": false, \"alpha_modes\": [\"OPAQUE\"],\n";
+         ", \"generated_normals\": " + b(r.generated_normals) + ", \"textures\": " + std::to_string(r.textures) + ", \"alpha_modes\": [";
+  const auto modes = alpha_modes(r);
+  for (size_t i = 0; i < modes.size(); ++i) out += std::string(i ? ", " : "") + "\"" + modes[i] + "\"";
+  out += "],\n";
   out += "  \"precision\": \"" + std::string(to_string(r.precision)) + "\", \"aov\": " + b(r.aov) + ",\n";
   out += "  \"pipelines\": [";
   const auto variants = r.pipeline_variants();

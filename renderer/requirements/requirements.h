@@ -6,6 +6,7 @@
 
 #include <string>
 #include <vector>
+#include <utility>
 
 #include "frame/render_settings.h"
 #include "scene/scene.h"
@@ -22,11 +23,14 @@ struct SceneRequirements {
   bool phong_specular = false, blinn_specular = false, schlick = false, transmission = false;
   bool emission = false, ambient = false, constant_materials = false;
   bool vertex_colors = false, double_sided = false, generated_normals = false;
+  uint32_t textures = 0;  // distinct base colour textures the drawn materials sample
+  bool alpha_opaque = false, alpha_mask = false, alpha_blend = false;  // alphaMode of the drawn materials
   // Requested by the render.
   bool aov = false;
   bool uber = false;  // --uber: every pipeline keeps every term (Specialization{})
   Precision precision = Precision::Fp32;
   std::vector<ShadingModel> shading_models;  // in use, in enum order
+  std::vector<std::pair<ShadingModel, bool>> draws;  // (model, BLEND) pairs in use: one pipeline each
   std::vector<std::string> reasons;          // one line per shading model: why it is in use
 
   Specialization specialization() const;  // the constants every pipeline of this render gets

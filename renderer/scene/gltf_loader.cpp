@@ -23,7 +23,8 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::set<std::string> kSupportedExtensions = {"KHR_materials_common", "KHR_lights_punctual",
-                                                    "KHR_materials_emissive_strength"};
+                                                    "KHR_materials_emissive_strength",
+                                                    "KHR_texture_transform"};
 
 // File access for tinygltf that resolves external URIs only inside the scene's
 // own folder: no "~" or "$VAR" expansion (tinygltf's default uses wordexp), no
@@ -272,6 +273,20 @@ class SceneBuilder {
           p.colors[i] = glm::vec4(colors[comps * i], colors[comps * i + 1], colors[comps * i + 2],
                                   comps == 4 ? colors[comps * i + 3] : 1.0f);
       }
+      // The texture coordinates the material's base colour texture reads.
+      if (src.material >= 0 && size_t(src.material) < scene_.materials.size() &&
+          scene_.materials[size_t(src.material)].base_texture >= 0) {
+        const std::string set = "TEXCOORD_" + std::to_string(scene_.materials[size_t(src.material)].texcoord);
+        auto uv = src.attributes.find(set);
+        if (uv != src.attributes.end()) {
+          std::vector<float> uvs = read_float_accessor(model_, uv->second, 2);
+          if (uvs.size() / 2 != count) fail(ErrorKind::Input, at + ": " + set + " and POSITION counts differ");
+          p.texcoords.resize(count);
+          for (size_t i = 0; i < count; ++i) p.texcoords[i] = glm::vec2(uvs[2 * i], uvs[2 * i + 1]);
+        } else {
+          scene_.warnings.push_back(at + ": the material's texture needs " + set + ", which is missing; using (0, 0)");
+        }
+      }
 
       std::vector<uint32_t> indices;
       if (src.indices >= 0) {
@@ -328,6 +343,7 @@ tinygltf::Model parse_file(const std::string& path) {
   tinygltf::TinyGLTF loader;
   tinygltf::FsCallbacks callbacks{&sandboxed_exists, &no_expansion, &sandboxed_read, &refuse_write, &box};
   loader.SetFsCallbacks(callbacks);
+  loader.SetImageLoader(&decode_image, nullptr);
 
   unsigned char header[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   size_t got = 0;
@@ -371,6 +387,7 @@ Scene load_gltf(const std::string& path, const LoadOptions& options) {
     for (const std::string& ext : model.extensionsRequired)
       if (!kSupportedExtensions.count(ext)) fail_here("extensionsRequired names \"" + ext + "\", which vkphong does not support");
 
+    scene.textures = convert_textures(model);
     for (size_t i = 0; i < model.materials.size(); ++i)
       scene.materials.push_back(convert_material(model, int(i), scene.warnings));
 

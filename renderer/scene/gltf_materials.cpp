@@ -31,23 +31,32 @@ double number(const tinygltf::Value& v, const std::string& where) {
 
 glm::dvec3 rgb(const std::vector<double>& c) { return {c[0], c[1], c[2]}; }
 
+int texture_index(const tinygltf::Model& model, double index, const std::string& where) {
+  if (index < 0 || index != std::floor(index) || size_t(index) >= model.textures.size())
+    fail(ErrorKind::Input, where + ": textures[" + std::to_string(long(index)) + "] does not exist");
+  return int(index);
+}
+
 // KHR_materials_common colour values: [r, g, b, a], [r, g, b], or a texture
-// index ([i] or i), which multiplies white until textures are read.
-glm::dvec3 common_colour(const tinygltf::Value& values, const char* key, const std::string& where,
-                         std::vector<std::string>& warnings) {
+// index ([i] or i): white times the texture (values.diffuse only; elsewhere
+// the texture is not read and the colour is white, with a warning).
+glm::dvec3 common_colour(const tinygltf::Model& model, const tinygltf::Value& values, const char* key,
+                         const std::string& where, std::vector<std::string>& warnings, int* texture = nullptr) {
   if (!values.Has(key)) return glm::dvec3(0.0);
   const tinygltf::Value& v = values.Get(key);
   const std::string at = where + ".values." + key;
   if (v.IsNumber() || (v.IsArray() && v.ArrayLen() == 1)) {
-    warnings.push_back(at + ": textures are not applied yet; using white");
+    const double index = v.IsNumber() ? number(v, at) : numbers(v, 1, at)[0];
+    if (texture) *texture = texture_index(model, index, at);
+    else warnings.push_back(at + ": only values.diffuse reads a texture; using white");
     return glm::dvec3(1.0);
   }
   if (v.IsArray() && v.ArrayLen() == 3) return rgb(numbers(v, 3, at));
   return rgb(numbers(v, 4, at));
 }
 
-void apply_materials_common(const tinygltf::Value& ext, Material& m, const std::string& where,
-                            std::vector<std::string>& warnings) {
+void apply_materials_common(const tinygltf::Model& model, const tinygltf::Value& ext, Material& m,
+                            const std::string& where, std::vector<std::string>& warnings) {
   const std::string at = where + ".extensions.KHR_materials_common";
   std::string technique = "PHONG";
   if (ext.Has("technique")) {
@@ -63,10 +72,11 @@ void apply_materials_common(const tinygltf::Value& ext, Material& m, const std::
 
   const tinygltf::Value& values = ext.Has("values") ? ext.Get("values") : tinygltf::Value();
   // The extension's defaults: every colour black, shininess 0, fully opaque.
-  m.ambient = common_colour(values, "ambient", at, warnings);
-  m.diffuse = common_colour(values, "diffuse", at, warnings);
-  m.specular = common_colour(values, "specular", at, warnings);
-  m.emission = common_colour(values, "emission", at, warnings);
+  m.ambient = common_colour(model, values, "ambient", at, warnings);
+  m.diffuse = common_colour(model, values, "diffuse", at, warnings, &m.base_texture);
+  m.specular = common_colour(model, values, "specular", at, warnings);
+  m.emission = common_colour(model, values, "emission", at, warnings);
+  // The texture multiplies the material colour, ambient included (as COLOR_0 does).
   m.shininess = 0.0;
   if (values.Has("shininess")) {
     const tinygltf::Value& s = values.Get("shininess");
@@ -80,8 +90,39 @@ void apply_materials_common(const tinygltf::Value& ext, Material& m, const std::
   if (m.specular_model == SpecularModel::None) m.specular = glm::dvec3(0.0);
 }
 
-void apply_pbr(const tinygltf::Material& src, Material& m) {
+// KHR_texture_transform on a textureInfo: uv' = T * R * S * uv, with the
+// extension's matrices (its README's GLSL), and its texCoord override.
+void apply_texture_transform(const tinygltf::ExtensionMap& extensions, Material& m, const std::string& where) {
+  auto it = extensions.find("KHR_texture_transform");
+  if (it == extensions.end()) return;
+  const tinygltf::Value& t = it->second;
+  const std::string at = where + ".extensions.KHR_texture_transform";
+  glm::dvec2 offset(0.0), scale(1.0);
+  double rotation = 0.0;
+  if (t.Has("offset")) { auto o = numbers(t.Get("offset"), 2, at + ".offset"); offset = {o[0], o[1]}; }
+  if (t.Has("scale")) { auto s = numbers(t.Get("scale"), 2, at + ".scale"); scale = {s[0], s[1]}; }
+  if (t.Has("rotation")) rotation = number(t.Get("rotation"), at + ".rotation");
+  if (t.Has("texCoord")) {
+    const double set = number(t.Get("texCoord"), at + ".texCoord");
+    if (set < 0 || set != std::floor(set) || set > 7) fail(ErrorKind::Input, at + ".texCoord: expected 0 to 7");
+    m.texcoord = int(set);
+  }
+  const double c = std::cos(rotation), s = std::sin(rotation);
+  // Column-major, as GLSL's mat3(...) in the extension's README.
+  const glm::dmat3 T(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
+  const glm::dmat3 R(c, s, 0, -s, c, 0, 0, 0, 1);
+  const glm::dmat3 S(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
+  m.uv_transform = T * R * S;
+}
+
+void apply_pbr(const tinygltf::Model& model, const tinygltf::Material& src, Material& m, const std::string& where) {
   const auto& pbr = src.pbrMetallicRoughness;
+  if (pbr.baseColorTexture.index >= 0) {
+    const std::string at = where + ".pbrMetallicRoughness.baseColorTexture";
+    m.base_texture = texture_index(model, pbr.baseColorTexture.index, at + ".index");
+    m.texcoord = pbr.baseColorTexture.texCoord;
+    apply_texture_transform(pbr.baseColorTexture.extensions, m, at);
+  }
   glm::dvec3 base(1.0);
   if (pbr.baseColorFactor.size() >= 3) base = {pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]};
   if (pbr.baseColorFactor.size() == 4) m.opacity = pbr.baseColorFactor[3];
@@ -148,9 +189,16 @@ Material convert_material(const tinygltf::Model& model, int index, std::vector<s
   m.name = src.name.empty() ? where : src.name;
   auto common = src.extensions.find("KHR_materials_common");
   if (common != src.extensions.end())
-    apply_materials_common(common->second, m, where, warnings);
+    apply_materials_common(model, common->second, m, where, warnings);
   else
-    apply_pbr(src, m);
+    apply_pbr(model, src, m, where);
+  if (src.alphaMode.empty() || src.alphaMode == "OPAQUE") m.alpha_mode = AlphaMode::Opaque;
+  else if (src.alphaMode == "MASK") m.alpha_mode = AlphaMode::Mask;
+  else if (src.alphaMode == "BLEND") m.alpha_mode = AlphaMode::Blend;
+  else fail(ErrorKind::Input, where + ".alphaMode: unknown value \"" + src.alphaMode + "\" (OPAQUE, MASK, BLEND)");
+  if (!std::isfinite(src.alphaCutoff) || src.alphaCutoff < 0.0)
+    fail(ErrorKind::Input, where + ".alphaCutoff: must be finite and non-negative");
+  m.alpha_cutoff = src.alphaCutoff;
   if (common == src.extensions.end() && src.emissiveFactor.size() == 3) {
     double strength = 1.0;
     auto es = src.extensions.find("KHR_materials_emissive_strength");
@@ -163,6 +211,56 @@ Material convert_material(const tinygltf::Model& model, int index, std::vector<s
   m.shading = shading_extra(src.extras, where);
   apply_lighting_extras(src.extras, m, where);
   return m;
+}
+
+bool decode_image(tinygltf::Image* image, int index, std::string* err, std::string* warn, int req_width,
+                  int req_height, const unsigned char* bytes, int size, void* user) {
+  std::string detail;
+  if (tinygltf::LoadImageData(image, index, &detail, warn, req_width, req_height, bytes, size, user)) return true;
+  if (err) *err += "images[" + std::to_string(index) + "]: cannot decode the image (PNG and JPEG are read)";
+  return false;
+}
+
+std::vector<Texture> convert_textures(const tinygltf::Model& model) {
+  std::vector<Texture> out;
+  for (size_t i = 0; i < model.textures.size(); ++i) {
+    const tinygltf::Texture& src = model.textures[i];
+    const std::string where = "textures[" + std::to_string(i) + "]";
+    Texture t;
+    t.name = src.name.empty() ? where : src.name;
+    if (src.source < 0 || size_t(src.source) >= model.images.size())
+      fail(ErrorKind::Input, where + ".source: images[" + std::to_string(src.source) + "] does not exist");
+    const tinygltf::Image& img = model.images[size_t(src.source)];
+    const std::string at = "images[" + std::to_string(src.source) + "]";
+    const int comps = img.component, bytes = img.bits / 8;
+    if (img.width <= 0 || img.height <= 0 || comps < 1 || comps > 4 || (bytes != 1 && bytes != 2) ||
+        img.image.size() < size_t(img.width) * size_t(img.height) * size_t(comps) * size_t(bytes))
+      fail(ErrorKind::Input, at + ": the image is missing or could not be decoded (PNG and JPEG are read)");
+    t.width = img.width;
+    t.height = img.height;
+    t.rgba.resize(size_t(t.width) * size_t(t.height) * 4);
+    for (size_t p = 0; p < size_t(t.width) * size_t(t.height); ++p) {
+      uint8_t c[4] = {0, 0, 0, 255};
+      for (int k = 0; k < comps; ++k) {
+        const size_t o = (p * size_t(comps) + size_t(k)) * size_t(bytes);
+        c[k] = bytes == 1 ? img.image[o] : img.image[o + 1];  // 16-bit: little-endian high byte
+      }
+      if (comps == 1) c[1] = c[2] = c[0];                       // grey
+      if (comps == 2) { c[3] = c[1]; c[1] = c[2] = c[0]; }      // grey + alpha
+      std::copy(c, c + 4, t.rgba.begin() + std::ptrdiff_t(p * 4));
+    }
+    if (src.sampler >= 0) {
+      if (size_t(src.sampler) >= model.samplers.size())
+        fail(ErrorKind::Input, where + ".sampler: samplers[" + std::to_string(src.sampler) + "] does not exist");
+      const tinygltf::Sampler& s = model.samplers[size_t(src.sampler)];
+      if (s.magFilter > 0) t.mag_filter = s.magFilter;
+      if (s.minFilter > 0) t.min_filter = s.minFilter;
+      t.wrap_s = s.wrapS;
+      t.wrap_t = s.wrapT;
+    }
+    out.push_back(std::move(t));
+  }
+  return out;
 }
 
 namespace {

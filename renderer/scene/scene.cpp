@@ -22,6 +22,15 @@ const char* to_string(SpecularModel m) {
   return "?";
 }
 
+const char* to_string(AlphaMode m) {
+  switch (m) {
+    case AlphaMode::Opaque: return "OPAQUE";
+    case AlphaMode::Mask: return "MASK";
+    case AlphaMode::Blend: return "BLEND";
+  }
+  return "?";
+}
+
 std::optional<ShadingModel> parse_shading_model(const std::string& s) {
   for (ShadingModel m : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
     if (s == to_string(m)) return m;

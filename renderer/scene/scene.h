@@ -24,6 +24,23 @@ const char* to_string(SpecularModel m);
 std::optional<ShadingModel> parse_shading_model(const std::string& s);
 std::optional<SpecularModel> parse_specular_model(const std::string& s);
 
+// glTF alphaMode. Opaque: alpha ignored (A = 1); Mask: fragments with
+// alpha < alpha_cutoff are discarded; Blend: drawn after the opaque
+// primitives, back to front, with "over" blending.
+enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
+const char* to_string(AlphaMode m);
+
+// A glTF texture: its image decoded to RGBA8 (sRGB-encoded, as base colour
+// textures are) and its sampler (glTF / OpenGL enum values).
+struct Texture {
+  std::string name;                 // e.g. "textures[0]"
+  int width = 1, height = 1;
+  std::vector<uint8_t> rgba;        // width x height x 4, rows top to bottom
+  int mag_filter = 9729;            // LINEAR
+  int min_filter = 9987;            // LINEAR_MIPMAP_LINEAR
+  int wrap_s = 10497, wrap_t = 10497;  // REPEAT
+};
+
 // Phong parameters, already multiplied by their colours (scene-format.md).
 // The vertex colour (COLOR_0) multiplies `ambient` and `diffuse` at shading time.
 struct Material {
@@ -45,6 +62,14 @@ struct Material {
   double eta1 = 1.0, eta2 = 1.0;
   // extras.specularWeight "schlick": W(theta) = ks + (1 - ks)(1 - N.L)^5 replaces ks.
   bool schlick_weight = false;
+  // Base colour texture (pbr baseColorTexture or KHR_materials_common
+  // values.diffuse): index into Scene::textures, -1 for none. Its texel
+  // multiplies ambient and diffuse (like COLOR_0) and alpha.
+  int base_texture = -1;
+  int texcoord = 0;                   // which TEXCOORD_n (KHR_texture_transform may override)
+  glm::dmat3 uv_transform{1.0};       // KHR_texture_transform: T * R * S
+  AlphaMode alpha_mode = AlphaMode::Opaque;
+  double alpha_cutoff = 0.5;
 };
 
 // Which floating-point width the lighting arithmetic uses on the GPU.
@@ -92,6 +117,7 @@ struct Primitive {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;
   std::vector<glm::vec4> colors;      // empty: white
+  std::vector<glm::vec2> texcoords;   // the material's TEXCOORD_n; empty: (0, 0)
   std::vector<uint32_t> indices;      // 3 per triangle
   uint32_t material = 0;              // index into Scene::materials
   bool generated_normals = false;     // the file had no NORMAL
@@ -102,6 +128,7 @@ struct Scene {
   std::string source;                  // the file it came from
   std::vector<Primitive> primitives;
   std::vector<Material> materials;     // never empty: [0] may be the default
+  std::vector<Texture> textures;       // glTF textures, by index
   std::vector<Light> lights;
   std::vector<Camera> cameras;         // in scene-tree order
   glm::dvec3 ambient{0.0};             // Ia, scene extras.ambient

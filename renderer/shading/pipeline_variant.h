@@ -21,14 +21,16 @@ struct Specialization {
   bool inverse_square = true, range_window = true, custom_attenuation = true;
   bool smooth_spot = true, warn_spot = true;
   bool specular = true, schlick = true, transmission = true, double_sided = true;
+  bool textures = true, alpha_modes = true;  // appended: ids 13, 14
 
   std::vector<uint32_t> values() const {
     return {uber, directional_lights, point_lights, spot_lights, inverse_square, range_window, custom_attenuation,
-            smooth_spot, warn_spot, specular, schlick, transmission, double_sided};
+            smooth_spot, warn_spot, specular, schlick, transmission, double_sided, textures, alpha_modes};
   }
   static std::vector<const char*> names() {
     return {"uber", "directional_lights", "point_lights", "spot_lights", "inverse_square", "range_window",
-            "custom_attenuation", "smooth_spot", "warn_spot", "specular", "schlick", "transmission", "double_sided"};
+            "custom_attenuation", "smooth_spot", "warn_spot", "specular", "schlick", "transmission", "double_sided",
+            "textures", "alpha_modes"};
   }
 };
 
@@ -37,15 +39,17 @@ struct PipelineVariant {
   Precision precision = Precision::Fp32;
   bool aov = false;
   Specialization specialization;
+  // BLEND materials: "over" blending, depth test without depth writes.
+  bool blend = false;
 
-  // Identifies the pipeline: every field that changes the compiled code.
+  // Identifies the pipeline: every field that changes the compiled code or state.
   std::vector<uint32_t> key() const {
-    std::vector<uint32_t> k = {uint32_t(model), uint32_t(precision), uint32_t(aov)};
+    std::vector<uint32_t> k = {uint32_t(model), uint32_t(precision), uint32_t(aov), uint32_t(blend)};
     for (uint32_t v : specialization.values()) k.push_back(v);
     return k;
   }
   std::string name() const {
-    return std::string(to_string(model)) + "/" + to_string(precision) + (aov ? "/aov" : "") +
+    return std::string(to_string(model)) + "/" + to_string(precision) + (aov ? "/aov" : "") + (blend ? "/blend" : "") +
            (specialization.uber ? "/uber" : "/specialised");
   }
 };

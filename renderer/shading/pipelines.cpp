@@ -38,18 +38,20 @@ struct ShadingModelProgram {
 };
 
 ShadingModelProgram program_for(const PipelineVariant& v) {
-  constexpr VkFormat v3 = VK_FORMAT_R32G32B32_SFLOAT, v4 = VK_FORMAT_R32G32B32A32_SFLOAT;
+  constexpr VkFormat v2 = VK_FORMAT_R32G32_SFLOAT, v3 = VK_FORMAT_R32G32B32_SFLOAT, v4 = VK_FORMAT_R32G32B32A32_SFLOAT;
   const std::vector<VkVertexInputAttributeDescription> smooth = {
       {0, 0, v3, offsetof(SmoothVertex, position)},
       {1, 0, v3, offsetof(SmoothVertex, normal)},
-      {2, 0, v4, offsetof(SmoothVertex, color)}};
+      {2, 0, v4, offsetof(SmoothVertex, color)},
+      {3, 0, v2, offsetof(SmoothVertex, uv)}};
   switch (v.model) {
     case ShadingModel::Flat:
       return {spirv("flat.vert", v), spirv("flat.frag", v), sizeof(FlatVertex),
               {{0, 0, v3, offsetof(FlatVertex, position)},
                {1, 0, v3, offsetof(FlatVertex, centroid)},
                {2, 0, v3, offsetof(FlatVertex, face_normal)},
-               {3, 0, v4, offsetof(FlatVertex, color)}}};
+               {3, 0, v4, offsetof(FlatVertex, color)},
+               {4, 0, v2, offsetof(FlatVertex, uv)}}};
     case ShadingModel::Gouraud:
       return {spirv("gouraud.vert", v), spirv("gouraud.frag", v), sizeof(SmoothVertex), smooth};
     case ShadingModel::Phong:
@@ -81,11 +83,17 @@ PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat
   dci.bindingCount = 4;
   dci.pBindings = bindings;
   VK_CHECK(vkCreateDescriptorSetLayout(device_, &dci, nullptr, &set_layout_));
+  VkDescriptorSetLayoutBinding texture{gpu::kBindingBaseTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+                                       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+  dci.bindingCount = 1;
+  dci.pBindings = &texture;
+  VK_CHECK(vkCreateDescriptorSetLayout(device_, &dci, nullptr, &texture_set_layout_));
+  const VkDescriptorSetLayout set_layouts[2] = {set_layout_, texture_set_layout_};
 
   VkPushConstantRange push{stages, 0, sizeof(gpu::DrawConstants)};
   VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  lci.setLayoutCount = 1;
-  lci.pSetLayouts = &set_layout_;
+  lci.setLayoutCount = 2;
+  lci.pSetLayouts = set_layouts;
   lci.pushConstantRangeCount = 1;
   lci.pPushConstantRanges = &push;
   VK_CHECK(vkCreatePipelineLayout(device_, &lci, nullptr, &layout_));
@@ -95,6 +103,7 @@ PipelineSet::~PipelineSet() {
   for (auto& [key, p] : pipelines_) vkDestroyPipeline(device_, p, nullptr);
   vkDestroyPipelineLayout(device_, layout_, nullptr);
   vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
+  vkDestroyDescriptorSetLayout(device_, texture_set_layout_, nullptr);
 }
 
 int PipelineSet::created_count() const { return int(pipelines_.size()); }
@@ -151,13 +160,26 @@ VkPipeline PipelineSet::create(const PipelineVariant& variant) const {
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
   VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   depth.depthTestEnable = VK_TRUE;
-  depth.depthWriteEnable = VK_TRUE;
+  depth.depthWriteEnable = variant.blend ? VK_FALSE : VK_TRUE;  // BLEND: test against the opaque depth only
   depth.depthCompareOp = VK_COMPARE_OP_GREATER;  // reversed depth: 1 at znear, 0 at infinity
   const uint32_t attachments = variant.aov ? kAovAttachmentCount : kBeautyAttachmentCount;
   VkPipelineColorBlendAttachmentState attachment{};
   attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
                               VK_COLOR_COMPONENT_A_BIT;
+  if (variant.blend) {
+    // "Over": RGB with (src alpha, 1 - src alpha), A with (1, 1 - src alpha) so
+    // that A stays coverage-like. The term layers blend alike (their alpha is
+    // the fragment's); the normal/depth layer keeps the opaque surface's.
+    attachment.blendEnable = VK_TRUE;
+    attachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+    attachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    attachment.colorBlendOp = VK_BLEND_OP_ADD;
+    attachment.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+    attachment.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+    attachment.alphaBlendOp = VK_BLEND_OP_ADD;
+  }
   std::vector<VkPipelineColorBlendAttachmentState> blend_states(attachments, attachment);
+  if (variant.blend && attachments > 1) blend_states[1] = VkPipelineColorBlendAttachmentState{};  // normal/depth: not written
   std::vector<VkFormat> formats(attachments, color_format_);
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = attachments;

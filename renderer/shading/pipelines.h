@@ -26,6 +26,7 @@ class PipelineSet {
   VkPipeline get(const PipelineVariant& variant);  // creates it on first use
   VkPipelineLayout layout() const { return layout_; }
   VkDescriptorSetLayout set_layout() const { return set_layout_; }
+  VkDescriptorSetLayout texture_set_layout() const { return texture_set_layout_; }  // set 1: one texture
   int created_count() const;
   double creation_ms() const { return creation_ms_; }  // total time spent creating pipelines
 
@@ -35,7 +36,7 @@ class PipelineSet {
   VkDevice device_;
   VkFormat color_format_, depth_format_;
   VkPipelineCache cache_;
-  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
+  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE, texture_set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   std::map<std::vector<uint32_t>, VkPipeline> pipelines_;  // by PipelineVariant::key()
   double creation_ms_ = 0.0;

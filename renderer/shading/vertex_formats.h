@@ -11,6 +11,7 @@ struct SmoothVertex {
   glm::vec3 position;  // world space
   glm::vec3 normal;    // world space, unit
   glm::vec4 color;     // COLOR_0, white when absent
+  glm::vec2 uv;        // the base colour texture's TEXCOORD_n, (0, 0) when absent
 };
 
 struct FlatVertex {
@@ -18,6 +19,7 @@ struct FlatVertex {
   glm::vec3 centroid;     // of its triangle
   glm::vec3 face_normal;  // of its triangle, unit, counter-clockwise side
   glm::vec4 color;        // mean of the triangle's vertex colours
+  glm::vec2 uv;           // mean of the triangle's texture coordinates (the centroid's)
 };
 
 }  // namespace vkphong

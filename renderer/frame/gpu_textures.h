@@ -1,0 +1,41 @@
+// The scene's textures on the device: one sampled image per glTF texture
+// (VK_FORMAT_R8G8B8A8_SRGB, so shaders read linear values; a full mip chain
+// made with vkCmdBlitImage) with its glTF sampler, plus a 1x1 white texture
+// that untextured draws bind (set kSetTexture), so every descriptor is valid.
+#pragma once
+
+#include <vector>
+
+#include <vulkan/vulkan.h>
+
+#include "scene/scene.h"
+
+namespace vkphong {
+namespace vk { class Context; }
+
+class GpuTextures {
+ public:
+  GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures);
+  ~GpuTextures();
+  GpuTextures(const GpuTextures&) = delete;
+  GpuTextures& operator=(const GpuTextures&) = delete;
+
+  // The scene's textures by index, then the white one (last).
+  const std::vector<VkDescriptorImageInfo>& descriptors() const { return descriptors_; }
+
+ private:
+  struct Entry {
+    VkImage image = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkImageView view = VK_NULL_HANDLE;
+    VkSampler sampler = VK_NULL_HANDLE;
+  };
+  void release();
+  Entry upload(const vk::Context& ctx, const Texture& t);
+
+  VkDevice device_;
+  std::vector<Entry> entries_;  // the scene's, then the white texture
+  std::vector<VkDescriptorImageInfo> descriptors_;
+};
+
+}  // namespace vkphong

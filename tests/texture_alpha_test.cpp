@@ -1,0 +1,490 @@
+// Base colour textures and alpha modes on the device, against closed forms:
+// a square filling an orthographic view, textured with a tiny PNG written by
+// the test (a data: URI), lit head-on by one directional light so that each
+// pixel is kd x the texel's linear colour (+ a constant highlight for pbr).
+// Tolerances are stated per test (measured values in the commit message).
+#include <cmath>
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <zlib.h>
+
+#include "assets.h"
+#include "device_fixture.h"
+#include "gltf_writer.h"
+#include "requirements/requirements.h"
+#include "scene/gltf_loader.h"
+
+namespace vkphong::test {
+namespace {
+
+using nlohmann::json;
+
+std::string base64(const std::vector<unsigned char>& in) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < in.size(); i += 3) {
+    uint32_t v = uint32_t(in[i]) << 16 | (i + 1 < in.size() ? uint32_t(in[i + 1]) << 8 : 0) |
+                 (i + 2 < in.size() ? uint32_t(in[i + 2]) : 0);
+    out += k[(v >> 18) & 63];
+    out += k[(v >> 12) & 63];
+    out += i + 1 < in.size() ? k[(v >> 6) & 63] : '=';
+    out += i + 2 < in.size() ? k[v & 63] : '=';
+  }
+  return out;
+}
+
+// A minimal RGBA8 PNG (zlib from the system), rows top to bottom.
+std::vector<unsigned char> png_rgba(int w, int h, const std::vector<unsigned char>& rgba) {
+  std::vector<unsigned char> raw;
+  for (int y = 0; y < h; ++y) {
+    raw.push_back(0);
+    raw.insert(raw.end(), rgba.begin() + y * w * 4, rgba.begin() + (y + 1) * w * 4);
+  }
+  uLongf zlen = compressBound(uLong(raw.size()));
+  std::vector<unsigned char> z(zlen);
+  compress2(z.data(), &zlen, raw.data(), uLong(raw.size()), 9);
+  z.resize(zlen);
+  std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  auto be32 = [&](std::vector<unsigned char>& v, uint32_t x) {
+    for (int s = 24; s >= 0; s -= 8) v.push_back(static_cast<unsigned char>(x >> s));
+  };
+  auto chunk = [&](const char* type, const std::vector<unsigned char>& data) {
+    be32(out, uint32_t(data.size()));
+    std::vector<unsigned char> body(type, type + 4);
+    body.insert(body.end(), data.begin(), data.end());
+    out.insert(out.end(), body.begin(), body.end());
+    be32(out, uint32_t(crc32(0, body.data(), uInt(body.size()))));
+  };
+  std::vector<unsigned char> ihdr;
+  be32(ihdr, uint32_t(w));
+  be32(ihdr, uint32_t(h));
+  ihdr.insert(ihdr.end(), {8, 6, 0, 0, 0});  // 8 bits, RGBA
+  chunk("IHDR", ihdr);
+  chunk("IDAT", z);
+  chunk("IEND", {});
+  return out;
+}
+
+double srgb_to_linear(int c) {
+  const double s = c / 255.0;
+  return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
+}
+
+constexpr int kTex = 4;  // the texture is kTex x kTex
+// The test texture: distinct colours, texel (1, 1) mid-grey sRGB 188, alpha
+// 64 or 192 in a checker (below and above a 0.5 cutoff).
+std::vector<unsigned char> test_texels() {
+  std::vector<unsigned char> t;
+  for (int j = 0; j < kTex; ++j)
+    for (int i = 0; i < kTex; ++i) {
+      if (i == 1 && j == 1) t.insert(t.end(), {188, 188, 188});
+      else t.insert(t.end(), {static_cast<unsigned char>(30 + 70 * i), static_cast<unsigned char>(30 + 70 * j),
+                               static_cast<unsigned char>(230 - 40 * i - 20 * j)});
+      t.push_back((i + j) % 2 ? 64 : 192);
+    }
+  return t;
+}
+
+struct Quad {
+  double z = 0.0;
+  glm::dvec2 uv0{0.0, 0.0}, uv1{1.0, 1.0};  // uv at the top-left and bottom-right corners
+  json material;
+};
+
+// Quads [-1, 1]^2 at their z facing +Z, in file order, an orthographic camera
+// on +Z seeing exactly [-1, 1]^2, one directional light along -Z (Il = 1).
+std::string write_scene(const std::string& path, const std::vector<Quad>& quads, const json& sampler,
+                        const std::vector<unsigned char>& texels = test_texels()) {
+  std::vector<float> data;
+  for (const Quad& q : quads) {
+    const float zz = float(q.z);
+    const float p[] = {-1, 1, zz, 1, 1, zz, 1, -1, zz, -1, -1, zz};
+    const float n[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    const float uv[] = {float(q.uv0.x), float(q.uv0.y), float(q.uv1.x), float(q.uv0.y),
+                        float(q.uv1.x), float(q.uv1.y), float(q.uv0.x), float(q.uv1.y)};
+    data.insert(data.end(), p, p + 12);
+    data.insert(data.end(), n, n + 12);
+    data.insert(data.end(), uv, uv + 8);
+  }
+  std::vector<unsigned char> bin(reinterpret_cast<unsigned char*>(data.data()),
+                                 reinterpret_cast<unsigned char*>(data.data() + data.size()));
+  const uint16_t idx[] = {0, 3, 2, 0, 2, 1};
+  const size_t index_offset = bin.size();
+  bin.insert(bin.end(), reinterpret_cast<const unsigned char*>(idx), reinterpret_cast<const unsigned char*>(idx) + 12);
+  json doc;
+  doc["asset"] = {{"version", "2.0"}};
+  doc["extensionsUsed"] = {"KHR_lights_punctual", "KHR_materials_common", "KHR_texture_transform"};
+  doc["buffers"] = {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}};
+  doc["bufferViews"] = json::array();
+  doc["accessors"] = json::array();
+  doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", index_offset}, {"byteLength", 12}});
+  doc["accessors"].push_back({{"bufferView", 0}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}});
+  doc["meshes"] = json::array();
+  doc["materials"] = json::array();
+  doc["nodes"] = json::array();
+  json roots = json::array();
+  for (size_t k = 0; k < quads.size(); ++k) {
+    const size_t base = k * 32 * 4;
+    const int v = int(doc["bufferViews"].size());
+    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", base}, {"byteLength", 48}});
+    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", base + 48}, {"byteLength", 48}});
+    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", base + 96}, {"byteLength", 32}});
+    const int a = int(doc["accessors"].size());
+    doc["accessors"].push_back({{"bufferView", v}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"},
+                                {"min", {-1, -1, quads[k].z}}, {"max", {1, 1, quads[k].z}}});
+    doc["accessors"].push_back({{"bufferView", v + 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}});
+    doc["accessors"].push_back({{"bufferView", v + 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}});
+    doc["materials"].push_back(quads[k].material);
+    doc["meshes"].push_back({{"primitives", {{{"attributes", {{"POSITION", a}, {"NORMAL", a + 1}, {"TEXCOORD_0", a + 2}}},
+                                              {"indices", 0}, {"material", k}}}}});
+    roots.push_back(int(doc["nodes"].size()));
+    doc["nodes"].push_back({{"mesh", k}});
+  }
+  doc["images"] = {{{"uri", "data:image/png;base64," + base64(png_rgba(kTex, kTex, texels))}}};
+  doc["samplers"] = {sampler};
+  doc["textures"] = {{{"source", 0}, {"sampler", 0}}};
+  doc["cameras"] = {{{"type", "orthographic"}, {"orthographic", {{"xmag", 1.0}, {"ymag", 1.0}, {"znear", 0.1}, {"zfar", 10.0}}}}};
+  roots.push_back(int(doc["nodes"].size()));
+  doc["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 3}}});
+  doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "directional"}, {"intensity", 1.0}}};
+  roots.push_back(int(doc["nodes"].size()));
+  doc["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+  doc["scenes"] = {{{"nodes", roots}}};
+  doc["scene"] = 0;
+  FILE* f = std::fopen(path.c_str(), "w");
+  const std::string text = doc.dump();
+  std::fwrite(text.data(), 1, text.size(), f);
+  std::fclose(f);
+  return path;
+}
+
+const json kNearestRepeat = {{"magFilter", 9728}, {"minFilter", 9728}, {"wrapS", 10497}, {"wrapT", 10497}};
+
+// LAMBERT, kd = white x texture (KHR_materials_common values.diffuse = [0]).
+json lambert_textured(const std::string& alpha_mode = "OPAQUE", double transparency = 1.0) {
+  json m = {{"extensions", {{"KHR_materials_common",
+                             {{"technique", "LAMBERT"}, {"values", {{"diffuse", {0}}, {"transparency", transparency}}}}}}},
+            {"alphaMode", alpha_mode}};
+  return m;
+}
+
+json lambert_colour(glm::dvec3 kd, const std::string& alpha_mode = "OPAQUE", double transparency = 1.0) {
+  return {{"extensions", {{"KHR_materials_common",
+                           {{"technique", "LAMBERT"},
+                            {"values", {{"diffuse", {kd.x, kd.y, kd.z, 1.0}}, {"transparency", transparency}}}}}}},
+          {"alphaMode", alpha_mode}};
+}
+
+// The texel a REPEAT/NEAREST lookup at uv reads, or -1 when uv is within
+// `margin` texels of a texel edge (ambiguous under rounding).
+int repeat_texel(glm::dvec2 uv, double margin = 0.1) {
+  int out[2];
+  for (int c = 0; c < 2; ++c) {
+    const double t = (uv[c] - std::floor(uv[c])) * kTex;
+    const double frac = t - std::floor(t);
+    if (frac < margin || frac > 1.0 - margin) return -1;
+    out[c] = int(std::floor(t)) % kTex;
+  }
+  return out[1] * kTex + out[0];
+}
+
+glm::dvec3 texel_linear(int index) {
+  const auto t = test_texels();
+  return {srgb_to_linear(t[size_t(index) * 4]), srgb_to_linear(t[size_t(index) * 4 + 1]),
+          srgb_to_linear(t[size_t(index) * 4 + 2])};
+}
+
+class TextureAlphaTest : public DeviceTest {
+ protected:
+  void SetUp() override {
+    DeviceTest::SetUp();
+    dir_ = make_temp_dir("texture");
+  }
+  Image render_file(const std::string& path, ShadingModel model = ShadingModel::Phong, Scene* loaded = nullptr) {
+    Scene scene = load_gltf(path);
+    RenderSettings s;
+    s.width = s.height = kSize;
+    s.shading = model;
+    Image img = render(scene, s).image;
+    if (loaded) *loaded = std::move(scene);
+    return img;
+  }
+  // The uv that the quad (uv0 top-left, uv1 bottom-right) has at pixel (x, y)'s centre.
+  static glm::dvec2 uv_at(int x, int y, glm::dvec2 uv0 = {0, 0}, glm::dvec2 uv1 = {1, 1}) {
+    return uv0 + (uv1 - uv0) * glm::dvec2((x + 0.5) / kSize, (y + 0.5) / kSize);
+  }
+  static glm::dvec3 rgb(const Image& img, int x, int y) {
+    return {img.at(x, y, 0), img.at(x, y, 1), img.at(x, y, 2)};
+  }
+  static constexpr int kSize = 96;
+  std::string dir_;
+};
+
+// pbr baseColorTexture x baseColorFactor (kd), NEAREST: at texel centres the
+// pixel is kd x linear(texel) + the constant Blinn highlight 0.04 (n = 1,
+// N.H = 1 head-on). Tolerance 3e-3 absolute: lavapipe's sRGB decode and filtering differ from the exact sRGB curve by up to 2.1e-3 (measured).
+TEST_F(TextureAlphaTest, PixelIsKdTimesTheTexelsLinearColourAtTexelCentres) {
+  const glm::dvec3 kd(0.8, 0.6, 0.4);
+  json m = {{"pbrMetallicRoughness", {{"baseColorFactor", {kd.x, kd.y, kd.z, 1.0}}, {"metallicFactor", 0.0},
+                                      {"roughnessFactor", 1.0}, {"baseColorTexture", {{"index", 0}}}}}};
+  for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud}) {
+    Image img = render_file(write_scene(dir_ + "/pbr.gltf", {{0.0, {0, 0}, {1, 1}, m}}, kNearestRepeat), model);
+    double worst = 0.0;
+    for (int j = 0; j < kTex; ++j)
+      for (int i = 0; i < kTex; ++i) {
+        const int x = (2 * i + 1) * kSize / (2 * kTex), y = (2 * j + 1) * kSize / (2 * kTex);
+        const glm::dvec3 want = kd * texel_linear(j * kTex + i) + glm::dvec3(0.04);
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(rgb(img, x, y)[c] - want[c]));
+        EXPECT_EQ(img.at(x, y, 3), 1.0f);
+      }
+    std::printf("%s: kd x texel, max abs error %.3g\n", to_string(model), worst);
+    EXPECT_LT(worst, 3e-3) << to_string(model);
+  }
+}
+
+// sRGB 188 decodes to 0.5029 (the image is VK_FORMAT_R8G8B8A8_SRGB): not 188/255 = 0.737.
+TEST_F(TextureAlphaTest, SrgbTexelsAreDecodedToLinear) {
+  Image img = render_file(write_scene(dir_ + "/grey.gltf", {{0.0, {0, 0}, {1, 1}, lambert_textured()}}, kNearestRepeat));
+  const int x = 3 * kSize / (2 * kTex), y = 3 * kSize / (2 * kTex);  // texel (1, 1)
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(img.at(x, y, c), srgb_to_linear(188), 3e-3);
+  EXPECT_NEAR(srgb_to_linear(188), 0.5029, 1e-4);
+}
+
+// The flat model reads one texel per triangle, at the mean of its vertices' uv.
+TEST_F(TextureAlphaTest, FlatShadingUsesTheCentroidsTexel) {
+  Image img = render_file(write_scene(dir_ + "/flat.gltf", {{0.0, {0, 0}, {1, 1}, lambert_textured()}}, kNearestRepeat),
+                          ShadingModel::Flat);
+  // Triangle (0, 3, 2): top-left, bottom-left, bottom-right; its centroid uv (1/3, 2/3) is texel (1, 2).
+  const glm::dvec3 want = texel_linear(2 * kTex + 1);
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(img.at(4, kSize - 4, c), want[c], 3e-3);
+}
+
+// Coordinates outside [0, 1]: REPEAT, CLAMP_TO_EDGE and MIRRORED_REPEAT.
+TEST_F(TextureAlphaTest, WrapModes) {
+  const glm::dvec2 uv0(-1.0, -1.0), uv1(2.0, 2.0);
+  struct Mode { int gl; const char* name; };
+  for (Mode mode : {Mode{10497, "REPEAT"}, Mode{33071, "CLAMP_TO_EDGE"}, Mode{33648, "MIRRORED_REPEAT"}}) {
+    json sampler = {{"magFilter", 9728}, {"minFilter", 9728}, {"wrapS", mode.gl}, {"wrapT", mode.gl}};
+    Image img = render_file(write_scene(dir_ + "/wrap.gltf", {{0.0, uv0, uv1, lambert_textured()}}, sampler));
+    int checked = 0;
+    for (int y = 0; y < kSize; y += 3)
+      for (int x = 0; x < kSize; x += 3) {
+        glm::dvec2 uv = uv_at(x, y, uv0, uv1);
+        int t[2];
+        bool ok = true;
+        for (int c = 0; c < 2; ++c) {
+          double u = uv[c];
+          if (mode.gl == 33071) u = std::clamp(u, 0.0, 1.0 - 1e-9);
+          if (mode.gl == 33648) {
+            const double m = u - 2.0 * std::floor(u / 2.0);  // [0, 2)
+            u = m < 1.0 ? m : 2.0 - m;
+          }
+          const double f = (u - std::floor(u)) * kTex;
+          if (mode.gl != 33071 && (f - std::floor(f) < 0.1 || f - std::floor(f) > 0.9)) ok = false;
+          if (mode.gl == 33071 && uv[c] > 0.0 && uv[c] < 1.0 && (f - std::floor(f) < 0.1 || f - std::floor(f) > 0.9))
+            ok = false;
+          t[c] = std::min(int(std::floor(f)), kTex - 1);
+        }
+        if (!ok) continue;
+        const glm::dvec3 want = texel_linear(t[1] * kTex + t[0]);
+        for (int c = 0; c < 3; ++c) ASSERT_NEAR(img.at(x, y, c), want[c], 3e-3) << mode.name << " at " << x << "," << y;
+        ++checked;
+      }
+    EXPECT_GT(checked, 300) << mode.name;
+  }
+}
+
+// KHR_texture_transform: uv' = T R S uv (the extension's matrices): every
+// pixel shows the texel its transformed uv lands in (REPEAT).
+TEST_F(TextureAlphaTest, TextureTransformMovesTexels) {
+  struct Case { glm::dvec2 offset, scale; double rotation; };
+  for (const Case& k : {Case{{0.5, 0.0}, {1, 1}, 0.0}, Case{{0, 0}, {2, 0.5}, 0.0}, Case{{0.25, -0.5}, {1.5, 1}, 1.5707963267948966},
+                        Case{{0.1, 0.2}, {1, 1}, 0.6}}) {
+    json m = lambert_textured();
+    json tt = {{"offset", {k.offset.x, k.offset.y}}, {"scale", {k.scale.x, k.scale.y}}, {"rotation", k.rotation}};
+    // The transform sits on a pbr textureInfo; a pbr material with metallic 0 has a 0.04 highlight.
+    m = {{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 1.0},
+                                   {"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", tt}}}}}}}};
+    Image img = render_file(write_scene(dir_ + "/transform.gltf", {{0.0, {0, 0}, {1, 1}, m}}, kNearestRepeat));
+    const double c = std::cos(k.rotation), s = std::sin(k.rotation);
+    int checked = 0;
+    for (int y = 0; y < kSize; y += 2)
+      for (int x = 0; x < kSize; x += 2) {
+        const glm::dvec2 uv = uv_at(x, y);
+        const glm::dvec2 su = uv * k.scale;
+        const glm::dvec2 t = glm::dvec2(c * su.x - s * su.y, s * su.x + c * su.y) + k.offset;
+        const int texel = repeat_texel(t);
+        if (texel < 0) continue;
+        const glm::dvec3 want = texel_linear(texel) + glm::dvec3(0.04);
+        for (int ch = 0; ch < 3; ++ch) ASSERT_NEAR(img.at(x, y, ch), want[ch], 3e-3) << x << "," << y << " rotation " << k.rotation;
+        ++checked;
+      }
+    EXPECT_GT(checked, 500);
+  }
+}
+
+// MASK: alpha = texel.a (64 or 192 of 255) against the cutoff 0.5: the low
+// texels are discarded (A = 0, RGB 0), the rest drawn opaque (A = 1).
+TEST_F(TextureAlphaTest, MaskDiscardsBelowTheCutoff) {
+  json m = lambert_textured("MASK");
+  for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::Flat}) {
+    Image img = render_file(write_scene(dir_ + "/mask.gltf", {{0.0, {0, 0}, {1, 1}, m}}, kNearestRepeat), model);
+    for (int j = 0; j < kTex; ++j)
+      for (int i = 0; i < kTex; ++i) {
+        const int x = (2 * i + 1) * kSize / (2 * kTex), y = (2 * j + 1) * kSize / (2 * kTex);
+        if (model == ShadingModel::Flat) continue;  // one texel per triangle: checked below
+        const bool low = (i + j) % 2 == 1;
+        EXPECT_EQ(img.at(x, y, 3), low ? 0.0f : 1.0f) << to_string(model) << " texel " << i << "," << j;
+        if (low) EXPECT_EQ(img.at(x, y, 0), 0.0f);
+      }
+    if (model == ShadingModel::Flat) {
+      // Centroid uv (1/3, 2/3): texel (1, 2), alpha 64: the whole lower-left triangle is discarded.
+      EXPECT_EQ(img.at(4, kSize - 4, 3), 0.0f);
+      // Triangle (0, 2, 1): centroid (2/3, 1/3), texel (2, 1), alpha 64 too.
+      EXPECT_EQ(img.at(kSize - 4, 4, 3), 0.0f);
+    }
+  }
+  // The default cutoff is 0.5; 0.2 keeps every texel.
+  m["alphaCutoff"] = 0.2;
+  Image img = render_file(write_scene(dir_ + "/mask2.gltf", {{0.0, {0, 0}, {1, 1}, m}}, kNearestRepeat));
+  for (int y = 2; y < kSize; y += 7)
+    for (int x = 2; x < kSize; x += 7) EXPECT_EQ(img.at(x, y, 3), 1.0f);
+}
+
+// OPAQUE ignores alpha: A = 1 even where the texel's alpha is 64.
+TEST_F(TextureAlphaTest, OpaqueIgnoresAlpha) {
+  Image img = render_file(write_scene(dir_ + "/opaque.gltf", {{0.0, {0, 0}, {1, 1}, lambert_textured("OPAQUE", 0.3)}},
+                                      kNearestRepeat));
+  for (int y = 2; y < kSize; y += 7)
+    for (int x = 2; x < kSize; x += 7) EXPECT_EQ(img.at(x, y, 3), 1.0f);
+}
+
+// BLEND: a half-transparent square over an opaque one is the "over"
+// composite of the two colours; A = a + 1 x (1 - a) = 1. Two blended squares
+// are composited back to front whichever comes first in the file.
+TEST_F(TextureAlphaTest, BlendIsOverCompositedBackToFront) {
+  const glm::dvec3 back(0.9, 0.1, 0.2), mid(0.1, 0.8, 0.3), front(0.2, 0.3, 0.9);
+  const double a_mid = 0.5, a_front = 0.3;
+  {
+    Image img = render_file(write_scene(dir_ + "/blend1.gltf",
+                                        {{0.5, {0, 0}, {1, 1}, lambert_colour(mid, "BLEND", a_mid)},
+                                         {0.0, {0, 0}, {1, 1}, lambert_colour(back)}},
+                                        kNearestRepeat));
+    const glm::dvec3 want = a_mid * mid + (1 - a_mid) * back;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(img.at(kSize / 2, kSize / 2, c), want[c], 1e-5);
+    EXPECT_NEAR(img.at(kSize / 2, kSize / 2, 3), 1.0, 1e-6);
+  }
+  const glm::dvec3 want = a_front * front + (1 - a_front) * (a_mid * mid + (1 - a_mid) * back);
+  // File order front, mid, opaque back; and the reverse.
+  std::vector<Quad> quads = {{1.0, {0, 0}, {1, 1}, lambert_colour(front, "BLEND", a_front)},
+                             {0.5, {0, 0}, {1, 1}, lambert_colour(mid, "BLEND", a_mid)},
+                             {0.0, {0, 0}, {1, 1}, lambert_colour(back)}};
+  for (int order = 0; order < 2; ++order) {
+    if (order == 1) std::reverse(quads.begin(), quads.end());
+    for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::Flat}) {
+      Image img = render_file(write_scene(dir_ + "/blend2.gltf", quads, kNearestRepeat), model);
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(img.at(kSize / 3, kSize / 2, c), want[c], 1e-5) << to_string(model) << " order " << order;
+      EXPECT_NEAR(img.at(kSize / 3, kSize / 2, 3), 1.0, 1e-6);
+    }
+  }
+  // Over nothing: A is the coverage-like a, RGB a x colour.
+  Image img = render_file(write_scene(dir_ + "/blend3.gltf", {{0.5, {0, 0}, {1, 1}, lambert_colour(mid, "BLEND", a_mid)}},
+                                      kNearestRepeat));
+  EXPECT_NEAR(img.at(kSize / 2, kSize / 2, 3), a_mid, 1e-6);
+  EXPECT_NEAR(img.at(kSize / 2, kSize / 2, 1), a_mid * mid.y, 1e-5);
+}
+
+TEST_F(TextureAlphaTest, RequirementsReportTexturesAndAlphaModes) {
+  Scene scene = load_gltf(write_scene(dir_ + "/req.gltf",
+                                      {{0.5, {0, 0}, {1, 1}, lambert_colour({1, 1, 1}, "BLEND", 0.5)},
+                                       {0.0, {0, 0}, {1, 1}, lambert_textured("MASK")}},
+                                      kNearestRepeat));
+  SceneRequirements r = analyse(scene, RenderSettings{});
+  EXPECT_EQ(r.textures, 1u);
+  EXPECT_TRUE(r.alpha_mask);
+  EXPECT_TRUE(r.alpha_blend);
+  EXPECT_FALSE(r.alpha_opaque);
+  EXPECT_TRUE(r.specialization().textures);
+  EXPECT_TRUE(r.specialization().alpha_modes);
+  EXPECT_NE(describe(r).find("textures 1, alpha modes MASK, BLEND"), std::string::npos) << describe(r);
+  // Two pipelines: the blended one differs in its key.
+  ASSERT_EQ(r.pipeline_variants().size(), 2u);
+  EXPECT_NE(r.pipeline_variants()[0].key(), r.pipeline_variants()[1].key());
+  // Untextured opaque scene: neither constant is on.
+  Scene plain = load_gltf(write_scene(dir_ + "/plain.gltf", {{0.0, {0, 0}, {1, 1}, lambert_colour({1, 1, 1})}},
+                                      kNearestRepeat));
+  SceneRequirements p = analyse(plain, RenderSettings{});
+  EXPECT_FALSE(p.specialization().textures);
+  EXPECT_FALSE(p.specialization().alpha_modes);
+}
+
+TEST_F(TextureAlphaTest, MissingOrUndecodableImageIsOneErrorNamingIt) {
+  std::string path = write_scene(dir_ + "/bad.gltf", {{0.0, {0, 0}, {1, 1}, lambert_textured()}}, kNearestRepeat);
+  std::ifstream in(path);
+  json doc = json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
+  in.close();
+  doc["images"][0]["uri"] = "data:image/png;base64," + base64({1, 2, 3, 4, 5, 6, 7, 8});
+  std::ofstream(path) << doc.dump();
+  try {
+    load_gltf(path);
+    FAIL() << "loaded";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("images[0]: cannot decode"), std::string::npos) << e.what();
+  }
+  doc["images"][0]["uri"] = "missing.png";
+  std::ofstream(path) << doc.dump();
+  try {
+    load_gltf(path);
+    FAIL() << "loaded";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("images[0]: the image is missing"), std::string::npos) << e.what();
+  }
+}
+
+// The Khronos textured assets, lit for the test (they have no lights): the
+// textured faces are not one uniform colour.
+TEST_F(TextureAlphaTest, KhronosTexturedAssetsShowTheirTexture) {
+  const std::string root = assets_dir().value_or("");
+  int rendered = 0;
+  for (const char* file : {"khronos/BoxTextured/BoxTextured.gltf", "khronos/BoxTextured/BoxTextured-MaterialsCommon.gltf",
+                           "khronos/TextureCoordinateTest/TextureCoordinateTest.gltf"}) {
+    const std::string path = root + "/" + file;
+    if (root.empty() || !std::ifstream(path)) continue;
+    Scene scene = load_gltf(path);
+    ASSERT_FALSE(scene.textures.empty()) << file;
+    scene.ambient = glm::dvec3(0.5);
+    Light sun;
+    sun.type = LightType::Directional;
+    sun.direction = glm::normalize(glm::dvec3(-0.3, -0.5, -1.0));
+    scene.lights.push_back(sun);
+    RenderSettings s;
+    s.width = s.height = 128;
+    Image img = render(scene, s).image;
+    double lo = 1e9, hi = -1e9;
+    int covered = 0;
+    for (int y = 0; y < 128; ++y)
+      for (int x = 0; x < 128; ++x)
+        if (img.at(x, y, 3) == 1.0f) {
+          ++covered;
+          const double l = img.at(x, y, 0) + img.at(x, y, 1) + img.at(x, y, 2);
+          lo = std::min(lo, l);
+          hi = std::max(hi, l);
+        }
+    std::printf("%s: %d covered pixels, R+G+B from %.3f to %.3f\n", file, covered, lo, hi);
+    EXPECT_GT(covered, 500) << file;
+    EXPECT_GT(hi - lo, 0.2) << file << ": the texture is not visible";
+    ++rendered;
+  }
+  if (!rendered) GTEST_SKIP() << "Khronos assets not found (VKPHONG_ASSETS or /work/shared/assets)";
+}
+
+}  // namespace
+}  // namespace vkphong::test
