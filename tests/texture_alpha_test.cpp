@@ -402,6 +402,63 @@ TEST_F(TextureAlphaTest, BlendIsOverCompositedBackToFront) {
   EXPECT_NEAR(img.at(kSize / 2, kSize / 2, 1), a_mid * mid.y, 1e-5);
 }
 
+// LINEAR_MIPMAP_LINEAR on a square minified 2x (each pixel covers 2x2
+// texels: 16 pixels across uv 0..8 of the 4-texel texture, REPEAT) reads mip
+// level 1: the mean of the 2x2 block, averaged in linear space (the blit
+// filters the sRGB image as linear values). Pixels next to the diagonal
+// between the two triangles are skipped (llvmpipe's derivatives there mix in
+// level 2). Tolerance 1e-2: the level is rounded to 8-bit sRGB again.
+TEST_F(TextureAlphaTest, MipmapsAverageMinifiedTexels) {
+  const json sampler = {{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}};
+  constexpr int kPixels = 16;
+  Scene scene = load_gltf(write_scene(dir_ + "/mip.gltf", {{0.0, {0, 0}, {kPixels / 2.0, kPixels / 2.0}, lambert_textured()}},
+                                      sampler));
+  RenderSettings s;
+  s.width = s.height = kPixels;
+  s.shading = ShadingModel::Phong;
+  Image img = render(scene, s).image;
+  double worst = 0.0;
+  int checked = 0;
+  for (int y = 0; y < kPixels; ++y)
+    for (int x = 0; x < kPixels; ++x) {
+      if (std::abs(x - y) <= 2) continue;
+      glm::dvec3 mean(0.0);
+      for (int j = 0; j < 2; ++j)
+        for (int i = 0; i < 2; ++i) mean += texel_linear((2 * (y % 2) + j) * kTex + 2 * (x % 2) + i) / 4.0;
+      for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(img.at(x, y, c) - mean[c]));
+      ++checked;
+    }
+  std::printf("mip level 1 vs the mean of 2x2 linear texels: max abs error %.3g over %d pixels\n", worst, checked);
+  EXPECT_LT(worst, 1e-2);
+}
+
+// BLEND with --aov: the term layers blend like the beauty, so they still sum
+// to it; normal and depth are the opaque square's.
+TEST_F(TextureAlphaTest, BlendedAovLayersSumToTheBeautyAndKeepTheOpaqueDepth) {
+  Scene scene = load_gltf(write_scene(dir_ + "/aov.gltf",
+                                      {{0.5, {0, 0}, {1, 1}, lambert_colour({0.1, 0.8, 0.3}, "BLEND", 0.4)},
+                                       {0.0, {0, 0}, {1, 1}, lambert_textured()}},
+                                      kNearestRepeat));
+  RenderSettings s;
+  s.width = s.height = kSize;
+  s.aov = true;
+  for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::Flat}) {
+    s.shading = model;
+    Image img = render(scene, s).image;
+    const int depth = img.channel_index("depth.Z");
+    for (int y = 5; y < kSize; y += 11)
+      for (int x = 5; x < kSize; x += 11) {
+        for (int c = 0; c < 3; ++c) {
+          double sum = 0.0;
+          for (const char* layer : {"emission", "ambient", "diffuse", "specular", "transmitted"})
+            sum += img.at(x, y, img.channel_index(std::string(layer) + "." + "RGB"[c]));
+          EXPECT_NEAR(sum, img.at(x, y, c), 1e-5) << to_string(model);
+        }
+        EXPECT_NEAR(img.at(x, y, depth), 3.0, 1e-4) << to_string(model);  // the opaque square at z = 0
+      }
+  }
+}
+
 TEST_F(TextureAlphaTest, RequirementsReportTexturesAndAlphaModes) {
   Scene scene = load_gltf(write_scene(dir_ + "/req.gltf",
                                       {{0.5, {0, 0}, {1, 1}, lambert_colour({1, 1, 1}, "BLEND", 0.5)},

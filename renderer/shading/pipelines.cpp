@@ -72,7 +72,8 @@ VkShaderModule make_module(VkDevice device, const Spirv& s) {
 }  // namespace
 
 PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat depth_format, VkPipelineCache cache)
-    : device_(ctx.device()), color_format_(color_format), depth_format_(depth_format), cache_(cache) {
+    : device_(ctx.device()), color_format_(color_format), depth_format_(depth_format), cache_(cache),
+      independent_blend_(ctx.has_independent_blend()) {
   constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
   VkDescriptorSetLayoutBinding bindings[] = {
       {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
@@ -179,7 +180,9 @@ VkPipeline PipelineSet::create(const PipelineVariant& variant) const {
     attachment.alphaBlendOp = VK_BLEND_OP_ADD;
   }
   std::vector<VkPipelineColorBlendAttachmentState> blend_states(attachments, attachment);
-  if (variant.blend && attachments > 1) blend_states[1] = VkPipelineColorBlendAttachmentState{};  // normal/depth: not written
+  // normal/depth: not written, so the opaque surface's stays (needs independentBlend;
+  // without it the layer blends like the others).
+  if (variant.blend && attachments > 1 && independent_blend_) blend_states[1] = VkPipelineColorBlendAttachmentState{};
   std::vector<VkFormat> formats(attachments, color_format_);
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = attachments;

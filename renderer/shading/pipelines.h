@@ -36,6 +36,7 @@ class PipelineSet {
   VkDevice device_;
   VkFormat color_format_, depth_format_;
   VkPipelineCache cache_;
+  bool independent_blend_ = false;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE, texture_set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   std::map<std::vector<uint32_t>, VkPipeline> pipelines_;  // by PipelineVariant::key()

@@ -171,6 +171,9 @@ Context::Context(const ContextOptions& options) {
   features.features.geometryShader = VK_TRUE;
   features.features.pipelineStatisticsQuery = supported.pipelineStatisticsQuery;
   features.features.shaderFloat64 = supported.shaderFloat64;  // --precision fp64
+  // BLEND with --aov: the normal/depth attachment is not blended (or written).
+  features.features.independentBlend = supported.independentBlend;
+  independent_blend_ = supported.independentBlend;
 
   float priority = 1.0f;
   VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -41,6 +41,7 @@ class Context {
   bool has_float16() const { return float16_; }
   bool has_float64() const { return float64_; }
   bool has_pipeline_statistics() const { return pipeline_statistics_; }
+  bool has_independent_blend() const { return independent_blend_; }
 
   // Validation messages seen so far (warnings and errors); tests require none.
   std::vector<std::string> validation_messages() const;
@@ -74,7 +75,7 @@ class Context {
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_properties_{};
   std::string driver_info_;
-  bool float16_ = false, float64_ = false, pipeline_statistics_ = false;
+  bool float16_ = false, float64_ = false, pipeline_statistics_ = false, independent_blend_ = false;
   mutable std::mutex messages_mutex_;
   std::vector<std::string> messages_;
 };
