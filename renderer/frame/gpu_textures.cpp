@@ -6,6 +6,7 @@
 #include "shaders/gpu_types.h"
 #include "util/error.h"
 #include "vk/buffer.h"
+#include "vk/barrier.h"
 #include "vk/check.h"
 #include "vk/context.h"
 
@@ -28,20 +29,8 @@ bool uses_mipmaps(int min_filter) { return min_filter != kNearest && min_filter 
 void barrier(VkCommandBuffer cmd, VkImage image, uint32_t level, uint32_t levels, VkImageLayout from, VkImageLayout to,
              VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
              VkAccessFlags2 dst_access) {
-  VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  b.srcStageMask = src_stage;
-  b.srcAccessMask = src_access;
-  b.dstStageMask = dst_stage;
-  b.dstAccessMask = dst_access;
-  b.oldLayout = from;
-  b.newLayout = to;
-  b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  b.image = image;
-  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, level, levels, 0, 1};
-  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dep.imageMemoryBarrierCount = 1;
-  dep.pImageMemoryBarriers = &b;
-  vkCmdPipelineBarrier2(cmd, &dep);
+  vk::image_barrier(cmd, image, {VK_IMAGE_ASPECT_COLOR_BIT, level, levels, 0, 1}, from, to, src_stage, src_access,
+                    dst_stage, dst_access);
 }
 
 }  // namespace
