@@ -331,17 +331,14 @@ TEST(LoaderAssets, BoxAnimatedMaterialsCommonLight) {
     EXPECT_EQ(m.specular_model, SpecularModel::Phong);
     EXPECT_DOUBLE_EQ(m.shininess, 256.0);
   }
-  // The file's one light is a KHR_materials_common directional light on nodes[0].
-  // The loader reads KHR_lights_punctual only; a KHR_materials_common light is a
-  // known gap, so it is reported rather than failed.
-  if (s.lights.empty()) {
-    std::cout << "[   NOTE   ] KHR_materials_common lights are not loaded (BoxAnimated-MaterialsCommon has one)\n";
-    RecordProperty("note", "KHR_materials_common lights are not supported by the loader");
-  } else {
-    ASSERT_EQ(s.lights.size(), 1u);
-    EXPECT_EQ(s.lights[0].type, LightType::Directional);
-    EXPECT_VEC3_NEAR(s.lights[0].intensity, 1, 1, 1, 1e-9);
-  }
+  // The file's one light is a KHR_materials_common directional light on nodes[0]
+  // (root extensions.KHR_materials_common is the light array), colour white.
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.lights[0].type, LightType::Directional);
+  EXPECT_VEC3_NEAR(s.lights[0].intensity, 1, 1, 1, 1e-9);
+  // nodes[0]'s matrix: the light travels along the node's local -Z.
+  EXPECT_VEC3_NEAR(s.lights[0].direction, 0.6123724579811096, -0.5, -0.6123724579811096, 1e-7);
+  EXPECT_VEC3_NEAR(s.lights[0].position, -2, 2, 2, 1e-7);
 }
 
 TEST(LoaderAssets, OrientationTestHas13Primitives) {
@@ -704,6 +701,306 @@ TEST_F(LoaderRejects, OutOfRangeSceneIsUsage) {
   ASSERT_TRUE(e);
   EXPECT_EQ(e->kind(), ErrorKind::Usage) << e->what();
   EXPECT_EQ(std::string(e->what()).find('\n'), std::string::npos);
+}
+
+// ------------------------------------------ robustness: the gaps
+
+TEST_F(LoaderRejects, AbsoluteUrisAreRefusedByName) {
+  // An absolute path to a file that exists and has the right size: refused as
+  // absolute, before tinygltf looks for it (it would say "File not found").
+  write_bytes(file("abs.bin"), triangle_buffer());
+  const std::string abs = fs::absolute(file("abs.bin")).string();
+  fs::create_directories(file("other"));
+  for (const std::string& uri : {abs, std::string("/etc/passwd"), std::string("%2Fetc%2Fpasswd"),
+                                 std::string("C:/Windows/win.ini"), std::string("\\\\server\\share\\x.bin"),
+                                 std::string("file:///etc/passwd")}) {
+    SCOPED_TRACE(uri);
+    const std::string p = file("other/abs.gltf");
+    write_text(p, triangle_json_with_uri(uri).dump());
+    expect_rejected(p, {"buffers[0].uri", "refusing", "scene's folder"});
+  }
+  // Images are checked the same way.
+  const std::string p = triangle_file(dir_, "img.gltf", [&](json& d) { d["images"] = {{{"uri", abs}}}; });
+  expect_rejected(p, {"images[0].uri", "absolute", "scene's folder"});
+}
+
+TEST_F(LoaderRejects, DotDotEscapesAreRefusedByName) {
+  fs::create_directories(file("scene/sub"));
+  write_bytes(file("outside.bin"), triangle_buffer());
+  write_bytes(file("scene/inside.bin"), triangle_buffer());
+  const std::string p = file("scene/up.gltf");
+  for (const std::string& uri : {std::string("../outside.bin"), std::string("sub/../../outside.bin"),
+                                 std::string("%2e%2e/outside.bin"), std::string("..\\outside.bin")}) {
+    SCOPED_TRACE(uri);
+    write_text(p, triangle_json_with_uri(uri).dump());
+    expect_rejected(p, {"buffers[0].uri", "../", "scene's folder"});
+  }
+  // Going down and back up inside the folder is fine.
+  write_text(p, triangle_json_with_uri("sub/../inside.bin").dump());
+  EXPECT_EQ(load_gltf(p).triangle_count(), 1u);
+  write_text(p, triangle_json_with_uri("./inside.bin").dump());
+  EXPECT_EQ(load_gltf(p).triangle_count(), 1u);
+}
+
+TEST_F(LoaderRejects, SymlinkOutOfTheFolderIsRefused) {
+  fs::create_directories(file("scene"));
+  write_bytes(file("outside.bin"), triangle_buffer());
+  fs::create_symlink(file("outside.bin"), file("scene/link.bin"));
+  const std::string p = file("scene/link.gltf");
+  write_text(p, triangle_json_with_uri("link.bin").dump());
+  expect_rejected(p, {"link.bin", "scene's folder"});
+}
+
+// tinygltf also looks for external files in the current directory; vkphong must not.
+TEST_F(LoaderRejects, CurrentDirectoryIsNotSearched) {
+  fs::create_directories(file("cwd"));
+  fs::create_directories(file("scene"));
+  write_bytes(file("cwd/only-in-cwd.bin"), triangle_buffer());
+  const std::string p = file("scene/cwd.gltf");
+  write_text(p, triangle_json_with_uri("only-in-cwd.bin").dump());
+  const fs::path saved = fs::current_path();
+  fs::current_path(file("cwd"));
+  auto e = load_error(p);
+  fs::current_path(saved);
+  ASSERT_TRUE(e) << "the buffer was found in the current directory";
+  EXPECT_NE(std::string(e->what()).find("only-in-cwd.bin"), std::string::npos) << e->what();
+  // The same relative scene path, run from the scene's folder, does load.
+  write_bytes(file("scene/only-in-cwd.bin"), triangle_buffer());
+  fs::current_path(file("scene"));
+  size_t triangles = 0;
+  EXPECT_NO_THROW(triangles = load_gltf("cwd.gltf").triangle_count());
+  fs::current_path(saved);
+  EXPECT_EQ(triangles, 1u);
+}
+
+TEST_F(LoaderRejects, ErrorLinesAreCapped) {
+  // A 1 MB data: URI that tinygltf fails to decode (byteLength mismatch) and quotes in its message.
+  std::string uri = "data:application/octet-stream;base64," + std::string(1 << 20, 'A');
+  const std::string p = file("huge.gltf");
+  json doc = triangle_json_with_uri(uri);
+  doc["buffers"][0]["byteLength"] = 10;
+  write_text(p, doc.dump());
+  auto e = load_error(p);
+  ASSERT_TRUE(e);
+  const std::string what = e->what();
+  EXPECT_LE(what.size(), p.size() + 2 + 300 + 3) << what.substr(0, 400);
+  EXPECT_EQ(what.rfind(p + ": ", 0), 0u);
+  EXPECT_EQ(what.find('\n'), std::string::npos);
+  EXPECT_EQ(what.substr(what.size() - 3), "...");
+}
+
+TEST_F(LoaderRejects, DeeplyNestedJson) {
+  // Written as text: nlohmann's own dump would recurse as deep.
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  const std::string p = file("deep.gltf");
+  write_text(p, "{\"asset\": {\"version\": \"2.0\"}, \"extras\": " + deep + "}");
+  expect_rejected(p, {"nested"});
+  // Brackets inside strings do not count.
+  write_text(p, "{\"asset\": {\"version\": \"2.0\", \"extras\": \"" + std::string(100000, '[') + "\"}}");
+  EXPECT_NO_THROW(load_gltf(p));
+}
+
+TEST_F(LoaderRejects, NodeInstanceExplosion) {
+  // 40 levels, each listing the next twice: 2^40 instances from a tiny file.
+  std::string p = triangle_file(dir_, "dag.gltf", [](json& d) {
+    json nodes = json::array();
+    for (int i = 0; i < 40; ++i) nodes.push_back({{"children", {i + 1, i + 1}}});
+    nodes.push_back({{"mesh", 0}});
+    d["nodes"] = nodes;
+    d["scenes"][0]["nodes"] = {0};
+  });
+  expect_rejected(p, {"node instances"});
+}
+
+TEST_F(LoaderRejects, GeometryPastTheLimit) {
+  // A POSITION accessor without a bufferView (all zeros) needs no bytes in the file.
+  std::string p = triangle_file(dir_, "zeros.gltf", [](json& d) {
+    d["accessors"][0].erase("bufferView");
+    d["accessors"][0]["count"] = 1 << 27;
+    d["accessors"][1].erase("bufferView");
+    d["accessors"][1]["count"] = 1 << 27;
+    d["meshes"][0]["primitives"][0].erase("indices");
+  });
+  expect_rejected(p, {"accessors[0]", "MiB of geometry"});
+  // The limit is an option: a small one rejects even the one triangle.
+  LoadOptions o;
+  o.max_geometry_bytes = 64;
+  auto e = load_error(triangle_file(dir_, "small.gltf"), o);
+  ASSERT_TRUE(e);
+  EXPECT_NE(std::string(e->what()).find("geometry"), std::string::npos) << e->what();
+  // Instances count: one triangle instanced many times passes the limit too.
+  o.max_geometry_bytes = 4096;
+  p = triangle_file(dir_, "many.gltf", [](json& d) {
+    d["nodes"] = {{{"children", json::array()}}, {{"mesh", 0}}};
+    for (int i = 0; i < 100; ++i) d["nodes"][0]["children"].push_back(1);
+  });
+  e = load_error(p, o);
+  ASSERT_TRUE(e);
+  EXPECT_NE(std::string(e->what()).find("geometry"), std::string::npos) << e->what();
+}
+
+TEST_F(LoaderRejects, GlbHeaderLengths) {
+  auto bytes = glb(kGlbMagic, 2, 0);
+  // Container length past the end of the file.
+  auto longer = bytes;
+  longer[8] = 0xff;
+  longer[9] = 0xff;
+  write_bytes(file("len.glb"), longer);
+  expect_rejected(file("len.glb"), {"length"});
+  // JSON chunk length 0xffffffff: 20 + length must not wrap.
+  auto chunk = bytes;
+  for (int i = 12; i < 16; ++i) chunk[size_t(i)] = 0xff;
+  write_bytes(file("chunk.glb"), chunk);
+  expect_rejected(file("chunk.glb"), {"chunk"});
+  // Chunk 0 of the wrong type.
+  auto type = bytes;
+  type[16] = 'X';
+  write_bytes(file("type.glb"), type);
+  expect_rejected(file("type.glb"), {"JSON"});
+}
+
+TEST_F(LoaderRejects, SparseIndicesOfASignedType) {
+  GltfWriter w;
+  w.add_node({{"mesh", w.add_mesh(triangle(), -1)}});
+  const std::string p = w.write(file("sparse.gltf"));
+  patch(p, [](json& d) {
+    // accessors[0] (POSITION) gets one sparse substitution whose index type is BYTE.
+    d["accessors"][0]["sparse"] = {{"count", 1},
+                                   {"indices", {{"bufferView", 2}, {"componentType", 5120}}},
+                                   {"values", {{"bufferView", 0}}}};
+  });
+  expect_rejected(p, {"accessors[0].sparse.indices"});
+}
+
+TEST_F(LoaderRejects, FromMemoryNamesTheGivenName) {
+  const std::string text = "{\"asset\": {\"version\": \"2.0\"}, \"buffers\": [{\"uri\": \"../x.bin\", \"byteLength\": 4}]}";
+  try {
+    load_gltf_from_memory(std::vector<unsigned char>(text.begin(), text.end()), "mem.gltf", dir_);
+    ADD_FAILURE() << "loaded";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("mem.gltf: buffers[0].uri: refusing", 0), 0u) << e.what();
+  }
+}
+
+// KHR_materials_common lights: the root extension holds them (an array, an
+// object with a "lights" array, or the 1.0 dictionary), a node places one.
+std::string common_light_file(const std::string& dir, const std::string& name, const json& lights,
+                              const json& ref = 0) {
+  GltfWriter w;
+  w.add_node({{"mesh", w.add_mesh(triangle(), -1)}});
+  w.add_node({{"translation", {1, 2, 3}}, {"extensions", {{"KHR_materials_common", {{"light", ref}}}}}});
+  w.json()["extensions"]["KHR_materials_common"] = lights;
+  w.json()["extensionsUsed"].push_back("KHR_materials_common");
+  return w.write(dir + "/" + name);
+}
+
+TEST_F(LoaderRejects, MaterialsCommonLightsBad) {
+  auto one = [](const json& l) { return json::array({l}); };
+  expect_rejected(common_light_file(dir_, "type.gltf", one({{"type", "laser"}})), {"type", "laser"});
+  expect_rejected(common_light_file(dir_, "zero.gltf",
+                                    one({{"type", "point"},
+                                         {"point", {{"constantAttenuation", 0}, {"linearAttenuation", 0},
+                                                    {"quadraticAttenuation", 0}}}})),
+                  {"extensions.KHR_materials_common[0].point", "divides by zero"});
+  expect_rejected(common_light_file(dir_, "neg.gltf",
+                                    one({{"type", "spot"}, {"spot", {{"linearAttenuation", -1}}}})),
+                  {"spot", "non-negative"});
+  expect_rejected(common_light_file(dir_, "angle.gltf", one({{"type", "spot"}, {"spot", {{"falloffAngle", 4.0}}}})),
+                  {"falloffAngle"});
+  expect_rejected(common_light_file(dir_, "exp.gltf", one({{"type", "spot"}, {"spot", {{"falloffExponent", -2}}}})),
+                  {"falloffExponent"});
+  expect_rejected(common_light_file(dir_, "color.gltf", one({{"type", "point"}, {"point", {{"color", {1, 1}}}}})),
+                  {"color"});
+  expect_rejected(common_light_file(dir_, "dangling.gltf", one({{"type", "point"}}), 3),
+                  {"nodes[1]", "KHR_materials_common[3]", "does not exist"});
+}
+
+class LoaderCommonLights : public LoaderRejects {};
+
+TEST_F(LoaderCommonLights, TypesAndParameters) {
+  const json lights = {
+      {{"type", "ambient"}, {"ambient", {{"color", {0.1, 0.2, 0.3}}}}},
+      {{"type", "directional"}, {"directional", {{"color", {1, 0.5, 0.25, 1}}}}},
+      {{"type", "point"},
+       {"point", {{"color", {2, 2, 2}}, {"constantAttenuation", 1}, {"linearAttenuation", 0.5},
+                  {"quadraticAttenuation", 0.25}}}},
+      {{"type", "spot"}, {"spot", {{"falloffAngle", 1.0}, {"falloffExponent", 8}}}},
+      {{"type", "point"}},
+  };
+  GltfWriter w;
+  w.add_node({{"mesh", w.add_mesh(triangle(), -1)}});
+  for (int i = 0; i < 5; ++i)
+    w.add_node({{"translation", {double(i), 2, 3}}, {"extensions", {{"KHR_materials_common", {{"light", i}}}}}});
+  w.json()["extensions"]["KHR_materials_common"] = lights;
+  w.set_scene_extras({{"ambient", {0.5, 0.5, 0.5}}});
+  Scene s = load_gltf(w.write(file("lights.gltf")));
+  // The ambient light adds to the scene's Ia; the others become lights.
+  EXPECT_VEC3_NEAR(s.ambient, 0.6, 0.7, 0.8, 1e-12);
+  ASSERT_EQ(s.lights.size(), 4u);
+  EXPECT_EQ(s.lights[0].type, LightType::Directional);
+  EXPECT_VEC3_NEAR(s.lights[0].intensity, 1, 0.5, 0.25, 1e-12);
+  EXPECT_VEC3_NEAR(s.lights[0].direction, 0, 0, -1, 1e-12);
+  EXPECT_EQ(s.lights[1].type, LightType::Point);
+  EXPECT_TRUE(s.lights[1].custom_attenuation);
+  EXPECT_VEC3_NEAR(s.lights[1].attenuation, 1, 0.5, 0.25, 1e-12);
+  EXPECT_VEC3_NEAR(s.lights[1].intensity, 2, 2, 2, 1e-12);
+  EXPECT_VEC3_NEAR(s.lights[1].position, 2, 2, 3, 1e-12);
+  EXPECT_EQ(s.lights[2].type, LightType::Spot);
+  EXPECT_NEAR(s.lights[2].outer_cone_angle, 0.5, 1e-12);  // half the full apex angle
+  EXPECT_NEAR(s.lights[2].inner_cone_angle, 0.0, 1e-12);
+  ASSERT_TRUE(s.lights[2].spot_exponent);
+  EXPECT_NEAR(*s.lights[2].spot_exponent, 8.0, 1e-12);
+  EXPECT_VEC3_NEAR(s.lights[2].attenuation, 1, 0, 0, 1e-12);  // the schema's defaults
+  // Defaults: white, attenuation [1, 0, 0].
+  EXPECT_VEC3_NEAR(s.lights[3].intensity, 1, 1, 1, 1e-12);
+  EXPECT_VEC3_NEAR(s.lights[3].attenuation, 1, 0, 0, 1e-12);
+}
+
+TEST_F(LoaderCommonLights, SpotDefaultsAndOtherForms) {
+  // Spot defaults: falloffAngle pi (a hemisphere: outer cone pi/2), exponent 0;
+  // the schema's "fallOff" spelling is read too.
+  Scene s = load_gltf(common_light_file(dir_, "spot.gltf", json::array({{{"type", "spot"}}})));
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_NEAR(s.lights[0].outer_cone_angle, M_PI / 2, 1e-12);
+  EXPECT_NEAR(s.lights[0].spot_exponent.value_or(-1), 0.0, 1e-12);
+  s = load_gltf(common_light_file(dir_, "spelling.gltf",
+                                  json::array({{{"type", "spot"}, {"spot", {{"fallOffAngle", 0.5}, {"fallOffExponent", 2}}}}})));
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_NEAR(s.lights[0].outer_cone_angle, 0.25, 1e-12);
+  EXPECT_NEAR(s.lights[0].spot_exponent.value_or(-1), 2.0, 1e-12);
+  // {"lights": [...]} and the glTF 1.0 dictionary with a string ID.
+  s = load_gltf(common_light_file(dir_, "obj.gltf", {{"lights", json::array({{{"type", "point"}}})}}));
+  ASSERT_EQ(s.lights.size(), 1u);
+  s = load_gltf(common_light_file(dir_, "dict.gltf", {{"lights", {{"sun", {{"type", "directional"}}}}}}, "sun"));
+  ASSERT_EQ(s.lights.size(), 1u);
+  EXPECT_EQ(s.lights[0].type, LightType::Directional);
+}
+
+TEST_F(LoaderCommonLights, UnsupportedExtensionsAreNamedInOneWarning) {
+  std::string p = triangle_file(dir_, "used.gltf", [](json& d) {
+    d["extensionsUsed"] = {"KHR_texture_basisu", "KHR_draco_mesh_compression", "EXT_unknown_thing",
+                           "KHR_materials_common"};
+    // A second primitive, Draco-compressed: skipped; the first still renders.
+    json draco = d["meshes"][0]["primitives"][0];
+    draco["extensions"] = {{"KHR_draco_mesh_compression", {{"bufferView", 0}, {"attributes", {{"POSITION", 0}}}}}};
+    d["meshes"][0]["primitives"].push_back(draco);
+  });
+  Scene s = load_gltf(p);
+  EXPECT_EQ(s.primitives.size(), 1u);
+  size_t lines = 0;
+  std::string line;
+  for (const std::string& w : s.warnings)
+    if (w.find("not supported") != std::string::npos) {
+      ++lines;
+      line = w;
+    }
+  ASSERT_EQ(lines, 1u);
+  for (const char* name : {"KTX2", "KHR_texture_basisu", "Draco", "KHR_draco_mesh_compression", "EXT_unknown_thing"})
+    EXPECT_NE(line.find(name), std::string::npos) << name << ": " << line;
+  EXPECT_EQ(line.find("KHR_materials_common"), std::string::npos) << line;
+  // Required (not merely used): an error naming it.
+  p = triangle_file(dir_, "req.gltf", [](json& d) { d["extensionsRequired"] = {"KHR_texture_basisu"}; });
+  expect_rejected(p, {"KHR_texture_basisu"});
 }
 
 // ------------------------------------------------------------ conventions

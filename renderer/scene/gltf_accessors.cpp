@@ -117,9 +117,12 @@ std::vector<float> read_float_accessor(const tinygltf::Model& model, int index, 
   const size_t element_bytes = csize * size_t(components);
   // 2^28 elements of up to 16 bytes: past this, sizes would be absurd for a scene and risk overflow.
   if (a.count > (size_t(1) << 28)) fail(ErrorKind::Input, at + ": count " + std::to_string(a.count) + " is too large");
+  // Bounds first, so that a count the data cannot hold never allocates.
+  ElementView v;
+  if (a.bufferView >= 0)
+    v = view_elements(model, a.bufferView, a.byteOffset, a.count, element_bytes, element_bytes, at);
   std::vector<float> out(a.count * size_t(components), 0.0f);
   if (a.bufferView >= 0) {
-    ElementView v = view_elements(model, a.bufferView, a.byteOffset, a.count, element_bytes, element_bytes, at);
     for (size_t i = 0; i < a.count; ++i)
       for (int c = 0; c < components; ++c)
         out[i * components + c] = decode(v.base + i * v.stride + size_t(c) * csize, a.componentType, a.normalized);
@@ -127,6 +130,10 @@ std::vector<float> read_float_accessor(const tinygltf::Model& model, int index, 
   if (a.sparse.isSparse) {
     const auto& s = a.sparse;
     if (s.count < 0 || size_t(s.count) > a.count) fail(ErrorKind::Input, at + ": sparse.count exceeds count");
+    if (s.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+        s.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+        s.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+      fail(ErrorKind::Input, at + ".sparse.indices: componentType must be an unsigned integer type");
     const size_t isize = component_size(s.indices.componentType, at + ".sparse.indices");
     ElementView iv = view_elements(model, s.indices.bufferView, s.indices.byteOffset, size_t(s.count), isize, isize,
                                    at + ".sparse.indices");
@@ -156,12 +163,13 @@ std::vector<uint32_t> read_index_accessor(const tinygltf::Model& model, int inde
     fail(ErrorKind::Input, at + ": indices must be unsigned integers");
   if (a.count > (size_t(1) << 30)) fail(ErrorKind::Input, at + ": count " + std::to_string(a.count) + " is too large");
   const size_t csize = component_size(a.componentType, at);
+  if (a.sparse.isSparse) fail(ErrorKind::Input, at + ": sparse index accessors are not supported");
+  ElementView v;
+  if (a.bufferView >= 0) v = view_elements(model, a.bufferView, a.byteOffset, a.count, csize, csize, at);
   std::vector<uint32_t> out(a.count, 0u);
   if (a.bufferView >= 0) {
-    ElementView v = view_elements(model, a.bufferView, a.byteOffset, a.count, csize, csize, at);
     for (size_t i = 0; i < a.count; ++i) out[i] = decode_index(v.base + i * v.stride, a.componentType);
   }
-  if (a.sparse.isSparse) fail(ErrorKind::Input, at + ": sparse index accessors are not supported");
   return out;
 }
 

@@ -3,7 +3,9 @@
 // the offending object, e.g. "scene.gltf: accessors[3]: ...".
 #pragma once
 
+#include <cstddef>
 #include <string>
+#include <vector>
 
 #include "scene/scene.h"
 
@@ -11,8 +13,21 @@ namespace vkphong {
 
 struct LoadOptions {
   int scene = -1;  // glTF scene index; -1: the file's default scene, else scenes[0]
+  // Limits that turn an absurd (or hostile) file into one clear error instead
+  // of an exhausted machine (docs/robustness.md). Geometry bytes are what the
+  // Scene holds (positions, normals, colours, indices, summed over instances);
+  // the default 1 GiB is the smallest maxMemoryAllocationSize Vulkan allows.
+  size_t max_geometry_bytes = size_t(1) << 30;
+  size_t max_node_instances = size_t(1) << 22;  // node visits, summed over instances
+  size_t max_file_bytes = size_t(0xffffffffu);   // the scene file and each external file
 };
 
 Scene load_gltf(const std::string& path, const LoadOptions& options = {});
+
+// The same from bytes already in memory (the fuzzer's entry point). `name` is
+// the path used in messages; external URIs resolve inside `base_dir` only
+// (empty: the current directory).
+Scene load_gltf_from_memory(const std::vector<unsigned char>& bytes, const std::string& name,
+                            const std::string& base_dir, const LoadOptions& options = {});
 
 }  // namespace vkphong
