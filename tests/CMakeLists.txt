@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(vkphong_unit_tests
   reference_test.cpp
   loader_test.cpp
+  crash_replay_test.cpp
   gltf_writer.cpp
   assets.cpp
   bench_fit_test.cpp

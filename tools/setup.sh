@@ -10,6 +10,7 @@ packages=(
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libopenexr-dev libimath-dev zlib1g-dev libgtest-dev
   openimageio-tools chromium  # vkphong diff vs idiff; the regress HTML report in a browser (~300 MB)
+  clang-14 libclang-rt-14-dev  # tools/fuzz.sh: libFuzzer, ASan, UBSan
 )
 
 missing=()

@@ -1,0 +1,39 @@
+# The loader under libFuzzer, ASan and UBSan: a separate configuration, built
+# with clang (Debian's clang-14 + libclang-rt-14-dev), never part of the normal
+# build. tools/fuzz.sh configures it into build-fuzz/ and runs it.
+#   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++
+cmake_minimum_required(VERSION 3.22)
+project(vkphong_fuzz LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "the fuzzer needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+endif()
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+find_package(glm CONFIG REQUIRED)
+
+set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+
+# The loader alone (no Vulkan): scene, glTF and tinygltf.
+add_library(loader_fuzz_core STATIC
+  ${ROOT}/renderer/scene/scene.cpp
+  ${ROOT}/renderer/scene/camera.cpp
+  ${ROOT}/renderer/scene/normals.cpp
+  ${ROOT}/renderer/scene/gltf_loader.cpp
+  ${ROOT}/renderer/scene/gltf_accessors.cpp
+  ${ROOT}/renderer/scene/gltf_materials.cpp
+  ${ROOT}/renderer/scene/tinygltf_impl.cpp)
+target_include_directories(loader_fuzz_core PUBLIC ${ROOT}/renderer ${ROOT})
+target_include_directories(loader_fuzz_core SYSTEM PUBLIC /usr/include/stb)
+target_compile_definitions(loader_fuzz_core PUBLIC VKPHONG_VERSION="fuzz" TINYGLTF_NO_STB_IMAGE_WRITE)
+target_compile_options(loader_fuzz_core PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link)
+target_link_options(loader_fuzz_core PUBLIC ${SANITIZE})
+target_link_libraries(loader_fuzz_core PUBLIC glm::glm)
+
+add_executable(loader_fuzzer loader_fuzzer.cpp)
+target_link_libraries(loader_fuzzer PRIVATE loader_fuzz_core)
+target_link_options(loader_fuzzer PRIVATE -fsanitize=fuzzer)
