@@ -211,6 +211,24 @@ else
   pass "unwritable output directory (/proc, running as root) exits 1"
 fi
 
+# A scene too large for memory: one clear line, not an exhausted machine. A few
+# hundred bytes ask for 2^27 vertices (no bufferView: zeros) -> vkphong's geometry limit.
+cat >"$TMP/huge.gltf" <<'JSON'
+{"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+ "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+ "accessors": [{"componentType": 5126, "count": 134217728, "type": "VEC3"}]}
+JSON
+expect_failed_render "scene too large" "$FAIL" "$TMP/huge.gltf" -o "$FAIL/x.exr" --size 64x48
+grep -q "huge.gltf: accessors\[0\]: .*geometry" "$TMP/stderr" || die "scene too large: $(cat "$TMP/stderr")"
+# Within the limit (2^24 vertices, 200 MB a copy) but past a 384 MiB address
+# space: std::bad_alloc inside the loader, still one line.
+sed 's/134217728/16777216/' "$TMP/huge.gltf" >"$TMP/big.gltf"
+(ulimit -v 393216 && exec "$BIN" render "$TMP/big.gltf" -o "$FAIL/x.exr" --size 64x48) >"$TMP/stdout" 2>"$TMP/stderr"
+status=$?
+expect_one_error 1 "scene too large under ulimit -v"
+grep -q "big.gltf: the scene is too large for memory" "$TMP/stderr" || die "scene too large for memory: $(cat "$TMP/stderr")"
+pass "a scene too large for memory exits 1 with one error line"
+
 # A failed render leaves an existing output untouched.
 printf 'precious\n' >"$FAIL/existing.exr"
 cp "$FAIL/existing.exr" "$TMP/existing.copy"

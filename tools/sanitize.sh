@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Builds the tests with AddressSanitizer + UndefinedBehaviorSanitizer in
+# build-asan/ (or $VKPHONG_ASAN_BUILD_DIR) and runs them with ctest. Any ASan
+# report or UB (-fno-sanitize-recover=undefined: the first one aborts) fails.
+#   unit tests (no device): leak checking on (detect_leaks=1).
+#   device tests (label "device", lavapipe): detect_leaks=0. Mesa's lavapipe
+#     and its LLVM keep allocations for the life of the process (compiled
+#     shader caches, LLVM's global state) that LeakSanitizer reports at exit;
+#     they are not ours, and suppressing them by name would hide ours too.
+#     Every other ASan/UBSan check stays on. docs/robustness.md has the details.
+# Usage: tools/sanitize.sh [ctest args...]   (VKPHONG_ASAN_DEVICE=0: unit tests only)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${VKPHONG_ASAN_BUILD_DIR:-$root/build-asan}
+bash "$root/tools/setup.sh"
+flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+# Build type "Sanitize" has no flags of its own: CMAKE_CXX_FLAGS is the whole story.
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS="$flags" \
+      -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
+cmake --build "$build" -j"$(nproc)" >/dev/null
+
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+common=abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1
+# No device: everything but the "device" label, with leak checking.
+ASAN_OPTIONS=$common:detect_leaks=1 \
+  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -LE device "$@"
+if [ "${VKPHONG_ASAN_DEVICE:-1}" != 0 ]; then
+  ASAN_OPTIONS=$common:detect_leaks=0 \
+    ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -L device "$@"
+fi
