@@ -222,12 +222,18 @@ expect_failed_render "scene too large" "$FAIL" "$TMP/huge.gltf" -o "$FAIL/x.exr"
 grep -q "huge.gltf: accessors\[0\]: .*geometry" "$TMP/stderr" || die "scene too large: $(cat "$TMP/stderr")"
 # Within the limit (2^24 vertices, 200 MB a copy) but past a 384 MiB address
 # space: std::bad_alloc inside the loader, still one line.
-sed 's/134217728/16777216/' "$TMP/huge.gltf" >"$TMP/big.gltf"
-(ulimit -v 393216 && exec "$BIN" render "$TMP/big.gltf" -o "$FAIL/x.exr" --size 64x48) >"$TMP/stdout" 2>"$TMP/stderr"
-status=$?
-expect_one_error 1 "scene too large under ulimit -v"
-grep -q "big.gltf: the scene is too large for memory" "$TMP/stderr" || die "scene too large for memory: $(cat "$TMP/stderr")"
-pass "a scene too large for memory exits 1 with one error line"
+# AddressSanitizer reserves terabytes of shadow address space at start-up, which
+# ulimit -v forbids: under tools/sanitize.sh (ASAN_OPTIONS set) this check cannot run.
+if [ -n "${ASAN_OPTIONS:-}" ]; then
+  echo "note: skipping the ulimit -v check under AddressSanitizer"
+else
+  sed 's/134217728/16777216/' "$TMP/huge.gltf" >"$TMP/big.gltf"
+  (ulimit -v 393216 && exec "$BIN" render "$TMP/big.gltf" -o "$FAIL/x.exr" --size 64x48) >"$TMP/stdout" 2>"$TMP/stderr"
+  status=$?
+  expect_one_error 1 "scene too large under ulimit -v"
+  grep -q "big.gltf: the scene is too large for memory" "$TMP/stderr" || die "scene too large for memory: $(cat "$TMP/stderr")"
+  pass "a scene too large for memory exits 1 with one error line"
+fi
 
 # A failed render leaves an existing output untouched.
 printf 'precious\n' >"$FAIL/existing.exr"
