@@ -8,6 +8,10 @@
 #     shader caches, LLVM's global state) that LeakSanitizer reports at exit;
 #     they are not ours, and suppressing them by name would hide ours too.
 #     Every other ASan/UBSan check stays on. docs/robustness.md has the details.
+# Left out (they run in the normal ctest; under ASan they would take CI past its
+# time budget): the end-to-end image-tooling scripts regress, regress_sensitivity,
+# report_chromium and diff_vs_idiff. The comparison code they drive is in
+# vkphong_compare_tests, which runs here.
 # Usage: tools/sanitize.sh [ctest args...]   (VKPHONG_ASAN_DEVICE=0: unit tests only)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -22,9 +26,10 @@ cmake --build "$build" -j"$(nproc)" >/dev/null
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 common=abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1
 # No device: everything but the "device" label, with leak checking.
+skip='^(regress|regress_sensitivity|report_chromium|diff_vs_idiff)$'
 ASAN_OPTIONS=$common:detect_leaks=1 \
-  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -LE device "$@"
+  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -LE device -E "$skip" "$@"
 if [ "${VKPHONG_ASAN_DEVICE:-1}" != 0 ]; then
   ASAN_OPTIONS=$common:detect_leaks=0 \
-    ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -L device "$@"
+    ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -L device -E "$skip" "$@"
 fi

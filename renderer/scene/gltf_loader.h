@@ -18,7 +18,7 @@ struct LoadOptions {
   // Scene holds (positions, normals, colours, indices, summed over instances);
   // the default 1 GiB is the smallest maxMemoryAllocationSize Vulkan allows.
   size_t max_geometry_bytes = size_t(1) << 30;
-  size_t max_node_instances = size_t(1) << 22;  // node visits, summed over instances
+  size_t max_node_instances = size_t(1) << 20;  // node visits, summed over instances
   size_t max_file_bytes = size_t(0xffffffffu);   // the scene file and each external file
 };
 
