@@ -119,7 +119,8 @@ double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t light
 
 std::vector<BenchReport::Fit> fit_runs(const std::vector<RunResult>& runs) {
   std::vector<BenchReport::Fit> fits;
-  for (const char* model : {"flat", "gouraud", "phong"}) {
+  for (ShadingModel m : kAllShadingModels) {
+    const std::string model = to_string(m);
     std::vector<CostSample> samples;
     for (const auto& r : runs)
       if (r.shading == model && r.pipeline != "uber")  // the cost model is of the specialised pipelines

@@ -73,7 +73,7 @@ int bench_command(const std::vector<std::string>& argv) {
     o.models.clear();
     for (const auto& name : split(*s, ',')) {
       auto m = parse_shading_model(name);
-      if (!m) fail(ErrorKind::Usage, "--shading " + name + ": expected flat, gouraud or phong");
+      if (!m) fail(ErrorKind::Usage, "--shading " + name + ": expected one of " + shading_model_names());
       o.models.push_back(*m);
     }
     if (o.models.empty()) fail(ErrorKind::Usage, "--shading: empty list");

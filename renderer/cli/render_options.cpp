@@ -14,7 +14,7 @@ RenderSettings render_settings_from(const Args& args) {
   if (auto size = args.size("--size", 16384)) std::tie(settings.width, settings.height) = *size;
   if (auto s = args.value("--shading")) {
     settings.shading = parse_shading_model(*s);
-    if (!settings.shading) fail(ErrorKind::Usage, "--shading " + *s + ": expected flat, gouraud or phong");
+    if (!settings.shading) fail(ErrorKind::Usage, "--shading " + *s + ": expected one of " + shading_model_names());
   }
   if (auto s = args.value("--specular")) {
     settings.specular = parse_specular_model(*s);

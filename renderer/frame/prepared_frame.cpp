@@ -286,8 +286,7 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
       }
       vkCmdSetCullMode(cmd, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
       gpu::DrawConstants dc{d.material, d.first_triangle};
-      vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                         sizeof(dc), &dc);
+      vkCmdPushConstants(cmd, layout, kGraphicsStages, 0, sizeof(dc), &dc);
       if (d.model == ShadingModel::Flat)
         vkCmdDraw(cmd, d.index_count, 1, uint32_t(d.vertex_offset), 0);
       else

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scene/scene.h"
 #include "util/error.h"
 
 namespace vkphong::regress {
@@ -167,8 +168,8 @@ Manifest load_manifest(const std::string& path) {
       k.scene = resolve(m.dir, k.scene_as_written);
     }
     k.shading = get_string(cx, c, "shading", where, k.shading);
-    if (!k.shading.empty() && k.shading != "flat" && k.shading != "gouraud" && k.shading != "phong")
-      cx.bad(where + ".shading", "\"" + k.shading + "\": expected flat, gouraud or phong");
+    if (!k.shading.empty() && !parse_shading_model(k.shading))
+      cx.bad(where + ".shading", "\"" + k.shading + "\": expected one of " + std::string(shading_model_names()));
     k.specular = get_string(cx, c, "specular", where, k.specular);
     if (!k.specular.empty() && k.specular != "phong" && k.specular != "blinn")
       cx.bad(where + ".specular", "\"" + k.specular + "\": expected phong or blinn");

@@ -141,7 +141,7 @@ std::optional<ShadingModel> shading_extra(const tinygltf::Value& extras, const s
   const std::string at = where + ".extras.shading";
   if (!v.IsString()) fail(ErrorKind::Input, at + ": expected a string");
   auto model = parse_shading_model(v.Get<std::string>());
-  if (!model) fail(ErrorKind::Input, at + ": unknown value \"" + v.Get<std::string>() + "\" (flat, gouraud, phong)");
+  if (!model) fail(ErrorKind::Input, at + ": unknown value \"" + v.Get<std::string>() + "\" (" + shading_model_names() + ")");
   return model;
 }
 

@@ -9,6 +9,9 @@ const char* to_string(ShadingModel m) {
     case ShadingModel::Flat: return "flat";
     case ShadingModel::Gouraud: return "gouraud";
     case ShadingModel::Phong: return "phong";
+    case ShadingModel::Hybrid: return "hybrid";
+    case ShadingModel::FastPhong: return "fast-phong";
+    case ShadingModel::ReducedNormals: return "reduced-normals";
   }
   return "?";
 }
@@ -32,10 +35,12 @@ const char* to_string(AlphaMode m) {
 }
 
 std::optional<ShadingModel> parse_shading_model(const std::string& s) {
-  for (ShadingModel m : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
+  for (ShadingModel m : kAllShadingModels)
     if (s == to_string(m)) return m;
   return std::nullopt;
 }
+
+const char* shading_model_names() { return "flat, gouraud, phong, hybrid, fast-phong, reduced-normals"; }
 
 std::optional<SpecularModel> parse_specular_model(const std::string& s) {
   if (s == "phong") return SpecularModel::Phong;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,7 @@ struct ShadingModelProgram {
   Spirv vertex, fragment;
   uint32_t stride;
   std::vector<VkVertexInputAttributeDescription> attributes;
+  std::optional<Spirv> geometry;  // per-triangle work between the two, if the model has any
 };
 
 ShadingModelProgram program_for(const PipelineVariant& v) {
@@ -56,8 +58,12 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
       return {spirv("gouraud.vert", v), spirv("gouraud.frag", v), sizeof(SmoothVertex), smooth};
     case ShadingModel::Phong:
       return {spirv("phong.vert", v), spirv("phong.frag", v), sizeof(SmoothVertex), smooth};
+    case ShadingModel::Hybrid:
+    case ShadingModel::FastPhong:
+    case ShadingModel::ReducedNormals:
+      break;
   }
-  return {};
+  fail(ErrorKind::Usage, std::string("--shading ") + to_string(v.model) + " has no pipeline yet");
 }
 
 VkShaderModule make_module(VkDevice device, const Spirv& s) {
@@ -74,7 +80,7 @@ VkShaderModule make_module(VkDevice device, const Spirv& s) {
 PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat depth_format, VkPipelineCache cache)
     : device_(ctx.device()), color_format_(color_format), depth_format_(depth_format), cache_(cache),
       independent_blend_(ctx.has_independent_blend()) {
-  constexpr VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+  constexpr VkShaderStageFlags stages = kGraphicsStages;
   VkDescriptorSetLayoutBinding bindings[] = {
       {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
       {gpu::kBindingLights, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
@@ -85,7 +91,7 @@ PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat
   dci.pBindings = bindings;
   VK_CHECK(vkCreateDescriptorSetLayout(device_, &dci, nullptr, &set_layout_));
   VkDescriptorSetLayoutBinding texture{gpu::kBindingBaseTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+                                       kGraphicsStages, nullptr};
   dci.bindingCount = 1;
   dci.pBindings = &texture;
   VK_CHECK(vkCreateDescriptorSetLayout(device_, &dci, nullptr, &texture_set_layout_));
@@ -123,6 +129,7 @@ VkPipeline PipelineSet::create(const PipelineVariant& variant) const {
   ShadingModelProgram program = program_for(variant);
   VkShaderModule vs = make_module(device_, program.vertex);
   VkShaderModule fs = make_module(device_, program.fragment);
+  VkShaderModule gs = program.geometry ? make_module(device_, *program.geometry) : VK_NULL_HANDLE;
 
   // Both stages get every constant (shaders/specialization.glsl); a stage that
   // does not declare one ignores it.
@@ -131,11 +138,14 @@ VkPipeline PipelineSet::create(const PipelineVariant& variant) const {
   for (uint32_t i = 0; i < values.size(); ++i) entries.push_back({i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)});
   VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(), values.size() * sizeof(uint32_t),
                                       values.data()};
-  VkPipelineShaderStageCreateInfo stages[2] = {
+  std::vector<VkPipelineShaderStageCreateInfo> stages = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main",
        &specialization},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main",
        &specialization}};
+  if (gs)
+    stages.push_back({VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_GEOMETRY_BIT,
+                      gs, "main", &specialization});
 
   VkVertexInputBindingDescription binding{0, program.stride, VK_VERTEX_INPUT_RATE_VERTEX};
   VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
@@ -199,8 +209,8 @@ VkPipeline PipelineSet::create(const PipelineVariant& variant) const {
 
   VkGraphicsPipelineCreateInfo pci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   pci.pNext = &rendering;
-  pci.stageCount = 2;
-  pci.pStages = stages;
+  pci.stageCount = uint32_t(stages.size());
+  pci.pStages = stages.data();
   pci.pVertexInputState = &vertex_input;
   pci.pInputAssemblyState = &assembly;
   pci.pViewportState = &viewport;
@@ -214,6 +224,7 @@ VkPipeline PipelineSet::create(const PipelineVariant& variant) const {
   VK_CHECK(vkCreateGraphicsPipelines(device_, cache_, 1, &pci, nullptr, &pipeline));
   vkDestroyShaderModule(device_, vs, nullptr);
   vkDestroyShaderModule(device_, fs, nullptr);
+  if (gs) vkDestroyShaderModule(device_, gs, nullptr);
   return pipeline;
 }
 

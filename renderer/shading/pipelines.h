@@ -15,6 +15,11 @@
 namespace vkphong {
 namespace vk { class Context; }
 
+// The stages that see descriptor set 0, set 1 and the push constants: a shading
+// model may add a geometry shader (per-triangle work) to its vertex/fragment pair.
+inline constexpr VkShaderStageFlags kGraphicsStages =
+    VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_GEOMETRY_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
+
 class PipelineSet {
  public:
   // `cache` (may be VK_NULL_HANDLE) speeds up creation; PipelineSet does not own it.
