@@ -2,15 +2,52 @@
 """Fit t ~ t0 + a*V + b*F*L (and t0 + a*V + c*V*L + b*F*L) per shading model over
 the runs of one or more `vkphong bench --json` files (V = vs_invocations,
 F = fs_invocations, L = lights, t = gpu_ms median), print the coefficients, the
-residuals and the Gouraud/Phong crossover; --plots DIR also draws the plots
-(python3-matplotlib): time vs triangles (log-log), error vs time, time vs lights.
+residuals and the Gouraud/Phong crossover; the trade-off frontier (for each
+error budget, the cheapest model that meets it, per scene); --plots DIR also
+draws the plots (python3-matplotlib): time vs triangles (log-log), error vs
+time (every model that has runs), time vs lights.
 
-usage: tools/bench_fit.py A.json [B.json ...] [--plots DIR]
+usage: tools/bench_fit.py A.json [B.json ...] [--plots DIR] [--reference exact-sphere|phong-fp64-mesh]
 """
 import json
 import sys
 
 import numpy as np
+
+
+# Every shading model vkphong has, in the order of its ShadingModel enum.
+MODELS = ("flat", "gouraud", "phong", "hybrid", "fast-phong", "reduced-normals")
+BUDGETS = (0.001, 0.01, 0.05, 0.1, 0.25)  # p99 relative error budgets of the frontier
+
+
+def present(runs):
+    return [m for m in MODELS if any(r["shading"] == m for r in runs)]
+
+
+def error_of(run, reference):
+    """The run's error against `reference`, or None (runs list every reference in "errors")."""
+    for e in run.get("errors") or ([run["error"]] if run.get("error") else []):
+        if e.get("reference") == reference:
+            return e
+    return None
+
+
+def frontier(runs, reference):
+    """Per scene, size and light count: for each budget, the fastest run whose p99 error meets it."""
+    groups = {}
+    for r in runs:
+        if r.get("pipeline") == "uber" or not error_of(r, reference):
+            continue
+        groups.setdefault((r["scene"], r["width"], r["height"], r["lights"]), []).append(r)
+    lines = []
+    for (scene, w, h, lights), rs in sorted(groups.items()):
+        picks = []
+        for budget in BUDGETS:
+            ok = [r for r in rs if error_of(r, reference)["p99_rel"] <= budget]
+            best = min(ok, key=lambda r: r["gpu_ms"]["median"]) if ok else None
+            picks.append(f"{budget:g}: " + (f"{best['shading']} {best['gpu_ms']['median']:.1f} ms" if best else "none"))
+        lines.append(f"{scene} {w}x{h} {lights} lights | " + " | ".join(picks))
+    return lines
 
 
 def load(paths):
@@ -35,15 +72,20 @@ def fit(runs, extended):
     return beta, res, y
 
 
+def option(argv, name, default):
+    if name not in argv:
+        return default, argv
+    i = argv.index(name)
+    return argv[i + 1], argv[:i] + argv[i + 2:]
+
+
 def main(argv):
-    plots = None
-    if "--plots" in argv:
-        i = argv.index("--plots")
-        plots = argv[i + 1]
-        argv = argv[:i] + argv[i + 2:]
+    plots, argv = option(argv, "--plots", None)
+    reference, argv = option(argv, "--reference", "phong-fp64-mesh")
     runs = load(argv)
+    models = present(runs)
     fits = {}
-    for model in ("flat", "gouraud", "phong"):
+    for model in models:
         rs = [r for r in runs if r["shading"] == model]
         for extended in (False, True):
             if len(rs) < (5 if extended else 4):
@@ -69,6 +111,9 @@ def main(argv):
                 print(f"crossover at F={f}, L={l}: Gouraud stops being cheaper at V = {offset/slope:.3g} vs invocations")
             else:
                 print(f"crossover at F={f}, L={l}: none (Gouraud cheaper at every V > 0 under these fits)")
+    print(f"frontier (p99 relative error vs {reference} <= budget: the fastest model):")
+    for line in frontier(runs, reference):
+        print("   " + line)
     if plots:
         import os
         import matplotlib
@@ -79,17 +124,19 @@ def main(argv):
         for name, xkey, fname, logx in (("tessellation", "triangles", "time_vs_triangles.png", True),
                                         ("lights", "lights", "time_vs_lights.png", True)):
             plt.figure()
-            for model in ("flat", "gouraud", "phong"):
+            for model in models:
                 rs = sorted([r for r in runs if sweep(r) == name and r["shading"] == model], key=lambda r: r[xkey])
                 if rs:
                     plt.plot([r[xkey] for r in rs], [r["gpu_ms"]["median"] for r in rs], "o-", label=model)
             plt.xscale("log"); plt.yscale("log"); plt.xlabel(xkey); plt.ylabel("GPU ms (median)"); plt.legend()
             plt.savefig(os.path.join(plots, fname), dpi=100); plt.close()
         plt.figure()
-        for model in ("flat", "gouraud", "phong"):
-            rs = [r for r in runs if sweep(r) == "tessellation" and r["shading"] == model and r.get("error")]
-            plt.plot([r["gpu_ms"]["median"] for r in rs], [r["error"]["rmse"] for r in rs], "o-", label=model)
-        plt.xscale("log"); plt.yscale("log"); plt.xlabel("GPU ms (median)"); plt.ylabel("RMSE vs exact sphere")
+        for model in models:
+            rs = [r for r in runs if sweep(r) == "tessellation" and r["shading"] == model and error_of(r, reference)]
+            plt.plot([r["gpu_ms"]["median"] for r in rs], [error_of(r, reference)["p99_rel"] for r in rs], "o-",
+                     label=model)
+        plt.xscale("log"); plt.yscale("log"); plt.xlabel("GPU ms (median)")
+        plt.ylabel(f"p99 relative error vs {reference}")
         plt.legend(); plt.savefig(os.path.join(plots, "error_vs_time.png"), dpi=100); plt.close()
 
 
