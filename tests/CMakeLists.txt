@@ -60,3 +60,6 @@ foreach(t regress regress_sensitivity report_chromium)
   add_test(NAME ${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
   set_tests_properties(${t} PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
 endforeach()
+# tools/bench_fit.py (the cost-model fit, the error-budget frontier) on synthetic data with a known answer.
+add_test(NAME bench_fit_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_fit_script_test.py ${CMAKE_SOURCE_DIR})
+set_tests_properties(bench_fit_script PROPERTIES SKIP_RETURN_CODE 77)
