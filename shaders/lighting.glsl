@@ -141,6 +141,12 @@ void accumulate(Light light, uint type, Surface s, inout real3 diffuse, inout re
   }
 }
 
+// The material's highlight model after --specular (frame.options.x), which
+// overrides it unless the material has none. hybrid.geom's bound reads it too.
+uint specular_model_of(Material m) {
+  return m.flags.x != kSpecularNone && frame.options.x != kSpecularNone ? frame.options.x : m.flags.x;
+}
+
 // The whole model at world point P with unit normal N, seen from E. `color`
 // is the vertex colour; it multiplies the ambient and diffuse terms only.
 // Each term is sanitised, so the AOVs are finite and sum to the beauty value.
@@ -160,8 +166,7 @@ LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) 
     s.n = real(m.specular.w);
     s.nt = real(m.transmission.w);
     s.eta = real(m.refraction.x);
-    s.specular_model = m.flags.x;
-    if (s.specular_model != kSpecularNone && frame.options.x != kSpecularNone) s.specular_model = frame.options.x;
+    s.specular_model = specular_model_of(m);
     s.schlick = m.flags.w != 0u;
     s.transmits = any(greaterThan(m.transmission.rgb, vec3(0.0)));
 

@@ -113,7 +113,12 @@ TimeStats summarize(std::vector<double> v) {
 }
 
 double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t lights) {
-  const double evaluations = model == ShadingModel::Phong ? double(fs) : double(vs);
+  // Hybrid: Gouraud's vertex evaluations plus the per-fragment specular, which
+  // lavapipe runs (predicated) on every fragment whether flagged or not; counted
+  // as a whole evaluation per fragment, an upper bound (docs/shading-hybrid.md).
+  const double evaluations = model == ShadingModel::Phong    ? double(fs)
+                             : model == ShadingModel::Hybrid ? double(vs) + double(fs)
+                                                             : double(vs);
   return evaluations * (kFlopsPerEvaluation + kFlopsPerLight * double(lights));
 }
 

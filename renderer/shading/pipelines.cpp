@@ -58,7 +58,9 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
       return {spirv("gouraud.vert", v), spirv("gouraud.frag", v), sizeof(SmoothVertex), smooth};
     case ShadingModel::Phong:
       return {spirv("phong.vert", v), spirv("phong.frag", v), sizeof(SmoothVertex), smooth};
-    case ShadingModel::Hybrid:
+    case ShadingModel::Hybrid:  // the geometry shader flags the triangles that need Phong's specular
+      return {spirv("hybrid.vert", v), spirv("hybrid.frag", v), sizeof(SmoothVertex), smooth,
+              spirv("hybrid.geom", v)};
     case ShadingModel::FastPhong:
     case ShadingModel::ReducedNormals:
       break;

@@ -1,0 +1,72 @@
+#version 450
+// Hybrid shading, per vertex: the whole model as in gouraud.vert, with the
+// specular kept apart from the rest (hybrid.frag may replace it per fragment),
+// and the position and normal passed on as phong.vert does, for those fragments.
+// Locations stay below 14 because everything passes through hybrid.geom, and
+// lavapipe's maxGeometryInputComponents is 64 (16 locations): the AOV build
+// derives the beauty's parts from the five terms instead of passing them too.
+#extension GL_GOOGLE_include_directive : require
+#include "bindings.glsl"
+#include "lighting.glsl"
+
+layout(location = 0) in vec3 in_position;
+layout(location = 1) in vec3 in_normal;
+layout(location = 2) in vec4 in_color;
+layout(location = 3) in vec2 in_uv;
+
+#ifdef VKPHONG_AOV
+layout(location = 0) out vec3 out_front_terms[5];  // emission, ambient, diffuse, specular, transmitted
+layout(location = 5) out vec3 out_back_terms[5];
+layout(location = 10) out vec4 out_normal_depth;   // the normalised vertex normal; distance along the view axis
+#else
+// Every term but the specular, summed; the specular; what the texel multiplies (ambient + diffuse).
+layout(location = 0) out vec3 out_front_rest;
+layout(location = 1) out vec3 out_back_rest;
+layout(location = 2) out vec3 out_front_specular;
+layout(location = 3) out vec3 out_back_specular;
+layout(location = 4) out vec3 out_front_textured;
+layout(location = 5) out vec3 out_back_textured;
+#endif
+layout(location = 11) out vec3 out_uv_alpha;  // texture coordinates, COLOR_0's alpha
+// phong.vert's varyings: world position, the normal as given (renormalised per fragment).
+layout(location = 12) out vec3 out_position;
+layout(location = 13) out vec3 out_raw_normal;
+
+#ifdef VKPHONG_AOV
+void write_terms(LightingTerms t, bool back) {
+  vec3 terms[5] = vec3[5](t.emission, t.ambient, t.diffuse, t.specular, t.transmitted);
+  for (int i = 0; i < 5; ++i) {
+    if (back) out_back_terms[i] = terms[i];
+    else out_front_terms[i] = terms[i];
+  }
+}
+#else
+vec3 all_but_specular(LightingTerms t) {
+  t.specular = vec3(0.0);
+  return total(t);
+}
+#endif
+
+void main() {
+  Material m = materials[draw.material];
+  vec3 N = normalize(in_normal);  // the loader guarantees a usable vertex normal
+  LightingTerms front = shade(m, in_position, N, frame.eye.xyz, in_color.rgb);
+  // A back face is only drawn for double-sided materials, lit with the flipped normal.
+  LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, in_position, -N, frame.eye.xyz, in_color.rgb) : front;
+#ifdef VKPHONG_AOV
+  write_terms(front, false);
+  write_terms(back, true);
+  out_normal_depth = vec4(N, dot(in_position - frame.eye.xyz, frame.view_axis.xyz));
+#else
+  out_front_rest = all_but_specular(front);
+  out_back_rest = all_but_specular(back);
+  out_front_specular = front.specular;
+  out_back_specular = back.specular;
+  out_front_textured = front.ambient + front.diffuse;
+  out_back_textured = back.ambient + back.diffuse;
+#endif
+  out_uv_alpha = vec3(in_uv, in_color.a);
+  out_position = in_position;
+  out_raw_normal = in_normal;
+  gl_Position = frame.view_proj * vec4(in_position, 1.0);
+}
