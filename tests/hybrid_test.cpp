@@ -224,7 +224,9 @@ TEST_F(HybridTest, DoubleSidedBackFacesUseTheFlippedNormalsCone) {
     auto [x, y] = xy;
     const double ph = at(r.phong, "specular.R", x, y);
     peak = std::max(peak, ph);
-    if (ph > kThreshold) EXPECT_TRUE(specular_is(r.hybrid, r.phong, x, y)) << x << "," << y;
+    if (ph > kThreshold) {
+      EXPECT_TRUE(specular_is(r.hybrid, r.phong, x, y)) << x << "," << y;
+    }
     worst = std::max(worst, std::abs(at(r.hybrid, "specular.R", x, y) - ph));
   }
   EXPECT_GT(peak, 0.5);
@@ -249,7 +251,9 @@ TEST_F(HybridTest, Fp64AndFp16FlagTheHighlight) {
     }
     EXPECT_NEAR(hp, pp, 0.02 * pp) << to_string(p);
     EXPECT_LT(gp, 0.25 * pp) << to_string(p);
-    if (p == Precision::Fp64) EXPECT_LT(worst, 1e-6);
+    if (p == Precision::Fp64) {
+      EXPECT_LT(worst, 1e-6);
+    }
   }
 }
 

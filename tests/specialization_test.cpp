@@ -123,9 +123,9 @@ TEST_F(SpecializationTest, SpecialisedAndUberPipelinesGiveTheSameImage) {
       EXPECT_LT(worst, 1e-5) << to_string(m);
     }
   }
-  // Two scenes x three models specialised (each scene its own constants), and
-  // three --uber pipelines that both scenes share: nine, each built once.
-  EXPECT_EQ(renderer_->pipelines_created(), 9);
+  // Two scenes x four models specialised (each scene its own constants), and
+  // four --uber pipelines that both scenes share: twelve, each built once.
+  EXPECT_EQ(renderer_->pipelines_created(), 12);
 }
 
 TEST_F(SpecializationTest, PipelineCacheFileIsValidatedAndRebuilt) {
