@@ -19,9 +19,11 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # permutation (precision fp16/fp32/fp64 x with/without AOV outputs), embedded
 # as C arrays in headers in the build tree; spirv_table.h indexes them all.
 set(SHADER_INCLUDES shaders/gpu_types.h shaders/bindings.glsl shaders/precision.glsl shaders/specialization.glsl shaders/lighting.glsl shaders/texturing.glsl
-                    shaders/outputs.glsl)
+                    shaders/outputs.glsl shaders/reduced_normals.glsl)
 set(SHADER_SOURCES shaders/flat.vert shaders/flat.frag shaders/gouraud.vert shaders/gouraud.frag
-                   shaders/phong.vert shaders/phong.frag)
+                   shaders/phong.vert shaders/phong.frag
+                   shaders/reduced_normals_gbuffer.frag shaders/reduced_normals_lattice.comp
+                   shaders/reduced_normals_fill.comp)
 set(SHADER_OUT ${CMAKE_BINARY_DIR}/shaders)
 file(MAKE_DIRECTORY ${SHADER_OUT})
 set(SHADER_HEADERS)
@@ -82,6 +84,7 @@ add_library(vkphong_core STATIC
   renderer/frame/gpu_textures.cpp
   renderer/frame/frame_renderer.cpp
   renderer/frame/prepared_frame.cpp
+  renderer/frame/reduced_normals_pass.cpp
   renderer/requirements/requirements.cpp
   renderer/regress/figures.cpp
   renderer/regress/manifest.cpp

@@ -130,7 +130,7 @@ TEST_F(LightingModelTest, EveryTermMatchesTheReferenceInItsOwnLayer) {
 
 TEST_F(LightingModelTest, LayersSumToTheBeautyImageUnderEveryModelAndPrecision) {
   PlaneSetup s = everything_scene();
-  for (ShadingModel model : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
+  for (ShadingModel model : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::ReducedNormals})
     for (Precision p : {Precision::Fp16, Precision::Fp32, Precision::Fp64}) {
       RenderResult r = render_plane(s, model, p, true);
       const Image& img = r.image;

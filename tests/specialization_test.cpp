@@ -105,7 +105,7 @@ class SpecializationTest : public DeviceTest {};
 TEST_F(SpecializationTest, SpecialisedAndUberPipelinesGiveTheSameImage) {
   for (const PlaneSetup& s : {lambert_scene(), mixed_scene()}) {
     Scene scene = load(s, "same");
-    for (ShadingModel m : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
+    for (ShadingModel m : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::ReducedNormals}) {
       RenderSettings settings;
       settings.width = s.width;
       settings.height = s.height;

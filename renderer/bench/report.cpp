@@ -31,6 +31,8 @@ std::string to_json(const BenchReport& report) {
         {"gpu_ms", stats_json(r.gpu_ms)}, {"cpu_ms", stats_json(r.cpu_ms)},
         {"gpu_ms_frames", r.gpu_ms_frames}, {"cpu_ms_frames", r.cpu_ms_frames},
         {"vs_invocations", r.vs_invocations}, {"fs_invocations", r.fs_invocations},
+        {"cs_invocations", r.cs_invocations}, {"reduced_interpolated", r.reduced_interpolated},
+        {"reduced_fallback", r.reduced_fallback},
         {"primitives", r.input_primitives}, {"input_vertices", r.input_vertices},
         {"clipping_invocations", r.clipping_invocations}, {"clipping_primitives", r.clipping_primitives},
         {"statistics", r.has_statistics}, {"vertex_cache_optimised", r.vertex_cache},

@@ -112,8 +112,10 @@ TimeStats summarize(std::vector<double> v) {
   return s;
 }
 
-double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t lights) {
-  const double evaluations = model == ShadingModel::Phong ? double(fs) : double(vs);
+double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t lights, uint64_t lit_pixels) {
+  const double evaluations = model == ShadingModel::Phong            ? double(fs)
+                             : model == ShadingModel::ReducedNormals ? double(lit_pixels)
+                                                                     : double(vs);
   return evaluations * (kFlopsPerEvaluation + kFlopsPerLight * double(lights));
 }
 
@@ -225,11 +227,15 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           r.clipping_invocations = last[k].clipping_invocations;
           r.clipping_primitives = last[k].clipping_primitives;
           r.fs_invocations = last[k].fs_invocations;
+          r.cs_invocations = last[k].cs_invocations;
+          r.reduced_interpolated = last[k].reduced_interpolated;
+          r.reduced_fallback = last[k].reduced_fallback;
           const Image image = frames[k]->read_image();
           r.covered_pixels = covered_pixels(image);
           for (const auto& [name, ref] : references) r.errors.push_back(compare_images(image, ref, name));
           r.bytes_written = double(v.width) * v.height * (16.0 + 4.0);  // RGBA32F colour + D32 depth, once each
-          r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights);
+          const uint64_t lit = r.covered_pixels > r.reduced_interpolated ? r.covered_pixels - r.reduced_interpolated : 0;
+          r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights, lit);
           report.runs.push_back(std::move(r));
         }
       }

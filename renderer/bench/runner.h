@@ -55,6 +55,8 @@ struct RunResult {
   bool has_statistics = false;
   uint64_t input_vertices = 0, input_primitives = 0, vs_invocations = 0;
   uint64_t clipping_invocations = 0, clipping_primitives = 0, fs_invocations = 0;
+  uint64_t cs_invocations = 0;                             // reduced-normals' compute passes
+  uint64_t reduced_interpolated = 0, reduced_fallback = 0;  // reduced-normals' off-lattice pixels
   bool vertex_cache = false;
   std::vector<ErrorStats> errors;   // [0] is the primary ("error" in the JSON)
   double bytes_written = 0;         // colour + depth attachments, once each
@@ -78,6 +80,8 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& options);
 std::vector<BenchReport::Fit> fit_runs(const std::vector<RunResult>& runs);
 
 // Estimated flops of the lighting per frame (see docs/bench.md, "The limit").
-double estimate_flops(ShadingModel model, uint64_t vs_invocations, uint64_t fs_invocations, size_t lights);
+// `lit_pixels`: reduced-normals' shade() evaluations (covered pixels less the interpolated ones).
+double estimate_flops(ShadingModel model, uint64_t vs_invocations, uint64_t fs_invocations, size_t lights,
+                      uint64_t lit_pixels = 0);
 
 }  // namespace vkphong::bench

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "frame/gpu_scene.h"
+#include "frame/reduced_normals_pass.h"
 #include "requirements/requirements.h"
 #include "scene/camera.h"
 #include "shaders/gpu_types.h"
@@ -24,7 +25,9 @@ constexpr int kChannels = 4;  // per attachment
 constexpr VkQueryPipelineStatisticFlags kStatistics =
     VK_QUERY_PIPELINE_STATISTIC_INPUT_ASSEMBLY_VERTICES_BIT | VK_QUERY_PIPELINE_STATISTIC_INPUT_ASSEMBLY_PRIMITIVES_BIT |
     VK_QUERY_PIPELINE_STATISTIC_VERTEX_SHADER_INVOCATIONS_BIT | VK_QUERY_PIPELINE_STATISTIC_CLIPPING_INVOCATIONS_BIT |
-    VK_QUERY_PIPELINE_STATISTIC_CLIPPING_PRIMITIVES_BIT | VK_QUERY_PIPELINE_STATISTIC_FRAGMENT_SHADER_INVOCATIONS_BIT;
+    VK_QUERY_PIPELINE_STATISTIC_CLIPPING_PRIMITIVES_BIT | VK_QUERY_PIPELINE_STATISTIC_FRAGMENT_SHADER_INVOCATIONS_BIT |
+    VK_QUERY_PIPELINE_STATISTIC_COMPUTE_SHADER_INVOCATIONS_BIT;
+constexpr int kStatisticCount = 7;
 
 // A single-level, single-layer image of `aspect`.
 void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
@@ -123,9 +126,14 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   // Reading the attachment in place saves a 16-byte-per-pixel copy and a second
   // allocation whose first touch costs page faults (measured in docs/performance.md).
   const int attachment_count = settings.aov ? kAovAttachmentCount : kBeautyAttachmentCount;
+  // reduced-normals' compute passes write the attachments as storage images.
+  const bool reduced = bool(by_model[int(ShadingModel::ReducedNormals)]);
+  if (reduced && !ReducedNormalsPass::storage_supported(ctx, kColorFormat, in_place_readback_))
+    in_place_readback = in_place_readback_ = false;
   for (int a = 0; a < attachment_count; ++a)
     colors_.emplace_back(ctx, width, height, kColorFormat,
-                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                         VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                             (reduced ? VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT) : 0u),
                          VK_IMAGE_ASPECT_COLOR_BIT, in_place_readback);
   depth_ = vk::Image(ctx, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                      VK_IMAGE_ASPECT_DEPTH_BIT);
@@ -135,6 +143,12 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
       readbacks_.emplace_back(ctx, row_bytes * height, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
   create_descriptors(pipelines.set_layout(), pipelines.texture_set_layout());
+  if (reduced)
+    reduced_ = std::make_unique<ReducedNormalsPass>(
+        ctx, specialization, settings.precision, settings.aov, width, height, settings.reduced_step,
+        ReducedNormalsPass::Buffers{frame_constants_.handle(), gpu_scene_->lights().handle(),
+                                    gpu_scene_->materials().handle()},
+        colors_);
   create_queries();
   record(pipelines.layout(), by_model, blend_by_model, camera.eye());
 }
@@ -239,12 +253,53 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
   vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
   if (statistics_) vkCmdBeginQuery(cmd, statistics_, 0, 0);
 
+  VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
+  VkRect2D scissor{{0, 0}, {uint32_t(width), uint32_t(height)}};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set_, 0, nullptr);
+  auto bind = [&](VkPipeline pipeline, ShadingModel model) {
+    const bool flat = model == ShadingModel::Flat;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    VkDeviceSize offset = 0;
+    VkBuffer vb = flat ? gpu_scene.flat_vertices().handle() : gpu_scene.smooth_vertices().handle();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
+    if (!flat) vkCmdBindIndexBuffer(cmd, gpu_scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
+  };
+  VkDescriptorSet bound_texture = VK_NULL_HANDLE;
+  auto draw = [&](const DrawItem& d) {
+    const int texture = materials_texture_[d.material];
+    VkDescriptorSet ts = texture_sets_[texture >= 0 ? size_t(texture) : texture_sets_.size() - 1];
+    if (ts != bound_texture) {
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, gpu::kSetTexture, 1, &ts, 0, nullptr);
+      bound_texture = ts;
+    }
+    vkCmdSetCullMode(cmd, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+    gpu::DrawConstants dc{d.material, d.first_triangle};
+    vkCmdPushConstants(cmd, layout, kGraphicsStages, 0, sizeof(dc), &dc);
+    if (d.model == ShadingModel::Flat)
+      vkCmdDraw(cmd, d.index_count, 1, uint32_t(d.vertex_offset), 0);
+    else
+      vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, d.vertex_offset, 0);
+  };
+  // reduced-normals first: its G-buffer pass clears the shared depth buffer and
+  // its compute passes write every pixel of the attachments, which the forward
+  // draws below then load (frame/reduced_normals_pass.h).
+  if (reduced_) {
+    reduced_->begin_gbuffer(cmd, depth_);
+    bind(pipelines[int(ShadingModel::ReducedNormals)], ShadingModel::ReducedNormals);
+    for (const DrawItem& d : gpu_scene.draws())
+      if (d.model == ShadingModel::ReducedNormals && !d.blend) draw(d);
+    reduced_->light(cmd, colors_, depth_);
+  }
+  const VkAttachmentLoadOp load_op = reduced_ ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
+
   std::vector<VkRenderingAttachmentInfo> color_atts;
   for (const vk::Image& color : colors_) {
     VkRenderingAttachmentInfo att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     att.imageView = color.view();
     att.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    att.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    att.loadOp = load_op;
     att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     att.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};  // alpha 0: not covered; AOVs 0 where nothing is drawn
     color_atts.push_back(att);
@@ -252,7 +307,7 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
   VkRenderingAttachmentInfo depth_att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth_att.imageView = depth_.view();
   depth_att.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth_att.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth_att.loadOp = load_op;
   depth_att.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depth_att.clearValue.depthStencil = {0.0f, 0};  // reversed depth: 0 is infinitely far
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
@@ -263,38 +318,9 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
   ri.pDepthAttachment = &depth_att;
   vkCmdBeginRendering(cmd, &ri);
 
-    VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
-    VkRect2D scissor{{0, 0}, {uint32_t(width), uint32_t(height)}};
-    vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set_, 0, nullptr);
-    auto bind = [&](VkPipeline pipeline, ShadingModel model) {
-      const bool flat = model == ShadingModel::Flat;
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-      VkDeviceSize offset = 0;
-      VkBuffer vb = flat ? gpu_scene.flat_vertices().handle() : gpu_scene.smooth_vertices().handle();
-      vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-      if (!flat) vkCmdBindIndexBuffer(cmd, gpu_scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
-    };
-    VkDescriptorSet bound_texture = VK_NULL_HANDLE;
-    auto draw = [&](const DrawItem& d) {
-      const int texture = materials_texture_[d.material];
-      VkDescriptorSet ts = texture_sets_[texture >= 0 ? size_t(texture) : texture_sets_.size() - 1];
-      if (ts != bound_texture) {
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, gpu::kSetTexture, 1, &ts, 0, nullptr);
-        bound_texture = ts;
-      }
-      vkCmdSetCullMode(cmd, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-      gpu::DrawConstants dc{d.material, d.first_triangle};
-      vkCmdPushConstants(cmd, layout, kGraphicsStages, 0, sizeof(dc), &dc);
-      if (d.model == ShadingModel::Flat)
-        vkCmdDraw(cmd, d.index_count, 1, uint32_t(d.vertex_offset), 0);
-      else
-        vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, d.vertex_offset, 0);
-    };
     // Opaque and MASK draws first, grouped by shading model.
     for (int m = 0; m < kShadingModelCount; ++m) {
-      if (!pipelines[m]) continue;
+      if (!pipelines[m] || (reduced_ && ShadingModel(m) == ShadingModel::ReducedNormals)) continue;
       bind(pipelines[m], ShadingModel(m));
       for (const DrawItem& d : gpu_scene.draws())
         if (d.model == ShadingModel(m) && !d.blend) draw(d);
@@ -344,7 +370,7 @@ FrameStats PreparedFrame::draw() {
                                  VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
   stats.gpu_ms = double(ticks[1] - ticks[0]) * ctx_.properties().limits.timestampPeriod * 1e-6;
   if (statistics_) {
-    uint64_t counts[6] = {};
+    uint64_t counts[kStatisticCount] = {};
     VK_CHECK(vkGetQueryPoolResults(ctx_.device(), statistics_, 0, 1, sizeof(counts), counts, sizeof(counts),
                                    VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
     stats.has_statistics = true;
@@ -354,6 +380,12 @@ FrameStats PreparedFrame::draw() {
     stats.clipping_invocations = counts[3];
     stats.clipping_primitives = counts[4];
     stats.fs_invocations = counts[5];
+    stats.cs_invocations = counts[6];
+  }
+  if (reduced_) {
+    const ReducedNormalsCounts c = reduced_->counts();
+    stats.reduced_interpolated = c.interpolated;
+    stats.reduced_fallback = c.fallback;
   }
   return stats;
 }

@@ -18,6 +18,7 @@ namespace vkphong {
 namespace vk { class Context; }
 class GpuScene;
 class PipelineSet;
+class ReducedNormalsPass;
 
 inline constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
 inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
@@ -30,6 +31,9 @@ struct FrameStats {
   bool has_statistics = false;
   uint64_t input_vertices = 0, input_primitives = 0, vs_invocations = 0;
   uint64_t clipping_invocations = 0, clipping_primitives = 0, fs_invocations = 0;
+  uint64_t cs_invocations = 0;  // reduced-normals' lighting passes
+  // reduced-normals: covered off-lattice pixels filled from neighbours / lit themselves (edge test failed).
+  uint64_t reduced_interpolated = 0, reduced_fallback = 0;
 };
 
 class PreparedFrame {
@@ -54,6 +58,7 @@ class PreparedFrame {
   int width_, height_;
   bool in_place_readback_;
   std::unique_ptr<GpuScene> gpu_scene_;
+  std::unique_ptr<ReducedNormalsPass> reduced_;  // when a draw is opaque/MASK reduced-normals
   std::vector<VkDescriptorSet> texture_sets_;  // set 1 per texture, the white one last
   std::vector<int> materials_texture_;         // per material: its texture, -1 for none
   vk::Buffer frame_constants_;

@@ -15,6 +15,7 @@ struct RenderSettings {
   Precision precision = Precision::Fp32;     // of the lighting arithmetic
   bool aov = false;                          // also the normal, depth and each term as layers
   bool uber = false;                         // every term, runtime switches: to measure specialisation
+  int reduced_step = 2;                      // reduced-normals: lattice period s (lit pixels: 1 in s)
 };
 
 }  // namespace vkphong

@@ -25,5 +25,8 @@ inline const std::array<AttachmentChannels, 7> kAttachments = {{
 }};
 inline constexpr int kBeautyAttachmentCount = 1;
 inline constexpr int kAovAttachmentCount = 7;
+// reduced-normals' G-buffer (shaders/reduced_normals_gbuffer.frag): position +
+// material, normal + depth, colour + surface id; the frame's colour format.
+inline constexpr int kReducedNormalsGBufferAttachments = 3;
 
 }  // namespace vkphong

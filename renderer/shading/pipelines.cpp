@@ -37,6 +37,9 @@ struct ShadingModelProgram {
   uint32_t stride;
   std::vector<VkVertexInputAttributeDescription> attributes;
   std::optional<Spirv> geometry;  // per-triangle work between the two, if the model has any
+  // Colour attachments (all of the PipelineSet's colour format) when not the
+  // frame's own (beauty, + AOVs with --aov): a G-buffer's.
+  std::optional<uint32_t> color_attachments;
 };
 
 ShadingModelProgram program_for(const PipelineVariant& v) {
@@ -58,9 +61,14 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
       return {spirv("gouraud.vert", v), spirv("gouraud.frag", v), sizeof(SmoothVertex), smooth};
     case ShadingModel::Phong:
       return {spirv("phong.vert", v), spirv("phong.frag", v), sizeof(SmoothVertex), smooth};
+    case ShadingModel::ReducedNormals:
+      // Opaque/MASK draws fill the G-buffer that frame/reduced_normals_pass
+      // lights; BLEND draws cannot be deferred, so they are Phong, forward.
+      if (v.blend) return {spirv("phong.vert", v), spirv("phong.frag", v), sizeof(SmoothVertex), smooth};
+      return {spirv("phong.vert", v), spirv("reduced_normals_gbuffer.frag", v), sizeof(SmoothVertex), smooth,
+              std::nullopt, uint32_t(kReducedNormalsGBufferAttachments)};
     case ShadingModel::Hybrid:
     case ShadingModel::FastPhong:
-    case ShadingModel::ReducedNormals:
       break;
   }
   fail(ErrorKind::Usage, std::string("--shading ") + to_string(v.model) + " has no pipeline yet");
@@ -173,7 +181,7 @@ VkPipeline PipelineSet::create(const PipelineVariant& variant) const {
   depth.depthTestEnable = VK_TRUE;
   depth.depthWriteEnable = variant.blend ? VK_FALSE : VK_TRUE;  // BLEND: test against the opaque depth only
   depth.depthCompareOp = VK_COMPARE_OP_GREATER;  // reversed depth: 1 at znear, 0 at infinity
-  const uint32_t attachments = variant.aov ? kAovAttachmentCount : kBeautyAttachmentCount;
+  const uint32_t attachments = program.color_attachments.value_or(variant.aov ? kAovAttachmentCount : kBeautyAttachmentCount);
   VkPipelineColorBlendAttachmentState attachment{};
   attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
                               VK_COLOR_COMPONENT_A_BIT;

@@ -158,6 +158,7 @@ Context::Context(const ContextOptions& options) {
   VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   f13.dynamicRendering = VK_TRUE;
   f13.synchronization2 = VK_TRUE;
+  f13.maintenance4 = VK_TRUE;  // SPIR-V 1.6 compute shaders (reduced-normals) declare LocalSizeId
   VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   f12.pNext = &f13;
   f12.shaderFloat16 = supported12.shaderFloat16;  // --precision fp16

@@ -1,0 +1,34 @@
+#version 450
+// reduced-normals, pass 1: the G-buffer. Everything Phong's fragment shader
+// would hand to shade() is stored instead of lit, bit for bit the same inputs
+// (same vertex shader, phong.vert, so the same rasterisation and varyings), so
+// the compute pass (reduced_normals_*.comp) reproduces Phong exactly where it
+// lights a pixel. Layout: docs/shading-reduced-normals.md.
+#extension GL_GOOGLE_include_directive : require
+#include "bindings.glsl"
+#include "lighting.glsl"  // usable_normal; shade() itself is not called here
+#include "texturing.glsl"
+
+layout(location = 0) in vec3 in_position;
+layout(location = 1) in vec3 in_normal;
+layout(location = 2) in vec4 in_color;
+layout(location = 3) in vec2 in_uv;
+
+layout(location = 0) out vec4 g_position;  // xyz: world position; w: material index
+layout(location = 1) out vec4 g_normal;    // xyz: shaded unit normal (facing-corrected); w: depth along the view axis
+layout(location = 2) out vec4 g_color;     // rgb: COLOR_0 x texel; w: surface id + 1 (0 = nothing drawn)
+
+void main() {
+  Material m = materials[draw.material];
+  vec4 texel = base_texel(m, in_uv);
+  fragment_alpha(m, m.diffuse.w * texel.a * in_color.a);  // MASK discards here; only opaque/MASK draws come here
+  vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
+  vec3 N = usable_normal(in_normal, face);
+  if (!gl_FrontFacing) N = -N;
+  g_position = vec4(in_position, float(draw.material));
+  g_normal = vec4(N, dot(in_position - frame.eye.xyz, frame.view_axis.xyz));
+  // The draw's first face-normal index identifies the primitive instance;
+  // exact as a float below 2^24 triangles (beyond, ids may merge: the normal
+  // and depth tests still guard the interpolation).
+  g_color = vec4(in_color.rgb * texel.rgb, float(draw.first_triangle) + 1.0);
+}
