@@ -82,6 +82,7 @@ add_library(vkphong_core STATIC
   renderer/frame/gpu_textures.cpp
   renderer/frame/frame_renderer.cpp
   renderer/frame/prepared_frame.cpp
+  renderer/frame/render_target.cpp
   renderer/requirements/requirements.cpp
   renderer/regress/figures.cpp
   renderer/regress/manifest.cpp

@@ -33,6 +33,7 @@ add_executable(vkphong_device_tests
   specialization_test.cpp
   bench_test.cpp
   texture_alpha_test.cpp
+  render_target_test.cpp
   assets.cpp
 )
 target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main ZLIB::ZLIB)
@@ -45,6 +46,10 @@ gtest_discover_tests(vkphong_device_tests DISCOVERY_MODE PRE_TEST
 add_test(NAME cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 set_tests_properties(cli PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
+# vkphong bench end to end: JSON/CSV keys, --color-format/--samples, bad values, a tiny sweep.
+add_test(NAME bench_cli
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
+set_tests_properties(bench_cli PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
 
 # Image comparison, heatmap, regress manifest and reports: no device.
 add_executable(vkphong_compare_tests compare_test.cpp)

@@ -22,6 +22,7 @@ std::string to_json(const BenchReport& report) {
   j["device"] = report.device;
   j["driver"] = report.driver;
   j["vkphong_version"] = report.version;
+  j["lp_num_threads"] = report.lp_num_threads.empty() ? nlohmann::json(nullptr) : nlohmann::json(report.lp_num_threads);
   j["runs"] = nlohmann::json::array();
   for (const auto& r : report.runs) {
     nlohmann::json run = {
@@ -34,7 +35,8 @@ std::string to_json(const BenchReport& report) {
         {"primitives", r.input_primitives}, {"input_vertices", r.input_vertices},
         {"clipping_invocations", r.clipping_invocations}, {"clipping_primitives", r.clipping_primitives},
         {"statistics", r.has_statistics}, {"vertex_cache_optimised", r.vertex_cache},
-        {"bytes_written", r.bytes_written}, {"flops_estimate", r.flops_estimate}};
+        {"bytes_written", r.bytes_written}, {"flops_estimate", r.flops_estimate},
+        {"color_format", r.color_format}, {"msaa_samples", r.msaa_samples}};
     run["sweep"] = r.sweep_name.empty() ? nlohmann::json(nullptr)
                                         : nlohmann::json{{"name", r.sweep_name}, {"value", r.sweep_value}};
     run["error"] = r.errors.empty() ? nlohmann::json(nullptr) : error_json(r.errors.front());
@@ -57,7 +59,8 @@ std::string to_csv(const BenchReport& report) {
   std::ostringstream o;
   o << "scene,shading,specular,precision,sweep,sweep_value,width,height,vertices,triangles,lights,covered_pixels,"
        "frames,gpu_ms_median,gpu_ms_min,gpu_ms_max,cpu_ms_median,cpu_ms_min,cpu_ms_max,input_vertices,primitives,"
-       "vs_invocations,clipping_invocations,clipping_primitives,fs_invocations,error_reference,rmse,max_rel,p99_rel\n";
+       "vs_invocations,clipping_invocations,clipping_primitives,fs_invocations,error_reference,rmse,max_rel,p99_rel,"
+       "color_format,msaa_samples\n";
   for (const auto& r : report.runs) {
     o << '"' << r.scene << "\"," << r.shading << ',' << r.specular << ',' << r.precision << ',' << r.sweep_name << ','
       << r.sweep_value << ',' << r.width << ',' << r.height << ',' << r.vertices << ',' << r.triangles << ','
@@ -66,10 +69,11 @@ std::string to_csv(const BenchReport& report) {
       << r.input_vertices << ',' << r.input_primitives << ',' << r.vs_invocations << ',' << r.clipping_invocations
       << ',' << r.clipping_primitives << ',' << r.fs_invocations << ',';
     if (r.errors.empty())
-      o << ",,,\n";
+      o << ",,,";
     else
       o << r.errors[0].reference << ',' << r.errors[0].rmse << ',' << r.errors[0].max_rel << ','
-        << r.errors[0].p99_rel << '\n';
+        << r.errors[0].p99_rel;
+    o << ',' << r.color_format << ',' << r.msaa_samples << '\n';
   }
   return o.str();
 }

@@ -4,11 +4,13 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "bench/exact_sphere.h"
 #include "bench/procedural.h"
 #include "frame/frame_renderer.h"
+#include "frame/render_target.h"
 #include "scene/gltf_loader.h"
 #include "util/error.h"
 #include "vk/context.h"
@@ -139,6 +141,7 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
   report.device = ctx.device_name();
   report.driver = ctx.driver_info();
   report.version = VKPHONG_VERSION;
+  if (const char* threads = std::getenv("LP_NUM_THREADS")) report.lp_num_threads = threads;
   FrameRenderer renderer(ctx);
   const bool tty = isatty(2);
   // Count the runs for the progress line.
@@ -156,13 +159,18 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
       base.height = v.height;
       base.specular = o.specular;
       base.precision = o.precision;
+      base.color_format = o.color_format;
+      base.samples = o.msaa_samples;
       // The references, once per variant.
       std::vector<std::pair<std::string, Image>> references;
       Camera camera;
       if (o.error) {
+        // The mesh reference: fp64 Phong into RGBA32F, one sample, whatever is benched.
         RenderSettings ref = base;
         ref.shading = ShadingModel::Phong;
         ref.precision = Precision::Fp64;
+        ref.color_format = ColorFormat::Rgba32f;
+        ref.samples = 1;
         auto frame = renderer.prepare(v.scene, ref, &camera);
         frame->draw();
         references.emplace_back("phong-fp64-mesh", frame->read_image());
@@ -194,6 +202,8 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           r.pipeline = uber ? "uber" : "specialised";
           r.specular = o.specular ? to_string(*o.specular) : "per material";
           r.precision = to_string(o.precision);
+          r.color_format = to_string(o.color_format);
+          r.msaa_samples = o.msaa_samples;
           r.sweep_name = o.sweep.name;
           r.sweep_value = v.sweep_value;
           r.width = v.width;
@@ -228,7 +238,7 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           const Image image = frames[k]->read_image();
           r.covered_pixels = covered_pixels(image);
           for (const auto& [name, ref] : references) r.errors.push_back(compare_images(image, ref, name));
-          r.bytes_written = double(v.width) * v.height * (16.0 + 4.0);  // RGBA32F colour + D32 depth, once each
+          r.bytes_written = frames[k]->attachment_bytes();  // colour (+ MSAA) + D32 depth, once each
           r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights);
           report.runs.push_back(std::move(r));
         }

@@ -13,6 +13,7 @@
 
 #include "bench/cost_model.h"
 #include "bench/error_metrics.h"
+#include "frame/render_settings.h"
 #include "scene/scene.h"
 
 namespace vkphong { namespace vk { class Context; } }
@@ -31,6 +32,8 @@ struct BenchOptions {
   int width = 1920, height = 1080;
   int frames = 10, warmup = 2;
   Precision precision = Precision::Fp32;
+  ColorFormat color_format = ColorFormat::Rgba32f;  // of the colour attachment
+  int msaa_samples = 1;             // --samples: MSAA samples per pixel (not a light's samples)
   Sweep sweep;
   int lights = 4;                   // procedural scenes, when not swept
   bool error = true;                // compute the references and the error
@@ -47,6 +50,8 @@ TimeStats summarize(std::vector<double> values);
 struct RunResult {
   std::string scene, shading, pipeline, specular, precision;  // pipeline: "specialised" or "uber"
   std::string sweep_name, sweep_value;
+  std::string color_format = "rgba32f";
+  int msaa_samples = 1;
   int width = 0, height = 0;
   size_t vertices = 0, triangles = 0, lights = 0, covered_pixels = 0;
   int frames = 0;
@@ -63,6 +68,7 @@ struct RunResult {
 
 struct BenchReport {
   std::string device, driver, version;
+  std::string lp_num_threads;       // the LP_NUM_THREADS environment variable, "" when unset
   std::vector<RunResult> runs;
   struct Fit {
     std::string shading;

@@ -7,6 +7,7 @@
 #include "bench/runner.h"
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/render_options.h"
 #include "image/atomic_file.h"
 #include "util/error.h"
 #include "vk/context.h"
@@ -31,6 +32,8 @@ const char* const kBenchHelp =
     "  --frames N            timed frames (default 10)\n"
     "  --warmup N            untimed frames first (default 2)\n"
     "  --precision P         fp16 | fp32 | fp64 (default fp32)\n"
+    "  --color-format F      rgba32f | rgba16f: the colour attachment (default rgba32f)\n"
+    "  --samples N           MSAA samples per pixel, 1 | 4 on lavapipe (default 1)\n"
     "  --lights N            point lights of procedural scenes (default 4)\n"
     "  --sweep NAME=V1,V2..  tessellation=20,...,2000000 | lights=1,...,256 |\n"
     "                        size=WxH,... | samples=1,4,16,... (a rect light's samples)\n"
@@ -59,7 +62,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 
 int bench_command(const std::vector<std::string>& argv) {
   OptionSpec spec{{"--shading", "--specular", "--size", "--frames", "--warmup", "--precision", "--lights", "--sweep",
-                   "--json", "--csv", "--pipelines"},
+                   "--json", "--csv", "--pipelines", "--color-format", "--samples"},
                   {"--no-error", "--vertex-cache", "--quiet", "-h", "--help"}};
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
@@ -92,6 +95,7 @@ int bench_command(const std::vector<std::string>& argv) {
     if (!precision) fail(ErrorKind::Usage, "--precision " + *p + ": expected fp16, fp32 or fp64");
     o.precision = *precision;
   }
+  read_target_options(args, o.color_format, o.msaa_samples);
   if (auto s = args.value("--sweep")) {
     const auto eq = s->find('=');
     if (eq == std::string::npos) fail(ErrorKind::Usage, "--sweep " + *s + ": expected NAME=V1,V2,...");

@@ -6,6 +6,7 @@
 #include "cli/commands.h"
 #include "cli/render_options.h"
 #include "frame/frame_renderer.h"
+#include "frame/render_target.h"
 #include "image/exr.h"
 #include "image/luminance.h"
 #include "image/png.h"
@@ -35,6 +36,11 @@ const char* const kRenderHelp =
     "  --scene N             the glTF scene to draw (default: the file's default)\n"
     "  --precision P         fp16 | fp32 | fp64: the lighting arithmetic's floats\n"
     "                        (default fp32; the CPU reference is always double)\n"
+    "  --color-format F      rgba32f | rgba16f: what the GPU renders into (default\n"
+    "                        rgba32f; rgba16f: ~3 decimal digits, a value above\n"
+    "                        65504 is an error). The EXR stays float unless --half\n"
+    "  --samples N           MSAA samples per pixel, averaged: 1 | 4 on lavapipe\n"
+    "                        (default 1); A becomes fractional coverage at edges\n"
     "  --aov                 also write layers normal.X/Y/Z, depth.Z (distance along\n"
     "                        the view axis) and each term: emission.*, ambient.*,\n"
     "                        diffuse.*, specular.*, transmitted.* (they sum to R,G,B)\n"
@@ -117,6 +123,9 @@ int render_command(const std::vector<std::string>& argv) {
                     {"vkphong:device", ctx.device_name() + " (" + ctx.driver_info() + ")"},
                     {"vkphong:render_ms", std::to_string(render_ms)},
                     {"vkphong:gpu_draw_ms", std::to_string(result.gpu_draw_ms)}};
+  // Only when not the default, so default renders' headers stay as they were.
+  if (settings.color_format != ColorFormat::Rgba32f) exr.attributes.push_back({"vkphong:color_format", to_string(settings.color_format)});
+  if (settings.samples != 1) exr.attributes.push_back({"vkphong:samples", std::to_string(settings.samples)});
   if (args.flag("--gray")) result.image = to_luminance(result.image);
   ExrWriteReport report = write_exr(*output, result.image, exr);
   if (report.clamped_to_half_max)

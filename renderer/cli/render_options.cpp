@@ -1,11 +1,13 @@
 #include "cli/render_options.h"
 
+#include "frame/render_target.h"
 #include "util/error.h"
 
 namespace vkphong::cli {
 
 void add_render_options(OptionSpec& spec) {
-  spec.with_value.insert({"--size", "--shading", "--specular", "--camera", "--scene", "--precision"});
+  spec.with_value.insert(
+      {"--size", "--shading", "--specular", "--camera", "--scene", "--precision", "--color-format", "--samples"});
   spec.flags.insert({"--aov", "--uber"});
 }
 
@@ -28,7 +30,20 @@ RenderSettings render_settings_from(const Args& args) {
   }
   settings.aov = args.flag("--aov");
   settings.uber = args.flag("--uber");
+  read_target_options(args, settings.color_format, settings.samples);
   return settings;
+}
+
+void read_target_options(const Args& args, ColorFormat& color_format, int& samples) {
+  if (auto f = args.value("--color-format")) {
+    auto format = parse_color_format(*f);
+    if (!format) fail(ErrorKind::Usage, "--color-format " + *f + ": expected rgba32f or rgba16f");
+    color_format = *format;
+  }
+  if (auto n = args.integer("--samples", 1, 64)) {
+    if (*n & (*n - 1)) fail(ErrorKind::Usage, "--samples " + std::to_string(*n) + ": expected a power of two (1, 4, ...)");
+    samples = *n;
+  }
 }
 
 LoadOptions load_options_from(const Args& args) {

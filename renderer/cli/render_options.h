@@ -11,9 +11,13 @@
 
 namespace vkphong::cli {
 
-// --size --shading --specular --camera --scene --precision (with a value), --aov --uber (flags).
+// --size --shading --specular --camera --scene --precision --color-format --samples
+// (with a value), --aov --uber (flags).
 void add_render_options(OptionSpec& spec);
 RenderSettings render_settings_from(const Args& args);
+// --color-format rgba32f|rgba16f and --samples N (MSAA; a power of two here,
+// what the device supports is checked when the frame is prepared). Also bench's.
+void read_target_options(const Args& args, ColorFormat& color_format, int& samples);
 LoadOptions load_options_from(const Args& args);
 
 }  // namespace vkphong::cli

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "frame/render_target.h"
 #include "scene/camera.h"
 #include "shading/pipeline_cache.h"
 #include "shading/pipelines.h"
@@ -33,14 +34,31 @@ Camera choose_camera(const Scene& scene, int index, double viewport_aspect, std:
 
 FrameRenderer::FrameRenderer(const vk::Context& ctx, const FrameRendererOptions& options)
     : ctx_(ctx),
-      in_place_readback_(options.in_place_readback && vk::Image::host_readable_attachment_supported(ctx, kColorFormat)),
-      cache_(std::make_unique<PipelineCache>(ctx, options.pipeline_cache_path, &cache_warnings_)),
-      pipelines_(std::make_unique<PipelineSet>(ctx, kColorFormat, kDepthFormat, cache_->handle())) {}
+      in_place_readback_(options.in_place_readback),
+      cache_(std::make_unique<PipelineCache>(ctx, options.pipeline_cache_path, &cache_warnings_)) {}
 
 FrameRenderer::~FrameRenderer() = default;
 
-int FrameRenderer::pipelines_created() const { return pipelines_->created_count(); }
-double FrameRenderer::pipeline_creation_ms() const { return pipelines_->creation_ms(); }
+PipelineSet& FrameRenderer::pipelines_for(const RenderSettings& settings) {
+  // Checked before anything is created: an unsupported count is one error line.
+  const VkSampleCountFlagBits samples = checked_sample_count(ctx_, settings.color_format, settings.samples);
+  std::unique_ptr<PipelineSet>& set = pipelines_[{settings.color_format, settings.samples}];
+  if (!set)
+    set = std::make_unique<PipelineSet>(ctx_, vk_color_format(settings.color_format), kDepthFormat, cache_->handle(),
+                                        samples);
+  return *set;
+}
+
+int FrameRenderer::pipelines_created() const {
+  int n = 0;
+  for (const auto& [key, set] : pipelines_) n += set->created_count();
+  return n;
+}
+double FrameRenderer::pipeline_creation_ms() const {
+  double ms = 0.0;
+  for (const auto& [key, set] : pipelines_) ms += set->creation_ms();
+  return ms;
+}
 bool FrameRenderer::pipeline_cache_loaded() const { return cache_->loaded(); }
 
 std::vector<std::string> FrameRenderer::save_pipeline_cache() {
@@ -58,7 +76,10 @@ std::unique_ptr<PreparedFrame> FrameRenderer::prepare(const Scene& scene, const 
   if (notes && scene.lights.empty() && scene.ambient == glm::dvec3(0.0))
     notes->push_back("the scene has no lights and no extras.ambient: only emission will show");
   if (camera_out) *camera_out = camera;
-  return std::make_unique<PreparedFrame>(ctx_, *pipelines_, scene, settings, camera, width, height, in_place_readback_);
+  PipelineSet& pipelines = pipelines_for(settings);
+  const bool in_place =
+      in_place_readback_ && vk::Image::host_readable_attachment_supported(ctx_, vk_color_format(settings.color_format));
+  return std::make_unique<PreparedFrame>(ctx_, pipelines, scene, settings, camera, width, height, in_place);
 }
 
 RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& settings) {
@@ -66,8 +87,8 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
   std::unique_ptr<PreparedFrame> frame = prepare(scene, settings, &result.camera, &result.notes);
   result.gpu_draw_ms = frame->draw().gpu_ms;
   result.image = frame->read_image();
-  result.pipelines_created = pipelines_->created_count();
-  result.pipeline_creation_ms = pipelines_->creation_ms();
+  result.pipelines_created = pipelines_created();
+  result.pipeline_creation_ms = pipeline_creation_ms();
   return result;
 }
 

@@ -3,6 +3,7 @@
 // it. Creates only the pipelines the scene uses, and keeps them for later frames.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -63,11 +64,15 @@ class FrameRenderer {
   std::vector<std::string> save_pipeline_cache();
 
  private:
+  // The pipelines for one colour format and sample count (pipeline state
+  // fixes both), created when a frame first asks for that pair.
+  PipelineSet& pipelines_for(const RenderSettings& settings);
+
   const vk::Context& ctx_;
-  bool in_place_readback_;
+  bool in_place_readback_;  // asked for; per format, only where the device can
   std::vector<std::string> cache_warnings_;
   std::unique_ptr<PipelineCache> cache_;
-  std::unique_ptr<PipelineSet> pipelines_;
+  std::map<std::pair<ColorFormat, int>, std::unique_ptr<PipelineSet>> pipelines_;
 };
 
 }  // namespace vkphong

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
+
+#include <Imath/half.h>
 
 #include "frame/gpu_scene.h"
 #include "requirements/requirements.h"
@@ -52,10 +55,18 @@ void record_copy_to_buffer(VkCommandBuffer cmd, VkImage image, VkBuffer buffer, 
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+// One component of an attachment's row, as float (RGBA16F: a half widened exactly).
+float component(const char* row, int index, ColorFormat format) {
+  if (format == ColorFormat::Rgba32f) return reinterpret_cast<const float*>(row)[index];
+  Imath::half h;
+  h.setBits(reinterpret_cast<const uint16_t*>(row)[index]);
+  return float(h);
+}
+
 // The attachments as one interleaved image: R, G, B, A, then each AOV layer's
 // named channels (attachments.h). Row 0 is the top row in every source.
 Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<vk::Buffer>& readbacks, int width,
-                       int height) {
+                       int height, ColorFormat format) {
   Image image;
   image.width = width;
   image.height = height;
@@ -67,8 +78,8 @@ Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<v
         sources.emplace_back(a, c);
       }
   const size_t nc = image.channels.size();
-  const VkDeviceSize row_bytes = VkDeviceSize(width) * sizeof(float) * kChannels;
-  if (colors.size() == 1 && readbacks.empty() && colors[0].row_pitch() == row_bytes) {
+  const VkDeviceSize row_bytes = VkDeviceSize(width) * color_bytes_per_pixel(format);
+  if (format == ColorFormat::Rgba32f && colors.size() == 1 && readbacks.empty() && colors[0].row_pitch() == row_bytes) {
     // The common case, the beauty image alone and tightly packed: one copy.
     const float* src = static_cast<const float*>(colors[0].mapped());
     image.pixels.assign(src, src + size_t(width) * height * kChannels);
@@ -80,12 +91,24 @@ Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<v
     const char* base = static_cast<const char*>(readbacks.empty() ? colors[a].mapped() : readbacks[a].mapped());
     const VkDeviceSize pitch = readbacks.empty() ? colors[a].row_pitch() : row_bytes;
     for (int y = 0; y < height; ++y) {
-      const float* row = reinterpret_cast<const float*>(base + y * pitch);
+      const char* row = base + y * pitch;
       float* out = image.pixels.data() + size_t(y) * width * nc + k;
-      for (int x = 0; x < width; ++x) out[size_t(x) * nc] = row[x * kChannels + c];
+      for (int x = 0; x < width; ++x) out[size_t(x) * nc] = component(row, x * kChannels + c, format);
     }
   }
   return image;
+}
+
+// RGBA16F holds at most 65504. Brighter radiance comes back as 65504 (lavapipe
+// saturates the conversion; measured) or as Inf/NaN elsewhere: either way the
+// value is lost, so such an image is refused, never returned as a result.
+void check_half_range(const Image& image) {
+  size_t bad = 0;
+  for (float v : image.pixels) bad += !(std::abs(v) < kHalfFloatMax);  // also counts NaN
+  if (bad)
+    fail(ErrorKind::Input, "--color-format rgba16f: " + std::to_string(bad) +
+                               " value(s) reached the half-float limit 65504 (or were not finite); "
+                               "render with --color-format rgba32f");
 }
 
 }  // namespace
@@ -93,7 +116,9 @@ Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<v
 PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, const Scene& scene,
                              const RenderSettings& settings, const Camera& camera, int width, int height,
                              bool in_place_readback)
-    : ctx_(ctx), width_(width), height_(height), in_place_readback_(in_place_readback) {
+    : ctx_(ctx), width_(width), height_(height), in_place_readback_(in_place_readback),
+      color_format_(settings.color_format),
+      samples_(checked_sample_count(ctx, settings.color_format, settings.samples)) {
   if (settings.precision == Precision::Fp16 && !ctx.has_float16())
     fail(ErrorKind::Device, "--precision fp16 needs shaderFloat16, which " + ctx.device_name() + " lacks");
   if (settings.precision == Precision::Fp64 && !ctx.has_float64())
@@ -123,13 +148,20 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   // Reading the attachment in place saves a 16-byte-per-pixel copy and a second
   // allocation whose first touch costs page faults (measured in docs/performance.md).
   const int attachment_count = settings.aov ? kAovAttachmentCount : kBeautyAttachmentCount;
+  const VkFormat color_format = vk_color_format(color_format_);
   for (int a = 0; a < attachment_count; ++a)
-    colors_.emplace_back(ctx, width, height, kColorFormat,
+    colors_.emplace_back(ctx, width, height, color_format,
                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                          VK_IMAGE_ASPECT_COLOR_BIT, in_place_readback);
+  // MSAA: draw into multisampled images, resolved at the end of rendering into
+  // colors_ (the same readback as without MSAA). Depth is per sample and never read.
+  if (samples_ != VK_SAMPLE_COUNT_1_BIT)
+    for (int a = 0; a < attachment_count; ++a)
+      msaa_colors_.emplace_back(ctx, width, height, color_format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+                                VK_IMAGE_ASPECT_COLOR_BIT, false, samples_);
   depth_ = vk::Image(ctx, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                     VK_IMAGE_ASPECT_DEPTH_BIT);
-  const VkDeviceSize row_bytes = VkDeviceSize(width) * sizeof(float) * kChannels;
+                     VK_IMAGE_ASPECT_DEPTH_BIT, false, samples_);
+  const VkDeviceSize row_bytes = VkDeviceSize(width) * color_bytes_per_pixel(color_format_);
   if (!in_place_readback)
     for (int a = 0; a < attachment_count; ++a)
       readbacks_.emplace_back(ctx, row_bytes * height, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
@@ -226,10 +258,11 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
   const int width = width_, height = height_;
   const GpuScene& gpu_scene = *gpu_scene_;
 
-  for (const vk::Image& color : colors_)
-    image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
-                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  for (const auto* images : {&colors_, &msaa_colors_})
+    for (const vk::Image& color : *images)
+      image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
   image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                 VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
                 VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
@@ -240,13 +273,22 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
   if (statistics_) vkCmdBeginQuery(cmd, statistics_, 0, 0);
 
   std::vector<VkRenderingAttachmentInfo> color_atts;
-  for (const vk::Image& color : colors_) {
+  for (size_t a = 0; a < colors_.size(); ++a) {
     VkRenderingAttachmentInfo att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    att.imageView = color.view();
+    att.imageView = colors_[a].view();
     att.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     att.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     att.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};  // alpha 0: not covered; AOVs 0 where nothing is drawn
+    if (!msaa_colors_.empty()) {
+      // Float formats resolve only by AVERAGE: every layer, the normal/depth one
+      // too, is the mean of its samples (at a silhouette, mixed with the cleared 0).
+      att.imageView = msaa_colors_[a].view();
+      att.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;  // only the resolved image is read
+      att.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+      att.resolveImageView = colors_[a].view();
+      att.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    }
     color_atts.push_back(att);
   }
   VkRenderingAttachmentInfo depth_att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -358,6 +400,16 @@ FrameStats PreparedFrame::draw() {
   return stats;
 }
 
-Image PreparedFrame::read_image() const { return read_attachments(colors_, readbacks_, width_, height_); }
+Image PreparedFrame::read_image() const {
+  Image image = read_attachments(colors_, readbacks_, width_, height_, color_format_);
+  if (color_format_ == ColorFormat::Rgba16f) check_half_range(image);
+  return image;
+}
+
+double PreparedFrame::attachment_bytes() const {
+  const double pixels = double(width_) * height_;
+  const double color = pixels * double(color_bytes_per_pixel(color_format_)) * double(colors_.size());
+  return color * (1.0 + (msaa_colors_.empty() ? 0.0 : double(samples_))) + pixels * 4.0 * double(samples_);
+}
 
 }  // namespace vkphong

@@ -9,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include "frame/render_settings.h"
+#include "frame/render_target.h"
 #include "image/image.h"
 #include "scene/scene.h"
 #include "vk/buffer.h"
@@ -19,8 +20,8 @@ namespace vk { class Context; }
 class GpuScene;
 class PipelineSet;
 
+// The default colour format (RenderSettings::color_format chooses; kDepthFormat: render_target.h).
 inline constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 
 // One submitted frame: timestamps around the draws, the CPU time from submit
 // to fence, and the exact pipeline-statistics counts.
@@ -41,7 +42,14 @@ class PreparedFrame {
   PreparedFrame& operator=(const PreparedFrame&) = delete;
 
   FrameStats draw();          // submit, wait, read the queries
-  Image read_image() const;   // the attachments of the last draw
+  // The attachments of the last draw, as floats. RGBA16F: fails (ErrorKind::Render)
+  // if any value overflowed to Inf or became NaN, rather than return such an image.
+  Image read_image() const;
+  ColorFormat color_format() const { return color_format_; }
+  int samples() const { return int(samples_); }
+  // Bytes the attachments take, written once per frame: colour (single-sample,
+  // plus the MSAA images) and depth (per sample).
+  double attachment_bytes() const;
 
  private:
   void create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout);
@@ -53,12 +61,15 @@ class PreparedFrame {
   const vk::Context& ctx_;
   int width_, height_;
   bool in_place_readback_;
+  ColorFormat color_format_;
+  VkSampleCountFlagBits samples_;
   std::unique_ptr<GpuScene> gpu_scene_;
   std::vector<VkDescriptorSet> texture_sets_;  // set 1 per texture, the white one last
   std::vector<int> materials_texture_;         // per material: its texture, -1 for none
   vk::Buffer frame_constants_;
-  std::vector<vk::Image> colors_;
-  vk::Image depth_;
+  std::vector<vk::Image> colors_;       // single-sample: what is read back (the MSAA resolve targets)
+  std::vector<vk::Image> msaa_colors_;  // samples_ > 1 only: drawn into, resolved into colors_
+  vk::Image depth_;                     // samples_ per pixel
   std::vector<vk::Buffer> readbacks_;
   VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;

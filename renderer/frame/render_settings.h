@@ -7,6 +7,10 @@
 
 namespace vkphong {
 
+// The colour attachments' format (render_target.h maps it to Vulkan). The EXR
+// written stays 32-bit float unless --half: this is what the GPU stores into.
+enum class ColorFormat { Rgba32f, Rgba16f };
+
 struct RenderSettings {
   int width = 0, height = 0;                 // 0: default_image_size()
   std::optional<ShadingModel> shading;       // overrides every material's
@@ -15,6 +19,8 @@ struct RenderSettings {
   Precision precision = Precision::Fp32;     // of the lighting arithmetic
   bool aov = false;                          // also the normal, depth and each term as layers
   bool uber = false;                         // every term, runtime switches: to measure specialisation
+  ColorFormat color_format = ColorFormat::Rgba32f;  // see docs/lavapipe-knobs.md for why this default
+  int samples = 1;                           // MSAA samples per pixel, averaged (resolved) into one
 };
 
 }  // namespace vkphong

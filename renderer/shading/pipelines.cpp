@@ -77,8 +77,9 @@ VkShaderModule make_module(VkDevice device, const Spirv& s) {
 
 }  // namespace
 
-PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat depth_format, VkPipelineCache cache)
-    : device_(ctx.device()), color_format_(color_format), depth_format_(depth_format), cache_(cache),
+PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat depth_format, VkPipelineCache cache,
+                         VkSampleCountFlagBits samples)
+    : device_(ctx.device()), color_format_(color_format), depth_format_(depth_format), samples_(samples), cache_(cache),
       independent_blend_(ctx.has_independent_blend()) {
   constexpr VkShaderStageFlags stages = kGraphicsStages;
   VkDescriptorSetLayoutBinding bindings[] = {
@@ -168,7 +169,8 @@ VkPipeline PipelineSet::create(const PipelineVariant& variant) const {
   raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   raster.lineWidth = 1.0f;
   VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-  multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+  // MSAA: coverage per sample, the fragment shader once per pixel (no sample shading).
+  multisample.rasterizationSamples = samples_;
   VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
   depth.depthTestEnable = VK_TRUE;
   depth.depthWriteEnable = variant.blend ? VK_FALSE : VK_TRUE;  // BLEND: test against the opaque depth only

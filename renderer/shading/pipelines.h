@@ -23,7 +23,9 @@ inline constexpr VkShaderStageFlags kGraphicsStages =
 class PipelineSet {
  public:
   // `cache` (may be VK_NULL_HANDLE) speeds up creation; PipelineSet does not own it.
-  PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat depth_format, VkPipelineCache cache);
+  // Every pipeline renders into `color_format` attachments with `samples` per pixel.
+  PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat depth_format, VkPipelineCache cache,
+              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
   ~PipelineSet();
   PipelineSet(const PipelineSet&) = delete;
   PipelineSet& operator=(const PipelineSet&) = delete;
@@ -40,6 +42,7 @@ class PipelineSet {
 
   VkDevice device_;
   VkFormat color_format_, depth_format_;
+  VkSampleCountFlagBits samples_;
   VkPipelineCache cache_;
   bool independent_blend_ = false;
   VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE, texture_set_layout_ = VK_NULL_HANDLE;

@@ -10,7 +10,7 @@
 namespace vkphong::vk {
 
 Image::Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage,
-             VkImageAspectFlags aspect, bool host_readable)
+             VkImageAspectFlags aspect, bool host_readable, VkSampleCountFlagBits samples)
     : device_(ctx.device()), format_(format) {
   VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   ici.imageType = VK_IMAGE_TYPE_2D;
@@ -18,7 +18,7 @@ Image::Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat forma
   ici.extent = {width, height, 1};
   ici.mipLevels = 1;
   ici.arrayLayers = 1;
-  ici.samples = VK_SAMPLE_COUNT_1_BIT;
+  ici.samples = samples;
   ici.tiling = host_readable ? VK_IMAGE_TILING_LINEAR : VK_IMAGE_TILING_OPTIMAL;
   ici.usage = usage;
   ici.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;

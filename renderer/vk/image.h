@@ -13,7 +13,8 @@ class Image {
  public:
   Image() = default;
   Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage,
-        VkImageAspectFlags aspect, bool host_readable = false);
+        VkImageAspectFlags aspect, bool host_readable = false,
+        VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);  // > 1: an MSAA attachment
 
   // Whether `format` can be a linear, host-visible colour attachment here.
   static bool host_readable_attachment_supported(const Context& ctx, VkFormat format);

@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# vkphong bench end to end, kept small (64x48, a few frames): the JSON and CSV
+# are written, parse, and carry docs/bench.md's keys; --color-format and
+# --samples are accepted and recorded; bad values are one "vkphong: error: "
+# line with no output file; tiny size= and samples= sweeps run.
+# usage: bench_cli_test.sh VKPHONG_BINARY REPO_ROOT
+# Exit 0: all passed; 1: the first failure; 77: no Vulkan device (ctest skip).
+set -u
+
+if [ $# -ne 2 ]; then
+  echo "usage: $0 VKPHONG_BINARY REPO_ROOT" >&2
+  exit 1
+fi
+BIN=$1
+export VKPHONG_VALIDATION=${VKPHONG_VALIDATION:-1}
+
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+passed=0
+pass() { passed=$((passed + 1)); echo "ok: $1"; }
+die() {
+  echo "FAIL: $1" >&2
+  if [ -s "$TMP/stderr" ]; then sed 's/^/  stderr: /' "$TMP/stderr" | head -5 >&2; fi
+  echo "$passed passed, 1 failed"
+  exit 1
+}
+run() {
+  timeout 60 "$BIN" "$@" >"$TMP/stdout" 2>"$TMP/stderr"
+  status=$?
+  if [ $status -eq 124 ]; then die "timed out: vkphong $*"; fi
+}
+expect_one_error() {
+  local want=$1 what=$2
+  [ "$status" -eq "$want" ] || die "$what: exit status $status, expected $want"
+  [ "$(wc -l <"$TMP/stderr")" -eq 1 ] || die "$what: expected exactly one stderr line"
+  grep -q '^vkphong: error: ' "$TMP/stderr" || die "$what: stderr does not start with 'vkphong: error: '"
+  [ ! -e "$TMP/bad.json" ] && [ ! -e "$TMP/bad.csv" ] || die "$what: an output file was written"
+  if compgen -G "$TMP/.*.tmp.*" >/dev/null; then die "$what: temporary file left"; fi
+}
+
+SMALL=(--size 64x48 --frames 2 --warmup 1 --quiet)
+
+# ---------------------------------------------------------------- JSON and CSV
+run bench sphere:200 --shading gouraud,phong "${SMALL[@]}" --json "$TMP/a.json" --csv "$TMP/a.csv"
+if [ $status -ne 0 ] && grep -qiE 'no usable Vulkan|no Vulkan|Vulkan driver|VK_LAYER_KHRONOS_validation is not installed' "$TMP/stderr"; then
+  echo "SKIP: no usable Vulkan device: $(head -1 "$TMP/stderr")"
+  exit 77
+fi
+[ $status -eq 0 ] || die "bench sphere:200: exit status $status"
+
+# check_json FILE RUNS COLOR_FORMAT MSAA [SWEEP]: keys of docs/bench.md, values.
+check_json() {
+  python3 - "$@" <<'PY' || die "JSON check of $1"
+import json, math, sys
+path, runs, fmt, msaa = sys.argv[1], int(sys.argv[2]), sys.argv[3], int(sys.argv[4])
+sweep = sys.argv[5] if len(sys.argv) > 5 else None
+j = json.load(open(path))
+for k in ("device", "driver", "vkphong_version", "runs", "fits", "lp_num_threads"):
+    assert k in j, "top-level key " + k
+assert len(j["runs"]) == runs, "%d runs, expected %d" % (len(j["runs"]), runs)
+keys = ("scene shading specular precision width height vertices triangles lights covered_pixels frames "
+        "gpu_ms cpu_ms gpu_ms_frames cpu_ms_frames vs_invocations fs_invocations primitives input_vertices "
+        "clipping_invocations clipping_primitives statistics vertex_cache_optimised bytes_written "
+        "flops_estimate sweep error errors color_format msaa_samples").split()
+for r in j["runs"]:
+    for k in keys:
+        assert k in r, "run key " + k
+    for s in ("median", "min", "max"):
+        assert math.isfinite(r["gpu_ms"][s]) and r["gpu_ms"][s] > 0, "gpu_ms." + s
+    assert len(r["gpu_ms_frames"]) == r["frames"] == 2
+    assert r["color_format"] == fmt and r["msaa_samples"] == msaa, (r["color_format"], r["msaa_samples"])
+    # Colour (+ the MSAA images) once, D32 depth per sample.
+    px = r["width"] * r["height"]
+    cb = 16 if fmt == "rgba32f" else 8
+    want = px * cb * (1 + (msaa if msaa > 1 else 0)) + px * 4 * msaa
+    assert r["bytes_written"] == want, (r["bytes_written"], want)
+    assert r["covered_pixels"] > 0
+    if sweep:
+        assert r["sweep"]["name"] == sweep, r["sweep"]
+    else:
+        assert r["sweep"] is None
+        assert r["error"]["reference"] == "exact-sphere" and math.isfinite(r["error"]["rmse"])
+PY
+}
+check_json "$TMP/a.json" 2 rgba32f 1
+python3 - "$TMP/a.csv" <<'PY' || die "CSV check"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert len(rows) == 2, len(rows)
+for k in ("scene", "shading", "gpu_ms_median", "fs_invocations", "rmse", "color_format", "msaa_samples"):
+    assert k in rows[0], k
+assert rows[0]["color_format"] == "rgba32f" and rows[0]["msaa_samples"] == "1"
+float(rows[0]["gpu_ms_median"]); float(rows[0]["rmse"])
+PY
+pass "JSON and CSV written with the documented keys"
+
+# ---------------------------------------------------------------- the knobs
+run bench sphere:200 --shading phong "${SMALL[@]}" --color-format rgba16f --samples 4 --json "$TMP/b.json"
+[ $status -eq 0 ] || die "bench --color-format rgba16f --samples 4: exit status $status"
+check_json "$TMP/b.json" 1 rgba16f 4
+pass "--color-format rgba16f --samples 4 recorded"
+
+run bench sphere:200 "${SMALL[@]}" --color-format rgba8 --json "$TMP/bad.json" --csv "$TMP/bad.csv"
+expect_one_error 2 "--color-format rgba8"
+run bench sphere:200 "${SMALL[@]}" --samples 3 --json "$TMP/bad.json"
+expect_one_error 2 "--samples 3"
+run bench sphere:200 "${SMALL[@]}" --samples 0 --json "$TMP/bad.json"
+expect_one_error 2 "--samples 0"
+# A power of two lavapipe cannot render with (it offers 1 and 4): a device error.
+run bench sphere:200 "${SMALL[@]}" --samples 64 --json "$TMP/bad.json" --csv "$TMP/bad.csv"
+expect_one_error 1 "--samples 64"
+grep -q -- '--samples 64' "$TMP/stderr" || die "--samples 64: the error does not name the option"
+pass "bad --color-format / --samples refused, no output"
+
+# ---------------------------------------------------------------- tiny sweeps
+run bench sphere:200 --shading gouraud "${SMALL[@]}" --no-error --sweep size=32x24,64x48 --json "$TMP/size.json"
+[ $status -eq 0 ] || die "--sweep size: exit status $status"
+python3 - "$TMP/size.json" <<'PY' || die "--sweep size JSON"
+import json, sys
+runs = json.load(open(sys.argv[1]))["runs"]
+assert [(r["width"], r["height"]) for r in runs] == [(32, 24), (64, 48)], runs
+assert [r["sweep"] for r in runs] == [{"name": "size", "value": "32x24"}, {"name": "size", "value": "64x48"}]
+assert runs[0]["covered_pixels"] < runs[1]["covered_pixels"]
+PY
+run bench sphere:200 --shading phong "${SMALL[@]}" --sweep samples=1,4 --json "$TMP/samples.json"
+[ $status -eq 0 ] || die "--sweep samples: exit status $status"
+check_json "$TMP/samples.json" 2 rgba32f 1 samples
+python3 - "$TMP/samples.json" <<'PY' || die "--sweep samples JSON"
+import json, sys
+runs = json.load(open(sys.argv[1]))["runs"]
+assert [r["lights"] for r in runs] == [1, 4], [r["lights"] for r in runs]
+assert [r["sweep"]["value"] for r in runs] == ["1", "4"]
+PY
+pass "--sweep size=... and --sweep samples=... run"
+
+echo "$passed passed"
