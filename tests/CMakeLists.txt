@@ -60,3 +60,8 @@ foreach(t regress regress_sensitivity report_chromium)
   add_test(NAME ${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
   set_tests_properties(${t} PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
 endforeach()
+
+# tools/peer-bench.sh's helpers without X, glmark2 or a device: the glmark2/vkmark result
+# parsers on sample outputs, the glmark2 shading scene as glTF, the report's ratio.
+add_test(NAME peer_bench
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/peer_bench_test.py ${CMAKE_SOURCE_DIR})
