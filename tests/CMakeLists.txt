@@ -70,3 +70,8 @@ endforeach()
 # tools/bench_fit.py (the cost-model fit, the error-budget frontier) on synthetic data with a known answer.
 add_test(NAME bench_fit_script COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_fit_script_test.py ${CMAKE_SOURCE_DIR})
 set_tests_properties(bench_fit_script PROPERTIES SKIP_RETURN_CODE 77)
+
+# tools/peer-bench.sh's helpers without X, glmark2 or a device: the glmark2/vkmark result
+# parsers on sample outputs, the glmark2 shading scene as glTF, the report's ratio.
+add_test(NAME peer_bench
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/peer_bench_test.py ${CMAKE_SOURCE_DIR})
