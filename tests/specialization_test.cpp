@@ -103,9 +103,11 @@ TEST(Requirements, ShippedScenesBuildOnlyTheirModels) {
 class SpecializationTest : public DeviceTest {};
 
 TEST_F(SpecializationTest, SpecialisedAndUberPipelinesGiveTheSameImage) {
+  const std::vector<ShadingModel> models{ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong,
+                                         ShadingModel::Hybrid, ShadingModel::ReducedNormals};
   for (const PlaneSetup& s : {lambert_scene(), mixed_scene()}) {
     Scene scene = load(s, "same");
-    for (ShadingModel m : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::Hybrid, ShadingModel::ReducedNormals}) {
+    for (ShadingModel m : models) {
       RenderSettings settings;
       settings.width = s.width;
       settings.height = s.height;
@@ -123,9 +125,9 @@ TEST_F(SpecializationTest, SpecialisedAndUberPipelinesGiveTheSameImage) {
       EXPECT_LT(worst, 1e-5) << to_string(m);
     }
   }
-  // Two scenes x four models specialised (each scene its own constants), and
-  // four --uber pipelines that both scenes share: twelve, each built once.
-  EXPECT_EQ(renderer_->pipelines_created(), 12);
+  // Two scenes x each model specialised (each scene its own constants), and
+  // one --uber pipeline per model that both scenes share, each built once.
+  EXPECT_EQ(renderer_->pipelines_created(), 3 * int(models.size()));
 }
 
 TEST_F(SpecializationTest, PipelineCacheFileIsValidatedAndRebuilt) {
