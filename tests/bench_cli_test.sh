@@ -110,6 +110,11 @@ expect_one_error 2 "--samples 0"
 run bench sphere:200 "${SMALL[@]}" --samples 64 --json "$TMP/bad.json" --csv "$TMP/bad.csv"
 expect_one_error 1 "--samples 64"
 grep -q -- '--samples 64' "$TMP/stderr" || die "--samples 64: the error does not name the option"
+# reduced-normals' compute passes write rgba32f single-sample attachments: either knob is refused.
+run bench sphere:200 --shading reduced-normals "${SMALL[@]}" --samples 4 --json "$TMP/bad.json"
+expect_one_error 2 "reduced-normals --samples 4"
+run bench sphere:200 --shading reduced-normals "${SMALL[@]}" --color-format rgba16f --json "$TMP/bad.json"
+expect_one_error 2 "reduced-normals --color-format rgba16f"
 pass "bad --color-format / --samples refused, no output"
 
 # ---------------------------------------------------------------- tiny sweeps
