@@ -78,6 +78,7 @@ add_library(vkphong_core STATIC
   renderer/vk/context.cpp
   renderer/vk/buffer.cpp
   renderer/vk/image.cpp
+  renderer/shading/embedded_spirv.cpp
   renderer/shading/pipelines.cpp
   renderer/shading/pipeline_cache.cpp
   renderer/frame/gpu_scene.cpp

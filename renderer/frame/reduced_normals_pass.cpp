@@ -6,7 +6,7 @@
 
 #include "shaders/gpu_types.h"
 #include "shading/attachments.h"
-#include "spirv_table.h"
+#include "shading/embedded_spirv.h"
 #include "util/error.h"
 #include "vk/barrier.h"
 #include "vk/check.h"
@@ -25,19 +25,6 @@ struct Params {  // shaders/reduced_normals.glsl ParamsBlock
 };
 
 uint32_t groups(uint32_t n) { return (n + kLocalSize - 1) / kLocalSize; }
-
-VkShaderModule compute_module(VkDevice device, const char* file, Precision precision, bool aov) {
-  for (const SpirvEntry& e : kSpirv)
-    if (std::string(e.file) == file && e.precision == precision_bits(precision) && e.aov == int(aov)) {
-      VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-      ci.codeSize = e.bytes;
-      ci.pCode = e.code;
-      VkShaderModule m;
-      VK_CHECK(vkCreateShaderModule(device, &ci, nullptr, &m));
-      return m;
-    }
-  fail(ErrorKind::Device, std::string("no SPIR-V for ") + file);
-}
 
 void color_barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
                    VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
@@ -161,7 +148,7 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   VkSpecializationInfo si{uint32_t(entries.size()), entries.data(), values.size() * sizeof(uint32_t), values.data()};
   for (auto [file, pipeline] : {std::pair{"reduced_normals_lattice.comp", &lattice_},
                                 std::pair{"reduced_normals_fill.comp", &fill_}}) {
-    VkShaderModule module = compute_module(device, file, precision, aov);
+    VkShaderModule module = create_shader_module(device, embedded_spirv(file, precision, aov));
     VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
                 "main", &si};

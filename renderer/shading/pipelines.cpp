@@ -7,29 +7,18 @@
 #include <vector>
 
 #include "shaders/gpu_types.h"
+#include "shading/embedded_spirv.h"
 #include "shading/vertex_formats.h"
 #include "vk/check.h"
 #include "vk/context.h"
 
-// Every SPIR-V permutation compiled by CMake from shaders/.
-#include "spirv_table.h"
 #include "shading/attachments.h"
 #include "util/error.h"
 
 namespace vkphong {
 namespace {
 
-struct Spirv {
-  const uint32_t* code;
-  size_t bytes;
-};
-
-Spirv spirv(const char* file, const PipelineVariant& v) {
-  for (const SpirvEntry& e : kSpirv)
-    if (std::string(e.file) == file && e.precision == precision_bits(v.precision) && e.aov == int(v.aov))
-      return {e.code, e.bytes};
-  fail(ErrorKind::Device, std::string("no SPIR-V for ") + file + " " + v.name());
-}
+Spirv spirv(const char* file, const PipelineVariant& v) { return embedded_spirv(file, v.precision, v.aov); }
 
 // What distinguishes one shading model's pipeline from another's.
 struct ShadingModelProgram {
@@ -74,15 +63,6 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
       break;
   }
   fail(ErrorKind::Usage, std::string("--shading ") + to_string(v.model) + " has no pipeline yet");
-}
-
-VkShaderModule make_module(VkDevice device, const Spirv& s) {
-  VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-  ci.codeSize = s.bytes;
-  ci.pCode = s.code;
-  VkShaderModule m;
-  VK_CHECK(vkCreateShaderModule(device, &ci, nullptr, &m));
-  return m;
 }
 
 }  // namespace
@@ -138,9 +118,9 @@ VkPipeline PipelineSet::get(const PipelineVariant& variant) {
 
 VkPipeline PipelineSet::create(const PipelineVariant& variant) const {
   ShadingModelProgram program = program_for(variant);
-  VkShaderModule vs = make_module(device_, program.vertex);
-  VkShaderModule fs = make_module(device_, program.fragment);
-  VkShaderModule gs = program.geometry ? make_module(device_, *program.geometry) : VK_NULL_HANDLE;
+  VkShaderModule vs = create_shader_module(device_, program.vertex);
+  VkShaderModule fs = create_shader_module(device_, program.fragment);
+  VkShaderModule gs = program.geometry ? create_shader_module(device_, *program.geometry) : VK_NULL_HANDLE;
 
   // Both stages get every constant (shaders/specialization.glsl); a stage that
   // does not declare one ignores it.
