@@ -38,8 +38,9 @@ void main() {
 #else
   vec3 specular = front ? in_front_specular : in_back_specular;
 #endif
-  // Uniform over the triangle. (lavapipe still runs it on every fragment,
-  // predicated: see docs/shading-hybrid.md.)
+  // Uniform over the triangle, so llvmpipe (which shades each triangle's 4x4
+  // blocks separately) skips it on unflagged triangles: measured in
+  // docs/shading-hybrid.md.
   if ((in_flags & (front ? 1u : 2u)) != 0u) {
     vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
     vec3 N = usable_normal(in_raw_normal, face);

@@ -80,6 +80,9 @@ def option(argv, name, default):
 
 
 def main(argv):
+    if not argv or argv[0] in ("-h", "--help"):
+        print(__doc__.strip())
+        return 0 if argv else 2
     plots, argv = option(argv, "--plots", None)
     reference, argv = option(argv, "--reference", "phong-fp64-mesh")
     runs = load(argv)
@@ -141,4 +144,4 @@ def main(argv):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:])
+    sys.exit(main(sys.argv[1:]))

@@ -115,9 +115,10 @@ TimeStats summarize(std::vector<double> v) {
 }
 
 double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t lights, uint64_t lit_pixels) {
-  // Hybrid: Gouraud's vertex evaluations plus the per-fragment specular, which
-  // lavapipe runs (predicated) on every fragment whether flagged or not; counted
-  // as a whole evaluation per fragment, an upper bound (docs/shading-hybrid.md).
+  // Hybrid: Gouraud's vertex evaluations plus the per-fragment specular on
+  // flagged triangles only (unflagged ones skip it, docs/shading-hybrid.md); the
+  // flag count is not in the statistics, so every fragment is counted as a whole
+  // evaluation: an upper bound.
   const double evaluations = model == ShadingModel::Phong            ? double(fs)
                              : model == ShadingModel::Hybrid         ? double(vs) + double(fs)
                              : model == ShadingModel::ReducedNormals ? double(lit_pixels)
