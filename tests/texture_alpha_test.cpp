@@ -342,7 +342,9 @@ TEST_F(TextureAlphaTest, MaskDiscardsBelowTheCutoff) {
         if (model == ShadingModel::Flat) continue;  // one texel per triangle: checked below
         const bool low = (i + j) % 2 == 1;
         EXPECT_EQ(img.at(x, y, 3), low ? 0.0f : 1.0f) << to_string(model) << " texel " << i << "," << j;
-        if (low) EXPECT_EQ(img.at(x, y, 0), 0.0f);
+        if (low) {
+          EXPECT_EQ(img.at(x, y, 0), 0.0f);
+        }
       }
     if (model == ShadingModel::Flat) {
       // Centroid uv (1/3, 2/3): texel (1, 2), alpha 64: the whole lower-left triangle is discarded.
