@@ -19,9 +19,9 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # permutation (precision fp16/fp32/fp64 x with/without AOV outputs), embedded
 # as C arrays in headers in the build tree; spirv_table.h indexes them all.
 set(SHADER_INCLUDES shaders/gpu_types.h shaders/bindings.glsl shaders/precision.glsl shaders/specialization.glsl shaders/lighting.glsl shaders/texturing.glsl
-                    shaders/outputs.glsl)
+                    shaders/outputs.glsl shaders/fast_phong_interface.glsl)
 set(SHADER_SOURCES shaders/flat.vert shaders/flat.frag shaders/gouraud.vert shaders/gouraud.frag
-                   shaders/phong.vert shaders/phong.frag)
+                   shaders/phong.vert shaders/phong.frag shaders/fast_phong.geom shaders/fast_phong.frag)
 set(SHADER_OUT ${CMAKE_BINARY_DIR}/shaders)
 file(MAKE_DIRECTORY ${SHADER_OUT})
 set(SHADER_HEADERS)

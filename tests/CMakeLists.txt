@@ -33,6 +33,7 @@ add_executable(vkphong_device_tests
   specialization_test.cpp
   bench_test.cpp
   texture_alpha_test.cpp
+  fast_phong_test.cpp
   assets.cpp
 )
 target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main ZLIB::ZLIB)

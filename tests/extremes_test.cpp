@@ -129,7 +129,7 @@ TEST_F(ExtremesTest, EveryExtremeIsFiniteAndNonNegativeAtEveryPrecisionAndModel)
     PlaneSetup s = x.make();
     Scene scene = load_gltf(write_plane_scene(s, dir + "/x.gltf"));
     for (Precision p : {Precision::Fp16, Precision::Fp32, Precision::Fp64})
-      for (ShadingModel m : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
+      for (ShadingModel m : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::FastPhong}) {
         RenderSettings settings;
         settings.width = s.width;
         settings.height = s.height;

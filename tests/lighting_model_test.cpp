@@ -130,7 +130,7 @@ TEST_F(LightingModelTest, EveryTermMatchesTheReferenceInItsOwnLayer) {
 
 TEST_F(LightingModelTest, LayersSumToTheBeautyImageUnderEveryModelAndPrecision) {
   PlaneSetup s = everything_scene();
-  for (ShadingModel model : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong})
+  for (ShadingModel model : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::FastPhong})
     for (Precision p : {Precision::Fp16, Precision::Fp32, Precision::Fp64}) {
       RenderResult r = render_plane(s, model, p, true);
       const Image& img = r.image;
@@ -246,7 +246,7 @@ TEST_F(LightingModelTest, DoubleSidedBackFacesAreLitWithTheFlippedNormal) {
   for (int y = 0; y < s.height; ++y)
     for (int x = 0; x < s.width; ++x) ASSERT_EQ(culled.image.at(x, y, 3), 0.0f);
   s.material["doubleSided"] = true;
-  for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::Flat}) {
+  for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::Flat, ShadingModel::FastPhong}) {
     Scene scene;
     RenderResult r = render_plane(s, model, Precision::Fp32, false, &scene);
     if (model != ShadingModel::Phong) {  // lit, not black: the flipped normal faces the light

@@ -106,7 +106,7 @@ TEST_F(SceneRenderTest, EveryAssetRendersUnderEveryShadingModel) {
   if (files.empty()) GTEST_SKIP() << "no test assets: set VKPHONG_ASSETS or provide ../shared/assets";
   for (const std::string& f : files) {
     Scene scene = load_gltf(f);
-    for (ShadingModel m : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
+    for (ShadingModel m : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::FastPhong}) {
       RenderSettings s;
       s.width = 64;
       s.height = 48;

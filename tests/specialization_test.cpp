@@ -105,7 +105,7 @@ class SpecializationTest : public DeviceTest {};
 TEST_F(SpecializationTest, SpecialisedAndUberPipelinesGiveTheSameImage) {
   for (const PlaneSetup& s : {lambert_scene(), mixed_scene()}) {
     Scene scene = load(s, "same");
-    for (ShadingModel m : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong}) {
+    for (ShadingModel m : {ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong, ShadingModel::FastPhong}) {
       RenderSettings settings;
       settings.width = s.width;
       settings.height = s.height;
@@ -123,9 +123,9 @@ TEST_F(SpecializationTest, SpecialisedAndUberPipelinesGiveTheSameImage) {
       EXPECT_LT(worst, 1e-5) << to_string(m);
     }
   }
-  // Two scenes x three models specialised (each scene its own constants), and
-  // three --uber pipelines that both scenes share: nine, each built once.
-  EXPECT_EQ(renderer_->pipelines_created(), 9);
+  // Two scenes x four models specialised (each scene its own constants), and
+  // four --uber pipelines that both scenes share: twelve, each built once.
+  EXPECT_EQ(renderer_->pipelines_created(), 12);
 }
 
 TEST_F(SpecializationTest, PipelineCacheFileIsValidatedAndRebuilt) {

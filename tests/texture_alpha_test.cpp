@@ -234,7 +234,7 @@ TEST_F(TextureAlphaTest, PixelIsKdTimesTheTexelsLinearColourAtTexelCentres) {
   const glm::dvec3 kd(0.8, 0.6, 0.4);
   json m = {{"pbrMetallicRoughness", {{"baseColorFactor", {kd.x, kd.y, kd.z, 1.0}}, {"metallicFactor", 0.0},
                                       {"roughnessFactor", 1.0}, {"baseColorTexture", {{"index", 0}}}}}};
-  for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud}) {
+  for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::FastPhong}) {
     Image img = render_file(write_scene(dir_ + "/pbr.gltf", {{0.0, {0, 0}, {1, 1}, m}}, kNearestRepeat), model);
     double worst = 0.0;
     for (int j = 0; j < kTex; ++j)
@@ -334,7 +334,7 @@ TEST_F(TextureAlphaTest, TextureTransformMovesTexels) {
 // texels are discarded (A = 0, RGB 0), the rest drawn opaque (A = 1).
 TEST_F(TextureAlphaTest, MaskDiscardsBelowTheCutoff) {
   json m = lambert_textured("MASK");
-  for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::Flat}) {
+  for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::Flat, ShadingModel::FastPhong}) {
     Image img = render_file(write_scene(dir_ + "/mask.gltf", {{0.0, {0, 0}, {1, 1}, m}}, kNearestRepeat), model);
     for (int j = 0; j < kTex; ++j)
       for (int i = 0; i < kTex; ++i) {
@@ -388,7 +388,7 @@ TEST_F(TextureAlphaTest, BlendIsOverCompositedBackToFront) {
                              {0.0, {0, 0}, {1, 1}, lambert_colour(back)}};
   for (int order = 0; order < 2; ++order) {
     if (order == 1) std::reverse(quads.begin(), quads.end());
-    for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::Flat}) {
+    for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::Flat, ShadingModel::FastPhong}) {
       Image img = render_file(write_scene(dir_ + "/blend2.gltf", quads, kNearestRepeat), model);
       for (int c = 0; c < 3; ++c)
         EXPECT_NEAR(img.at(kSize / 3, kSize / 2, c), want[c], 1e-5) << to_string(model) << " order " << order;
@@ -442,7 +442,7 @@ TEST_F(TextureAlphaTest, BlendedAovLayersSumToTheBeautyAndKeepTheOpaqueDepth) {
   RenderSettings s;
   s.width = s.height = kSize;
   s.aov = true;
-  for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::Flat}) {
+  for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::Flat, ShadingModel::FastPhong}) {
     s.shading = model;
     Image img = render(scene, s).image;
     const int depth = img.channel_index("depth.Z");

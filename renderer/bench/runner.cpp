@@ -112,8 +112,11 @@ TimeStats summarize(std::vector<double> v) {
   return s;
 }
 
-double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t lights) {
-  const double evaluations = model == ShadingModel::Phong ? double(fs) : double(vs);
+double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t lights, uint64_t primitives) {
+  double evaluations = model == ShadingModel::Phong ? double(fs) : double(vs);
+  // fast-phong: six evaluations per triangle in the geometry shader (its ~40
+  // flops per fragment for the polynomial are not counted, as no model's per-fragment overhead is).
+  if (model == ShadingModel::FastPhong) evaluations = 6.0 * double(primitives);
   return evaluations * (kFlopsPerEvaluation + kFlopsPerLight * double(lights));
 }
 
@@ -229,7 +232,7 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           r.covered_pixels = covered_pixels(image);
           for (const auto& [name, ref] : references) r.errors.push_back(compare_images(image, ref, name));
           r.bytes_written = double(v.width) * v.height * (16.0 + 4.0);  // RGBA32F colour + D32 depth, once each
-          r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights);
+          r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights, r.input_primitives);
           report.runs.push_back(std::move(r));
         }
       }

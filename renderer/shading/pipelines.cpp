@@ -58,8 +58,14 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
       return {spirv("gouraud.vert", v), spirv("gouraud.frag", v), sizeof(SmoothVertex), smooth};
     case ShadingModel::Phong:
       return {spirv("phong.vert", v), spirv("phong.frag", v), sizeof(SmoothVertex), smooth};
+    case ShadingModel::FastPhong: {
+      // Phong's vertex stage as it is (it only passes position, normal, colour
+      // and coordinates on); the geometry shader lights six points per triangle.
+      ShadingModelProgram p{spirv("phong.vert", v), spirv("fast_phong.frag", v), sizeof(SmoothVertex), smooth};
+      p.geometry = spirv("fast_phong.geom", v);
+      return p;
+    }
     case ShadingModel::Hybrid:
-    case ShadingModel::FastPhong:
     case ShadingModel::ReducedNormals:
       break;
   }
