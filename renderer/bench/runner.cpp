@@ -27,6 +27,12 @@ namespace {
 // normalising N and V, ambient and emission ~24.
 constexpr double kFlopsPerLight = 70.0;
 constexpr double kFlopsPerEvaluation = 24.0;
+// fast-phong's per-fragment work, counted by hand from shaders/fast_phong.frag
+// (beauty build): barycentrics clamped and renormalised ~10, the six quadratic
+// weights ~18, two six-term vec3 sums ~72, their rescale, clamps, texel tint
+// and the final sum ~30. It is all of what runs per fragment, so unlike the
+// other models' interpolation it is counted.
+constexpr double kFlopsPerQuadraticFragment = 130.0;
 
 struct Variant {
   std::string label;
@@ -112,12 +118,19 @@ TimeStats summarize(std::vector<double> v) {
   return s;
 }
 
-double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t lights, uint64_t primitives) {
-  double evaluations = model == ShadingModel::Phong ? double(fs) : double(vs);
-  // fast-phong: six evaluations per triangle in the geometry shader (its ~40
-  // flops per fragment for the polynomial are not counted, as no model's per-fragment overhead is).
-  if (model == ShadingModel::FastPhong) evaluations = 6.0 * double(primitives);
-  return evaluations * (kFlopsPerEvaluation + kFlopsPerLight * double(lights));
+double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t lights, uint64_t gs) {
+  const double per_evaluation = kFlopsPerEvaluation + kFlopsPerLight * double(lights);
+  switch (model) {
+    case ShadingModel::Phong:
+      return double(fs) * per_evaluation;
+    case ShadingModel::FastPhong:
+      // The geometry shader lights six points per triangle it receives
+      // (back faces included: culling comes after it); each fragment then
+      // evaluates the polynomial.
+      return 6.0 * double(gs) * per_evaluation + double(fs) * kFlopsPerQuadraticFragment;
+    default:
+      return double(vs) * per_evaluation;
+  }
 }
 
 std::vector<BenchReport::Fit> fit_runs(const std::vector<RunResult>& runs) {
@@ -225,6 +238,8 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           r.input_vertices = last[k].input_vertices;
           r.input_primitives = last[k].input_primitives;
           r.vs_invocations = last[k].vs_invocations;
+          r.gs_invocations = last[k].gs_invocations;
+          r.gs_primitives = last[k].gs_primitives;
           r.clipping_invocations = last[k].clipping_invocations;
           r.clipping_primitives = last[k].clipping_primitives;
           r.fs_invocations = last[k].fs_invocations;
@@ -232,7 +247,7 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           r.covered_pixels = covered_pixels(image);
           for (const auto& [name, ref] : references) r.errors.push_back(compare_images(image, ref, name));
           r.bytes_written = double(v.width) * v.height * (16.0 + 4.0);  // RGBA32F colour + D32 depth, once each
-          r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights, r.input_primitives);
+          r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights, r.gs_invocations);
           report.runs.push_back(std::move(r));
         }
       }

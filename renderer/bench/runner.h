@@ -53,7 +53,7 @@ struct RunResult {
   TimeStats gpu_ms, cpu_ms;
   std::vector<double> gpu_ms_frames, cpu_ms_frames;
   bool has_statistics = false;
-  uint64_t input_vertices = 0, input_primitives = 0, vs_invocations = 0;
+  uint64_t input_vertices = 0, input_primitives = 0, vs_invocations = 0, gs_invocations = 0, gs_primitives = 0;
   uint64_t clipping_invocations = 0, clipping_primitives = 0, fs_invocations = 0;
   bool vertex_cache = false;
   std::vector<ErrorStats> errors;   // [0] is the primary ("error" in the JSON)
@@ -79,6 +79,6 @@ std::vector<BenchReport::Fit> fit_runs(const std::vector<RunResult>& runs);
 
 // Estimated flops of the lighting per frame (see docs/bench.md, "The limit").
 double estimate_flops(ShadingModel model, uint64_t vs_invocations, uint64_t fs_invocations, size_t lights,
-                      uint64_t input_primitives = 0);
+                      uint64_t gs_invocations = 0);
 
 }  // namespace vkphong::bench

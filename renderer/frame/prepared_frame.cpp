@@ -23,7 +23,8 @@ constexpr int kChannels = 4;  // per attachment
 // The exact counts the bench reports, in this order (VkQueryPipelineStatisticFlagBits order).
 constexpr VkQueryPipelineStatisticFlags kStatistics =
     VK_QUERY_PIPELINE_STATISTIC_INPUT_ASSEMBLY_VERTICES_BIT | VK_QUERY_PIPELINE_STATISTIC_INPUT_ASSEMBLY_PRIMITIVES_BIT |
-    VK_QUERY_PIPELINE_STATISTIC_VERTEX_SHADER_INVOCATIONS_BIT | VK_QUERY_PIPELINE_STATISTIC_CLIPPING_INVOCATIONS_BIT |
+    VK_QUERY_PIPELINE_STATISTIC_VERTEX_SHADER_INVOCATIONS_BIT | VK_QUERY_PIPELINE_STATISTIC_GEOMETRY_SHADER_INVOCATIONS_BIT |
+    VK_QUERY_PIPELINE_STATISTIC_GEOMETRY_SHADER_PRIMITIVES_BIT | VK_QUERY_PIPELINE_STATISTIC_CLIPPING_INVOCATIONS_BIT |
     VK_QUERY_PIPELINE_STATISTIC_CLIPPING_PRIMITIVES_BIT | VK_QUERY_PIPELINE_STATISTIC_FRAGMENT_SHADER_INVOCATIONS_BIT;
 
 // A single-level, single-layer image of `aspect`.
@@ -344,16 +345,18 @@ FrameStats PreparedFrame::draw() {
                                  VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
   stats.gpu_ms = double(ticks[1] - ticks[0]) * ctx_.properties().limits.timestampPeriod * 1e-6;
   if (statistics_) {
-    uint64_t counts[6] = {};
+    uint64_t counts[8] = {};
     VK_CHECK(vkGetQueryPoolResults(ctx_.device(), statistics_, 0, 1, sizeof(counts), counts, sizeof(counts),
                                    VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
     stats.has_statistics = true;
     stats.input_vertices = counts[0];
     stats.input_primitives = counts[1];
     stats.vs_invocations = counts[2];
-    stats.clipping_invocations = counts[3];
-    stats.clipping_primitives = counts[4];
-    stats.fs_invocations = counts[5];
+    stats.gs_invocations = counts[3];  // 0 unless a geometry stage runs (fast-phong)
+    stats.gs_primitives = counts[4];
+    stats.clipping_invocations = counts[5];
+    stats.clipping_primitives = counts[6];
+    stats.fs_invocations = counts[7];
   }
   return stats;
 }

@@ -28,7 +28,7 @@ struct FrameStats {
   double gpu_ms = 0.0;
   double cpu_ms = 0.0;
   bool has_statistics = false;
-  uint64_t input_vertices = 0, input_primitives = 0, vs_invocations = 0;
+  uint64_t input_vertices = 0, input_primitives = 0, vs_invocations = 0, gs_invocations = 0, gs_primitives = 0;
   uint64_t clipping_invocations = 0, clipping_primitives = 0, fs_invocations = 0;
 };
 
