@@ -34,6 +34,8 @@ add_executable(vkphong_device_tests
   bench_test.cpp
   texture_alpha_test.cpp
   fast_phong_test.cpp
+  fast_phong_closed_form_test.cpp
+  fast_phong_sphere_test.cpp
   assets.cpp
 )
 target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main ZLIB::ZLIB)
