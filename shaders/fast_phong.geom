@@ -26,12 +26,21 @@ void main() {
   // A vertex at or behind the eye has no screen position: interpolate in
   // object space (perspective-correct barycentrics, 3D edge midpoints) instead.
   bool screen = c0.w > 0.0 && c1.w > 0.0 && c2.w > 0.0;
-  // Which side the rasteriser will draw. Back faces reach here only for
-  // double-sided materials (the rest are culled). det[x y w] has the sign of
+  // Which side the rasteriser will draw. det[x y w] has the sign of
   // w0 w1 w2 times the NDC area; with glTF's counter-clockwise front faces and
   // the y-flipped projection (pipelines.cpp) a front face has det < 0.
-  float side = 1.0;
-  if ((kUber || kDoubleSided) && m.flags.z != 0u && determinant(mat3(c0.xyw, c1.xyw, c2.xyw)) > 0.0) side = -1.0;
+  float det = determinant(mat3(c0.xyw, c1.xyw, c2.xyw));
+  bool double_sided = (kUber || kDoubleSided) && m.flags.z != 0u;
+  // Culling comes after this stage, so every back face reaches it: about half
+  // of a closed mesh, not worth six shade() calls when the rasteriser will drop
+  // it. Only clear back faces: w > 0 at every vertex, and det above 1e-6 of the
+  // Hadamard bound |det| <= |c0| |c1| |c2| (fp32 rounding is ~1e-7 of it).
+  // At 1920x1080 that is about half a pixel of area: a sliver thinner than
+  // that is lit and left to the rasteriser, whose snapped vertices might call
+  // it a front face (which only a sliver over ~100 pixels long could flip to).
+  float bound = length(c0.xyw) * length(c1.xyw) * length(c2.xyw);
+  if (!double_sided && screen && det > 1e-6 * bound) return;
+  float side = double_sided && det > 0.0 ? -1.0 : 1.0;
 
   // Sample k lies on the edge from vertex i to vertex j at parameter t of the
   // 3D edge (t = 0 at the vertices). The screen-space midpoint of an edge is,

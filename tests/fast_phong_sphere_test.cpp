@@ -100,6 +100,17 @@ TEST_F(FastPhongSphereTest, ErrorFallsAtTheRateOfASecondOrderExpansion) {
     const Image exact = bench::exact_sphere_image(scene, scene.cameras[0], kSize, kSize, std::nullopt);
     const Image fast = draw(scene, ShadingModel::FastPhong), phong = draw(scene, ShadingModel::Phong),
                 gouraud = draw(scene, ShadingModel::Gouraud);
+    // The same pixels as Phong, up to a few at the silhouette: lavapipe's
+    // geometry-shader path rasterises a grazing edge a hair differently (2 of
+    // ~55,000 at 32,000 triangles, at the top of the disc, with or without the
+    // back-face culling in fast_phong.geom: that culling drops nothing drawn).
+    int coverage_differs = 0, covered = 0;
+    for (int y = 0; y < kSize; ++y)
+      for (int x = 0; x < kSize; ++x) {
+        coverage_differs += (fast.at(x, y, 3) > 0.0f) != (phong.at(x, y, 3) > 0.0f);
+        covered += phong.at(x, y, 3) > 0.0f;
+      }
+    EXPECT_LE(coverage_differs, covered / 10000) << triangles[k];
     const Comparer cmp(exact);
     e[k] = {cmp.max_difference(fast, exact), cmp.max_difference(phong, exact), cmp.max_difference(gouraud, exact),
             cmp.max_difference(fast, phong)};

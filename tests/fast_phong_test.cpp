@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -42,7 +43,7 @@ struct TiltedPlane {
 // A grid x grid square, normals leaning away from its centre, a point light
 // and a Phong material with a sharp highlight; `double_sided` for the back-face case.
 TiltedPlane write_tilted_plane(const std::string& dir, int grid, int width, int height, bool reversed = false,
-                               bool smooth = false) {
+                               bool smooth = false, const nlohmann::json& material_extras = nullptr) {
   TiltedPlane t{grid_plane(1.0f, grid), "", width, height};
   for (size_t i = 0; i < t.mesh.positions.size(); ++i) {
     const glm::vec3 p = t.mesh.positions[i];
@@ -53,7 +54,8 @@ TiltedPlane write_tilted_plane(const std::string& dir, int grid, int width, int 
     for (glm::vec3& n : t.mesh.normals) n = -n;
   }
   GltfWriter w;
-  nlohmann::json material = common_material("PHONG", {0.1f, 0.2f, 0.3f}, {0.5f, 0.4f, 0.3f}, {0.6f, 0.6f, 0.6f}, 20.0);
+  nlohmann::json material = common_material("PHONG", {0.1f, 0.2f, 0.3f}, {0.5f, 0.4f, 0.3f}, {0.6f, 0.6f, 0.6f}, 20.0,
+                                              material_extras);
   if (reversed) material["doubleSided"] = true;
   const int mesh = w.add_mesh(t.mesh, w.add_material(material));
   w.add_node({{"mesh", mesh}, {"rotation", {std::sin(kTilt / 2), 0.0, 0.0, std::cos(kTilt / 2)}}});
@@ -132,7 +134,8 @@ Expected fast_phong_at(const Scene& scene, const TiltedPlane& t, int x, int y, b
 
 class FastPhongTest : public DeviceTest {
  protected:
-  RenderResult render_model(const Scene& scene, const TiltedPlane& t, ShadingModel model,
+  // `model` nullopt: each material's own (extras.shading).
+  RenderResult render_model(const Scene& scene, const TiltedPlane& t, std::optional<ShadingModel> model,
                             Precision p = Precision::Fp32) {
     RenderSettings s;
     s.width = t.width;
@@ -201,6 +204,14 @@ TEST_F(FastPhongTest, EqualsItsDefinitionOnSmallTriangles) {
   const TiltedPlane t = write_tilted_plane(make_temp_dir("fast_phong_small"), 32, 320, 240);
   const Scene scene = load_gltf(t.path);
   compare_with_definition(scene, t, render_model(scene, t, ShadingModel::FastPhong).image, "fast-phong, grid 32");
+}
+
+TEST_F(FastPhongTest, MaterialExtrasSelectIt) {
+  const TiltedPlane t = write_tilted_plane(make_temp_dir("fast_phong_extras"), 3, 96, 72, false, false,
+                                           {{"shading", "fast-phong"}});
+  const Scene scene = load_gltf(t.path);
+  ASSERT_EQ(scene.materials.at(scene.primitives.at(0).material).shading, ShadingModel::FastPhong);
+  compare_with_definition(scene, t, render_model(scene, t, std::nullopt).image, "fast-phong from extras.shading");
 }
 
 TEST_F(FastPhongTest, BackFacesOfDoubleSidedMaterialsUseTheFlippedNormal) {
