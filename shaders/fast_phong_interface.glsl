@@ -2,7 +2,8 @@
 // fast_phong.frag reads it; define FAST_PHONG_VARYING as `out` or `in` first).
 //
 // Per triangle, flat: the lit colour at six points -- the three vertices and
-// the three screen-space edge midpoints, in the order of kQuadraticNodes --
+// the three screen-space edge midpoints, in the order of fast_phong.geom's
+// `ends` and fast_phong.frag's quadratic_weights --
 // for each interpolated quantity. The fragment evaluates the quadratic
 // Lagrange polynomial through them (quadratic_weights). Locations: lavapipe
 // allows 128 geometry-output and fragment-input components (32 locations);

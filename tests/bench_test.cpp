@@ -180,5 +180,19 @@ TEST_F(BenchTest, GouraudErrorAgainstTheExactSphereFallsWithTessellation) {
   }
 }
 
+// fast-phong's estimate: six evaluations per lit triangle (the geometry
+// shader's emitted primitives), each as dear as one Gouraud vertex, plus a
+// per-fragment polynomial that does not depend on the lights.
+TEST(BenchFlops, FastPhongIsSixEvaluationsPerLitTriangleAndAQuadraticPerFragment) {
+  for (size_t lights : {1u, 4u, 64u})
+    EXPECT_DOUBLE_EQ(estimate_flops(ShadingModel::FastPhong, 0, 0, lights, 1000),
+                     6.0 * estimate_flops(ShadingModel::Gouraud, 1000, 0, lights));
+  const double per_fragment = estimate_flops(ShadingModel::FastPhong, 0, 1000, 1, 0);
+  EXPECT_GT(per_fragment, 0.0);
+  EXPECT_DOUBLE_EQ(estimate_flops(ShadingModel::FastPhong, 0, 1000, 64, 0), per_fragment);
+  EXPECT_DOUBLE_EQ(estimate_flops(ShadingModel::FastPhong, 5000, 1000, 4, 10),
+                   estimate_flops(ShadingModel::FastPhong, 0, 0, 4, 10) + estimate_flops(ShadingModel::FastPhong, 0, 1000, 4, 0));
+}
+
 }  // namespace
 }  // namespace vkphong::bench

@@ -124,9 +124,9 @@ double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t light
     case ShadingModel::Phong:
       return double(fs) * per_evaluation;
     case ShadingModel::FastPhong:
-      // The geometry shader lights six points per triangle it receives
-      // (back faces included: culling comes after it); each fragment then
-      // evaluates the polynomial.
+      // The geometry shader lights six points per triangle it emits (the back
+      // faces it drops return before shading); each fragment then evaluates
+      // the polynomial.
       return 6.0 * double(gs) * per_evaluation + double(fs) * kFlopsPerQuadraticFragment;
     default:
       return double(vs) * per_evaluation;
@@ -247,7 +247,7 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           r.covered_pixels = covered_pixels(image);
           for (const auto& [name, ref] : references) r.errors.push_back(compare_images(image, ref, name));
           r.bytes_written = double(v.width) * v.height * (16.0 + 4.0);  // RGBA32F colour + D32 depth, once each
-          r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights, r.gs_invocations);
+          r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights, r.gs_primitives);
           report.runs.push_back(std::move(r));
         }
       }

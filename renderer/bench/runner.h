@@ -79,6 +79,6 @@ std::vector<BenchReport::Fit> fit_runs(const std::vector<RunResult>& runs);
 
 // Estimated flops of the lighting per frame (see docs/bench.md, "The limit").
 double estimate_flops(ShadingModel model, uint64_t vs_invocations, uint64_t fs_invocations, size_t lights,
-                      uint64_t gs_invocations = 0);
+                      uint64_t gs_primitives = 0);
 
 }  // namespace vkphong::bench
