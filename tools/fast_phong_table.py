@@ -56,17 +56,17 @@ def main(paths):
     repeats = [by_point(p) for p in paths]
     points = repeats[0]
     print("| triangles | edge px | fast-phong vs Phong: p99 rel | max rel | rmse | Gouraud vs Phong: p99 rel | max rel "
-          "| fast-phong vs exact: rmse | Phong vs exact: rmse |")
-    print("|---|---|---|---|---|---|---|---|---|")
+          "| fast-phong vs exact: rmse | Phong vs exact: rmse | Gouraud vs exact: rmse |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for t in sorted(points):
         p = points[t]
         f, g, ph = p.get("fast-phong"), p.get("gouraud"), p.get("phong")
         if not (f and g and ph):
             continue
         fm, gm = error(f, "phong-fp64-mesh"), error(g, "phong-fp64-mesh")
-        fe, pe = error(f, "exact-sphere"), error(ph, "exact-sphere")
+        fe, pe, ge = error(f, "exact-sphere"), error(ph, "exact-sphere"), error(g, "exact-sphere")
         print(f"| {t:,} | {edge_pixels(f):.1f} | {fm['p99_rel']:.3g} | {fm['max_rel']:.3g} | {fm['rmse']:.3g} "
-              f"| {gm['p99_rel']:.3g} | {gm['max_rel']:.3g} | {fe['rmse']:.3g} | {pe['rmse']:.3g} |")
+              f"| {gm['p99_rel']:.3g} | {gm['max_rel']:.3g} | {fe['rmse']:.3g} | {pe['rmse']:.3g} | {ge['rmse']:.3g} |")
     print()
     print(f"| triangles | Phong ms | fast-phong ms | Gouraud ms | fast-phong / Phong | fast-phong / Gouraud "
           f"| gs invocations | gs primitives | fs invocations |   (medians over {len(repeats)} run(s); ratio ranges)")

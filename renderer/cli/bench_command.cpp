@@ -25,7 +25,7 @@ const char* const kBenchHelp =
     "SCENE: a .gltf/.glb file, or procedural: sphere[:TRIANGLES] | torus[:TRIANGLES]\n"
     "\n"
     "options:\n"
-    "  --shading LIST        of flat, gouraud, phong (default: all three)\n"
+    "  --shading LIST        of flat, gouraud, phong, fast-phong (default: the first three)\n"
     "  --specular MODEL      phong | blinn (default: each material's)\n"
     "  --size WxH            image size (default 1920x1080)\n"
     "  --frames N            timed frames (default 10)\n"
