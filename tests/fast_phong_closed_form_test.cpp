@@ -21,7 +21,7 @@
 
 #include <gtest/gtest.h>
 
-#include "device_fixture.h"
+#include "square_image_fixture.h"
 
 namespace vkphong::test {
 namespace {
@@ -88,15 +88,7 @@ Material material(SpecularModel specular) {
   return m;
 }
 
-class FastPhongClosedFormTest : public DeviceTest {
- protected:
-  Image draw(const Scene& scene, ShadingModel model) {
-    RenderSettings s;
-    s.width = s.height = kSize;
-    s.shading = model;
-    return render(scene, s).image;
-  }
-};
+class FastPhongClosedFormTest : public SquareImageTest {};
 
 // |a - b| over R, G, B, relative to b (with the absolute floor), at a pixel both cover.
 double excess(const Image& got, const Image& want, int x, int y) {
@@ -117,7 +109,7 @@ TEST_F(FastPhongClosedFormTest, EqualsPhongWhereTheLitValueIsLinear) {
   sun.direction = glm::normalize(glm::dvec3(0.3, -0.4, -1.0));
   sun.intensity = {1.5, 1.4, 1.3};
   scene.lights.push_back(sun);
-  const Image fast = draw(scene, ShadingModel::FastPhong), phong = draw(scene, ShadingModel::Phong);
+  const Image fast = draw(scene, kSize, ShadingModel::FastPhong), phong = draw(scene, kSize, ShadingModel::Phong);
   double worst = 0.0, lo = 1e30, hi = 0.0;
   int pixels = 0;
   // Every pixel inside the grid (one pixel in from its border, where coverage is not in doubt).
@@ -141,7 +133,7 @@ TEST_F(FastPhongClosedFormTest, EqualsPhongAtItsSixSamplePointsAndNotBetween) {
   lamp.position = {6.0, 4.0, 14.0};
   lamp.intensity = glm::dvec3(300.0);
   scene.lights.push_back(lamp);
-  const Image fast = draw(scene, ShadingModel::FastPhong), phong = draw(scene, ShadingModel::Phong);
+  const Image fast = draw(scene, kSize, ShadingModel::FastPhong), phong = draw(scene, kSize, ShadingModel::Phong);
   double at_samples = 0.0, between = 0.0;
   int samples = 0;
   const int h = kSpacing / 2;

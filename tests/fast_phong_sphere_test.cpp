@@ -37,7 +37,7 @@
 
 #include "bench/exact_sphere.h"
 #include "bench/procedural.h"
-#include "device_fixture.h"
+#include "square_image_fixture.h"
 
 namespace vkphong::test {
 namespace {
@@ -76,15 +76,7 @@ class Comparer {
   double radius_ = 0;
 };
 
-class FastPhongSphereTest : public DeviceTest {
- protected:
-  Image draw(const Scene& scene, ShadingModel model) {
-    RenderSettings s;
-    s.width = s.height = kSize;
-    s.shading = model;
-    return render(scene, s).image;
-  }
-};
+class FastPhongSphereTest : public SquareImageTest {};
 
 TEST_F(FastPhongSphereTest, ErrorFallsAtTheRateOfASecondOrderExpansion) {
   // Each count 4x the last: the edge length halves.
@@ -98,8 +90,8 @@ TEST_F(FastPhongSphereTest, ErrorFallsAtTheRateOfASecondOrderExpansion) {
     Scene scene = bench::make_procedural_scene(spec);
     scene.lights[0].position = scene.cameras[0].eye();  // a headlight: no terminator inside the silhouette
     const Image exact = bench::exact_sphere_image(scene, scene.cameras[0], kSize, kSize, std::nullopt);
-    const Image fast = draw(scene, ShadingModel::FastPhong), phong = draw(scene, ShadingModel::Phong),
-                gouraud = draw(scene, ShadingModel::Gouraud);
+    const Image fast = draw(scene, kSize, ShadingModel::FastPhong), phong = draw(scene, kSize, ShadingModel::Phong),
+                gouraud = draw(scene, kSize, ShadingModel::Gouraud);
     // The same pixels as Phong, up to a few at the silhouette: lavapipe's
     // geometry-shader path rasterises a grazing edge a hair differently (2 of
     // ~55,000 at 32,000 triangles, at the top of the disc, with or without the
