@@ -36,6 +36,9 @@ add_executable(vkphong_device_tests
   hybrid_test.cpp
   reduced_normals_test.cpp
   render_target_test.cpp
+  fast_phong_test.cpp
+  fast_phong_closed_form_test.cpp
+  fast_phong_sphere_test.cpp
   assets.cpp
 )
 target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main ZLIB::ZLIB)

@@ -103,11 +103,9 @@ TEST(Requirements, ShippedScenesBuildOnlyTheirModels) {
 class SpecializationTest : public DeviceTest {};
 
 TEST_F(SpecializationTest, SpecialisedAndUberPipelinesGiveTheSameImage) {
-  const std::vector<ShadingModel> models{ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong,
-                                         ShadingModel::Hybrid, ShadingModel::ReducedNormals};
   for (const PlaneSetup& s : {lambert_scene(), mixed_scene()}) {
     Scene scene = load(s, "same");
-    for (ShadingModel m : models) {
+    for (ShadingModel m : kAllShadingModels) {
       RenderSettings settings;
       settings.width = s.width;
       settings.height = s.height;
@@ -127,7 +125,7 @@ TEST_F(SpecializationTest, SpecialisedAndUberPipelinesGiveTheSameImage) {
   }
   // Two scenes x each model specialised (each scene its own constants), and
   // one --uber pipeline per model that both scenes share, each built once.
-  EXPECT_EQ(renderer_->pipelines_created(), 3 * int(models.size()));
+  EXPECT_EQ(renderer_->pipelines_created(), 3 * kShadingModelCount);
 }
 
 TEST_F(SpecializationTest, PipelineCacheFileIsValidatedAndRebuilt) {

@@ -29,6 +29,12 @@ namespace {
 // normalising N and V, ambient and emission ~24.
 constexpr double kFlopsPerLight = 70.0;
 constexpr double kFlopsPerEvaluation = 24.0;
+// fast-phong's per-fragment work, counted by hand from shaders/fast_phong.frag
+// (beauty build): barycentrics clamped and renormalised ~10, the six quadratic
+// weights ~18, two six-term vec3 sums ~72, their rescale, clamps, texel tint
+// and the final sum ~30. It is all of what runs per fragment, so unlike the
+// other models' interpolation it is counted.
+constexpr double kFlopsPerQuadraticFragment = 130.0;
 
 struct Variant {
   std::string label;
@@ -114,16 +120,28 @@ TimeStats summarize(std::vector<double> v) {
   return s;
 }
 
-double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t lights, uint64_t lit_pixels) {
-  // Hybrid: Gouraud's vertex evaluations plus the per-fragment specular on
-  // flagged triangles only (unflagged ones skip it, docs/shading-hybrid.md); the
-  // flag count is not in the statistics, so every fragment is counted as a whole
-  // evaluation: an upper bound.
-  const double evaluations = model == ShadingModel::Phong            ? double(fs)
-                             : model == ShadingModel::Hybrid         ? double(vs) + double(fs)
-                             : model == ShadingModel::ReducedNormals ? double(lit_pixels)
-                                                                     : double(vs);
-  return evaluations * (kFlopsPerEvaluation + kFlopsPerLight * double(lights));
+double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t lights, uint64_t gs,
+                      uint64_t lit_pixels) {
+  const double per_evaluation = kFlopsPerEvaluation + kFlopsPerLight * double(lights);
+  switch (model) {
+    case ShadingModel::Phong:
+      return double(fs) * per_evaluation;
+    case ShadingModel::Hybrid:
+      // Gouraud's vertex evaluations plus the per-fragment specular on flagged
+      // triangles only (unflagged ones skip it, docs/shading-hybrid.md); the
+      // flag count is not in the statistics, so every fragment is counted as a
+      // whole evaluation: an upper bound.
+      return (double(vs) + double(fs)) * per_evaluation;
+    case ShadingModel::FastPhong:
+      // The geometry shader lights six points per triangle it emits (the back
+      // faces it drops return before shading); each fragment then evaluates
+      // the polynomial.
+      return 6.0 * double(gs) * per_evaluation + double(fs) * kFlopsPerQuadraticFragment;
+    case ShadingModel::ReducedNormals:
+      return double(lit_pixels) * per_evaluation;
+    default:
+      return double(vs) * per_evaluation;
+  }
 }
 
 std::vector<BenchReport::Fit> fit_runs(const std::vector<RunResult>& runs) {
@@ -239,6 +257,8 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           r.input_vertices = last[k].input_vertices;
           r.input_primitives = last[k].input_primitives;
           r.vs_invocations = last[k].vs_invocations;
+          r.gs_invocations = last[k].gs_invocations;
+          r.gs_primitives = last[k].gs_primitives;
           r.clipping_invocations = last[k].clipping_invocations;
           r.clipping_primitives = last[k].clipping_primitives;
           r.fs_invocations = last[k].fs_invocations;
@@ -250,7 +270,7 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           for (const auto& [name, ref] : references) r.errors.push_back(compare_images(image, ref, name));
           r.bytes_written = frames[k]->attachment_bytes();  // colour (+ MSAA) + D32 depth, once each
           const uint64_t lit = r.covered_pixels > r.reduced_interpolated ? r.covered_pixels - r.reduced_interpolated : 0;
-          r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights, lit);
+          r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights, r.gs_primitives, lit);
           report.runs.push_back(std::move(r));
         }
       }

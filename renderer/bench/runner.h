@@ -58,7 +58,7 @@ struct RunResult {
   TimeStats gpu_ms, cpu_ms;
   std::vector<double> gpu_ms_frames, cpu_ms_frames;
   bool has_statistics = false;
-  uint64_t input_vertices = 0, input_primitives = 0, vs_invocations = 0;
+  uint64_t input_vertices = 0, input_primitives = 0, vs_invocations = 0, gs_invocations = 0, gs_primitives = 0;
   uint64_t clipping_invocations = 0, clipping_primitives = 0, fs_invocations = 0;
   uint64_t cs_invocations = 0;                             // reduced-normals' compute passes
   uint64_t reduced_interpolated = 0, reduced_fallback = 0;  // reduced-normals' off-lattice pixels
@@ -86,8 +86,9 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& options);
 std::vector<BenchReport::Fit> fit_runs(const std::vector<RunResult>& runs);
 
 // Estimated flops of the lighting per frame (see docs/bench.md, "The limit").
-// `lit_pixels`: reduced-normals' shade() evaluations (covered pixels less the interpolated ones).
+// `gs_primitives`: the triangles fast-phong's geometry shader lit; `lit_pixels`:
+// reduced-normals' shade() evaluations (covered pixels less the interpolated ones).
 double estimate_flops(ShadingModel model, uint64_t vs_invocations, uint64_t fs_invocations, size_t lights,
-                      uint64_t lit_pixels = 0);
+                      uint64_t gs_primitives = 0, uint64_t lit_pixels = 0);
 
 }  // namespace vkphong::bench

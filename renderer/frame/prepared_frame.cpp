@@ -27,10 +27,11 @@ constexpr int kChannels = 4;  // per attachment
 // The exact counts the bench reports, in this order (VkQueryPipelineStatisticFlagBits order).
 constexpr VkQueryPipelineStatisticFlags kStatistics =
     VK_QUERY_PIPELINE_STATISTIC_INPUT_ASSEMBLY_VERTICES_BIT | VK_QUERY_PIPELINE_STATISTIC_INPUT_ASSEMBLY_PRIMITIVES_BIT |
-    VK_QUERY_PIPELINE_STATISTIC_VERTEX_SHADER_INVOCATIONS_BIT | VK_QUERY_PIPELINE_STATISTIC_CLIPPING_INVOCATIONS_BIT |
+    VK_QUERY_PIPELINE_STATISTIC_VERTEX_SHADER_INVOCATIONS_BIT | VK_QUERY_PIPELINE_STATISTIC_GEOMETRY_SHADER_INVOCATIONS_BIT |
+    VK_QUERY_PIPELINE_STATISTIC_GEOMETRY_SHADER_PRIMITIVES_BIT | VK_QUERY_PIPELINE_STATISTIC_CLIPPING_INVOCATIONS_BIT |
     VK_QUERY_PIPELINE_STATISTIC_CLIPPING_PRIMITIVES_BIT | VK_QUERY_PIPELINE_STATISTIC_FRAGMENT_SHADER_INVOCATIONS_BIT |
     VK_QUERY_PIPELINE_STATISTIC_COMPUTE_SHADER_INVOCATIONS_BIT;
-constexpr int kStatisticCount = 7;
+constexpr int kStatisticCount = 9;
 
 // A single-level, single-layer image of `aspect`.
 void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
@@ -424,10 +425,12 @@ FrameStats PreparedFrame::draw() {
     stats.input_vertices = counts[0];
     stats.input_primitives = counts[1];
     stats.vs_invocations = counts[2];
-    stats.clipping_invocations = counts[3];
-    stats.clipping_primitives = counts[4];
-    stats.fs_invocations = counts[5];
-    stats.cs_invocations = counts[6];
+    stats.gs_invocations = counts[3];  // 0 unless a geometry stage runs (hybrid, fast-phong)
+    stats.gs_primitives = counts[4];
+    stats.clipping_invocations = counts[5];
+    stats.clipping_primitives = counts[6];
+    stats.fs_invocations = counts[7];
+    stats.cs_invocations = counts[8];
   }
   if (reduced_) {
     const ReducedNormalsCounts c = reduced_->counts();

@@ -53,16 +53,21 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
     case ShadingModel::Hybrid:  // the geometry shader flags the triangles that need Phong's specular
       return {spirv("hybrid.vert", v), spirv("hybrid.frag", v), sizeof(SmoothVertex), smooth,
               spirv("hybrid.geom", v)};
+    case ShadingModel::FastPhong: {
+      // Phong's vertex stage as it is (it only passes position, normal, colour
+      // and coordinates on); the geometry shader lights six points per triangle.
+      ShadingModelProgram p{spirv("phong.vert", v), spirv("fast_phong.frag", v), sizeof(SmoothVertex), smooth};
+      p.geometry = spirv("fast_phong.geom", v);
+      return p;
+    }
     case ShadingModel::ReducedNormals:
       // Opaque/MASK draws fill the G-buffer that frame/reduced_normals_pass
       // lights; BLEND draws cannot be deferred, so they are Phong, forward.
       if (v.blend) return {spirv("phong.vert", v), spirv("phong.frag", v), sizeof(SmoothVertex), smooth};
       return {spirv("phong.vert", v), spirv("reduced_normals_gbuffer.frag", v), sizeof(SmoothVertex), smooth,
               std::nullopt, uint32_t(kReducedNormalsGBufferAttachments)};
-    case ShadingModel::FastPhong:
-      break;
   }
-  fail(ErrorKind::Usage, std::string("--shading ") + to_string(v.model) + " has no pipeline yet");
+  fail(ErrorKind::Usage, std::string("--shading ") + to_string(v.model) + ": no pipeline");
 }
 
 }  // namespace
