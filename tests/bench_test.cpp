@@ -40,11 +40,12 @@ TEST_F(BenchTest, JsonHasEveryDocumentedFieldWithSaneValues) {
   auto j = nlohmann::json::parse(to_json(report));
   for (const char* k : {"device", "driver", "vkphong_version", "runs", "fits"}) EXPECT_TRUE(j.contains(k)) << k;
   EXPECT_FALSE(j["device"].get<std::string>().empty());
-  ASSERT_EQ(j["runs"].size(), 3u);
+  ASSERT_EQ(j["runs"].size(), size_t(kShadingModelCount));  // every model by default
   for (const auto& r : j["runs"]) {
     for (const char* k : {"scene", "shading", "specular", "precision", "width", "height", "vertices", "triangles",
                           "lights", "covered_pixels", "frames", "gpu_ms", "cpu_ms", "vs_invocations",
-                          "fs_invocations", "primitives", "error"})
+                          "gs_invocations", "gs_primitives", "fs_invocations", "cs_invocations", "primitives",
+                          "error"})
       EXPECT_TRUE(r.contains(k)) << k;
     EXPECT_EQ(r["width"], 64);
     EXPECT_EQ(r["height"], 48);
@@ -84,8 +85,21 @@ TEST_F(BenchTest, PipelineStatisticsAreExact) {
     const uint64_t t = r.triangles;
     EXPECT_EQ(r.input_primitives, t);
     EXPECT_EQ(r.input_vertices, 3 * t);
-    EXPECT_EQ(r.clipping_invocations, t);
-    EXPECT_EQ(r.clipping_primitives, t);
+    // A geometry stage runs once per triangle (hybrid, fast-phong) and what it
+    // emits is clipped: fast-phong drops the back faces it need not light.
+    const bool geometry = r.shading == "hybrid" || r.shading == "fast-phong";
+    EXPECT_EQ(r.gs_invocations, geometry ? t : 0u);
+    if (r.shading == "hybrid") {
+      EXPECT_EQ(r.gs_primitives, t);
+    }
+    if (r.shading == "fast-phong") {
+      EXPECT_LT(r.gs_primitives, t);      // a closed mesh: about half its triangles face away
+      EXPECT_GT(r.gs_primitives, t / 4);
+    }
+    const uint64_t clipped = geometry ? r.gs_primitives : t;
+    EXPECT_EQ(r.clipping_invocations, clipped);
+    EXPECT_EQ(r.clipping_primitives, clipped);
+    EXPECT_EQ(r.cs_invocations > 0, r.shading == "reduced-normals");
     if (r.shading == "flat")
       EXPECT_EQ(r.vs_invocations, 3 * t);
     else

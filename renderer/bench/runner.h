@@ -7,6 +7,7 @@
 #pragma once
 
 #include <functional>
+#include <iterator>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,7 +28,7 @@ struct Sweep {
 
 struct BenchOptions {
   std::vector<std::string> scenes;  // paths or procedural specs
-  std::vector<ShadingModel> models{ShadingModel::Flat, ShadingModel::Gouraud, ShadingModel::Phong};
+  std::vector<ShadingModel> models{std::begin(kAllShadingModels), std::end(kAllShadingModels)};
   std::optional<SpecularModel> specular;
   int width = 1920, height = 1080;
   int frames = 10, warmup = 2;

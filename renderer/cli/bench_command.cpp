@@ -1,5 +1,6 @@
-// vkphong bench: the measured cost of flat, Gouraud and Phong shading, their
+// vkphong bench: the measured cost of every shading model, its
 // error against a reference, sweeps, and the fitted cost model (docs/bench.md).
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -26,7 +27,8 @@ const char* const kBenchHelp =
     "SCENE: a .gltf/.glb file, or procedural: sphere[:TRIANGLES] | torus[:TRIANGLES]\n"
     "\n"
     "options:\n"
-    "  --shading LIST        of flat, gouraud, phong, fast-phong (default: the first three)\n"
+    "  --shading LIST        of flat, gouraud, phong, hybrid, fast-phong,\n"
+    "                        reduced-normals (default: all six)\n"
     "  --specular MODEL      phong | blinn (default: each material's)\n"
     "  --size WxH            image size (default 1920x1080)\n"
     "  --frames N            timed frames (default 10)\n"
@@ -116,6 +118,13 @@ int bench_command(const std::vector<std::string>& argv) {
   o.error = !args.flag("--no-error");
   o.vertex_cache = args.flag("--vertex-cache");
   o.progress = !args.flag("--quiet");
+  // reduced-normals' compute passes write rgba32f at one sample per pixel: left
+  // out of the default list (with a note unless --quiet) under the other knobs; asked for by
+  // name, it is the error PreparedFrame gives.
+  if (!args.value("--shading") && (o.msaa_samples > 1 || o.color_format != ColorFormat::Rgba32f)) {
+    o.models.erase(std::remove(o.models.begin(), o.models.end(), ShadingModel::ReducedNormals), o.models.end());
+    if (o.progress) std::fputs("vkphong: note: reduced-normals left out: it draws rgba32f at 1 sample per pixel\n", stderr);
+  }
   const auto json = args.value("--json"), csv = args.value("--csv");
 
   vk::Context ctx;
