@@ -66,7 +66,8 @@ done
 # Interleaved: every round runs every program on every model once.
 for r in $(seq "$rounds"); do
   for m in $models; do
-    echo "peer-bench: round $r/$rounds, $m" >&2
+    echo "peer-bench: round $r/$rounds, $m, $(uptime)" >&2
+    uptime > "$out/results/uptime-r$r-$m.log"   # the shared machine's load, kept with the results
     xvfb-run -a -s "-screen 0 ${size}x24" glmark2 --off-screen -s "$size" \
       -b "shading:shading=gouraud:model=$m:duration=$duration" \
       -b "shading:shading=phong:model=$m:duration=$duration" \
@@ -85,4 +86,5 @@ for r in $(seq "$rounds"); do
     fi
   done
 done
+echo "peer-bench: done, $(uptime)" >&2
 python3 tools/peer_bench.py report "$out/results"
