@@ -31,21 +31,36 @@ const char* const kHelp =
     "\n"
     "  vkphong --help | --version\n";
 
-// Lavapipe's attachments and bins are large fresh allocations; in 4 KiB pages
-// their first touch costs more page faults than the frame costs rendering
-// (measured in docs/performance.md: 39k -> 12k faults, 0.36 -> 0.28 s for the
-// default scene). glibc reads GLIBC_TUNABLES only at start-up, so a command
-// that renders sets glibc.malloc.hugetlb=1 (transparent huge pages for large
-// allocations) and re-executes itself once. VKPHONG_NO_REEXEC=1 turns it off.
-void reexec_with_huge_pages(char** argv) {
+// Lavapipe's attachments, bins and per-draw vertex buffers are large
+// allocations, made afresh every frame; in 4 KiB pages their first touch costs
+// more page faults than rendering (docs/performance.md). glibc reads
+// GLIBC_TUNABLES only at start-up, so a command that renders sets, where the
+// user has not, and re-executes itself once:
+//   hugetlb=1: transparent huge pages for large allocations (39k -> 12k faults
+//     for the default scene's render);
+//   mmap_threshold=32 MiB (glibc's maximum), trim_threshold=1 GiB, top_pad=64 MiB:
+//     freed blocks stay in the heap for the next frame instead of being unmapped
+//     and faulted in again (bench, glmark2's cat: ~800 -> ~0 faults per frame,
+//     21.7 -> 9.8 ms per frame).
+// VKPHONG_NO_REEXEC=1 turns it off (to compare).
+void reexec_with_malloc_tunables(char** argv) {
   if (std::getenv("VKPHONG_NO_REEXEC")) return;
+  static const char* const kTunables[][2] = {{"glibc.malloc.hugetlb", "1"},
+                                             {"glibc.malloc.mmap_threshold", "33554432"},
+                                             {"glibc.malloc.trim_threshold", "1073741824"},
+                                             {"glibc.malloc.top_pad", "67108864"}};
   const char* current = std::getenv("GLIBC_TUNABLES");
   std::string tunables = current ? current : "";
-  if (tunables.find("glibc.malloc.hugetlb") != std::string::npos) return;
-  tunables += (tunables.empty() ? "" : ":") + std::string("glibc.malloc.hugetlb=1");
+  bool added = false;
+  for (const auto& [name, value] : kTunables) {
+    if (tunables.find(name) != std::string::npos) continue;  // the user's own setting wins
+    tunables += (tunables.empty() ? "" : ":") + std::string(name) + "=" + value;
+    added = true;
+  }
+  if (!added) return;  // already re-executed (or all set by the user)
   setenv("GLIBC_TUNABLES", tunables.c_str(), 1);
   execv("/proc/self/exe", argv);
-  // Not re-executed (no /proc, say): carry on with ordinary pages.
+  // Not re-executed (no /proc, say): carry on with glibc's defaults.
 }
 
 std::string one_line(std::string s) {
@@ -74,14 +89,14 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (command == "render") {
-      reexec_with_huge_pages(argv);
+      reexec_with_malloc_tunables(argv);
       return vkphong::cli::render_command(rest);
     }
     if (command == "diff") return vkphong::cli::diff_command(rest);
     if (command == "info") return vkphong::cli::info_command(rest);
     if (command == "regress") return vkphong::cli::regress_command(rest);
     if (command == "bench") {
-      reexec_with_huge_pages(argv);
+      reexec_with_malloc_tunables(argv);
       return vkphong::cli::bench_command(rest);
     }
     throw vkphong::Error(vkphong::ErrorKind::Usage, "unknown command \"" + command + "\" (see vkphong --help)");
