@@ -60,6 +60,17 @@ check(bench_fit.present(scene) == ["flat", "gouraud", "phong", "hybrid"],
 lines = bench_fit.frontier([run("flat", 1, 1, 1, 5.0, 0.5)], "phong-fp64-mesh")
 check("0.25: none" in lines[0], f"an unmet budget reads 'none': {lines}")
 
+# Across meshes: a fine Gouraud mesh beats Phong on a coarse one for the same budget;
+# per mesh, the two scenes stay apart.
+meshes = [run("phong", 1, 1, 1, 30.0, 0.008, "sphere:200"), run("gouraud", 1, 1, 1, 6.0, 0.2, "sphere:200"),
+          run("gouraud", 1, 1, 1, 12.0, 0.009, "sphere:20000"), run("phong", 1, 1, 1, 50.0, 0.0005, "sphere:20000")]
+lines = bench_fit.frontier(meshes, "phong-fp64-mesh", across_meshes=True)
+check(len(lines) == 1 and lines[0].startswith("sphere 640x480"), f"one family: {lines}")
+picks = dict(p.split(": ") for p in lines[0].split(" | ")[1:])
+check(picks["0.01"] == "gouraud on sphere:20000 12.0 ms" and picks["0.001"] == "phong on sphere:20000 50.0 ms"
+      and picks["0.25"] == "gouraud on sphere:200 6.0 ms", f"across-mesh picks {picks}")
+check(len(bench_fit.frontier(meshes, "phong-fp64-mesh")) == 2, "per mesh: two groups")
+
 # The command line end to end on a file, with the plots when matplotlib is there.
 with tempfile.TemporaryDirectory() as tmp:
     path = os.path.join(tmp, "bench.json")

@@ -8,6 +8,7 @@ draws the plots (python3-matplotlib): time vs triangles (log-log), error vs
 time (every model that has runs), time vs lights.
 
 usage: tools/bench_fit.py A.json [B.json ...] [--plots DIR] [--reference exact-sphere|phong-fp64-mesh]
+                          [--across-meshes]   (the frontier picks a model and a tessellation)
 """
 import json
 import sys
@@ -32,20 +33,24 @@ def error_of(run, reference):
     return None
 
 
-def frontier(runs, reference):
-    """Per scene, size and light count: for each budget, the fastest run whose p99 error meets it."""
+def frontier(runs, reference, across_meshes=False):
+    """Per scene, size and light count: for each budget, the fastest run whose p99 error meets it.
+    across_meshes: scenes of one procedural family (sphere:200, sphere:2000, ...) form one
+    group, so the pick is a model *and* a mesh (meaningful against the exact surface)."""
     groups = {}
     for r in runs:
         if r.get("pipeline") == "uber" or not error_of(r, reference):
             continue
-        groups.setdefault((r["scene"], r["width"], r["height"], r["lights"]), []).append(r)
+        scene = r["scene"].split(":")[0] if across_meshes else r["scene"]
+        groups.setdefault((scene, r["width"], r["height"], r["lights"]), []).append(r)
     lines = []
     for (scene, w, h, lights), rs in sorted(groups.items()):
         picks = []
         for budget in BUDGETS:
             ok = [r for r in rs if error_of(r, reference)["p99_rel"] <= budget]
             best = min(ok, key=lambda r: r["gpu_ms"]["median"]) if ok else None
-            picks.append(f"{budget:g}: " + (f"{best['shading']} {best['gpu_ms']['median']:.1f} ms" if best else "none"))
+            label = (best["shading"] + (f" on {best['scene']}" if across_meshes else "")) if best else ""
+            picks.append(f"{budget:g}: " + (f"{label} {best['gpu_ms']['median']:.1f} ms" if best else "none"))
         lines.append(f"{scene} {w}x{h} {lights} lights | " + " | ".join(picks))
     return lines
 
@@ -85,6 +90,8 @@ def main(argv):
         return 0 if argv else 2
     plots, argv = option(argv, "--plots", None)
     reference, argv = option(argv, "--reference", "phong-fp64-mesh")
+    across = "--across-meshes" in argv
+    argv = [a for a in argv if a != "--across-meshes"]
     runs = load(argv)
     models = present(runs)
     fits = {}
@@ -114,8 +121,9 @@ def main(argv):
                 print(f"crossover at F={f}, L={l}: Gouraud stops being cheaper at V = {offset/slope:.3g} vs invocations")
             else:
                 print(f"crossover at F={f}, L={l}: none (Gouraud cheaper at every V > 0 under these fits)")
-    print(f"frontier (p99 relative error vs {reference} <= budget: the fastest model):")
-    for line in frontier(runs, reference):
+    print(f"frontier (p99 relative error vs {reference} <= budget: the fastest model"
+          + (" and mesh" if across else "") + "):")
+    for line in frontier(runs, reference, across):
         print("   " + line)
     if plots:
         import os

@@ -90,15 +90,18 @@ std::string to_table(const BenchReport& report) {
                 "fs inv", "reference", "rmse", "p99 rel");
   o << line;
   for (const auto& r : report.runs) {
-    char gpu[64], cpu[64], size[32];
+    char gpu[64], cpu[64], size[32], rmse[32] = "-", p99[32] = "-";  // "-": no error computed (--no-error)
+    if (!r.errors.empty()) {
+      std::snprintf(rmse, sizeof rmse, "%.3g", r.errors[0].rmse);
+      std::snprintf(p99, sizeof p99, "%.3g", r.errors[0].p99_rel);
+    }
     std::snprintf(gpu, sizeof gpu, "%.3f [%.3f-%.3f]", r.gpu_ms.median, r.gpu_ms.min, r.gpu_ms.max);
     std::snprintf(cpu, sizeof cpu, "%.3f [%.3f-%.3f]", r.cpu_ms.median, r.cpu_ms.min, r.cpu_ms.max);
     std::snprintf(size, sizeof size, "%dx%d", r.width, r.height);
-    std::snprintf(line, sizeof line, "%-18s %-13s %9s %9zu %5zu %9zu  %-22s %-22s %10llu %10llu  %-13s %9.3g %9.3g\n",
+    std::snprintf(line, sizeof line, "%-18s %-13s %9s %9zu %5zu %9zu  %-22s %-22s %10llu %10llu  %-13s %9s %9s\n",
                   r.scene.c_str(), (r.shading + (r.pipeline == "uber" ? "/uber" : "")).c_str(), size, r.triangles, r.lights, r.covered_pixels, gpu, cpu,
                   (unsigned long long)r.vs_invocations, (unsigned long long)r.fs_invocations,
-                  r.errors.empty() ? "-" : r.errors[0].reference.c_str(), r.errors.empty() ? 0.0 : r.errors[0].rmse,
-                  r.errors.empty() ? 0.0 : r.errors[0].p99_rel);
+                  r.errors.empty() ? "-" : r.errors[0].reference.c_str(), rmse, p99);
     o << line;
   }
   for (const auto& f : report.fits) {
