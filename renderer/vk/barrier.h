@@ -1,5 +1,5 @@
-// One image layout transition with synchronization2: the barrier every frame
-// and texture upload records, written once.
+// The barriers every frame and texture upload records, with synchronization2,
+// written once: an image layout transition, and a global memory dependency.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -22,6 +22,19 @@ inline void image_barrier(VkCommandBuffer cmd, VkImage image, const VkImageSubre
   VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   dep.imageMemoryBarrierCount = 1;
   dep.pImageMemoryBarriers = &b;
+  vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+inline void memory_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                           VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
+  VkMemoryBarrier2 b{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  b.srcStageMask = src_stage;
+  b.srcAccessMask = src_access;
+  b.dstStageMask = dst_stage;
+  b.dstAccessMask = dst_access;
+  VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dep.memoryBarrierCount = 1;
+  dep.pMemoryBarriers = &b;
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
