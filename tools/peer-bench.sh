@@ -7,7 +7,8 @@
 #
 # Environment: VKPHONG (build/vkphong), MODELS ("cat asteroid-high bunny"),
 # SIZE (1920x1080), DURATION (glmark2/vkmark seconds per benchmark, 5),
-# FRAMES (vkphong timed frames, 30).
+# FRAMES (vkphong timed frames, 30), VKPHONG_ARGS (extra bench options, e.g.
+# "--color-format rgba16f"; default none).
 #
 # What each side measures (compare like with like):
 #   glmark2 --off-screen: whole frame on the CPU clock, clear + draw + glFinish
@@ -26,6 +27,7 @@ models=${MODELS:-cat asteroid-high bunny}
 size=${SIZE:-1920x1080}
 duration=${DURATION:-5}
 frames=${FRAMES:-30}
+read -r -a extra <<< "${VKPHONG_ARGS:-}"
 
 die() { echo "peer-bench: error: $*" >&2; exit 1; }
 [ -x "$vkphong" ] || die "$vkphong not found (build first, or set VKPHONG)"
@@ -75,7 +77,7 @@ for r in $(seq "$rounds"); do
     for s in gouraud phong; do
       for vc in "" --vertex-cache; do
         "$vkphong" bench "$out/scenes/$m-$s.gltf" --shading "$s" --size "$size" --frames "$frames" \
-          --no-error --quiet $vc --json "$out/results/vkphong-r$r-$m-$s${vc:+-vc}.json" >/dev/null
+          --no-error --quiet $vc "${extra[@]}" --json "$out/results/vkphong-r$r-$m-$s${vc:+-vc}.json" >/dev/null
       done
     done
     # vkmark's shading scene has no model option in its releases: the cat only.
