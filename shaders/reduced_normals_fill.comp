@@ -7,11 +7,11 @@
 // (s = 2, both: the mean of the four adjacent pixels, the lecture's rule).
 // No pair passes (a silhouette, a material edge, a crease): Phong here.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_basic : require
 #include "reduced_normals.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-
-shared uint s_interpolated, s_fallback;
 
 // The edge test for one neighbour: drawn, the same primitive instance and
 // material, and a normal within the threshold angle of the pixel's.
@@ -34,17 +34,13 @@ bool add_pair(ivec2 a, ivec2 b, float t, GSample c, inout PixelValue sum) {
 }
 
 void main() {
-  if (gl_LocalInvocationIndex == 0u) {
-    s_interpolated = 0u;
-    s_fallback = 0u;
-  }
-  barrier();
   // Invocation (j, y): the row's off-lattice pixels, s - 1 between lattice
   // pixels, starting one lattice period before x0 (the pixels left of it).
   const int s = lattice_step();
   ivec2 id = ivec2(gl_GlobalInvocationID.xy);
   int k = id.x / (s - 1) - 1, r = 1 + id.x % (s - 1);
   ivec2 p = ivec2(lattice_x0(id.y) + k * s + r, id.y);
+  uint interpolated = 0u, fallback = 0u;
   if (inside(p)) {
     GSample c = load_sample(p);
     if (c.surface <= 0.0) {
@@ -56,19 +52,21 @@ void main() {
                   int(add_pair(p - ivec2(0, r), p + ivec2(0, s - r), t, c, sum));
       if (pairs == 0) {
         light_pixel(p, c);
-        atomicAdd(s_fallback, 1u);
+        fallback = 1u;
       } else {
         const float w = 1.0 / float(pairs);
         for (int i = 0; i < 7; ++i) sum.v[i] *= w;
         store(p, c, sum);
-        atomicAdd(s_interpolated, 1u);
+        interpolated = 1u;
       }
     }
   }
-  barrier();
-  // One global atomic per workgroup instead of one per pixel.
-  if (gl_LocalInvocationIndex == 0u) {
-    if (s_interpolated > 0u) atomicAdd(counters.interpolated, s_interpolated);
-    if (s_fallback > 0u) atomicAdd(counters.fallback, s_fallback);
+  // One global atomic per subgroup instead of one per pixel; no barrier (on
+  // llvmpipe a barrier switches every invocation's coroutine: measured slower).
+  interpolated = subgroupAdd(interpolated);
+  fallback = subgroupAdd(fallback);
+  if (subgroupElect()) {
+    if (interpolated > 0u) atomicAdd(counters.interpolated, interpolated);
+    if (fallback > 0u) atomicAdd(counters.fallback, fallback);
   }
 }

@@ -48,6 +48,14 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   if (step < 2) fail(ErrorKind::Usage, "reduced-normals step " + std::to_string(step) + ": must be 2 or more");
   if (!storage_supported(ctx, kGBufferFormat, false))
     fail(ErrorKind::Device, "reduced-normals needs rgba32f storage images, which " + ctx.device_name() + " lacks");
+  // The fill pass counts its pixels with subgroupAdd (no workgroup barrier).
+  VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+  VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
+  vkGetPhysicalDeviceProperties2(ctx.physical_device(), &properties);
+  if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) ||
+      !(subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT))
+    fail(ErrorKind::Device, "reduced-normals needs subgroup arithmetic in compute shaders, which " +
+                                ctx.device_name() + " lacks");
   VkDevice device = ctx.device();
   for (int i = 0; i < kReducedNormalsGBufferAttachments; ++i)
     gbuffer_.emplace_back(ctx, width, height, kGBufferFormat,
