@@ -16,36 +16,20 @@ export VKPHONG_VALIDATION=${VKPHONG_VALIDATION:-1}
 
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
-passed=0
-pass() { passed=$((passed + 1)); echo "ok: $1"; }
-die() {
-  echo "FAIL: $1" >&2
-  if [ -s "$TMP/stderr" ]; then sed 's/^/  stderr: /' "$TMP/stderr" | head -5 >&2; fi
-  echo "$passed passed, 1 failed"
-  exit 1
-}
-run() {
-  timeout 60 "$BIN" "$@" >"$TMP/stdout" 2>"$TMP/stderr"
-  status=$?
-  if [ $status -eq 124 ]; then die "timed out: vkphong $*"; fi
-}
-expect_one_error() {
-  local want=$1 what=$2
-  [ "$status" -eq "$want" ] || die "$what: exit status $status, expected $want"
-  [ "$(wc -l <"$TMP/stderr")" -eq 1 ] || die "$what: expected exactly one stderr line"
-  grep -q '^vkphong: error: ' "$TMP/stderr" || die "$what: stderr does not start with 'vkphong: error: '"
-  [ ! -e "$TMP/bad.json" ] && [ ! -e "$TMP/bad.csv" ] || die "$what: an output file was written"
-  if compgen -G "$TMP/.*.tmp.*" >/dev/null; then die "$what: temporary file left"; fi
+RUN_TIMEOUT=60
+source "$(dirname "$0")/cli_harness.sh"
+# One error line, and neither output file nor a temporary one written.
+expect_one_error_no_output() {
+  expect_one_error "$@"
+  [ ! -e "$TMP/bad.json" ] && [ ! -e "$TMP/bad.csv" ] || die "$2: an output file was written"
+  no_leftovers "$TMP" "$2"
 }
 
 SMALL=(--size 64x48 --frames 2 --warmup 1 --quiet)
 
 # ---------------------------------------------------------------- JSON and CSV
 run bench sphere:200 --shading gouraud,phong "${SMALL[@]}" --json "$TMP/a.json" --csv "$TMP/a.csv"
-if [ $status -ne 0 ] && grep -qiE 'no usable Vulkan|no Vulkan|Vulkan driver|VK_LAYER_KHRONOS_validation is not installed' "$TMP/stderr"; then
-  echo "SKIP: no usable Vulkan device: $(head -1 "$TMP/stderr")"
-  exit 77
-fi
+skip_without_device
 [ $status -eq 0 ] || die "bench sphere:200: exit status $status"
 
 # check_json FILE RUNS COLOR_FORMAT MSAA [SWEEP]: keys of docs/bench.md, values.
@@ -101,20 +85,20 @@ check_json "$TMP/b.json" 1 rgba16f 4
 pass "--color-format rgba16f --samples 4 recorded"
 
 run bench sphere:200 "${SMALL[@]}" --color-format rgba8 --json "$TMP/bad.json" --csv "$TMP/bad.csv"
-expect_one_error 2 "--color-format rgba8"
+expect_one_error_no_output 2 "--color-format rgba8"
 run bench sphere:200 "${SMALL[@]}" --samples 3 --json "$TMP/bad.json"
-expect_one_error 2 "--samples 3"
+expect_one_error_no_output 2 "--samples 3"
 run bench sphere:200 "${SMALL[@]}" --samples 0 --json "$TMP/bad.json"
-expect_one_error 2 "--samples 0"
+expect_one_error_no_output 2 "--samples 0"
 # A power of two lavapipe cannot render with (it offers 1 and 4): a device error.
 run bench sphere:200 "${SMALL[@]}" --samples 64 --json "$TMP/bad.json" --csv "$TMP/bad.csv"
-expect_one_error 1 "--samples 64"
+expect_one_error_no_output 1 "--samples 64"
 grep -q -- '--samples 64' "$TMP/stderr" || die "--samples 64: the error does not name the option"
 # reduced-normals' compute passes write rgba32f single-sample attachments: either knob is refused.
 run bench sphere:200 --shading reduced-normals "${SMALL[@]}" --samples 4 --json "$TMP/bad.json"
-expect_one_error 2 "reduced-normals --samples 4"
+expect_one_error_no_output 2 "reduced-normals --samples 4"
 run bench sphere:200 --shading reduced-normals "${SMALL[@]}" --color-format rgba16f --json "$TMP/bad.json"
-expect_one_error 2 "reduced-normals --color-format rgba16f"
+expect_one_error_no_output 2 "reduced-normals --color-format rgba16f"
 pass "bad --color-format / --samples refused, no output"
 
 # ---------------------------------------------------------------- tiny sweeps

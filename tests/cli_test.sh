@@ -20,38 +20,7 @@ TMP=$(mktemp -d)
 trap 'chmod -R u+w "$TMP" 2>/dev/null; rm -rf "$TMP"' EXIT
 OUT=$TMP/out
 mkdir -p "$OUT"
-passed=0
-
-pass() { passed=$((passed + 1)); echo "ok: $1"; }
-die() {
-  echo "FAIL: $1" >&2
-  if [ -s "$TMP/stderr" ]; then sed 's/^/  stderr: /' "$TMP/stderr" | head -5 >&2; fi
-  echo "$passed passed, 1 failed"
-  exit 1
-}
-
-# run ARGS...: runs vkphong under a timeout; sets $status, stdout/stderr in files.
-run() {
-  timeout 120 "$BIN" "$@" >"$TMP/stdout" 2>"$TMP/stderr"
-  status=$?
-  if [ $status -eq 124 ]; then die "timed out: vkphong $*"; fi
-}
-
-stderr_lines() { wc -l <"$TMP/stderr" | tr -d ' '; }
-
-# expect_one_error STATUS DESCRIPTION: exit status and exactly one error line.
-expect_one_error() {
-  local want=$1 what=$2
-  [ "$status" -eq "$want" ] || die "$what: exit status $status, expected $want"
-  [ "$(stderr_lines)" -eq 1 ] || die "$what: expected exactly one stderr line, got $(stderr_lines)"
-  grep -q '^vkphong: error: ' "$TMP/stderr" || die "$what: stderr does not start with 'vkphong: error: '"
-}
-
-# no_leftovers DIR DESCRIPTION: no temporary file (.*.tmp.*) in DIR.
-no_leftovers() {
-  local dir=$1 what=$2
-  if compgen -G "$dir/.*.tmp.*" >/dev/null; then die "$what: temporary file left in $dir"; fi
-}
+source "$(dirname "$0")/cli_harness.sh"
 
 [ -x "$BIN" ] || die "not an executable: $BIN"
 [ -f "$SCENE" ] || die "no scene at $SCENE"
@@ -100,10 +69,7 @@ pass "missing scene / -o exit 2"
 
 # ---------------------------------------------------------------- renders
 run render "$SCENE" -o "$OUT/probe.exr" --size 64x48
-if [ $status -ne 0 ] && grep -qiE 'no usable Vulkan|no Vulkan|Vulkan driver|VK_LAYER_KHRONOS_validation is not installed' "$TMP/stderr"; then
-  echo "SKIP: no usable Vulkan device: $(head -1 "$TMP/stderr")"
-  exit 77
-fi
+skip_without_device
 
 is_exr() { [ "$(head -c 4 "$1" | od -An -tx1 | tr -d ' \n')" = "762f3101" ]; }
 
