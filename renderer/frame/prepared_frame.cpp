@@ -115,7 +115,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
                              bool in_place_readback)
     : ctx_(ctx), width_(width), height_(height), in_place_readback_(in_place_readback),
       color_format_(settings.color_format),
-      samples_(checked_sample_count(ctx, settings.color_format, settings.samples)) {
+      samples_(pipelines.samples()) {  // the set FrameRenderer chose (and checked) for these settings
   if (settings.precision == Precision::Fp16 && !ctx.has_float16())
     fail(ErrorKind::Device, "--precision fp16 needs shaderFloat16, which " + ctx.device_name() + " lacks");
   if (settings.precision == Precision::Fp64 && !ctx.has_float64())
@@ -152,9 +152,9 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   if (reduced && (samples_ != VK_SAMPLE_COUNT_1_BIT || color_format_ != ColorFormat::Rgba32f))
     fail(ErrorKind::Usage, "reduced-normals lights pixels in a compute pass that writes rgba32f, one sample per "
                            "pixel: it cannot be combined with --samples > 1 or --color-format rgba16f");
-  if (reduced && !ReducedNormalsPass::storage_supported(ctx, kColorFormat, in_place_readback_))
-    in_place_readback = in_place_readback_ = false;
   const VkFormat color_format = vk_color_format(color_format_);
+  if (reduced && !ReducedNormalsPass::storage_supported(ctx, color_format, in_place_readback_))
+    in_place_readback = in_place_readback_ = false;
   for (int a = 0; a < attachment_count; ++a)
     colors_.emplace_back(ctx, width, height, color_format,
                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |

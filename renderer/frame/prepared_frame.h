@@ -21,9 +21,6 @@ class GpuScene;
 class PipelineSet;
 class ReducedNormalsPass;
 
-// The default colour format (RenderSettings::color_format chooses; kDepthFormat: render_target.h).
-inline constexpr VkFormat kColorFormat = VK_FORMAT_R32G32B32A32_SFLOAT;
-
 // One submitted frame: timestamps around the draws, the CPU time from submit
 // to fence, and the exact pipeline-statistics counts.
 struct FrameStats {
@@ -39,6 +36,7 @@ struct FrameStats {
 
 class PreparedFrame {
  public:
+  // `pipelines` render settings.color_format with settings.samples (FrameRenderer::pipelines_for).
   PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, const Scene& scene, const RenderSettings& settings,
                 const Camera& camera, int width, int height, bool in_place_readback);
   ~PreparedFrame();
@@ -46,8 +44,8 @@ class PreparedFrame {
   PreparedFrame& operator=(const PreparedFrame&) = delete;
 
   FrameStats draw();          // submit, wait, read the queries
-  // The attachments of the last draw, as floats. RGBA16F: fails (ErrorKind::Render)
-  // if any value overflowed to Inf or became NaN, rather than return such an image.
+  // The attachments of the last draw, as floats. RGBA16F: fails (ErrorKind::Input)
+  // if any value reached 65504 or is not finite, rather than return such an image.
   Image read_image() const;
   ColorFormat color_format() const { return color_format_; }
   int samples() const { return int(samples_); }

@@ -36,6 +36,7 @@ class PipelineSet {
   VkDescriptorSetLayout texture_set_layout() const { return texture_set_layout_; }  // set 1: one texture
   int created_count() const;
   double creation_ms() const { return creation_ms_; }  // total time spent creating pipelines
+  VkSampleCountFlagBits samples() const { return samples_; }
 
  private:
   VkPipeline create(const PipelineVariant& variant) const;
