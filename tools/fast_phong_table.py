@@ -21,6 +21,7 @@ usage: tools/fast_phong_table.py docs/bench-data/fast-phong.json [REPEAT.json...
 import json
 import math
 import sys
+from statistics import median
 
 
 def edge_pixels(run):
@@ -44,12 +45,6 @@ def by_point(path):
     for r in json.load(open(path))["runs"]:
         points.setdefault(r["triangles"], {})[r["shading"]] = r
     return points
-
-
-def median(values):
-    v = sorted(values)
-    n = len(v)
-    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
 
 
 def main(paths):

@@ -53,13 +53,11 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
     case ShadingModel::Hybrid:  // the geometry shader flags the triangles that need Phong's specular
       return {spirv("hybrid.vert", v), spirv("hybrid.frag", v), sizeof(SmoothVertex), smooth,
               spirv("hybrid.geom", v)};
-    case ShadingModel::FastPhong: {
+    case ShadingModel::FastPhong:
       // Phong's vertex stage as it is (it only passes position, normal, colour
       // and coordinates on); the geometry shader lights six points per triangle.
-      ShadingModelProgram p{spirv("phong.vert", v), spirv("fast_phong.frag", v), sizeof(SmoothVertex), smooth};
-      p.geometry = spirv("fast_phong.geom", v);
-      return p;
-    }
+      return {spirv("phong.vert", v), spirv("fast_phong.frag", v), sizeof(SmoothVertex), smooth,
+              spirv("fast_phong.geom", v)};
     case ShadingModel::ReducedNormals:
       // Opaque/MASK draws fill the G-buffer that frame/reduced_normals_pass
       // lights; BLEND draws cannot be deferred, so they are Phong, forward.
