@@ -36,7 +36,7 @@ vec3 evaluate(vec3 v[6], float wt[6]) {
 
 void main() {
   Material m = materials[draw.material];
-  vec2 uv = fp_object_bary_uv.zw;
+  vec4 uv = vec4(fp_object_bary_uv.zw, fp_uv1);
   vec4 texel = base_texel(m, uv);
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * fp_alpha_depth.x);
   vec2 b2 = fp_mode.x > 0.5 ? fp_screen_bary : fp_object_bary_uv.xy;
@@ -47,7 +47,7 @@ void main() {
   b /= b.x + b.y + b.z;  // >= 1: clamping only raised negative coordinates
   float wt[6];
   quadratic_weights(b, wt);
-  vec3 emission = finite_non_negative(m.emission.rgb);
+  vec3 emission = finite_non_negative(m.emission.rgb) * emissive_texel(m, uv);
   vec3 tint = has_texture(m) ? texel.rgb : vec3(1.0);
 #ifdef VKPHONG_AOV
   vec3 ambient = tint * evaluate(fp_a, wt), diffuse = tint * evaluate(fp_b, wt);

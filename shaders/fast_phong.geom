@@ -17,7 +17,7 @@ layout(triangle_strip, max_vertices = 3) out;
 layout(location = 0) in vec3 in_position[];
 layout(location = 1) in vec3 in_normal[];
 layout(location = 2) in vec4 in_color[];
-layout(location = 3) in vec2 in_uv[];
+layout(location = 3) in vec4 in_uv[];  // TEXCOORD_0, TEXCOORD_1
 
 void main() {
   Material m = materials[draw.material];
@@ -79,7 +79,8 @@ void main() {
     fp_mode = vec2(screen ? 1.0 : 0.0, side);
     vec2 bary = vec2(i == 0 ? 1.0 : 0.0, i == 1 ? 1.0 : 0.0);
     fp_screen_bary = bary;
-    fp_object_bary_uv = vec4(bary, in_uv[i]);
+    fp_object_bary_uv = vec4(bary, in_uv[i].xy);
+    fp_uv1 = in_uv[i].zw;
     fp_alpha_depth = vec2(in_color[i].a, dot(in_position[i] - frame.eye.xyz, frame.view_axis.xyz));
 #ifdef VKPHONG_AOV
     fp_normal = in_normal[i];

@@ -22,8 +22,9 @@ layout(location = 18) flat FAST_PHONG_VARYING vec3 fp_d[6];
 // Barycentrics linear in screen space: the polynomial's variables.
 layout(location = 24) noperspective FAST_PHONG_VARYING vec2 fp_screen_bary;
 // xy: perspective-correct barycentrics, used instead where a vertex is behind
-// the eye (w <= 0), which has no screen-space position; zw: TEXCOORD.
+// the eye (w <= 0), which has no screen-space position; zw: TEXCOORD_0.
 layout(location = 25) FAST_PHONG_VARYING vec4 fp_object_bary_uv;
+layout(location = 29) FAST_PHONG_VARYING vec2 fp_uv1;  // TEXCOORD_1
 // x: COLOR_0's alpha; y: distance along the view axis (AOV depth).
 layout(location = 26) FAST_PHONG_VARYING vec2 fp_alpha_depth;
 // x: 1 if the polynomial is in screen-space barycentrics, 0 if perspective-correct;

@@ -10,8 +10,10 @@ layout(location = 0) flat in vec3 in_front;
 layout(location = 1) flat in vec3 in_back;
 layout(location = 14) flat in vec3 in_front_textured;
 layout(location = 15) flat in vec3 in_back_textured;
-layout(location = 16) flat in vec2 in_uv;
+layout(location = 16) flat in vec4 in_uv;
 layout(location = 17) flat in float in_alpha;
+layout(location = 18) flat in vec3 in_front_ambient;
+layout(location = 19) flat in vec3 in_back_ambient;
 #ifdef VKPHONG_AOV
 layout(location = 2) flat in vec3 in_front_terms[5];
 layout(location = 7) flat in vec3 in_back_terms[5];
@@ -27,10 +29,16 @@ void main() {
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_alpha);
   vec3 beauty = gl_FrontFacing ? in_front : in_back;
   if (has_texture(m)) beauty += (texel.rgb - 1.0) * (gl_FrontFacing ? in_front_textured : in_back_textured);
+  // Emission x the emissive texel; the ambient x the occlusion factor (after the base texel).
+  vec3 emissive = emissive_texel(m, in_uv);
+  float occlusion = occlusion_factor(m, in_uv);
+  if (has_map(m, kMapEmissive)) beauty += (emissive - 1.0) * finite_non_negative(m.emission.rgb);
+  if (has_map(m, kMapOcclusion)) beauty += (occlusion - 1.0) * texel.rgb * (gl_FrontFacing ? in_front_ambient : in_back_ambient);
 #ifdef VKPHONG_AOV
   vec3 t[5];
   for (int i = 0; i < 5; ++i) t[i] = gl_FrontFacing ? in_front_terms[i] : in_back_terms[i];
-  t[1] *= texel.rgb;
+  t[0] *= emissive;
+  t[1] *= texel.rgb * occlusion;
   t[2] *= texel.rgb;
   vec3 N = gl_FrontFacing ? in_normal : -in_normal;
   write_outputs(beauty, t[0], t[1], t[2], t[3], t[4], N, in_depth);

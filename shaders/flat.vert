@@ -10,15 +10,18 @@ layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_centroid;
 layout(location = 2) in vec3 in_face_normal;
 layout(location = 3) in vec4 in_color;  // the mean of the triangle's vertex colours
-layout(location = 4) in vec2 in_uv;     // the mean of the triangle's texture coordinates
+layout(location = 4) in vec4 in_uv;     // the mean of the triangle's TEXCOORD_0 (xy) and TEXCOORD_1 (zw)
 
 layout(location = 0) flat out vec3 out_front;
 layout(location = 1) flat out vec3 out_back;
 // What the texel multiplies (ambient + diffuse), the centroid's coordinates, COLOR_0's alpha.
 layout(location = 14) flat out vec3 out_front_textured;
 layout(location = 15) flat out vec3 out_back_textured;
-layout(location = 16) flat out vec2 out_uv;
+layout(location = 16) flat out vec4 out_uv;
 layout(location = 17) flat out float out_alpha;
+// The ambient term alone, for an occlusion map (written only when a material has one).
+layout(location = 18) flat out vec3 out_front_ambient;
+layout(location = 19) flat out vec3 out_back_ambient;
 #ifdef VKPHONG_AOV
 layout(location = 2) flat out vec3 out_front_terms[5];  // emission, ambient, diffuse, specular, transmitted
 layout(location = 7) flat out vec3 out_back_terms[5];
@@ -44,6 +47,8 @@ void main() {
   out_back_textured = back.ambient + back.diffuse;
   out_uv = in_uv;
   out_alpha = in_color.a;
+  out_front_ambient = kOcclusionMaps || kUber ? front.ambient : vec3(0.0);
+  out_back_ambient = kOcclusionMaps || kUber ? back.ambient : vec3(0.0);
 #ifdef VKPHONG_AOV
   write_terms(front, false);
   write_terms(back, true);

@@ -10,8 +10,10 @@ layout(location = 0) in vec3 in_front;
 layout(location = 1) in vec3 in_back;
 layout(location = 14) in vec3 in_front_textured;
 layout(location = 15) in vec3 in_back_textured;
-layout(location = 16) in vec2 in_uv;
+layout(location = 16) in vec4 in_uv;
 layout(location = 17) in float in_alpha;
+layout(location = 18) in vec3 in_front_ambient;
+layout(location = 19) in vec3 in_back_ambient;
 #ifdef VKPHONG_AOV
 layout(location = 2) in vec3 in_front_terms[5];
 layout(location = 7) in vec3 in_back_terms[5];
@@ -27,10 +29,16 @@ void main() {
   // ambient and diffuse part per fragment (nothing added without a texture).
   vec3 beauty = gl_FrontFacing ? in_front : in_back;
   if (has_texture(m)) beauty += (texel.rgb - 1.0) * (gl_FrontFacing ? in_front_textured : in_back_textured);
+  // Emission x the emissive texel; the ambient x the occlusion factor (after the base texel).
+  vec3 emissive = emissive_texel(m, in_uv);
+  float occlusion = occlusion_factor(m, in_uv);
+  if (has_map(m, kMapEmissive)) beauty += (emissive - 1.0) * finite_non_negative(m.emission.rgb);
+  if (has_map(m, kMapOcclusion)) beauty += (occlusion - 1.0) * texel.rgb * (gl_FrontFacing ? in_front_ambient : in_back_ambient);
 #ifdef VKPHONG_AOV
   vec3 t[5];
   for (int i = 0; i < 5; ++i) t[i] = gl_FrontFacing ? in_front_terms[i] : in_back_terms[i];
-  t[1] *= texel.rgb;
+  t[0] *= emissive;
+  t[1] *= texel.rgb * occlusion;
   t[2] *= texel.rgb;
   vec3 N = normalize(gl_FrontFacing ? in_normal : -in_normal);
   write_outputs(beauty, t[0], t[1], t[2], t[3], t[4], N, in_depth);

@@ -7,15 +7,18 @@
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec4 in_color;
-layout(location = 3) in vec2 in_uv;
+layout(location = 3) in vec4 in_uv;  // TEXCOORD_0, TEXCOORD_1
 
 layout(location = 0) out vec3 out_front;
 layout(location = 1) out vec3 out_back;
 // What the texel multiplies (ambient + diffuse), its coordinates, COLOR_0's alpha.
 layout(location = 14) out vec3 out_front_textured;
 layout(location = 15) out vec3 out_back_textured;
-layout(location = 16) out vec2 out_uv;
+layout(location = 16) out vec4 out_uv;
 layout(location = 17) out float out_alpha;
+// The ambient term alone, for an occlusion map (written only when a material has one).
+layout(location = 18) out vec3 out_front_ambient;
+layout(location = 19) out vec3 out_back_ambient;
 #ifdef VKPHONG_AOV
 layout(location = 2) out vec3 out_front_terms[5];  // emission, ambient, diffuse, specular, transmitted
 layout(location = 7) out vec3 out_back_terms[5];
@@ -43,6 +46,8 @@ void main() {
   out_back_textured = back.ambient + back.diffuse;
   out_uv = in_uv;
   out_alpha = in_color.a;
+  out_front_ambient = kOcclusionMaps || kUber ? front.ambient : vec3(0.0);
+  out_back_ambient = kOcclusionMaps || kUber ? back.ambient : vec3(0.0);
 #ifdef VKPHONG_AOV
   write_terms(front, false);
   write_terms(back, true);

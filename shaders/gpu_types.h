@@ -31,11 +31,25 @@ VKPHONG_CONST kBindingFrame = 0;
 VKPHONG_CONST kBindingLights = 1;
 VKPHONG_CONST kBindingMaterials = 2;
 VKPHONG_CONST kBindingFaceNormals = 3;
-// Descriptor set 1 (kSetTexture), bound per draw: binding 0 is the draw's
-// base colour texture, or a 1x1 white one. (Not an array indexed by material:
-// lavapipe lacks shaderSampledImageArrayDynamicIndexing.)
+// Descriptor set 1 (kSetTexture), one per material, bound per draw: binding
+// kBindingMaps + slot is the material's map in that slot (kMap*), or a 1x1
+// white texture. (Not an array indexed by material: lavapipe lacks
+// shaderSampledImageArrayDynamicIndexing.)
 VKPHONG_CONST kSetTexture = 1;
+VKPHONG_CONST kBindingMaps = 0;
 VKPHONG_CONST kBindingBaseTexture = 0;
+// Map slots (scene.h MapSlot): bit (1 << slot) of Material.maps.x (present)
+// and of Material.maps.y (reads TEXCOORD_1 instead of TEXCOORD_0).
+VKPHONG_CONST kMapBase = 0;
+VKPHONG_CONST kMapParams = 1;     // metallicRoughnessTexture or specularGlossinessTexture
+VKPHONG_CONST kMapEmissive = 2;
+VKPHONG_CONST kMapOcclusion = 3;
+VKPHONG_CONST kMapNormal = 4;
+VKPHONG_CONST kMapCount = 5;
+// Material.maps.z: how the base and params texels become kd, ks, n (scene.h TexelModel).
+VKPHONG_CONST kTexelFactors = 0;
+VKPHONG_CONST kTexelMetallicRoughness = 1;
+VKPHONG_CONST kTexelSpecularGlossiness = 2;
 // Material.texture.x when the material has no base colour texture.
 VKPHONG_CONST kNoTexture = 0xffffffffu;
 // Material.texture.y: glTF alphaMode.
@@ -52,8 +66,13 @@ struct Material {
   vec4 refraction;    // x: eta2 / eta1
   uvec4 flags;        // x: specular model, y: lit (0 = CONSTANT), z: double sided, w: Schlick W(theta)
   uvec4 texture;      // x: base colour texture (kNoTexture: none), y: alpha mode
-  vec4 uv_row0;       // KHR_texture_transform's matrix, first row: u' = dot(uv_row0.xyz, (u, v, 1))
-  vec4 uv_row1;       // second row: v' = dot(uv_row1.xyz, (u, v, 1))
+  uvec4 maps;         // x: bit per map present, y: bit per map on TEXCOORD_1, z: texel model (kTexel*)
+  vec4 pbr_colour;    // rgb: baseColorFactor / diffuseFactor; w: metallicFactor / glossinessFactor
+  vec4 pbr_specular;  // rgb: specularFactor (spec-gloss); w: roughnessFactor (metallic-roughness)
+  vec4 map_params;    // x: occlusion strength, y: normal scale
+  // Per map slot, KHR_texture_transform's matrix rows: u' = dot(uv_rows[2 slot].xyz, (u, v, 1)),
+  // v' = dot(uv_rows[2 slot + 1].xyz, (u, v, 1)).
+  vec4 uv_rows[10];
 };
 
 struct Light {

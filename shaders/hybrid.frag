@@ -21,15 +21,16 @@ layout(location = 3) in vec3 in_back_specular;
 layout(location = 4) in vec3 in_front_textured;
 layout(location = 5) in vec3 in_back_textured;
 #endif
-layout(location = 11) in vec3 in_uv_alpha;
-layout(location = 12) in vec3 in_position;
+layout(location = 11) in vec4 in_uv;
+layout(location = 12) in vec4 in_position_alpha;
 layout(location = 13) in vec3 in_raw_normal;
 layout(location = 14) flat in uint in_flags;
 
 void main() {
   Material m = materials[draw.material];
-  vec4 texel = base_texel(m, in_uv_alpha.xy);
-  g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_uv_alpha.z);
+  vec4 texel = base_texel(m, in_uv);
+  g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_position_alpha.w);
+  vec3 emissive = emissive_texel(m, in_uv);
   const bool front = gl_FrontFacing;
 #ifdef VKPHONG_AOV
   vec3 t[5];
@@ -45,11 +46,13 @@ void main() {
     vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
     vec3 N = usable_normal(in_raw_normal, face);
     if (!front) N = -N;  // only double-sided materials draw back faces
-    specular = shade(m, in_position, N, frame.eye.xyz, vec3(1.0)).specular;
+    specular = shade(m, in_position_alpha.xyz, N, frame.eye.xyz, vec3(1.0)).specular;
   }
   // The vertices shaded with the untextured colour; the texel scales the
   // ambient and diffuse part per fragment, as in gouraud.frag.
+  // The emissive texel multiplies the emission per fragment.
 #ifdef VKPHONG_AOV
+  t[0] *= emissive;
   t[1] *= texel.rgb;
   t[2] *= texel.rgb;
   t[3] = specular;
@@ -59,6 +62,7 @@ void main() {
 #else
   vec3 rest = front ? in_front_rest : in_back_rest;
   if (has_texture(m)) rest += (texel.rgb - 1.0) * (front ? in_front_textured : in_back_textured);
+  if (has_map(m, kMapEmissive)) rest += (emissive - 1.0) * finite_non_negative(m.emission.rgb);
   write_outputs(rest + specular, vec3(0), vec3(0), vec3(0), vec3(0), vec3(0), vec3(0), 0.0);
 #endif
 }

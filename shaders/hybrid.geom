@@ -32,18 +32,18 @@ layout(location = 3) out vec3 out_back_specular;
 layout(location = 4) out vec3 out_front_textured;
 layout(location = 5) out vec3 out_back_textured;
 #endif
-layout(location = 11) in vec3 in_uv_alpha[];
-layout(location = 12) in vec3 in_position[];
+layout(location = 11) in vec4 in_uv[];
+layout(location = 12) in vec4 in_position_alpha[];
 layout(location = 13) in vec3 in_raw_normal[];
-layout(location = 11) out vec3 out_uv_alpha;
-layout(location = 12) out vec3 out_position;
+layout(location = 11) out vec4 out_uv;
+layout(location = 12) out vec4 out_position_alpha;
 layout(location = 13) out vec3 out_raw_normal;
 // Bit 0: the front side is flagged; bit 1: the back side.
 layout(location = 14) flat out uint out_flags;
 
 void main() {
   Material m = materials[draw.material];
-  vec3 P[3] = vec3[3](in_position[0], in_position[1], in_position[2]);
+  vec3 P[3] = vec3[3](in_position_alpha[0].xyz, in_position_alpha[1].xyz, in_position_alpha[2].xyz);
   vec3 N[3] = vec3[3](in_raw_normal[0], in_raw_normal[1], in_raw_normal[2]);
   uint flags = highlight_possible(m, P, N, false) ? 1u : 0u;
   // Back faces are drawn for double-sided materials only.
@@ -65,8 +65,8 @@ void main() {
     out_front_textured = in_front_textured[i];
     out_back_textured = in_back_textured[i];
 #endif
-    out_uv_alpha = in_uv_alpha[i];
-    out_position = in_position[i];
+    out_uv = in_uv[i];
+    out_position_alpha = in_position_alpha[i];
     out_raw_normal = in_raw_normal[i];
     out_flags = flags;
     EmitVertex();

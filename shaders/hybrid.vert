@@ -12,7 +12,7 @@
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec4 in_color;
-layout(location = 3) in vec2 in_uv;
+layout(location = 3) in vec4 in_uv;  // TEXCOORD_0, TEXCOORD_1
 
 #ifdef VKPHONG_AOV
 layout(location = 0) out vec3 out_front_terms[5];  // emission, ambient, diffuse, specular, transmitted
@@ -27,9 +27,9 @@ layout(location = 3) out vec3 out_back_specular;
 layout(location = 4) out vec3 out_front_textured;
 layout(location = 5) out vec3 out_back_textured;
 #endif
-layout(location = 11) out vec3 out_uv_alpha;  // texture coordinates, COLOR_0's alpha
-// phong.vert's varyings: world position, the normal as given (renormalised per fragment).
-layout(location = 12) out vec3 out_position;
+layout(location = 11) out vec4 out_uv;  // TEXCOORD_0, TEXCOORD_1
+// phong.vert's varyings: world position (w: COLOR_0's alpha), the normal as given (renormalised per fragment).
+layout(location = 12) out vec4 out_position_alpha;
 layout(location = 13) out vec3 out_raw_normal;
 
 #ifdef VKPHONG_AOV
@@ -65,8 +65,8 @@ void main() {
   out_front_textured = front.ambient + front.diffuse;
   out_back_textured = back.ambient + back.diffuse;
 #endif
-  out_uv_alpha = vec3(in_uv, in_color.a);
-  out_position = in_position;
+  out_uv = in_uv;
+  out_position_alpha = vec4(in_position, in_color.a);
   out_raw_normal = in_normal;
   gl_Position = frame.view_proj * vec4(in_position, 1.0);
 }

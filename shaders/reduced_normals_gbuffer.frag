@@ -12,7 +12,7 @@
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 2) in vec4 in_color;
-layout(location = 3) in vec2 in_uv;
+layout(location = 3) in vec4 in_uv;  // TEXCOORD_0, TEXCOORD_1 (only the base colour map is read here)
 
 layout(location = 0) out vec4 g_position;  // xyz: world position; w: material index
 layout(location = 1) out vec4 g_normal;    // xyz: shaded unit normal (facing-corrected); w: depth along the view axis

@@ -20,3 +20,10 @@ layout(constant_id = 12) const bool kDoubleSided = true;
 // texture, and whether any is MASK or BLEND (alpha is read at all).
 layout(constant_id = 13) const bool kTextures = true;
 layout(constant_id = 14) const bool kAlphaModes = true;
+// Appended: whether any material has a metallic-roughness or
+// specular-glossiness map (per-texel kd, ks, n), an emissive, an occlusion or
+// a normal map. Without one, its sampling and arithmetic fold away.
+layout(constant_id = 15) const bool kParamMaps = true;
+layout(constant_id = 16) const bool kEmissiveMaps = true;
+layout(constant_id = 17) const bool kOcclusionMaps = true;
+layout(constant_id = 18) const bool kNormalMaps = true;

@@ -23,10 +23,25 @@ gpu::Material to_gpu(const Material& m) {
   const uint32_t alpha = m.alpha_mode == AlphaMode::Mask    ? gpu::kAlphaMask
                          : m.alpha_mode == AlphaMode::Blend ? gpu::kAlphaBlend
                                                             : gpu::kAlphaOpaque;
-  g.texture = glm::uvec4(m.base_texture >= 0 ? uint32_t(m.base_texture) : gpu::kNoTexture, alpha, 0u, 0u);
-  const glm::dmat3& t = m.uv_transform;  // column-major: t[column][row]
-  g.uv_row0 = glm::vec4(float(t[0][0]), float(t[1][0]), float(t[2][0]), 0.0f);
-  g.uv_row1 = glm::vec4(float(t[0][1]), float(t[1][1]), float(t[2][1]), 0.0f);
+  const TextureRef& base = m.map(MapSlot::Base);
+  g.texture = glm::uvec4(base.present() ? uint32_t(base.texture) : gpu::kNoTexture, alpha, 0u, 0u);
+  uint32_t present = 0, second_set = 0;
+  for (int s = 0; s < kMapSlotCount; ++s) {
+    const TextureRef& ref = m.maps[s];
+    if (ref.present()) present |= 1u << s;
+    if (ref.texcoord == 1) second_set |= 1u << s;
+    const glm::dmat3& t = ref.uv_transform;  // column-major: t[column][row]
+    g.uv_rows[2 * s] = glm::vec4(float(t[0][0]), float(t[1][0]), float(t[2][0]), 0.0f);
+    g.uv_rows[2 * s + 1] = glm::vec4(float(t[0][1]), float(t[1][1]), float(t[2][1]), 0.0f);
+  }
+  const uint32_t model = m.texel_model == TexelModel::MetallicRoughness    ? gpu::kTexelMetallicRoughness
+                         : m.texel_model == TexelModel::SpecularGlossiness ? gpu::kTexelSpecularGlossiness
+                                                                           : gpu::kTexelFactors;
+  g.maps = glm::uvec4(present, second_set, model, 0u);
+  const bool sg = m.texel_model == TexelModel::SpecularGlossiness;
+  g.pbr_colour = glm::vec4(glm::vec3(m.pbr_colour), float(sg ? m.glossiness : m.metallic));
+  g.pbr_specular = glm::vec4(glm::vec3(m.pbr_specular), float(m.roughness));
+  g.map_params = glm::vec4(float(m.occlusion_strength), float(m.normal_scale), 0.0f, 0.0f);
   return g;
 }
 
@@ -45,13 +60,31 @@ gpu::Light to_gpu(const Light& l) {
 }
 
 glm::vec4 color_at(const Primitive& p, uint32_t i) { return p.colors.empty() ? glm::vec4(1.0f) : p.colors[i]; }
-glm::vec2 uv_at(const Primitive& p, uint32_t i) { return p.texcoords.empty() ? glm::vec2(0.0f) : p.texcoords[i]; }
+glm::vec4 uv_at(const Primitive& p, uint32_t i) {
+  const glm::vec2 a = p.texcoords[0].empty() ? glm::vec2(0.0f) : p.texcoords[0][i];
+  const glm::vec2 b = p.texcoords[1].empty() ? glm::vec2(0.0f) : p.texcoords[1][i];
+  return {a, b};
+}
+glm::vec4 tangent_at(const Primitive& p, uint32_t i) { return p.tangents.empty() ? glm::vec4(0.0f) : p.tangents[i]; }
+
+// What reduced-normals' G-buffer cannot hold: one colour (COLOR_0 x base
+// texel) per pixel is all it stores, so per-texel ks, n, emission,
+// occlusion or normals (any map but the base colour, or a base colour that
+// also tints a metallic highlight) need the whole material per fragment.
+bool needs_per_fragment_material(const Material& m) {
+  for (MapSlot s : {MapSlot::Params, MapSlot::Emissive, MapSlot::Occlusion, MapSlot::Normal})
+    if (m.has_map(s)) return true;
+  return m.has_map(MapSlot::Base) && m.texel_model == TexelModel::MetallicRoughness && m.metallic > 0.0;
+}
 
 }  // namespace
 
 ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model) {
-  if (override_model) return *override_model;
-  return scene.materials[p.material].shading.value_or(ShadingModel::Phong);
+  const Material& m = scene.materials[p.material];
+  const ShadingModel model = override_model ? *override_model : m.shading.value_or(ShadingModel::Phong);
+  // reduced-normals defers only what its G-buffer holds; the rest is Phong, forward (as BLEND draws are).
+  if (model == ShadingModel::ReducedNormals && needs_per_fragment_material(m)) return ShadingModel::Phong;
+  return model;
 }
 
 GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model) {
@@ -83,7 +116,7 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
         const uint32_t* tri = &p.indices[3 * t];
         glm::vec3 centroid = (p.positions[tri[0]] + p.positions[tri[1]] + p.positions[tri[2]]) / 3.0f;
         glm::vec4 color = (color_at(p, tri[0]) + color_at(p, tri[1]) + color_at(p, tri[2])) / 3.0f;
-        glm::vec2 uv = (uv_at(p, tri[0]) + uv_at(p, tri[1]) + uv_at(p, tri[2])) / 3.0f;
+        glm::vec4 uv = (uv_at(p, tri[0]) + uv_at(p, tri[1]) + uv_at(p, tri[2])) / 3.0f;
         glm::vec3 n = glm::vec3(face_normals[d.first_triangle + t]);
         for (int k = 0; k < 3; ++k) flat.push_back({p.positions[tri[k]], centroid, n, color, uv});
       }
@@ -92,7 +125,8 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
       d.first_index = uint32_t(indices.size());
       d.index_count = uint32_t(p.indices.size());
       for (size_t i = 0; i < p.positions.size(); ++i)
-        smooth.push_back({p.positions[i], p.normals[i], color_at(p, uint32_t(i)), uv_at(p, uint32_t(i))});
+        smooth.push_back({p.positions[i], p.normals[i], color_at(p, uint32_t(i)), uv_at(p, uint32_t(i)),
+                          tangent_at(p, uint32_t(i))});
       indices.insert(indices.end(), p.indices.begin(), p.indices.end());
     }
     if (d.index_count) draws_.push_back(d);

@@ -25,7 +25,8 @@ struct DrawItem {
 };
 
 // Which model shades a primitive: the command line's choice, else the
-// material's extras.shading, else Phong.
+// material's extras.shading, else Phong; reduced-normals becomes Phong for a
+// material with per-texel maps its G-buffer cannot hold (docs/scene-format.md).
 ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model);
 
 class GpuScene {

@@ -64,7 +64,9 @@ void GpuTextures::release() {
 }
 
 GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t) {
-  constexpr VkFormat format = VK_FORMAT_R8G8B8A8_SRGB;  // glTF base colour textures are sRGB-encoded
+  // Colour maps are sRGB-encoded (the sampler decodes them); data maps
+  // (metallic-roughness, occlusion, normal) are linear.
+  const VkFormat format = t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
   VkFormatProperties props;
   vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), format, &props);
   const VkFormatFeatureFlags blit = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <map>
 #include <cmath>
 #include <cstring>
 
@@ -121,7 +122,11 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   if (settings.precision == Precision::Fp64 && !ctx.has_float64())
     fail(ErrorKind::Device, "--precision fp64 needs shaderFloat64, which " + ctx.device_name() + " lacks");
   gpu_scene_ = std::make_unique<GpuScene>(ctx, scene, settings.shading);
-  for (const Material& m : scene.materials) materials_texture_.push_back(m.base_texture);
+  for (const Material& m : scene.materials) {
+    std::array<int, gpu::kMapCount> maps;
+    for (int s = 0; s < kMapSlotCount; ++s) maps[size_t(s)] = m.maps[s].texture;
+    materials_maps_.push_back(maps);
+  }
   // Specialised to what the scene uses, or every term with runtime switches (--uber).
   const Specialization specialization = analyse(scene, settings).specialization();
   VkPipeline by_model[kShadingModelCount] = {}, blend_by_model[kShadingModelCount] = {};
@@ -196,11 +201,12 @@ PreparedFrame::~PreparedFrame() {
 void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout) {
   const auto& textures = gpu_scene_->textures().descriptors();
   const uint32_t texture_count = uint32_t(textures.size());
+  const uint32_t material_sets = uint32_t(std::max<size_t>(materials_maps_.size(), 1));  // at most one per material
   VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
                                   {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3},
-                                  {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, texture_count}};
+                                  {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, material_sets * gpu::kMapCount}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  dpi.maxSets = 1 + texture_count;
+  dpi.maxSets = 1 + material_sets;
   dpi.poolSizeCount = 3;
   dpi.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(ctx_.device(), &dpi, nullptr, &descriptor_pool_));
@@ -224,21 +230,37 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
     writes[i].pBufferInfo = &infos[i];
   }
   vkUpdateDescriptorSets(ctx_.device(), 4, writes, 0, nullptr);
-  // Set 1, one per texture (the white one last), bound per draw.
-  texture_sets_.resize(texture_count);
-  std::vector<VkDescriptorSetLayout> layouts(texture_count, texture_set_layout);
-  dsai.descriptorSetCount = texture_count;
-  dsai.pSetLayouts = layouts.data();
-  VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &dsai, texture_sets_.data()));
-  std::vector<VkWriteDescriptorSet> tw(texture_count, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET});
-  for (uint32_t i = 0; i < texture_count; ++i) {
-    tw[i].dstSet = texture_sets_[i];
-    tw[i].dstBinding = gpu::kBindingBaseTexture;
-    tw[i].descriptorCount = 1;
-    tw[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-    tw[i].pImageInfo = &textures[i];
+  // Set 1: one per distinct combination of maps (materials sharing their
+  // textures share a set), each slot its texture or the white one (last).
+  const uint32_t white = texture_count - 1;
+  std::map<std::array<uint32_t, gpu::kMapCount>, uint32_t> set_of;
+  std::vector<std::array<uint32_t, gpu::kMapCount>> combos;
+  for (const auto& maps : materials_maps_) {
+    std::array<uint32_t, gpu::kMapCount> key;
+    for (uint32_t s = 0; s < gpu::kMapCount; ++s) key[s] = maps[s] >= 0 ? uint32_t(maps[s]) : white;
+    auto [it, added] = set_of.emplace(key, uint32_t(combos.size()));
+    if (added) combos.push_back(key);
+    material_set_.push_back(it->second);
   }
-  vkUpdateDescriptorSets(ctx_.device(), texture_count, tw.data(), 0, nullptr);
+  texture_sets_.resize(combos.size());
+  if (!combos.empty()) {
+    std::vector<VkDescriptorSetLayout> layouts(combos.size(), texture_set_layout);
+    dsai.descriptorSetCount = uint32_t(combos.size());
+    dsai.pSetLayouts = layouts.data();
+    VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &dsai, texture_sets_.data()));
+  }
+  std::vector<VkWriteDescriptorSet> tw;
+  for (size_t c = 0; c < combos.size(); ++c)
+    for (uint32_t s = 0; s < gpu::kMapCount; ++s) {
+      VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+      w.dstSet = texture_sets_[c];
+      w.dstBinding = gpu::kBindingMaps + s;
+      w.descriptorCount = 1;
+      w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+      w.pImageInfo = &textures[combos[c][s]];
+      tw.push_back(w);
+    }
+  vkUpdateDescriptorSets(ctx_.device(), uint32_t(tw.size()), tw.data(), 0, nullptr);
 }
 
 void PreparedFrame::create_queries() {
@@ -300,8 +322,7 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
   };
   VkDescriptorSet bound_texture = VK_NULL_HANDLE;
   auto draw = [&](const DrawItem& d) {
-    const int texture = materials_texture_[d.material];
-    VkDescriptorSet ts = texture_sets_[texture >= 0 ? size_t(texture) : texture_sets_.size() - 1];
+    VkDescriptorSet ts = texture_sets_[material_set_[d.material]];
     if (ts != bound_texture) {
       vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, gpu::kSetTexture, 1, &ts, 0, nullptr);
       bound_texture = ts;

@@ -3,6 +3,7 @@
 // same frame can be submitted again and again (the bench) or once (render).
 #pragma once
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -67,8 +68,9 @@ class PreparedFrame {
   VkSampleCountFlagBits samples_;
   std::unique_ptr<GpuScene> gpu_scene_;
   std::unique_ptr<ReducedNormalsPass> reduced_;  // when a draw is opaque/MASK reduced-normals
-  std::vector<VkDescriptorSet> texture_sets_;  // set 1 per texture, the white one last
-  std::vector<int> materials_texture_;         // per material: its texture, -1 for none
+  std::vector<VkDescriptorSet> texture_sets_;  // set 1 per distinct combination of material maps
+  std::vector<std::array<int, kMapSlotCount>> materials_maps_;  // per material: its texture per map slot, -1 for none
+  std::vector<uint32_t> material_set_;         // per material: its index in texture_sets_
   vk::Buffer frame_constants_;
   std::vector<vk::Image> colors_;       // single-sample: what is read back (the MSAA resolve targets)
   std::vector<vk::Image> msaa_colors_;  // samples_ > 1 only: drawn into, resolved into colors_

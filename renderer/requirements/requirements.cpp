@@ -36,12 +36,18 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     const ShadingModel model = shading_of(scene, p, settings.shading);
     models.insert(model);
     draws.insert({model, m.alpha_mode == AlphaMode::Blend});
-    why[model][settings.shading ? "--shading" : m.shading ? "extras.shading" : "the default"].insert(m.name);
+    const ShadingModel asked = settings.shading ? *settings.shading : m.shading.value_or(ShadingModel::Phong);
+    why[model][asked != model ? "reduced-normals' forward fallback for per-texel maps"
+               : settings.shading ? "--shading" : m.shading ? "extras.shading" : "the default"].insert(m.name);
     if (!p.colors.empty()) r.vertex_colors = true;
     if (p.generated_normals) r.generated_normals = true;
     if (m.emission != glm::dvec3(0.0)) r.emission = true;
     if (m.double_sided) r.double_sided = true;
-    if (m.base_texture >= 0) textures.insert(m.base_texture);
+    if (m.has_map(MapSlot::Base)) textures.insert(m.map(MapSlot::Base).texture);
+    r.param_maps |= m.has_map(MapSlot::Params);
+    r.emissive_maps |= m.has_map(MapSlot::Emissive);
+    r.occlusion_maps |= m.has_map(MapSlot::Occlusion);
+    r.normal_maps |= m.has_map(MapSlot::Normal);
     (m.alpha_mode == AlphaMode::Mask ? r.alpha_mask : m.alpha_mode == AlphaMode::Blend ? r.alpha_blend : r.alpha_opaque) = true;
     if (!m.lit) {
       r.constant_materials = true;
@@ -87,6 +93,10 @@ Specialization SceneRequirements::specialization() const {
   s.double_sided = double_sided;
   s.textures = textures > 0;
   s.alpha_modes = alpha_mask || alpha_blend;
+  s.param_maps = param_maps;
+  s.emissive_maps = emissive_maps;
+  s.occlusion_maps = occlusion_maps;
+  s.normal_maps = normal_maps;
   return s;
 }
 
@@ -123,12 +133,14 @@ std::string describe(const SceneRequirements& r) {
                 "specular: Phong %s, Blinn %s, Schlick W(theta) %s\n"
                 "transmission %s, emission %s, ambient %s, CONSTANT materials %s\n"
                 "vertex colours %s, double-sided %s, generated normals %s, textures %u, alpha modes %s\n"
+                "material maps: params %s, emissive %s, occlusion %s, normal %s\n"
                 "precision %s, AOVs %s\n",
                 r.directional_lights, r.point_lights, r.spot_lights, yes(r.inverse_square), yes(r.range_window),
                 yes(r.custom_attenuation), yes(r.smooth_spot), yes(r.warn_spot), yes(r.phong_specular),
                 yes(r.blinn_specular), yes(r.schlick), yes(r.transmission), yes(r.emission), yes(r.ambient),
                 yes(r.constant_materials), yes(r.vertex_colors), yes(r.double_sided), yes(r.generated_normals),
-                r.textures, modes.c_str(), to_string(r.precision), yes(r.aov));
+                r.textures, modes.c_str(), yes(r.param_maps), yes(r.emissive_maps), yes(r.occlusion_maps),
+                yes(r.normal_maps), to_string(r.precision), yes(r.aov));
   out += buf;
   out += "shading models in use:\n";
   for (const std::string& reason : r.reasons) out += "  " + reason + "\n";
@@ -162,6 +174,8 @@ std::string to_json(const SceneRequirements& r, const Scene& scene) {
   const auto modes = alpha_modes(r);
   for (size_t i = 0; i < modes.size(); ++i) out += std::string(i ? ", " : "") + "\"" + modes[i] + "\"";
   out += "],\n";
+  out += "  \"material_maps\": {\"params\": " + b(r.param_maps) + ", \"emissive\": " + b(r.emissive_maps) +
+         ", \"occlusion\": " + b(r.occlusion_maps) + ", \"normal\": " + b(r.normal_maps) + "},\n";
   out += "  \"precision\": \"" + std::string(to_string(r.precision)) + "\", \"aov\": " + b(r.aov) + ",\n";
   out += "  \"pipelines\": [";
   const auto variants = r.pipeline_variants();

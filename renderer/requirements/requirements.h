@@ -25,6 +25,8 @@ struct SceneRequirements {
   bool vertex_colors = false, double_sided = false, generated_normals = false;
   uint32_t textures = 0;  // distinct base colour textures the drawn materials sample
   bool alpha_opaque = false, alpha_mask = false, alpha_blend = false;  // alphaMode of the drawn materials
+  // Material maps other than the base colour in use (MapSlot Params, Emissive, Occlusion, Normal).
+  bool param_maps = false, emissive_maps = false, occlusion_maps = false, normal_maps = false;
   // Requested by the render.
   bool aov = false;
   bool uber = false;  // --uber: every pipeline keeps every term (Specialization{})

@@ -25,7 +25,8 @@ namespace {
 
 const std::set<std::string> kSupportedExtensions = {"KHR_materials_common", "KHR_lights_punctual",
                                                     "KHR_materials_emissive_strength", "KHR_mesh_quantization",
-                                                    "KHR_texture_transform"};
+                                                    "KHR_texture_transform",
+                                                    "KHR_materials_pbrSpecularGlossiness"};
 
 // What the one "not supported" warning calls an extension vkphong does not read.
 std::string unsupported_label(const std::string& ext) {
@@ -603,18 +604,36 @@ class SceneBuilder {
           p.colors[i] = glm::vec4(colors[comps * i], colors[comps * i + 1], colors[comps * i + 2],
                                   comps == 4 ? colors[comps * i + 3] : 1.0f);
       }
-      // The texture coordinates the material's base colour texture reads.
-      if (src.material >= 0 && size_t(src.material) < scene_.materials.size() &&
-          scene_.materials[size_t(src.material)].base_texture >= 0) {
-        const std::string set = "TEXCOORD_" + std::to_string(scene_.materials[size_t(src.material)].texcoord);
-        auto uv = src.attributes.find(set);
+      // The texture coordinate sets the material's maps read (TEXCOORD_0, _1).
+      const Material* material = src.material >= 0 && size_t(src.material) < scene_.materials.size()
+                                     ? &scene_.materials[size_t(src.material)] : nullptr;
+      for (int set = 0; set < 2 && material; ++set) {
+        bool used = false;
+        for (const TextureRef& ref : material->maps) used |= ref.present() && ref.texcoord == set;
+        if (!used) continue;
+        const std::string name = "TEXCOORD_" + std::to_string(set);
+        auto uv = src.attributes.find(name);
         if (uv != src.attributes.end()) {
           std::vector<float> uvs = read_float_accessor(model_, uv->second, 2);
-          if (uvs.size() / 2 != count) fail(ErrorKind::Input, at + ": " + set + " and POSITION counts differ");
-          p.texcoords.resize(count);
-          for (size_t i = 0; i < count; ++i) p.texcoords[i] = glm::vec2(uvs[2 * i], uvs[2 * i + 1]);
+          if (uvs.size() / 2 != count) fail(ErrorKind::Input, at + ": " + name + " and POSITION counts differ");
+          p.texcoords[set].resize(count);
+          for (size_t i = 0; i < count; ++i) p.texcoords[set][i] = glm::vec2(uvs[2 * i], uvs[2 * i + 1]);
         } else {
-          scene_.warnings.push_back(at + ": the material's texture needs " + set + ", which is missing; using (0, 0)");
+          scene_.warnings.push_back(at + ": the material's texture needs " + name + ", which is missing; using (0, 0)");
+        }
+      }
+      // TANGENT, for a normal map: xyz is a surface direction (transformed as
+      // positions are), w the handedness, flipped with the winding by a mirroring transform.
+      auto tan = src.attributes.find("TANGENT");
+      if (material && material->has_map(MapSlot::Normal) && tan != src.attributes.end()) {
+        std::vector<float> t = read_float_accessor(model_, tan->second, 4);
+        if (t.size() / 4 != count) fail(ErrorKind::Input, at + ": TANGENT and POSITION counts differ");
+        p.tangents.resize(count);
+        const glm::dmat3 linear(world);
+        for (size_t i = 0; i < count; ++i) {
+          const glm::vec3 d = glm::vec3(linear * glm::dvec3(t[4 * i], t[4 * i + 1], t[4 * i + 2]));
+          const float w = (t[4 * i + 3] < 0.0f ? -1.0f : 1.0f) * (mirrored ? -1.0f : 1.0f);
+          p.tangents[i] = glm::vec4(std::isfinite(d.x + d.y + d.z) ? d : glm::vec3(0.0f), w);
         }
       }
 
@@ -639,6 +658,9 @@ class SceneBuilder {
       } else if (size_t bad = repair_vertex_normals(p)) {
         scene_.warnings.push_back(at + ": " + std::to_string(bad) + " unusable normal(s) replaced by face normals");
       }
+      // No TANGENT: generated per vertex from the normal map's coordinates.
+      if (material && material->has_map(MapSlot::Normal) && p.tangents.empty())
+        generate_vertex_tangents(p, material->map(MapSlot::Normal).texcoord);
 
       if (src.material >= 0) {
         if (size_t(src.material) >= model_.materials.size()) fail(ErrorKind::Input, at + ".material: does not exist");
@@ -762,6 +784,7 @@ Scene build_scene(const tinygltf::Model& model, const std::string& path, const L
   scene.textures = convert_textures(model);
   for (size_t i = 0; i < model.materials.size(); ++i)
     scene.materials.push_back(convert_material(model, int(i), scene.warnings));
+  assign_texture_encodings(scene.textures, scene.materials);
 
   SceneBuilder builder(model, scene, options);
   std::vector<int> roots;

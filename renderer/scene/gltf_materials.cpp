@@ -73,7 +73,7 @@ void apply_materials_common(const tinygltf::Model& model, const tinygltf::Value&
   const tinygltf::Value& values = ext.Has("values") ? ext.Get("values") : tinygltf::Value();
   // The extension's defaults: every colour black, shininess 0, fully opaque.
   m.ambient = common_colour(model, values, "ambient", at, warnings);
-  m.diffuse = common_colour(model, values, "diffuse", at, warnings, &m.base_texture);
+  m.diffuse = common_colour(model, values, "diffuse", at, warnings, &m.map(MapSlot::Base).texture);
   m.specular = common_colour(model, values, "specular", at, warnings);
   m.emission = common_colour(model, values, "emission", at, warnings);
   // The texture multiplies the material colour, ambient included (as COLOR_0 does).
@@ -92,7 +92,7 @@ void apply_materials_common(const tinygltf::Model& model, const tinygltf::Value&
 
 // KHR_texture_transform on a textureInfo: uv' = T * R * S * uv, with the
 // extension's matrices (its README's GLSL), and its texCoord override.
-void apply_texture_transform(const tinygltf::ExtensionMap& extensions, Material& m, const std::string& where) {
+void apply_texture_transform(const tinygltf::ExtensionMap& extensions, TextureRef& ref, const std::string& where) {
   auto it = extensions.find("KHR_texture_transform");
   if (it == extensions.end()) return;
   const tinygltf::Value& t = it->second;
@@ -105,24 +105,56 @@ void apply_texture_transform(const tinygltf::ExtensionMap& extensions, Material&
   if (t.Has("texCoord")) {
     const double set = number(t.Get("texCoord"), at + ".texCoord");
     if (set < 0 || set != std::floor(set) || set > 7) fail(ErrorKind::Input, at + ".texCoord: expected 0 to 7");
-    m.texcoord = int(set);
+    ref.texcoord = int(set);
   }
   const double c = std::cos(rotation), s = std::sin(rotation);
   // Column-major, as GLSL's mat3(...) in the extension's README.
   const glm::dmat3 T(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
   const glm::dmat3 R(c, s, 0, -s, c, 0, 0, 0, 1);
   const glm::dmat3 S(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
-  m.uv_transform = T * R * S;
+  ref.uv_transform = T * R * S;
 }
 
-void apply_pbr(const tinygltf::Model& model, const tinygltf::Material& src, Material& m, const std::string& where) {
-  const auto& pbr = src.pbrMetallicRoughness;
-  if (pbr.baseColorTexture.index >= 0) {
-    const std::string at = where + ".pbrMetallicRoughness.baseColorTexture";
-    m.base_texture = texture_index(model, pbr.baseColorTexture.index, at + ".index");
-    m.texcoord = pbr.baseColorTexture.texCoord;
-    apply_texture_transform(pbr.baseColorTexture.extensions, m, at);
+// A textureInfo (index, texCoord, its KHR_texture_transform) into `slot`.
+// vkphong reads TEXCOORD_0 and TEXCOORD_1: a map on a higher set is dropped
+// with a warning.
+void set_map(const tinygltf::Model& model, Material& m, MapSlot slot, int index, int texcoord,
+             const tinygltf::ExtensionMap& extensions, const std::string& at, std::vector<std::string>& warnings) {
+  if (index < 0) return;
+  TextureRef ref;
+  ref.texture = texture_index(model, index, at + ".index");
+  if (texcoord < 0) fail(ErrorKind::Input, at + ".texCoord: must be non-negative");
+  ref.texcoord = texcoord;
+  apply_texture_transform(extensions, ref, at);
+  if (ref.texcoord > 1) {
+    warnings.push_back(at + ": reads TEXCOORD_" + std::to_string(ref.texcoord) +
+                       "; vkphong reads TEXCOORD_0 and TEXCOORD_1, so this " + to_string(slot) + " map is ignored");
+    return;
   }
+  m.map(slot) = ref;
+}
+
+// A textureInfo inside an extension's JSON (not parsed by tinygltf).
+void set_map_from_value(const tinygltf::Model& model, Material& m, MapSlot slot, const tinygltf::Value& info,
+                        const std::string& at, std::vector<std::string>& warnings) {
+  if (!info.IsObject() || !info.Has("index")) fail(ErrorKind::Input, at + ": expected a textureInfo with an index");
+  const double index = number(info.Get("index"), at + ".index");
+  const double set = info.Has("texCoord") ? number(info.Get("texCoord"), at + ".texCoord") : 0.0;
+  if (set != std::floor(set) || set < 0 || set > 7) fail(ErrorKind::Input, at + ".texCoord: expected 0 to 7");
+  tinygltf::ExtensionMap extensions;
+  if (info.Has("extensions") && info.Get("extensions").IsObject())
+    for (const std::string& key : info.Get("extensions").Keys()) extensions[key] = info.Get("extensions").Get(key);
+  set_map(model, m, slot, texture_index(model, index, at + ".index"), int(set), extensions, at, warnings);
+}
+
+void apply_pbr(const tinygltf::Model& model, const tinygltf::Material& src, Material& m, const std::string& where,
+               std::vector<std::string>& warnings) {
+  const auto& pbr = src.pbrMetallicRoughness;
+  const std::string at = where + ".pbrMetallicRoughness";
+  set_map(model, m, MapSlot::Base, pbr.baseColorTexture.index, pbr.baseColorTexture.texCoord,
+          pbr.baseColorTexture.extensions, at + ".baseColorTexture", warnings);
+  set_map(model, m, MapSlot::Params, pbr.metallicRoughnessTexture.index, pbr.metallicRoughnessTexture.texCoord,
+          pbr.metallicRoughnessTexture.extensions, at + ".metallicRoughnessTexture", warnings);
   glm::dvec3 base(1.0);
   if (pbr.baseColorFactor.size() >= 3) base = {pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]};
   if (pbr.baseColorFactor.size() == 4) m.opacity = pbr.baseColorFactor[3];
@@ -133,6 +165,61 @@ void apply_pbr(const tinygltf::Model& model, const tinygltf::Material& src, Mate
   m.shininess = shininess_from_roughness(pbr.roughnessFactor);
   m.specular_model = SpecularModel::Blinn;
   m.lit = true;
+  m.texel_model = TexelModel::MetallicRoughness;
+  m.pbr_colour = base;
+  m.metallic = metallic;
+  m.roughness = pbr.roughnessFactor;
+}
+
+// KHR_materials_pbrSpecularGlossiness maps directly onto the lecture's terms:
+// kd = diffuseFactor (x diffuseTexture), ks = specularFactor
+// (x specularGlossinessTexture.rgb), n from roughness = 1 - glossiness through
+// the same mapping as pbrMetallicRoughness. The ambient colour is max(kd, ks)
+// per channel: what metallic-roughness's ambient = baseColour is at both ends
+// (a dielectric's kd, a metal's ks), so converted materials look alike.
+void apply_specular_glossiness(const tinygltf::Model& model, const tinygltf::Value& ext, Material& m,
+                               const std::string& where, std::vector<std::string>& warnings) {
+  const std::string at = where + ".extensions.KHR_materials_pbrSpecularGlossiness";
+  glm::dvec3 diffuse(1.0), specular(1.0);
+  double glossiness = 1.0;
+  if (ext.Has("diffuseFactor")) {
+    auto d = numbers(ext.Get("diffuseFactor"), 4, at + ".diffuseFactor");
+    diffuse = rgb(d);
+    m.opacity = d[3];
+  }
+  if (ext.Has("specularFactor")) specular = rgb(numbers(ext.Get("specularFactor"), 3, at + ".specularFactor"));
+  if (ext.Has("glossinessFactor")) glossiness = number(ext.Get("glossinessFactor"), at + ".glossinessFactor");
+  glossiness = std::clamp(glossiness, 0.0, 1.0);
+  if (ext.Has("diffuseTexture"))
+    set_map_from_value(model, m, MapSlot::Base, ext.Get("diffuseTexture"), at + ".diffuseTexture", warnings);
+  if (ext.Has("specularGlossinessTexture"))
+    set_map_from_value(model, m, MapSlot::Params, ext.Get("specularGlossinessTexture"),
+                       at + ".specularGlossinessTexture", warnings);
+  m.ambient = glm::max(diffuse, specular);
+  m.diffuse = diffuse;
+  m.specular = specular;
+  m.shininess = shininess_from_roughness(1.0 - glossiness);
+  m.specular_model = SpecularModel::Blinn;
+  m.lit = true;
+  m.texel_model = TexelModel::SpecularGlossiness;
+  m.pbr_colour = diffuse;
+  m.pbr_specular = specular;
+  m.glossiness = glossiness;
+}
+
+// The core maps every material may carry: emissive, occlusion (strength), normal (scale).
+void apply_core_maps(const tinygltf::Model& model, const tinygltf::Material& src, Material& m,
+                     const std::string& where, std::vector<std::string>& warnings) {
+  set_map(model, m, MapSlot::Emissive, src.emissiveTexture.index, src.emissiveTexture.texCoord,
+          src.emissiveTexture.extensions, where + ".emissiveTexture", warnings);
+  set_map(model, m, MapSlot::Occlusion, src.occlusionTexture.index, src.occlusionTexture.texCoord,
+          src.occlusionTexture.extensions, where + ".occlusionTexture", warnings);
+  set_map(model, m, MapSlot::Normal, src.normalTexture.index, src.normalTexture.texCoord,
+          src.normalTexture.extensions, where + ".normalTexture", warnings);
+  if (!std::isfinite(src.occlusionTexture.strength) || !std::isfinite(src.normalTexture.scale))
+    fail(ErrorKind::Input, where + ": occlusionTexture.strength and normalTexture.scale must be finite");
+  m.occlusion_strength = std::clamp(src.occlusionTexture.strength, 0.0, 1.0);
+  m.normal_scale = src.normalTexture.scale;
 }
 
 std::optional<ShadingModel> shading_extra(const tinygltf::Value& extras, const std::string& where) {
@@ -188,10 +275,14 @@ Material convert_material(const tinygltf::Model& model, int index, std::vector<s
   Material m;
   m.name = src.name.empty() ? where : src.name;
   auto common = src.extensions.find("KHR_materials_common");
+  auto spec_gloss = src.extensions.find("KHR_materials_pbrSpecularGlossiness");
   if (common != src.extensions.end())
     apply_materials_common(model, common->second, m, where, warnings);
+  else if (spec_gloss != src.extensions.end())
+    apply_specular_glossiness(model, spec_gloss->second, m, where, warnings);
   else
-    apply_pbr(model, src, m, where);
+    apply_pbr(model, src, m, where, warnings);
+  apply_core_maps(model, src, m, where, warnings);
   if (src.alphaMode.empty() || src.alphaMode == "OPAQUE") m.alpha_mode = AlphaMode::Opaque;
   else if (src.alphaMode == "MASK") m.alpha_mode = AlphaMode::Mask;
   else if (src.alphaMode == "BLEND") m.alpha_mode = AlphaMode::Blend;
@@ -261,6 +352,37 @@ std::vector<Texture> convert_textures(const tinygltf::Model& model) {
     out.push_back(std::move(t));
   }
   return out;
+}
+
+void assign_texture_encodings(std::vector<Texture>& textures, std::vector<Material>& materials) {
+  // Per glTF texture: read by a colour map (sRGB) or by a data map (linear).
+  std::vector<bool> colour(textures.size(), false), data(textures.size(), false);
+  auto is_data = [](int slot) {
+    return slot == int(MapSlot::Occlusion) || slot == int(MapSlot::Normal);
+  };
+  // metallicRoughnessTexture is linear; specularGlossinessTexture's rgb is sRGB.
+  auto data_slot = [&](const Material& m, int slot) {
+    return is_data(slot) || (slot == int(MapSlot::Params) && m.texel_model != TexelModel::SpecularGlossiness);
+  };
+  for (const Material& m : materials)
+    for (int s = 0; s < kMapSlotCount; ++s)
+      if (m.maps[s].present()) (data_slot(m, s) ? data : colour)[size_t(m.maps[s].texture)] = true;
+  std::vector<int> linear_copy(textures.size(), -1);
+  for (size_t i = 0; i < textures.size(); ++i) {
+    if (!data[i]) continue;
+    if (!colour[i]) {
+      textures[i].srgb = false;
+      linear_copy[i] = int(i);
+    } else {  // read both ways (rare): a linear copy for the data maps
+      Texture copy = textures[i];
+      copy.srgb = false;
+      linear_copy[i] = int(textures.size());
+      textures.push_back(std::move(copy));
+    }
+  }
+  for (Material& m : materials)
+    for (int s = 0; s < kMapSlotCount; ++s)
+      if (m.maps[s].present() && data_slot(m, s)) m.maps[s].texture = linear_copy[size_t(m.maps[s].texture)];
 }
 
 namespace {

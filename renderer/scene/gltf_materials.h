@@ -26,6 +26,10 @@ std::vector<Texture> convert_textures(const tinygltf::Model& model);
 bool decode_image(tinygltf::Image* image, int index, std::string* err, std::string* warn, int req_width,
                   int req_height, const unsigned char* bytes, int size, void* user);
 
+// Marks each texture sRGB (colour maps) or linear (metallic-roughness,
+// occlusion, normal maps), adding a linear copy of one read both ways.
+void assign_texture_encodings(std::vector<Texture>& textures, std::vector<Material>& materials);
+
 Material convert_material(const tinygltf::Model& model, int index, std::vector<std::string>& warnings);
 
 // A distributed light (extras.shape): a rectangle in the node's local XY plane

@@ -71,4 +71,40 @@ size_t repair_vertex_normals(Primitive& p) {
   return bad;
 }
 
+void generate_vertex_tangents(Primitive& p, int set) {
+  const std::vector<glm::vec2>& uv = p.texcoords[set];
+  std::vector<glm::dvec3> du(p.positions.size(), glm::dvec3(0.0)), dv(p.positions.size(), glm::dvec3(0.0));
+  if (uv.size() == p.positions.size())
+    for (size_t t = 0; t < p.triangle_count(); ++t) {
+      const uint32_t* tri = &p.indices[3 * t];
+      const glm::dvec3 e1 = glm::dvec3(p.positions[tri[1]]) - glm::dvec3(p.positions[tri[0]]);
+      const glm::dvec3 e2 = glm::dvec3(p.positions[tri[2]]) - glm::dvec3(p.positions[tri[0]]);
+      const glm::dvec2 d1 = glm::dvec2(uv[tri[1]]) - glm::dvec2(uv[tri[0]]);
+      const glm::dvec2 d2 = glm::dvec2(uv[tri[2]]) - glm::dvec2(uv[tri[0]]);
+      const double r = d1.x * d2.y - d2.x * d1.y;
+      if (!(std::abs(r) > 1e-20) || !std::isfinite(r)) continue;  // no uv area: no frame from this triangle
+      // dP/du and dP/dv across the triangle, summed unnormalised (Lengyel), so
+      // larger triangles weigh more.
+      const glm::dvec3 pu = (e1 * d2.y - e2 * d1.y) / r, pv = (e2 * d1.x - e1 * d2.x) / r;
+      if (!std::isfinite(glm::dot(pu, pu) + glm::dot(pv, pv))) continue;
+      for (int k = 0; k < 3; ++k) {
+        du[tri[k]] += pu;
+        dv[tri[k]] += pv;
+      }
+    }
+  p.tangents.resize(p.positions.size());
+  for (size_t i = 0; i < p.positions.size(); ++i) {
+    const glm::dvec3 n(p.normals[i]);
+    const glm::dvec3 t = du[i] - n * glm::dot(n, du[i]);  // Gram-Schmidt against the vertex normal
+    const double len = glm::length(t);
+    if (!(len > 1e-20) || !std::isfinite(len)) {
+      p.tangents[i] = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // no frame: the shader leaves the normal as it is
+      continue;
+    }
+    // glTF's bitangent cross(N, T) * w points up the image, i.e. along -dP/dv (v runs down).
+    const double w = glm::dot(glm::cross(n, t), -dv[i]) < 0.0 ? -1.0 : 1.0;
+    p.tangents[i] = glm::vec4(glm::vec3(t / len), float(w));
+  }
+}
+
 }  // namespace vkphong

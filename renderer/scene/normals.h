@@ -21,4 +21,11 @@ void generate_vertex_normals(Primitive& p);
 // and normalises the rest. Returns how many were replaced.
 size_t repair_vertex_normals(Primitive& p);
 
+// Fills p.tangents from texture coordinate set `set` (for a normal map
+// without TANGENT): per vertex, the sum of its triangles' dP/du made
+// orthogonal to the vertex normal, and the handedness w that makes glTF's
+// bitangent cross(N, T) * w point along -dP/dv (up the image). A vertex
+// without uv area around it gets a zero tangent (its normal is not mapped).
+void generate_vertex_tangents(Primitive& p, int set);
+
 }  // namespace vkphong

@@ -37,16 +37,40 @@ std::optional<SpecularModel> parse_specular_model(const std::string& s);
 enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
 const char* to_string(AlphaMode m);
 
-// A glTF texture: its image decoded to RGBA8 (sRGB-encoded, as base colour
-// textures are) and its sampler (glTF / OpenGL enum values).
+// A glTF texture: its image decoded to RGBA8 and its sampler (glTF / OpenGL
+// enum values). Colour maps (base colour, emissive, the spec-gloss maps) are
+// sRGB-encoded; data maps (metallic-roughness, occlusion, normal) are linear.
 struct Texture {
   std::string name;                 // e.g. "textures[0]"
   int width = 1, height = 1;
   std::vector<uint8_t> rgba;        // width x height x 4, rows top to bottom
+  bool srgb = true;                 // false: the texels are linear data (sampled as UNORM)
   int mag_filter = 9729;            // LINEAR
   int min_filter = 9987;            // LINEAR_MIPMAP_LINEAR
   int wrap_s = 10497, wrap_t = 10497;  // REPEAT
 };
+
+// The material maps (docs/scene-format.md, "Material maps"), in the order of
+// shaders/gpu_types.h's kMap* slots. Params: metallicRoughnessTexture, or
+// specularGlossinessTexture for KHR_materials_pbrSpecularGlossiness; Base:
+// baseColorTexture or its diffuseTexture (or KHR_materials_common's diffuse).
+enum class MapSlot : uint8_t { Base, Params, Emissive, Occlusion, Normal };
+inline constexpr int kMapSlotCount = 5;
+const char* to_string(MapSlot s);
+
+// One textureInfo: which texture, which TEXCOORD_n, and its KHR_texture_transform.
+struct TextureRef {
+  int texture = -1;                 // index into Scene::textures, -1 for none
+  int texcoord = 0;                 // TEXCOORD_n (KHR_texture_transform may override); 0 or 1 are read
+  glm::dmat3 uv_transform{1.0};     // KHR_texture_transform: T * R * S
+  bool present() const { return texture >= 0; }
+};
+
+// How the texels of the Base and Params maps become kd, ks and n
+// (docs/scene-format.md): Factors multiplies ambient and kd by the base texel
+// (KHR_materials_common, untextured materials); the pbr models re-run their
+// factor mapping per texel.
+enum class TexelModel : uint8_t { Factors, MetallicRoughness, SpecularGlossiness };
 
 // Phong parameters, already multiplied by their colours (scene-format.md).
 // The vertex colour (COLOR_0) multiplies `ambient` and `diffuse` at shading time.
@@ -69,12 +93,19 @@ struct Material {
   double eta1 = 1.0, eta2 = 1.0;
   // extras.specularWeight "schlick": W(theta) = ks + (1 - ks)(1 - N.L)^5 replaces ks.
   bool schlick_weight = false;
-  // Base colour texture (pbr baseColorTexture or KHR_materials_common
-  // values.diffuse): index into Scene::textures, -1 for none. Its texel
-  // multiplies ambient and diffuse (like COLOR_0) and alpha.
-  int base_texture = -1;
-  int texcoord = 0;                   // which TEXCOORD_n (KHR_texture_transform may override)
-  glm::dmat3 uv_transform{1.0};       // KHR_texture_transform: T * R * S
+  // The maps, by MapSlot. The base texel multiplies alpha too.
+  TextureRef maps[kMapSlotCount];
+  const TextureRef& map(MapSlot s) const { return maps[int(s)]; }
+  TextureRef& map(MapSlot s) { return maps[int(s)]; }
+  bool has_map(MapSlot s) const { return map(s).present(); }
+  TexelModel texel_model = TexelModel::Factors;
+  // The factors the pbr models map per texel (the fields above are their
+  // values for a texel of 1). MetallicRoughness: base colour, metallic,
+  // roughness; SpecularGlossiness: diffuse, specular, glossiness.
+  glm::dvec3 pbr_colour{1.0}, pbr_specular{1.0};
+  double metallic = 1.0, roughness = 1.0, glossiness = 1.0;
+  double occlusion_strength = 1.0;  // occlusionTexture.strength
+  double normal_scale = 1.0;        // normalTexture.scale
   AlphaMode alpha_mode = AlphaMode::Opaque;
   double alpha_cutoff = 0.5;
 };
@@ -124,7 +155,9 @@ struct Primitive {
   std::vector<glm::vec3> positions;
   std::vector<glm::vec3> normals;
   std::vector<glm::vec4> colors;      // empty: white
-  std::vector<glm::vec2> texcoords;   // the material's TEXCOORD_n; empty: (0, 0)
+  std::vector<glm::vec2> texcoords[2];  // TEXCOORD_0 and _1 when the material's maps read them; empty: (0, 0)
+  std::vector<glm::vec4> tangents;    // world space, w = handedness; only with a normal map
+
   std::vector<uint32_t> indices;      // 3 per triangle
   uint32_t material = 0;              // index into Scene::materials
   bool generated_normals = false;     // the file had no NORMAL

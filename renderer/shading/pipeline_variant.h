@@ -22,15 +22,18 @@ struct Specialization {
   bool smooth_spot = true, warn_spot = true;
   bool specular = true, schlick = true, transmission = true, double_sided = true;
   bool textures = true, alpha_modes = true;  // appended: ids 13, 14
+  // Material maps beyond the base colour (appended: ids 15 to 18).
+  bool param_maps = true, emissive_maps = true, occlusion_maps = true, normal_maps = true;
 
   std::vector<uint32_t> values() const {
     return {uber, directional_lights, point_lights, spot_lights, inverse_square, range_window, custom_attenuation,
-            smooth_spot, warn_spot, specular, schlick, transmission, double_sided, textures, alpha_modes};
+            smooth_spot, warn_spot, specular, schlick, transmission, double_sided, textures, alpha_modes,
+            param_maps, emissive_maps, occlusion_maps, normal_maps};
   }
   static std::vector<const char*> names() {
     return {"uber", "directional_lights", "point_lights", "spot_lights", "inverse_square", "range_window",
             "custom_attenuation", "smooth_spot", "warn_spot", "specular", "schlick", "transmission", "double_sided",
-            "textures", "alpha_modes"};
+            "textures", "alpha_modes", "param_maps", "emissive_maps", "occlusion_maps", "normal_maps"};
   }
 };
 

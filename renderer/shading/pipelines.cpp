@@ -32,12 +32,13 @@ struct ShadingModelProgram {
 };
 
 ShadingModelProgram program_for(const PipelineVariant& v) {
-  constexpr VkFormat v2 = VK_FORMAT_R32G32_SFLOAT, v3 = VK_FORMAT_R32G32B32_SFLOAT, v4 = VK_FORMAT_R32G32B32A32_SFLOAT;
+  constexpr VkFormat v3 = VK_FORMAT_R32G32B32_SFLOAT, v4 = VK_FORMAT_R32G32B32A32_SFLOAT;
   const std::vector<VkVertexInputAttributeDescription> smooth = {
       {0, 0, v3, offsetof(SmoothVertex, position)},
       {1, 0, v3, offsetof(SmoothVertex, normal)},
       {2, 0, v4, offsetof(SmoothVertex, color)},
-      {3, 0, v2, offsetof(SmoothVertex, uv)}};
+      {3, 0, v4, offsetof(SmoothVertex, uv)},
+      {4, 0, v4, offsetof(SmoothVertex, tangent)}};
   switch (v.model) {
     case ShadingModel::Flat:
       return {spirv("flat.vert", v), spirv("flat.frag", v), sizeof(FlatVertex),
@@ -45,7 +46,7 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
                {1, 0, v3, offsetof(FlatVertex, centroid)},
                {2, 0, v3, offsetof(FlatVertex, face_normal)},
                {3, 0, v4, offsetof(FlatVertex, color)},
-               {4, 0, v2, offsetof(FlatVertex, uv)}}};
+               {4, 0, v4, offsetof(FlatVertex, uv)}}};
     case ShadingModel::Gouraud:
       return {spirv("gouraud.vert", v), spirv("gouraud.frag", v), sizeof(SmoothVertex), smooth};
     case ShadingModel::Phong:
@@ -84,10 +85,11 @@ PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat
   dci.bindingCount = 4;
   dci.pBindings = bindings;
   VK_CHECK(vkCreateDescriptorSetLayout(device_, &dci, nullptr, &set_layout_));
-  VkDescriptorSetLayoutBinding texture{gpu::kBindingBaseTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                       kGraphicsStages, nullptr};
-  dci.bindingCount = 1;
-  dci.pBindings = &texture;
+  VkDescriptorSetLayoutBinding maps[gpu::kMapCount];
+  for (uint32_t i = 0; i < gpu::kMapCount; ++i)
+    maps[i] = {gpu::kBindingMaps + i, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, kGraphicsStages, nullptr};
+  dci.bindingCount = gpu::kMapCount;
+  dci.pBindings = maps;
   VK_CHECK(vkCreateDescriptorSetLayout(device_, &dci, nullptr, &texture_set_layout_));
   const VkDescriptorSetLayout set_layouts[2] = {set_layout_, texture_set_layout_};
 

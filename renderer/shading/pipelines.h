@@ -33,7 +33,7 @@ class PipelineSet {
   VkPipeline get(const PipelineVariant& variant);  // creates it on first use
   VkPipelineLayout layout() const { return layout_; }
   VkDescriptorSetLayout set_layout() const { return set_layout_; }
-  VkDescriptorSetLayout texture_set_layout() const { return texture_set_layout_; }  // set 1: one texture
+  VkDescriptorSetLayout texture_set_layout() const { return texture_set_layout_; }  // set 1: a material's maps
   int created_count() const;
   double creation_ms() const { return creation_ms_; }  // total time spent creating pipelines
   VkSampleCountFlagBits samples() const { return samples_; }

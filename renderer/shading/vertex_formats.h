@@ -11,7 +11,8 @@ struct SmoothVertex {
   glm::vec3 position;  // world space
   glm::vec3 normal;    // world space, unit
   glm::vec4 color;     // COLOR_0, white when absent
-  glm::vec2 uv;        // the base colour texture's TEXCOORD_n, (0, 0) when absent
+  glm::vec4 uv;        // xy: TEXCOORD_0, zw: TEXCOORD_1 (each (0, 0) when the maps do not read it)
+  glm::vec4 tangent;   // world space, w: handedness (normal maps; 0 when absent)
 };
 
 struct FlatVertex {
@@ -19,7 +20,7 @@ struct FlatVertex {
   glm::vec3 centroid;     // of its triangle
   glm::vec3 face_normal;  // of its triangle, unit, counter-clockwise side
   glm::vec4 color;        // mean of the triangle's vertex colours
-  glm::vec2 uv;           // mean of the triangle's texture coordinates (the centroid's)
+  glm::vec4 uv;           // mean of the triangle's TEXCOORD_0 (xy) and TEXCOORD_1 (zw): the centroid's
 };
 
 }  // namespace vkphong
