@@ -76,6 +76,7 @@ add_library(vkphong_core STATIC
   renderer/scene/gltf_materials.cpp
   renderer/scene/tinygltf_impl.cpp
   renderer/reference/lighting.cpp
+  renderer/reference/material_maps.cpp
   renderer/vk/check.cpp
   renderer/vk/context.cpp
   renderer/vk/buffer.cpp

@@ -33,6 +33,8 @@ add_executable(vkphong_device_tests
   specialization_test.cpp
   bench_test.cpp
   texture_alpha_test.cpp
+  material_maps_test.cpp
+  png_data.cpp
   hybrid_test.cpp
   reduced_normals_test.cpp
   render_target_test.cpp

@@ -13,11 +13,11 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <zlib.h>
 
 #include "assets.h"
 #include "device_fixture.h"
 #include "gltf_writer.h"
+#include "png_data.h"
 #include "requirements/requirements.h"
 #include "scene/gltf_loader.h"
 
@@ -25,57 +25,6 @@ namespace vkphong::test {
 namespace {
 
 using nlohmann::json;
-
-std::string base64(const std::vector<unsigned char>& in) {
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < in.size(); i += 3) {
-    uint32_t v = uint32_t(in[i]) << 16 | (i + 1 < in.size() ? uint32_t(in[i + 1]) << 8 : 0) |
-                 (i + 2 < in.size() ? uint32_t(in[i + 2]) : 0);
-    out += k[(v >> 18) & 63];
-    out += k[(v >> 12) & 63];
-    out += i + 1 < in.size() ? k[(v >> 6) & 63] : '=';
-    out += i + 2 < in.size() ? k[v & 63] : '=';
-  }
-  return out;
-}
-
-// A minimal RGBA8 PNG (zlib from the system), rows top to bottom.
-std::vector<unsigned char> png_rgba(int w, int h, const std::vector<unsigned char>& rgba) {
-  std::vector<unsigned char> raw;
-  for (int y = 0; y < h; ++y) {
-    raw.push_back(0);
-    raw.insert(raw.end(), rgba.begin() + y * w * 4, rgba.begin() + (y + 1) * w * 4);
-  }
-  uLongf zlen = compressBound(uLong(raw.size()));
-  std::vector<unsigned char> z(zlen);
-  compress2(z.data(), &zlen, raw.data(), uLong(raw.size()), 9);
-  z.resize(zlen);
-  std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  auto be32 = [&](std::vector<unsigned char>& v, uint32_t x) {
-    for (int s = 24; s >= 0; s -= 8) v.push_back(static_cast<unsigned char>(x >> s));
-  };
-  auto chunk = [&](const char* type, const std::vector<unsigned char>& data) {
-    be32(out, uint32_t(data.size()));
-    std::vector<unsigned char> body(type, type + 4);
-    body.insert(body.end(), data.begin(), data.end());
-    out.insert(out.end(), body.begin(), body.end());
-    be32(out, uint32_t(crc32(0, body.data(), uInt(body.size()))));
-  };
-  std::vector<unsigned char> ihdr;
-  be32(ihdr, uint32_t(w));
-  be32(ihdr, uint32_t(h));
-  ihdr.insert(ihdr.end(), {8, 6, 0, 0, 0});  // 8 bits, RGBA
-  chunk("IHDR", ihdr);
-  chunk("IDAT", z);
-  chunk("IEND", {});
-  return out;
-}
-
-double srgb_to_linear(int c) {
-  const double s = c / 255.0;
-  return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
-}
 
 constexpr int kTex = 4;  // the texture is kTex x kTex
 // The test texture: distinct colours, texel (1, 1) mid-grey sRGB 188, alpha
