@@ -573,6 +573,16 @@ class SceneBuilder {
       const size_t index_count = src.indices >= 0 ? accessor_count(src.indices) : vertices;
       charge(index_count, 16, src.indices >= 0 ? "accessors[" + std::to_string(src.indices) + "]" : at);
 
+      // Texture coordinate sets (8 bytes each) and tangents (16) for the material's maps.
+      if (src.material >= 0 && size_t(src.material) < scene_.materials.size()) {
+        const Material& mm = scene_.materials[size_t(src.material)];
+        size_t extra = mm.has_map(MapSlot::Normal) ? 16 : 0;
+        for (int set = 0; set < 2; ++set)
+          for (const TextureRef& ref : mm.maps)
+            if (ref.present() && ref.texcoord == set) { extra += 8; break; }
+        charge(vertices, extra, at);
+      }
+
       Primitive p;
       p.name = at;
       std::vector<float> positions = read_float_accessor(model_, pos->second, 3);

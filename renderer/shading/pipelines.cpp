@@ -33,12 +33,15 @@ struct ShadingModelProgram {
 
 ShadingModelProgram program_for(const PipelineVariant& v) {
   constexpr VkFormat v3 = VK_FORMAT_R32G32B32_SFLOAT, v4 = VK_FORMAT_R32G32B32A32_SFLOAT;
-  const std::vector<VkVertexInputAttributeDescription> smooth = {
+  // The per-vertex models (gouraud.vert, hybrid.vert) light with vertex
+  // normals and read no tangent; phong.vert passes it on for normal maps.
+  const std::vector<VkVertexInputAttributeDescription> lit_per_vertex = {
       {0, 0, v3, offsetof(SmoothVertex, position)},
       {1, 0, v3, offsetof(SmoothVertex, normal)},
       {2, 0, v4, offsetof(SmoothVertex, color)},
-      {3, 0, v4, offsetof(SmoothVertex, uv)},
-      {4, 0, v4, offsetof(SmoothVertex, tangent)}};
+      {3, 0, v4, offsetof(SmoothVertex, uv)}};
+  std::vector<VkVertexInputAttributeDescription> smooth = lit_per_vertex;
+  smooth.push_back({4, 0, v4, offsetof(SmoothVertex, tangent)});
   switch (v.model) {
     case ShadingModel::Flat:
       return {spirv("flat.vert", v), spirv("flat.frag", v), sizeof(FlatVertex),
@@ -48,11 +51,11 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
                {3, 0, v4, offsetof(FlatVertex, color)},
                {4, 0, v4, offsetof(FlatVertex, uv)}}};
     case ShadingModel::Gouraud:
-      return {spirv("gouraud.vert", v), spirv("gouraud.frag", v), sizeof(SmoothVertex), smooth};
+      return {spirv("gouraud.vert", v), spirv("gouraud.frag", v), sizeof(SmoothVertex), lit_per_vertex};
     case ShadingModel::Phong:
       return {spirv("phong.vert", v), spirv("phong.frag", v), sizeof(SmoothVertex), smooth};
     case ShadingModel::Hybrid:  // the geometry shader flags the triangles that need Phong's specular
-      return {spirv("hybrid.vert", v), spirv("hybrid.frag", v), sizeof(SmoothVertex), smooth,
+      return {spirv("hybrid.vert", v), spirv("hybrid.frag", v), sizeof(SmoothVertex), lit_per_vertex,
               spirv("hybrid.geom", v)};
     case ShadingModel::FastPhong:
       // Phong's vertex stage as it is (it only passes position, normal, colour
