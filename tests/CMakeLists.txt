@@ -5,6 +5,8 @@ include(GoogleTest)
 add_executable(vkphong_unit_tests
   reference_test.cpp
   loader_test.cpp
+  material_maps_loader_test.cpp
+  material_maps_reference_test.cpp
   crash_replay_test.cpp
   gltf_writer.cpp
   assets.cpp
