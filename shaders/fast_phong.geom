@@ -7,6 +7,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "bindings.glsl"
 #include "lighting.glsl"
+#include "maps.glsl"
 #define FAST_PHONG_VARYING out
 #include "fast_phong_interface.glsl"
 
@@ -57,7 +58,8 @@ void main() {
     vec3 P = mix(in_position[i], in_position[j], t);
     vec3 N = side * usable_normal(mix(in_normal[i], in_normal[j], t), face);
     vec3 color = mix(in_color[i].rgb, in_color[j].rgb, t);
-    LightingTerms s = shade(m, P, N, frame.eye.xyz, color);
+    // The params map read at the sample point; the base colour is applied per fragment.
+    LightingTerms s = shade(vertex_material(m, mix(in_uv[i], in_uv[j], t)), P, N, frame.eye.xyz, color);
 #ifdef VKPHONG_AOV
     a[k] = s.ambient;
     b[k] = s.diffuse;

@@ -5,6 +5,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "bindings.glsl"
 #include "lighting.glsl"
+#include "maps.glsl"
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_centroid;
@@ -38,7 +39,8 @@ void write_terms(LightingTerms t, bool back) {
 #endif
 
 void main() {
-  Material m = materials[draw.material];
+  // The params map read at the vertex; the base colour is applied per fragment.
+  Material m = vertex_material(materials[draw.material], in_uv);
   LightingTerms front = shade(m, in_centroid, in_face_normal, frame.eye.xyz, in_color.rgb);
   LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, in_centroid, -in_face_normal, frame.eye.xyz, in_color.rgb) : front;
   out_front = total(front);

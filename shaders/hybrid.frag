@@ -46,7 +46,8 @@ void main() {
     vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
     vec3 N = usable_normal(in_raw_normal, face);
     if (!front) N = -N;  // only double-sided materials draw back faces
-    specular = shade(m, in_position_alpha.xyz, N, frame.eye.xyz, vec3(1.0)).specular;
+    // The material with its maps at this fragment (ks, n per texel), as phong.frag.
+    specular = shade(textured_material(m, in_uv, texel), in_position_alpha.xyz, N, frame.eye.xyz, vec3(1.0)).specular;
   }
   // The vertices shaded with the untextured colour; the texel scales the
   // ambient and diffuse part per fragment, as in gouraud.frag.

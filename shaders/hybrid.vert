@@ -8,6 +8,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "bindings.glsl"
 #include "lighting.glsl"
+#include "maps.glsl"
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
@@ -48,7 +49,8 @@ vec3 all_but_specular(LightingTerms t) {
 #endif
 
 void main() {
-  Material m = materials[draw.material];
+  // The params map read at the vertex; the base colour is applied per fragment.
+  Material m = vertex_material(materials[draw.material], in_uv);
   vec3 N = normalize(in_normal);  // the loader guarantees a usable vertex normal
   LightingTerms front = shade(m, in_position, N, frame.eye.xyz, in_color.rgb);
   // A back face is only drawn for double-sided materials, lit with the flipped normal.

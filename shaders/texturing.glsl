@@ -1,34 +1,12 @@
-// The material maps and alpha (docs/scene-format.md, "Material maps"). Every
-// map is read through sample_map(), the one place a texture is sampled, so a
-// change to how textures are sampled applies to every map. Needs
-// bindings.glsl and specialization.glsl.
-//
-// Coordinates arrive as vec4: xy TEXCOORD_0, zw TEXCOORD_1; each map picks its
-// set and applies its KHR_texture_transform.
-layout(set = kSetTexture, binding = kBindingMaps + kMapBase) uniform sampler2D base_texture;
-layout(set = kSetTexture, binding = kBindingMaps + kMapParams) uniform sampler2D params_texture;
-layout(set = kSetTexture, binding = kBindingMaps + kMapEmissive) uniform sampler2D emissive_texture;
-layout(set = kSetTexture, binding = kBindingMaps + kMapOcclusion) uniform sampler2D occlusion_texture;
-layout(set = kSetTexture, binding = kBindingMaps + kMapNormal) uniform sampler2D normal_texture;
+// The material maps per fragment, and alpha (docs/scene-format.md, "Material
+// maps"). Every map a fragment reads goes through sample_map(), the one place
+// a fragment samples a texture, so a change to how textures are sampled
+// applies to every map. Needs bindings.glsl and specialization.glsl.
+#include "maps.glsl"
 
-bool has_texture(Material m) { return (kUber || kTextures) && m.texture.x != kNoTexture; }
-
-// Whether the material has the map in `slot`, folded to false when no
-// material of the scene has one (the specialization constant per map).
-bool has_map(Material m, uint slot) {
-  bool any = kUber || (slot == kMapBase ? kTextures
-                       : slot == kMapParams ? kParamMaps
-                       : slot == kMapEmissive ? kEmissiveMaps
-                       : slot == kMapOcclusion ? kOcclusionMaps
-                       : kNormalMaps);
-  return any && (m.maps.x & (1u << slot)) != 0u;
-}
-
-// The map's texel at the fragment: its TEXCOORD set, its transform, then the texture.
+// The map's texel at the fragment: its coordinates, then the texture.
 vec4 sample_map(sampler2D map, Material m, uint slot, vec4 uv) {
-  vec2 st = (m.maps.y & (1u << slot)) != 0u ? uv.zw : uv.xy;
-  vec3 p = vec3(st, 1.0);
-  return texture(map, vec2(dot(m.uv_rows[2u * slot].xyz, p), dot(m.uv_rows[2u * slot + 1u].xyz, p)));
+  return texture(map, map_coords(m, slot, uv));
 }
 
 // The base colour texel (sRGB-decoded by the image format), white without one.
@@ -47,44 +25,15 @@ float occlusion_factor(Material m, vec4 uv) {
   return 1.0 + m.map_params.x * (sample_map(occlusion_texture, m, kMapOcclusion, uv).r - 1.0);
 }
 
-// The Blinn exponent from roughness, as the loader's shininess_from_roughness:
-// n = 2/alpha^2 - 2, alpha = roughness^2, clamped to [1, 1e6] (roughness 0: 1e6).
-float shininess_from_roughness(float roughness) {
-  float a = roughness * roughness;
-  float a2 = a * a;
-  return a2 > 0.0 ? clamp(2.0 / a2 - 2.0, 1.0, 1e6) : 1e6;
-}
-
 // The material with its maps applied at this fragment, for shade(): the base
-// and params texels through the material's factor mapping (kd, ks, n, the
-// ambient colour), the emissive texel on the emission, occlusion on the
-// ambient. `base` is base_texel() (its alpha is the caller's). Without maps
-// in the scene every branch folds away and m is returned unchanged.
+// and params texels through the factor mapping (map_texels), the emissive
+// texel on the emission, occlusion on the ambient. `base` is base_texel()
+// (its alpha is the caller's). Without maps in the scene every branch folds
+// away and m is returned unchanged.
 Material textured_material(Material m, vec4 uv, vec4 base) {
   bool params = has_map(m, kMapParams);
   vec4 p = params ? sample_map(params_texture, m, kMapParams, uv) : vec4(1.0);
-  if ((has_texture(m) || params) && m.maps.z == kTexelMetallicRoughness) {
-    // metallic = factor x texel.b, roughness = factor x texel.g (glTF's channels).
-    vec3 c = m.pbr_colour.rgb * base.rgb;
-    float metallic = clamp(m.pbr_colour.w * p.b, 0.0, 1.0);
-    m.ambient.rgb = c;
-    m.diffuse.rgb = c * (1.0 - metallic);
-    m.specular.rgb = mix(vec3(0.04), c, metallic);
-    if (params) m.specular.w = shininess_from_roughness(m.pbr_specular.w * p.g);
-  } else if ((has_texture(m) || params) && m.maps.z == kTexelSpecularGlossiness) {
-    // kd = diffuseFactor x diffuse texel, ks = specularFactor x texel.rgb, roughness = 1 - glossiness x texel.a.
-    // The ambient colour is max(kd, ks).
-    vec3 kd = m.pbr_colour.rgb * base.rgb;
-    if (params) {
-      m.specular.rgb = m.pbr_specular.rgb * p.rgb;
-      m.specular.w = shininess_from_roughness(1.0 - clamp(m.pbr_colour.w * p.a, 0.0, 1.0));
-    }
-    m.ambient.rgb = max(kd, m.specular.rgb);
-    m.diffuse.rgb = kd;
-  } else if (has_texture(m)) {  // the texel multiplies ambient and diffuse, as COLOR_0 does
-    m.ambient.rgb *= base.rgb;
-    m.diffuse.rgb *= base.rgb;
-  }
+  m = map_texels(m, base, has_texture(m), p, params);
   m.emission.rgb *= emissive_texel(m, uv);
   m.ambient.rgb *= occlusion_factor(m, uv);
   return m;

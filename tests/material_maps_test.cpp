@@ -46,6 +46,7 @@ struct QuadScene {
   json light = {{"type", "directional"}, {"intensity", 1.0}};
   json light_rotation = {0, 0, 0, 1};  // the light's node: points along -Z
   glm::dvec3 ambient{0.3, 0.3, 0.3};
+  json sampler = {{"magFilter", 9728}, {"minFilter", 9728}};  // NEAREST, REPEAT
 };
 
 // The square [-1, 1]^2 at z = 0 facing +Z; TEXCOORD_0 (0, 0) at the top left,
@@ -98,7 +99,7 @@ std::string write_quad(const std::string& path, const QuadScene& q) {
     doc["images"].push_back({{"uri", png_data_uri(2, 1, rgba)}});
     doc["textures"].push_back({{"source", i}, {"sampler", 0}});
   }
-  doc["samplers"] = {{{"magFilter", 9728}, {"minFilter", 9728}}};
+  doc["samplers"] = {q.sampler};
   doc["cameras"] = {{{"type", "orthographic"}, {"orthographic", {{"xmag", 1.0}, {"ymag", 1.0}, {"znear", 0.1}, {"zfar", 10.0}}}}};
   doc["extensions"]["KHR_lights_punctual"]["lights"] = {q.light};
   doc["nodes"] = {{{"mesh", 0}},
@@ -405,6 +406,35 @@ TEST_F(MaterialMapsTest, PerVertexModelsModulateTheVertexLightingPerFragment) {
       for (int y : {kSize / 4, kSize / 2, 3 * kSize / 4})
         for (int c = 0; c < 3; ++c)
           EXPECT_NEAR(img.at(x, y, c), want(x < kSize / 2)[c], 3e-3) << to_string(model) << " at " << x << "," << y;
+  }
+}
+
+// Per-vertex models read the params map at their vertices: a metallic texel
+// of 1 at the left vertices (u = 0) and 0 at the right ones (u = 1, CLAMP)
+// makes Gouraud's diffuse term kd x u across the square (barycentric
+// interpolation of 0 and kd); flat reads it at each triangle's centroid.
+TEST_F(MaterialMapsTest, PerVertexModelsReadTheParamsMapAtTheVertices) {
+  QuadScene q;
+  q.material = {{"pbrMetallicRoughness", {{"baseColorFactor", {0.8, 0.6, 0.4, 1.0}}, {"metallicFactor", 1.0},
+                                          {"metallicRoughnessTexture", info(0)}}}};
+  q.textures = {{{0, 255, 255, 255}, {0, 255, 0, 255}}};
+  q.sampler = {{"magFilter", 9728}, {"minFilter", 9728}, {"wrapS", 33071}, {"wrapT", 33071}};
+  for (ShadingModel model : {ShadingModel::Gouraud, ShadingModel::Flat}) {
+    Scene scene;
+    Image img = render_quad(q, model, &scene);
+    for (int x = 4; x < kSize - 4; x += 7) {
+      const double u = (x + 0.5) / kSize;
+      for (int c = 0; c < 3; ++c) {
+        const double kd = glm::dvec3(0.8, 0.6, 0.4)[c];
+        if (model == ShadingModel::Flat) {
+          // Lower-left triangle (centroid u = 1/3: metallic), upper-right (u = 2/3: not).
+          EXPECT_NEAR(term(img, "diffuse", c, x, kSize - 2), 0.0, 1e-6) << "flat at " << x;
+          EXPECT_NEAR(term(img, "diffuse", c, x, 1), kd, 1e-4) << "flat at " << x;
+        } else {
+          EXPECT_NEAR(term(img, "diffuse", c, x, kSize / 2), kd * u, 1e-4) << to_string(model) << " at " << x;
+        }
+      }
+    }
   }
 }
 
