@@ -70,6 +70,7 @@ add_subdirectory(renderer/image)
 add_library(vkphong_core STATIC
   renderer/scene/scene.cpp
   renderer/scene/camera.cpp
+  renderer/scene/default_lights.cpp
   renderer/scene/normals.cpp
   renderer/scene/gltf_loader.cpp
   renderer/scene/gltf_accessors.cpp

@@ -186,6 +186,12 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
       base.precision = o.precision;
       base.color_format = o.color_format;
       base.samples = o.msaa_samples;
+      // A file without lights is drawn with the default rig, as render draws it
+      // (procedural scenes always carry their own lights and ambient).
+      std::vector<std::string> lighting;
+      resolve_lighting(v.scene, base, &lighting);
+      if (o.progress)
+        for (const std::string& n : lighting) std::fprintf(stderr, "vkphong: note: %s: %s\n", v.label.c_str(), n.c_str());
       // The references, once per variant.
       std::vector<std::pair<std::string, Image>> references;
       Camera camera;

@@ -3,6 +3,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/render_options.h"
+#include "frame/frame_renderer.h"
 #include "requirements/requirements.h"
 #include "scene/gltf_loader.h"
 #include "util/error.h"
@@ -15,12 +16,14 @@ const char* const kInfoHelp =
     "Prints what the scene requires of the shaders: light types and counts,\n"
     "attenuation and spot models, the terms in use (specular models, Schlick,\n"
     "transmission, emission, ambient), vertex colours, double-sided materials,\n"
-    "and the pipeline variants a render would build, with why. No Vulkan device\n"
+    "and the pipeline variants a render would build, with why; whether the\n"
+    "scene's lights or vkphong's default rig apply (--lights). No Vulkan device\n"
     "is created.\n"
     "\n"
     "options:\n"
     "  --json                print JSON instead of text\n"
-    "  --shading, --specular, --precision, --aov, --uber, --scene: as for render\n"
+    "  --shading, --specular, --precision, --aov, --uber, --scene, --lights,\n"
+    "  --camera, --size: as for render\n"
     "  -h, --help            this text\n";
 
 int info_command(const std::vector<std::string>& argv) {
@@ -34,8 +37,9 @@ int info_command(const std::vector<std::string>& argv) {
   if (args.positionals().size() != 1) fail(ErrorKind::Usage, "info needs exactly one scene file (see vkphong info --help)");
   const std::string path = args.positionals()[0];
   const RenderSettings settings = render_settings_from(args);
-  const Scene scene = load_gltf(path, load_options_from(args));
+  Scene scene = load_gltf(path, load_options_from(args));
   for (const auto& w : scene.warnings) std::fprintf(stderr, "vkphong: warning: %s: %s\n", path.c_str(), w.c_str());
+  resolve_lighting(scene, settings, nullptr);  // the lights a render would draw
   const SceneRequirements r = analyse(scene, settings);
   if (args.flag("--json")) {
     std::fputs(to_json(r, scene).c_str(), stdout);

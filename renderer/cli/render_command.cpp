@@ -97,6 +97,8 @@ int render_command(const std::vector<std::string>& argv) {
   Scene scene = load_gltf(scene_path, load);
   const double loaded_ms = since_start();
   for (const auto& w : scene.warnings) std::fprintf(stderr, "vkphong: warning: %s: %s\n", scene_path.c_str(), w.c_str());
+  std::vector<std::string> lighting_notes;
+  resolve_lighting(scene, settings, &lighting_notes);
 
   vk::Context ctx;
   FrameRendererOptions options;
@@ -104,6 +106,7 @@ int render_command(const std::vector<std::string>& argv) {
   FrameRenderer renderer(ctx, options);
   const double device_ms = since_start();
   RenderResult result = renderer.render(scene, settings);
+  result.notes.insert(result.notes.end(), lighting_notes.begin(), lighting_notes.end());
   for (const auto& n : result.notes) std::fprintf(stderr, "vkphong: note: %s\n", n.c_str());
   for (const auto& w : renderer.save_pipeline_cache()) std::fprintf(stderr, "vkphong: warning: %s\n", w.c_str());
   auto messages = ctx.validation_messages();
@@ -119,6 +122,7 @@ int render_command(const std::vector<std::string>& argv) {
                     {"vkphong:shading", one_model ? to_string(*settings.shading) : "per material"},
                     {"vkphong:specular", settings.specular ? to_string(*settings.specular) : "per material"},
                     {"vkphong:precision", to_string(settings.precision)},
+                    {"vkphong:lights", scene.default_lights ? "default" : "scene"},
                     {"vkphong:size", std::to_string(result.image.width) + "x" + std::to_string(result.image.height)},
                     {"vkphong:version", VKPHONG_VERSION},
                     {"vkphong:device", ctx.device_name() + " (" + ctx.driver_info() + ")"},

@@ -7,7 +7,7 @@ namespace vkphong::cli {
 
 void add_render_options(OptionSpec& spec) {
   spec.with_value.insert(
-      {"--size", "--shading", "--specular", "--camera", "--scene", "--precision", "--color-format", "--samples"});
+      {"--size", "--shading", "--specular", "--camera", "--scene", "--precision", "--color-format", "--samples", "--lights"});
   spec.flags.insert({"--aov", "--uber"});
 }
 
@@ -27,6 +27,11 @@ RenderSettings render_settings_from(const Args& args) {
     auto precision = parse_precision(*p);
     if (!precision) fail(ErrorKind::Usage, "--precision " + *p + ": expected fp16, fp32 or fp64");
     settings.precision = *precision;
+  }
+  if (auto l = args.value("--lights")) {
+    auto mode = parse_lights_mode(*l);
+    if (!mode) fail(ErrorKind::Usage, "--lights " + *l + ": expected auto, scene or default");
+    settings.lights = *mode;
   }
   settings.aov = args.flag("--aov");
   settings.uber = args.flag("--uber");

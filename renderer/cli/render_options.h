@@ -11,7 +11,7 @@
 
 namespace vkphong::cli {
 
-// --size --shading --specular --camera --scene --precision --color-format --samples
+// --size --shading --specular --camera --scene --precision --color-format --samples --lights
 // (with a value), --aov --uber (flags).
 void add_render_options(OptionSpec& spec);
 RenderSettings render_settings_from(const Args& args);

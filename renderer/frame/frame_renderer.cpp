@@ -28,8 +28,22 @@ Camera choose_camera(const Scene& scene, int index, double viewport_aspect, std:
     return scene.cameras[size_t(index)];
   }
   if (!scene.cameras.empty()) return scene.cameras[0];
-  if (notes) notes->push_back("the scene has no camera: placed one on +Z that frames its bounding box");
+  if (notes)
+    notes->push_back("the scene has no camera: placed one in front (+Z), 20 degrees above, framing its bounding sphere");
   return framing_camera(scene.bounds_min, scene.bounds_max, viewport_aspect);
+}
+
+bool resolve_lighting(Scene& scene, const RenderSettings& settings, std::vector<std::string>* notes) {
+  if (!uses_default_lights(scene, settings.lights)) return false;
+  const bool own = has_own_lighting(scene);
+  int width = settings.width, height = settings.height;
+  if (width <= 0 || height <= 0) default_image_size(scene, settings.camera, width, height);
+  apply_default_lights(scene, choose_camera(scene, settings.camera, double(width) / height, nullptr));
+  if (notes)
+    notes->push_back(std::string(own ? "--lights default: the scene's lights replaced" : "the scene has no lights: lit") +
+                     " by vkphong's default rig (a key and a fill light fixed to the camera, ambient 0.2; "
+                     "--lights scene renders " + (own ? "the file's own" : "it unlit") + ")");
+  return true;
 }
 
 FrameRenderer::FrameRenderer(const vk::Context& ctx, const FrameRendererOptions& options)

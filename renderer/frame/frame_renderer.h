@@ -35,6 +35,14 @@ void default_image_size(const Scene& scene, int camera_index, int& width, int& h
 // The camera a render uses: `index` (or the first) of the scene's, else one framing the bounds.
 Camera choose_camera(const Scene& scene, int index, double viewport_aspect, std::vector<std::string>* notes);
 
+// settings.lights: gives `scene` the default rig (scene/default_lights.h),
+// placed for the camera a render with `settings` uses, when asked for or
+// (auto) when the scene has no lighting of its own, and says so in `notes`.
+// Returns whether it did. Call it once, before render() or prepare(), which
+// draw scene.lights and scene.ambient as they are (so the CPU reference, given
+// the same scene, sees the same lights).
+bool resolve_lighting(Scene& scene, const RenderSettings& settings, std::vector<std::string>* notes);
+
 struct FrameRendererOptions {
   // Render into a linear, mapped colour image and read it in place when the
   // device supports that (lavapipe does); false: copy through a buffer.

@@ -3,6 +3,7 @@
 
 #include <optional>
 
+#include "scene/default_lights.h"
 #include "scene/scene.h"
 
 namespace vkphong {
@@ -22,6 +23,7 @@ struct RenderSettings {
   int reduced_step = 2;                      // reduced-normals: lattice period s (lit pixels: 1 in s)
   ColorFormat color_format = ColorFormat::Rgba32f;  // see docs/lavapipe-knobs.md for why this default
   int samples = 1;                           // MSAA samples per pixel, averaged (resolved) into one
+  LightsMode lights = LightsMode::Auto;      // read by resolve_lighting(), before the frame is prepared
 };
 
 }  // namespace vkphong

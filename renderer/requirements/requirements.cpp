@@ -14,6 +14,7 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
   r.uber = settings.uber;
   r.precision = settings.precision;
   r.ambient = scene.ambient != glm::dvec3(0.0);
+  r.default_lights = scene.default_lights;
   for (const Light& l : scene.lights) {
     if (l.type == LightType::Directional) {
       ++r.directional_lights;
@@ -117,14 +118,15 @@ std::string describe(const SceneRequirements& r) {
   for (const std::string& m : alpha_modes(r)) modes += (modes.empty() ? "" : ", ") + m;
   if (modes.empty()) modes = "none";
   std::snprintf(buf, sizeof buf,
-                "lights: %u directional, %u point, %u spot\n"
+                "lights: %s, %u directional, %u point, %u spot\n"
                 "attenuation: inverse square %s, range window %s, custom %s\n"
                 "spot models: smooth %s, Warn %s\n"
                 "specular: Phong %s, Blinn %s, Schlick W(theta) %s\n"
                 "transmission %s, emission %s, ambient %s, CONSTANT materials %s\n"
                 "vertex colours %s, double-sided %s, generated normals %s, textures %u, alpha modes %s\n"
                 "precision %s, AOVs %s\n",
-                r.directional_lights, r.point_lights, r.spot_lights, yes(r.inverse_square), yes(r.range_window),
+                r.default_lights ? "vkphong's default rig" : "the scene's", r.directional_lights, r.point_lights,
+                r.spot_lights, yes(r.inverse_square), yes(r.range_window),
                 yes(r.custom_attenuation), yes(r.smooth_spot), yes(r.warn_spot), yes(r.phong_specular),
                 yes(r.blinn_specular), yes(r.schlick), yes(r.transmission), yes(r.emission), yes(r.ambient),
                 yes(r.constant_materials), yes(r.vertex_colors), yes(r.double_sided), yes(r.generated_normals),
@@ -148,7 +150,8 @@ std::string to_json(const SceneRequirements& r, const Scene& scene) {
   std::string out = "{\n";
   out += "  \"vertices\": " + std::to_string(scene.vertex_count()) + ",\n";
   out += "  \"triangles\": " + std::to_string(scene.triangle_count()) + ",\n";
-  out += "  \"lights\": {\"directional\": " + std::to_string(r.directional_lights) + ", \"point\": " +
+  out += "  \"lights\": {\"source\": \"" + std::string(r.default_lights ? "default" : "scene") +
+         "\", \"directional\": " + std::to_string(r.directional_lights) + ", \"point\": " +
          std::to_string(r.point_lights) + ", \"spot\": " + std::to_string(r.spot_lights) + "},\n";
   out += "  \"attenuation\": {\"inverse_square\": " + b(r.inverse_square) + ", \"range_window\": " + b(r.range_window) +
          ", \"custom\": " + b(r.custom_attenuation) + "},\n";

@@ -19,6 +19,7 @@ struct SceneRequirements {
   uint32_t directional_lights = 0, point_lights = 0, spot_lights = 0;
   bool inverse_square = false, range_window = false, custom_attenuation = false;  // point and spot lights
   bool smooth_spot = false, warn_spot = false;
+  bool default_lights = false;  // the lights and ambient are vkphong's rig (resolve_lighting), not the file's
   // Terms and material features, over the materials the primitives use.
   bool phong_specular = false, blinn_specular = false, schlick = false, transmission = false;
   bool emission = false, ambient = false, constant_materials = false;

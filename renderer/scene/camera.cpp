@@ -59,11 +59,18 @@ Camera framing_camera(const glm::dvec3& bounds_min, const glm::dvec3& bounds_max
   Camera c;
   c.name = "vkphong framing camera";
   c.synthesized = true;
-  c.yfov = 0.7853981633974483;  // 45 degrees
-  const double half = std::min(c.yfov / 2.0, std::atan(aspect * std::tan(c.yfov / 2.0)));
-  const double distance = 1.05 * radius / std::sin(half);
-  c.camera_to_world = glm::dmat4(1.0);
-  c.camera_to_world[3] = glm::dvec4(centre + glm::dvec3(0.0, 0.0, distance), 1.0);
+  c.yfov = kFramingYfov;
+  // The sphere is centred on the view axis, so its outline is a circle of
+  // radius tan(asin(radius / distance)) on the image plane at distance 1: make
+  // that (1 - margin) times the shorter half-extent, tan(yfov/2) x min(aspect, 1).
+  const double fit = (1.0 - kFramingMargin) * std::tan(c.yfov / 2.0) * std::min(aspect, 1.0);
+  const double distance = radius * std::sqrt(1.0 + fit * fit) / fit;
+  // Camera frame: back (+Z local) points from the centre to the eye, tilted up
+  // by the elevation about the world X axis, which stays the image's right.
+  const double e = kFramingElevation;
+  const glm::dvec3 right(1.0, 0.0, 0.0), up(0.0, std::cos(e), -std::sin(e)), back(0.0, std::sin(e), std::cos(e));
+  c.camera_to_world = glm::dmat4(glm::dvec4(right, 0.0), glm::dvec4(up, 0.0), glm::dvec4(back, 0.0),
+                                 glm::dvec4(centre + distance * back, 1.0));
   c.znear = std::max(0.5 * (distance - radius), 1e-6 * distance);
   c.zfar = 0.0;
   return c;

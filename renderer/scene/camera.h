@@ -25,7 +25,14 @@ struct Ray {
 // The ray through pixel (x, y)'s centre, (x + 0.5, y + 0.5), with y = 0 the top row.
 Ray pixel_ray(const Camera& camera, int width, int height, int x, int y);
 
-// A perspective camera on the +Z side of the bounds that shows all of them.
+// The camera placed when the scene has none: perspective, yfov 45 degrees,
+// looking at the centre of the bounds' bounding sphere from the front (+Z)
+// and kFramingElevation above, so a ground plane shows its top; far enough that
+// the sphere's outline fills (1 - kFramingMargin) of the shorter half-extent of
+// the image (`aspect` = width / height), so the scene fits in any orientation.
+inline constexpr double kFramingYfov = 0.7853981633974483;       // 45 degrees
+inline constexpr double kFramingElevation = 0.3490658503988659;  // 20 degrees
+inline constexpr double kFramingMargin = 0.05;
 Camera framing_camera(const glm::dvec3& bounds_min, const glm::dvec3& bounds_max, double aspect);
 
 }  // namespace vkphong

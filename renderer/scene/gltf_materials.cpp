@@ -90,8 +90,13 @@ void apply_materials_common(const tinygltf::Model& model, const tinygltf::Value&
   if (m.specular_model == SpecularModel::None) m.specular = glm::dvec3(0.0);
 }
 
-// KHR_texture_transform on a textureInfo: uv' = T * R * S * uv, with the
-// extension's matrices (its README's GLSL), and its texCoord override.
+// KHR_texture_transform on a textureInfo: uv' = T * R * S * uv (scale, then
+// rotation, then offset), and its texCoord override. R turns the image
+// counter-clockwise as seen, which in glTF's v-down UV space is u' = c u + s v,
+// v' = -s u + c v: the extension's worked example (offset [0, 1], rotation
+// pi/2, scale 0.5 samples the lower-left quadrant), the TextureTransformTest
+// sample, glTF-Sample-Viewer and three.js agree; the README's GLSL mat3 is the
+// transpose (KhronosGroup/glTF#1563).
 void apply_texture_transform(const tinygltf::ExtensionMap& extensions, Material& m, const std::string& where) {
   auto it = extensions.find("KHR_texture_transform");
   if (it == extensions.end()) return;
@@ -108,9 +113,9 @@ void apply_texture_transform(const tinygltf::ExtensionMap& extensions, Material&
     m.texcoord = int(set);
   }
   const double c = std::cos(rotation), s = std::sin(rotation);
-  // Column-major, as GLSL's mat3(...) in the extension's README.
+  // Column-major, as GLSL's mat3(...).
   const glm::dmat3 T(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);
-  const glm::dmat3 R(c, s, 0, -s, c, 0, 0, 0, 1);
+  const glm::dmat3 R(c, -s, 0, s, c, 0, 0, 0, 1);
   const glm::dmat3 S(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
   m.uv_transform = T * R * S;
 }

@@ -139,6 +139,7 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Camera> cameras;         // in scene-tree order
   glm::dvec3 ambient{0.0};             // Ia, scene extras.ambient
+  bool default_lights = false;         // lights and ambient are vkphong's rig (scene/default_lights.h)
   std::vector<std::string> warnings;   // one line each, printed by the CLI
 
   glm::dvec3 bounds_min{0.0}, bounds_max{0.0};
