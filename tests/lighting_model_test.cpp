@@ -261,5 +261,54 @@ TEST_F(LightingModelTest, DoubleSidedBackFacesAreLitWithTheFlippedNormal) {
   }
 }
 
+// A file with no lights and no ambient gets the default rig (resolve_lighting):
+// plain directional lights and an ambient that the reference evaluates the
+// same way, so Phong fp32 is within the usual 1e-4 of it, term by term; the
+// other shading models and precisions draw the same rig (the mean of R over
+// the square within 5% of the reference's: they approximate the lighting, a
+// missing or different light would move it by far more).
+TEST_F(LightingModelTest, DefaultRigIsPlainLightsTheReferenceSees) {
+  PlaneSetup s;
+  s.material = {{"pbrMetallicRoughness",
+                 {{"baseColorFactor", {0.8, 0.5, 0.3, 1.0}}, {"metallicFactor", 0.0}, {"roughnessFactor", 0.5}}}};
+  Scene scene = load_gltf(write_plane_scene(s, dir_ + "/unlit.gltf"));
+  RenderSettings settings;
+  settings.width = s.width;
+  settings.height = s.height;
+  settings.shading = ShadingModel::Phong;
+  settings.aov = true;
+  ASSERT_TRUE(resolve_lighting(scene, settings, nullptr));
+  ASSERT_EQ(scene.lights.size(), 2u);
+  const std::vector<PixelReference> refs = phong_reference(scene, s);
+  const RenderResult r = render(scene, settings);
+  using P = const PixelReference&;
+  EXPECT_LT(max_rel_error(r.image, refs, "", [](P p) { return p.terms.total(); }), 1e-4);
+  EXPECT_LT(max_rel_error(r.image, refs, "ambient", [](P p) { return p.terms.ambient; }), 1e-4);
+  EXPECT_LT(max_rel_error(r.image, refs, "diffuse", [](P p) { return p.terms.diffuse; }), 1e-4);
+  EXPECT_LT(max_rel_error(r.image, refs, "specular", [](P p) { return p.terms.specular; }), 1e-4);
+  double want = 0.0;
+  for (P p : refs) want += p.terms.total().x;
+  want /= double(refs.size());
+  EXPECT_GT(want, 0.3) << "the rig should light the square, not leave it dark";
+  // Each model once (a pipeline each: lavapipe compiles ~1 s apiece), the
+  // precisions under Phong.
+  std::vector<std::pair<ShadingModel, Precision>> runs;
+  for (ShadingModel model : kAllShadingModels)
+    if (model != ShadingModel::Phong) runs.push_back({model, Precision::Fp32});
+  if (ctx_->has_float16()) runs.push_back({ShadingModel::Phong, Precision::Fp16});
+  if (ctx_->has_float64()) runs.push_back({ShadingModel::Phong, Precision::Fp64});
+  for (const auto& [model, precision] : runs) {
+    RenderSettings m = settings;
+    m.shading = model;
+    m.precision = precision;
+    m.aov = false;
+    const Image img = render(scene, m).image;
+    double mean = 0.0;
+    for (P p : refs) mean += img.at(p.x, p.y, 0);
+    mean /= double(refs.size());
+    EXPECT_NEAR(mean, want, 0.05 * want) << to_string(model) << " " << to_string(precision);
+  }
+}
+
 }  // namespace
 }  // namespace vkphong::test

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -301,8 +302,9 @@ TEST_F(TextureAlphaTest, WrapModes) {
   }
 }
 
-// KHR_texture_transform: uv' = T R S uv (the extension's matrices): every
-// pixel shows the texel its transformed uv lands in (REPEAT).
+// KHR_texture_transform: uv' = T R S uv, R turning the image counter-clockwise
+// in glTF's v-down uv (u' = c u + s v, v' = -s u + c v): every pixel shows the
+// texel its transformed uv lands in (REPEAT), anisotropic scales included.
 TEST_F(TextureAlphaTest, TextureTransformMovesTexels) {
   struct Case { glm::dvec2 offset, scale; double rotation; };
   for (const Case& k : {Case{{0.5, 0.0}, {1, 1}, 0.0}, Case{{0, 0}, {2, 0.5}, 0.0}, Case{{0.25, -0.5}, {1.5, 1}, 1.5707963267948966},
@@ -319,7 +321,7 @@ TEST_F(TextureAlphaTest, TextureTransformMovesTexels) {
       for (int x = 0; x < kSize; x += 2) {
         const glm::dvec2 uv = uv_at(x, y);
         const glm::dvec2 su = uv * k.scale;
-        const glm::dvec2 t = glm::dvec2(c * su.x - s * su.y, s * su.x + c * su.y) + k.offset;
+        const glm::dvec2 t = glm::dvec2(c * su.x + s * su.y, -s * su.x + c * su.y) + k.offset;
         const int texel = repeat_texel(t);
         if (texel < 0) continue;
         const glm::dvec3 want = texel_linear(texel) + glm::dvec3(0.04);
@@ -328,6 +330,30 @@ TEST_F(TextureAlphaTest, TextureTransformMovesTexels) {
       }
     EXPECT_GT(checked, 500);
   }
+}
+
+// The extension's worked example: offset [0, 1], rotation pi/2, scale 0.5
+// "uses the lower left quadrant": only texels with i < 2 (left) and j >= 2
+// (bottom rows) show, and all four of them do.
+TEST_F(TextureAlphaTest, TextureTransformWorkedExampleShowsTheLowerLeftQuadrant) {
+  json tt = {{"offset", {0.0, 1.0}}, {"rotation", 1.5707963267948966}, {"scale", {0.5, 0.5}}};
+  json m = {{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 1.0},
+                                      {"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", tt}}}}}}}};
+  Image img = render_file(write_scene(dir_ + "/worked.gltf", {{0.0, {0, 0}, {1, 1}, m}}, kNearestRepeat));
+  std::set<int> seen;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const glm::dvec3 px = rgb(img, x, y);
+      int best = -1;
+      double best_d = 1e9;
+      for (int t = 0; t < kTex * kTex; ++t) {
+        const double d = glm::length(px - texel_linear(t) - glm::dvec3(0.04));
+        if (d < best_d) best_d = d, best = t;
+      }
+      ASSERT_LT(best_d, 5e-3) << "pixel " << x << "," << y << " is no texel";
+      seen.insert(best);
+    }
+  EXPECT_EQ(seen, (std::set<int>{2 * kTex + 0, 2 * kTex + 1, 3 * kTex + 0, 3 * kTex + 1}));
 }
 
 // MASK: alpha = texel.a (64 or 192 of 255) against the cutoff 0.5: the low
