@@ -118,6 +118,52 @@ run render "$SCENE" -o "$OUT/ldr.exr" --size 64x48 --half
 pass "--half clamps values past 65504 with a warning, and only then"
 no_leftovers "$OUT" "successful renders"
 
+# --lights: a scene without lights and ambient gets the default rig (one note,
+# vkphong:lights "default" in the header); --lights scene draws it literally
+# (the old note); --lights default replaces a lit scene's lights.
+exr_attribute() {  # FILE NAME: the value of a string attribute of the EXR header
+  python3 - "$1" "$2" <<'PY'
+import struct, sys
+data = open(sys.argv[1], "rb").read()
+key = sys.argv[2].encode() + b"\0string\0"
+i = data.find(key)
+if i < 0: sys.exit(1)
+n = struct.unpack_from("<i", data, i + len(key))[0]
+print(data[i + len(key) + 4:i + len(key) + 4 + n].decode())
+PY
+}
+python3 - "$SCENE" "$TMP/unlit.gltf" <<'PY' || die "could not make the unlit scene"
+import json, sys
+d = json.load(open(sys.argv[1]))
+d.pop("extensions", None)
+d["extensionsUsed"] = [e for e in d.get("extensionsUsed", []) if e != "KHR_lights_punctual"]
+for n in d["nodes"]: n.pop("extensions", None)
+for s in d["scenes"]: s.pop("extras", None)
+json.dump(d, open(sys.argv[2], "w"))
+PY
+run render "$TMP/unlit.gltf" -o "$OUT/unlit.exr" --size 64x48
+[ $status -eq 0 ] || die "render of an unlit scene: exit status $status"
+[ "$(stderr_lines)" = 1 ] && grep -q "^vkphong: note: the scene has no lights: lit by vkphong's default rig" "$TMP/stderr" ||
+  die "render of an unlit scene: expected one default-rig note, got: $(cat "$TMP/stderr")"
+[ "$(exr_attribute "$OUT/unlit.exr" vkphong:lights)" = default ] || die "unlit scene: vkphong:lights is not \"default\""
+run render "$TMP/unlit.gltf" -o "$OUT/literal.exr" --size 64x48 --lights scene
+[ "$(stderr_lines)" = 1 ] && grep -q "^vkphong: note: the scene has no lights and no extras.ambient" "$TMP/stderr" ||
+  die "--lights scene: expected the no-lights note, got: $(cat "$TMP/stderr")"
+[ "$(exr_attribute "$OUT/literal.exr" vkphong:lights)" = scene ] || die "--lights scene: vkphong:lights is not \"scene\""
+[ "$(exr_attribute "$OUT/blinn.exr" vkphong:lights)" = scene ] || die "a lit scene's vkphong:lights is not \"scene\""
+run render "$SCENE" -o "$OUT/forced.exr" --size 64x48 --lights default
+[ "$(stderr_lines)" = 1 ] && grep -q "^vkphong: note: --lights default: the scene's lights replaced" "$TMP/stderr" ||
+  die "--lights default: expected one note, got: $(cat "$TMP/stderr")"
+[ "$(exr_attribute "$OUT/forced.exr" vkphong:lights)" = default ] || die "--lights default: vkphong:lights is not \"default\""
+run info "$TMP/unlit.gltf" --json
+grep -q '"lights": {"source": "default", "directional": 2' "$TMP/stdout" || die "info --json: the unlit scene's lights are not the default rig"
+run info "$TMP/unlit.gltf" --lights scene
+grep -q "^lights: the scene's, 0 directional" "$TMP/stdout" || die "info --lights scene: $(grep ^lights "$TMP/stdout")"
+run render "$SCENE" -o "$OUT/x.exr" --lights none
+expect_one_error 2 "render --lights none"
+rm -f "$OUT/unlit.exr" "$OUT/literal.exr" "$OUT/forced.exr"
+pass "--lights auto gives an unlit scene the default rig; scene and default force either; info and the header say which"
+
 # ---------------------------------------------------------------- failures
 FAIL=$TMP/fail
 mkdir -p "$FAIL"
