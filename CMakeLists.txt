@@ -119,6 +119,7 @@ endif()
 add_executable(vkphong
   renderer/cli/main.cpp
   renderer/cli/args.cpp
+  renderer/cli/diagnostics.cpp
   renderer/cli/render_command.cpp
   renderer/cli/render_options.cpp
   renderer/cli/info_command.cpp

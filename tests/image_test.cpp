@@ -8,6 +8,7 @@
 #include <dirent.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/sysmacros.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -220,33 +221,34 @@ TEST_F(ImageTest, UnwritablePathThrowsIoErrorAndLeavesNothing) {
   }
 }
 
-TEST_F(ImageTest, AtomicWriteKeepsTargetWhenCallbackThrows) {
-  const std::string target = path("keep.txt");
-  spit(target, "old contents");
-  std::string seen_temp;
-  EXPECT_THROW(write_file_atomically(target,
-                                     [&](const std::string& temp) {
-                                       seen_temp = temp;
-                                       spit(temp, "partial");
-                                       throw std::runtime_error("encoder broke");
-                                     }),
-               Error);
-  EXPECT_EQ(slurp(target), "old contents");
-  EXPECT_EQ(list(), std::vector<std::string>{"keep.txt"});
-  // The temporary lives beside the target, hidden, named after it.
-  EXPECT_EQ(seen_temp.rfind(path(".keep.txt.tmp." + std::to_string(getpid()) + "."), 0), 0u)
-      << seen_temp;
+std::vector<unsigned char> bytes_of(const std::string& s) { return {s.begin(), s.end()}; }
 
-  // A vkphong::Error from the callback arrives unchanged.
-  EXPECT_EQ(kind_of([&] {
-              write_file_atomically(target, [](const std::string&) { fail(ErrorKind::Device, "x"); });
-            }),
-            ErrorKind::Device);
-  EXPECT_EQ(slurp(target), "old contents");
+TEST_F(ImageTest, OutputSetCommitsAllOrNothing) {
+  const std::string a = path("a.txt"), b = path("b.txt");
+  spit(a, "old a");
+  {
+    OutputSet set;
+    set.add(a, "-o");
+    set.add(b, "--png");
+    set.stage(a, bytes_of("new a"));
+    // The temporary lives beside its file, hidden, named after it.
+    const std::string temp = ".a.txt.tmp." + std::to_string(getpid()) + ".0";
+    EXPECT_EQ(list(), (std::vector<std::string>{temp, "a.txt"}));
+    // Not committed (b's encoder failed, say): the old file stays, nothing is left.
+  }
+  EXPECT_EQ(slurp(a), "old a");
+  EXPECT_EQ(list(), std::vector<std::string>{"a.txt"});
 
-  write_file_atomically(target, [](const std::string& temp) { spit(temp, "new contents"); });
-  EXPECT_EQ(slurp(target), "new contents");
-  EXPECT_EQ(list(), std::vector<std::string>{"keep.txt"});
+  OutputSet set;
+  set.add(a, "-o");
+  set.add(b, "--png");
+  set.stage(a, bytes_of("new a"));
+  set.stage(b, bytes_of("new b"));
+  EXPECT_EQ(slurp(a), "old a");  // nothing replaced before commit
+  set.commit();
+  EXPECT_EQ(slurp(a), "new a");
+  EXPECT_EQ(slurp(b), "new b");
+  EXPECT_EQ(list(), (std::vector<std::string>{"a.txt", "b.txt"}));
 
   // Replacing an existing EXR with a failed write keeps the old image.
   Image image = make_image(1, 1, {"R", "G", "B"});
@@ -255,6 +257,87 @@ TEST_F(ImageTest, AtomicWriteKeepsTargetWhenCallbackThrows) {
   image.pixels[0] = NAN;
   EXPECT_THROW(write_exr(path("a.exr"), image, {}), Error);
   EXPECT_EQ(slurp(path("a.exr")), before);
+}
+
+TEST_F(ImageTest, OutputSetRefusesCollisionsInputsAndEmptyNames) {
+  const std::string a = path("a.exr");
+  OutputSet set;
+  EXPECT_EQ(kind_of([&] { set.add("", "-o"); }), ErrorKind::Usage);
+  set.add(a, "-o");
+  EXPECT_EQ(kind_of([&] { set.add(a, "--png"); }), ErrorKind::Usage);
+  EXPECT_EQ(kind_of([&] { set.add(dir_ + "/./a.exr", "--png"); }), ErrorKind::Usage);  // same resolved path
+  // Two names of one existing file (a hard link) are one output.
+  spit(path("x"), "x");
+  ASSERT_EQ(link(path("x").c_str(), path("y").c_str()), 0);
+  OutputSet links;
+  links.add(path("x"), "--json");
+  try {
+    links.add(path("y"), "--csv");
+    ADD_FAILURE() << "a hard link was not seen as the same file";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Usage);
+    EXPECT_NE(std::string(e.what()).find("the same file as --json"), std::string::npos) << e.what();
+  }
+  // An input, by identity (through a symlink) and by name.
+  ASSERT_EQ(symlink("x", path("to-x").c_str()), 0);
+  InputSet inputs;
+  inputs.add(path("x"));
+  OutputSet over_input;
+  over_input.add(path("to-x"), "-o");
+  EXPECT_EQ(kind_of([&] { over_input.refuse_inputs(inputs); }), ErrorKind::Usage);
+  EXPECT_EQ(slurp(path("x")), "x");
+}
+
+TEST_F(ImageTest, SymlinkIsWrittenThroughAndKept) {
+  spit(path("target.exr"), "old");
+  ASSERT_EQ(chmod(path("target.exr").c_str(), 0640), 0);
+  ASSERT_EQ(symlink("target.exr", path("link.exr").c_str()), 0);
+  write_bytes_atomically(path("link.exr"), bytes_of("new"));
+  struct stat st {};
+  ASSERT_EQ(lstat(path("link.exr").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode)) << "the link was replaced by a file";
+  EXPECT_EQ(slurp(path("target.exr")), "new");
+  ASSERT_EQ(stat(path("target.exr").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0640u) << "the replaced file's mode is kept";
+  // A symlink to nothing is refused, not written through, and stays.
+  ASSERT_EQ(symlink("missing.exr", path("dangling.exr").c_str()), 0);
+  EXPECT_EQ(kind_of([&] { write_bytes_atomically(path("dangling.exr"), bytes_of("x")); }), ErrorKind::Io);
+  ASSERT_EQ(lstat(path("dangling.exr").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode));
+  EXPECT_EQ(list(), (std::vector<std::string>{"dangling.exr", "link.exr", "target.exr"}));
+}
+
+TEST_F(ImageTest, DevicesAndFifosAreWrittenToNeverReplaced) {
+  // A FIFO without a reader: refused at commit, still a FIFO.
+  ASSERT_EQ(mkfifo(path("fifo").c_str(), 0600), 0);
+  EXPECT_EQ(kind_of([&] { write_bytes_atomically(path("fifo"), bytes_of("x")); }), ErrorKind::Io);
+  struct stat st {};
+  ASSERT_EQ(lstat(path("fifo").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  // Device nodes of our own (as /dev/null and /dev/full), never the system's.
+  if (mknod(path("null").c_str(), S_IFCHR | 0666, makedev(1, 3)) != 0 ||
+      mknod(path("full").c_str(), S_IFCHR | 0666, makedev(1, 7)) != 0) {
+    GTEST_SKIP() << "mknod not permitted here: " << std::strerror(errno);
+  }
+  write_bytes_atomically(path("null"), bytes_of("streamed"));
+  try {
+    write_bytes_atomically(path("full"), bytes_of("streamed"));
+    ADD_FAILURE() << "writing to a full device succeeded";
+  } catch (const Error& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Io);
+    EXPECT_NE(std::string(e.what()).find(std::strerror(ENOSPC)), std::string::npos) << e.what();
+  }
+  for (const char* name : {"null", "full"}) {
+    ASSERT_EQ(lstat(path(name).c_str(), &st), 0);
+    EXPECT_TRUE(S_ISCHR(st.st_mode)) << name << " was replaced";
+  }
+  // A block device is refused outright.
+  if (mknod(path("block").c_str(), S_IFBLK | 0600, makedev(7, 0)) == 0) {
+    EXPECT_EQ(kind_of([&] { write_bytes_atomically(path("block"), bytes_of("x")); }), ErrorKind::Io);
+    ASSERT_EQ(lstat(path("block").c_str(), &st), 0);
+    EXPECT_TRUE(S_ISBLK(st.st_mode));
+  }
+  EXPECT_EQ(list(), (std::vector<std::string>{"block", "fifo", "full", "null"}));
 }
 
 TEST_F(ImageTest, RowZeroIsTheTop) {

@@ -174,6 +174,8 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
   std::vector<std::vector<Variant>> all;
   for (const auto& s : o.scenes) {
     all.push_back(variants_of(s, o));
+    for (const Variant& v : all.back())
+      report.source_files.insert(report.source_files.end(), v.scene.source_files.begin(), v.scene.source_files.end());
     total += all.back().size() * o.models.size();  // progress counts models; pipeline kinds share a step
   }
   for (auto& variants : all)

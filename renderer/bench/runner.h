@@ -9,6 +9,7 @@
 #include <functional>
 #include <iterator>
 #include <optional>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,7 @@ struct BenchReport {
     CostFit fit;
   };
   std::vector<Fit> fits;            // per shading model, both forms, when enough runs
+  std::vector<std::filesystem::path> source_files;  // every file the scenes were read from (outputs must not be one)
 };
 
 // Throws vkphong::Error (Usage for bad sweeps or scenes).

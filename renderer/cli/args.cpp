@@ -26,6 +26,9 @@ Args::Args(const std::vector<std::string>& argv, const OptionSpec& spec) {
       inline_value = a.substr(eq + 1);
       has_inline = true;
     }
+    const bool known = spec.flags.count(name) || spec.with_value.count(name);
+    if (known && (flags_.count(name) || values_.count(name)))
+      fail(ErrorKind::Usage, name + " is given twice (each option at most once)");
     if (spec.flags.count(name)) {
       if (has_inline) fail(ErrorKind::Usage, name + " takes no value");
       flags_.insert(name);
@@ -46,6 +49,12 @@ std::optional<std::string> Args::value(const std::string& name) const {
   auto it = values_.find(name);
   if (it == values_.end()) return std::nullopt;
   return it->second;
+}
+
+std::optional<std::string> Args::value(const std::string& name, const std::string& alias) const {
+  auto a = value(name), b = value(alias);
+  if (a && b) fail(ErrorKind::Usage, name + " and " + alias + " are the same option, given twice");
+  return a ? a : b;
 }
 
 std::optional<int> Args::integer(const std::string& name, int min, int max) const {

@@ -1,5 +1,6 @@
 // A small command-line parser: "--name value", "--name=value", flags, and
-// positionals. Unknown options and missing values are usage errors (exit 2).
+// positionals. Unknown options, missing values and an option given twice are
+// usage errors (exit 2).
 #pragma once
 
 #include <map>
@@ -21,6 +22,8 @@ class Args {
 
   bool flag(const std::string& name) const { return flags_.count(name) > 0; }
   std::optional<std::string> value(const std::string& name) const;
+  // The value of an option spelt two ways (-o, --output); both given is a usage error.
+  std::optional<std::string> value(const std::string& name, const std::string& alias) const;
   const std::vector<std::string>& positionals() const { return positionals_; }
 
   // Typed readers that fail with a usage error naming the option.

@@ -2,12 +2,14 @@
 // error against a reference, sweeps, and the fitted cost model (docs/bench.md).
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "bench/report.h"
 #include "bench/runner.h"
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/diagnostics.h"
 #include "cli/render_options.h"
 #include "image/atomic_file.h"
 #include "util/error.h"
@@ -123,9 +125,18 @@ int bench_command(const std::vector<std::string>& argv) {
   // name, it is the error PreparedFrame gives.
   if (!args.value("--shading") && (o.msaa_samples > 1 || o.color_format != ColorFormat::Rgba32f)) {
     o.models.erase(std::remove(o.models.begin(), o.models.end(), ShadingModel::ReducedNormals), o.models.end());
-    if (o.progress) std::fputs("vkphong: note: reduced-normals left out: it draws rgba32f at 1 sample per pixel\n", stderr);
+    if (o.progress) note("reduced-normals left out: it draws rgba32f at 1 sample per pixel");
   }
   const auto json = args.value("--json"), csv = args.value("--csv");
+  // Declared before the (long) run: refused at once if unwritable, colliding or
+  // a scene file; committed together at the end.
+  OutputSet outputs;
+  if (json) outputs.add(*json, "--json");
+  if (csv) outputs.add(*csv, "--csv");
+  InputSet scene_files;
+  for (const auto& s : o.scenes)
+    if (std::filesystem::exists(s)) scene_files.add(s);  // not "sphere:2000"
+  outputs.refuse_inputs(scene_files);
 
   vk::Context ctx;
   bench::BenchReport report = bench::run_bench(ctx, o);
@@ -133,12 +144,16 @@ int bench_command(const std::vector<std::string>& argv) {
   if (!messages.empty())
     fail(ErrorKind::Device, "Vulkan validation reported " + std::to_string(messages.size()) +
                                 " message(s), the first: " + messages.front());
-  std::fputs(bench::to_table(report).c_str(), stdout);
-  auto write_text = [](const std::string& file, const std::string& text) {
-    write_bytes_atomically(file, std::vector<unsigned char>(text.begin(), text.end()));
+  InputSet read;
+  read.add(report.source_files);  // the scenes' buffers and images too
+  outputs.refuse_inputs(read);
+  auto stage_text = [&](const std::string& file, const std::string& text) {
+    outputs.stage(file, std::vector<unsigned char>(text.begin(), text.end()));
   };
-  if (json) write_text(*json, bench::to_json(report));
-  if (csv) write_text(*csv, bench::to_csv(report));
+  if (json) stage_text(*json, bench::to_json(report));
+  if (csv) stage_text(*csv, bench::to_csv(report));
+  outputs.commit();
+  std::fputs(bench::to_table(report).c_str(), stdout);
   return 0;
 }
 

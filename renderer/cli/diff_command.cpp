@@ -52,8 +52,7 @@ const char* const kDiffHelp =
 namespace {
 
 double threshold(const Args& args, const std::string& name, const std::string& alias, double fallback) {
-  auto v = args.value(name);
-  if (!v) v = args.value(alias);
+  auto v = name == alias ? args.value(name) : args.value(name, alias);
   if (!v) return fallback;
   char* end = nullptr;
   const double d = std::strtod(v->c_str(), &end);
@@ -106,6 +105,17 @@ int run_diff(const std::vector<std::string>& argv) {
   const auto json_path = args.value("--json");
   const bool json_stdout = json_path && *json_path == "-";
 
+  // Both outputs declared first: refused at once when unwritable, colliding,
+  // or one of the images compared; committed together.
+  OutputSet outputs;
+  const auto heatmap_path = args.value("--heatmap");
+  if (heatmap_path) outputs.add(*heatmap_path, "--heatmap");
+  if (json_path && !json_stdout) outputs.add(*json_path, "--json");
+  InputSet inputs;
+  inputs.add(path_a);
+  inputs.add(path_b);
+  outputs.refuse_inputs(inputs);
+
   const Image a = read_exr(path_a);
   const Image b = read_exr(path_b);
   CompareResult r;
@@ -115,14 +125,12 @@ int run_diff(const std::vector<std::string>& argv) {
     throw Error(e.kind(), "cannot compare " + path_a + " and " + path_b + ": " + e.what());
   }
 
-  if (auto h = args.value("--heatmap")) write_heatmap(*h, r, heat);
-  if (json_path) {
-    const std::string text = diff_json(r, t, path_a, path_b).dump(2) + "\n";
-    if (json_stdout)
-      std::fputs(text.c_str(), stdout);
-    else
-      write_bytes_atomically(*json_path, std::vector<unsigned char>(text.begin(), text.end()));
-  }
+  if (heatmap_path) outputs.stage(*heatmap_path, encode_heatmap(*heatmap_path, r, heat));
+  std::string json_text;
+  if (json_path) json_text = diff_json(r, t, path_a, path_b).dump(2) + "\n";
+  if (json_path && !json_stdout) outputs.stage(*json_path, std::vector<unsigned char>(json_text.begin(), json_text.end()));
+  outputs.commit();
+  if (json_stdout) std::fputs(json_text.c_str(), stdout);
   if (!json_stdout) {
     if (!quiet) std::fputs(diff_text_report(r, t, path_a, path_b).c_str(), stdout);
     std::printf("%s\n", verdict_line(r, t).c_str());

@@ -2,6 +2,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/diagnostics.h"
 #include "cli/render_options.h"
 #include "requirements/requirements.h"
 #include "scene/gltf_loader.h"
@@ -35,7 +36,7 @@ int info_command(const std::vector<std::string>& argv) {
   const std::string path = args.positionals()[0];
   const RenderSettings settings = render_settings_from(args);
   const Scene scene = load_gltf(path, load_options_from(args));
-  for (const auto& w : scene.warnings) std::fprintf(stderr, "vkphong: warning: %s: %s\n", path.c_str(), w.c_str());
+  for (const auto& w : scene.warnings) warning(path + ": " + w);
   const SceneRequirements r = analyse(scene, settings);
   if (args.flag("--json")) {
     std::fputs(to_json(r, scene).c_str(), stdout);

@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/diagnostics.h"
 #include "util/error.h"
+#include "util/interrupts.h"
 
 namespace {
 
@@ -69,10 +71,27 @@ std::string one_line(std::string s) {
   return s;
 }
 
+int run_command(const std::string& command, const std::vector<std::string>& rest, char** argv) {
+  if (command == "render") {
+    reexec_with_malloc_tunables(argv);
+    return vkphong::cli::render_command(rest);
+  }
+  if (command == "diff") return vkphong::cli::diff_command(rest);
+  if (command == "info") return vkphong::cli::info_command(rest);
+  if (command == "regress") return vkphong::cli::regress_command(rest);
+  if (command == "bench") {
+    reexec_with_malloc_tunables(argv);
+    return vkphong::cli::bench_command(rest);
+  }
+  throw vkphong::Error(vkphong::ErrorKind::Usage, "unknown command \"" + command + "\" (see vkphong --help)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  // Temporaries and regress's children are cleaned up on SIGINT/SIGTERM/SIGHUP.
+  vkphong::interrupts::install();
   try {
     if (args.empty()) {
       std::fputs(kHelp, stderr);
@@ -88,18 +107,10 @@ int main(int argc, char** argv) {
       std::printf("vkphong %s\n", VKPHONG_VERSION);
       return 0;
     }
-    if (command == "render") {
-      reexec_with_malloc_tunables(argv);
-      return vkphong::cli::render_command(rest);
-    }
-    if (command == "diff") return vkphong::cli::diff_command(rest);
-    if (command == "info") return vkphong::cli::info_command(rest);
-    if (command == "regress") return vkphong::cli::regress_command(rest);
-    if (command == "bench") {
-      reexec_with_malloc_tunables(argv);
-      return vkphong::cli::bench_command(rest);
-    }
-    throw vkphong::Error(vkphong::ErrorKind::Usage, "unknown command \"" + command + "\" (see vkphong --help)");
+    const int status = run_command(command, rest, argv);
+    // Held notes and warnings: only a run that did not fail prints them.
+    vkphong::cli::print_diagnostics();
+    return status;
   } catch (const vkphong::Error& e) {
     std::fprintf(stderr, "vkphong: error: %s\n", one_line(e.what()).c_str());
     return e.kind() == vkphong::ErrorKind::Usage ? 2 : 1;

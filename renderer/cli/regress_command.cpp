@@ -40,6 +40,8 @@ const char* const kRegressHelp =
     "  -o, --out DIR     output folder (default regress-out)\n"
     "  --junit FILE      the JUnit XML report (default OUT/junit.xml)\n"
     "  -j, --jobs N      cases rendered in parallel (default 1)\n"
+    "  --timeout S       kill a case's render after S seconds and report it as an\n"
+    "                    error (default: the manifest's \"timeout\", else 300)\n"
     "  --shard I/N       run only shard I of N (0 <= I < N): the cases whose\n"
     "                    manifest index mod N is I. Default: $TEST_SHARD_INDEX and\n"
     "                    $TEST_TOTAL_SHARDS when set (as Bazel sets them), else 0/1\n"
@@ -74,8 +76,58 @@ std::string self_binary() {
   return p.string();
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  write_bytes_atomically(path, std::vector<unsigned char>(text.begin(), text.end()));
+void stage_text(OutputSet& outputs, const std::string& path, const std::string& text) {
+  outputs.stage(path, std::vector<unsigned char>(text.begin(), text.end()));
+}
+
+// create_directories, with the reason in one line when it fails.
+void make_folder(const std::string& dir, const std::string& what) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) fail(ErrorKind::Io, "cannot create " + what + " " + dir + ": " + ec.message());
+  if (!std::filesystem::is_directory(dir, ec)) fail(ErrorKind::Io, "cannot create " + what + " " + dir + ": not a directory");
+}
+
+[[noreturn]] void refuse_golden(size_t index, const Case& c, const std::string& why) {
+  fail(ErrorKind::Usage, "cases[" + std::to_string(index) + "] (\"" + c.name + "\"): golden \"" + c.golden_as_written +
+                             "\": " + why + "; --update writes goldens only inside the manifest's folder");
+}
+
+// --update writes c's golden: it must lie inside the manifest's folder by its
+// resolved path (no absolute path, no "../", no symlink out). Creates the
+// folders it needs (inside).
+void confine_golden(const Manifest& m, const Case& c) {
+  namespace fs = std::filesystem;
+  const size_t index = size_t(&c - m.cases.data());
+  const fs::path written(c.golden_as_written);
+  if (written.is_absolute()) refuse_golden(index, c, "an absolute path");
+  const fs::path normal = written.lexically_normal();
+  if (normal.empty() || *normal.begin() == "..") refuse_golden(index, c, "leaves the folder");
+  std::error_code ec;
+  const fs::path root = fs::canonical(m.dir, ec);
+  if (ec) fail(ErrorKind::Io, "cannot resolve the manifest's folder " + m.dir + ": " + ec.message());
+  // The deepest part that exists, resolved (symlinks followed); the rest is
+  // lexical and, being free of "..", stays below it.
+  fs::path existing = root / normal;
+  while (existing != root && !fs::exists(fs::symlink_status(existing, ec))) existing = existing.parent_path();
+  const fs::path real = fs::canonical(existing, ec);
+  if (ec) refuse_golden(index, c, "cannot be resolved (" + ec.message() + ")");
+  const fs::path resolved = (real / (root / normal).lexically_relative(existing)).lexically_normal();
+  auto [r, q] = std::mismatch(root.begin(), root.end(), resolved.begin(), resolved.end());
+  if (r != root.end() || resolved == root) refuse_golden(index, c, "resolves to " + resolved.string() + ", outside the folder");
+  make_folder(resolved.parent_path().string(), "the golden's folder");
+}
+
+// The files a case writes in OUT/cases/NAME/ must not be inputs either.
+void refuse_case_files_as_inputs(const Manifest& m, const std::vector<size_t>& selected, const std::string& out,
+                                 const InputSet& inputs) {
+  for (size_t i : selected)
+    for (const char* f : {"new.exr", "new.png", "golden.png", "heatmap.png", "render.log"}) {
+      const std::string file = out + "/cases/" + m.cases[i].name + "/" + f;
+      if (const std::string* in = inputs.find(file))
+        fail(ErrorKind::Usage, "-o " + out + ": case " + m.cases[i].name + " would write " + file + ", which is the input " +
+                                   *in + "; choose another output folder");
+    }
 }
 
 nlohmann::json results_json(const std::vector<CaseResult>& results) {
@@ -106,7 +158,7 @@ int regress_command(const std::vector<std::string>& raw_argv) {
       argv.push_back(a);
     }
   }
-  OptionSpec spec{{"-o", "--out", "--junit", "-j", "--jobs", "--shard", "--only", "--vkphong"},
+  OptionSpec spec{{"-o", "--out", "--junit", "-j", "--jobs", "--shard", "--only", "--vkphong", "--timeout"},
                   {"--update", "--progress", "--no-progress", "-h", "--help"}};
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
@@ -131,9 +183,17 @@ int regress_command(const std::vector<std::string>& raw_argv) {
   if (const char* status = std::getenv("TEST_SHARD_STATUS_FILE"); status && *status) std::ofstream(status, std::ios::app);
 
   RunOptions run;
-  run.out_dir = args.value("-o").value_or(args.value("--out").value_or("regress-out"));
-  auto jobs = args.value("-j") ? args.value("-j") : args.value("--jobs");
-  run.jobs = jobs ? std::max(1, parse_int(*jobs, "--jobs")) : 1;
+  run.out_dir = args.value("-o", "--out").value_or("regress-out");
+  if (run.out_dir.empty()) fail(ErrorKind::Usage, "-o: empty folder name");
+  auto jobs = args.value("-j", "--jobs");
+  run.jobs = jobs ? parse_int(*jobs, "--jobs") : 1;
+  if (run.jobs < 1) fail(ErrorKind::Usage, "--jobs " + *jobs + ": expected at least 1");
+  if (auto t = args.value("--timeout")) {
+    char* end = nullptr;
+    run.timeout_seconds = std::strtod(t->c_str(), &end);
+    if (t->empty() || *end != '\0' || !(run.timeout_seconds > 0) || run.timeout_seconds > 86400)
+      fail(ErrorKind::Usage, "--timeout " + *t + ": expected seconds, a number > 0 and at most 86400");
+  }
   run.update = args.flag("--update");
   run.progress = args.flag("--progress") || (!args.flag("--no-progress") && isatty(2));
   run.vkphong = args.value("--vkphong").value_or(self_binary());
@@ -163,9 +223,33 @@ int regress_command(const std::vector<std::string>& raw_argv) {
       if (std::find(names.begin(), names.end(), m.cases[i].name) != names.end()) kept.push_back(i);
     selected = kept;
   }
-  std::error_code ec;
-  std::filesystem::create_directories(run.out_dir, ec);
-  if (!std::filesystem::is_directory(run.out_dir)) fail(ErrorKind::Io, "cannot create the output folder " + run.out_dir);
+  make_folder(run.out_dir, "the output folder");
+  make_folder(run.out_dir + "/cases", "the cases folder");
+
+  // Every file this run writes at the end, declared now (refused at once when
+  // unwritable, colliding or an input) and committed together after the
+  // cases: the reports and, with --update, the new goldens.
+  OutputSet outputs;
+  const std::string junit = args.value("--junit").value_or(run.out_dir + "/junit.xml");
+  const std::string html = run.out_dir + "/report.html", results_path = run.out_dir + "/results.json";
+  outputs.add(junit, "--junit");
+  outputs.add(html, "-o");
+  outputs.add(results_path, "-o");
+  InputSet inputs;
+  inputs.add(m.path);
+  for (const Case& c : m.cases) {
+    inputs.add(c.scene);
+    if (!run.update) inputs.add(c.golden);
+  }
+  if (run.update) {
+    for (size_t i : selected) {
+      confine_golden(m, m.cases[i]);
+      outputs.add(m.cases[i].golden, "cases[" + std::to_string(i) + "] (\"" + m.cases[i].name + "\").golden");
+    }
+    run.goldens = &outputs;
+  }
+  outputs.refuse_inputs(inputs);
+  refuse_case_files_as_inputs(m, selected, run.out_dir, inputs);
 
   const std::vector<CaseResult> results = run_cases(m, selected, run);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -173,13 +257,12 @@ int regress_command(const std::vector<std::string>& raw_argv) {
   const std::string stem = std::filesystem::path(m.path).stem().string();
   const std::string suite = "vkphong.regress." + stem +
                             (shard_count > 1 ? ".shard" + std::to_string(shard_index) + "of" + std::to_string(shard_count) : "");
-  const std::string junit = args.value("--junit").value_or(run.out_dir + "/junit.xml");
-  write_text(junit, junit_xml(suite, results, seconds));
-  const std::string html = run.out_dir + "/report.html";
-  write_text(html, html_report("vkphong regress: " + m.path +
+  stage_text(outputs, junit, junit_xml(suite, results, seconds));
+  stage_text(outputs, html, html_report("vkphong regress: " + m.path +
                                    (shard_count > 1 ? " (shard " + std::to_string(shard_index) + "/" + std::to_string(shard_count) + ")" : ""),
                                results, seconds));
-  write_text(run.out_dir + "/results.json", results_json(results).dump(2) + "\n");
+  stage_text(outputs, results_path, results_json(results).dump(2) + "\n");
+  outputs.commit();
 
   size_t failures = 0;
   std::map<std::string, int> counts;

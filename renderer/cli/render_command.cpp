@@ -4,9 +4,11 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/diagnostics.h"
 #include "cli/render_options.h"
 #include "frame/frame_renderer.h"
 #include "frame/render_target.h"
+#include "image/atomic_file.h"
 #include "image/exr.h"
 #include "image/luminance.h"
 #include "image/png.h"
@@ -24,7 +26,8 @@ const char* const kRenderHelp =
     "linear OpenEXR image: 32-bit float R, G, B and A (A = coverage).\n"
     "\n"
     "options:\n"
-    "  -o, --output FILE     the EXR to write (required); written atomically\n"
+    "  -o, --output FILE     the EXR to write (required); written atomically with\n"
+    "                        --png's (docs/robustness.md, \"Outputs\")\n"
     "  --size WxH            image size (default: 1024 wide, the height from the\n"
     "                        camera's aspectRatio, else 1024x768)\n"
     "  --shading MODEL       flat | gouraud | phong | hybrid | fast-phong |\n"
@@ -57,19 +60,6 @@ const char* const kRenderHelp =
     "                        ($XDG_CACHE_HOME/vkphong, else ~/.cache/vkphong)\n"
     "  -h, --help            this text\n";
 
-namespace {
-
-void require_writable_directory(const std::string& file) {
-  namespace fs = std::filesystem;
-  fs::path dir = fs::path(file).parent_path();
-  if (dir.empty()) dir = ".";
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) fail(ErrorKind::Io, "cannot write " + file + ": no such directory " + dir.string());
-  if (fs::is_directory(file, ec)) fail(ErrorKind::Io, "cannot write " + file + ": it is a directory");
-}
-
-}  // namespace
-
 int render_command(const std::vector<std::string>& argv) {
   OptionSpec spec{{"-o", "--output", "--png", "--exposure"}, {"--half", "--timings", "--gray", "--no-cache", "-h", "--help"}};
   add_render_options(spec);
@@ -81,22 +71,35 @@ int render_command(const std::vector<std::string>& argv) {
   const auto start = std::chrono::steady_clock::now();
   if (args.positionals().size() != 1) fail(ErrorKind::Usage, "render needs exactly one scene file (see vkphong render --help)");
   const std::string scene_path = args.positionals()[0];
-  auto output = args.value("-o") ? args.value("-o") : args.value("--output");
+  auto output = args.value("-o", "--output");
   if (!output) fail(ErrorKind::Usage, "render needs -o OUT.exr");
 
   const RenderSettings settings = render_settings_from(args);
   const LoadOptions load = load_options_from(args);
   const double exposure = args.real("--exposure").value_or(0.0);
   const auto png = args.value("--png");
-  require_writable_directory(*output);
-  if (png) require_writable_directory(*png);
+  // Declared before any work: a bad output is refused at once, both are
+  // committed together, and neither may be a file the scene is read from.
+  OutputSet outputs;
+  outputs.add(*output, "-o");
+  if (png) outputs.add(*png, "--png");
+  {
+    InputSet scene_file;
+    scene_file.add(scene_path);
+    outputs.refuse_inputs(scene_file);
+  }
 
   auto since_start = [&] {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   };
   Scene scene = load_gltf(scene_path, load);
+  {
+    InputSet read;
+    read.add(scene.source_files);  // the buffers and images too
+    outputs.refuse_inputs(read);
+  }
   const double loaded_ms = since_start();
-  for (const auto& w : scene.warnings) std::fprintf(stderr, "vkphong: warning: %s: %s\n", scene_path.c_str(), w.c_str());
+  for (const auto& w : scene.warnings) warning(scene_path + ": " + w);
 
   vk::Context ctx;
   FrameRendererOptions options;
@@ -104,8 +107,8 @@ int render_command(const std::vector<std::string>& argv) {
   FrameRenderer renderer(ctx, options);
   const double device_ms = since_start();
   RenderResult result = renderer.render(scene, settings);
-  for (const auto& n : result.notes) std::fprintf(stderr, "vkphong: note: %s\n", n.c_str());
-  for (const auto& w : renderer.save_pipeline_cache()) std::fprintf(stderr, "vkphong: warning: %s\n", w.c_str());
+  for (const auto& n : result.notes) note(n);
+  for (const auto& w : renderer.save_pipeline_cache()) warning(w);
   auto messages = ctx.validation_messages();
   if (!messages.empty())
     fail(ErrorKind::Device, "Vulkan validation reported " + std::to_string(messages.size()) +
@@ -128,12 +131,14 @@ int render_command(const std::vector<std::string>& argv) {
   if (settings.color_format != ColorFormat::Rgba32f) exr.attributes.push_back({"vkphong:color_format", to_string(settings.color_format)});
   if (settings.samples != 1) exr.attributes.push_back({"vkphong:samples", std::to_string(settings.samples)});
   if (args.flag("--gray")) result.image = to_luminance(result.image);
-  ExrWriteReport report = write_exr(*output, result.image, exr);
+  ExrWriteReport report;
+  outputs.stage(*output, encode_exr(*output, result.image, exr, report));
   if (report.clamped_to_half_max)
-    std::fprintf(stderr, "vkphong: warning: %zu value(s) above the half-float range clamped to 65504 in %s\n",
-                 report.clamped_to_half_max, output->c_str());
+    warning(std::to_string(report.clamped_to_half_max) + " value(s) above the half-float range clamped to 65504 in " +
+            *output);
   const double exr_ms = since_start();
-  if (png) write_png_preview(*png, result.image, exposure);
+  if (png) outputs.stage(*png, encode_png_preview(*png, result.image, exposure));
+  outputs.commit();
   if (args.flag("--timings")) {
     std::fprintf(stderr, "vkphong: %dx%d, %zu triangles, %zu lights: gpu draw %.3f ms, %d pipeline(s) in %.1f ms\n",
                  result.image.width, result.image.height, scene.triangle_count(), scene.lights.size(),

@@ -12,6 +12,8 @@ add_library(vkphong_image STATIC
   png.cpp
   compare.cpp
   heatmap.cpp
+  # The interrupt registries: the lowest library that needs them (atomic_file.cpp).
+  ../util/interrupts.cpp
 )
 # Users include "image/exr.h", "util/error.h": the include root is renderer/.
 target_include_directories(vkphong_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,27 +1,81 @@
-// Files are replaced atomically so that a crash, a full disk or a failed
-// encoder never leaves a truncated image where a previous good one was.
+// Output files: nothing the user owns is lost (docs/robustness.md, "Outputs").
+// Every output of a run is declared first (checked before any work), written
+// to a temporary beside it, and all are renamed into place together only when
+// every one is written; a failure or an interrupt removes the temporaries and
+// leaves every previous file as it was.
 #pragma once
 
-#include <functional>
+#include <sys/types.h>
+
+#include <filesystem>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
 namespace vkphong {
 
-// Reserves a temporary file beside `target` (same directory, so the final
-// rename cannot cross file systems), named ".<target name>.tmp.<pid>.<n>",
-// calls `write(temp_path)` to fill it, then renames it over `target`.
-// On any failure (the callback throws, the rename fails) the temporary is
-// removed, `target` is left as it was and an exception propagates:
-// vkphong::Error as thrown by the callback, any other std::exception from the
-// callback wrapped as Error(ErrorKind::Io, "cannot write <target>: ...").
-// The new file gets the default mode (0666 & ~umask), not the old file's mode;
-// a symlink at `target` is replaced, not written through.
-void write_file_atomically(const std::string& target,
-                           const std::function<void(const std::string& temp_path)>& write);
+// Where a path leads, to tell whether two names are one file.
+struct FileIdentity {
+  bool exists = false;    // then dev/ino are stat()'s, symlinks followed
+  dev_t dev = 0;
+  ino_t ino = 0;
+  std::string resolved;   // absolute, symlinks followed; for a file not yet there,
+                          // its folder's resolved path + its name; "" if the folder is missing
+  bool same_file(const FileIdentity& other) const;
+};
+FileIdentity identify(const std::string& path);
 
-// write_file_atomically with a callback that writes `bytes`, checking every
-// write and flushing them to disk before the rename.
+// Files a run reads (the scene, its buffers and images, a manifest, goldens).
+class InputSet {
+ public:
+  void add(const std::filesystem::path& path);
+  void add(const std::vector<std::filesystem::path>& paths);
+  // The input `path` is the same file as, or nullptr.
+  const std::string* find(const std::string& path) const;
+
+ private:
+  std::vector<std::pair<std::string, FileIdentity>> inputs_;
+};
+
+// The outputs of one run, committed together. Thread-safe (regress stages
+// goldens from its worker threads).
+class OutputSet {
+ public:
+  OutputSet();
+  ~OutputSet();  // removes the temporaries of a set not committed
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+
+  // Declares the output `path`, named on the command line by `option` (for
+  // messages, e.g. "--png"). Refuses at once, as one line:
+  //   Error(Usage): an empty name; the same file as an output declared before;
+  //   Error(Io): a missing folder, a directory, a block device, a socket, a
+  //     symlink to a missing file.
+  // A regular file (or a symlink to one: written through, the link is kept)
+  // is replaced by rename; a character device or FIFO is written to directly
+  // at commit (never replaced); a FIFO without a reader is refused then.
+  void add(const std::string& path, const std::string& option = "");
+  // Refuses (Error(Usage)) an output that is one of `inputs`.
+  void refuse_inputs(const InputSet& inputs) const;
+  // Writes `bytes` for the declared output `path`: a regular file into a new
+  // temporary beside it, written and flushed now (a full disk fails here); a
+  // stream's bytes are kept for commit. Error(Io) on failure.
+  void stage(const std::string& path, const std::vector<unsigned char>& bytes);
+  // Writes the streams, then renames every temporary onto its file. Outputs
+  // never staged are left as they are.
+  void commit();
+  bool declared(const std::string& path) const;
+
+ private:
+  struct Output;
+  Output& find(const std::string& path) const;
+  std::vector<std::unique_ptr<Output>> outputs_;
+  mutable std::mutex mutex_;
+};
+
+// A set of one: declare, stage and commit `target` (what write_exr, the PNG
+// writers and the pipeline cache use).
 void write_bytes_atomically(const std::string& target, const std::vector<unsigned char>& bytes);
 
 }  // namespace vkphong

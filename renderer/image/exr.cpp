@@ -74,10 +74,11 @@ std::string describe(const std::exception& e) { return e.what(); }
 
 }  // namespace
 
-ExrWriteReport write_exr(const std::string& path, const Image& image, const ExrWriteOptions& options) {
+std::vector<unsigned char> encode_exr(const std::string& path, const Image& image, const ExrWriteOptions& options,
+                                      ExrWriteReport& report) {
   validate(image);
 
-  ExrWriteReport report;
+  report = {};
   for (float v : image.pixels)
     if (!std::isfinite(v)) ++report.non_finite;
   if (report.non_finite > 0)
@@ -135,7 +136,12 @@ ExrWriteReport write_exr(const std::string& path, const Image& image, const ExrW
   } catch (const std::exception& e) {
     fail(ErrorKind::Io, "cannot write " + path + ": " + describe(e));
   }
-  write_bytes_atomically(path, stream.bytes());
+  return stream.bytes();
+}
+
+ExrWriteReport write_exr(const std::string& path, const Image& image, const ExrWriteOptions& options) {
+  ExrWriteReport report;
+  write_bytes_atomically(path, encode_exr(path, image, options, report));
   return report;
 }
 

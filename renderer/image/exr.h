@@ -29,6 +29,9 @@ struct ExrWriteReport {
 // Inf samples) before any file is created, Error(Io) if the file cannot be
 // written.
 ExrWriteReport write_exr(const std::string& path, const Image& image, const ExrWriteOptions& options);
+// The file's bytes, for an OutputSet (atomic_file.h); `path` names it in messages.
+std::vector<unsigned char> encode_exr(const std::string& path, const Image& image, const ExrWriteOptions& options,
+                                      ExrWriteReport& report);
 
 // Reads every channel of a scanline or tiled file (part 0), converting any
 // pixel type to float. The image covers the display window; a data window

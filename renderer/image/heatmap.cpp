@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "image/atomic_file.h"
 #include "image/png.h"
 #include "util/error.h"
 
@@ -91,7 +92,7 @@ double heatmap_scale(const CompareResult& r, const HeatmapOptions& options) {
   return m > 0 ? m : 1e-6;
 }
 
-void write_heatmap(const std::string& path, const CompareResult& r, const HeatmapOptions& options) {
+std::vector<unsigned char> encode_heatmap(const std::string& path, const CompareResult& r, const HeatmapOptions& options) {
   if (r.width <= 0 || r.height <= 0 || r.pixel_error.size() != size_t(r.width) * r.height)
     fail(ErrorKind::Input, "no per-pixel errors to draw in " + path);
   const double scale = heatmap_scale(r, options);
@@ -114,7 +115,11 @@ void write_heatmap(const std::string& path, const CompareResult& r, const Heatma
   canvas.text(bar_x0, text_top, "0");
   const std::string top = label(scale);
   canvas.text(bar_x1 - int(top.size()) * 6 + 1, text_top, top);
-  write_png_rgb8(path, w, h, canvas.pixels());
+  return encode_png_rgb8(path, w, h, canvas.pixels());
+}
+
+void write_heatmap(const std::string& path, const CompareResult& r, const HeatmapOptions& options) {
+  write_bytes_atomically(path, encode_heatmap(path, r, options));
 }
 
 }  // namespace vkphong

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "image/compare.h"
 
@@ -26,5 +27,7 @@ double heatmap_scale(const CompareResult& r, const HeatmapOptions& options);
 // Writes the heatmap of r.pixel_error (width at least 96 pixels so the legend
 // fits; narrower images are padded on the right), atomically.
 void write_heatmap(const std::string& path, const CompareResult& r, const HeatmapOptions& options);
+// The same bytes, for an OutputSet (atomic_file.h); `path` names it in messages.
+std::vector<unsigned char> encode_heatmap(const std::string& path, const CompareResult& r, const HeatmapOptions& options);
 
 }  // namespace vkphong

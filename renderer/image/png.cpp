@@ -95,7 +95,7 @@ class Srgb8Encoder {
 
 }  // namespace
 
-void write_png_preview(const std::string& path, const Image& image, double exposure_ev) {
+std::vector<unsigned char> encode_png_preview(const std::string& path, const Image& image, double exposure_ev) {
   static const Srgb8Encoder encode;
   if (!std::isfinite(exposure_ev)) fail(ErrorKind::Usage, "exposure must be a finite number of stops");
   const size_t nc = image.channels.size();
@@ -134,13 +134,22 @@ void write_png_preview(const std::string& path, const Image& image, double expos
     fail(ErrorKind::Input, "image holds " + std::to_string(non_finite) +
                                " non-finite values, not writing " + path);
 
-  write_bytes_atomically(path, encode_png(rgba, image.width, image.height, comp, path));
+  return encode_png(rgba, image.width, image.height, comp, path);
+}
+
+void write_png_preview(const std::string& path, const Image& image, double exposure_ev) {
+  write_bytes_atomically(path, encode_png_preview(path, image, exposure_ev));
+}
+
+std::vector<unsigned char> encode_png_rgb8(const std::string& path, int width, int height,
+                                           const std::vector<unsigned char>& rgb) {
+  if (width <= 0 || height <= 0 || rgb.size() != size_t(width) * size_t(height) * 3)
+    fail(ErrorKind::Input, "malformed RGB8 image, not writing " + path);
+  return encode_png(rgb, width, height, 3, path);
 }
 
 void write_png_rgb8(const std::string& path, int width, int height, const std::vector<unsigned char>& rgb) {
-  if (width <= 0 || height <= 0 || rgb.size() != size_t(width) * size_t(height) * 3)
-    fail(ErrorKind::Input, "malformed RGB8 image, not writing " + path);
-  write_bytes_atomically(path, encode_png(rgb, width, height, 3, path));
+  write_bytes_atomically(path, encode_png_rgb8(path, width, height, rgb));
 }
 
 }  // namespace vkphong

@@ -17,10 +17,14 @@ namespace vkphong {
 // NaN/Inf in a channel used, Error(Usage) for a non-finite exposure,
 // Error(Io) if the file cannot be written.
 void write_png_preview(const std::string& path, const Image& image, double exposure_ev);
+// The same bytes, for an OutputSet (atomic_file.h); `path` names it in messages.
+std::vector<unsigned char> encode_png_preview(const std::string& path, const Image& image, double exposure_ev);
 
 // Writes `rgb` (width*height*3 bytes, row 0 at the top) as an 8-bit RGB PNG,
 // atomically. Throws Error(Input) for a size mismatch, Error(Io) on failure.
 void write_png_rgb8(const std::string& path, int width, int height, const std::vector<unsigned char>& rgb);
+std::vector<unsigned char> encode_png_rgb8(const std::string& path, int width, int height,
+                                           const std::vector<unsigned char>& rgb);
 
 // The 8-bit sRGB code of a linear value already scaled by the exposure.
 unsigned char linear_to_srgb8(double linear);

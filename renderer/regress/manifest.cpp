@@ -93,6 +93,25 @@ void check_size(const Context& cx, const std::string& s, const std::string& wher
     cx.bad(where, "\"" + s + "\": expected WxH, e.g. 160x120");
 }
 
+// Options that would name a file regress does not choose (vkphong's output
+// options, any subcommand), alone or as "--png=FILE".
+void check_options(const Context& cx, const std::vector<std::string>& options, const std::string& where) {
+  static const std::set<std::string> kOutputs = {"-o", "--output", "--out", "--png", "--json", "--csv", "--heatmap", "--junit"};
+  for (const std::string& o : options) {
+    const std::string name = o.rfind("--", 0) == 0 ? o.substr(0, o.find('=')) : o;
+    if (kOutputs.count(name))
+      cx.bad(where + ".options", "\"" + o + "\" names an output file; regress chooses a case's outputs itself");
+  }
+}
+
+double get_timeout(const Context& cx, const json& obj, const std::string& where, double fallback) {
+  if (!obj.contains("timeout")) return fallback;
+  const json& v = obj["timeout"];
+  if (!v.is_number() || !(v.get<double>() > 0) || v.get<double>() > 86400)
+    cx.bad(where + ".timeout", "expected seconds, a number > 0 and at most 86400");
+  return v.get<double>();
+}
+
 std::string resolve(const std::string& dir, const std::string& p) {
   if (p.empty() || fs::path(p).is_absolute()) return p;
   return (fs::path(dir) / p).lexically_normal().string();
@@ -130,13 +149,16 @@ Manifest load_manifest(const std::string& path) {
   defaults.size = "160x120";
   if (root.contains("defaults")) {
     const json& d = root["defaults"];
-    check_keys(cx, d, "defaults", {"shading", "specular", "size", "precision", "half", "options", "thresholds", "channels"});
+    check_keys(cx, d, "defaults",
+               {"shading", "specular", "size", "precision", "half", "options", "thresholds", "channels", "timeout"});
     defaults.shading = get_string(cx, d, "shading", "defaults", "");
     defaults.specular = get_string(cx, d, "specular", "defaults", "");
     defaults.size = get_string(cx, d, "size", "defaults", defaults.size);
     defaults.precision = get_string(cx, d, "precision", "defaults", defaults.precision);
     defaults.half = get_bool(cx, d, "half", "defaults", defaults.half);
     defaults.options = get_strings(cx, d, "options", "defaults", {});
+    check_options(cx, defaults.options, "defaults");
+    defaults.timeout_seconds = get_timeout(cx, d, "defaults", defaults.timeout_seconds);
     defaults.channels = get_strings(cx, d, "channels", "defaults", {});
     if (d.contains("thresholds"))
       defaults.thresholds = read_thresholds(cx, d["thresholds"], "defaults.thresholds", defaults.thresholds);
@@ -149,7 +171,7 @@ Manifest load_manifest(const std::string& path) {
     const std::string where = "cases[" + std::to_string(i) + "]";
     check_keys(cx, c, where,
                {"name", "scene", "shading", "specular", "size", "precision", "half", "options", "golden",
-                "thresholds", "channels", "comment"});
+                "thresholds", "channels", "comment", "timeout"});
     Case k = defaults;
     k.name = get_string(cx, c, "name", where, "");
     if (k.name.empty() || k.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") !=
@@ -180,6 +202,8 @@ Manifest load_manifest(const std::string& path) {
       cx.bad(where + ".precision", "\"" + k.precision + "\": expected fp16, fp32 or fp64");
     k.half = get_bool(cx, c, "half", where, k.half);
     k.options = get_strings(cx, c, "options", where, k.options);
+    check_options(cx, k.options, where + " (\"" + k.name + "\")");
+    k.timeout_seconds = get_timeout(cx, c, where, k.timeout_seconds);
     k.channels = get_strings(cx, c, "channels", where, k.channels);
     k.golden_as_written = get_string(cx, c, "golden", where, k.name + ".exr");
     k.golden = resolve(m.dir, k.golden_as_written);

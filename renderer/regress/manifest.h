@@ -20,6 +20,8 @@ struct Case {
   std::string precision;       // fp16 | fp32 | fp64 (render --precision) | "" (not passed: the renderer's default)
   bool half = false;           // render --half: 16-bit EXR channels (the golden is stored the same way)
   std::vector<std::string> options;  // more `vkphong render` options, passed through as they are
+                                     // (never an output option: regress chooses a case's files)
+  double timeout_seconds = 300;      // the render is killed and the case an error after this long
   std::string golden;          // resolved path of the golden EXR
   std::string golden_as_written;
   CompareThresholds thresholds;

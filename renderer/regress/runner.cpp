@@ -22,6 +22,7 @@
 #include "image/png.h"
 #include "regress/figures.h"
 #include "util/error.h"
+#include "util/interrupts.h"
 
 extern char** environ;
 
@@ -61,8 +62,16 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-// Runs `binary args...` with stdout and stderr to `log`; returns the exit status (or 128+signal).
-int run_child(const std::string& binary, const std::vector<std::string>& args, const std::string& log) {
+struct ChildExit {
+  int status = 0;  // the exit status, or 128 + the signal
+  bool timed_out = false;
+};
+
+// Runs `binary args...` with stdout and stderr to `log`, in its own process
+// group (registered, so that a signal to regress takes it down too), for at
+// most `timeout_seconds`: then SIGTERM to its group, SIGKILL 2 s later.
+ChildExit run_child(const std::string& binary, const std::vector<std::string>& args, const std::string& log,
+                    double timeout_seconds) {
   std::vector<std::string> all = {binary};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -70,18 +79,40 @@ int run_child(const std::string& binary, const std::vector<std::string>& args, c
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
   posix_spawn_file_actions_adddup2(&actions, 1, 2);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, binary.c_str(), &actions, &attr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);
+  posix_spawnattr_destroy(&attr);
   if (rc != 0) fail(ErrorKind::Io, "cannot run " + binary + ": " + std::strerror(rc));
+  const int slot = interrupts::add_child(pid);
+  ChildExit exit;
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) fail(ErrorKind::Io, "waitpid failed for " + binary);
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_seconds);
+  for (int nap_ms = 1;;) {
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0 && errno != EINTR) {
+      interrupts::remove_child(slot);
+      fail(ErrorKind::Io, std::string("waitpid failed for ") + binary + ": " + std::strerror(errno));
+    }
+    if (timeout_seconds > 0 && std::chrono::steady_clock::now() >= deadline) {
+      status = interrupts::terminate_child(pid, 2000);
+      exit.timed_out = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(nap_ms));
+    nap_ms = std::min(nap_ms * 2, 50);
+  }
+  interrupts::remove_child(slot);
+  exit.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+  return exit;
 }
 
 // The render's error line (or its last line), for the one-line message.
@@ -96,8 +127,8 @@ std::string log_summary(const std::string& log) {
   return !error.empty() ? error : last;
 }
 
-void write_golden(const Case& c, const Image& image) {
-  fs::create_directories(fs::path(c.golden).parent_path().empty() ? "." : fs::path(c.golden).parent_path());
+// Stages the new golden in the run's set (committed with the reports).
+void stage_golden(const Case& c, const Image& image, OutputSet& goldens) {
   ExrWriteOptions o;
   o.half = c.half;
   o.attributes = {{"vkphong:case", c.name},
@@ -106,30 +137,40 @@ void write_golden(const Case& c, const Image& image) {
                   {"vkphong:specular", c.specular.empty() ? "per material" : c.specular},
                   {"vkphong:precision", c.precision.empty() ? "default" : c.precision},
                   {"vkphong:size", c.size}};
-  write_exr(c.golden, image, o);
+  ExrWriteReport report;
+  goldens.stage(c.golden, encode_exr(c.golden, image, o, report));
 }
 
 CaseResult run_case(const Case& c, const RunOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   CaseResult r;
   r.c = &c;
-  if (c.uses_assets && !fs::exists(c.scene)) {
+  std::error_code exists_ec;
+  if (c.uses_assets && !fs::exists(c.scene, exists_ec)) {
     r.outcome = Outcome::Skipped;
     r.message = "asset not found: " + c.scene + " (set VKPHONG_ASSETS to the assets folder)";
     return r;
   }
   const fs::path dir = fs::path(o.out_dir) / "cases" / c.name;
   const std::string rel = "cases/" + c.name + "/";
-  fs::create_directories(dir);
-  r.render_log = rel + "render.log";
   const std::string new_exr = (dir / "new.exr").string();
-  fs::remove(new_exr);
   try {
-    const int status = run_child(o.vkphong, render_arguments(c, new_exr), (dir / "render.log").string());
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec) fail(ErrorKind::Io, "cannot create " + dir.string() + ": " + ec.message());
+    r.render_log = rel + "render.log";
+    fs::remove(new_exr, ec);
+    if (ec) fail(ErrorKind::Io, "cannot remove the old " + new_exr + ": " + ec.message());
+    const double timeout = o.timeout_seconds > 0 ? o.timeout_seconds : c.timeout_seconds;
+    const ChildExit child = run_child(o.vkphong, render_arguments(c, new_exr), (dir / "render.log").string(), timeout);
     r.render_seconds = seconds_since(start);
-    if (status != 0) {
+    if (child.timed_out || child.status != 0) {
       r.outcome = Outcome::Error;
-      r.message = "render failed (exit " + std::to_string(status) + "): " + log_summary((dir / "render.log").string());
+      char limit[32];
+      std::snprintf(limit, sizeof limit, "%g", timeout);
+      r.message = child.timed_out ? "render timed out after " + std::string(limit) + " s (killed)"
+                                  : "render failed (exit " + std::to_string(child.status) + "): " +
+                                        log_summary((dir / "render.log").string());
       r.seconds = seconds_since(start);
       return r;
     }
@@ -140,7 +181,7 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
 
     if (!fs::exists(c.golden)) {
       if (o.update) {
-        write_golden(c, fresh);
+        stage_golden(c, fresh, *o.goldens);
         r.outcome = Outcome::Updated;
         r.was = "missing";
         r.message = "golden written: " + c.golden;
@@ -159,7 +200,7 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
       r.compare = compare_images(golden, fresh, c.thresholds, c.channels);
     } catch (const Error& e) {
       if (!o.update) throw;
-      write_golden(c, fresh);
+      stage_golden(c, fresh, *o.goldens);
       r.outcome = Outcome::Updated;
       r.was = std::string("cannot compare: ") + e.what();
       r.message = "golden rewritten: " + c.golden;
@@ -179,7 +220,7 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
       case Verdict::Warn: r.outcome = Outcome::Warn; break;
       case Verdict::Fail:
         if (o.update) {
-          write_golden(c, fresh);
+          stage_golden(c, fresh, *o.goldens);
           r.outcome = Outcome::Updated;
           r.was = r.message;
           r.message = "golden rewritten: " + c.golden;

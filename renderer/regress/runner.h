@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "image/atomic_file.h"
 #include "image/compare.h"
 #include "regress/manifest.h"
 
@@ -44,6 +45,10 @@ struct RunOptions {
   int jobs = 1;
   bool update = false;
   bool progress = false; // a progress line on stderr
+  // With update: the set the new goldens are staged in (declared beforehand;
+  // regress commits it with the reports, all or nothing).
+  OutputSet* goldens = nullptr;
+  double timeout_seconds = 0;  // > 0: overrides every case's timeout (--timeout)
 };
 
 std::vector<CaseResult> run_cases(const Manifest& m, const std::vector<size_t>& selected, const RunOptions& o);

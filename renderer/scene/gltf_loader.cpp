@@ -65,6 +65,7 @@ struct Sandbox {
   fs::path root;       // canonical scene folder
   std::string prefix;  // what tinygltf puts before a URI when it looks in the scene folder ("" or "dir/")
   size_t max_file_bytes = 0;
+  std::vector<fs::path>* read_files = nullptr;  // Scene::source_files: each file read, resolved
 };
 
 std::string no_expansion(const std::string& path, void*) { return path; }
@@ -113,6 +114,7 @@ bool sandboxed_read(std::vector<unsigned char>* out, std::string* err, const std
     return false;
   }
   out->assign(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+  if (box.read_files) box.read_files->push_back(resolved);
   return true;
 }
 
@@ -690,7 +692,8 @@ std::string tinygltf_base_dir(const std::string& path) {
 }
 
 tinygltf::Model parse_bytes(const std::vector<unsigned char>& bytes, const std::string& path,
-                            const std::string& base_dir, const LoadOptions& options) {
+                            const std::string& base_dir, const LoadOptions& options,
+                            std::vector<fs::path>* read_files = nullptr) {
   if (bytes.empty()) fail(ErrorKind::Input, path + ": the file is empty");
   if (bytes.size() > options.max_file_bytes || bytes.size() > 0xffffffffu)
     fail(ErrorKind::Input, path + ": the file is too large (" + std::to_string(bytes.size()) + " bytes)");
@@ -731,6 +734,7 @@ tinygltf::Model parse_bytes(const std::vector<unsigned char>& bytes, const std::
   if (ec) fail(ErrorKind::Io, path + ": cannot resolve the scene's folder");
   box.prefix = base.empty() ? std::string() : (base.back() == '/' ? base : base + "/");
   box.max_file_bytes = options.max_file_bytes;
+  box.read_files = read_files;
   tinygltf::TinyGLTF loader;
   tinygltf::FsCallbacks callbacks{&sandboxed_exists, &no_expansion, &sandboxed_read, &refuse_write, &box};
   loader.SetFsCallbacks(callbacks);
@@ -829,7 +833,10 @@ Scene guarded(const std::string& path, F&& load) {
 Scene load_gltf(const std::string& path, const LoadOptions& options) {
   return guarded(path, [&] {
     const std::vector<unsigned char> bytes = read_scene_file(path, options);
-    return build_scene(parse_bytes(bytes, path, tinygltf_base_dir(path), options), path, options);
+    std::vector<fs::path> files = {path};
+    Scene scene = build_scene(parse_bytes(bytes, path, tinygltf_base_dir(path), options, &files), path, options);
+    scene.source_files = std::move(files);
+    return scene;
   });
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -133,6 +134,9 @@ struct Primitive {
 
 struct Scene {
   std::string source;                  // the file it came from
+  // Every file the load read: the scene file, then each external buffer and
+  // image as resolved. Outputs are checked against them (never overwrite an input).
+  std::vector<std::filesystem::path> source_files;
   std::vector<Primitive> primitives;
   std::vector<Material> materials;     // never empty: [0] may be the default
   std::vector<Texture> textures;       // glTF textures, by index
