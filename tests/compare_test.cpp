@@ -117,6 +117,32 @@ TEST(Compare, NonFiniteMismatchIsAnInfiniteError) {
   EXPECT_EQ(r.verdict, Verdict::Fail);
 }
 
+TEST(Compare, OppositeInfinitiesFail) {
+  // idiff 2.4 says PASS, max error 0, for +inf against -inf everywhere.
+  const float inf = std::numeric_limits<float>::infinity();
+  CompareResult r = compare_images(make(2, 1, {"Y"}, {inf, inf}), make(2, 1, {"Y"}, {-inf, -inf}), {});
+  EXPECT_EQ(r.nonfinite_mismatches, 2u);
+  EXPECT_EQ(r.fail_pixels, 2u);
+  EXPECT_TRUE(std::isinf(r.max_error));
+  EXPECT_EQ(r.verdict, Verdict::Fail);
+  // The same infinity matches.
+  EXPECT_EQ(compare_images(make(1, 1, {"Y"}, {-inf}), make(1, 1, {"Y"}, {-inf}), {}).verdict, Verdict::Pass);
+}
+
+TEST(Compare, OneInfinitePixelMakesTheMeanInfiniteAndFailsWhateverTheAllowance) {
+  const float inf = std::numeric_limits<float>::infinity();
+  CompareThresholds lenient;
+  lenient.fail_percent = 50;  // one pixel in four would be allowed if it were finite
+  lenient.allow_failures = 1;
+  CompareResult r = compare_images(make(4, 1, {"Y"}, {inf, 0.5f, 0.5f, 0.5f}), make(4, 1, {"Y"}, {0.5f, 0.5f, 0.5f, 0.5f}),
+                                   lenient);
+  EXPECT_TRUE(std::isinf(r.mean_error)) << r.mean_error;
+  EXPECT_TRUE(std::isinf(r.rms_error)) << r.rms_error;
+  EXPECT_TRUE(std::isinf(r.psnr) && r.psnr < 0) << r.psnr;
+  EXPECT_EQ(r.nonfinite_mismatches, 1u);
+  EXPECT_EQ(r.verdict, Verdict::Fail);
+}
+
 // Verdicts that idiff 2.4.7 (Debian 12) printed for the probe pair with these
 // options (commands in docs/regression.md).
 struct VerdictCase {

@@ -38,6 +38,8 @@ void check_threshold(double v, const char* name) {
 }  // namespace
 
 Verdict decide_verdict(const CompareResult& r, const CompareThresholds& t) {
+  // Stricter than idiff: a non-finite difference fails whatever the allowances.
+  if (r.nonfinite_mismatches > 0) return Verdict::Fail;
   const double n = double(r.pixels);
   if (r.fail_pixels > size_t(std::max<long long>(0, t.allow_failures))) {
     if (double(r.fail_pixels) > t.fail_percent / 100.0 * n || r.max_error > t.hard_fail) return Verdict::Fail;
@@ -106,10 +108,12 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareThresh
     for (size_t c = 0; c < nc; ++c) {
       const double va = pa[ia[c]], vb = pb[ib[c]];
       if (!std::isfinite(va) || !std::isfinite(vb)) {
-        // As idiff: NaN matches NaN and Inf matches Inf; any other mix is an infinite error.
-        if (std::isnan(va) == std::isnan(vb) && std::isinf(va) == std::isinf(vb)) continue;
-        // Unlike idiff (which counts only some of them), every such value fails
-        // and warns, and is left out of the mean, RMS and relative figures.
+        // NaN matches NaN and an infinity the same infinity (+inf vs -inf does
+        // not: idiff 2.4 passes that, max error 0); any other mix is an
+        // infinite error. Unlike idiff (which counts only some of them), every
+        // such value fails and warns, and makes the mean, RMS and relative
+        // figures infinite (idiff reports a mean of 0 for them).
+        if ((std::isnan(va) && std::isnan(vb)) || va == vb) continue;
         ++r.nonfinite_mismatches;
         pixel_max = std::numeric_limits<float>::infinity();
         if (!warned) ++r.warn_pixels, warned = true;
@@ -148,11 +152,14 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareThresh
     r.pixel_error[p] = pixel_max;
   }
   const double nvals = double(r.pixels) * double(nc);
-  r.mean_error = sum / nvals;
-  r.rms_error = std::sqrt(sum_sq / nvals);
+  const double inf = std::numeric_limits<double>::infinity();
+  const bool nonfinite = r.nonfinite_mismatches > 0;
+  r.mean_error = nonfinite ? inf : sum / nvals;
+  r.rms_error = nonfinite ? inf : std::sqrt(sum_sq / nvals);
   r.peak = peak;
-  r.psnr = r.rms_error > 0 ? 20.0 * std::log10(peak / r.rms_error) : std::numeric_limits<double>::infinity();
-  r.mean_relative_error = sum_rel / nvals;
+  r.psnr = nonfinite ? -inf : r.rms_error > 0 ? 20.0 * std::log10(peak / r.rms_error) : inf;
+  r.mean_relative_error = nonfinite ? inf : sum_rel / nvals;
+  if (nonfinite) r.max_relative_error = inf;
   r.max_error = max_error;
   r.max_x = int(max_pixel % size_t(r.width));
   r.max_y = int(max_pixel / size_t(r.width));

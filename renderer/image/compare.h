@@ -44,7 +44,8 @@ struct CompareResult {
   std::vector<double> max_a, max_b;  // all compared values of that pixel in A and B
   double mean_relative_error = 0;    // mean of |a-b| / ((|a|+|b|)/2) over values (0 where both are 0)
   double max_relative_error = 0;
-  size_t nonfinite_mismatches = 0;   // values where one is NaN/Inf and the other is not (error: inf)
+  size_t nonfinite_mismatches = 0;   // values not both NaN nor the same infinity where one is NaN/Inf
+                                     // (error inf; mean, RMS, relative errors inf, PSNR -inf; verdict Fail)
   size_t warn_pixels = 0, fail_pixels = 0;
   double warn_pixel_percent = 0, fail_pixel_percent = 0;
   Verdict verdict = Verdict::Pass;
@@ -60,7 +61,8 @@ struct CompareResult {
 CompareResult compare_images(const Image& a, const Image& b, const CompareThresholds& thresholds,
                              const std::vector<std::string>& channels = {});
 
-// idiff 2.4's verdict from the counts: Fail when more pixels fail than
+// Fail when a value is non-finite in one image only (or +inf against -inf),
+// stricter than idiff; otherwise idiff 2.4's verdict from the counts: Fail when more pixels fail than
 // allow_failures and (more than fail_percent of them fail or the max error
 // exceeds hard_fail); else Warn when more pixels fail than allow_failures and
 // (more than warn_percent of pixels warn or the max error exceeds hard_warn);
