@@ -55,6 +55,10 @@ set_tests_properties(cli PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION
 add_test(NAME bench_cli
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_cli_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 set_tests_properties(bench_cli PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
+# Safe outputs (docs/robustness.md "Outputs"): inputs, devices, FIFOs, symlinks, full disk, interrupts, regress confinement.
+add_test(NAME outputs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
+set_tests_properties(outputs PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
 
 # Image comparison, heatmap, regress manifest and reports: no device.
 add_executable(vkphong_compare_tests compare_test.cpp)

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -112,9 +113,19 @@ void confine_golden(const Manifest& m, const Case& c) {
   while (existing != root && !fs::exists(fs::symlink_status(existing, ec))) existing = existing.parent_path();
   const fs::path real = fs::canonical(existing, ec);
   if (ec) refuse_golden(index, c, "cannot be resolved (" + ec.message() + ")");
-  const fs::path resolved = (real / (root / normal).lexically_relative(existing)).lexically_normal();
+  const fs::path rest = (root / normal).lexically_relative(existing);
+  const fs::path resolved = rest == "." ? real : (real / rest).lexically_normal();
   auto [r, q] = std::mismatch(root.begin(), root.end(), resolved.begin(), resolved.end());
   if (r != root.end() || resolved == root) refuse_golden(index, c, "resolves to " + resolved.string() + ", outside the folder");
+  // Regress does not know which buffers and images a scene reads; whatever an
+  // existing golden is, it must be an EXR to be replaced (not a buffer, a
+  // texture, a README).
+  if (fs::exists(resolved, ec)) {
+    std::ifstream in(resolved, std::ios::binary);
+    char magic[4] = {};
+    in.read(magic, 4);
+    if (!in || std::memcmp(magic, "\x76\x2f\x31\x01", 4) != 0) refuse_golden(index, c, "an existing file that is not an EXR image");
+  }
   make_folder(resolved.parent_path().string(), "the golden's folder");
 }
 
