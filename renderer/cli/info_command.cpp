@@ -2,6 +2,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/diagnostics.h"
 #include "cli/render_options.h"
 #include "frame/frame_renderer.h"
 #include "requirements/requirements.h"
@@ -38,7 +39,7 @@ int info_command(const std::vector<std::string>& argv) {
   const std::string path = args.positionals()[0];
   const RenderSettings settings = render_settings_from(args);
   Scene scene = load_gltf(path, load_options_from(args));
-  for (const auto& w : scene.warnings) std::fprintf(stderr, "vkphong: warning: %s: %s\n", path.c_str(), w.c_str());
+  for (const auto& w : scene.warnings) warning(path + ": " + w);
   resolve_lighting(scene, settings, nullptr);  // the lights a render would draw
   const SceneRequirements r = analyse(scene, settings);
   if (args.flag("--json")) {
