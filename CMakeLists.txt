@@ -12,7 +12,6 @@ add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 find_package(Vulkan REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
-find_package(GTest REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # --- Shaders: GLSL -> SPIR-V at build time, one custom command per shader and
@@ -125,8 +124,30 @@ add_executable(vkphong
   renderer/cli/diff_command.cpp
   renderer/cli/regress_command.cpp
   renderer/cli/bench_command.cpp
+  renderer/cli/version.cpp
+  renderer/cli/completion.cpp
 )
 target_link_libraries(vkphong PRIVATE vkphong_core)
 
+# The git commit vkphong --version names (cmake/build_info.cmake).
+include(cmake/build_info.cmake)
+
+# Tests: AUTO builds them when GoogleTest is installed (a render-only machine has
+# no test packages); ON requires it (tools/build.sh test, so CI cannot skip them).
+set(VKPHONG_BUILD_TESTS AUTO CACHE STRING "build the tests: ON, OFF or AUTO (when GoogleTest is found)")
+if(VKPHONG_BUILD_TESTS STREQUAL "AUTO")
+  find_package(GTest QUIET)
+  set(vkphong_tests ${GTest_FOUND})
+elseif(VKPHONG_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  set(vkphong_tests ON)
+endif()
 enable_testing()
-add_subdirectory(tests)
+if(vkphong_tests)
+  add_subdirectory(tests)
+else()
+  message(STATUS "vkphong: tests not configured (VKPHONG_BUILD_TESTS=${VKPHONG_BUILD_TESTS}; GoogleTest: tools/setup.sh test)")
+endif()
+
+# cmake --install, the man page, bash completion and cpack -G DEB (cmake/packaging.cmake).
+include(cmake/packaging.cmake)

@@ -1,9 +1,23 @@
 #!/usr/bin/env bash
-# Installs what is missing (tools/setup.sh), then configures and builds vkphong
-# into build/ (or $VKPHONG_BUILD_DIR). Idempotent and incremental.
+# Installs what JOB needs (tools/setup.sh JOB), configures build/ (or
+# $VKPHONG_BUILD_DIR) and builds; idempotent and incremental.
+# usage: tools/build.sh JOB [TARGET...]   JOB: render, test, package, sanitize, all
+#   (see tools/setup.sh); no TARGET: every target of the configuration.
+# The tests are configured when GoogleTest is installed (the test job installs
+# it); the test job requires them (-DVKPHONG_BUILD_TESTS=ON), so CI cannot skip them.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${VKPHONG_BUILD_DIR:-$root/build}
-bash "$root/tools/setup.sh"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build "$build" -j"$(nproc)"
+job=${1:-all}
+shift || true
+bash "$root/tools/setup.sh" "$job"
+config=(-DCMAKE_BUILD_TYPE=Release)
+[ "$job" = test ] && config+=(-DVKPHONG_BUILD_TESTS=ON)
+# ccache, when installed, makes a rebuild in a fresh clone cost seconds, not minutes.
+if command -v ccache >/dev/null; then
+  config+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+cmake -S "$root" -B "$build" "${config[@]}" >/dev/null
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
+cmake --build "$build" -j"$(nproc)" "${targets[@]}"

@@ -16,7 +16,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${VKPHONG_ASAN_BUILD_DIR:-$root/build-asan}
-bash "$root/tools/setup.sh"
+bash "$root/tools/setup.sh" sanitize
 flags="-O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
 # Build type "Sanitize" has no flags of its own: CMAKE_CXX_FLAGS is the whole story.
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS="$flags" \

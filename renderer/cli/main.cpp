@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/completion.h"
+#include "cli/version.h"
 #include "util/error.h"
 
 namespace {
@@ -63,6 +65,28 @@ void reexec_with_malloc_tunables(char** argv) {
   // Not re-executed (no /proc, say): carry on with glibc's defaults.
 }
 
+// The subcommands: the dispatch below and the bash completion
+// (`vkphong --completion bash`, generated from these help texts) both read it.
+struct Command {
+  const char* name;
+  int (*run)(const std::vector<std::string>&);
+  const char* const* help;
+  bool renders;  // re-executes itself with the malloc tunables first
+};
+const Command kCommands[] = {
+    {"render", vkphong::cli::render_command, &vkphong::cli::kRenderHelp, true},
+    {"diff", vkphong::cli::diff_command, &vkphong::cli::kDiffHelp, false},
+    {"regress", vkphong::cli::regress_command, &vkphong::cli::kRegressHelp, false},
+    {"info", vkphong::cli::info_command, &vkphong::cli::kInfoHelp, false},
+    {"bench", vkphong::cli::bench_command, &vkphong::cli::kBenchHelp, true},
+};
+
+std::vector<vkphong::cli::CommandHelp> command_helps() {
+  std::vector<vkphong::cli::CommandHelp> out;
+  for (const Command& c : kCommands) out.push_back({c.name, *c.help});
+  return out;
+}
+
 std::string one_line(std::string s) {
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
@@ -84,20 +108,17 @@ int main(int argc, char** argv) {
       std::fputs(kHelp, stdout);
       return 0;
     }
-    if (command == "--version") {
-      std::printf("vkphong %s\n", VKPHONG_VERSION);
+    if (command == "--version") return vkphong::cli::version_command();
+    // Hidden (not in --help): the build writes the installed completion with it.
+    if (command == "--completion") {
+      if (rest.size() != 1 || rest[0] != "bash") throw vkphong::Error(vkphong::ErrorKind::Usage, "--completion: expected bash");
+      std::fputs(vkphong::cli::bash_completion(command_helps()).c_str(), stdout);
       return 0;
     }
-    if (command == "render") {
-      reexec_with_malloc_tunables(argv);
-      return vkphong::cli::render_command(rest);
-    }
-    if (command == "diff") return vkphong::cli::diff_command(rest);
-    if (command == "info") return vkphong::cli::info_command(rest);
-    if (command == "regress") return vkphong::cli::regress_command(rest);
-    if (command == "bench") {
-      reexec_with_malloc_tunables(argv);
-      return vkphong::cli::bench_command(rest);
+    for (const Command& c : kCommands) {
+      if (command != c.name) continue;
+      if (c.renders) reexec_with_malloc_tunables(argv);
+      return c.run(rest);
     }
     throw vkphong::Error(vkphong::ErrorKind::Usage, "unknown command \"" + command + "\" (see vkphong --help)");
   } catch (const vkphong::Error& e) {
