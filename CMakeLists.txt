@@ -94,6 +94,8 @@ add_library(vkphong_core STATIC
   renderer/regress/runner.cpp
   renderer/regress/junit.cpp
   renderer/regress/html.cpp
+  renderer/regress/sharding.cpp
+  renderer/regress/merge.cpp
   renderer/bench/procedural.cpp
   renderer/bench/error_metrics.cpp
   renderer/bench/exact_sphere.cpp

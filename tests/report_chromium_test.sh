@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The HTML report of `vkphong regress` in a real browser: headless Chromium
 # (Debian's chromium) loads a report with a failing, a passing and a skipped
-# case; the DOM must hold every case (with its golden, new image and heatmap
-# where rendered), the failure first, and the screenshot must show each case's
+# case, run as two shards and merged (regress --merge); the DOM must hold every
+# case (with its golden, new image and heatmap where rendered; the pass's
+# collapsed), the failure first, and the screenshot must show each case's
 # badge and the images (their pixels, not just the page's background).
 # usage: report_chromium_test.sh VKPHONG_BINARY REPO_ROOT
 # Exit 0: passed; 1: failed; 77: no chromium or no Vulkan device (ctest skip).
@@ -29,8 +30,14 @@ cat >"$TMP/m.json" <<JSON
 JSON
 env -u VKPHONG_ASSETS "$BIN" regress "$TMP/m.json" -o "$TMP/setup" --update >/dev/null 2>&1 || die "writing the goldens"
 cp "$TMP/passing-phong.exr" "$TMP/failing-gouraud.exr"  # Phong where Gouraud is expected
-env -u VKPHONG_ASSETS "$BIN" regress "$TMP/m.json" -o "$TMP/out" >"$TMP/stdout" 2>&1
-[ $? -eq 1 ] || die "the report's run should fail (one failing case): $(tail -1 "$TMP/stdout")"
+# Two shards, as two CI jobs would run them, merged into the one report a person opens.
+env -u VKPHONG_ASSETS "$BIN" regress "$TMP/m.json" -o "$TMP/shard0" --shard 0/2 >"$TMP/stdout" 2>&1 ||
+  die "shard 0/2 (passing and skipped cases) should pass: $(tail -1 "$TMP/stdout")"
+env -u VKPHONG_ASSETS "$BIN" regress "$TMP/m.json" -o "$TMP/shard1" --shard 1/2 >"$TMP/stdout" 2>&1
+[ $? -eq 1 ] || die "shard 1/2 should fail (the failing case): $(tail -1 "$TMP/stdout")"
+"$BIN" regress --merge "$TMP/out" "$TMP/shard0" "$TMP/shard1" >"$TMP/stdout" 2>&1
+[ $? -eq 1 ] || die "the merged report's run should fail (one failing case): $(tail -1 "$TMP/stdout")"
+rm -rf "$TMP/shard0" "$TMP/shard1"  # the merged report must stand alone
 
 run_chromium() {
   timeout 90 "$CHROMIUM" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
@@ -62,7 +69,12 @@ for name, outcome, body in sections:
             fail("%s: %s is empty" % (name, src))
     if outcome != "skipped" and "max error" not in body:
         fail("%s: no figures" % name)
-print("ok: DOM shows the 3 cases, failure first, with their images and figures")
+    if (outcome == "pass") != ("<details>" in body):
+        fail("%s: only a pass is collapsed (<details>)" % name)
+if not re.search(r'<testsuites name="vkphong regress" tests="3" failures="1" errors="0" skipped="1">',
+                 open(os.path.join(out, "junit.xml")).read()):
+    fail("the merged junit.xml's totals")
+print("ok: merged DOM shows the 3 cases, failure first, pass collapsed, with their images and figures")
 
 # Decode the screenshot (8-bit RGB or RGBA PNG).
 data = open(shot, "rb").read()

@@ -104,7 +104,7 @@ std::string join(const std::vector<std::string>& words) {
 
 // What completes a value with this placeholder: "files", "dirs" or "" (free text).
 std::string value_kind(const std::string& placeholder) {
-  if (placeholder == "DIR") return "dirs";
+  if (placeholder.find("DIR") != std::string::npos) return "dirs";
   if (placeholder.find("FILE") != std::string::npos || placeholder == "BIN" ||
       std::regex_search(placeholder, std::regex(R"(\.[a-z]+$)")))
     return "files";

@@ -21,7 +21,9 @@
 #include "regress/html.h"
 #include "regress/junit.h"
 #include "regress/manifest.h"
+#include "regress/merge.h"
 #include "regress/runner.h"
+#include "regress/sharding.h"
 #include "util/error.h"
 
 namespace vkphong::cli {
@@ -41,8 +43,14 @@ const char* const kRegressHelp =
     "  --junit FILE      the JUnit XML report (default OUT/junit.xml)\n"
     "  -j, --jobs N      cases rendered in parallel (default 1)\n"
     "  --shard I/N       run only shard I of N (0 <= I < N): the cases whose\n"
-    "                    manifest index mod N is I. Default: $TEST_SHARD_INDEX and\n"
-    "                    $TEST_TOTAL_SHARDS when set (as Bazel sets them), else 0/1\n"
+    "                    manifest index mod N is I. Default: the CI's variables,\n"
+    "                    Bazel's TEST_SHARD_INDEX/TEST_TOTAL_SHARDS, GitLab's\n"
+    "                    CI_NODE_INDEX/CI_NODE_TOTAL (1-based), CircleCI's\n"
+    "                    CIRCLE_NODE_INDEX/CIRCLE_NODE_TOTAL; else 0/1\n"
+    "  --merge OUT DIR...\n"
+    "                    render nothing: merge the output folders of shards (each\n"
+    "                    with junit.xml, report.html, results.json) into OUT: one\n"
+    "                    JUnit file and one report; exit 1 if a case failed\n"
     "  --only NAMES      only these cases (comma-separated names)\n"
     "  --update          rewrite the goldens of failing or missing cases, list them\n"
     "  --vkphong BIN     the binary that renders (default: this one)\n"
@@ -59,12 +67,6 @@ int parse_int(const std::string& s, const std::string& what) {
   const long v = std::strtol(s.c_str(), &end, 10);
   if (s.empty() || *end != '\0' || v < 0 || v > 1000000) fail(ErrorKind::Usage, what + " " + s + ": expected an integer");
   return int(v);
-}
-
-std::pair<int, int> parse_shard(const std::string& s) {
-  const auto slash = s.find('/');
-  if (slash == std::string::npos) fail(ErrorKind::Usage, "--shard " + s + ": expected I/N, e.g. 0/4");
-  return {parse_int(s.substr(0, slash), "--shard"), parse_int(s.substr(slash + 1), "--shard")};
 }
 
 std::string self_binary() {
@@ -106,29 +108,20 @@ int regress_command(const std::vector<std::string>& raw_argv) {
       argv.push_back(a);
     }
   }
-  OptionSpec spec{{"-o", "--out", "--junit", "-j", "--jobs", "--shard", "--only", "--vkphong"},
+  OptionSpec spec{{"-o", "--out", "--junit", "-j", "--jobs", "--shard", "--only", "--vkphong", "--merge"},
                   {"--update", "--progress", "--no-progress", "-h", "--help"}};
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
     std::fputs(kRegressHelp, stdout);
     return 0;
   }
+  if (auto out = args.value("--merge")) return merge_shard_outputs(*out, args.positionals()).failures ? 1 : 0;
   if (args.positionals().size() != 1) fail(ErrorKind::Usage, "regress needs one manifest (see vkphong regress --help)");
   const auto start = std::chrono::steady_clock::now();
 
-  int shard_index = 0, shard_count = 1;
-  if (auto s = args.value("--shard")) {
-    std::tie(shard_index, shard_count) = parse_shard(*s);
-  } else {
-    const char* i = std::getenv("TEST_SHARD_INDEX");
-    const char* n = std::getenv("TEST_TOTAL_SHARDS");
-    if (i && n && *i && *n) {
-      shard_index = parse_int(i, "TEST_SHARD_INDEX");
-      shard_count = parse_int(n, "TEST_TOTAL_SHARDS");
-    }
-  }
-  // Bazel asks a test runner that shards to say so by touching this file.
-  if (const char* status = std::getenv("TEST_SHARD_STATUS_FILE"); status && *status) std::ofstream(status, std::ios::app);
+  const Shard shard = resolve_shard(args.value("--shard"));
+  const int shard_index = shard.index, shard_count = shard.count;
+  touch_shard_status_file();
 
   RunOptions run;
   run.out_dir = args.value("-o").value_or(args.value("--out").value_or("regress-out"));

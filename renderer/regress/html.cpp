@@ -26,7 +26,7 @@ const char* const kStyle =
     ".images{display:flex;flex-wrap:wrap;gap:1em}figure{margin:0}figcaption{font-size:.85em;color:#555}"
     "img{image-rendering:pixelated;width:320px;border:1px solid #ddd;background:#000}"
     "table{border-collapse:collapse;font-size:.9em;margin:.5em 0}td,th{padding:1px 8px;text-align:left}"
-    "th{color:#555;font-weight:normal}.message{font-family:monospace}";
+    "th{color:#555;font-weight:normal}.message{font-family:monospace}summary{cursor:pointer;color:#555}";
 
 std::string figure(const std::string& src, const std::string& caption) {
   if (src.empty())
@@ -42,30 +42,40 @@ std::string row(const std::string& k, const std::string& v) {
 
 }  // namespace
 
+std::string html_page(const std::string& title, const std::vector<std::string>& outcomes, const std::string& note,
+                      const std::vector<std::string>& sections) {
+  std::map<std::string, int> counts;
+  for (const auto& o : outcomes) counts[o]++;
+  std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + html_escape(title) +
+                  "</title><style>" + kStyle + "</style></head><body>\n";
+  h += "<h1>" + html_escape(title) + "</h1>\n<p class=\"summary\" id=\"summary\"><span>" +
+       std::to_string(outcomes.size()) + " cases</span>";
+  for (const char* k : {"error", "missing", "fail", "updated", "warn", "pass", "skipped"})
+    if (counts.count(k)) h += "<span class=\"count-" + std::string(k) + "\">" + std::to_string(counts[k]) + " " + k + "</span>";
+  h += "<span>" + html_escape(note) + "</span></p>\n";
+  for (const auto& section : sections) h += section;
+  h += "</body></html>\n";
+  return h;
+}
+
 std::string html_report(const std::string& title, const std::vector<CaseResult>& results, double seconds) {
   std::vector<const CaseResult*> order;
   for (const auto& r : results) order.push_back(&r);
   std::stable_sort(order.begin(), order.end(), [](const CaseResult* a, const CaseResult* b) {
     return report_rank(a->outcome) < report_rank(b->outcome);
   });
-  std::map<std::string, int> counts;
-  for (const auto& r : results) counts[to_string(r.outcome)]++;
-
-  std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + html_escape(title) +
-                  "</title><style>" + kStyle + "</style></head><body>\n";
-  h += "<h1>" + html_escape(title) + "</h1>\n<p class=\"summary\" id=\"summary\"><span>" +
-       std::to_string(results.size()) + " cases</span>";
-  for (const char* k : {"error", "missing", "fail", "updated", "warn", "pass", "skipped"})
-    if (counts.count(k)) h += "<span class=\"count-" + std::string(k) + "\">" + std::to_string(counts[k]) + " " + k + "</span>";
+  std::vector<std::string> outcomes, sections;
+  for (const auto& r : results) outcomes.push_back(to_string(r.outcome));
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f s", seconds);
-  h += "<span>" + std::string(buf) + "</span></p>\n";
   for (const CaseResult* r : order) {
     const Case& c = *r->c;
     const std::string outcome = to_string(r->outcome);
-    h += "<section class=\"case " + outcome + "\" id=\"case-" + html_escape(c.name) + "\" data-case=\"" +
-         html_escape(c.name) + "\" data-outcome=\"" + outcome + "\">\n";
+    std::string h = "<section class=\"case " + outcome + "\" id=\"case-" + html_escape(c.name) + "\" data-case=\"" +
+                    html_escape(c.name) + "\" data-outcome=\"" + outcome + "\">\n";
     h += "<h2><span class=\"badge\">" + outcome + "</span>" + html_escape(c.name) + "</h2>\n";
+    // A pass needs no look: its details are one click away, so failures stand out.
+    if (r->outcome == Outcome::Pass) h += "<details><summary>figures and images</summary>\n";
     h += "<p class=\"message\">" + html_escape(r->message) + "</p>\n";
     if (!r->was.empty()) h += "<p class=\"message\">was: " + html_escape(r->was) + "</p>\n";
     h += "<table>" + row("scene", c.scene_as_written) +
@@ -98,10 +108,11 @@ std::string html_report(const std::string& title, const std::vector<CaseResult>&
                                                                fmt(r->heatmap_scale) + " (tick: fail threshold)") +
            "</div>\n";
     }
+    if (r->outcome == Outcome::Pass) h += "</details>\n";
     h += "</section>\n";
+    sections.push_back(h);
   }
-  h += "</body></html>\n";
-  return h;
+  return html_page(title, outcomes, buf, sections);
 }
 
 }  // namespace vkphong::regress

@@ -12,6 +12,11 @@
 namespace vkphong::regress {
 
 std::string html_escape(const std::string& s);
+// The page: title, a summary counting `outcomes` ("pass", "fail", ...) and
+// `note` (e.g. the time taken), then the case sections as given. A pass's
+// figures and images are collapsed (<details>).
+std::string html_page(const std::string& title, const std::vector<std::string>& outcomes, const std::string& note,
+                      const std::vector<std::string>& sections);
 std::string html_report(const std::string& title, const std::vector<CaseResult>& results, double seconds);
 
 }  // namespace vkphong::regress
