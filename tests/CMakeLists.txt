@@ -57,7 +57,7 @@ add_test(NAME bench_cli
 set_tests_properties(bench_cli PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
 
 # Image comparison, heatmap, regress manifest and reports: no device.
-add_executable(vkphong_compare_tests compare_test.cpp)
+add_executable(vkphong_compare_tests compare_test.cpp sharding_test.cpp)
 target_link_libraries(vkphong_compare_tests PRIVATE vkphong_core GTest::gtest_main)
 gtest_discover_tests(vkphong_compare_tests DISCOVERY_MODE PRE_TEST)
 
@@ -78,3 +78,12 @@ set_tests_properties(bench_fit_script PROPERTIES SKIP_RETURN_CODE 77)
 # parsers on sample outputs, the glmark2 shading scene as glTF, the report's ratio.
 add_test(NAME peer_bench
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/peer_bench_test.py ${CMAKE_SOURCE_DIR})
+
+# Packaging and CI integration (cmake/packaging.cmake, docs/regression.md): the bash completion against
+# every --help; the CI examples in docs/regression.md parse; CI sharding variables and --merge end to end;
+# cmake --install and cpack -G DEB, then a render from the installed copy.
+add_test(NAME completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh $<TARGET_FILE:vkphong>)
+add_test(NAME ci_examples COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ci_examples_test.py ${CMAKE_SOURCE_DIR})
+add_test(NAME regress_ci COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_ci_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
+add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(regress_ci install PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)

@@ -98,10 +98,10 @@ std::map<std::string, std::string> sections_by_case(const std::string& html) {
   return out;
 }
 
-// The section with its images' paths made relative to OUT, each image copied
-// from `dir` to OUT/`prefix`.
+// The section with its images' paths made relative to OUT; `copies` gets each
+// image's (source in `dir`, target under OUT/`prefix`). Nothing is written yet.
 std::string relocate_images(const std::string& section, const fs::path& dir, const fs::path& out,
-                            const std::string& prefix) {
+                            const std::string& prefix, std::vector<std::pair<fs::path, fs::path>>& copies) {
   static const std::regex src("src=\"([^\"]+)\"");
   std::string result;
   auto last = section.cbegin();
@@ -110,11 +110,8 @@ std::string relocate_images(const std::string& section, const fs::path& dir, con
     // Only paths inside the shard's folder: a report cannot make us copy other files.
     if (rel.is_absolute() || std::find(rel.begin(), rel.end(), "..") != rel.end())
       fail(ErrorKind::Usage, (dir / "report.html").string() + ": image path " + rel.string() + " leaves the folder");
-    const fs::path target = out / prefix / rel;
-    std::error_code ec;
-    fs::create_directories(target.parent_path(), ec);
-    const std::string bytes = read_text(dir / rel);
-    write_bytes_atomically(target.string(), std::vector<unsigned char>(bytes.begin(), bytes.end()));
+    if (!fs::is_regular_file(dir / rel)) fail(ErrorKind::Usage, (dir / rel).string() + ": the report's image is missing");
+    copies.emplace_back(dir / rel, out / prefix / rel);
     result.append(last, (*it)[0].first);
     result += "src=\"" + html_escape((fs::path(prefix) / rel).generic_string()) + "\"";
     last = (*it)[0].second;
@@ -134,9 +131,8 @@ MergeSummary merge_shard_outputs(const std::string& out_arg, const std::vector<s
   double tests = 0, failures = 0, errors = 0, skipped = 0, longest = 0;
   nlohmann::json results = nlohmann::json::array();
 
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (!fs::is_directory(out)) fail(ErrorKind::Io, "cannot create the output folder " + out.string());
+  std::vector<std::pair<fs::path, fs::path>> copies;
+  // First read and check every folder; write only when all are sound.
   for (size_t k = 0; k < dirs.size(); ++k) {
     const fs::path dir = dirs[k];
     const std::string junit = read_text(dir / "junit.xml");
@@ -178,7 +174,7 @@ MergeSummary merge_shard_outputs(const std::string& out_arg, const std::vector<s
       if (s == sections.end())
         fail(ErrorKind::Usage, (dir / "report.html").string() + ": no section for case " + c.name +
                                    " (not the same run as results.json?)");
-      c.section = relocate_images(s->second, dir, out, prefix);
+      c.section = relocate_images(s->second, dir, out, prefix, copies);
       c.shard = k;
       c.order = i;
       cases.push_back(c);
@@ -203,6 +199,15 @@ MergeSummary merge_shard_outputs(const std::string& out_arg, const std::vector<s
   auto count = [](double v) { return std::to_string(static_cast<long long>(v)); };
   const std::string totals = " tests=\"" + count(tests) + "\" failures=\"" + count(failures) + "\" errors=\"" +
                              count(errors) + "\" skipped=\"" + count(skipped) + "\"";
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (!fs::is_directory(out)) fail(ErrorKind::Io, "cannot create the output folder " + out.string());
+  for (const auto& [from, to] : copies) {
+    fs::create_directories(to.parent_path(), ec);
+    const std::string bytes = read_text(from);
+    write_bytes_atomically(to.string(), std::vector<unsigned char>(bytes.begin(), bytes.end()));
+  }
+  // The report last: it is what a person opens, and it is complete when it exists.
   write_text(out / "results.json", results.dump(2) + "\n");
   write_text(out / "junit.xml", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"vkphong regress\"" +
                                     totals + ">\n" + suites + "</testsuites>\n");
