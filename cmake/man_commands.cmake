@@ -15,6 +15,7 @@ foreach(name IN LISTS names)
     message(FATAL_ERROR "${VKPHONG} ${name} --help failed")
   endif()
   string(REPLACE "\\" "\\e" help "${help}")
+  string(REPLACE "-" "\\-" help "${help}")  # a minus sign (options, to copy), not a hyphen
   string(REGEX REPLACE "(^|\n)([.'])" "\\1\\\\&\\2" help "${help}")
   string(TOUPPER "${name}" upper)
   string(APPEND text "[COMMAND: ${upper}]\n.nf\n${help}.fi\n\n")

@@ -23,7 +23,7 @@ test=(
   openimageio-tools chromium  # vkphong diff vs idiff; the regress HTML report in a browser (~300 MB)
   python3-numpy python3-matplotlib  # tools/bench_fit.py: the cost-model fit and the plots
   python3-yaml  # tests/ci_examples_test.py: docs/regression.md's CI examples parse
-  help2man dpkg-dev file  # the install/package test (tests/install_test.sh): man page, cpack's dpkg-shlibdeps
+  help2man dpkg-dev file strace  # tests/install_test.sh: man page, cpack -G DEB (dpkg-shlibdeps), no reads from the source tree
 )
 package=(help2man dpkg-dev file)
 sanitize=(clang-14 libclang-rt-14-dev)  # tools/fuzz.sh: libFuzzer, ASan, UBSan
