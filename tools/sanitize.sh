@@ -26,7 +26,8 @@ cmake --build "$build" -j"$(nproc)" >/dev/null
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 common=abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1
 # No device: everything but the "device" label, with leak checking.
-skip='^(regress|regress_sensitivity|report_chromium|diff_vs_idiff)$'
+# install: cpack and strace of the packaged binary, which the plain build's run covers.
+skip='^(regress|regress_sensitivity|report_chromium|diff_vs_idiff|install)$'
 ASAN_OPTIONS=$common:detect_leaks=1 \
   ctest --test-dir "$build" --output-on-failure -j"$(nproc)" -LE device -E "$skip" "$@"
 if [ "${VKPHONG_ASAN_DEVICE:-1}" != 0 ]; then
