@@ -46,8 +46,11 @@ std::vector<HelpOption> help_options(const std::string& help, const std::vector<
   const std::vector<std::string> lines = lines_of(help);
   std::vector<HelpOption> out;
   for (size_t i = 0; i < lines.size(); ++i) {
-    const std::string& line = lines[i];
+    std::string line = lines[i];
     if (line.rfind("  -", 0) != 0) continue;
+    // "  --a, --b,\n  --c: as for render": a list of names that ends in a comma
+    // goes on in the next line.
+    while (trim(line).back() == ',' && i + 1 < lines.size()) line += " " + trim(lines[++i]);
     // The names, then two or more spaces, then the description (which may go
     // on in the following, further indented lines).
     std::string names = line.substr(2), description;
