@@ -192,8 +192,7 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
       // (procedural scenes always carry their own lights and ambient).
       std::vector<std::string> lighting;
       resolve_lighting(v.scene, base, &lighting);
-      if (o.progress)
-        for (const std::string& n : lighting) std::fprintf(stderr, "vkphong: note: %s: %s\n", v.label.c_str(), n.c_str());
+      for (const std::string& n : lighting) report.notes.push_back(v.label + ": " + n);
       // The references, once per variant.
       std::vector<std::pair<std::string, Image>> references;
       Camera camera;

@@ -80,6 +80,7 @@ struct BenchReport {
   };
   std::vector<Fit> fits;            // per shading model, both forms, when enough runs
   std::vector<std::filesystem::path> source_files;  // every file the scenes were read from (outputs must not be one)
+  std::vector<std::string> notes;   // e.g. a file drawn with the default lights; the CLI prints them
 };
 
 // Throws vkphong::Error (Usage for bad sweeps or scenes).

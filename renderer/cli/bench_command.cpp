@@ -140,6 +140,8 @@ int bench_command(const std::vector<std::string>& argv) {
 
   vk::Context ctx;
   bench::BenchReport report = bench::run_bench(ctx, o);
+  if (o.progress)
+    for (const std::string& n : report.notes) note(n);
   auto messages = ctx.validation_messages();
   if (!messages.empty())
     fail(ErrorKind::Device, "Vulkan validation reported " + std::to_string(messages.size()) +
