@@ -23,8 +23,8 @@ const char* const kInfoHelp =
     "\n"
     "options:\n"
     "  --json                print JSON instead of text\n"
-    "  --shading, --specular, --precision, --aov, --uber, --scene, --lights,\n"
-    "  --camera, --size: as for render\n"
+    "  --shading, --specular, --precision, --aov, --uber: as for render\n"
+    "  --scene, --lights, --camera, --size: as for render\n"
     "  -h, --help            this text\n";
 
 int info_command(const std::vector<std::string>& argv) {
