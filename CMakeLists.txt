@@ -85,6 +85,7 @@ add_library(vkphong_core STATIC
   renderer/shading/pipeline_cache.cpp
   renderer/frame/gpu_scene.cpp
   renderer/frame/gpu_textures.cpp
+  renderer/frame/mip_chain.cpp
   renderer/frame/frame_renderer.cpp
   renderer/frame/prepared_frame.cpp
   renderer/frame/reduced_normals_pass.cpp

@@ -37,7 +37,7 @@ vec3 evaluate(vec3 v[6], float wt[6]) {
 void main() {
   Material m = materials[draw.material];
   vec2 uv = fp_object_bary_uv.zw;
-  vec4 texel = base_texel(m, uv);
+  vec4 texel = base_texel(m, tex_coord(uv));
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * fp_alpha_depth.x);
   vec2 b2 = fp_mode.x > 0.5 ? fp_screen_bary : fp_object_bary_uv.xy;
   // Interpolation can land a hair outside the triangle at its edges (b_i ~ -1e-3

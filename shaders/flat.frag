@@ -21,9 +21,9 @@ layout(location = 13) in float in_depth;
 
 void main() {
   Material m = materials[draw.material];
-  // One texel per triangle, at the centroid's coordinates (a flat input has
-  // zero derivatives, so this reads the base level).
-  vec4 texel = base_texel(m, in_uv);
+  // One texel per triangle, at the centroid's coordinates, from the base
+  // level (constant coordinates have no footprint to filter).
+  vec4 texel = base_texel(m, constant_tex_coord(in_uv));
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_alpha);
   vec3 beauty = gl_FrontFacing ? in_front : in_back;
   if (has_texture(m)) beauty += (texel.rgb - 1.0) * (gl_FrontFacing ? in_front_textured : in_back_textured);

@@ -21,7 +21,7 @@ layout(location = 13) in float in_depth;
 
 void main() {
   Material m = materials[draw.material];
-  vec4 texel = base_texel(m, in_uv);
+  vec4 texel = base_texel(m, tex_coord(in_uv));
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_alpha);
   // The vertices shaded with the untextured colour; the texel scales the
   // ambient and diffuse part per fragment (nothing added without a texture).

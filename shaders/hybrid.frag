@@ -28,7 +28,7 @@ layout(location = 14) flat in uint in_flags;
 
 void main() {
   Material m = materials[draw.material];
-  vec4 texel = base_texel(m, in_uv_alpha.xy);
+  vec4 texel = base_texel(m, tex_coord(in_uv_alpha.xy));
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_uv_alpha.z);
   const bool front = gl_FrontFacing;
 #ifdef VKPHONG_AOV

@@ -13,7 +13,7 @@ layout(location = 3) in vec2 in_uv;
 
 void main() {
   Material m = materials[draw.material];
-  vec4 texel = base_texel(m, in_uv);
+  vec4 texel = base_texel(m, tex_coord(in_uv));
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_color.a);
   vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
   vec3 N = usable_normal(in_normal, face);

@@ -16,7 +16,8 @@ layout(set = 0, binding = kBindingMaterials, std430) readonly buffer MaterialBlo
 // Set 1: the pass's own (renderer/frame/reduced_normals_pass.cpp binds it).
 layout(set = 1, binding = 0, std140) uniform ParamsBlock {
   uvec4 size_step;   // x: width, y: height, z: lattice step s (>= 2)
-  vec4 thresholds;   // x: min cos between a neighbour's normal and the pixel's; y: max relative depth gap
+  vec4 thresholds;   // x: min cos between a neighbour's normal and the pixel's; y: max relative depth gap;
+                     // z: max relative colour gap per channel
 } params;
 layout(set = 1, binding = 1, std430) buffer CounterBlock {
   uint interpolated;  // non-lattice pixels filled from lit neighbours

@@ -14,11 +14,17 @@
 layout(local_size_x = 8, local_size_y = 8) in;
 
 // The edge test for one neighbour: drawn, the same primitive instance and
-// material, and a normal within the threshold angle of the pixel's.
+// material, a normal within the threshold angle of the pixel's, and its
+// colour (COLOR_0 x texel) within the relative gap of the pixel's in every
+// channel. The colour test keeps texture out of the interpolation: the
+// neighbours' lit values carry their own texels, so across a texel edge
+// the mean would blur the texture (a magnified checkerboard got grey pixels
+// along every texel edge); there the pixel is lit itself instead.
 bool same_surface(ivec2 q, GSample c, out GSample g) {
   if (!inside(q)) return false;
   g = load_sample(q);
-  return g.surface == c.surface && g.material == c.material && dot(g.N, c.N) >= params.thresholds.x;
+  bool same_colour = all(lessThanEqual(abs(g.color - c.color), params.thresholds.z * max(g.color, c.color)));
+  return g.surface == c.surface && g.material == c.material && dot(g.N, c.N) >= params.thresholds.x && same_colour;
 }
 
 // One pair: both ends on the pixel's surface, and the depth interpolated

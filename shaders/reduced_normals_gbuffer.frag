@@ -20,7 +20,7 @@ layout(location = 2) out vec4 g_color;     // rgb: COLOR_0 x texel; w: surface i
 
 void main() {
   Material m = materials[draw.material];
-  vec4 texel = base_texel(m, in_uv);
+  vec4 texel = base_texel(m, tex_coord(in_uv));
   fragment_alpha(m, m.diffuse.w * texel.a * in_color.a);  // MASK discards here; only opaque/MASK draws come here
   vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
   vec3 N = usable_normal(in_normal, face);

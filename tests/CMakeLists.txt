@@ -9,6 +9,7 @@ add_executable(vkphong_unit_tests
   gltf_writer.cpp
   assets.cpp
   bench_fit_test.cpp
+  mip_chain_test.cpp
 )
 target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main)
 target_include_directories(vkphong_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -33,6 +34,8 @@ add_executable(vkphong_device_tests
   specialization_test.cpp
   bench_test.cpp
   texture_alpha_test.cpp
+  texture_filtering_test.cpp
+  textured_quads.cpp
   hybrid_test.cpp
   reduced_normals_test.cpp
   render_target_test.cpp

@@ -13,69 +13,18 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <zlib.h>
 
 #include "assets.h"
 #include "device_fixture.h"
 #include "gltf_writer.h"
 #include "requirements/requirements.h"
 #include "scene/gltf_loader.h"
+#include "textured_quads.h"
 
 namespace vkphong::test {
 namespace {
 
 using nlohmann::json;
-
-std::string base64(const std::vector<unsigned char>& in) {
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < in.size(); i += 3) {
-    uint32_t v = uint32_t(in[i]) << 16 | (i + 1 < in.size() ? uint32_t(in[i + 1]) << 8 : 0) |
-                 (i + 2 < in.size() ? uint32_t(in[i + 2]) : 0);
-    out += k[(v >> 18) & 63];
-    out += k[(v >> 12) & 63];
-    out += i + 1 < in.size() ? k[(v >> 6) & 63] : '=';
-    out += i + 2 < in.size() ? k[v & 63] : '=';
-  }
-  return out;
-}
-
-// A minimal RGBA8 PNG (zlib from the system), rows top to bottom.
-std::vector<unsigned char> png_rgba(int w, int h, const std::vector<unsigned char>& rgba) {
-  std::vector<unsigned char> raw;
-  for (int y = 0; y < h; ++y) {
-    raw.push_back(0);
-    raw.insert(raw.end(), rgba.begin() + y * w * 4, rgba.begin() + (y + 1) * w * 4);
-  }
-  uLongf zlen = compressBound(uLong(raw.size()));
-  std::vector<unsigned char> z(zlen);
-  compress2(z.data(), &zlen, raw.data(), uLong(raw.size()), 9);
-  z.resize(zlen);
-  std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-  auto be32 = [&](std::vector<unsigned char>& v, uint32_t x) {
-    for (int s = 24; s >= 0; s -= 8) v.push_back(static_cast<unsigned char>(x >> s));
-  };
-  auto chunk = [&](const char* type, const std::vector<unsigned char>& data) {
-    be32(out, uint32_t(data.size()));
-    std::vector<unsigned char> body(type, type + 4);
-    body.insert(body.end(), data.begin(), data.end());
-    out.insert(out.end(), body.begin(), body.end());
-    be32(out, uint32_t(crc32(0, body.data(), uInt(body.size()))));
-  };
-  std::vector<unsigned char> ihdr;
-  be32(ihdr, uint32_t(w));
-  be32(ihdr, uint32_t(h));
-  ihdr.insert(ihdr.end(), {8, 6, 0, 0, 0});  // 8 bits, RGBA
-  chunk("IHDR", ihdr);
-  chunk("IDAT", z);
-  chunk("IEND", {});
-  return out;
-}
-
-double srgb_to_linear(int c) {
-  const double s = c / 255.0;
-  return s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4);
-}
 
 constexpr int kTex = 4;  // the texture is kTex x kTex
 // The test texture: distinct colours, texel (1, 1) mid-grey sRGB 188, alpha
@@ -92,88 +41,14 @@ std::vector<unsigned char> test_texels() {
   return t;
 }
 
-struct Quad {
-  double z = 0.0;
-  glm::dvec2 uv0{0.0, 0.0}, uv1{1.0, 1.0};  // uv at the top-left and bottom-right corners
-  json material;
-};
+using Quad = TexturedQuad;
 
-// Quads [-1, 1]^2 at their z facing +Z, in file order, an orthographic camera
-// on +Z seeing exactly [-1, 1]^2, one directional light along -Z (Il = 1).
 std::string write_scene(const std::string& path, const std::vector<Quad>& quads, const json& sampler,
                         const std::vector<unsigned char>& texels = test_texels()) {
-  std::vector<float> data;
-  for (const Quad& q : quads) {
-    const float zz = float(q.z);
-    const float p[] = {-1, 1, zz, 1, 1, zz, 1, -1, zz, -1, -1, zz};
-    const float n[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
-    const float uv[] = {float(q.uv0.x), float(q.uv0.y), float(q.uv1.x), float(q.uv0.y),
-                        float(q.uv1.x), float(q.uv1.y), float(q.uv0.x), float(q.uv1.y)};
-    data.insert(data.end(), p, p + 12);
-    data.insert(data.end(), n, n + 12);
-    data.insert(data.end(), uv, uv + 8);
-  }
-  std::vector<unsigned char> bin(reinterpret_cast<unsigned char*>(data.data()),
-                                 reinterpret_cast<unsigned char*>(data.data() + data.size()));
-  const uint16_t idx[] = {0, 3, 2, 0, 2, 1};
-  const size_t index_offset = bin.size();
-  bin.insert(bin.end(), reinterpret_cast<const unsigned char*>(idx), reinterpret_cast<const unsigned char*>(idx) + 12);
-  json doc;
-  doc["asset"] = {{"version", "2.0"}};
-  doc["extensionsUsed"] = {"KHR_lights_punctual", "KHR_materials_common", "KHR_texture_transform"};
-  doc["buffers"] = {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}};
-  doc["bufferViews"] = json::array();
-  doc["accessors"] = json::array();
-  doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", index_offset}, {"byteLength", 12}});
-  doc["accessors"].push_back({{"bufferView", 0}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}});
-  doc["meshes"] = json::array();
-  doc["materials"] = json::array();
-  doc["nodes"] = json::array();
-  json roots = json::array();
-  for (size_t k = 0; k < quads.size(); ++k) {
-    const size_t base = k * 32 * 4;
-    const int v = int(doc["bufferViews"].size());
-    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", base}, {"byteLength", 48}});
-    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", base + 48}, {"byteLength", 48}});
-    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", base + 96}, {"byteLength", 32}});
-    const int a = int(doc["accessors"].size());
-    doc["accessors"].push_back({{"bufferView", v}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"},
-                                {"min", {-1, -1, quads[k].z}}, {"max", {1, 1, quads[k].z}}});
-    doc["accessors"].push_back({{"bufferView", v + 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}});
-    doc["accessors"].push_back({{"bufferView", v + 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}});
-    doc["materials"].push_back(quads[k].material);
-    doc["meshes"].push_back({{"primitives", {{{"attributes", {{"POSITION", a}, {"NORMAL", a + 1}, {"TEXCOORD_0", a + 2}}},
-                                              {"indices", 0}, {"material", k}}}}});
-    roots.push_back(int(doc["nodes"].size()));
-    doc["nodes"].push_back({{"mesh", k}});
-  }
-  doc["images"] = {{{"uri", "data:image/png;base64," + base64(png_rgba(kTex, kTex, texels))}}};
-  doc["samplers"] = {sampler};
-  doc["textures"] = {{{"source", 0}, {"sampler", 0}}};
-  doc["cameras"] = {{{"type", "orthographic"}, {"orthographic", {{"xmag", 1.0}, {"ymag", 1.0}, {"znear", 0.1}, {"zfar", 10.0}}}}};
-  roots.push_back(int(doc["nodes"].size()));
-  doc["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 3}}});
-  doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "directional"}, {"intensity", 1.0}}};
-  roots.push_back(int(doc["nodes"].size()));
-  doc["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
-  doc["scenes"] = {{{"nodes", roots}}};
-  doc["scene"] = 0;
-  FILE* f = std::fopen(path.c_str(), "w");
-  const std::string text = doc.dump();
-  std::fwrite(text.data(), 1, text.size(), f);
-  std::fclose(f);
-  return path;
+  return write_textured_quads(path, quads, sampler, {kTex, kTex, texels});
 }
 
 const json kNearestRepeat = {{"magFilter", 9728}, {"minFilter", 9728}, {"wrapS", 10497}, {"wrapT", 10497}};
-
-// LAMBERT, kd = white x texture (KHR_materials_common values.diffuse = [0]).
-json lambert_textured(const std::string& alpha_mode = "OPAQUE", double transparency = 1.0) {
-  json m = {{"extensions", {{"KHR_materials_common",
-                             {{"technique", "LAMBERT"}, {"values", {{"diffuse", {0}}, {"transparency", transparency}}}}}}},
-            {"alphaMode", alpha_mode}};
-  return m;
-}
 
 json lambert_colour(glm::dvec3 kd, const std::string& alpha_mode = "OPAQUE", double transparency = 1.0) {
   return {{"extensions", {{"KHR_materials_common",
@@ -406,10 +281,9 @@ TEST_F(TextureAlphaTest, BlendIsOverCompositedBackToFront) {
 
 // LINEAR_MIPMAP_LINEAR on a square minified 2x (each pixel covers 2x2
 // texels: 16 pixels across uv 0..8 of the 4-texel texture, REPEAT) reads mip
-// level 1: the mean of the 2x2 block, averaged in linear space (the blit
-// filters the sRGB image as linear values). Pixels next to the diagonal
-// between the two triangles are skipped (llvmpipe's derivatives there mix in
-// level 2). Tolerance 1e-2: the level is rounded to 8-bit sRGB again.
+// level 1: the mean of the 2x2 block, averaged in linear space
+// (frame/mip_chain.h), at every pixel, the diagonal between the two
+// triangles included. Tolerance 1e-2: the level is rounded to 8-bit sRGB again.
 TEST_F(TextureAlphaTest, MipmapsAverageMinifiedTexels) {
   const json sampler = {{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}};
   constexpr int kPixels = 16;
@@ -423,7 +297,6 @@ TEST_F(TextureAlphaTest, MipmapsAverageMinifiedTexels) {
   int checked = 0;
   for (int y = 0; y < kPixels; ++y)
     for (int x = 0; x < kPixels; ++x) {
-      if (std::abs(x - y) <= 2) continue;
       glm::dvec3 mean(0.0);
       for (int j = 0; j < 2; ++j)
         for (int i = 0; i < 2; ++i) mean += texel_linear((2 * (y % 2) + j) * kTex + 2 * (x % 2) + i) / 4.0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "frame/mip_chain.h"
 #include "shaders/gpu_types.h"
 #include "util/error.h"
 #include "vk/buffer.h"
@@ -64,15 +65,16 @@ void GpuTextures::release() {
 }
 
 GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t) {
-  constexpr VkFormat format = VK_FORMAT_R8G8B8A8_SRGB;  // glTF base colour textures are sRGB-encoded
-  VkFormatProperties props;
-  vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), format, &props);
-  const VkFormatFeatureFlags blit = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
-                                    VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
-  const bool can_blit = (props.optimalTilingFeatures & blit) == blit;
-  uint32_t levels = 1;
-  if (uses_mipmaps(t.min_filter) && can_blit)
-    while ((std::max(t.width, t.height) >> levels) > 0) ++levels;
+  // Colour textures are sRGB-encoded: the SRGB format makes the sampler
+  // decode before it filters. Data textures (srgb false) are linear UNORM.
+  const VkFormat format = t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+  // The mip chain is made on the CPU (frame/mip_chain.h: linear-space
+  // averages, exact weights for odd sizes), not with vkCmdBlitImage: a 2:1
+  // linear blit drops texels of odd-sized levels, and lavapipe's sRGB blit
+  // rounds the average a code off (measured: 0.4962 for 0.5029).
+  const std::vector<MipLevel> chain =
+      uses_mipmaps(t.min_filter) ? mip_chain(t.width, t.height, t.rgba, t.srgb) : std::vector<MipLevel>{};
+  const uint32_t levels = 1 + uint32_t(chain.size());
 
   Entry e;
   VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
@@ -83,7 +85,7 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
   ici.arrayLayers = 1;
   ici.samples = VK_SAMPLE_COUNT_1_BIT;
   ici.tiling = VK_IMAGE_TILING_OPTIMAL;
-  ici.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  ici.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   ici.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
   VK_CHECK(vkCreateImage(device_, &ici, nullptr, &e.image));
   VkMemoryRequirements req;
@@ -98,37 +100,31 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
   }
   VK_CHECK(vkBindImageMemory(device_, e.image, e.memory, 0));
 
-  vk::Buffer staging(ctx, t.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-  std::memcpy(staging.mapped(), t.rgba.data(), t.rgba.size());
+  // Every level in one staging buffer, one copy region each (RGBA8 levels
+  // keep the 4-byte offset alignment a copy needs).
+  size_t bytes = t.rgba.size();
+  for (const MipLevel& m : chain) bytes += m.rgba.size();
+  vk::Buffer staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  std::vector<VkBufferImageCopy> regions;
+  size_t offset = 0;
+  auto add = [&](uint32_t level, int w, int h, const std::vector<uint8_t>& rgba) {
+    std::memcpy(static_cast<uint8_t*>(staging.mapped()) + offset, rgba.data(), rgba.size());
+    VkBufferImageCopy region{};
+    region.bufferOffset = offset;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+    region.imageExtent = {uint32_t(w), uint32_t(h), 1};
+    regions.push_back(region);
+    offset += rgba.size();
+  };
+  add(0, t.width, t.height, t.rgba);
+  for (size_t k = 0; k < chain.size(); ++k) add(uint32_t(k + 1), chain[k].width, chain[k].height, chain[k].rgba);
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
     barrier(cmd, e.image, 0, levels, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
             VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
             VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {uint32_t(t.width), uint32_t(t.height), 1};
-    vkCmdCopyBufferToImage(cmd, staging.handle(), e.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-    int32_t w = t.width, h = t.height;
-    for (uint32_t level = 1; level < levels; ++level) {
-      barrier(cmd, e.image, level - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-              VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-              VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-      const int32_t nw = std::max(1, w / 2), nh = std::max(1, h / 2);
-      VkImageBlit b{};
-      b.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
-      b.srcOffsets[1] = {w, h, 1};
-      b.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
-      b.dstOffsets[1] = {nw, nh, 1};
-      vkCmdBlitImage(cmd, e.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, e.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                     1, &b, VK_FILTER_LINEAR);
-      barrier(cmd, e.image, level - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-              VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-      w = nw;
-      h = nh;
-    }
-    barrier(cmd, e.image, levels - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+    vkCmdCopyBufferToImage(cmd, staging.handle(), e.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                           uint32_t(regions.size()), regions.data());
+    barrier(cmd, e.image, 0, levels, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
             VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
             VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
   });

@@ -1,7 +1,8 @@
 // The scene's textures on the device: one sampled image per glTF texture
-// (VK_FORMAT_R8G8B8A8_SRGB, so shaders read linear values; a full mip chain
-// made with vkCmdBlitImage) with its glTF sampler, plus a 1x1 white texture
-// that untextured draws bind (set kSetTexture), so every descriptor is valid.
+// (VK_FORMAT_R8G8B8A8_SRGB, so shaders read linear values, or UNORM for
+// linear data; with a *_MIPMAP_* minFilter a full mip chain made on the CPU,
+// frame/mip_chain.h) with its glTF sampler, plus a 1x1 white texture that
+// untextured draws bind (set kSetTexture), so every descriptor is valid.
 #pragma once
 
 #include <vector>

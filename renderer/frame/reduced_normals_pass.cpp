@@ -62,7 +62,7 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
 
   Params params{{uint32_t(width), uint32_t(height), uint32_t(step), 0u},
-                {kReducedNormalsMinCos, kReducedNormalsMaxDepthGap, 0.0f, 0.0f}};
+                {kReducedNormalsMinCos, kReducedNormalsMaxDepthGap, kReducedNormalsMaxColourGap, 0.0f}};
   params_ = vk::Buffer(ctx, sizeof(params), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
   std::memcpy(params_.mapped(), &params, sizeof(params));
   counters_ = vk::Buffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT);

@@ -22,6 +22,10 @@ namespace vk { class Context; }
 // The edge test's thresholds (docs/shading-reduced-normals.md says why these).
 inline constexpr float kReducedNormalsMinCos = 0.94f;     // neighbour normals within ~20 degrees
 inline constexpr float kReducedNormalsMaxDepthGap = 0.01f;  // interpolated depth within 1% of the pixel's
+// Neighbour colours (COLOR_0 x texel) within 1% of the pixel's, per channel:
+// the interpolation carries lighting, not texture, across pixels; a texel edge
+// is lit per pixel like a material edge.
+inline constexpr float kReducedNormalsMaxColourGap = 0.01f;
 
 // Counts of the last frame's off-lattice covered pixels.
 struct ReducedNormalsCounts {

@@ -43,6 +43,7 @@ struct Texture {
   std::string name;                 // e.g. "textures[0]"
   int width = 1, height = 1;
   std::vector<uint8_t> rgba;        // width x height x 4, rows top to bottom
+  bool srgb = true;                 // false: the texels are linear data (sampled as UNORM)
   int mag_filter = 9729;            // LINEAR
   int min_filter = 9987;            // LINEAR_MIPMAP_LINEAR
   int wrap_s = 10497, wrap_t = 10497;  // REPEAT
