@@ -40,10 +40,12 @@ const SrgbTables& srgb_tables() {
 }
 
 // The box filter from n texels to m = max(1, n / 2) along one axis: output i
-// covers source [i n/m, (i + 1) n/m), each source texel weighted by its overlap.
+// covers source [i n/m, (i + 1) n/m), each source texel weighted by its
+// overlap. That interval is 2 texels long (n even), 2 + 1/m (n odd; it never
+// spans more than 3 texels) or 1 (n = 1).
 struct Taps {
-  int first = 0;
-  std::vector<float> weights;
+  int first = 0, count = 0;
+  float weights[3] = {0, 0, 0};
 };
 
 std::vector<Taps> box_taps(int n, int m) {
@@ -53,12 +55,13 @@ std::vector<Taps> box_taps(int n, int m) {
     Taps& t = taps[size_t(i)];
     t.first = int(std::floor(a));
     for (int j = t.first; j < int(std::ceil(b)); ++j)
-      t.weights.push_back(float((std::min(b, j + 1.0) - std::max(a, double(j))) / (b - a)));
+      t.weights[t.count++] = float((std::min(b, j + 1.0) - std::max(a, double(j))) / (b - a));
   }
   return taps;
 }
 
-// One level from the one before (w x h, rows as floats from `row(y, out)`).
+// One level from the one before (w x h; `row(y, out)` writes source row y as
+// 4 w floats): each contributing source row filtered along x, summed along y.
 template <class RowFn>
 std::vector<float> downsample(int w, int h, int nw, int nh, const RowFn& row) {
   const std::vector<Taps> tx = box_taps(w, nw), ty = box_taps(h, nh);
@@ -66,16 +69,17 @@ std::vector<float> downsample(int w, int h, int nw, int nh, const RowFn& row) {
   for (int y = 0; y < nh; ++y) {
     float* o = &out[size_t(y) * size_t(nw) * 4];
     const Taps& v = ty[size_t(y)];
-    for (size_t k = 0; k < v.weights.size(); ++k) {
-      row(v.first + int(k), src.data());
+    for (int k = 0; k < v.count; ++k) {
+      row(v.first + k, src.data());
+      const float wy = v.weights[k];
       for (int x = 0; x < nw; ++x) {
         const Taps& u = tx[size_t(x)];
-        float acc[4] = {0, 0, 0, 0};
-        for (size_t t = 0; t < u.weights.size(); ++t) {
-          const float* s = &src[size_t(u.first + int(t)) * 4];
-          for (int c = 0; c < 4; ++c) acc[c] += u.weights[t] * s[c];
+        const float* s = &src[size_t(u.first) * 4];
+        for (int c = 0; c < 4; ++c) {
+          float acc = u.weights[0] * s[c];
+          for (int t = 1; t < u.count; ++t) acc += u.weights[t] * s[4 * t + c];
+          o[x * 4 + c] += wy * acc;
         }
-        for (int c = 0; c < 4; ++c) o[x * 4 + c] += v.weights[k] * acc[c];
       }
     }
   }
@@ -92,10 +96,10 @@ uint32_t full_mip_levels(int width, int height) {
 
 std::vector<MipLevel> mip_chain(int width, int height, const std::vector<uint8_t>& rgba, bool srgb) {
   const SrgbTables& tables = srgb_tables();
-  auto decode = [&](uint8_t v, int c) { return srgb && c < 3 ? tables.linear[v] : v / 255.0f; };
-  auto encode = [&](float v, int c) {
-    return srgb && c < 3 ? tables.encode(v) : uint8_t(std::lround(std::clamp(v, 0.0f, 1.0f) * 255.0f));
-  };
+  std::array<float, 256> unorm;
+  for (int c = 0; c < 256; ++c) unorm[size_t(c)] = c / 255.0f;
+  const std::array<float, 256>& colour = srgb ? tables.linear : unorm;  // alpha is always linear
+  auto encode_unorm = [](float v) { return uint8_t(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
   std::vector<MipLevel> levels;
   std::vector<float> prev;  // the previous level in float (level 0 is decoded row by row)
   int w = width, h = height;
@@ -105,7 +109,12 @@ std::vector<MipLevel> mip_chain(int width, int height, const std::vector<uint8_t
     if (level == 1) {
       next = downsample(w, h, nw, nh, [&](int y, float* out) {
         const uint8_t* s = &rgba[size_t(y) * size_t(w) * 4];
-        for (int i = 0; i < w * 4; ++i) out[i] = decode(s[i], i % 4);
+        for (int i = 0; i < w * 4; i += 4) {
+          out[i] = colour[s[i]];
+          out[i + 1] = colour[s[i + 1]];
+          out[i + 2] = colour[s[i + 2]];
+          out[i + 3] = unorm[s[i + 3]];
+        }
       });
     } else {
       next = downsample(w, h, nw, nh, [&](int y, float* out) {
@@ -113,7 +122,10 @@ std::vector<MipLevel> mip_chain(int width, int height, const std::vector<uint8_t
       });
     }
     MipLevel m{nw, nh, std::vector<uint8_t>(next.size())};
-    for (size_t i = 0; i < next.size(); ++i) m.rgba[i] = encode(next[i], int(i % 4));
+    for (size_t i = 0; i < next.size(); i += 4) {
+      for (size_t c = 0; c < 3; ++c) m.rgba[i + c] = srgb ? tables.encode(next[i + c]) : encode_unorm(next[i + c]);
+      m.rgba[i + 3] = encode_unorm(next[i + 3]);
+    }
     levels.push_back(std::move(m));
     prev = std::move(next);
     w = nw;
