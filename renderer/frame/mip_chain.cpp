@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 
 namespace vkphong {
 namespace {
@@ -60,31 +61,54 @@ std::vector<Taps> box_taps(int n, int m) {
   return taps;
 }
 
-// One level from the one before (w x h; `row(y, out)` writes source row y as
-// 4 w floats): each contributing source row filtered along x, summed along y.
-template <class RowFn>
-std::vector<float> downsample(int w, int h, int nw, int nh, const RowFn& row) {
-  const std::vector<Taps> tx = box_taps(w, nw), ty = box_taps(h, nh);
-  std::vector<float> out(size_t(nw) * size_t(nh) * 4, 0.0f), src(size_t(w) * 4);
-  for (int y = 0; y < nh; ++y) {
-    float* o = &out[size_t(y) * size_t(nw) * 4];
-    const Taps& v = ty[size_t(y)];
-    for (int k = 0; k < v.count; ++k) {
-      row(v.first + k, src.data());
-      const float wy = v.weights[k];
-      for (int x = 0; x < nw; ++x) {
-        const Taps& u = tx[size_t(x)];
-        const float* s = &src[size_t(u.first) * 4];
-        for (int c = 0; c < 4; ++c) {
-          float acc = u.weights[0] * s[c];
-          for (int t = 1; t < u.count; ++t) acc += u.weights[t] * s[4 * t + c];
-          o[x * 4 + c] += wy * acc;
-        }
+// One level, built row by row as the rows of the level above arrive (in
+// order, as floats): each source row is filtered along x and added, with its
+// weight along y, to the one or two output rows it covers; an output row is
+// complete at its last source row. So a chain needs O(width) floats per
+// level besides its bytes -- never a float copy of a level (an 8k texture's
+// level 1 in float would be 1 GB).
+class LevelBuilder {
+ public:
+  LevelBuilder(int w, int h, MipLevel& out)
+      : tx_(box_taps(w, out.width)), ty_(box_taps(h, out.height)), out_(out),
+        acc_{std::vector<float>(size_t(out.width) * 4, 0.0f), std::vector<float>(size_t(out.width) * 4, 0.0f)},
+        filtered_(size_t(out.width) * 4) {}
+
+  // Source row y; calls emit(row, floats) for each output row it completes.
+  template <class Emit>
+  void add_row(int y, const float* src, const Emit& emit) {
+    const int nw = out_.width;
+    for (int x = 0; x < nw; ++x) {
+      const Taps& u = tx_[size_t(x)];
+      const float* s = src + size_t(u.first) * 4;
+      for (int c = 0; c < 4; ++c) {
+        float v = u.weights[0] * s[c];
+        for (int t = 1; t < u.count; ++t) v += u.weights[t] * s[4 * t + c];
+        filtered_[size_t(x) * 4 + size_t(c)] = v;
+      }
+    }
+    // The output rows holding y: next_ and, when their taps overlap, next_ + 1.
+    for (int row = next_; row < out_.height && ty_[size_t(row)].first <= y; ++row) {
+      const Taps& v = ty_[size_t(row)];
+      if (y >= v.first + v.count) continue;
+      std::vector<float>& acc = acc_[row % 2];
+      const float wy = v.weights[y - v.first];
+      for (size_t i = 0; i < acc.size(); ++i) acc[i] += wy * filtered_[i];
+      if (y == v.first + v.count - 1) {  // complete
+        emit(row, acc.data());
+        std::fill(acc.begin(), acc.end(), 0.0f);
+        next_ = row + 1;
       }
     }
   }
-  return out;
-}
+
+ private:
+  std::vector<Taps> tx_, ty_;
+  MipLevel& out_;
+  std::vector<float> acc_[2];  // output rows next_ and next_ + 1
+  std::vector<float> filtered_;
+  int next_ = 0;               // the first output row not yet complete
+};
 
 }  // namespace
 
@@ -100,36 +124,41 @@ std::vector<MipLevel> mip_chain(int width, int height, const std::vector<uint8_t
   for (int c = 0; c < 256; ++c) unorm[size_t(c)] = c / 255.0f;
   const std::array<float, 256>& colour = srgb ? tables.linear : unorm;  // alpha is always linear
   auto encode_unorm = [](float v) { return uint8_t(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
-  std::vector<MipLevel> levels;
-  std::vector<float> prev;  // the previous level in float (level 0 is decoded row by row)
+
+  std::vector<MipLevel> levels(full_mip_levels(width, height) - 1);
+  std::vector<LevelBuilder> builders;
+  builders.reserve(levels.size());  // they refer to `levels`; neither moves from here on
   int w = width, h = height;
-  for (uint32_t level = 1; level < full_mip_levels(width, height); ++level) {
-    const int nw = std::max(1, w / 2), nh = std::max(1, h / 2);
-    std::vector<float> next;
-    if (level == 1) {
-      next = downsample(w, h, nw, nh, [&](int y, float* out) {
-        const uint8_t* s = &rgba[size_t(y) * size_t(w) * 4];
-        for (int i = 0; i < w * 4; i += 4) {
-          out[i] = colour[s[i]];
-          out[i + 1] = colour[s[i + 1]];
-          out[i + 2] = colour[s[i + 2]];
-          out[i + 3] = unorm[s[i + 3]];
-        }
-      });
-    } else {
-      next = downsample(w, h, nw, nh, [&](int y, float* out) {
-        std::copy_n(&prev[size_t(y) * size_t(w) * 4], size_t(w) * 4, out);
-      });
+  for (MipLevel& m : levels) {
+    m.width = std::max(1, w / 2);
+    m.height = std::max(1, h / 2);
+    m.rgba.resize(size_t(m.width) * size_t(m.height) * 4);
+    builders.emplace_back(w, h, m);
+    w = m.width;
+    h = m.height;
+  }
+  // A completed row of level k + 1 (index k): stored as bytes, passed on to the next level as floats.
+  std::function<void(size_t, int, const float*)> emit = [&](size_t k, int row, const float* v) {
+    MipLevel& m = levels[k];
+    uint8_t* out = &m.rgba[size_t(row) * size_t(m.width) * 4];
+    for (int i = 0; i < m.width * 4; i += 4) {
+      for (int c = 0; c < 3; ++c) out[i + c] = srgb ? tables.encode(v[i + c]) : encode_unorm(v[i + c]);
+      out[i + 3] = encode_unorm(v[i + 3]);
     }
-    MipLevel m{nw, nh, std::vector<uint8_t>(next.size())};
-    for (size_t i = 0; i < next.size(); i += 4) {
-      for (size_t c = 0; c < 3; ++c) m.rgba[i + c] = srgb ? tables.encode(next[i + c]) : encode_unorm(next[i + c]);
-      m.rgba[i + 3] = encode_unorm(next[i + 3]);
+    if (k + 1 < levels.size())
+      builders[k + 1].add_row(row, v, [&](int r, const float* next) { emit(k + 1, r, next); });
+  };
+  if (levels.empty()) return levels;
+  std::vector<float> src(size_t(width) * 4);
+  for (int y = 0; y < height; ++y) {
+    const uint8_t* s = &rgba[size_t(y) * size_t(width) * 4];
+    for (int i = 0; i < width * 4; i += 4) {
+      src[size_t(i)] = colour[s[i]];
+      src[size_t(i) + 1] = colour[s[i + 1]];
+      src[size_t(i) + 2] = colour[s[i + 2]];
+      src[size_t(i) + 3] = unorm[s[i + 3]];
     }
-    levels.push_back(std::move(m));
-    prev = std::move(next);
-    w = nw;
-    h = nh;
+    builders[0].add_row(y, src.data(), [&](int r, const float* v) { emit(0, r, v); });
   }
   return levels;
 }
