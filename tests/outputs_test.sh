@@ -121,7 +121,7 @@ mkfifo fifo
 run render "$SCENE" -o fifo "${SMALL[@]}"
 expect_one_error 1 "render -o FIFO without a reader"
 grep -q 'no reader' "$TMP/stderr" || die "render -o FIFO: the error does not say why"
-cat fifo >from-fifo &
+timeout 60 cat fifo >from-fifo &
 reader=$!
 run render "$SCENE" -o fifo "${SMALL[@]}"
 wait $reader
