@@ -175,7 +175,10 @@ else
 fi
 # A file-size limit (SIGXFSZ is ignored by vkphong: EFBIG, one line).
 cp good.exr keep.exr
-(ulimit -f 8; run render "$SCENE" -o keep.exr --size 256x192; expect_one_error 1 "render past ulimit -f") || exit 1
+# (In a command substitution: the subshell's own messages go to a pipe, which
+# the limit does not cover, not to a log file past 8 KiB.)
+out=$(ulimit -f 8; run render "$SCENE" -o keep.exr --size 256x192; expect_one_error 1 "render past ulimit -f" 2>&1) ||
+  { echo "$out"; exit 1; }
 cmp -s good.exr keep.exr || die "ulimit -f: the previous output was replaced"
 no_leftovers . "render past ulimit -f"
 pass "a file-size limit is one error line; the previous output stays"
@@ -299,7 +302,8 @@ pass "regress's filesystem errors are one line with the reason"
 # The reports are all or nothing: past a 2 KiB file-size limit junit.xml fits, report.html does not.
 run regress reg/m.json -o rep
 sum_before=$(cat rep/junit.xml rep/report.html rep/results.json | md5sum)
-(ulimit -f 2; run regress reg/m.json -o rep; expect_one_error 1 "regress past ulimit -f") || exit 1
+out=$(ulimit -f 2; run regress reg/m.json -o rep; expect_one_error 1 "regress past ulimit -f" 2>&1) ||
+  { echo "$out"; exit 1; }
 [ "$(cat rep/junit.xml rep/report.html rep/results.json | md5sum)" = "$sum_before" ] || die "regress: a failed report write replaced another report"
 no_leftovers rep "regress past ulimit -f"
 pass "regress commits junit.xml, report.html and results.json together"
