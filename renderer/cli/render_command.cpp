@@ -100,6 +100,8 @@ int render_command(const std::vector<std::string>& argv) {
   }
   const double loaded_ms = since_start();
   for (const auto& w : scene.warnings) warning(scene_path + ": " + w);
+  std::vector<std::string> lighting_notes;
+  resolve_lighting(scene, settings, &lighting_notes);
 
   vk::Context ctx;
   FrameRendererOptions options;
@@ -107,6 +109,7 @@ int render_command(const std::vector<std::string>& argv) {
   FrameRenderer renderer(ctx, options);
   const double device_ms = since_start();
   RenderResult result = renderer.render(scene, settings);
+  result.notes.insert(result.notes.end(), lighting_notes.begin(), lighting_notes.end());
   for (const auto& n : result.notes) note(n);
   for (const auto& w : renderer.save_pipeline_cache()) warning(w);
   auto messages = ctx.validation_messages();
@@ -122,6 +125,7 @@ int render_command(const std::vector<std::string>& argv) {
                     {"vkphong:shading", one_model ? to_string(*settings.shading) : "per material"},
                     {"vkphong:specular", settings.specular ? to_string(*settings.specular) : "per material"},
                     {"vkphong:precision", to_string(settings.precision)},
+                    {"vkphong:lights", scene.default_lights ? "default" : "scene"},
                     {"vkphong:size", std::to_string(result.image.width) + "x" + std::to_string(result.image.height)},
                     {"vkphong:version", VKPHONG_VERSION},
                     {"vkphong:device", ctx.device_name() + " (" + ctx.driver_info() + ")"},
