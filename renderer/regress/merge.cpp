@@ -27,10 +27,6 @@ std::string read_text(const fs::path& p) {
   return s.str();
 }
 
-void write_text(const fs::path& p, const std::string& text) {
-  write_bytes_atomically(p.string(), std::vector<unsigned char>(text.begin(), text.end()));
-}
-
 std::string unescape(std::string s) {
   static const std::pair<const char*, const char*> kEntities[] = {
       {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&apos;", "'"}, {"&amp;", "&"}};
@@ -201,18 +197,28 @@ MergeSummary merge_shard_outputs(const std::string& out_arg, const std::vector<s
                              count(errors) + "\" skipped=\"" + count(skipped) + "\"";
   std::error_code ec;
   fs::create_directories(out, ec);
-  if (!fs::is_directory(out)) fail(ErrorKind::Io, "cannot create the output folder " + out.string());
+  if (ec || !fs::is_directory(out, ec))
+    fail(ErrorKind::Io, "cannot create the output folder " + out.string() + ": " +
+                            (ec ? ec.message() : std::string("not a directory")));
+  // The three reports are committed together (docs/robustness.md, "Outputs").
+  OutputSet reports;
+  for (const char* name : {"results.json", "junit.xml", "report.html"}) reports.add((out / name).string(), "-o");
   for (const auto& [from, to] : copies) {
     fs::create_directories(to.parent_path(), ec);
+    if (ec) fail(ErrorKind::Io, "cannot create " + to.parent_path().string() + ": " + ec.message());
     const std::string bytes = read_text(from);
     write_bytes_atomically(to.string(), std::vector<unsigned char>(bytes.begin(), bytes.end()));
   }
   // The report last: it is what a person opens, and it is complete when it exists.
-  write_text(out / "results.json", results.dump(2) + "\n");
-  write_text(out / "junit.xml", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"vkphong regress\"" +
-                                    totals + ">\n" + suites + "</testsuites>\n");
-  write_text(out / "report.html", html_page("vkphong regress: " + std::to_string(dirs.size()) + " shards merged",
-                                            outcomes, note, sections));
+  auto stage = [&](const char* name, const std::string& text) {
+    reports.stage((out / name).string(), std::vector<unsigned char>(text.begin(), text.end()));
+  };
+  stage("results.json", results.dump(2) + "\n");
+  stage("junit.xml", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"vkphong regress\"" + totals + ">\n" +
+                         suites + "</testsuites>\n");
+  stage("report.html", html_page("vkphong regress: " + std::to_string(dirs.size()) + " shards merged", outcomes, note,
+                                 sections));
+  reports.commit();
   std::printf("regress --merge: %zu cases from %zu shards, %zu failing; report %s, JUnit %s\n", summary.cases,
               dirs.size(), summary.failures, (out / "report.html").string().c_str(),
               (out / "junit.xml").string().c_str());
