@@ -134,8 +134,10 @@ int bench_command(const std::vector<std::string>& argv) {
   if (json) outputs.add(*json, "--json");
   if (csv) outputs.add(*csv, "--csv");
   InputSet scene_files;
-  for (const auto& s : o.scenes)
-    if (std::filesystem::exists(s)) scene_files.add(s);  // not "sphere:2000"
+  for (const auto& s : o.scenes) {
+    std::error_code ec;
+    if (std::filesystem::exists(s, ec)) scene_files.add(s);  // not "sphere:2000"
+  }
   outputs.refuse_inputs(scene_files);
 
   vk::Context ctx;
