@@ -26,4 +26,4 @@ git init -q "$TMP/repo" && mkdir "$TMP/repo/unpacked" &&
 mkdir "$TMP/tarball"
 [ -z "$(info "$TMP/tarball")" ] || die "a tree without .git names a commit"
 [ "$(info "$TMP/tarball" 0123abc)" = 0123abc ] || die "VKPHONG_GIT_COMMIT is not used"
-echo "ok: a tree without .git names none; VKPHONG_GIT_COMMIT overrides"
+echo "ok: a tree without .git names none, also unpacked inside another repository; VKPHONG_GIT_COMMIT overrides"

@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 
 #include <nlohmann/json.hpp>
@@ -115,7 +114,12 @@ int regress_command(const std::vector<std::string>& raw_argv) {
     std::fputs(kRegressHelp, stdout);
     return 0;
   }
-  if (auto out = args.value("--merge")) return merge_shard_outputs(*out, args.positionals()).failures ? 1 : 0;
+  if (auto out = args.value("--merge")) {
+    for (const char* o : {"-o", "--out", "--junit", "-j", "--jobs", "--shard", "--only", "--vkphong"})
+      if (args.value(o)) fail(ErrorKind::Usage, std::string("--merge renders nothing: ") + o + " does not apply");
+    if (args.flag("--update")) fail(ErrorKind::Usage, "--merge renders nothing: --update does not apply");
+    return merge_shard_outputs(*out, args.positionals()).failures ? 1 : 0;
+  }
   if (args.positionals().size() != 1) fail(ErrorKind::Usage, "regress needs one manifest (see vkphong regress --help)");
   const auto start = std::chrono::steady_clock::now();
 
