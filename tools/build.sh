@@ -4,7 +4,8 @@
 # usage: tools/build.sh JOB [TARGET...]   JOB: render, test, package, sanitize, all
 #   (see tools/setup.sh); no TARGET: every target of the configuration.
 # The tests are configured when GoogleTest is installed (the test job installs
-# it); the test job requires them (-DVKPHONG_BUILD_TESTS=ON), so CI cannot skip them.
+# it); the test job requires them (-DVKPHONG_BUILD_TESTS=ON), so CI cannot skip them;
+# the package job leaves them out.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${VKPHONG_BUILD_DIR:-$root/build}
@@ -13,6 +14,7 @@ shift || true
 bash "$root/tools/setup.sh" "$job"
 config=(-DCMAKE_BUILD_TYPE=Release)
 [ "$job" = test ] && config+=(-DVKPHONG_BUILD_TESTS=ON)
+[ "$job" = package ] && config+=(-DVKPHONG_BUILD_TESTS=OFF)  # packaging builds only what it installs
 # ccache, when installed, makes a rebuild in a fresh clone cost seconds, not minutes.
 if command -v ccache >/dev/null; then
   config+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
