@@ -69,6 +69,7 @@ add_subdirectory(renderer/image)
 add_library(vkphong_core STATIC
   renderer/scene/scene.cpp
   renderer/scene/camera.cpp
+  renderer/scene/default_lights.cpp
   renderer/scene/normals.cpp
   renderer/scene/gltf_loader.cpp
   renderer/scene/gltf_accessors.cpp
@@ -120,6 +121,7 @@ endif()
 add_executable(vkphong
   renderer/cli/main.cpp
   renderer/cli/args.cpp
+  renderer/cli/diagnostics.cpp
   renderer/cli/render_command.cpp
   renderer/cli/render_options.cpp
   renderer/cli/info_command.cpp

@@ -10,8 +10,10 @@
 
 #include "cli/commands.h"
 #include "cli/completion.h"
+#include "cli/diagnostics.h"
 #include "cli/version.h"
 #include "util/error.h"
+#include "util/interrupts.h"
 
 namespace {
 
@@ -93,10 +95,21 @@ std::string one_line(std::string s) {
   return s;
 }
 
+int run_command(const std::string& command, const std::vector<std::string>& rest, char** argv) {
+  for (const Command& c : kCommands) {
+    if (command != c.name) continue;
+    if (c.renders) reexec_with_malloc_tunables(argv);
+    return c.run(rest);
+  }
+  throw vkphong::Error(vkphong::ErrorKind::Usage, "unknown command \"" + command + "\" (see vkphong --help)");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  // Temporaries and regress's children are cleaned up on SIGINT/SIGTERM/SIGHUP.
+  vkphong::interrupts::install();
   try {
     if (args.empty()) {
       std::fputs(kHelp, stderr);
@@ -115,12 +128,10 @@ int main(int argc, char** argv) {
       std::fputs(vkphong::cli::bash_completion(command_helps()).c_str(), stdout);
       return 0;
     }
-    for (const Command& c : kCommands) {
-      if (command != c.name) continue;
-      if (c.renders) reexec_with_malloc_tunables(argv);
-      return c.run(rest);
-    }
-    throw vkphong::Error(vkphong::ErrorKind::Usage, "unknown command \"" + command + "\" (see vkphong --help)");
+    const int status = run_command(command, rest, argv);
+    // Held notes and warnings: only a run that did not fail prints them.
+    vkphong::cli::print_diagnostics();
+    return status;
   } catch (const vkphong::Error& e) {
     std::fprintf(stderr, "vkphong: error: %s\n", one_line(e.what()).c_str());
     return e.kind() == vkphong::ErrorKind::Usage ? 2 : 1;
