@@ -5,6 +5,10 @@
 # texts (targets vkphong_man, vkphong_completion; part of `all`), so they
 # describe exactly what it accepts.
 include(GNUInstallDirs)
+# cmake --install and cpack install what was built and build nothing first:
+# a package or install run (tests/install_test.sh among the other tests) must
+# never relink the binary another test is running. Build first (tools/build.sh).
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 
 install(TARGETS vkphong RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES scenes/default.gltf scenes/shading_compare.gltf scenes/lambert.gltf scenes/every_term.gltf
