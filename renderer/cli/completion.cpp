@@ -54,9 +54,6 @@ std::vector<HelpOption> help_options(const std::string& help, const std::vector<
     // The names, then two or more spaces, then the description (which may go
     // on in the following, further indented lines).
     std::string names = line.substr(2), description;
-    // A list of names may go on in the next option line ("--a, --b,\n  --c: as for render").
-    while (!trim(names).empty() && trim(names).back() == ',' && i + 1 < lines.size() && lines[i + 1].rfind("  -", 0) == 0)
-      names = trim(names) + " " + trim(lines[++i]);
     if (auto gap = names.find("  "); gap != std::string::npos) {
       description = trim(names.substr(gap));
       names = names.substr(0, gap);
