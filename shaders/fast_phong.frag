@@ -35,7 +35,7 @@ vec3 evaluate(vec3 v[6], float wt[6]) {
 }
 
 void main() {
-  Material m = materials[draw.material];
+  Material m = material;
   vec2 uv = fp_object_bary_uv.zw;
   vec4 texel = base_texel(m, uv);
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * fp_alpha_depth.x);
@@ -53,8 +53,10 @@ void main() {
   vec3 ambient = tint * evaluate(fp_a, wt), diffuse = tint * evaluate(fp_b, wt);
   vec3 specular = evaluate(fp_c, wt), transmitted = evaluate(fp_d, wt);
   vec3 beauty = emission + ambient + diffuse + specular + transmitted;
-  vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
-  vec3 N = fp_mode.y * usable_normal(fp_normal, face);
+  vec3 N = fp_normal;  // as phong.frag
+  if (normalisable(N)) N /= length(N);
+  else N = face_normal(gl_PrimitiveID);
+  N *= fp_mode.y;
   write_outputs(beauty, emission, ambient, diffuse, specular, transmitted, N, fp_alpha_depth.y);
 #else
   vec3 beauty = emission + tint * evaluate(fp_a, wt) + evaluate(fp_b, wt);

@@ -20,8 +20,8 @@ layout(location = 2) in vec4 in_color[];
 layout(location = 3) in vec2 in_uv[];
 
 void main() {
-  Material m = materials[draw.material];
-  vec3 face = face_normals[draw.first_triangle + gl_PrimitiveIDIn].xyz;
+  Material m = material;
+  vec3 face = face_normal(gl_PrimitiveIDIn);
   vec4 c0 = gl_in[0].gl_Position, c1 = gl_in[1].gl_Position, c2 = gl_in[2].gl_Position;
   // A vertex at or behind the eye has no screen position: interpolate in
   // object space (perspective-correct barycentrics, 3D edge midpoints) instead.

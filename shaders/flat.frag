@@ -20,7 +20,7 @@ layout(location = 13) in float in_depth;
 #endif
 
 void main() {
-  Material m = materials[draw.material];
+  Material m = material;
   // One texel per triangle, at the centroid's coordinates (a flat input has
   // zero derivatives, so this reads the base level).
   vec4 texel = base_texel(m, in_uv);

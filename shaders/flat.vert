@@ -35,7 +35,7 @@ void write_terms(LightingTerms t, bool back) {
 #endif
 
 void main() {
-  Material m = materials[draw.material];
+  Material m = material;
   LightingTerms front = shade(m, in_centroid, in_face_normal, frame.eye.xyz, in_color.rgb);
   LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, in_centroid, -in_face_normal, frame.eye.xyz, in_color.rgb) : front;
   out_front = total(front);

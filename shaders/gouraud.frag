@@ -20,7 +20,7 @@ layout(location = 13) in float in_depth;
 #endif
 
 void main() {
-  Material m = materials[draw.material];
+  Material m = material;
   vec4 texel = base_texel(m, in_uv);
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_alpha);
   // The vertices shaded with the untextured colour; the texel scales the

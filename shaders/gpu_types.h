@@ -31,6 +31,14 @@ VKPHONG_CONST kBindingFrame = 0;
 VKPHONG_CONST kBindingLights = 1;
 VKPHONG_CONST kBindingMaterials = 2;
 VKPHONG_CONST kBindingFaceNormals = 3;
+// The draw's material as a uniform block: one element of the uniform material
+// buffer, chosen per draw by the binding's dynamic offset.
+VKPHONG_CONST kBindingMaterial = 4;
+// The lights as a uniform array when there are at most kMaxUniformLights
+// (specialization constant kLightsInUniform); more stay in kBindingLights.
+// 128 x 96 bytes = 12 KiB, within every device's maxUniformBufferRange (>= 16 KiB).
+VKPHONG_CONST kBindingUniformLights = 5;
+VKPHONG_CONST kMaxUniformLights = 128;
 // Descriptor set 1 (kSetTexture), bound per draw: binding 0 is the draw's
 // base colour texture, or a 1x1 white one. (Not an array indexed by material:
 // lavapipe lacks shaderSampledImageArrayDynamicIndexing.)

@@ -113,14 +113,17 @@ bool highlight_possible(Material m, vec3 P[3], vec3 Nv[3], bool back) {
   Cone V = cone_towards(frame.eye.xyz, P);
   float sum = 0.0;
   if (kUber) {
-    for (uint i = 0u; i < frame.options.y; ++i) sum += light_highlight_bound(lights[i], lights[i].kind.x, m, model, N, V, P);
+    for (uint i = 0u; i < frame.options.y; ++i) {
+      Light light = light_at(i);
+      sum += light_highlight_bound(light, light.kind.x, m, model, N, V, P);
+    }
   } else {  // the light buffer's order, as in shade()
     for (uint i = 0u; i < kDirectionalLights; ++i)
-      sum += light_highlight_bound(lights[i], kLightDirectional, m, model, N, V, P);
+      sum += light_highlight_bound(light_at(i), kLightDirectional, m, model, N, V, P);
     for (uint i = 0u; i < kPointLights; ++i)
-      sum += light_highlight_bound(lights[kDirectionalLights + i], kLightPoint, m, model, N, V, P);
+      sum += light_highlight_bound(light_at(kDirectionalLights + i), kLightPoint, m, model, N, V, P);
     for (uint i = 0u; i < kSpotLights; ++i)
-      sum += light_highlight_bound(lights[kDirectionalLights + kPointLights + i], kLightSpot, m, model, N, V, P);
+      sum += light_highlight_bound(light_at(kDirectionalLights + kPointLights + i), kLightSpot, m, model, N, V, P);
   }
   return !(sum <= kHighlightThreshold);  // NaN flags
 }

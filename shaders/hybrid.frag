@@ -27,7 +27,7 @@ layout(location = 13) in vec3 in_raw_normal;
 layout(location = 14) flat in uint in_flags;
 
 void main() {
-  Material m = materials[draw.material];
+  Material m = material;
   vec4 texel = base_texel(m, in_uv_alpha.xy);
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_uv_alpha.z);
   const bool front = gl_FrontFacing;
@@ -42,8 +42,9 @@ void main() {
   // blocks separately) skips it on unflagged triangles: measured in
   // docs/shading-hybrid.md.
   if ((in_flags & (front ? 1u : 2u)) != 0u) {
-    vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
-    vec3 N = usable_normal(in_raw_normal, face);
+    vec3 N = in_raw_normal;  // as phong.frag
+    if (normalisable(N)) N /= length(N);
+    else N = face_normal(gl_PrimitiveID);
     if (!front) N = -N;  // only double-sided materials draw back faces
     specular = shade(m, in_position, N, frame.eye.xyz, vec3(1.0)).specular;
   }

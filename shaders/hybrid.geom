@@ -42,7 +42,7 @@ layout(location = 13) out vec3 out_raw_normal;
 layout(location = 14) flat out uint out_flags;
 
 void main() {
-  Material m = materials[draw.material];
+  Material m = material;
   vec3 P[3] = vec3[3](in_position[0], in_position[1], in_position[2]);
   vec3 N[3] = vec3[3](in_raw_normal[0], in_raw_normal[1], in_raw_normal[2]);
   uint flags = highlight_possible(m, P, N, false) ? 1u : 0u;

@@ -48,7 +48,7 @@ vec3 all_but_specular(LightingTerms t) {
 #endif
 
 void main() {
-  Material m = materials[draw.material];
+  Material m = material;
   vec3 N = normalize(in_normal);  // the loader guarantees a usable vertex normal
   LightingTerms front = shade(m, in_position, N, frame.eye.xyz, in_color.rgb);
   // A back face is only drawn for double-sided materials, lit with the flipped normal.

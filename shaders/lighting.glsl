@@ -20,7 +20,6 @@ const real kMinAttenuationDenominator = kTiny;
 const real kMinHalfVector = kTiny;
 // The highlight fades in over 0 < N.L < this, so it does not pop at the terminator.
 const real kTerminatorWidth = real(0.01);
-const float kFloatMax = 3.402823466e38;
 
 struct LightingTerms {
   vec3 emission;
@@ -98,12 +97,6 @@ real3 transmitted_half_vector(real3 L, real3 V, real eta) {
   return len > kMinHalfVector ? h / len : L;
 }
 
-// Non-finite intermediate values (an fp16 overflow, say) must not reach the image.
-vec3 sanitize(vec3 c) {
-  c = mix(c, vec3(0.0), isnan(c));
-  return clamp(c, vec3(0.0), vec3(kFloatMax));
-}
-
 // What the light loop needs besides the light: the point, the material's
 // parameters and the running sums.
 struct Surface {
@@ -149,7 +142,8 @@ uint specular_model_of(Material m) {
 
 // The whole model at world point P with unit normal N, seen from E. `color`
 // is the vertex colour; it multiplies the ambient and diffuse terms only.
-// Each term is sanitised, so the AOVs are finite and sum to the beauty value.
+// The terms are not guarded here: non-finite values (an fp16 overflow, say)
+// are made finite once, where they leave the shader (finite.glsl).
 LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) {
   real3 color = real3(color_in);
   real3 ambient = real3(frame.ambient.rgb) * real3(m.ambient.rgb) * color;
@@ -171,32 +165,36 @@ LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) 
     s.transmits = any(greaterThan(m.transmission.rgb, vec3(0.0)));
 
     if (kUber) {
-      for (uint i = 0u; i < frame.options.y; ++i) accumulate(lights[i], lights[i].kind.x, s, diffuse, specular, transmitted);
+      for (uint i = 0u; i < frame.options.y; ++i) {
+        Light light = light_at(i);
+        accumulate(light, light.kind.x, s, diffuse, specular, transmitted);
+      }
     } else {  // the light buffer holds the directional lights, then the point lights, then the spots
       for (uint i = 0u; i < kDirectionalLights; ++i)
-        accumulate(lights[i], kLightDirectional, s, diffuse, specular, transmitted);
+        accumulate(light_at(i), kLightDirectional, s, diffuse, specular, transmitted);
       for (uint i = 0u; i < kPointLights; ++i)
-        accumulate(lights[kDirectionalLights + i], kLightPoint, s, diffuse, specular, transmitted);
+        accumulate(light_at(kDirectionalLights + i), kLightPoint, s, diffuse, specular, transmitted);
       for (uint i = 0u; i < kSpotLights; ++i)
-        accumulate(lights[kDirectionalLights + kPointLights + i], kLightSpot, s, diffuse, specular, transmitted);
+        accumulate(light_at(kDirectionalLights + kPointLights + i), kLightSpot, s, diffuse, specular, transmitted);
     }
   }
   LightingTerms t;
-  t.emission = sanitize(m.emission.rgb);
-  t.ambient = sanitize(vec3(ambient));
-  t.diffuse = sanitize(vec3(diffuse));
-  t.specular = sanitize(vec3(specular));
-  t.transmitted = sanitize(vec3(transmitted));
+  t.emission = m.emission.rgb;
+  t.ambient = vec3(ambient);
+  t.diffuse = vec3(diffuse);
+  t.specular = vec3(specular);
+  t.transmitted = vec3(transmitted);
   return t;
 }
 
 vec3 total(LightingTerms t) {
-  return sanitize(t.emission + t.ambient + t.diffuse + t.specular + t.transmitted);
+  return t.emission + t.ambient + t.diffuse + t.specular + t.transmitted;
 }
 
 // A normal that cannot be normalised (zero length, NaN) falls back to the
 // triangle's own geometric normal.
-vec3 usable_normal(vec3 n, vec3 face_normal) {
+bool normalisable(vec3 n) {
   float len = length(n);
-  return (len > 1e-20 && !isnan(len) && !isinf(len)) ? n / len : face_normal;
+  return len > 1e-20 && !isnan(len) && !isinf(len);
 }
+vec3 usable_normal(vec3 n, vec3 face_normal) { return normalisable(n) ? n / length(n) : face_normal; }

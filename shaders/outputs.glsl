@@ -15,12 +15,7 @@ layout(location = 6) out vec4 out_transmitted;
 // every layer alike); set before write_outputs, 1 unless alpha modes apply.
 float g_alpha = 1.0;
 
-// Interpolating values near the largest float (a saturated HDR vertex colour)
-// can round past it: clamp what reaches the attachment once more.
-vec3 finite_non_negative(vec3 c) {
-  c = mix(c, vec3(0.0), isnan(c));
-  return clamp(c, vec3(0.0), vec3(3.402823466e38));
-}
+#include "finite.glsl"
 
 void write_outputs(vec3 beauty, vec3 emission, vec3 ambient, vec3 diffuse, vec3 specular, vec3 transmitted,
                    vec3 normal, float depth) {

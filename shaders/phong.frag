@@ -12,11 +12,13 @@ layout(location = 2) in vec4 in_color;
 layout(location = 3) in vec2 in_uv;
 
 void main() {
-  Material m = materials[draw.material];
+  Material m = material;
   vec4 texel = base_texel(m, in_uv);
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_color.a);
-  vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
-  vec3 N = usable_normal(in_normal, face);
+  // The face normal only where the interpolated one cannot be normalised.
+  vec3 N = in_normal;
+  if (normalisable(N)) N /= length(N);
+  else N = face_normal(gl_PrimitiveID);
   if (!gl_FrontFacing) N = -N;  // only double-sided materials draw back faces
   LightingTerms t = shade(m, in_position, N, frame.eye.xyz, in_color.rgb * texel.rgb);
   float depth = dot(in_position - frame.eye.xyz, frame.view_axis.xyz);

@@ -11,7 +11,10 @@
 layout(set = 0, binding = kBindingFrame, std140) uniform FrameBlock { FrameConstants frame; };
 layout(set = 0, binding = kBindingLights, std430) readonly buffer LightBlock { Light lights[]; };
 layout(set = 0, binding = kBindingMaterials, std430) readonly buffer MaterialBlock { Material materials[]; };
+// Per pixel the material varies, so the lights and materials stay in storage buffers here.
+Light light_at(uint i) { return lights[i]; }
 #include "lighting.glsl"
+#include "finite.glsl"
 
 // Set 1: the pass's own (renderer/frame/reduced_normals_pass.cpp binds it).
 layout(set = 1, binding = 0, std140) uniform ParamsBlock {
@@ -75,14 +78,14 @@ struct PixelValue {
 void store(ivec2 p, GSample g, PixelValue value) {
   bool covered = g.surface > 0.0;
   float a = covered ? 1.0 : 0.0;  // alpha: coverage, as the forward models' clear/draw
-  imageStore(out_color, p, vec4(sanitize(value.v[0]), a));
+  imageStore(out_color, p, vec4(finite_non_negative(value.v[0]), a));
 #ifdef VKPHONG_AOV
   imageStore(out_normal_depth, p, covered ? vec4(g.N, g.depth) : vec4(0.0));
-  imageStore(out_emission, p, vec4(sanitize(value.v[2]), a));
-  imageStore(out_ambient, p, vec4(sanitize(value.v[3]), a));
-  imageStore(out_diffuse, p, vec4(sanitize(value.v[4]), a));
-  imageStore(out_specular, p, vec4(sanitize(value.v[5]), a));
-  imageStore(out_transmitted, p, vec4(sanitize(value.v[6]), a));
+  imageStore(out_emission, p, vec4(finite_non_negative(value.v[2]), a));
+  imageStore(out_ambient, p, vec4(finite_non_negative(value.v[3]), a));
+  imageStore(out_diffuse, p, vec4(finite_non_negative(value.v[4]), a));
+  imageStore(out_specular, p, vec4(finite_non_negative(value.v[5]), a));
+  imageStore(out_transmitted, p, vec4(finite_non_negative(value.v[6]), a));
 #endif
 }
 

@@ -6,7 +6,7 @@
 // lights a pixel. Layout: docs/shading-reduced-normals.md.
 #extension GL_GOOGLE_include_directive : require
 #include "bindings.glsl"
-#include "lighting.glsl"  // usable_normal; shade() itself is not called here
+#include "lighting.glsl"  // normalisable; shade() itself is not called here
 #include "texturing.glsl"
 
 layout(location = 0) in vec3 in_position;
@@ -19,11 +19,12 @@ layout(location = 1) out vec4 g_normal;    // xyz: shaded unit normal (facing-co
 layout(location = 2) out vec4 g_color;     // rgb: COLOR_0 x texel; w: surface id + 1 (0 = nothing drawn)
 
 void main() {
-  Material m = materials[draw.material];
+  Material m = material;
   vec4 texel = base_texel(m, in_uv);
   fragment_alpha(m, m.diffuse.w * texel.a * in_color.a);  // MASK discards here; only opaque/MASK draws come here
-  vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
-  vec3 N = usable_normal(in_normal, face);
+  vec3 N = in_normal;  // as phong.frag
+  if (normalisable(N)) N /= length(N);
+  else N = face_normal(gl_PrimitiveID);
   if (!gl_FrontFacing) N = -N;
   g_position = vec4(in_position, float(draw.material));
   g_normal = vec4(N, dot(in_position - frame.eye.xyz, frame.view_axis.xyz));

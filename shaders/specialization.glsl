@@ -1,3 +1,5 @@
+#ifndef VKPHONG_SPECIALIZATION_GLSL
+#define VKPHONG_SPECIALIZATION_GLSL
 // Specialization constants of the lighting code, set per pipeline from the
 // scene's requirements (renderer/requirements; same order as
 // Specialization::values()). With kUber the pipeline keeps every term and loops
@@ -20,3 +22,7 @@ layout(constant_id = 12) const bool kDoubleSided = true;
 // texture, and whether any is MASK or BLEND (alpha is read at all).
 layout(constant_id = 13) const bool kTextures = true;
 layout(constant_id = 14) const bool kAlphaModes = true;
+// Appended: the lights are read from the uniform array (bindings.glsl) rather
+// than the storage buffer (at most kMaxUniformLights of them).
+layout(constant_id = 15) const bool kLightsInUniform = false;
+#endif

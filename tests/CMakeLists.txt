@@ -36,6 +36,7 @@ add_executable(vkphong_device_tests
   hybrid_test.cpp
   reduced_normals_test.cpp
   render_target_test.cpp
+  frame_clear_test.cpp
   fast_phong_test.cpp
   fast_phong_closed_form_test.cpp
   fast_phong_sphere_test.cpp

@@ -1,10 +1,13 @@
 #include "frame/gpu_scene.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "scene/normals.h"
 #include "shaders/gpu_types.h"
 #include "shading/vertex_formats.h"
+#include "vk/context.h"
 
 namespace vkphong {
 namespace {
@@ -116,7 +119,16 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
   if (!flat.empty()) flat_vertices_ = vk::Buffer::with_data(ctx, flat, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   face_normals_ = vk::Buffer::with_data(ctx, face_normals, storage);
   materials_ = vk::Buffer::with_data(ctx, materials, storage);
-  lights_ = vk::Buffer::with_data(ctx, lights, storage);
+  const VkDeviceSize align = std::max<VkDeviceSize>(ctx.properties().limits.minUniformBufferOffsetAlignment, 1);
+  uniform_material_stride_ = uint32_t((sizeof(gpu::Material) + align - 1) / align * align);
+  uniform_materials_ = vk::Buffer(ctx, VkDeviceSize(uniform_material_stride_) * std::max<size_t>(materials.size(), 1),
+                                  VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+  for (size_t i = 0; i < materials.size(); ++i)
+    std::memcpy(static_cast<char*>(uniform_materials_.mapped()) + i * uniform_material_stride_, &materials[i],
+                sizeof(gpu::Material));
+  // Also bound as the uniform array of kMaxUniformLights (bindings.glsl), so at least that long.
+  lights.resize(std::max<size_t>(lights.size(), gpu::kMaxUniformLights));
+  lights_ = vk::Buffer::with_data(ctx, lights, storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
   textures_ = std::make_unique<GpuTextures>(ctx, scene.textures);
 }
 

@@ -39,13 +39,18 @@ class GpuScene {
   const vk::Buffer& indices() const { return indices_; }
   const vk::Buffer& face_normals() const { return face_normals_; }
   const vk::Buffer& materials() const { return materials_; }
+  // The materials again, one per `uniform_material_stride()` bytes (the
+  // device's uniform offset alignment): the per-draw uniform block's dynamic offset.
+  const vk::Buffer& uniform_materials() const { return uniform_materials_; }
+  uint32_t uniform_material_stride() const { return uniform_material_stride_; }
   const vk::Buffer& lights() const { return lights_; }
   uint32_t light_count() const { return light_count_; }
   const GpuTextures& textures() const { return *textures_; }
 
  private:
   std::vector<DrawItem> draws_;
-  vk::Buffer smooth_vertices_, flat_vertices_, indices_, face_normals_, materials_, lights_;
+  vk::Buffer smooth_vertices_, flat_vertices_, indices_, face_normals_, materials_, uniform_materials_, lights_;
+  uint32_t uniform_material_stride_ = 0;
   uint32_t light_count_ = 0;
   std::unique_ptr<GpuTextures> textures_;
 };

@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <tuple>
 
 #include <Imath/half.h>
 
 #include "frame/gpu_scene.h"
+#include "frame/render_area.h"
 #include "frame/reduced_normals_pass.h"
 #include "requirements/requirements.h"
 #include "scene/camera.h"
@@ -158,16 +160,22 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   for (int a = 0; a < attachment_count; ++a)
     colors_.emplace_back(ctx, width, height, color_format,
                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
-                             (reduced ? VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT) : 0u),
+                             VK_IMAGE_USAGE_TRANSFER_DST_BIT | (reduced ? VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT) : 0u),
                          VK_IMAGE_ASPECT_COLOR_BIT, in_place_readback);
   // MSAA: draw into multisampled images, resolved at the end of rendering into
   // colors_ (the same readback as without MSAA). Depth is per sample and never read.
   if (samples_ != VK_SAMPLE_COUNT_1_BIT)
     for (int a = 0; a < attachment_count; ++a)
-      msaa_colors_.emplace_back(ctx, width, height, color_format, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT,
+      msaa_colors_.emplace_back(ctx, width, height, color_format,
+                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                                 VK_IMAGE_ASPECT_COLOR_BIT, false, samples_);
-  depth_ = vk::Image(ctx, width, height, kDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+  depth_ = vk::Image(ctx, width, height, kDepthFormat,
+                     VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                      VK_IMAGE_ASPECT_DEPTH_BIT, false, samples_);
+  for (const vk::Image& image : msaa_colors_.empty() ? colors_ : msaa_colors_) fill_aliases_.emplace_back(ctx, image);
+  // reduced-normals' compute passes write every pixel: its frames keep the whole image.
+  render_area_ = settings.bounded_render_area && !reduced ? drawn_bounds(scene, constants.view_proj, width, height)
+                                                          : VkRect2D{{0, 0}, {uint32_t(width), uint32_t(height)}};
   const VkDeviceSize row_bytes = VkDeviceSize(width) * color_bytes_per_pixel(color_format_);
   if (!in_place_readback)
     for (int a = 0; a < attachment_count; ++a)
@@ -181,6 +189,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
                                     gpu_scene_->materials().handle()},
         colors_);
   create_queries();
+  if (!reduced) prepare_attachments();
   record(pipelines.layout(), by_model, blend_by_model, camera.eye());
 }
 
@@ -196,12 +205,13 @@ PreparedFrame::~PreparedFrame() {
 void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout) {
   const auto& textures = gpu_scene_->textures().descriptors();
   const uint32_t texture_count = uint32_t(textures.size());
-  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
+  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
+                                  {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
                                   {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3},
                                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, texture_count}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.maxSets = 1 + texture_count;
-  dpi.poolSizeCount = 3;
+  dpi.poolSizeCount = 4;
   dpi.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(ctx_.device(), &dpi, nullptr, &descriptor_pool_));
   VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
@@ -209,21 +219,35 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
   dsai.descriptorSetCount = 1;
   dsai.pSetLayouts = &set_layout;
   VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &dsai, &set_));
-  VkDescriptorBufferInfo infos[] = {{frame_constants_.handle(), 0, VK_WHOLE_SIZE},
-                                    {gpu_scene_->lights().handle(), 0, VK_WHOLE_SIZE},
-                                    {gpu_scene_->materials().handle(), 0, VK_WHOLE_SIZE},
-                                    {gpu_scene_->face_normals().handle(), 0, VK_WHOLE_SIZE}};
-  VkWriteDescriptorSet writes[4];
-  for (uint32_t i = 0; i < 4; ++i) {
-    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[i].dstSet = set_;
-    writes[i].dstBinding = i;  // bindings 0..3 in gpu_types.h order
-    writes[i].descriptorCount = 1;
-    writes[i].descriptorType = i == gpu::kBindingFrame ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER
-                                                       : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[i].pBufferInfo = &infos[i];
+  struct Binding {
+    uint32_t binding;
+    VkDescriptorType type;
+    VkDescriptorBufferInfo buffer;
+  };
+  const Binding bindings[] = {
+      {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, {frame_constants_.handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingLights, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {gpu_scene_->lights().handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+       {gpu_scene_->materials().handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingFaceNormals, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+       {gpu_scene_->face_normals().handle(), 0, VK_WHOLE_SIZE}},
+      // One material, at the draw's dynamic offset.
+      {gpu::kBindingMaterial, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+       {gpu_scene_->uniform_materials().handle(), 0, sizeof(gpu::Material)}},
+      // The first kMaxUniformLights lights (the buffer holds at least that many).
+      {gpu::kBindingUniformLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+       {gpu_scene_->lights().handle(), 0, gpu::kMaxUniformLights * sizeof(gpu::Light)}}};
+  std::vector<VkWriteDescriptorSet> writes;
+  for (const Binding& b : bindings) {
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = set_;
+    w.dstBinding = b.binding;
+    w.descriptorCount = 1;
+    w.descriptorType = b.type;
+    w.pBufferInfo = &b.buffer;
+    writes.push_back(w);
   }
-  vkUpdateDescriptorSets(ctx_.device(), 4, writes, 0, nullptr);
+  vkUpdateDescriptorSets(ctx_.device(), uint32_t(writes.size()), writes.data(), 0, nullptr);
   // Set 1, one per texture (the white one last), bound per draw.
   texture_sets_.resize(texture_count);
   std::vector<VkDescriptorSetLayout> layouts(texture_count, texture_set_layout);
@@ -239,6 +263,110 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
     tw[i].pImageInfo = &textures[i];
   }
   vkUpdateDescriptorSets(ctx_.device(), texture_count, tw.data(), 0, nullptr);
+}
+
+namespace {
+
+// Where a colour image rests between frames: what record() leaves it in.
+VkImageLayout resting_layout(bool msaa_image, bool in_place_readback) {
+  if (msaa_image) return VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  return in_place_readback ? VK_IMAGE_LAYOUT_GENERAL : VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+}
+
+constexpr VkImageSubresourceRange kColorRange{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+constexpr VkClearColorValue kClearColor{{0.0f, 0.0f, 0.0f, 0.0f}};  // alpha 0: not covered; AOVs 0 where nothing is drawn
+constexpr VkPipelineStageFlags2 kAttachmentStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+constexpr VkAccessFlags2 kAttachmentAccess = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+
+// vkCmdClearColorImage of all of `image` (its contents discarded first), left in `to`.
+void clear_color_image(VkCommandBuffer cmd, VkImage image, VkImageLayout to, VkPipelineStageFlags2 dst_stage,
+                       VkAccessFlags2 dst_access) {
+  image_barrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  vkCmdClearColorImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &kClearColor, 1, &kColorRange);
+  image_barrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, to,
+                VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, dst_stage, dst_access);
+}
+
+}  // namespace
+
+void PreparedFrame::prepare_attachments() {
+  const bool whole = covers(render_area_, width_, height_);
+  ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
+    for (const auto* images : {&colors_, &msaa_colors_})
+      for (const vk::Image& color : *images) {
+        const VkImageLayout rest = resting_layout(images == &msaa_colors_, in_place_readback_);
+        if (whole)  // every frame clears all of it
+          image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, rest,
+                        VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE);
+        else
+          clear_color_image(cmd, color.handle(), rest, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                            VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+      }
+  });
+}
+
+std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> PreparedFrame::record_clears(VkCommandBuffer cmd) const {
+  const bool whole = covers(render_area_, width_, height_);
+  const bool msaa = !msaa_colors_.empty();
+  const std::vector<vk::Image>& drawn = msaa ? msaa_colors_ : colors_;
+  const VkImageLayout rest = resting_layout(msaa, in_place_readback_);
+  VkAttachmentLoadOp color_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+  for (size_t a = 0; a < drawn.size(); ++a) {
+    const vk::Image& image = drawn[a];
+    if (const vk::ImageMemoryAlias& alias = fill_aliases_[a]) {
+      // The render area's rows, whole (one contiguous range; what lies beside
+      // the area is 0 already): zero bits are (0, 0, 0, 0).
+      const VkDeviceSize pitch = image.row_pitch();
+      const VkDeviceSize first = image.subresource_offset() + VkDeviceSize(render_area_.offset.y) * pitch;
+      const VkDeviceSize bytes = std::min(VkDeviceSize(render_area_.extent.height) * pitch, alias.size() - first);
+      image_barrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, whole ? VK_IMAGE_LAYOUT_UNDEFINED : rest,
+                    VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                    VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+      vkCmdFillBuffer(cmd, alias.handle(), first, bytes / 4 * 4, 0u);
+      image_barrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,
+                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                    VK_ACCESS_2_TRANSFER_WRITE_BIT, kAttachmentStage, kAttachmentAccess);
+    } else if (whole) {
+      clear_color_image(cmd, image.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kAttachmentStage,
+                        kAttachmentAccess);
+    } else {
+      // A part of the image: the render pass clears its render area (it draws
+      // something there, so the clear runs inside the timestamps).
+      image_barrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, rest, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, kAttachmentStage, kAttachmentAccess);
+      color_op = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    }
+  }
+  if (msaa)  // the resolve targets: written inside the render area, kept outside it
+    for (const vk::Image& image : colors_)
+      image_barrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT,
+                    whole ? VK_IMAGE_LAYOUT_UNDEFINED : resting_layout(false, in_place_readback_),
+                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                    kAttachmentStage, kAttachmentAccess);
+  constexpr VkPipelineStageFlags2 kDepthStages =
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  constexpr VkAccessFlags2 kDepthAccess =
+      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  if (!whole) {  // the render pass clears the render area; nothing reads depth outside it
+    image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, kDepthStages,
+                  kDepthAccess);
+    return {color_op, VK_ATTACHMENT_LOAD_OP_CLEAR};
+  }
+  // The whole image, before the render pass: with nothing drawn, lavapipe runs
+  // a render pass's clears after the last timestamp.
+  image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  const VkClearDepthStencilValue far{0.0f, 0};  // reversed depth: 0 is infinitely far
+  const VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+  vkCmdClearDepthStencilImage(cmd, depth_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &far, 1, &range);
+  image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                kDepthStages, kDepthAccess);
+  return {color_op, VK_ATTACHMENT_LOAD_OP_LOAD};
 }
 
 void PreparedFrame::create_queries() {
@@ -271,25 +399,29 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
   const int width = width_, height = height_;
   const GpuScene& gpu_scene = *gpu_scene_;
 
-  for (const auto* images : {&colors_, &msaa_colors_})
-    for (const vk::Image& color : *images)
+  vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
+  if (statistics_) vkCmdResetQueryPool(cmd, statistics_, 0, 1);
+  // The span begins before the clears: they are part of what the frame costs.
+  vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
+  if (statistics_) vkCmdBeginQuery(cmd, statistics_, 0, 0);
+  VkAttachmentLoadOp color_op = VK_ATTACHMENT_LOAD_OP_LOAD, depth_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+  if (reduced_) {  // its passes clear depth and write every pixel of the colour images
+    for (const vk::Image& color : colors_)
       image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-  image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
-                VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
-  vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
-  if (statistics_) vkCmdResetQueryPool(cmd, statistics_, 0, 1);
-  vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
-  if (statistics_) vkCmdBeginQuery(cmd, statistics_, 0, 0);
+    image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                  VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+  } else {
+    std::tie(color_op, depth_op) = record_clears(cmd);
+  }
 
   VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
-  VkRect2D scissor{{0, 0}, {uint32_t(width), uint32_t(height)}};
+  const VkRect2D scissor = render_area_;
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set_, 0, nullptr);
   auto bind = [&](VkPipeline pipeline, ShadingModel model) {
     const bool flat = model == ShadingModel::Flat;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
@@ -299,7 +431,13 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
     if (!flat) vkCmdBindIndexBuffer(cmd, gpu_scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
   };
   VkDescriptorSet bound_texture = VK_NULL_HANDLE;
+  int64_t bound_material = -1;
   auto draw = [&](const DrawItem& d) {
+    if (int64_t(d.material) != bound_material) {  // set 0 again, at the material's dynamic offset
+      const uint32_t offset = d.material * gpu_scene.uniform_material_stride();
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set_, 1, &offset);
+      bound_material = d.material;
+    }
     const int texture = materials_texture_[d.material];
     VkDescriptorSet ts = texture_sets_[texture >= 0 ? size_t(texture) : texture_sets_.size() - 1];
     if (ts != bound_texture) {
@@ -324,16 +462,15 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
       if (d.model == ShadingModel::ReducedNormals && !d.blend) draw(d);
     reduced_->light(cmd, colors_, depth_);
   }
-  const VkAttachmentLoadOp load_op = reduced_ ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
 
   std::vector<VkRenderingAttachmentInfo> color_atts;
   for (size_t a = 0; a < colors_.size(); ++a) {
     VkRenderingAttachmentInfo att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     att.imageView = colors_[a].view();
     att.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    att.loadOp = load_op;
+    att.loadOp = color_op;
     att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    att.clearValue.color = {{0.0f, 0.0f, 0.0f, 0.0f}};  // alpha 0: not covered; AOVs 0 where nothing is drawn
+    att.clearValue.color = kClearColor;
     if (!msaa_colors_.empty()) {
       // Float formats resolve only by AVERAGE: every layer, the normal/depth one
       // too, is the mean of its samples (at a silhouette, mixed with the cleared 0).
@@ -348,11 +485,11 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
   VkRenderingAttachmentInfo depth_att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth_att.imageView = depth_.view();
   depth_att.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth_att.loadOp = load_op;
+  depth_att.loadOp = depth_op;
   depth_att.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depth_att.clearValue.depthStencil = {0.0f, 0};  // reversed depth: 0 is infinitely far
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
-  ri.renderArea = {{0, 0}, {uint32_t(width), uint32_t(height)}};
+  ri.renderArea = render_area_;
   ri.layerCount = 1;
   ri.colorAttachmentCount = uint32_t(color_atts.size());
   ri.pColorAttachments = color_atts.data();

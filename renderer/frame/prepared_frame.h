@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <vulkan/vulkan.h>
@@ -21,8 +22,9 @@ class GpuScene;
 class PipelineSet;
 class ReducedNormalsPass;
 
-// One submitted frame: timestamps around the draws, the CPU time from submit
-// to fence, and the exact pipeline-statistics counts.
+// One submitted frame: timestamps around everything the frame does (its clears
+// and draws), the CPU time from submit to fence, and the exact
+// pipeline-statistics counts.
 struct FrameStats {
   double gpu_ms = 0.0;
   double cpu_ms = 0.0;
@@ -52,10 +54,19 @@ class PreparedFrame {
   // Bytes the attachments take, written once per frame: colour (single-sample,
   // plus the MSAA images) and depth (per sample).
   double attachment_bytes() const;
+  // What each frame clears and renders (render_area.h): the whole image unless
+  // RenderSettings::bounded_render_area found a smaller one.
+  VkRect2D render_area() const { return render_area_; }
 
  private:
   void create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout);
   void create_queries();
+  // Once, before the first frame: every colour image into the layout it keeps
+  // between frames, and cleared where the frames' render area does not reach.
+  void prepare_attachments();
+  // The frame's clears of the render area, inside the timestamps (outside the
+  // render pass where that is cheaper); returns the colour and depth load ops.
+  std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> record_clears(VkCommandBuffer cmd) const;
   // `opaque` and `blend`: one pipeline per shading model (null where unused);
   // BLEND draws go last, sorted back to front from `eye`.
   void record(VkPipelineLayout layout, const VkPipeline* opaque, const VkPipeline* blend, const glm::dvec3& eye);
@@ -74,6 +85,10 @@ class PreparedFrame {
   std::vector<vk::Image> msaa_colors_;  // samples_ > 1 only: drawn into, resolved into colors_
   vk::Image depth_;                     // samples_ per pixel
   std::vector<vk::Buffer> readbacks_;
+  // Per drawn colour image (msaa_colors_, else colors_): its memory as a
+  // buffer, for the fill-based clear (empty where the image is not linear).
+  std::vector<vk::ImageMemoryAlias> fill_aliases_;
+  VkRect2D render_area_{};
   VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
   VkDescriptorSet set_ = VK_NULL_HANDLE;
   VkQueryPool timestamps_ = VK_NULL_HANDLE, statistics_ = VK_NULL_HANDLE;

@@ -22,6 +22,9 @@ struct RenderSettings {
   int reduced_step = 2;                      // reduced-normals: lattice period s (lit pixels: 1 in s)
   ColorFormat color_format = ColorFormat::Rgba32f;  // see docs/lavapipe-knobs.md for why this default
   int samples = 1;                           // MSAA samples per pixel, averaged (resolved) into one
+  // Each frame clears and renders only the screen-space bounds of what it
+  // draws (frame/render_area.h); false: the whole image, every frame.
+  bool bounded_render_area = true;
 };
 
 }  // namespace vkphong

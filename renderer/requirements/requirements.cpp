@@ -1,5 +1,7 @@
 #include "requirements/requirements.h"
 
+#include "shaders/gpu_types.h"
+
 #include <cstdio>
 #include <map>
 #include <set>
@@ -87,6 +89,7 @@ Specialization SceneRequirements::specialization() const {
   s.double_sided = double_sided;
   s.textures = textures > 0;
   s.alpha_modes = alpha_mask || alpha_blend;
+  s.lights_in_uniform = directional_lights + point_lights + spot_lights <= gpu::kMaxUniformLights;
   return s;
 }
 

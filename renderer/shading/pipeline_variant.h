@@ -22,15 +22,17 @@ struct Specialization {
   bool smooth_spot = true, warn_spot = true;
   bool specular = true, schlick = true, transmission = true, double_sided = true;
   bool textures = true, alpha_modes = true;  // appended: ids 13, 14
+  bool lights_in_uniform = false;             // appended: id 15 (bindings.glsl's light_at)
 
   std::vector<uint32_t> values() const {
     return {uber, directional_lights, point_lights, spot_lights, inverse_square, range_window, custom_attenuation,
-            smooth_spot, warn_spot, specular, schlick, transmission, double_sided, textures, alpha_modes};
+            smooth_spot, warn_spot, specular, schlick, transmission, double_sided, textures, alpha_modes,
+            lights_in_uniform};
   }
   static std::vector<const char*> names() {
     return {"uber", "directional_lights", "point_lights", "spot_lights", "inverse_square", "range_window",
             "custom_attenuation", "smooth_spot", "warn_spot", "specular", "schlick", "transmission", "double_sided",
-            "textures", "alpha_modes"};
+            "textures", "alpha_modes", "lights_in_uniform"};
   }
 };
 

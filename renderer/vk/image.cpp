@@ -38,6 +38,9 @@ Image::Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat forma
   }
   VK_CHECK(r);
   VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
+  memory_size_ = req.size;
+  memory_type_ = mai.memoryTypeIndex;
+  linear_ = host_readable;
   if (host_readable) {
     VkImageSubresource sub{aspect, 0, 0};
     VkSubresourceLayout layout;
@@ -45,6 +48,7 @@ Image::Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat forma
     row_pitch_ = layout.rowPitch;
     void* base = nullptr;
     VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &base));
+    offset_ = layout.offset;
     mapped_ = static_cast<char*>(base) + layout.offset;
   }
   VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
@@ -75,6 +79,10 @@ Image& Image::operator=(Image&& o) noexcept {
     format_ = o.format_;
     mapped_ = std::exchange(o.mapped_, nullptr);
     row_pitch_ = o.row_pitch_;
+    memory_size_ = o.memory_size_;
+    offset_ = o.offset_;
+    memory_type_ = o.memory_type_;
+    linear_ = o.linear_;
   }
   return *this;
 }
@@ -87,6 +95,42 @@ void Image::reset() {
   image_ = VK_NULL_HANDLE;
   memory_ = VK_NULL_HANDLE;
   mapped_ = nullptr;
+}
+
+ImageMemoryAlias::ImageMemoryAlias(const Context& ctx, const Image& image) {
+  if (!image.linear() || !image.memory()) return;  // an optimal-tiling image's bytes are not a buffer's
+  VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+  bci.size = image.memory_size() / 4 * 4;
+  bci.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  bci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateBuffer(ctx.device(), &bci, nullptr, &buffer));
+  VkMemoryRequirements req;
+  vkGetBufferMemoryRequirements(ctx.device(), buffer, &req);
+  if (!(req.memoryTypeBits & (1u << image.memory_type())) || req.size > image.memory_size()) {
+    vkDestroyBuffer(ctx.device(), buffer, nullptr);
+    return;
+  }
+  VK_CHECK(vkBindBufferMemory(ctx.device(), buffer, image.memory(), 0));
+  device_ = ctx.device();
+  buffer_ = buffer;
+  size_ = bci.size;
+}
+
+ImageMemoryAlias::~ImageMemoryAlias() {
+  if (buffer_) vkDestroyBuffer(device_, buffer_, nullptr);
+}
+
+ImageMemoryAlias::ImageMemoryAlias(ImageMemoryAlias&& o) noexcept { *this = std::move(o); }
+
+ImageMemoryAlias& ImageMemoryAlias::operator=(ImageMemoryAlias&& o) noexcept {
+  if (this != &o) {
+    if (buffer_) vkDestroyBuffer(device_, buffer_, nullptr);
+    device_ = std::exchange(o.device_, VK_NULL_HANDLE);
+    buffer_ = std::exchange(o.buffer_, VK_NULL_HANDLE);
+    size_ = std::exchange(o.size_, 0);
+  }
+  return *this;
 }
 
 }  // namespace vkphong::vk

@@ -29,6 +29,11 @@ class Image {
   VkFormat format() const { return format_; }
   const void* mapped() const { return mapped_; }       // host-readable images only
   VkDeviceSize row_pitch() const { return row_pitch_; }  // bytes between rows of mapped()
+  VkDeviceSize subresource_offset() const { return offset_; }  // of mapped()'s first byte in memory()
+  VkDeviceMemory memory() const { return memory_; }
+  VkDeviceSize memory_size() const { return memory_size_; }  // bytes of memory(), bound at offset 0
+  bool linear() const { return linear_; }
+  uint32_t memory_type() const { return memory_type_; }
 
  private:
   void reset();
@@ -39,6 +44,35 @@ class Image {
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   void* mapped_ = nullptr;
   VkDeviceSize row_pitch_ = 0;
+  VkDeviceSize memory_size_ = 0, offset_ = 0;
+  uint32_t memory_type_ = 0;
+  bool linear_ = false;
+};
+
+// A transfer-destination buffer bound to a linear image's own memory. The
+// image (in VK_IMAGE_LAYOUT_GENERAL, where linear images and buffers alias
+// consistently) is then cleared by vkCmdFillBuffer, which lavapipe runs as a
+// memset, where a render-pass clear of RGBA32F copies 16 bytes per pixel
+// (docs/performance.md, "The clear"). Empty (!*this) when the device cannot
+// bind such a buffer to that memory; the caller then clears the image itself.
+class ImageMemoryAlias {
+ public:
+  ImageMemoryAlias() = default;
+  ImageMemoryAlias(const Context& ctx, const Image& image);
+  ~ImageMemoryAlias();
+  ImageMemoryAlias(ImageMemoryAlias&& other) noexcept;
+  ImageMemoryAlias& operator=(ImageMemoryAlias&& other) noexcept;
+  ImageMemoryAlias(const ImageMemoryAlias&) = delete;
+  ImageMemoryAlias& operator=(const ImageMemoryAlias&) = delete;
+
+  VkBuffer handle() const { return buffer_; }
+  VkDeviceSize size() const { return size_; }  // a multiple of 4, as vkCmdFillBuffer needs
+  explicit operator bool() const { return buffer_ != VK_NULL_HANDLE; }
+
+ private:
+  VkDevice device_ = VK_NULL_HANDLE;
+  VkBuffer buffer_ = VK_NULL_HANDLE;
+  VkDeviceSize size_ = 0;
 };
 
 }  // namespace vkphong::vk
