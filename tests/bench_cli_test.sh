@@ -45,7 +45,7 @@ assert len(j["runs"]) == runs, "%d runs, expected %d" % (len(j["runs"]), runs)
 keys = ("scene shading specular precision width height vertices triangles lights covered_pixels frames "
         "gpu_ms cpu_ms gpu_ms_frames cpu_ms_frames vs_invocations fs_invocations primitives input_vertices "
         "clipping_invocations clipping_primitives statistics vertex_cache_optimised bytes_written "
-        "flops_estimate sweep error errors color_format msaa_samples").split()
+        "flops_estimate sweep error errors color_format msaa_samples render_area").split()
 for r in j["runs"]:
     for k in keys:
         assert k in r, "run key " + k

@@ -44,7 +44,7 @@ TEST_F(BenchTest, JsonHasEveryDocumentedFieldWithSaneValues) {
   for (const auto& r : j["runs"]) {
     for (const char* k : {"scene", "shading", "specular", "precision", "width", "height", "vertices", "triangles",
                           "lights", "covered_pixels", "frames", "gpu_ms", "cpu_ms", "vs_invocations",
-                          "gs_invocations", "gs_primitives", "fs_invocations", "cs_invocations", "primitives",
+                          "gs_invocations", "gs_primitives", "fs_invocations", "cs_invocations", "primitives", "render_area",
                           "error"})
       EXPECT_TRUE(r.contains(k)) << k;
     EXPECT_EQ(r["width"], 64);

@@ -40,6 +40,9 @@ std::string to_json(const BenchReport& report) {
         {"statistics", r.has_statistics}, {"vertex_cache_optimised", r.vertex_cache},
         {"bytes_written", r.bytes_written}, {"flops_estimate", r.flops_estimate},
         {"color_format", r.color_format}, {"msaa_samples", r.msaa_samples}};
+    // What each frame cleared and rendered (frame/render_area.h).
+    run["render_area"] = {{"x", r.render_area[0]}, {"y", r.render_area[1]}, {"width", r.render_area[2]},
+                          {"height", r.render_area[3]}};
     run["sweep"] = r.sweep_name.empty() ? nlohmann::json(nullptr)
                                         : nlohmann::json{{"name", r.sweep_name}, {"value", r.sweep_value}};
     run["error"] = r.errors.empty() ? nlohmann::json(nullptr) : error_json(r.errors.front());

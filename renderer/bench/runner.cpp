@@ -186,6 +186,7 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
       base.precision = o.precision;
       base.color_format = o.color_format;
       base.samples = o.msaa_samples;
+      base.bounded_render_area = o.bounded_render_area;
       // The references, once per variant.
       std::vector<std::pair<std::string, Image>> references;
       Camera camera;
@@ -268,6 +269,11 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           const Image image = frames[k]->read_image();
           r.covered_pixels = covered_pixels(image);
           for (const auto& [name, ref] : references) r.errors.push_back(compare_images(image, ref, name));
+          const VkRect2D area = frames[k]->render_area();
+          r.render_area[0] = area.offset.x;
+          r.render_area[1] = area.offset.y;
+          r.render_area[2] = int(area.extent.width);
+          r.render_area[3] = int(area.extent.height);
           r.bytes_written = frames[k]->attachment_bytes();  // colour (+ MSAA) + D32 depth, once each
           const uint64_t lit = r.covered_pixels > r.reduced_interpolated ? r.covered_pixels - r.reduced_interpolated : 0;
           r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights, r.gs_primitives, lit);

@@ -43,6 +43,8 @@ struct BenchOptions {
   // Which pipelines to time: specialised to the scene (false) and/or --uber
   // (true); with both, their frames are interleaved.
   std::vector<bool> uber_modes{false};
+  // Each frame clears and renders the bounds of what is drawn (false: --render-area whole).
+  bool bounded_render_area = true;
 };
 
 struct TimeStats { double median = 0, min = 0, max = 0; };
@@ -67,6 +69,7 @@ struct RunResult {
   std::vector<ErrorStats> errors;   // [0] is the primary ("error" in the JSON)
   double bytes_written = 0;         // colour + depth attachments, once each
   double flops_estimate = 0;        // lighting arithmetic, see docs/bench.md
+  int render_area[4] = {0, 0, 0, 0};  // x, y, width, height: what each frame cleared and rendered
 };
 
 struct BenchReport {

@@ -41,6 +41,9 @@ const char* const kBenchHelp =
     "                        size=WxH,... | samples=1,4,16,... (a rect light's samples)\n"
     "  --no-error            skip the references and the error\n"
     "  --vertex-cache        reorder indices with meshoptimizer's vertex-cache optimiser\n"
+    "  --render-area A       bounded | whole: each frame clears and renders the\n"
+    "                        screen-space bounds of the scene (default) or the\n"
+    "                        whole image (to measure a full clear)\n"
     "  --pipelines LIST      specialised,uber: time the scene-specialised pipelines\n"
     "                        and/or the --uber ones (all terms, runtime switches),\n"
     "                        frames interleaved (default specialised)\n"
@@ -64,7 +67,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 
 int bench_command(const std::vector<std::string>& argv) {
   OptionSpec spec{{"--shading", "--specular", "--size", "--frames", "--warmup", "--precision", "--lights", "--sweep",
-                   "--json", "--csv", "--pipelines", "--color-format", "--samples"},
+                   "--json", "--csv", "--pipelines", "--color-format", "--samples", "--render-area"},
                   {"--no-error", "--vertex-cache", "--quiet", "-h", "--help"}};
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
@@ -117,6 +120,10 @@ int bench_command(const std::vector<std::string>& argv) {
   }
   o.error = !args.flag("--no-error");
   o.vertex_cache = args.flag("--vertex-cache");
+  if (auto area = args.value("--render-area")) {
+    if (*area != "bounded" && *area != "whole") fail(ErrorKind::Usage, "--render-area: expected bounded or whole, not " + *area);
+    o.bounded_render_area = *area == "bounded";
+  }
   o.progress = !args.flag("--quiet");
   // reduced-normals' compute passes write rgba32f at one sample per pixel: left
   // out of the default list (with a note unless --quiet) under the other knobs; asked for by
