@@ -39,6 +39,8 @@ VKPHONG_CONST kBindingMaterial = 4;
 // 128 x 96 bytes = 12 KiB, within every device's maxUniformBufferRange (>= 16 KiB).
 VKPHONG_CONST kBindingUniformLights = 5;
 VKPHONG_CONST kMaxUniformLights = 128;
+// Flat shading's per-triangle inputs (FlatTriangle), by face-normal index.
+VKPHONG_CONST kBindingFlatTriangles = 6;
 // Descriptor set 1 (kSetTexture), bound per draw: binding 0 is the draw's
 // base colour texture, or a 1x1 white one. (Not an array indexed by material:
 // lavapipe lacks shaderSampledImageArrayDynamicIndexing.)
@@ -79,6 +81,14 @@ struct FrameConstants {
   vec4 view_axis;    // xyz unit direction the camera looks along (for the depth AOV)
   vec4 ambient;      // rgb: the scene's Ia
   uvec4 options;     // x: specular override, y: light count
+};
+
+// Flat shading lights each triangle once (flat.geom) with these, computed on
+// the host exactly as the per-vertex stream they replace was.
+struct FlatTriangle {
+  vec4 center;  // xyz: the centroid
+  vec4 color;     // the mean of the triangle's vertex colours
+  vec4 uv;        // xy: the mean of its texture coordinates (the centroid's)
 };
 
 // Per draw.

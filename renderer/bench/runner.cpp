@@ -139,6 +139,9 @@ double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t light
       return 6.0 * double(gs) * per_evaluation + double(fs) * kFlopsPerQuadraticFragment;
     case ShadingModel::ReducedNormals:
       return double(lit_pixels) * per_evaluation;
+    case ShadingModel::Flat:
+      // Once per triangle, in the geometry shader (back faces included: culling comes after it).
+      return double(gs) * per_evaluation;
     default:
       return double(vs) * per_evaluation;
   }

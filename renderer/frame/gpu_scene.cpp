@@ -59,7 +59,7 @@ ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<Sh
 
 GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model) {
   std::vector<SmoothVertex> smooth;
-  std::vector<FlatVertex> flat;
+  std::vector<gpu::FlatTriangle> flat;  // by face-normal index, once any draw is flat
   std::vector<uint32_t> indices;
   std::vector<glm::vec4> face_normals;
 
@@ -80,24 +80,22 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
       face_normals.emplace_back(triangle_normal(p, t), 0.0f);
 
     if (d.model == ShadingModel::Flat) {
-      d.vertex_offset = int32_t(flat.size());
-      d.index_count = uint32_t(p.indices.size());
+      flat.resize(d.first_triangle);  // the triangles before: not flat, never read
       for (size_t t = 0; t < p.triangle_count(); ++t) {
         const uint32_t* tri = &p.indices[3 * t];
         glm::vec3 centroid = (p.positions[tri[0]] + p.positions[tri[1]] + p.positions[tri[2]]) / 3.0f;
         glm::vec4 color = (color_at(p, tri[0]) + color_at(p, tri[1]) + color_at(p, tri[2])) / 3.0f;
         glm::vec2 uv = (uv_at(p, tri[0]) + uv_at(p, tri[1]) + uv_at(p, tri[2])) / 3.0f;
-        glm::vec3 n = glm::vec3(face_normals[d.first_triangle + t]);
-        for (int k = 0; k < 3; ++k) flat.push_back({p.positions[tri[k]], centroid, n, color, uv});
+        flat.push_back({glm::vec4(centroid, 1.0f), color, glm::vec4(uv, 0.0f, 0.0f)});
       }
-    } else {
-      d.vertex_offset = int32_t(smooth.size());
-      d.first_index = uint32_t(indices.size());
-      d.index_count = uint32_t(p.indices.size());
-      for (size_t i = 0; i < p.positions.size(); ++i)
-        smooth.push_back({p.positions[i], p.normals[i], color_at(p, uint32_t(i)), uv_at(p, uint32_t(i))});
-      indices.insert(indices.end(), p.indices.begin(), p.indices.end());
     }
+    // Every model draws the shared, indexed vertices.
+    d.vertex_offset = int32_t(smooth.size());
+    d.first_index = uint32_t(indices.size());
+    d.index_count = uint32_t(p.indices.size());
+    for (size_t i = 0; i < p.positions.size(); ++i)
+      smooth.push_back({p.positions[i], p.normals[i], color_at(p, uint32_t(i)), uv_at(p, uint32_t(i))});
+    indices.insert(indices.end(), p.indices.begin(), p.indices.end());
     if (d.index_count) draws_.push_back(d);
   }
 
@@ -116,7 +114,7 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
     smooth_vertices_ = vk::Buffer::with_data(ctx, smooth, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
     indices_ = vk::Buffer::with_data(ctx, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   }
-  if (!flat.empty()) flat_vertices_ = vk::Buffer::with_data(ctx, flat, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  flat_triangles_ = vk::Buffer::with_data(ctx, flat, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   face_normals_ = vk::Buffer::with_data(ctx, face_normals, storage);
   materials_ = vk::Buffer::with_data(ctx, materials, storage);
   const VkDeviceSize align = std::max<VkDeviceSize>(ctx.properties().limits.minUniformBufferOffsetAlignment, 1);

@@ -16,9 +16,9 @@ struct DrawItem {
   ShadingModel model;
   uint32_t material;
   bool double_sided;
-  uint32_t first_index;      // smooth models: into the index buffer
-  uint32_t index_count;      // smooth models; flat: vertex count
-  int32_t vertex_offset;     // smooth models: into the smooth stream; flat: first flat vertex
+  uint32_t first_index;      // into the index buffer
+  uint32_t index_count;
+  int32_t vertex_offset;     // into the vertex stream
   uint32_t first_triangle;   // into the face-normal buffer
   bool blend = false;        // alphaMode BLEND: drawn after the opaque draws, back to front
   glm::dvec3 center{0.0};    // of the primitive's bounding box (the BLEND sort key's point)
@@ -35,7 +35,7 @@ class GpuScene {
   const std::vector<DrawItem>& draws() const { return draws_; }
   bool uses(ShadingModel m) const;
   const vk::Buffer& smooth_vertices() const { return smooth_vertices_; }
-  const vk::Buffer& flat_vertices() const { return flat_vertices_; }
+  const vk::Buffer& flat_triangles() const { return flat_triangles_; }  // gpu::FlatTriangle per triangle
   const vk::Buffer& indices() const { return indices_; }
   const vk::Buffer& face_normals() const { return face_normals_; }
   const vk::Buffer& materials() const { return materials_; }
@@ -49,7 +49,7 @@ class GpuScene {
 
  private:
   std::vector<DrawItem> draws_;
-  vk::Buffer smooth_vertices_, flat_vertices_, indices_, face_normals_, materials_, uniform_materials_, lights_;
+  vk::Buffer smooth_vertices_, flat_triangles_, indices_, face_normals_, materials_, uniform_materials_, lights_;
   uint32_t uniform_material_stride_ = 0;
   uint32_t light_count_ = 0;
   std::unique_ptr<GpuTextures> textures_;

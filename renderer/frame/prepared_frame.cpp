@@ -207,7 +207,7 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
   const uint32_t texture_count = uint32_t(textures.size());
   VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
                                   {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
-                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3},
+                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4},
                                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, texture_count}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.maxSets = 1 + texture_count;
@@ -231,6 +231,8 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
        {gpu_scene_->materials().handle(), 0, VK_WHOLE_SIZE}},
       {gpu::kBindingFaceNormals, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
        {gpu_scene_->face_normals().handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingFlatTriangles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+       {gpu_scene_->flat_triangles().handle(), 0, VK_WHOLE_SIZE}},
       // One material, at the draw's dynamic offset.
       {gpu::kBindingMaterial, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
        {gpu_scene_->uniform_materials().handle(), 0, sizeof(gpu::Material)}},
@@ -422,13 +424,12 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
   const VkRect2D scissor = render_area_;
   vkCmdSetViewport(cmd, 0, 1, &viewport);
   vkCmdSetScissor(cmd, 0, 1, &scissor);
-  auto bind = [&](VkPipeline pipeline, ShadingModel model) {
-    const bool flat = model == ShadingModel::Flat;
+  auto bind = [&](VkPipeline pipeline, ShadingModel) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
     VkDeviceSize offset = 0;
-    VkBuffer vb = flat ? gpu_scene.flat_vertices().handle() : gpu_scene.smooth_vertices().handle();
+    VkBuffer vb = gpu_scene.smooth_vertices().handle();
     vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-    if (!flat) vkCmdBindIndexBuffer(cmd, gpu_scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdBindIndexBuffer(cmd, gpu_scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
   };
   VkDescriptorSet bound_texture = VK_NULL_HANDLE;
   int64_t bound_material = -1;
@@ -447,10 +448,7 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
     vkCmdSetCullMode(cmd, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
     gpu::DrawConstants dc{d.material, d.first_triangle};
     vkCmdPushConstants(cmd, layout, kGraphicsStages, 0, sizeof(dc), &dc);
-    if (d.model == ShadingModel::Flat)
-      vkCmdDraw(cmd, d.index_count, 1, uint32_t(d.vertex_offset), 0);
-    else
-      vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, d.vertex_offset, 0);
+    vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, d.vertex_offset, 0);
   };
   // reduced-normals first: its G-buffer pass clears the shared depth buffer and
   // its compute passes write every pixel of the attachments, which the forward

@@ -41,12 +41,9 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
       {3, 0, v2, offsetof(SmoothVertex, uv)}};
   switch (v.model) {
     case ShadingModel::Flat:
-      return {spirv("flat.vert", v), spirv("flat.frag", v), sizeof(FlatVertex),
-              {{0, 0, v3, offsetof(FlatVertex, position)},
-               {1, 0, v3, offsetof(FlatVertex, centroid)},
-               {2, 0, v3, offsetof(FlatVertex, face_normal)},
-               {3, 0, v4, offsetof(FlatVertex, color)},
-               {4, 0, v2, offsetof(FlatVertex, uv)}}};
+      // The shared vertices through Phong's vertex stage; the geometry shader
+      // lights each triangle once.
+      return {spirv("phong.vert", v), spirv("flat.frag", v), sizeof(SmoothVertex), smooth, spirv("flat.geom", v)};
     case ShadingModel::Gouraud:
       return {spirv("gouraud.vert", v), spirv("gouraud.frag", v), sizeof(SmoothVertex), smooth};
     case ShadingModel::Phong:
@@ -82,7 +79,8 @@ PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat
       {gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
       {gpu::kBindingFaceNormals, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
       {gpu::kBindingMaterial, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, stages, nullptr},
-      {gpu::kBindingUniformLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}};
+      {gpu::kBindingUniformLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
+      {gpu::kBindingFlatTriangles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr}};
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dci.bindingCount = uint32_t(std::size(bindings));
   dci.pBindings = bindings;

@@ -1,6 +1,5 @@
-// The vertex streams the shading models read. Gouraud and Phong share the
-// indexed stream; flat shading reads an unshared stream in which every vertex
-// carries its triangle's centroid and geometric normal.
+// The vertex stream the shading models read: one indexed stream for all
+// (flat shading's per-triangle inputs are gpu::FlatTriangle, by triangle).
 #pragma once
 
 #include <glm/glm.hpp>
@@ -12,14 +11,6 @@ struct SmoothVertex {
   glm::vec3 normal;    // world space, unit
   glm::vec4 color;     // COLOR_0, white when absent
   glm::vec2 uv;        // the base colour texture's TEXCOORD_n, (0, 0) when absent
-};
-
-struct FlatVertex {
-  glm::vec3 position;     // world space
-  glm::vec3 centroid;     // of its triangle
-  glm::vec3 face_normal;  // of its triangle, unit, counter-clockwise side
-  glm::vec4 color;        // mean of the triangle's vertex colours
-  glm::vec2 uv;           // mean of the triangle's texture coordinates (the centroid's)
 };
 
 }  // namespace vkphong
