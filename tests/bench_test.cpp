@@ -85,11 +85,11 @@ TEST_F(BenchTest, PipelineStatisticsAreExact) {
     const uint64_t t = r.triangles;
     EXPECT_EQ(r.input_primitives, t);
     EXPECT_EQ(r.input_vertices, 3 * t);
-    // A geometry stage runs once per triangle (hybrid, fast-phong) and what it
+    // A geometry stage runs once per triangle (flat, hybrid, fast-phong) and what it
     // emits is clipped: fast-phong drops the back faces it need not light.
-    const bool geometry = r.shading == "hybrid" || r.shading == "fast-phong";
+    const bool geometry = r.shading == "flat" || r.shading == "hybrid" || r.shading == "fast-phong";
     EXPECT_EQ(r.gs_invocations, geometry ? t : 0u);
-    if (r.shading == "hybrid") {
+    if (r.shading == "hybrid" || r.shading == "flat") {
       EXPECT_EQ(r.gs_primitives, t);
     }
     if (r.shading == "fast-phong") {
@@ -100,10 +100,8 @@ TEST_F(BenchTest, PipelineStatisticsAreExact) {
     EXPECT_EQ(r.clipping_invocations, clipped);
     EXPECT_EQ(r.clipping_primitives, clipped);
     EXPECT_EQ(r.cs_invocations > 0, r.shading == "reduced-normals");
-    if (r.shading == "flat")
-      EXPECT_EQ(r.vs_invocations, 3 * t);
-    else
-      EXPECT_EQ(r.vs_invocations, r.vertices);
+    // Every model shares the indexed vertices (flat too: it lights per triangle, issue 15).
+    EXPECT_EQ(r.vs_invocations, r.vertices);
     EXPECT_EQ(r.fs_invocations % 16, 0u);
     EXPECT_GE(r.fs_invocations, r.covered_pixels);
   }
