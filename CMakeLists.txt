@@ -12,7 +12,6 @@ add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
 find_package(Vulkan REQUIRED)
 find_package(glm CONFIG REQUIRED)
 find_package(OpenEXR CONFIG REQUIRED)
-find_package(GTest REQUIRED)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # --- Shaders: GLSL -> SPIR-V at build time, one custom command per shader and
@@ -70,6 +69,7 @@ add_subdirectory(renderer/image)
 add_library(vkphong_core STATIC
   renderer/scene/scene.cpp
   renderer/scene/camera.cpp
+  renderer/scene/default_lights.cpp
   renderer/scene/normals.cpp
   renderer/scene/gltf_loader.cpp
   renderer/scene/gltf_accessors.cpp
@@ -96,6 +96,8 @@ add_library(vkphong_core STATIC
   renderer/regress/runner.cpp
   renderer/regress/junit.cpp
   renderer/regress/html.cpp
+  renderer/regress/sharding.cpp
+  renderer/regress/merge.cpp
   renderer/bench/procedural.cpp
   renderer/bench/error_metrics.cpp
   renderer/bench/exact_sphere.cpp
@@ -120,14 +122,37 @@ endif()
 add_executable(vkphong
   renderer/cli/main.cpp
   renderer/cli/args.cpp
+  renderer/cli/diagnostics.cpp
   renderer/cli/render_command.cpp
   renderer/cli/render_options.cpp
   renderer/cli/info_command.cpp
   renderer/cli/diff_command.cpp
   renderer/cli/regress_command.cpp
   renderer/cli/bench_command.cpp
+  renderer/cli/version.cpp
+  renderer/cli/completion.cpp
 )
 target_link_libraries(vkphong PRIVATE vkphong_core)
 
+# The git commit vkphong --version names (cmake/build_info.cmake).
+include(cmake/build_info.cmake)
+
+# Tests: AUTO builds them when GoogleTest is installed (a render-only machine has
+# no test packages); ON requires it (tools/build.sh test, so CI cannot skip them).
+set(VKPHONG_BUILD_TESTS AUTO CACHE STRING "build the tests: ON, OFF or AUTO (when GoogleTest is found)")
+if(VKPHONG_BUILD_TESTS STREQUAL "AUTO")
+  find_package(GTest QUIET)
+  set(vkphong_tests ${GTest_FOUND})
+elseif(VKPHONG_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  set(vkphong_tests ON)
+endif()
 enable_testing()
-add_subdirectory(tests)
+if(vkphong_tests)
+  add_subdirectory(tests)
+else()
+  message(STATUS "vkphong: tests not configured (VKPHONG_BUILD_TESTS=${VKPHONG_BUILD_TESTS}; GoogleTest: tools/setup.sh test)")
+endif()
+
+# cmake --install, the man page, bash completion and cpack -G DEB (cmake/packaging.cmake).
+include(cmake/packaging.cmake)

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -133,12 +134,16 @@ struct Primitive {
 
 struct Scene {
   std::string source;                  // the file it came from
+  // Every file the load read: the scene file, then each external buffer and
+  // image as resolved. Outputs are checked against them (never overwrite an input).
+  std::vector<std::filesystem::path> source_files;
   std::vector<Primitive> primitives;
   std::vector<Material> materials;     // never empty: [0] may be the default
   std::vector<Texture> textures;       // glTF textures, by index
   std::vector<Light> lights;
   std::vector<Camera> cameras;         // in scene-tree order
   glm::dvec3 ambient{0.0};             // Ia, scene extras.ambient
+  bool default_lights = false;         // lights and ambient are vkphong's rig (scene/default_lights.h)
   std::vector<std::string> warnings;   // one line each, printed by the CLI
 
   glm::dvec3 bounds_min{0.0}, bounds_max{0.0};
