@@ -20,7 +20,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 set(SHADER_INCLUDES shaders/gpu_types.h shaders/bindings.glsl shaders/precision.glsl shaders/specialization.glsl shaders/lighting.glsl shaders/texturing.glsl
                     shaders/outputs.glsl shaders/highlight_bound.glsl shaders/reduced_normals.glsl
                     shaders/fast_phong_interface.glsl)
-set(SHADER_SOURCES shaders/flat.vert shaders/flat.frag shaders/gouraud.vert shaders/gouraud.frag
+set(SHADER_SOURCES shaders/flat.geom shaders/flat.frag shaders/gouraud.vert shaders/gouraud.frag
                    shaders/phong.vert shaders/phong.frag shaders/hybrid.vert shaders/hybrid.geom shaders/hybrid.frag
                    shaders/fast_phong.geom shaders/fast_phong.frag
                    shaders/reduced_normals_gbuffer.frag shaders/reduced_normals_lattice.comp
@@ -89,6 +89,7 @@ add_library(vkphong_core STATIC
   renderer/frame/prepared_frame.cpp
   renderer/frame/reduced_normals_pass.cpp
   renderer/frame/render_target.cpp
+  renderer/frame/render_area.cpp
   renderer/requirements/requirements.cpp
   renderer/regress/figures.cpp
   renderer/regress/manifest.cpp

@@ -24,6 +24,9 @@ struct RenderSettings {
   ColorFormat color_format = ColorFormat::Rgba32f;  // see docs/lavapipe-knobs.md for why this default
   int samples = 1;                           // MSAA samples per pixel, averaged (resolved) into one
   LightsMode lights = LightsMode::Auto;      // read by resolve_lighting(), before the frame is prepared
+  // Each frame clears and renders only the screen-space bounds of what it
+  // draws (frame/render_area.h); false: the whole image, every frame.
+  bool bounded_render_area = true;
 };
 
 }  // namespace vkphong
