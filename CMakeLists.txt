@@ -66,15 +66,15 @@ add_custom_target(vkphong_shaders DEPENDS ${SHADER_HEADERS})
 
 add_subdirectory(renderer/image)
 
+# --- The glTF loader's sources, also built alone by tests/fuzz/CMakeLists.txt.
+include(renderer/scene/loader_sources.cmake)
+
 # --- The renderer library: everything but the command line.
 add_library(vkphong_core STATIC
   renderer/scene/scene.cpp
   renderer/scene/camera.cpp
   renderer/scene/normals.cpp
-  renderer/scene/gltf_loader.cpp
-  renderer/scene/gltf_accessors.cpp
-  renderer/scene/gltf_materials.cpp
-  renderer/scene/tinygltf_impl.cpp
+  ${VKPHONG_LOADER_SOURCES}
   renderer/reference/lighting.cpp
   renderer/vk/check.cpp
   renderer/vk/context.cpp
@@ -105,10 +105,9 @@ add_library(vkphong_core STATIC
 add_dependencies(vkphong_core vkphong_shaders)
 target_include_directories(vkphong_core PUBLIC renderer ${CMAKE_SOURCE_DIR} ${SHADER_OUT})
 target_include_directories(vkphong_core SYSTEM PUBLIC /usr/include/stb)
-target_compile_definitions(vkphong_core PUBLIC VKPHONG_VERSION="${PROJECT_VERSION}"
-                                               TINYGLTF_NO_STB_IMAGE_WRITE)
+target_compile_definitions(vkphong_core PUBLIC VKPHONG_VERSION="${PROJECT_VERSION}" ${VKPHONG_LOADER_DEFINITIONS})
 find_package(ZLIB REQUIRED)
-target_link_libraries(vkphong_core PUBLIC Vulkan::Vulkan glm::glm vkphong_image PRIVATE ZLIB::ZLIB)
+target_link_libraries(vkphong_core PUBLIC Vulkan::Vulkan glm::glm vkphong_image PRIVATE ZLIB::ZLIB ${VKPHONG_LOADER_LIBRARIES})
 # The bench's --vertex-cache (Debian libmeshoptimizer-dev); optional.
 find_package(meshoptimizer CONFIG QUIET)
 if(meshoptimizer_FOUND)

@@ -11,7 +11,8 @@ packages=(
   libopenexr-dev libimath-dev zlib1g-dev libgtest-dev
   openimageio-tools chromium  # vkphong diff vs idiff; the regress HTML report in a browser (~300 MB)
   clang-14 libclang-rt-14-dev  # tools/fuzz.sh: libFuzzer, ASan, UBSan
-  libmeshoptimizer-dev  # vkphong bench --vertex-cache
+  libmeshoptimizer-dev  # vkphong bench --vertex-cache; EXT/KHR_meshopt_compression
+  libpng-dev libjpeg62-turbo-dev libwebp-dev libdraco-dev  # the loader's image decoders (PNG, JPEG, WebP) and KHR_draco_mesh_compression
   python3-numpy python3-matplotlib  # tools/bench_fit.py: the cost-model fit and the plots
 )
 

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <string>
 
+#include "scene/gltf_buffers.h"
+#include "scene/gltf_document.h"
 #include "util/error.h"
 
 namespace vkphong {
@@ -73,35 +75,30 @@ struct ElementView {
 
 ElementView view_elements(const tinygltf::Model& model, int view_index, size_t offset, size_t count,
                           size_t element_bytes, size_t natural_stride, const std::string& at) {
-  if (view_index < 0 || size_t(view_index) >= model.bufferViews.size())
-    fail(ErrorKind::Input, at + ": bufferView " + std::to_string(view_index) + " does not exist");
+  const ByteSpan bytes = buffer_view_bytes(model, view_index, at, /*zeros_allowed=*/true);
   const tinygltf::BufferView& view = model.bufferViews[size_t(view_index)];
   const std::string vat = "bufferViews[" + std::to_string(view_index) + "]";
-  if (view.buffer < 0 || size_t(view.buffer) >= model.buffers.size())
-    fail(ErrorKind::Input, vat + ": buffer " + std::to_string(view.buffer) + " does not exist");
-  const tinygltf::Buffer& buffer = model.buffers[size_t(view.buffer)];
-  if (view.byteOffset > buffer.data.size() || view.byteLength > buffer.data.size() - view.byteOffset)
-    fail(ErrorKind::Input, vat + ": bytes " + std::to_string(view.byteOffset) + "+" +
-                               std::to_string(view.byteLength) + " run past the end of buffers[" +
-                               std::to_string(view.buffer) + "] (" + std::to_string(buffer.data.size()) + " bytes)");
   size_t stride = view.byteStride ? view.byteStride : natural_stride;
   if (stride < element_bytes) fail(ErrorKind::Input, vat + ": byteStride " + std::to_string(stride) +
                                                          " is smaller than an element of " + at);
   if (count > 0) {
     // Last byte read: offset + (count - 1) * stride + element_bytes, checked without overflow.
-    const size_t limit = view.byteLength;
+    const size_t limit = bytes.size;
     if (offset > limit || (count - 1) > (limit - offset) / stride ||
         element_bytes > limit - offset - (count - 1) * stride)
       fail(ErrorKind::Input, at + ": " + std::to_string(count) + " elements run past the end of " + vat);
   }
-  return {buffer.data.data() + view.byteOffset + offset, stride};
+  return {bytes.data ? bytes.data + offset : nullptr, stride};  // nullptr: a buffer without data, zeros
 }
 
 const tinygltf::Accessor& accessor_at(const tinygltf::Model& model, int index) {
   if (index < 0 || size_t(index) >= model.accessors.size())
     fail(ErrorKind::Input, where(index) + " does not exist (the file has " + std::to_string(model.accessors.size()) +
                                " accessors)");
-  return model.accessors[size_t(index)];
+  const tinygltf::Accessor& a = model.accessors[size_t(index)];
+  const std::string why = unusable_reason(a.extensions);
+  if (!why.empty()) fail(ErrorKind::Input, where(index) + ": " + why);
+  return a;
 }
 
 }  // namespace
@@ -122,7 +119,7 @@ std::vector<float> read_float_accessor(const tinygltf::Model& model, int index, 
   if (a.bufferView >= 0)
     v = view_elements(model, a.bufferView, a.byteOffset, a.count, element_bytes, element_bytes, at);
   std::vector<float> out(a.count * size_t(components), 0.0f);
-  if (a.bufferView >= 0) {
+  if (v.base) {
     for (size_t i = 0; i < a.count; ++i)
       for (int c = 0; c < components; ++c)
         out[i * components + c] = decode(v.base + i * v.stride + size_t(c) * csize, a.componentType, a.normalized);
@@ -142,12 +139,12 @@ std::vector<float> read_float_accessor(const tinygltf::Model& model, int index, 
     vv.stride = element_bytes;  // sparse values are always tightly packed
     iv.stride = isize;
     for (size_t k = 0; k < size_t(s.count); ++k) {
-      uint32_t target = decode_index(iv.base + k * isize, s.indices.componentType);
+      uint32_t target = iv.base ? decode_index(iv.base + k * isize, s.indices.componentType) : 0u;
       if (target >= a.count) fail(ErrorKind::Input, at + ".sparse.indices[" + std::to_string(k) + "] = " +
                                                        std::to_string(target) + " is past count");
       for (int c = 0; c < components; ++c)
-        out[target * components + c] = decode(vv.base + k * element_bytes + size_t(c) * csize, a.componentType,
-                                              a.normalized);
+        out[target * components + c] =
+            vv.base ? decode(vv.base + k * element_bytes + size_t(c) * csize, a.componentType, a.normalized) : 0.0f;
     }
   }
   return out;
@@ -167,7 +164,7 @@ std::vector<uint32_t> read_index_accessor(const tinygltf::Model& model, int inde
   ElementView v;
   if (a.bufferView >= 0) v = view_elements(model, a.bufferView, a.byteOffset, a.count, csize, csize, at);
   std::vector<uint32_t> out(a.count, 0u);
-  if (a.bufferView >= 0) {
+  if (v.base) {
     for (size_t i = 0; i < a.count; ++i) out[i] = decode_index(v.base + i * v.stride, a.componentType);
   }
   return out;

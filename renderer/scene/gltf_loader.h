@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,10 @@ struct LoadOptions {
   size_t max_geometry_bytes = size_t(1) << 30;
   size_t max_node_instances = size_t(1) << 20;  // node visits, summed over instances
   size_t max_file_bytes = size_t(0xffffffffu);   // the scene file and each external file
+  // Decoded pixels of one texture image (16384 x 16384, the largest 2D image
+  // lavapipe and most GPUs take), and the encoded bytes of one image file.
+  uint64_t max_image_pixels = uint64_t(1) << 28;
+  uint64_t max_image_file_bytes = uint64_t(1) << 29;
 };
 
 Scene load_gltf(const std::string& path, const LoadOptions& options = {});

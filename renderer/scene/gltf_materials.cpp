@@ -213,14 +213,6 @@ Material convert_material(const tinygltf::Model& model, int index, std::vector<s
   return m;
 }
 
-bool decode_image(tinygltf::Image* image, int index, std::string* err, std::string* warn, int req_width,
-                  int req_height, const unsigned char* bytes, int size, void* user) {
-  std::string detail;
-  if (tinygltf::LoadImageData(image, index, &detail, warn, req_width, req_height, bytes, size, user)) return true;
-  if (err) *err += "images[" + std::to_string(index) + "]: cannot decode the image (PNG and JPEG are read)";
-  return false;
-}
-
 std::vector<Texture> convert_textures(const tinygltf::Model& model) {
   std::vector<Texture> out;
   for (size_t i = 0; i < model.textures.size(); ++i) {

@@ -22,10 +22,6 @@ double shininess_from_roughness(double roughness);
 // missing or undecodable image is an error naming images[i].
 std::vector<Texture> convert_textures(const tinygltf::Model& model);
 
-// tinygltf's image loader (stb_image) with its failure named "images[i]: ...".
-bool decode_image(tinygltf::Image* image, int index, std::string* err, std::string* warn, int req_width,
-                  int req_height, const unsigned char* bytes, int size, void* user);
-
 Material convert_material(const tinygltf::Model& model, int index, std::vector<std::string>& warnings);
 
 // A distributed light (extras.shape): a rectangle in the node's local XY plane

@@ -19,20 +19,18 @@ find_package(glm CONFIG REQUIRED)
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 # The loader alone (no Vulkan): scene, glTF and tinygltf.
+include(${ROOT}/renderer/scene/loader_sources.cmake)
 add_library(loader_fuzz_core STATIC
   ${ROOT}/renderer/scene/scene.cpp
   ${ROOT}/renderer/scene/camera.cpp
   ${ROOT}/renderer/scene/normals.cpp
-  ${ROOT}/renderer/scene/gltf_loader.cpp
-  ${ROOT}/renderer/scene/gltf_accessors.cpp
-  ${ROOT}/renderer/scene/gltf_materials.cpp
-  ${ROOT}/renderer/scene/tinygltf_impl.cpp)
+  ${VKPHONG_LOADER_SOURCES})
 target_include_directories(loader_fuzz_core PUBLIC ${ROOT}/renderer ${ROOT})
 target_include_directories(loader_fuzz_core SYSTEM PUBLIC /usr/include/stb)
-target_compile_definitions(loader_fuzz_core PUBLIC VKPHONG_VERSION="fuzz" TINYGLTF_NO_STB_IMAGE_WRITE)
+target_compile_definitions(loader_fuzz_core PUBLIC VKPHONG_VERSION="fuzz" ${VKPHONG_LOADER_DEFINITIONS})
 target_compile_options(loader_fuzz_core PUBLIC ${SANITIZE} -fsanitize=fuzzer-no-link)
 target_link_options(loader_fuzz_core PUBLIC ${SANITIZE})
-target_link_libraries(loader_fuzz_core PUBLIC glm::glm)
+target_link_libraries(loader_fuzz_core PUBLIC glm::glm ${VKPHONG_LOADER_LIBRARIES})
 
 add_executable(loader_fuzzer loader_fuzzer.cpp)
 target_link_libraries(loader_fuzzer PRIVATE loader_fuzz_core)

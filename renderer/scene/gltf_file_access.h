@@ -1,0 +1,45 @@
+// File access for the loader: which files a scene may name (its own folder and
+// below, nothing else), and reading them with their size judged before the
+// first byte is read. Every refusal says the true reason: missing, a FIFO, a
+// directory, a path too long, permission denied, too large, too short.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace vkphong {
+
+// A regular file's size, or an Error naming `label` and why it cannot be read
+// (ErrorKind::Io: missing, not a regular file and what it is, permission, path too long).
+uint64_t regular_file_size(const std::filesystem::path& path, const std::string& label);
+
+// The first `bytes` bytes of a regular file whose size is already known to be
+// at least that (regular_file_size); an Error naming `label` if reading fails.
+std::vector<unsigned char> read_file_prefix(const std::filesystem::path& path, uint64_t bytes,
+                                            const std::string& label);
+
+// tinygltf-style url decoding (%XX, '+'), as glTF URIs are written.
+std::string url_decoded(const std::string& uri);
+
+// The scene's folder: external URIs resolve inside it only. No "~" or "$VAR"
+// expansion, no absolute paths, no "../" escapes, no URLs, no symlink out of it.
+class SceneFolder {
+ public:
+  explicit SceneFolder(const std::string& base_dir);  // "" is the current directory
+  // The file `uri` names, or an Error (`where`: "buffers[2].uri") saying which rule it breaks.
+  std::filesystem::path resolve(const std::string& uri, const std::string& where) const;
+  // How a message names the folder a URI is looked for in.
+  std::string describe() const;
+
+ private:
+  std::filesystem::path root_;  // canonical
+  std::string base_dir_;
+};
+
+// The URI rule alone (before anything is read): absolute paths, drive letters,
+// URLs, "../" escapes and NUL are refused by name.
+void check_external_uri(const std::string& uri, const std::string& where);
+
+}  // namespace vkphong

@@ -1,0 +1,31 @@
+// Each texture's image, chosen and decoded by vkphong (tinygltf only parses
+// the JSON): the EXT_texture_webp source when there is one, else `source`
+// (which is KHR_texture_basisu's fallback). The bytes come from a bufferView
+// (its bounds checked before any decoder sees them), a data: URI or a file in
+// the scene's folder (its size judged first). Only images a texture uses are
+// read. A texture with no image vkphong can decode (no source, only KTX2, an
+// unknown format) is drawn untextured (white) and named in one warning; a
+// PNG, JPEG or WebP that is corrupt or too large is an error naming images[i].
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <tiny_gltf.h>
+
+#include "scene/gltf_file_access.h"
+
+namespace vkphong {
+
+struct ImageLimits {
+  uint64_t max_pixels = 0;      // decoded pixels of one image
+  uint64_t max_file_bytes = 0;  // encoded bytes of one image
+};
+
+// Fills model.images[i].image (RGBA8) for every image a texture uses and
+// points every texture's `source` at a decoded image.
+void decode_texture_images(tinygltf::Model& model, const SceneFolder& folder, const ImageLimits& limits,
+                           std::vector<std::string>& warnings);
+
+}  // namespace vkphong

@@ -1,0 +1,160 @@
+#include "scene/gltf_meshes.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "scene/gltf_accessors.h"
+#include "scene/gltf_materials.h"
+#include "scene/normals.h"
+#include "util/error.h"
+
+namespace vkphong {
+namespace {
+
+std::vector<uint32_t> triangle_list(int mode, std::vector<uint32_t> idx, const std::string& where) {
+  std::vector<uint32_t> out;
+  if (mode == TINYGLTF_MODE_TRIANGLES) {
+    idx.resize(idx.size() - idx.size() % 3);
+    return idx;
+  }
+  if (idx.size() < 3) return out;
+  for (size_t i = 2; i < idx.size(); ++i) {
+    if (mode == TINYGLTF_MODE_TRIANGLE_STRIP) {
+      // Alternate winding so every triangle keeps the strip's orientation.
+      if (i % 2 == 0) out.insert(out.end(), {idx[i - 2], idx[i - 1], idx[i]});
+      else out.insert(out.end(), {idx[i - 1], idx[i - 2], idx[i]});
+    } else if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+      out.insert(out.end(), {idx[0], idx[i - 1], idx[i]});
+    } else {
+      fail(ErrorKind::Input, where + ": unexpected mode");
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// Geometry the Scene will hold, charged before it is read.
+void MeshReader::charge(size_t count, size_t bytes_per_element, const std::string& where) {
+  const size_t limit = options_.max_geometry_bytes;
+  if (bytes_per_element && count > (limit - std::min(limit, used_)) / bytes_per_element)
+    fail(ErrorKind::Input, where + ": the scene needs more than " + std::to_string(limit >> 20) +
+                               " MiB of geometry, vkphong's limit (docs/robustness.md)");
+  used_ += count * bytes_per_element;
+}
+
+size_t MeshReader::accessor_count(int index) const {
+  return index >= 0 && size_t(index) < model_.accessors.size() ? model_.accessors[size_t(index)].count : 0;
+}
+
+void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::string& node_where) {
+  const std::string where = "meshes[" + std::to_string(mesh_index) + "]";
+  if (size_t(mesh_index) >= model_.meshes.size()) fail(ErrorKind::Input, node_where + ".mesh: " + where + " does not exist");
+  const tinygltf::Mesh& mesh = model_.meshes[size_t(mesh_index)];
+  const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(world)));
+  const bool mirrored = glm::determinant(glm::dmat3(world)) < 0.0;
+  for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
+    const tinygltf::Primitive& src = mesh.primitives[pi];
+    const std::string at = where + ".primitives[" + std::to_string(pi) + "]";
+    if (src.mode != TINYGLTF_MODE_TRIANGLES && src.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+        src.mode != TINYGLTF_MODE_TRIANGLE_FAN && src.mode != -1) {
+      note_unsupported("points and lines");
+      continue;
+    }
+    if (!src.targets.empty()) note_unsupported("morph targets");
+    auto pos = src.attributes.find("POSITION");
+    if (pos == src.attributes.end()) fail(ErrorKind::Input, at + ": has no POSITION attribute");
+    // Positions and normals (12 bytes each), colours (16), and the temporaries while reading.
+    const size_t vertices = accessor_count(pos->second);
+    charge(vertices, src.attributes.count("COLOR_0") ? 56 : 40, "accessors[" + std::to_string(pos->second) + "]");
+    // Indices: a strip or fan of n becomes up to 3n, plus the index array read.
+    const size_t index_count = src.indices >= 0 ? accessor_count(src.indices) : vertices;
+    charge(index_count, 16, src.indices >= 0 ? "accessors[" + std::to_string(src.indices) + "]" : at);
+
+    Primitive p;
+    p.name = at;
+    std::vector<float> positions = read_float_accessor(model_, pos->second, 3);
+    const size_t count = positions.size() / 3;
+    p.positions.resize(count);
+    for (size_t i = 0; i < count; ++i) {
+      glm::dvec4 v(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2], 1.0);
+      p.positions[i] = glm::vec3(world * v);
+      if (!std::isfinite(p.positions[i].x) || !std::isfinite(p.positions[i].y) || !std::isfinite(p.positions[i].z))
+        fail(ErrorKind::Input, "accessors[" + std::to_string(pos->second) + "]: position " + std::to_string(i) +
+                                   " is not finite");
+    }
+    auto nrm = src.attributes.find("NORMAL");
+    if (nrm != src.attributes.end()) {
+      std::vector<float> normals = read_float_accessor(model_, nrm->second, 3);
+      if (normals.size() != positions.size()) fail(ErrorKind::Input, at + ": NORMAL and POSITION counts differ");
+      p.normals.resize(count);
+      for (size_t i = 0; i < count; ++i)
+        p.normals[i] = glm::vec3(normal_matrix * glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]));
+    }
+    auto col = src.attributes.find("COLOR_0");
+    if (col != src.attributes.end()) {
+      const int comps = col->second >= 0 && size_t(col->second) < model_.accessors.size() &&
+                                model_.accessors[size_t(col->second)].type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
+      std::vector<float> colors = read_float_accessor(model_, col->second, comps);
+      if (colors.size() / size_t(comps) != count) fail(ErrorKind::Input, at + ": COLOR_0 and POSITION counts differ");
+      p.colors.resize(count);
+      for (size_t i = 0; i < count; ++i)
+        p.colors[i] = glm::vec4(colors[comps * i], colors[comps * i + 1], colors[comps * i + 2],
+                                comps == 4 ? colors[comps * i + 3] : 1.0f);
+    }
+    // The texture coordinates the material's base colour texture reads.
+    if (src.material >= 0 && size_t(src.material) < scene_.materials.size() &&
+        scene_.materials[size_t(src.material)].base_texture >= 0) {
+      const std::string set = "TEXCOORD_" + std::to_string(scene_.materials[size_t(src.material)].texcoord);
+      auto uv = src.attributes.find(set);
+      if (uv != src.attributes.end()) {
+        std::vector<float> uvs = read_float_accessor(model_, uv->second, 2);
+        if (uvs.size() / 2 != count) fail(ErrorKind::Input, at + ": " + set + " and POSITION counts differ");
+        p.texcoords.resize(count);
+        for (size_t i = 0; i < count; ++i) p.texcoords[i] = glm::vec2(uvs[2 * i], uvs[2 * i + 1]);
+      } else {
+        scene_.warnings.push_back(at + ": the material's texture needs " + set + ", which is missing; using (0, 0)");
+      }
+    }
+
+    std::vector<uint32_t> indices;
+    if (src.indices >= 0) {
+      indices = read_index_accessor(model_, src.indices);
+      for (size_t i = 0; i < indices.size(); ++i)
+        if (indices[i] >= count)
+          fail(ErrorKind::Input, "accessors[" + std::to_string(src.indices) + "]: index " + std::to_string(i) + " = " +
+                                     std::to_string(indices[i]) + " is past the vertex count " + std::to_string(count));
+    } else {
+      indices.resize(count);
+      for (size_t i = 0; i < count; ++i) indices[i] = uint32_t(i);
+    }
+    p.indices = triangle_list(src.mode == -1 ? TINYGLTF_MODE_TRIANGLES : src.mode, std::move(indices), at);
+    // A mirroring transform turns counter-clockwise faces clockwise: restore the winding.
+    if (mirrored)
+      for (size_t t = 0; t + 2 < p.indices.size(); t += 3) std::swap(p.indices[t + 1], p.indices[t + 2]);
+
+    if (p.normals.empty()) {
+      generate_vertex_normals(p);
+    } else if (size_t bad = repair_vertex_normals(p)) {
+      scene_.warnings.push_back(at + ": " + std::to_string(bad) + " unusable normal(s) replaced by face normals");
+    }
+
+    if (src.material >= 0) {
+      if (size_t(src.material) >= model_.materials.size()) fail(ErrorKind::Input, at + ".material: does not exist");
+      p.material = uint32_t(src.material);
+    } else {
+      p.material = default_material_index();
+    }
+    if (!p.indices.empty()) scene_.primitives.push_back(std::move(p));
+  }
+}
+
+uint32_t MeshReader::default_material_index() {
+  if (default_material_ < 0) {
+    default_material_ = int(scene_.materials.size());
+    scene_.materials.push_back(default_material());
+  }
+  return uint32_t(default_material_);
+}
+
+}  // namespace vkphong
