@@ -684,10 +684,10 @@ TEST_F(LoaderRejects, UnknownTechnique) {
 
 TEST_F(LoaderRejects, UnsupportedRequiredExtension) {
   std::string p = triangle_file(dir_, "ext.gltf", [](json& d) {
-    d["extensionsUsed"].push_back("KHR_draco_mesh_compression");
-    d["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+    d["extensionsUsed"].push_back("EXT_required_thing");
+    d["extensionsRequired"] = {"EXT_required_thing"};
   });
-  expect_rejected(p, {"KHR_draco_mesh_compression"});
+  expect_rejected(p, {"EXT_required_thing"});
   // Merely used (not required) is fine.
   p = triangle_file(dir_, "used.gltf", [](json& d) { d["extensionsUsed"].push_back("EXT_unknown_thing"); });
   EXPECT_NO_THROW(load_gltf(p));
@@ -774,11 +774,11 @@ TEST_F(LoaderRejects, CurrentDirectoryIsNotSearched) {
 }
 
 TEST_F(LoaderRejects, ErrorLinesAreCapped) {
-  // A 1 MB data: URI that tinygltf fails to decode (byteLength mismatch) and quotes in its message.
-  std::string uri = "data:application/octet-stream;base64," + std::string(1 << 20, 'A');
+  // A 1 MB attribute name quoted in the message (its value is not an accessor index).
+  write_bytes(file("buffer.bin"), triangle_buffer());
   const std::string p = file("huge.gltf");
-  json doc = triangle_json_with_uri(uri);
-  doc["buffers"][0]["byteLength"] = 10;
+  json doc = triangle_json_with_uri("buffer.bin");
+  doc["meshes"][0]["primitives"][0]["attributes"][std::string(1 << 20, 'A')] = "not an index";
   write_text(p, doc.dump());
   auto e = load_error(p);
   ASSERT_TRUE(e);
@@ -978,12 +978,11 @@ TEST_F(LoaderCommonLights, SpotDefaultsAndOtherForms) {
 
 TEST_F(LoaderCommonLights, UnsupportedExtensionsAreNamedInOneWarning) {
   std::string p = triangle_file(dir_, "used.gltf", [](json& d) {
-    d["extensionsUsed"] = {"KHR_texture_basisu", "KHR_draco_mesh_compression", "EXT_unknown_thing",
-                           "KHR_materials_common"};
-    // A second primitive, Draco-compressed: skipped; the first still renders.
-    json draco = d["meshes"][0]["primitives"][0];
-    draco["extensions"] = {{"KHR_draco_mesh_compression", {{"bufferView", 0}, {"attributes", {{"POSITION", 0}}}}}};
-    d["meshes"][0]["primitives"].push_back(draco);
+    d["extensionsUsed"] = {"KHR_texture_basisu", "EXT_unknown_thing", "KHR_materials_common"};
+    // A second primitive, a line strip: skipped; the first still renders.
+    json lines = d["meshes"][0]["primitives"][0];
+    lines["mode"] = 3;
+    d["meshes"][0]["primitives"].push_back(lines);
   });
   Scene s = load_gltf(p);
   EXPECT_EQ(s.primitives.size(), 1u);
@@ -995,7 +994,7 @@ TEST_F(LoaderCommonLights, UnsupportedExtensionsAreNamedInOneWarning) {
       line = w;
     }
   ASSERT_EQ(lines, 1u);
-  for (const char* name : {"KTX2", "KHR_texture_basisu", "Draco", "KHR_draco_mesh_compression", "EXT_unknown_thing"})
+  for (const char* name : {"KTX2", "KHR_texture_basisu", "points and lines", "EXT_unknown_thing"})
     EXPECT_NE(line.find(name), std::string::npos) << name << ": " << line;
   EXPECT_EQ(line.find("KHR_materials_common"), std::string::npos) << line;
   // Required (not merely used): an error naming it.

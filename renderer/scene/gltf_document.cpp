@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scene/data_uri.h"
+#include "scene/gltf_file_access.h"
 #include "scene/gltf_messages.h"
 #include "util/error.h"
 
@@ -287,6 +289,77 @@ tinygltf::Value to_value(const json& j) {
 const char* kStandInBuffer = "data:application/octet-stream;base64,AA==";
 const char* kStandInImage = "data:image/png;base64,AA==";
 
+// Every index in the document names an object that exists (the validator's
+// "unresolved reference"), used or not: a dangling index is a broken file.
+void check_references(const json& doc) {
+  auto size = [&](const char* list) { auto it = doc.find(list); return it == doc.end() ? size_t(0) : it->size(); };
+  auto ref = [&](const json& v, const char* list, const std::string& where) {
+    if (!v.is_number_unsigned() && !v.is_number_integer()) return;
+    const uint64_t i = v.get<uint64_t>();
+    if (i >= size(list))
+      fail(ErrorKind::Input, where + ": " + list + "[" + std::to_string(i) + "] does not exist (the file has " +
+                                 std::to_string(size(list)) + ")");
+  };
+  auto member = [&](const json& o, const char* key, const char* list, const std::string& where) {
+    auto it = o.find(key);
+    if (it != o.end()) ref(*it, list, where + "." + key);
+  };
+  auto each = [&](const char* list, auto&& check) {
+    auto it = doc.find(list);
+    if (it == doc.end()) return;
+    for (size_t i = 0; i < it->size(); ++i) check((*it)[i], std::string(list) + "[" + std::to_string(i) + "]");
+  };
+  member(doc, "scene", "scenes", "");
+  each("accessors", [&](const json& a, const std::string& w) {
+    member(a, "bufferView", "bufferViews", w);
+    if (a.contains("sparse")) {
+      member(a["sparse"]["indices"], "bufferView", "bufferViews", w + ".sparse.indices");
+      member(a["sparse"]["values"], "bufferView", "bufferViews", w + ".sparse.values");
+    }
+  });
+  each("bufferViews", [&](const json& v, const std::string& w) { member(v, "buffer", "buffers", w); });
+  each("images", [&](const json& i, const std::string& w) { member(i, "bufferView", "bufferViews", w); });
+  each("textures", [&](const json& t, const std::string& w) {
+    member(t, "source", "images", w);
+    member(t, "sampler", "samplers", w);
+  });
+  each("meshes", [&](const json& m, const std::string& w) {
+    for (size_t p = 0; p < m["primitives"].size(); ++p) {
+      const json& prim = m["primitives"][p];
+      const std::string pw = w + ".primitives[" + std::to_string(p) + "]";
+      member(prim, "indices", "accessors", pw);
+      member(prim, "material", "materials", pw);
+      for (auto it = prim["attributes"].begin(); it != prim["attributes"].end(); ++it)
+        ref(*it, "accessors", pw + ".attributes." + printable(it.key()));
+    }
+  });
+  each("nodes", [&](const json& n, const std::string& w) {
+    member(n, "mesh", "meshes", w);
+    member(n, "camera", "cameras", w);
+    member(n, "skin", "skins", w);
+    if (n.contains("children"))
+      for (size_t c = 0; c < n["children"].size(); ++c) ref(n["children"][c], "nodes", w + ".children[" + std::to_string(c) + "]");
+  });
+  each("scenes", [&](const json& s, const std::string& w) {
+    if (s.contains("nodes"))
+      for (size_t c = 0; c < s["nodes"].size(); ++c) ref(s["nodes"][c], "nodes", w + ".nodes[" + std::to_string(c) + "]");
+  });
+}
+
+// The scene-folder rule for every external URI, used or not, before anything is read:
+// an absolute path, a URL or an escape is refused by name.
+void check_uris(const json& doc) {
+  for (const char* list : {"buffers", "images"}) {
+    auto it = doc.find(list);
+    if (it == doc.end()) continue;
+    for (size_t i = 0; i < it->size(); ++i) {
+      auto uri = (*it)[i].find("uri");
+      if (uri != (*it)[i].end() && !is_data_uri(uri->get<std::string>()))
+        check_external_uri(uri->get<std::string>(), std::string(list) + "[" + std::to_string(i) + "].uri");
+    }
+  }
+}
+
 }  // namespace
 
 std::string unusable_reason(const tinygltf::ExtensionMap& extensions) {
@@ -299,6 +372,8 @@ NormalizedDocument normalize_document(const char* text, size_t size) {
   if (!doc.is_object()) fail(ErrorKind::Input, "not a glTF file (JSON or GLB)");
   check_version(doc);
   check_schema(doc);
+  check_references(doc);
+  check_uris(doc);
 
   NormalizedDocument out;
   DocumentSide& side = out.side;
