@@ -1,6 +1,9 @@
 #include "bench/procedural.h"
 
+#include "util/error.h"
+
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 
 namespace vkphong::bench {
@@ -77,7 +80,12 @@ bool parse_procedural(const std::string& text, ProceduralSpec& spec) {
   if (!count.empty()) {
     char* end = nullptr;
     double t = std::strtod(count.c_str(), &end);
-    if (end == count.c_str() || *end != '\0' || !(t >= 1 && t <= 1e8)) return false;
+    if (end == count.c_str() || *end != '\0' || !(t >= 1 && t <= 1e8)) {
+      // "sphere:0" names a procedural scene with a count out of range, unless a file has that name.
+      std::error_code ec;
+      if (std::filesystem::exists(text, ec)) return false;
+      fail(ErrorKind::Usage, text + ": a procedural scene (" + name + "[:T]) takes T from 1 to 100000000 triangles");
+    }
     spec.triangles = size_t(t);
   }
   return true;

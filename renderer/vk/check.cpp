@@ -2,6 +2,9 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <string>
+
+#include "util/error.h"
 
 namespace vkphong::vk {
 
@@ -22,6 +25,15 @@ const char* result_name(VkResult r) {
 }
 
 void check_failed(VkResult r, const char* call, const char* file, int line) {
+  // Running out of memory is the user's problem to solve (a smaller --size, fewer
+  // samples, a smaller scene), not an internal error: one line, no abort.
+  if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY) {
+    std::string what = call;
+    what = what.substr(0, what.find('('));
+    fail(ErrorKind::Device, std::string(r == VK_ERROR_OUT_OF_DEVICE_MEMORY ? "the Vulkan device" : "the host") +
+                                " ran out of memory (" + what + " returned " + result_name(r) +
+                                "): try a smaller --size or fewer --samples");
+  }
   std::fprintf(stderr, "vkphong: internal error: %s returned %s at %s:%d\n", call, result_name(r), file, line);
   std::abort();
 }

@@ -1,6 +1,8 @@
 // For Vulkan calls that must not fail on a working device: an always-on check
-// (also in release builds) that names the call site and the VkResult, then aborts.
-// Failures a user can cause (no device, out of memory) are thrown as vkphong::Error.
+// (also in release builds) that names the call site and the VkResult, then aborts,
+// except for VK_ERROR_OUT_OF_{DEVICE,HOST}_MEMORY, which a user can cause
+// (--size, --samples, a huge scene) and is thrown as vkphong::Error (ErrorKind::Device).
+// Other failures a user can cause (no device) are thrown as vkphong::Error where they happen.
 #pragma once
 
 #include <vulkan/vulkan.h>
