@@ -5,12 +5,15 @@ include(GoogleTest)
 add_executable(vkphong_unit_tests
   reference_test.cpp
   loader_test.cpp
+  loader_robustness_test.cpp
+  encoded_fixtures.cpp
   crash_replay_test.cpp
   gltf_writer.cpp
   assets.cpp
   bench_fit_test.cpp
 )
-target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main)
+# The encoders the loader tests write their images and compressed geometry with.
+target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main ${VKPHONG_LOADER_LIBRARIES})
 target_include_directories(vkphong_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(vkphong_unit_tests PRIVATE VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(vkphong_unit_tests DISCOVERY_MODE PRE_TEST)

@@ -10,4 +10,8 @@ namespace vkphong::test {
 
 std::optional<std::string> assets_dir();
 
+// The files of support added later (../shared/assets-next, or $VKPHONG_ASSETS_NEXT):
+// tests of that support read them from here, the same way.
+std::optional<std::string> assets_next_dir();
+
 }  // namespace vkphong::test
