@@ -490,13 +490,14 @@ TEST_F(TextureAlphaTest, MissingOrUndecodableImageIsOneErrorNamingIt) {
   std::ifstream in(path);
   json doc = json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
   in.close();
-  doc["images"][0]["uri"] = "data:image/png;base64," + base64({1, 2, 3, 4, 5, 6, 7, 8});
+  // A PNG signature, then garbage: a corrupt PNG (bytes of no known format only warn: docs/robustness.md).
+  doc["images"][0]["uri"] = "data:image/png;base64," + base64({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 1, 2, 3, 4});
   std::ofstream(path) << doc.dump();
   try {
     load_gltf(path);
     FAIL() << "loaded";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("images[0]: cannot decode"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("images[0]: the PNG data cannot be decoded"), std::string::npos) << e.what();
   }
   doc["images"][0]["uri"] = "missing.png";
   std::ofstream(path) << doc.dump();
@@ -504,7 +505,8 @@ TEST_F(TextureAlphaTest, MissingOrUndecodableImageIsOneErrorNamingIt) {
     load_gltf(path);
     FAIL() << "loaded";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("images[0]: the image is missing"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("images[0].uri \"missing.png\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos) << e.what();
   }
 }
 

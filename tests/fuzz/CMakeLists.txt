@@ -35,3 +35,15 @@ target_link_libraries(loader_fuzz_core PUBLIC glm::glm ${VKPHONG_LOADER_LIBRARIE
 add_executable(loader_fuzzer loader_fuzzer.cpp)
 target_link_libraries(loader_fuzzer PRIVATE loader_fuzz_core)
 target_link_options(loader_fuzzer PRIVATE -fsanitize=fuzzer)
+
+# The image decoders alone.
+add_executable(image_fuzzer image_fuzzer.cpp)
+target_link_libraries(image_fuzzer PRIVATE loader_fuzz_core)
+target_link_options(image_fuzzer PRIVATE -fsanitize=fuzzer)
+
+# The generated seeds (PNG/JPEG/WebP corner cases, glTF carrying them, Draco,
+# meshopt), written with the real encoders by tools/fuzz.sh at run time.
+find_package(nlohmann_json REQUIRED)
+add_executable(make_seeds make_seeds.cpp ${ROOT}/tests/encoded_fixtures.cpp)
+target_include_directories(make_seeds PRIVATE ${ROOT}/tests)
+target_link_libraries(make_seeds PRIVATE loader_fuzz_core nlohmann_json::nlohmann_json)

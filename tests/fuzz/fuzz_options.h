@@ -13,6 +13,8 @@ inline LoadOptions options() {
   o.max_geometry_bytes = size_t(64) << 20;
   o.max_node_instances = size_t(1) << 16;
   o.max_file_bytes = size_t(64) << 20;
+  o.max_image_pixels = uint64_t(1) << 22;  // 16 MiB of RGBA: far below -rss_limit_mb
+  o.max_image_file_bytes = uint64_t(16) << 20;
   return o;
 }
 
