@@ -32,10 +32,13 @@ class SceneFolder {
   std::filesystem::path resolve(const std::string& uri, const std::string& where) const;
   // How a message names the folder a URI is looked for in.
   std::string describe() const;
+  // Every path resolve() returned (the files the scene reads: Scene::source_files).
+  const std::vector<std::filesystem::path>& resolved() const { return resolved_; }
 
  private:
   std::filesystem::path root_;  // canonical
   std::string base_dir_;
+  mutable std::vector<std::filesystem::path> resolved_;
 };
 
 // The URI rule alone (before anything is read): absolute paths, drive letters,
