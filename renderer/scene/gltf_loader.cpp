@@ -163,6 +163,7 @@ bool skip_image(tinygltf::Image*, int, std::string*, std::string*, int, int, con
 struct ParsedModel {
   tinygltf::Model model;
   std::vector<std::string> warnings;
+  std::vector<fs::path> files;  // external files read (Scene::source_files)
 };
 
 ParsedModel parse_bytes(const std::vector<unsigned char>& bytes, const std::string& path, const std::string& base_dir,
@@ -197,6 +198,7 @@ ParsedModel parse_bytes(const std::vector<unsigned char>& bytes, const std::stri
   decode_meshopt_views(out.model);
   decode_draco_primitives(out.model);
   decode_texture_images(out.model, folder, {options.max_image_pixels, options.max_image_file_bytes}, out.warnings);
+  out.files = folder.resolved();
   return out;
 }
 
@@ -284,7 +286,12 @@ Scene guarded(const std::string& path, F&& load) {
 Scene load_gltf(const std::string& path, const LoadOptions& options) {
   return guarded(path, [&] {
     const std::vector<unsigned char> bytes = read_scene_file(path, options);
-    return build_scene(parse_bytes(bytes, path, base_dir_of(path), options), path, options);
+    ParsedModel parsed = parse_bytes(bytes, path, base_dir_of(path), options);
+    std::vector<fs::path> files = {path};
+    files.insert(files.end(), parsed.files.begin(), parsed.files.end());
+    Scene scene = build_scene(std::move(parsed), path, options);
+    scene.source_files = std::move(files);
+    return scene;
   });
 }
 
