@@ -15,7 +15,7 @@ render=(
   glslang-tools  # glslangValidator: GLSL -> SPIR-V at build time
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libopenexr-dev libimath-dev zlib1g-dev
-  libmeshoptimizer-dev  # vkphong bench --vertex-cache
+  libmeshoptimizer-dev  # vkphong bench --vertex-cache; EXT/KHR_meshopt_compression
   libdraco-dev libwebp-dev libpng-dev libjpeg62-turbo-dev  # glTF decoders: Draco meshes, WebP/PNG/JPEG textures
 )
 test=(
