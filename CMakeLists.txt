@@ -20,7 +20,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 set(SHADER_INCLUDES shaders/gpu_types.h shaders/bindings.glsl shaders/precision.glsl shaders/specialization.glsl shaders/lighting.glsl shaders/texturing.glsl
                     shaders/outputs.glsl shaders/highlight_bound.glsl shaders/reduced_normals.glsl
                     shaders/fast_phong_interface.glsl)
-set(SHADER_SOURCES shaders/flat.vert shaders/flat.frag shaders/gouraud.vert shaders/gouraud.frag
+set(SHADER_SOURCES shaders/flat.geom shaders/flat.frag shaders/gouraud.vert shaders/gouraud.frag
                    shaders/phong.vert shaders/phong.frag shaders/hybrid.vert shaders/hybrid.geom shaders/hybrid.frag
                    shaders/fast_phong.geom shaders/fast_phong.frag
                    shaders/reduced_normals_gbuffer.frag shaders/reduced_normals_lattice.comp
@@ -65,16 +65,16 @@ add_custom_target(vkphong_shaders DEPENDS ${SHADER_HEADERS})
 
 add_subdirectory(renderer/image)
 
+# --- The glTF loader's sources, also built alone by tests/fuzz/CMakeLists.txt.
+include(renderer/scene/loader_sources.cmake)
+
 # --- The renderer library: everything but the command line.
 add_library(vkphong_core STATIC
   renderer/scene/scene.cpp
   renderer/scene/camera.cpp
   renderer/scene/default_lights.cpp
   renderer/scene/normals.cpp
-  renderer/scene/gltf_loader.cpp
-  renderer/scene/gltf_accessors.cpp
-  renderer/scene/gltf_materials.cpp
-  renderer/scene/tinygltf_impl.cpp
+  ${VKPHONG_LOADER_SOURCES}
   renderer/reference/lighting.cpp
   renderer/vk/check.cpp
   renderer/vk/context.cpp
@@ -90,6 +90,7 @@ add_library(vkphong_core STATIC
   renderer/frame/prepared_frame.cpp
   renderer/frame/reduced_normals_pass.cpp
   renderer/frame/render_target.cpp
+  renderer/frame/render_area.cpp
   renderer/requirements/requirements.cpp
   renderer/regress/figures.cpp
   renderer/regress/manifest.cpp
@@ -108,10 +109,9 @@ add_library(vkphong_core STATIC
 add_dependencies(vkphong_core vkphong_shaders)
 target_include_directories(vkphong_core PUBLIC renderer ${CMAKE_SOURCE_DIR} ${SHADER_OUT})
 target_include_directories(vkphong_core SYSTEM PUBLIC /usr/include/stb)
-target_compile_definitions(vkphong_core PUBLIC VKPHONG_VERSION="${PROJECT_VERSION}"
-                                               TINYGLTF_NO_STB_IMAGE_WRITE)
+target_compile_definitions(vkphong_core PUBLIC VKPHONG_VERSION="${PROJECT_VERSION}" ${VKPHONG_LOADER_DEFINITIONS})
 find_package(ZLIB REQUIRED)
-target_link_libraries(vkphong_core PUBLIC Vulkan::Vulkan glm::glm vkphong_image PRIVATE ZLIB::ZLIB)
+target_link_libraries(vkphong_core PUBLIC Vulkan::Vulkan glm::glm vkphong_image PRIVATE ZLIB::ZLIB ${VKPHONG_LOADER_LIBRARIES})
 # The bench's --vertex-cache (Debian libmeshoptimizer-dev); optional.
 find_package(meshoptimizer CONFIG QUIET)
 if(meshoptimizer_FOUND)

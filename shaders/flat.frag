@@ -20,7 +20,7 @@ layout(location = 13) in float in_depth;
 #endif
 
 void main() {
-  Material m = materials[draw.material];
+  Material m = material;
   // One texel per triangle, at the centroid's coordinates, from the base
   // level (constant coordinates have no footprint to filter).
   vec4 texel = base_texel(m, constant_tex_coord(in_uv));

@@ -12,8 +12,9 @@ bool has_texture(Material m) { return (kUber || kTextures) && m.texture.x != kNo
 // control flow and before any discard, from the interpolated TEXCOORD_n
 // varying itself: every invocation of the 2x2 quad then holds a valid value.
 // Why not texture() on the transformed coordinates: the KHR_texture_transform
-// rows come from the materials buffer, and lavapipe loads buffer data only for
-// the quad's covered pixels (its helper pixels read 0), so at every quad a
+// rows are material data, and lavapipe loaded the materials (then a storage
+// buffer) only for the quad's covered pixels (its helper pixels read 0; this
+// rule does not depend on how a buffer is bound), so at every quad a
 // triangle edge crosses the implicit derivatives of uv' = M uv + t mixed (0, 0)
 // with real coordinates: a level of detail up to the 1x1 level, i.e. lines in
 // the texture's mean colour along every edge (issue 12). The varying's own

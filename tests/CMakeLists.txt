@@ -5,6 +5,8 @@ include(GoogleTest)
 add_executable(vkphong_unit_tests
   reference_test.cpp
   loader_test.cpp
+  loader_robustness_test.cpp
+  encoded_fixtures.cpp
   crash_replay_test.cpp
   gltf_writer.cpp
   assets.cpp
@@ -12,7 +14,8 @@ add_executable(vkphong_unit_tests
   lights_camera_test.cpp
   mip_chain_test.cpp
 )
-target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main)
+# The encoders the loader tests write their images and compressed geometry with.
+target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main ${VKPHONG_LOADER_LIBRARIES})
 target_include_directories(vkphong_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(vkphong_unit_tests PRIVATE VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 gtest_discover_tests(vkphong_unit_tests DISCOVERY_MODE PRE_TEST)
@@ -40,6 +43,7 @@ add_executable(vkphong_device_tests
   hybrid_test.cpp
   reduced_normals_test.cpp
   render_target_test.cpp
+  frame_clear_test.cpp
   fast_phong_test.cpp
   fast_phong_closed_form_test.cpp
   fast_phong_sphere_test.cpp

@@ -139,6 +139,9 @@ double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t light
       return 6.0 * double(gs) * per_evaluation + double(fs) * kFlopsPerQuadraticFragment;
     case ShadingModel::ReducedNormals:
       return double(lit_pixels) * per_evaluation;
+    case ShadingModel::Flat:
+      // Once per triangle, in the geometry shader (back faces included: culling comes after it).
+      return double(gs) * per_evaluation;
     default:
       return double(vs) * per_evaluation;
   }
@@ -188,12 +191,12 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
       base.precision = o.precision;
       base.color_format = o.color_format;
       base.samples = o.msaa_samples;
+      base.bounded_render_area = o.bounded_render_area;
       // A file without lights is drawn with the default rig, as render draws it
       // (procedural scenes always carry their own lights and ambient).
       std::vector<std::string> lighting;
       resolve_lighting(v.scene, base, &lighting);
-      if (o.progress)
-        for (const std::string& n : lighting) std::fprintf(stderr, "vkphong: note: %s: %s\n", v.label.c_str(), n.c_str());
+      for (const std::string& n : lighting) report.notes.push_back(v.label + ": " + n);
       // The references, once per variant.
       std::vector<std::pair<std::string, Image>> references;
       Camera camera;
@@ -276,6 +279,11 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           const Image image = frames[k]->read_image();
           r.covered_pixels = covered_pixels(image);
           for (const auto& [name, ref] : references) r.errors.push_back(compare_images(image, ref, name));
+          const VkRect2D area = frames[k]->render_area();
+          r.render_area[0] = area.offset.x;
+          r.render_area[1] = area.offset.y;
+          r.render_area[2] = int(area.extent.width);
+          r.render_area[3] = int(area.extent.height);
           r.bytes_written = frames[k]->attachment_bytes();  // colour (+ MSAA) + D32 depth, once each
           const uint64_t lit = r.covered_pixels > r.reduced_interpolated ? r.covered_pixels - r.reduced_interpolated : 0;
           r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights, r.gs_primitives, lit);

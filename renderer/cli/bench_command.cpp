@@ -43,6 +43,9 @@ const char* const kBenchHelp =
     "                        size=WxH,... | samples=1,4,16,... (a rect light's samples)\n"
     "  --no-error            skip the references and the error\n"
     "  --vertex-cache        reorder indices with meshoptimizer's vertex-cache optimiser\n"
+    "  --render-area A       bounded | whole: each frame clears and renders the\n"
+    "                        screen-space bounds of the scene (default) or the\n"
+    "                        whole image (to measure a full clear)\n"
     "  --pipelines LIST      specialised,uber: time the scene-specialised pipelines\n"
     "                        and/or the --uber ones (all terms, runtime switches),\n"
     "                        frames interleaved (default specialised)\n"
@@ -66,7 +69,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 
 int bench_command(const std::vector<std::string>& argv) {
   OptionSpec spec{{"--shading", "--specular", "--size", "--frames", "--warmup", "--precision", "--lights", "--sweep",
-                   "--json", "--csv", "--pipelines", "--color-format", "--samples"},
+                   "--json", "--csv", "--pipelines", "--color-format", "--samples", "--render-area"},
                   {"--no-error", "--vertex-cache", "--quiet", "-h", "--help"}};
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
@@ -119,6 +122,10 @@ int bench_command(const std::vector<std::string>& argv) {
   }
   o.error = !args.flag("--no-error");
   o.vertex_cache = args.flag("--vertex-cache");
+  if (auto area = args.value("--render-area")) {
+    if (*area != "bounded" && *area != "whole") fail(ErrorKind::Usage, "--render-area: expected bounded or whole, not " + *area);
+    o.bounded_render_area = *area == "bounded";
+  }
   o.progress = !args.flag("--quiet");
   // reduced-normals' compute passes write rgba32f at one sample per pixel: left
   // out of the default list (with a note unless --quiet) under the other knobs; asked for by
@@ -134,12 +141,16 @@ int bench_command(const std::vector<std::string>& argv) {
   if (json) outputs.add(*json, "--json");
   if (csv) outputs.add(*csv, "--csv");
   InputSet scene_files;
-  for (const auto& s : o.scenes)
-    if (std::filesystem::exists(s)) scene_files.add(s);  // not "sphere:2000"
+  for (const auto& s : o.scenes) {
+    std::error_code ec;
+    if (std::filesystem::exists(s, ec)) scene_files.add(s);  // not "sphere:2000"
+  }
   outputs.refuse_inputs(scene_files);
 
   vk::Context ctx;
   bench::BenchReport report = bench::run_bench(ctx, o);
+  if (o.progress)
+    for (const std::string& n : report.notes) note(n);
   auto messages = ctx.validation_messages();
   if (!messages.empty())
     fail(ErrorKind::Device, "Vulkan validation reported " + std::to_string(messages.size()) +
