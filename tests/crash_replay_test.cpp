@@ -1,4 +1,5 @@
-// Every input the fuzzer ever crashed on (tests/fuzz/crashes/) is loaded again
+// Every loader bug found so far (tests/fuzz/crashes/, written by
+// tests/fuzz/make_corpus.py; add each new fuzzer finding there) is loaded again
 // and must be rejected with a vkphong::Error; the seed corpus (tests/fuzz/corpus/)
 // must load or be rejected the same way. A crash, a sanitizer report or any
 // other exception fails. The loader runs as under the fuzzer: from memory, with
@@ -68,6 +69,9 @@ const std::string kFuzzDir = std::string(VKPHONG_SOURCE_DIR) + "/tests/fuzz";
 
 TEST(FuzzCrashReplay, EveryCrashIsRejectedCleanly) {
   const auto crashes = files_in(kFuzzDir + "/crashes");
+  // A missing or emptied folder would make this loop run zero times and pass.
+  ASSERT_GE(crashes.size(), 4u) << kFuzzDir << "/crashes holds fewer than the 4 known reproducers: "
+                                << "rerun tests/fuzz/make_corpus.py";
   for (const fs::path& p : crashes) EXPECT_EQ(outcome(p), "error") << p;
   RecordProperty("crash_inputs", int(crashes.size()));
 }

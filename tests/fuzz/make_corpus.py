@@ -1,12 +1,17 @@
 #!/usr/bin/env python3
 """Writes the fuzzer's hand-made seed corpus (tests/fuzz/corpus/): small glTF and
-GLB files that reach each part of the loader. Deterministic; rerun after editing.
-tools/fuzz.sh adds scenes/*.gltf and, when present, the shared test assets."""
+GLB files that reach each part of the loader; and tests/fuzz/crashes/: one
+reproducer of each loader bug found so far (docs/robustness.md), which the
+crash replay test loads and which must be rejected with a vkphong::Error.
+Deterministic; rerun after editing. tools/fuzz.sh adds scenes/*.gltf and, when
+present, the shared test assets; it also seeds from crashes/."""
 import base64, json, os, struct, zlib
 
 here = os.path.dirname(os.path.abspath(__file__))
 out = os.path.join(here, "corpus")
+crashes = os.path.join(here, "crashes")
 os.makedirs(out, exist_ok=True)
+os.makedirs(crashes, exist_ok=True)
 
 pos = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
 idx = struct.pack("<4H", 0, 1, 2, 0)  # 3 indices + padding
@@ -38,8 +43,8 @@ def base(uri=None, extra_bytes=b""):
     return d
 
 
-def write(name, doc):
-    with open(os.path.join(out, name), "w") as f:
+def write(name, doc, folder=out):
+    with open(os.path.join(folder, name), "w") as f:
         json.dump(doc, f, separators=(",", ":"), sort_keys=True)
 
 
@@ -131,3 +136,23 @@ js += b" " * (-len(js) % 4)
 body = struct.pack("<II", len(js), 0x4E4F534A) + js + struct.pack("<II", len(buf), 0x004E4942) + buf
 with open(os.path.join(out, "triangle.glb"), "wb") as f:
     f.write(struct.pack("<III", 0x46546C67, 2, 12 + len(body)) + body)
+
+# The loader bugs found so far (docs/robustness.md, "Runs and findings"), one
+# reproducer each; tests/loader_test.cpp checks each error message.
+# An accessor count near 2^62: its output was allocated before the bounds check.
+a = base()
+a["accessors"][0]["count"] = 1 << 62
+write("accessor_count_past_its_view.gltf", a, crashes)
+# Sparse indices of type BYTE were read as 4 bytes each, past the end of their view.
+b = base(extra_bytes=struct.pack("<b3x", 1))
+b["bufferViews"].append({"buffer": 0, "byteOffset": len(buf), "byteLength": 1})
+b["accessors"][0]["sparse"] = {"count": 1, "indices": {"bufferView": 2, "componentType": 5120},
+                               "values": {"bufferView": 0}}
+write("sparse_indices_of_type_byte.gltf", b, crashes)
+# 40 nodes, each listing the next twice: 2^40 instances from a tiny file.
+n = base()
+n["nodes"] = [{"children": [i + 1, i + 1]} for i in range(40)] + [{"mesh": 0}]
+write("node_instance_explosion.gltf", n, crashes)
+# JSON nested 100 000 deep overflowed tinygltf's recursion (written as text: json.dump recurses too).
+with open(os.path.join(crashes, "deeply_nested_json.gltf"), "w") as f:
+    f.write('{"asset": {"version": "2.0"}, "extras": ' + "[" * 100000 + "]" * 100000 + "}")
