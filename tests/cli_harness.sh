@@ -35,11 +35,9 @@ no_leftovers() {
   if compgen -G "$dir/.*.tmp.*" >/dev/null; then die "$what: temporary file left in $dir"; fi
 }
 
+source "$(dirname "${BASH_SOURCE[0]}")/no_device.sh"
 # skip_without_device: after a first device command failed, exit 77 (ctest's
 # skip) when the reason is that there is no usable Vulkan device.
 skip_without_device() {
-  if [ $status -ne 0 ] && grep -qiE 'no usable Vulkan|no Vulkan|Vulkan driver|VK_LAYER_KHRONOS_validation is not installed' "$TMP/stderr"; then
-    echo "SKIP: no usable Vulkan device: $(head -1 "$TMP/stderr")"
-    exit 77
-  fi
+  if [ $status -ne 0 ]; then skip_if_no_device "$TMP/stderr"; fi
 }

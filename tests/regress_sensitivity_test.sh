@@ -16,8 +16,9 @@ ROOT=$2
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 die() { echo "FAIL: $1" >&2; exit 1; }
+source "$(dirname "$0")/no_device.sh"
 if ! "$BIN" render "$ROOT/scenes/default.gltf" -o "$TMP/probe.exr" --size 16x8 >"$TMP/err" 2>&1; then
-  if grep -qi "vulkan\|device" "$TMP/err"; then echo "SKIP: no Vulkan device: $(head -1 "$TMP/err")"; exit 77; fi
+  skip_if_no_device "$TMP/err"
   die "cannot render: $(head -1 "$TMP/err")"
 fi
 P=$ROOT/tests/goldens/perturb.py

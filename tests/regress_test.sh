@@ -27,8 +27,9 @@ regress() {
 junit_names() { python3 -c 'import sys, xml.etree.ElementTree as E; print("\n".join(sorted(t.get("name") for t in E.parse(sys.argv[1]).iter("testcase"))))' "$1"; }
 junit_attr() { python3 -c 'import sys, xml.etree.ElementTree as E; print(E.parse(sys.argv[1]).getroot().find("testsuite").get(sys.argv[2]))' "$1" "$2"; }
 
+source "$(dirname "$0")/no_device.sh"
 if ! "$BIN" render "$ROOT/scenes/shading_compare.gltf" -o "$TMP/probe.exr" --size 16x8 >"$TMP/err" 2>&1; then
-  if grep -qi "vulkan\|device" "$TMP/err"; then echo "SKIP: no Vulkan device: $(head -1 "$TMP/err")"; exit 77; fi
+  skip_if_no_device "$TMP/err"
   die "cannot render at all"
 fi
 

@@ -14,8 +14,9 @@ CHROMIUM=$(command -v chromium || command -v chromium-browser || true)
 TMP=$(mktemp -d)
 trap '[ -n "${KEEP_SHOT:-}" ] && cp "$TMP/shot.png" "$KEEP_SHOT"; rm -rf "$TMP"' EXIT
 die() { echo "FAIL: $1" >&2; exit 1; }
+source "$(dirname "$0")/no_device.sh"
 if ! "$BIN" render "$ROOT/scenes/shading_compare.gltf" -o "$TMP/probe.exr" --size 16x8 >"$TMP/err" 2>&1; then
-  if grep -qi "vulkan\|device" "$TMP/err"; then echo "SKIP: no Vulkan device: $(head -1 "$TMP/err")"; exit 77; fi
+  skip_if_no_device "$TMP/err"
   die "cannot render: $(head -1 "$TMP/err")"
 fi
 
