@@ -1,6 +1,6 @@
 // vkphong bench on the device: the JSON's fields, the exact pipeline-statistics
-// counts in closed form (as lavapipe reports them), the error of Phong fp64
-// against itself, and Gouraud's error against the exact sphere falling with
+// counts in closed form (as lavapipe reports them), the error against
+// the fp64 Phong mesh reference, and Gouraud's error against the exact sphere falling with
 // tessellation. No timing assertions: timings are measured, not tested.
 #include <gtest/gtest.h>
 
@@ -164,19 +164,36 @@ TEST_F(BenchTest, FragmentCountIsSixteenPerTouchedBlockPerTriangle) {
   EXPECT_GT(st.fs_invocations, uint64_t(w) * h);  // the diagonal's blocks count twice
 }
 
-TEST_F(BenchTest, PhongFp64AgainstItselfIsZero) {
+// The error column against the mesh reference (Phong in fp64): zero for the
+// same model and precision, small but not zero for Phong in fp32 (another
+// rounding of the same equation), larger for Gouraud (another model). A
+// reference drawn at the benched precision, or an error that ignores the
+// images, would give fp32 zero.
+TEST_F(BenchTest, MeshReferenceErrorIsZeroOnlyForPhongFp64) {
   BenchOptions o = small({"sphere:2000"});
-  o.models = {ShadingModel::Phong};
+  o.models = {ShadingModel::Phong, ShadingModel::Gouraud};
   o.precision = Precision::Fp64;
-  BenchReport report = run_bench(*ctx_, o);
-  ASSERT_EQ(report.runs.size(), 1u);
-  const auto& errors = report.runs[0].errors;
-  ASSERT_EQ(errors.size(), 2u);
-  EXPECT_EQ(errors[1].reference, "phong-fp64-mesh");
-  EXPECT_EQ(errors[1].rmse, 0);
-  EXPECT_EQ(errors[1].max_rel, 0);
-  EXPECT_EQ(errors[1].coverage_mismatch, 0u);
-  EXPECT_GT(errors[0].rmse, 0);  // the exact sphere is another surface
+  const BenchReport fp64 = run_bench(*ctx_, o);
+  o.models = {ShadingModel::Phong};
+  o.precision = Precision::Fp32;
+  const BenchReport fp32 = run_bench(*ctx_, o);
+  ASSERT_EQ(fp64.runs.size(), 2u);
+  ASSERT_EQ(fp32.runs.size(), 1u);
+  const RunResult& phong64 = find(fp64, "sphere:2000", "phong");
+  const RunResult& gouraud64 = find(fp64, "sphere:2000", "gouraud");
+  const RunResult& phong32 = fp32.runs[0];
+  for (const RunResult* r : {&phong64, &gouraud64, &phong32}) {
+    ASSERT_EQ(r->errors.size(), 2u);
+    EXPECT_EQ(r->errors[1].reference, "phong-fp64-mesh");
+    EXPECT_EQ(r->errors[1].coverage_mismatch, 0u) << r->shading;
+  }
+  EXPECT_EQ(phong64.errors[1].rmse, 0);
+  EXPECT_EQ(phong64.errors[1].max_rel, 0);
+  EXPECT_GT(phong64.errors[0].rmse, 0);  // the exact sphere is another surface
+  // fp32 rounding: relative errors of order 1e-7..1e-5 (docs/bench.md), never percents.
+  EXPECT_GT(phong32.errors[1].max_rel, 0);
+  EXPECT_LT(phong32.errors[1].max_rel, 1e-3);
+  EXPECT_GT(gouraud64.errors[1].rmse, 10 * phong32.errors[1].rmse);
 }
 
 TEST_F(BenchTest, GouraudErrorAgainstTheExactSphereFallsWithTessellation) {

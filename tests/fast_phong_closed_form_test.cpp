@@ -134,8 +134,7 @@ TEST_F(FastPhongClosedFormTest, EqualsPhongAtItsSixSamplePointsAndNotBetween) {
   lamp.intensity = glm::dvec3(300.0);
   scene.lights.push_back(lamp);
   const Image fast = draw(scene, kSize, ShadingModel::FastPhong), phong = draw(scene, kSize, ShadingModel::Phong);
-  double at_samples = 0.0, between = 0.0;
-  int samples = 0;
+  double at_samples = 0.0, between = 0.0, lo = 1e30, hi = 0.0;
   const int h = kSpacing / 2;
   for (int j = 0; j <= 2 * kQuads; ++j)
     for (int i = 0; i <= 2 * kQuads; ++i) {
@@ -144,14 +143,15 @@ TEST_F(FastPhongClosedFormTest, EqualsPhongAtItsSixSamplePointsAndNotBetween) {
       const int x = kFirst + i * h, y = kFirst + j * h;
       if (i == 0 || j == 0 || i == 2 * kQuads || j == 2 * kQuads) continue;  // the grid's border: coverage in doubt
       at_samples = std::max(at_samples, excess(fast, phong, x, y));
-      ++samples;
+      lo = std::min(lo, double(phong.at(x, y, 0)));
+      hi = std::max(hi, double(phong.at(x, y, 0)));
       // A quarter of the spacing away, halfway between samples: no sample there.
       if (i < 2 * kQuads - 1 && j < 2 * kQuads - 1) between = std::max(between, excess(fast, phong, x + h / 2, y + h / 4));
     }
-  std::printf("%d sample points: worst |fast - phong| / tolerance %.3g; between them %.3g\n", samples, at_samples,
-              between);
-  EXPECT_EQ(samples, (2 * kQuads - 1) * (2 * kQuads - 1));
+  std::printf("sample points: worst |fast - phong| / tolerance %.3g; between them %.3g; red from %.3f to %.3f\n",
+              at_samples, between, lo, hi);
   EXPECT_LE(at_samples, 1.0);
+  EXPECT_GT(hi - lo, 0.3);  // lit and varying at the samples: agreeing on a constant would prove less
   EXPECT_GT(between, 100.0);  // the interpolant is not Phong between the samples
 }
 

@@ -246,18 +246,28 @@ TEST_F(LightingModelTest, DoubleSidedBackFacesAreLitWithTheFlippedNormal) {
   for (int y = 0; y < s.height; ++y)
     for (int x = 0; x < s.width; ++x) ASSERT_EQ(culled.image.at(x, y, 3), 0.0f);
   s.material["doubleSided"] = true;
-  for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::Flat, ShadingModel::Hybrid, ShadingModel::FastPhong}) {
-    Scene scene;
-    RenderResult r = render_plane(s, model, Precision::Fp32, false, &scene);
-    if (model != ShadingModel::Phong) {  // lit, not black: the flipped normal faces the light
-      double sum = 0.0;
-      for (float v : r.image.pixels) sum += v;
-      EXPECT_GT(sum, 100.0) << to_string(model);
-      continue;
-    }
-    double err = max_rel_error(r.image, phong_reference(scene, s), "",
-                               [](const PixelReference& ref) { return ref.terms.total(); });
-    EXPECT_LT(err, 1e-4);
+  Scene scene;
+  RenderResult phong = render_plane(s, ShadingModel::Phong, Precision::Fp32, false, &scene);
+  double err = max_rel_error(phong.image, phong_reference(scene, s), "",
+                             [](const PixelReference& ref) { return ref.terms.total(); });
+  EXPECT_LT(err, 1e-4);
+  // The other models approximate Phong: lit as it is, not black. With the
+  // unflipped normal the light is behind the surface and, the ambient being
+  // 0, only the specular leak of no model is left: the sum of R, G and B
+  // (alpha left out: it is 1 wherever anything is drawn) would be 0.
+  auto rgb_sum = [](const Image& im) {
+    double sum = 0.0;
+    for (size_t i = 0; i < im.pixels.size(); ++i)
+      if (i % 4 != 3) sum += im.pixels[i];
+    return sum;
+  };
+  const double want = rgb_sum(phong.image);
+  ASSERT_GT(want, 0.0);
+  for (ShadingModel model : {ShadingModel::Gouraud, ShadingModel::Flat, ShadingModel::Hybrid, ShadingModel::FastPhong}) {
+    const double ratio = rgb_sum(render_plane(s, model, Precision::Fp32, false).image) / want;
+    std::printf("%s: sum of R, G, B / Phong's %.3f\n", to_string(model), ratio);
+    EXPECT_GT(ratio, 0.5) << to_string(model);
+    EXPECT_LT(ratio, 2.0) << to_string(model);
   }
 }
 
