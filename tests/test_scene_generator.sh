@@ -12,7 +12,6 @@ else
   root=$(cd -- "$(dirname -- "${BASH_SOURCE[0]}")/.." && pwd)
 fi
 gen="$root/tools/gen_scenes.py"
-scenes=(default.gltf shading_compare.gltf)
 
 fail() { echo "test_scene_generator: FAIL: $*" >&2; exit 1; }
 
@@ -24,8 +23,14 @@ python3 "$gen" "$tmp" >/dev/null || fail "generator exited non-zero"
 # A second run must give the same bytes too (no hidden state, no randomness).
 python3 "$gen" "$tmp/again" >/dev/null || fail "generator exited non-zero (second run)"
 
+# Every scene the generator writes, and every scene in scenes/: the same list.
+scenes=()
+for f in "$tmp"/*.gltf; do [[ -f "$f" ]] && scenes+=("$(basename "$f")"); done
+[[ ${#scenes[@]} -gt 0 ]] || fail "generator wrote no .gltf"
+for f in "$root"/scenes/*.gltf; do
+  [[ -f "$tmp/$(basename "$f")" ]] || fail "scenes/$(basename "$f") is not written by tools/gen_scenes.py"
+done
 for s in "${scenes[@]}"; do
-  [[ -f "$tmp/$s" ]] || fail "generator did not write $s"
   [[ -f "$root/scenes/$s" ]] || fail "checked-in scenes/$s is missing"
   cmp -s "$tmp/$s" "$tmp/again/$s" || fail "$s differs between two generator runs"
   cmp -s "$tmp/$s" "$root/scenes/$s" ||
