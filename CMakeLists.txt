@@ -78,6 +78,7 @@ add_library(vkphong_core STATIC
   renderer/reference/lighting.cpp
   renderer/vk/check.cpp
   renderer/vk/context.cpp
+  renderer/vk/validation_log.cpp
   renderer/vk/buffer.cpp
   renderer/vk/image.cpp
   renderer/shading/embedded_spirv.cpp

@@ -39,6 +39,7 @@ add_executable(vkphong_device_tests
   fast_phong_test.cpp
   fast_phong_closed_form_test.cpp
   fast_phong_sphere_test.cpp
+  validation_log_test.cpp
   assets.cpp
 )
 target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main ZLIB::ZLIB)

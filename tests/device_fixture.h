@@ -1,6 +1,6 @@
 // Device tests share one pattern: a Vulkan context with validation on (when
-// VKPHONG_VALIDATION=1, as ctest sets it), and a check after every test that
-// the validation layer said nothing.
+// VKPHONG_VALIDATION=1, as ctest sets it), and a check after every test, once
+// the context is destroyed, that the validation layer said nothing.
 #pragma once
 
 #include <memory>
@@ -22,9 +22,13 @@ class DeviceTest : public ::testing::Test {
     }
     renderer_ = std::make_unique<FrameRenderer>(*ctx_);
   }
+  // After the Context is destroyed: the layer reports objects still alive
+  // (leaks) at vkDestroyDevice.
   void TearDown() override {
+    auto log = ctx_->validation_log();
     renderer_.reset();
-    auto messages = ctx_->validation_messages();
+    ctx_.reset();
+    auto messages = log->messages();
     EXPECT_TRUE(messages.empty()) << messages.size() << " validation message(s), first: " << messages.front();
   }
   RenderResult render(const Scene& scene, const RenderSettings& s) { return renderer_->render(scene, s); }

@@ -15,6 +15,7 @@
 #include "gltf_writer.h"
 #include "plane_scene.h"
 #include "scene/gltf_loader.h"
+#include "util/error.h"
 
 namespace vkphong::test {
 namespace {
@@ -218,6 +219,26 @@ TEST_F(ReducedNormalsTest, AovNormalAndDepthLayerIsPhongs) {
   for (int y = 0; y < s.height; ++y)
     for (int x = 0; x < s.width; ++x)
       for (int c = 0; c < 4; ++c) ASSERT_EQ(reduced.image.at(x, y, nx + c), phong.image.at(x, y, nx + c)) << x << "," << y;
+}
+
+// A frame whose reduced-normals pass refuses its settings (here a lattice step
+// below 2) has already made its descriptor pool and attachments: the error is
+// clean and every object made so far is destroyed (the fixture's check, after
+// the device is destroyed, reports any that leaked).
+TEST_F(ReducedNormalsTest, ARefusedPassLeaksNothingOfItsFrame) {
+  const PlaneSetup p = smooth_plane();
+  Scene scene = load_gltf(write_plane_scene(p, make_temp_dir("reduced") + "/refused.gltf"));
+  RenderSettings s;
+  s.width = p.width;
+  s.height = p.height;
+  s.shading = ShadingModel::ReducedNormals;
+  s.reduced_step = 1;
+  try {
+    renderer_->prepare(scene, s);
+    ADD_FAILURE() << "step 1 was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("step 1"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -127,12 +127,14 @@ int bench_command(const std::vector<std::string>& argv) {
   }
   const auto json = args.value("--json"), csv = args.value("--csv");
 
-  vk::Context ctx;
-  bench::BenchReport report = bench::run_bench(ctx, o);
-  auto messages = ctx.validation_messages();
-  if (!messages.empty())
-    fail(ErrorKind::Device, "Vulkan validation reported " + std::to_string(messages.size()) +
-                                " message(s), the first: " + messages.front());
+  bench::BenchReport report;
+  std::shared_ptr<const vk::ValidationLog> validation;
+  {  // the device lives only this long: the layer reports leaks as it is destroyed
+    vk::Context ctx;
+    validation = ctx.validation_log();
+    report = bench::run_bench(ctx, o);
+  }
+  validation->require_none();
   std::fputs(bench::to_table(report).c_str(), stdout);
   auto write_text = [](const std::string& file, const std::string& text) {
     write_bytes_atomically(file, std::vector<unsigned char>(text.begin(), text.end()));

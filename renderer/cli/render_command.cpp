@@ -98,18 +98,23 @@ int render_command(const std::vector<std::string>& argv) {
   const double loaded_ms = since_start();
   for (const auto& w : scene.warnings) std::fprintf(stderr, "vkphong: warning: %s: %s\n", scene_path.c_str(), w.c_str());
 
-  vk::Context ctx;
-  FrameRendererOptions options;
-  if (!args.flag("--no-cache")) options.pipeline_cache_path = PipelineCache::default_path(ctx);
-  FrameRenderer renderer(ctx, options);
-  const double device_ms = since_start();
-  RenderResult result = renderer.render(scene, settings);
-  for (const auto& n : result.notes) std::fprintf(stderr, "vkphong: note: %s\n", n.c_str());
-  for (const auto& w : renderer.save_pipeline_cache()) std::fprintf(stderr, "vkphong: warning: %s\n", w.c_str());
-  auto messages = ctx.validation_messages();
-  if (!messages.empty())
-    fail(ErrorKind::Device, "Vulkan validation reported " + std::to_string(messages.size()) +
-                                " message(s), the first: " + messages.front());
+  RenderResult result;
+  std::string device;
+  double device_ms = 0.0;
+  std::shared_ptr<const vk::ValidationLog> validation;
+  {  // the device lives only this long: the layer reports leaks as it is destroyed
+    vk::Context ctx;
+    validation = ctx.validation_log();
+    device = ctx.device_name() + " (" + ctx.driver_info() + ")";
+    FrameRendererOptions options;
+    if (!args.flag("--no-cache")) options.pipeline_cache_path = PipelineCache::default_path(ctx);
+    FrameRenderer renderer(ctx, options);
+    device_ms = since_start();
+    result = renderer.render(scene, settings);
+    for (const auto& n : result.notes) std::fprintf(stderr, "vkphong: note: %s\n", n.c_str());
+    for (const auto& w : renderer.save_pipeline_cache()) std::fprintf(stderr, "vkphong: warning: %s\n", w.c_str());
+  }
+  validation->require_none();
 
   const double render_ms = since_start();
   ExrWriteOptions exr;
@@ -121,7 +126,7 @@ int render_command(const std::vector<std::string>& argv) {
                     {"vkphong:precision", to_string(settings.precision)},
                     {"vkphong:size", std::to_string(result.image.width) + "x" + std::to_string(result.image.height)},
                     {"vkphong:version", VKPHONG_VERSION},
-                    {"vkphong:device", ctx.device_name() + " (" + ctx.driver_info() + ")"},
+                    {"vkphong:device", device},
                     {"vkphong:render_ms", std::to_string(render_ms)},
                     {"vkphong:gpu_draw_ms", std::to_string(result.gpu_draw_ms)}};
   // Only when not the default, so default renders' headers stay as they were.

@@ -36,31 +36,13 @@ void barrier(VkCommandBuffer cmd, VkImage image, uint32_t level, uint32_t levels
 }  // namespace
 
 GpuTextures::GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures) : device_(ctx.device()) {
-  try {
-    for (const Texture& t : textures) entries_.push_back(upload(ctx, t));
-    Texture white;
-    white.rgba = {255, 255, 255, 255};
-    white.min_filter = kNearest;
-    white.mag_filter = kNearest;
-    entries_.push_back(upload(ctx, white));
-  } catch (...) {
-    release();
-    throw;
-  }
+  for (const Texture& t : textures) entries_.push_back(upload(ctx, t));
+  Texture white;
+  white.rgba = {255, 255, 255, 255};
+  white.min_filter = kNearest;
+  white.mag_filter = kNearest;
+  entries_.push_back(upload(ctx, white));
   for (const Entry& e : entries_) descriptors_.push_back({e.sampler, e.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
-}
-
-GpuTextures::~GpuTextures() { release(); }
-
-void GpuTextures::release() {
-  for (Entry& e : entries_) {
-    if (e.sampler) vkDestroySampler(device_, e.sampler, nullptr);
-    if (e.view) vkDestroyImageView(device_, e.view, nullptr);
-    if (e.image) vkDestroyImage(device_, e.image, nullptr);
-    if (e.memory) vkFreeMemory(device_, e.memory, nullptr);
-    e = Entry{};
-  }
-  entries_.clear();
 }
 
 GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t) {
@@ -85,17 +67,13 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
   ici.tiling = VK_IMAGE_TILING_OPTIMAL;
   ici.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
   ici.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VK_CHECK(vkCreateImage(device_, &ici, nullptr, &e.image));
+  VK_CHECK(vkCreateImage(device_, &ici, nullptr, e.image.put({device_})));
   VkMemoryRequirements req;
   vkGetImageMemoryRequirements(device_, e.image, &req);
   VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   mai.allocationSize = req.size;
   mai.memoryTypeIndex = ctx.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VkResult r = vkAllocateMemory(device_, &mai, nullptr, &e.memory);
-  if (r != VK_SUCCESS) {
-    vkDestroyImage(device_, e.image, nullptr);
-    VK_CHECK(r);
-  }
+  VK_CHECK(vkAllocateMemory(device_, &mai, nullptr, e.memory.put({device_})));
   VK_CHECK(vkBindImageMemory(device_, e.image, e.memory, 0));
 
   vk::Buffer staging(ctx, t.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
@@ -138,7 +116,7 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
   vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
   vci.format = format;
   vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1};
-  VK_CHECK(vkCreateImageView(device_, &vci, nullptr, &e.view));
+  VK_CHECK(vkCreateImageView(device_, &vci, nullptr, e.view.put({device_})));
 
   VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   sci.magFilter = t.mag_filter == kNearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
@@ -153,7 +131,7 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
   sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
   sci.minLod = 0.0f;
   sci.maxLod = float(levels - 1);  // NEAREST and LINEAR min filters: the base level only
-  VK_CHECK(vkCreateSampler(device_, &sci, nullptr, &e.sampler));
+  VK_CHECK(vkCreateSampler(device_, &sci, nullptr, e.sampler.put({device_})));
   return e;
 }
 

@@ -9,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include "scene/scene.h"
+#include "vk/handle.h"
 
 namespace vkphong {
 namespace vk { class Context; }
@@ -16,7 +17,6 @@ namespace vk { class Context; }
 class GpuTextures {
  public:
   GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures);
-  ~GpuTextures();
   GpuTextures(const GpuTextures&) = delete;
   GpuTextures& operator=(const GpuTextures&) = delete;
 
@@ -24,13 +24,12 @@ class GpuTextures {
   const std::vector<VkDescriptorImageInfo>& descriptors() const { return descriptors_; }
 
  private:
-  struct Entry {
-    VkImage image = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    VkImageView view = VK_NULL_HANDLE;
-    VkSampler sampler = VK_NULL_HANDLE;
+  struct Entry {  // destroyed in reverse: sampler, view, image, then its memory
+    vk::UniqueMemory memory;
+    vk::UniqueRawImage image;
+    vk::UniqueImageView view;
+    vk::UniqueSampler sampler;
   };
-  void release();
   Entry upload(const vk::Context& ctx, const Texture& t);
 
   VkDevice device_;

@@ -184,14 +184,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   record(pipelines.layout(), by_model, blend_by_model, camera.eye());
 }
 
-PreparedFrame::~PreparedFrame() {
-  VkDevice device = ctx_.device();
-  if (fence_) vkDestroyFence(device, fence_, nullptr);
-  if (cmd_) vkFreeCommandBuffers(device, ctx_.command_pool(), 1, &cmd_);
-  if (statistics_) vkDestroyQueryPool(device, statistics_, nullptr);
-  if (timestamps_) vkDestroyQueryPool(device, timestamps_, nullptr);
-  if (descriptor_pool_) vkDestroyDescriptorPool(device, descriptor_pool_, nullptr);
-}
+PreparedFrame::~PreparedFrame() = default;
 
 void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout) {
   const auto& textures = gpu_scene_->textures().descriptors();
@@ -203,7 +196,7 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
   dpi.maxSets = 1 + texture_count;
   dpi.poolSizeCount = 3;
   dpi.pPoolSizes = sizes;
-  VK_CHECK(vkCreateDescriptorPool(ctx_.device(), &dpi, nullptr, &descriptor_pool_));
+  VK_CHECK(vkCreateDescriptorPool(ctx_.device(), &dpi, nullptr, descriptor_pool_.put({ctx_.device()})));
   VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   dsai.descriptorPool = descriptor_pool_;
   dsai.descriptorSetCount = 1;
@@ -245,13 +238,13 @@ void PreparedFrame::create_queries() {
   VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   qpi.queryType = VK_QUERY_TYPE_TIMESTAMP;
   qpi.queryCount = 2;
-  VK_CHECK(vkCreateQueryPool(ctx_.device(), &qpi, nullptr, &timestamps_));
+  VK_CHECK(vkCreateQueryPool(ctx_.device(), &qpi, nullptr, timestamps_.put({ctx_.device()})));
   if (ctx_.has_pipeline_statistics()) {
     VkQueryPoolCreateInfo spi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     spi.queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS;
     spi.queryCount = 1;
     spi.pipelineStatistics = kStatistics;
-    VK_CHECK(vkCreateQueryPool(ctx_.device(), &spi, nullptr, &statistics_));
+    VK_CHECK(vkCreateQueryPool(ctx_.device(), &spi, nullptr, statistics_.put({ctx_.device()})));
   }
 }
 
@@ -262,9 +255,9 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
   ai.commandPool = ctx_.command_pool();
   ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   ai.commandBufferCount = 1;
-  VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &ai, &cmd_));
+  VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &ai, cmd_.put({ctx_.device(), ctx_.command_pool()})));
   VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VK_CHECK(vkCreateFence(ctx_.device(), &fci, nullptr, &fence_));
+  VK_CHECK(vkCreateFence(ctx_.device(), &fci, nullptr, fence_.put({ctx_.device()})));
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   VK_CHECK(vkBeginCommandBuffer(cmd_, &bi));
   VkCommandBuffer cmd = cmd_;
@@ -397,13 +390,13 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
 }
 
 FrameStats PreparedFrame::draw() {
-  VK_CHECK(vkResetFences(ctx_.device(), 1, &fence_));
+  VK_CHECK(vkResetFences(ctx_.device(), 1, fence_.address()));
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   si.commandBufferCount = 1;
-  si.pCommandBuffers = &cmd_;
+  si.pCommandBuffers = cmd_.address();
   const auto start = std::chrono::steady_clock::now();
   VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, fence_));
-  VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
+  VK_CHECK(vkWaitForFences(ctx_.device(), 1, fence_.address(), VK_TRUE, UINT64_MAX));
   FrameStats stats;
   stats.cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   uint64_t ticks[2] = {0, 0};

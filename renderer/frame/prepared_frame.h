@@ -13,6 +13,7 @@
 #include "image/image.h"
 #include "scene/scene.h"
 #include "vk/buffer.h"
+#include "vk/handle.h"
 #include "vk/image.h"
 
 namespace vkphong {
@@ -39,7 +40,7 @@ class PreparedFrame {
   // `pipelines` render settings.color_format with settings.samples (FrameRenderer::pipelines_for).
   PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, const Scene& scene, const RenderSettings& settings,
                 const Camera& camera, int width, int height, bool in_place_readback);
-  ~PreparedFrame();
+  ~PreparedFrame();  // out of line: GpuScene and ReducedNormalsPass are incomplete here
   PreparedFrame(const PreparedFrame&) = delete;
   PreparedFrame& operator=(const PreparedFrame&) = delete;
 
@@ -74,11 +75,11 @@ class PreparedFrame {
   std::vector<vk::Image> msaa_colors_;  // samples_ > 1 only: drawn into, resolved into colors_
   vk::Image depth_;                     // samples_ per pixel
   std::vector<vk::Buffer> readbacks_;
-  VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
+  vk::UniqueDescriptorPool descriptor_pool_;  // owns set_ and texture_sets_
   VkDescriptorSet set_ = VK_NULL_HANDLE;
-  VkQueryPool timestamps_ = VK_NULL_HANDLE, statistics_ = VK_NULL_HANDLE;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-  VkFence fence_ = VK_NULL_HANDLE;
+  vk::UniqueQueryPool timestamps_, statistics_;
+  vk::UniqueCommandBuffer cmd_;
+  vk::UniqueFence fence_;
 };
 
 }  // namespace vkphong

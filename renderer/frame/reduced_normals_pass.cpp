@@ -80,14 +80,15 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dci.bindingCount = 3;
   dci.pBindings = set0;
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &dci, nullptr, &set_layouts_[0]));
+  VK_CHECK(vkCreateDescriptorSetLayout(device, &dci, nullptr, set_layouts_[0].put({device})));
   dci.bindingCount = uint32_t(set1.size());
   dci.pBindings = set1.data();
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &dci, nullptr, &set_layouts_[1]));
+  VK_CHECK(vkCreateDescriptorSetLayout(device, &dci, nullptr, set_layouts_[1].put({device})));
+  const VkDescriptorSetLayout set_layouts[2] = {set_layouts_[0], set_layouts_[1]};
   VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   lci.setLayoutCount = 2;
-  lci.pSetLayouts = set_layouts_;
-  VK_CHECK(vkCreatePipelineLayout(device, &lci, nullptr, &layout_));
+  lci.pSetLayouts = set_layouts;
+  VK_CHECK(vkCreatePipelineLayout(device, &lci, nullptr, layout_.put({device})));
 
   VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
                                   {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3},
@@ -96,11 +97,11 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   dpi.maxSets = 2;
   dpi.poolSizeCount = 3;
   dpi.pPoolSizes = sizes;
-  VK_CHECK(vkCreateDescriptorPool(device, &dpi, nullptr, &pool_));
+  VK_CHECK(vkCreateDescriptorPool(device, &dpi, nullptr, pool_.put({device})));
   VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   dsai.descriptorPool = pool_;
   dsai.descriptorSetCount = 2;
-  dsai.pSetLayouts = set_layouts_;
+  dsai.pSetLayouts = set_layouts;
   VK_CHECK(vkAllocateDescriptorSets(device, &dsai, sets_));
 
   VkDescriptorBufferInfo infos[] = {{buffers.frame, 0, VK_WHOLE_SIZE},
@@ -143,25 +144,13 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   VkSpecializationInfo si{uint32_t(entries.size()), entries.data(), values.size() * sizeof(uint32_t), values.data()};
   for (auto [file, pipeline] : {std::pair{"reduced_normals_lattice.comp", &lattice_},
                                 std::pair{"reduced_normals_fill.comp", &fill_}}) {
-    VkShaderModule module = create_shader_module(device, embedded_spirv(file, precision, aov));
+    const vk::UniqueShaderModule module = create_shader_module(device, embedded_spirv(file, precision, aov));
     VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
                 "main", &si};
     ci.layout = layout_;
-    VkResult r = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, pipeline);
-    vkDestroyShaderModule(device, module, nullptr);
-    VK_CHECK(r);
+    VK_CHECK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, pipeline->put({device})));
   }
-}
-
-ReducedNormalsPass::~ReducedNormalsPass() {
-  VkDevice device = ctx_.device();
-  if (fill_) vkDestroyPipeline(device, fill_, nullptr);
-  if (lattice_) vkDestroyPipeline(device, lattice_, nullptr);
-  if (pool_) vkDestroyDescriptorPool(device, pool_, nullptr);
-  if (layout_) vkDestroyPipelineLayout(device, layout_, nullptr);
-  for (VkDescriptorSetLayout l : set_layouts_)
-    if (l) vkDestroyDescriptorSetLayout(device, l, nullptr);
 }
 
 void ReducedNormalsPass::begin_gbuffer(VkCommandBuffer cmd, const vk::Image& depth) const {

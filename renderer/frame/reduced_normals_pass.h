@@ -14,6 +14,7 @@
 
 #include "shading/pipeline_variant.h"
 #include "vk/buffer.h"
+#include "vk/handle.h"
 #include "vk/image.h"
 
 namespace vkphong {
@@ -38,9 +39,6 @@ class ReducedNormalsPass {
   // `outputs`: the frame's colour attachments (beauty, + AOVs), created with STORAGE usage.
   ReducedNormalsPass(const vk::Context& ctx, const Specialization& specialization, Precision precision, bool aov,
                      int width, int height, int step, const Buffers& buffers, const std::vector<vk::Image>& outputs);
-  ~ReducedNormalsPass();
-  ReducedNormalsPass(const ReducedNormalsPass&) = delete;
-  ReducedNormalsPass& operator=(const ReducedNormalsPass&) = delete;
 
   // Whether `format` images can be storage images with this tiling (the outputs' usage).
   static bool storage_supported(const vk::Context& ctx, VkFormat format, bool linear);
@@ -55,17 +53,16 @@ class ReducedNormalsPass {
   void light(VkCommandBuffer cmd, const std::vector<vk::Image>& outputs, const vk::Image& depth) const;
 
   ReducedNormalsCounts counts() const;  // after the frame's fence
-  int step() const { return step_; }
 
  private:
   const vk::Context& ctx_;
   int width_, height_, step_;
   std::vector<vk::Image> gbuffer_;
   vk::Buffer params_, counters_;
-  VkDescriptorSetLayout set_layouts_[2] = {VK_NULL_HANDLE, VK_NULL_HANDLE};
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  VkPipeline lattice_ = VK_NULL_HANDLE, fill_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  vk::UniqueDescriptorSetLayout set_layouts_[2];
+  vk::UniquePipelineLayout layout_;
+  vk::UniquePipeline lattice_, fill_;
+  vk::UniqueDescriptorPool pool_;  // owns sets_
   VkDescriptorSet sets_[2] = {VK_NULL_HANDLE, VK_NULL_HANDLE};
 };
 

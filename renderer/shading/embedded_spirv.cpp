@@ -17,12 +17,12 @@ Spirv embedded_spirv(const char* file, Precision precision, bool aov) {
                               (aov ? " with AOV" : ""));
 }
 
-VkShaderModule create_shader_module(VkDevice device, const Spirv& spirv) {
+vk::UniqueShaderModule create_shader_module(VkDevice device, const Spirv& spirv) {
   VkShaderModuleCreateInfo ci{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   ci.codeSize = spirv.bytes;
   ci.pCode = spirv.code;
-  VkShaderModule m;
-  VK_CHECK(vkCreateShaderModule(device, &ci, nullptr, &m));
+  vk::UniqueShaderModule m;
+  VK_CHECK(vkCreateShaderModule(device, &ci, nullptr, m.put({device})));
   return m;
 }
 

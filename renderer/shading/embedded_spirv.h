@@ -9,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include "shading/pipeline_variant.h"
+#include "vk/handle.h"
 
 namespace vkphong {
 
@@ -21,6 +22,6 @@ struct Spirv {
 // error: the build is incomplete) when there is none.
 Spirv embedded_spirv(const char* file, Precision precision, bool aov);
 
-VkShaderModule create_shader_module(VkDevice device, const Spirv& spirv);
+vk::UniqueShaderModule create_shader_module(VkDevice device, const Spirv& spirv);
 
 }  // namespace vkphong

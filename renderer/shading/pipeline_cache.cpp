@@ -97,19 +97,19 @@ PipelineCache::PipelineCache(const vk::Context& ctx, std::optional<std::string> 
   VkPipelineCacheCreateInfo ci{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
   ci.initialDataSize = payload.size();
   ci.pInitialData = payload.empty() ? nullptr : payload.data();
-  if (vkCreatePipelineCache(ctx.device(), &ci, nullptr, &cache_) != VK_SUCCESS) {
+  VkPipelineCache cache = VK_NULL_HANDLE;  // after a failed create, the handle is undefined: not owned yet
+  if (vkCreatePipelineCache(ctx.device(), &ci, nullptr, &cache) != VK_SUCCESS) {
     // The driver refused data that passed our checks: start empty.
     if (warnings) warnings->push_back("the driver rejected pipeline cache " + *path_ + "; it will be rebuilt");
     ci.initialDataSize = 0;
     ci.pInitialData = nullptr;
-    VK_CHECK(vkCreatePipelineCache(ctx.device(), &ci, nullptr, &cache_));
+    VK_CHECK(vkCreatePipelineCache(ctx.device(), &ci, nullptr, &cache));
     payload.clear();
   }
+  cache_ = vk::UniquePipelineCache(cache, {ctx.device()});
   loaded_ = !payload.empty();
   loaded_bytes_ = payload.size();
 }
-
-PipelineCache::~PipelineCache() { vkDestroyPipelineCache(ctx_.device(), cache_, nullptr); }
 
 void PipelineCache::save(std::vector<std::string>* warnings) const {
   if (!path_) return;

@@ -11,6 +11,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/handle.h"
+
 namespace vkphong {
 namespace vk { class Context; }
 
@@ -18,7 +20,6 @@ class PipelineCache {
  public:
   // No path: an in-memory cache that is never saved.
   PipelineCache(const vk::Context& ctx, std::optional<std::string> path, std::vector<std::string>* warnings);
-  ~PipelineCache();
   PipelineCache(const PipelineCache&) = delete;
   PipelineCache& operator=(const PipelineCache&) = delete;
 
@@ -37,7 +38,7 @@ class PipelineCache {
  private:
   const vk::Context& ctx_;
   std::optional<std::string> path_;
-  VkPipelineCache cache_ = VK_NULL_HANDLE;
+  vk::UniquePipelineCache cache_;
   bool loaded_ = false;
   size_t loaded_bytes_ = 0;
 };

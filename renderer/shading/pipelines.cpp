@@ -83,12 +83,12 @@ PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dci.bindingCount = 4;
   dci.pBindings = bindings;
-  VK_CHECK(vkCreateDescriptorSetLayout(device_, &dci, nullptr, &set_layout_));
+  VK_CHECK(vkCreateDescriptorSetLayout(device_, &dci, nullptr, set_layout_.put({device_})));
   VkDescriptorSetLayoutBinding texture{gpu::kBindingBaseTexture, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
                                        kGraphicsStages, nullptr};
   dci.bindingCount = 1;
   dci.pBindings = &texture;
-  VK_CHECK(vkCreateDescriptorSetLayout(device_, &dci, nullptr, &texture_set_layout_));
+  VK_CHECK(vkCreateDescriptorSetLayout(device_, &dci, nullptr, texture_set_layout_.put({device_})));
   const VkDescriptorSetLayout set_layouts[2] = {set_layout_, texture_set_layout_};
 
   VkPushConstantRange push{stages, 0, sizeof(gpu::DrawConstants)};
@@ -97,20 +97,13 @@ PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat
   lci.pSetLayouts = set_layouts;
   lci.pushConstantRangeCount = 1;
   lci.pPushConstantRanges = &push;
-  VK_CHECK(vkCreatePipelineLayout(device_, &lci, nullptr, &layout_));
-}
-
-PipelineSet::~PipelineSet() {
-  for (auto& [key, p] : pipelines_) vkDestroyPipeline(device_, p, nullptr);
-  vkDestroyPipelineLayout(device_, layout_, nullptr);
-  vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
-  vkDestroyDescriptorSetLayout(device_, texture_set_layout_, nullptr);
+  VK_CHECK(vkCreatePipelineLayout(device_, &lci, nullptr, layout_.put({device_})));
 }
 
 int PipelineSet::created_count() const { return int(pipelines_.size()); }
 
 VkPipeline PipelineSet::get(const PipelineVariant& variant) {
-  VkPipeline& p = pipelines_[variant.key()];
+  vk::UniquePipeline& p = pipelines_[variant.key()];
   if (!p) {
     auto start = std::chrono::steady_clock::now();
     p = create(variant);
@@ -119,11 +112,12 @@ VkPipeline PipelineSet::get(const PipelineVariant& variant) {
   return p;
 }
 
-VkPipeline PipelineSet::create(const PipelineVariant& variant) const {
+vk::UniquePipeline PipelineSet::create(const PipelineVariant& variant) const {
   ShadingModelProgram program = program_for(variant);
-  VkShaderModule vs = create_shader_module(device_, program.vertex);
-  VkShaderModule fs = create_shader_module(device_, program.fragment);
-  VkShaderModule gs = program.geometry ? create_shader_module(device_, *program.geometry) : VK_NULL_HANDLE;
+  const vk::UniqueShaderModule vs = create_shader_module(device_, program.vertex);
+  const vk::UniqueShaderModule fs = create_shader_module(device_, program.fragment);
+  const vk::UniqueShaderModule gs = program.geometry ? create_shader_module(device_, *program.geometry)
+                                                     : vk::UniqueShaderModule();
 
   // Both stages get every constant (shaders/specialization.glsl); a stage that
   // does not declare one ignores it.
@@ -215,12 +209,9 @@ VkPipeline PipelineSet::create(const PipelineVariant& variant) const {
   pci.pColorBlendState = &blend;
   pci.pDynamicState = &dynamic;
   pci.layout = layout_;
-  VkPipeline pipeline;
-  VK_CHECK(vkCreateGraphicsPipelines(device_, cache_, 1, &pci, nullptr, &pipeline));
-  vkDestroyShaderModule(device_, vs, nullptr);
-  vkDestroyShaderModule(device_, fs, nullptr);
-  if (gs) vkDestroyShaderModule(device_, gs, nullptr);
-  return pipeline;
+  vk::UniquePipeline pipeline;
+  VK_CHECK(vkCreateGraphicsPipelines(device_, cache_, 1, &pci, nullptr, pipeline.put({device_})));
+  return pipeline;  // the shader modules are destroyed here: the pipeline no longer needs them
 }
 
 }  // namespace vkphong

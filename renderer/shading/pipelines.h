@@ -11,6 +11,7 @@
 
 #include "scene/scene.h"
 #include "shading/pipeline_variant.h"
+#include "vk/handle.h"
 
 namespace vkphong {
 namespace vk { class Context; }
@@ -26,7 +27,6 @@ class PipelineSet {
   // Every pipeline renders into `color_format` attachments with `samples` per pixel.
   PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat depth_format, VkPipelineCache cache,
               VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
-  ~PipelineSet();
   PipelineSet(const PipelineSet&) = delete;
   PipelineSet& operator=(const PipelineSet&) = delete;
 
@@ -39,16 +39,16 @@ class PipelineSet {
   VkSampleCountFlagBits samples() const { return samples_; }
 
  private:
-  VkPipeline create(const PipelineVariant& variant) const;
+  vk::UniquePipeline create(const PipelineVariant& variant) const;
 
   VkDevice device_;
   VkFormat color_format_, depth_format_;
   VkSampleCountFlagBits samples_;
   VkPipelineCache cache_;
   bool independent_blend_ = false;
-  VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE, texture_set_layout_ = VK_NULL_HANDLE;
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  std::map<std::vector<uint32_t>, VkPipeline> pipelines_;  // by PipelineVariant::key()
+  vk::UniqueDescriptorSetLayout set_layout_, texture_set_layout_;
+  vk::UniquePipelineLayout layout_;
+  std::map<std::vector<uint32_t>, vk::UniquePipeline> pipelines_;  // by PipelineVariant::key()
   double creation_ms_ = 0.0;
 };
 

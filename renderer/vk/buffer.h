@@ -9,6 +9,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/handle.h"
+
 namespace vkphong::vk {
 
 class Context;
@@ -16,12 +18,7 @@ class Context;
 class Buffer {
  public:
   Buffer() = default;
-  Buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage);
-  ~Buffer();
-  Buffer(Buffer&& other) noexcept;
-  Buffer& operator=(Buffer&& other) noexcept;
-  Buffer(const Buffer&) = delete;
-  Buffer& operator=(const Buffer&) = delete;
+  Buffer(const Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage);  // move-only, by its members
 
   // A buffer holding `data` (at least 16 bytes, so empty arrays still bind).
   template <class T>
@@ -38,10 +35,8 @@ class Buffer {
   explicit operator bool() const { return buffer_ != VK_NULL_HANDLE; }
 
  private:
-  void reset();
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkBuffer buffer_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
+  UniqueMemory memory_;  // freed (and so unmapped) after the buffer is destroyed
+  UniqueRawBuffer buffer_;
   VkDeviceSize size_ = 0;
   void* mapped_ = nullptr;
 };

@@ -67,9 +67,7 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::on_message(VkDebugUtilsMessageSeverityFl
                                                    VkDebugUtilsMessageTypeFlagsEXT,
                                                    const VkDebugUtilsMessengerCallbackDataEXT* data,
                                                    void* user) {
-  auto* self = static_cast<Context*>(user);
-  std::lock_guard<std::mutex> lock(self->messages_mutex_);
-  self->messages_.emplace_back(data->pMessage ? data->pMessage : "(no text)");
+  static_cast<ValidationLog*>(user)->add(data->pMessage ? data->pMessage : "(no text)");
   return VK_FALSE;
 }
 
@@ -91,7 +89,7 @@ Context::Context(const ContextOptions& options) {
   messenger_info.messageType =
       VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
   messenger_info.pfnUserCallback = &Context::on_message;
-  messenger_info.pUserData = this;
+  messenger_info.pUserData = log_.get();
   if (options.validation) {
     if (!layer_available(kValidationLayer))
       fail(ErrorKind::Device, "validation requested but VK_LAYER_KHRONOS_validation is not installed "
@@ -107,24 +105,22 @@ Context::Context(const ContextOptions& options) {
   ici.enabledExtensionCount = uint32_t(extensions.size());
   ici.ppEnabledExtensionNames = extensions.data();
   if (options.validation) ici.pNext = &messenger_info;  // also catch instance creation messages
-  VkResult r = vkCreateInstance(&ici, nullptr, &instance_);
+  VkResult r = vkCreateInstance(&ici, nullptr, instance_.put({}));
   if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
     fail(ErrorKind::Device, std::string("no usable Vulkan driver (") + result_name(r) +
                                 "); install mesa-vulkan-drivers or check VK_DRIVER_FILES");
   VK_CHECK(r);
 
   if (options.validation) {
+    VkInstance instance = instance_.get();
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkCreateDebugUtilsMessengerEXT"));
-    VK_CHECK(create(instance_, &messenger_info, nullptr, &messenger_));
+        vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+    VK_CHECK(create(instance, &messenger_info, nullptr, messenger_.put({instance, destroy})));
   }
 
-  try {
-    physical_device_ = choose_device(instance_, options.preferred_type);
-  } catch (...) {
-    release();
-    throw;
-  }
+  physical_device_ = choose_device(instance_.get(), options.preferred_type);
   vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
   VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
   VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
@@ -137,13 +133,10 @@ Context::Context(const ContextOptions& options) {
   vkGetPhysicalDeviceQueueFamilyProperties(physical_device_, &family_count, nullptr);
   std::vector<VkQueueFamilyProperties> families(family_count);
   vkGetPhysicalDeviceQueueFamilyProperties(physical_device_, &family_count, families.data());
-  queue_family_ = UINT32_MAX;
+  uint32_t queue_family = UINT32_MAX;
   for (uint32_t i = 0; i < family_count; ++i)
-    if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) { queue_family_ = i; break; }
-  if (queue_family_ == UINT32_MAX) {
-    release();
-    fail(ErrorKind::Device, "the Vulkan device has no graphics queue");
-  }
+    if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) { queue_family = i; break; }
+  if (queue_family == UINT32_MAX) fail(ErrorKind::Device, "the Vulkan device has no graphics queue");
 
   VkPhysicalDeviceFeatures supported{};
   vkGetPhysicalDeviceFeatures(physical_device_, &supported);
@@ -165,10 +158,8 @@ Context::Context(const ContextOptions& options) {
   VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
   features.pNext = &f12;
   // gl_PrimitiveID in fragment shaders (the face-normal fallback) needs geometryShader.
-  if (!supported.geometryShader) {
-    release();
+  if (!supported.geometryShader)
     fail(ErrorKind::Device, std::string("device ") + properties_.deviceName + " lacks geometryShader");
-  }
   features.features.geometryShader = VK_TRUE;
   features.features.pipelineStatisticsQuery = supported.pipelineStatisticsQuery;
   features.features.shaderFloat64 = supported.shaderFloat64;  // --precision fp64
@@ -178,44 +169,23 @@ Context::Context(const ContextOptions& options) {
 
   float priority = 1.0f;
   VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
-  qci.queueFamilyIndex = queue_family_;
+  qci.queueFamilyIndex = queue_family;
   qci.queueCount = 1;
   qci.pQueuePriorities = &priority;
   VkDeviceCreateInfo dci{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   dci.pNext = &features;
   dci.queueCreateInfoCount = 1;
   dci.pQueueCreateInfos = &qci;
-  VK_CHECK(vkCreateDevice(physical_device_, &dci, nullptr, &device_));
-  vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
+  VK_CHECK(vkCreateDevice(physical_device_, &dci, nullptr, device_.put({})));
+  vkGetDeviceQueue(device(), queue_family, 0, &queue_);
 
   VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  pci.queueFamilyIndex = queue_family_;
-  VK_CHECK(vkCreateCommandPool(device_, &pci, nullptr, &command_pool_));
+  pci.queueFamilyIndex = queue_family;
+  VK_CHECK(vkCreateCommandPool(device(), &pci, nullptr, command_pool_.put({device()})));
 }
 
-Context::~Context() { release(); }
-
-// Also called when the constructor fails half way, since no destructor runs then.
-void Context::release() {
-  if (command_pool_) vkDestroyCommandPool(device_, command_pool_, nullptr);
-  if (device_) vkDestroyDevice(device_, nullptr);
-  if (messenger_) {
-    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
-        vkGetInstanceProcAddr(instance_, "vkDestroyDebugUtilsMessengerEXT"));
-    destroy(instance_, messenger_, nullptr);
-  }
-  if (instance_) vkDestroyInstance(instance_, nullptr);
-  command_pool_ = VK_NULL_HANDLE;
-  device_ = VK_NULL_HANDLE;
-  messenger_ = VK_NULL_HANDLE;
-  instance_ = VK_NULL_HANDLE;
-}
-
-std::vector<std::string> Context::validation_messages() const {
-  std::lock_guard<std::mutex> lock(messages_mutex_);
-  return messages_;
-}
+Context::~Context() = default;
 
 uint32_t Context::find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const {
   for (uint32_t i = 0; i < memory_properties_.memoryTypeCount; ++i)
@@ -223,31 +193,29 @@ uint32_t Context::find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags fla
   fail(ErrorKind::Device, "no Vulkan memory type with the required properties");
 }
 
-VkCommandBuffer Context::begin_one_time() const {
+UniqueCommandBuffer Context::begin_one_time() const {
   VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  ai.commandPool = command_pool_;
+  ai.commandPool = command_pool();
   ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   ai.commandBufferCount = 1;
-  VkCommandBuffer cmd;
-  VK_CHECK(vkAllocateCommandBuffers(device_, &ai, &cmd));
+  UniqueCommandBuffer cmd;
+  VK_CHECK(vkAllocateCommandBuffers(device(), &ai, cmd.put({device(), command_pool()})));
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK(vkBeginCommandBuffer(cmd, &bi));
+  VK_CHECK(vkBeginCommandBuffer(cmd.get(), &bi));
   return cmd;
 }
 
 void Context::end_and_wait(VkCommandBuffer cmd) const {
   VK_CHECK(vkEndCommandBuffer(cmd));
   VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VkFence fence;
-  VK_CHECK(vkCreateFence(device_, &fci, nullptr, &fence));
+  UniqueFence fence;
+  VK_CHECK(vkCreateFence(device(), &fci, nullptr, fence.put({device()})));
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   si.commandBufferCount = 1;
   si.pCommandBuffers = &cmd;
-  VK_CHECK(vkQueueSubmit(queue_, 1, &si, fence));
-  VK_CHECK(vkWaitForFences(device_, 1, &fence, VK_TRUE, UINT64_MAX));
-  vkDestroyFence(device_, fence, nullptr);
-  vkFreeCommandBuffers(device_, command_pool_, 1, &cmd);
+  VK_CHECK(vkQueueSubmit(queue_, 1, &si, fence.get()));
+  VK_CHECK(vkWaitForFences(device(), 1, fence.address(), VK_TRUE, UINT64_MAX));
 }
 
 }  // namespace vkphong::vk

@@ -3,11 +3,13 @@
 // Owns everything it creates; several contexts may live in one process.
 #pragma once
 
-#include <mutex>
+#include <memory>
 #include <string>
-#include <vector>
 
 #include <vulkan/vulkan.h>
+
+#include "vk/handle.h"
+#include "vk/validation_log.h"
 
 namespace vkphong::vk {
 
@@ -28,12 +30,10 @@ class Context {
   Context(const Context&) = delete;
   Context& operator=(const Context&) = delete;
 
-  VkInstance instance() const { return instance_; }
   VkPhysicalDevice physical_device() const { return physical_device_; }
-  VkDevice device() const { return device_; }
+  VkDevice device() const { return device_.get(); }
   VkQueue queue() const { return queue_; }
-  uint32_t queue_family() const { return queue_family_; }
-  VkCommandPool command_pool() const { return command_pool_; }
+  VkCommandPool command_pool() const { return command_pool_.get(); }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   std::string device_name() const { return properties_.deviceName; }
   std::string driver_info() const { return driver_info_; }
@@ -43,8 +43,9 @@ class Context {
   bool has_pipeline_statistics() const { return pipeline_statistics_; }
   bool has_independent_blend() const { return independent_blend_; }
 
-  // Validation messages seen so far (warnings and errors); tests require none.
-  std::vector<std::string> validation_messages() const;
+  // The validation layer's messages (warnings and errors), also those it gives
+  // while this Context is destroyed (leaked objects): check the log after.
+  std::shared_ptr<const ValidationLog> validation_log() const { return log_; }
   bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
 
   uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags flags) const;
@@ -52,32 +53,31 @@ class Context {
   // Records with `record`, submits, and waits for the fence.
   template <class F>
   void submit_and_wait(F&& record) const {
-    VkCommandBuffer cmd = begin_one_time();
-    record(cmd);
-    end_and_wait(cmd);
+    UniqueCommandBuffer cmd = begin_one_time();  // freed on every path, after the fence
+    record(cmd.get());
+    end_and_wait(cmd.get());
   }
 
  private:
-  void release();
-  VkCommandBuffer begin_one_time() const;
+  UniqueCommandBuffer begin_one_time() const;
   void end_and_wait(VkCommandBuffer cmd) const;
   static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT,
                                                   VkDebugUtilsMessageTypeFlagsEXT,
                                                   const VkDebugUtilsMessengerCallbackDataEXT*, void*);
 
-  VkInstance instance_ = VK_NULL_HANDLE;
-  VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+  // Destroyed in reverse order: the pool, the device (the layer reports leaks
+  // there, so the messenger and the log outlive it), the messenger, the instance.
+  std::shared_ptr<ValidationLog> log_ = std::make_shared<ValidationLog>();
+  UniqueInstance instance_;
+  UniqueDebugMessenger messenger_;
   VkPhysicalDevice physical_device_ = VK_NULL_HANDLE;
-  VkDevice device_ = VK_NULL_HANDLE;
+  UniqueDevice device_;
   VkQueue queue_ = VK_NULL_HANDLE;
-  uint32_t queue_family_ = 0;
-  VkCommandPool command_pool_ = VK_NULL_HANDLE;
+  UniqueCommandPool command_pool_;
   VkPhysicalDeviceProperties properties_{};
   VkPhysicalDeviceMemoryProperties memory_properties_{};
   std::string driver_info_;
   bool float16_ = false, float64_ = false, pipeline_statistics_ = false, independent_blend_ = false;
-  mutable std::mutex messages_mutex_;
-  std::vector<std::string> messages_;
 };
 
 }  // namespace vkphong::vk

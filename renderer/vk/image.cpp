@@ -1,7 +1,6 @@
 #include "vk/image.h"
 
 #include <string>
-#include <utility>
 
 #include "util/error.h"
 #include "vk/check.h"
@@ -11,7 +10,8 @@ namespace vkphong::vk {
 
 Image::Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat format, VkImageUsageFlags usage,
              VkImageAspectFlags aspect, bool host_readable, VkSampleCountFlagBits samples)
-    : device_(ctx.device()), format_(format) {
+    : format_(format) {
+  VkDevice device = ctx.device();
   VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   ici.imageType = VK_IMAGE_TYPE_2D;
   ici.format = format;
@@ -22,29 +22,29 @@ Image::Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat forma
   ici.tiling = host_readable ? VK_IMAGE_TILING_LINEAR : VK_IMAGE_TILING_OPTIMAL;
   ici.usage = usage;
   ici.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VK_CHECK(vkCreateImage(device_, &ici, nullptr, &image_));
+  VK_CHECK(vkCreateImage(device, &ici, nullptr, image_.put({device})));
   VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(device_, image_, &req);
+  vkGetImageMemoryRequirements(device, image_, &req);
   VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   mai.allocationSize = req.size;
   mai.memoryTypeIndex = ctx.find_memory_type(
       req.memoryTypeBits, host_readable ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
                                         : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VkResult r = vkAllocateMemory(device_, &mai, nullptr, &memory_);
-  if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY) {
-    reset();
+  VkDeviceMemory memory = VK_NULL_HANDLE;  // owned only once allocated (a failed call leaves it undefined)
+  VkResult r = vkAllocateMemory(device, &mai, nullptr, &memory);
+  if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY)
     fail(ErrorKind::Device, "out of memory allocating a " + std::to_string(width) + "x" +
                                 std::to_string(height) + " image");
-  }
   VK_CHECK(r);
-  VK_CHECK(vkBindImageMemory(device_, image_, memory_, 0));
+  memory_ = UniqueMemory(memory, {device});
+  VK_CHECK(vkBindImageMemory(device, image_, memory_, 0));
   if (host_readable) {
     VkImageSubresource sub{aspect, 0, 0};
     VkSubresourceLayout layout;
-    vkGetImageSubresourceLayout(device_, image_, &sub, &layout);
+    vkGetImageSubresourceLayout(device, image_, &sub, &layout);
     row_pitch_ = layout.rowPitch;
     void* base = nullptr;
-    VK_CHECK(vkMapMemory(device_, memory_, 0, VK_WHOLE_SIZE, 0, &base));
+    VK_CHECK(vkMapMemory(device, memory_, 0, VK_WHOLE_SIZE, 0, &base));
     mapped_ = static_cast<char*>(base) + layout.offset;
   }
   VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
@@ -52,41 +52,13 @@ Image::Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat forma
   vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
   vci.format = format;
   vci.subresourceRange = {aspect, 0, 1, 0, 1};
-  VK_CHECK(vkCreateImageView(device_, &vci, nullptr, &view_));
+  VK_CHECK(vkCreateImageView(device, &vci, nullptr, view_.put({device})));
 }
 
 bool Image::host_readable_attachment_supported(const Context& ctx, VkFormat format) {
   VkFormatProperties p;
   vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), format, &p);
   return (p.linearTilingFeatures & VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT) != 0;
-}
-
-Image::~Image() { reset(); }
-
-Image::Image(Image&& o) noexcept { *this = std::move(o); }
-
-Image& Image::operator=(Image&& o) noexcept {
-  if (this != &o) {
-    reset();
-    device_ = std::exchange(o.device_, VK_NULL_HANDLE);
-    image_ = std::exchange(o.image_, VK_NULL_HANDLE);
-    memory_ = std::exchange(o.memory_, VK_NULL_HANDLE);
-    view_ = std::exchange(o.view_, VK_NULL_HANDLE);
-    format_ = o.format_;
-    mapped_ = std::exchange(o.mapped_, nullptr);
-    row_pitch_ = o.row_pitch_;
-  }
-  return *this;
-}
-
-void Image::reset() {
-  if (view_) vkDestroyImageView(device_, view_, nullptr);
-  if (image_) vkDestroyImage(device_, image_, nullptr);
-  if (memory_) vkFreeMemory(device_, memory_, nullptr);
-  view_ = VK_NULL_HANDLE;
-  image_ = VK_NULL_HANDLE;
-  memory_ = VK_NULL_HANDLE;
-  mapped_ = nullptr;
 }
 
 }  // namespace vkphong::vk

@@ -5,6 +5,8 @@
 
 #include <vulkan/vulkan.h>
 
+#include "vk/handle.h"
+
 namespace vkphong::vk {
 
 class Context;
@@ -18,11 +20,6 @@ class Image {
 
   // Whether `format` can be a linear, host-visible colour attachment here.
   static bool host_readable_attachment_supported(const Context& ctx, VkFormat format);
-  ~Image();
-  Image(Image&& other) noexcept;
-  Image& operator=(Image&& other) noexcept;
-  Image(const Image&) = delete;
-  Image& operator=(const Image&) = delete;
 
   VkImage handle() const { return image_; }
   VkImageView view() const { return view_; }
@@ -31,11 +28,10 @@ class Image {
   VkDeviceSize row_pitch() const { return row_pitch_; }  // bytes between rows of mapped()
 
  private:
-  void reset();
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkImage image_ = VK_NULL_HANDLE;
-  VkDeviceMemory memory_ = VK_NULL_HANDLE;
-  VkImageView view_ = VK_NULL_HANDLE;
+  // Move-only, by its members, destroyed in reverse: the view, the image, its memory.
+  UniqueMemory memory_;
+  UniqueRawImage image_;
+  UniqueImageView view_;
   VkFormat format_ = VK_FORMAT_UNDEFINED;
   void* mapped_ = nullptr;
   VkDeviceSize row_pitch_ = 0;
