@@ -1,5 +1,5 @@
 // Every row of the numeric-extremes table (docs/lighting.md) at fp16, fp32 and
-// fp64 under all three shading models: the image (beauty and every AOV layer)
+// fp64 under every shading model (kAllShadingModels): the image (beauty and every AOV layer)
 // never holds a NaN, an Inf or a negative value, and where the extreme has a
 // closed-form answer the fp32 Phong render matches the reference.
 #include <cmath>

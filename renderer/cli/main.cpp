@@ -26,7 +26,7 @@ const char* const kHelp =
     "            (vkphong regress --help)\n"
     "  info      what a scene requires and the pipelines a render builds\n"
     "            (vkphong info --help)\n"
-    "  bench     measure flat, Gouraud and Phong: time, exact counts, error\n"
+    "  bench     measure the shading models: time, exact counts, error\n"
     "            (vkphong bench --help)\n"
     "\n"
     "  vkphong --help | --version\n";

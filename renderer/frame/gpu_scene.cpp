@@ -120,10 +120,4 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
   textures_ = std::make_unique<GpuTextures>(ctx, scene.textures);
 }
 
-bool GpuScene::uses(ShadingModel m) const {
-  for (const DrawItem& d : draws_)
-    if (d.model == m) return true;
-  return false;
-}
-
 }  // namespace vkphong

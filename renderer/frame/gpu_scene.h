@@ -33,7 +33,6 @@ class GpuScene {
   GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model);
 
   const std::vector<DrawItem>& draws() const { return draws_; }
-  bool uses(ShadingModel m) const;
   const vk::Buffer& smooth_vertices() const { return smooth_vertices_; }
   const vk::Buffer& flat_vertices() const { return flat_vertices_; }
   const vk::Buffer& indices() const { return indices_; }

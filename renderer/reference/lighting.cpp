@@ -1,6 +1,6 @@
 // The CPU reference of the Phong model. Each term is one small function so a
 // test can pin it alone; shade() only combines them. See lighting.h for the
-// conventions and lighting-model.md for where each one comes from.
+// conventions and docs/lighting.md for where each one comes from.
 #include "reference/lighting.h"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
-// The CPU reference of vkphong's lighting model (docs: lighting-model.md,
-// scene-format.md), in double precision. It is written independently of the
+// The CPU reference of vkphong's lighting model (docs/lighting.md,
+// docs/scene-format.md), in double precision. It is written independently of the
 // GLSL shaders from the same conventions; tests compare GPU images against it,
 // so every convention below is stated exactly, and speed does not matter.
 //
