@@ -9,6 +9,7 @@ add_executable(vkphong_unit_tests
   gltf_writer.cpp
   assets.cpp
   bench_fit_test.cpp
+  info_json_test.cpp
 )
 target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main)
 target_include_directories(vkphong_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,6 +4,8 @@
 #include <map>
 #include <set>
 
+#include <nlohmann/json.hpp>
+
 #include "frame/gpu_scene.h"
 
 namespace vkphong {
@@ -144,45 +146,39 @@ std::string describe(const SceneRequirements& r) {
 }
 
 std::string to_json(const SceneRequirements& r, const Scene& scene) {
-  auto b = [](bool v) { return v ? std::string("true") : std::string("false"); };
-  std::string out = "{\n";
-  out += "  \"vertices\": " + std::to_string(scene.vertex_count()) + ",\n";
-  out += "  \"triangles\": " + std::to_string(scene.triangle_count()) + ",\n";
-  out += "  \"lights\": {\"directional\": " + std::to_string(r.directional_lights) + ", \"point\": " +
-         std::to_string(r.point_lights) + ", \"spot\": " + std::to_string(r.spot_lights) + "},\n";
-  out += "  \"attenuation\": {\"inverse_square\": " + b(r.inverse_square) + ", \"range_window\": " + b(r.range_window) +
-         ", \"custom\": " + b(r.custom_attenuation) + "},\n";
-  out += "  \"spot_models\": {\"smooth\": " + b(r.smooth_spot) + ", \"warn\": " + b(r.warn_spot) + "},\n";
-  out += "  \"terms\": {\"phong_specular\": " + b(r.phong_specular) + ", \"blinn_specular\": " + b(r.blinn_specular) +
-         ", \"schlick\": " + b(r.schlick) + ", \"transmission\": " + b(r.transmission) + ", \"emission\": " +
-         b(r.emission) + ", \"ambient\": " + b(r.ambient) + ", \"constant_materials\": " + b(r.constant_materials) +
-         "},\n";
-  out += "  \"vertex_colors\": " + b(r.vertex_colors) + ", \"double_sided\": " + b(r.double_sided) +
-         ", \"generated_normals\": " + b(r.generated_normals) + ", \"textures\": " + std::to_string(r.textures) + ", \"alpha_modes\": [";
-  const auto modes = alpha_modes(r);
-  for (size_t i = 0; i < modes.size(); ++i) out += std::string(i ? ", " : "") + "\"" + modes[i] + "\"";
-  out += "],\n";
-  out += "  \"precision\": \"" + std::string(to_string(r.precision)) + "\", \"aov\": " + b(r.aov) + ",\n";
-  out += "  \"pipelines\": [";
-  const auto variants = r.pipeline_variants();
-  for (size_t i = 0; i < variants.size(); ++i) {
-    const PipelineVariant& v = variants[i];
-    out += std::string(i ? ", " : "") + "{\"shading\": \"" + to_string(v.model) + "\", \"name\": \"" + v.name() +
-           "\", \"reason\": \"";
-    for (const std::string& reason : r.reasons)
-      if (reason.rfind(std::string(to_string(v.model)) + ":", 0) == 0) {
-        for (char c : reason.substr(reason.find(':') + 2)) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+  nlohmann::ordered_json j;
+  j["vertices"] = scene.vertex_count();
+  j["triangles"] = scene.triangle_count();
+  j["lights"] = {{"directional", r.directional_lights}, {"point", r.point_lights}, {"spot", r.spot_lights}};
+  j["attenuation"] = {{"inverse_square", r.inverse_square}, {"range_window", r.range_window}, {"custom", r.custom_attenuation}};
+  j["spot_models"] = {{"smooth", r.smooth_spot}, {"warn", r.warn_spot}};
+  j["terms"] = {{"phong_specular", r.phong_specular}, {"blinn_specular", r.blinn_specular}, {"schlick", r.schlick},
+                {"transmission", r.transmission},     {"emission", r.emission},             {"ambient", r.ambient},
+                {"constant_materials", r.constant_materials}};
+  j["vertex_colors"] = r.vertex_colors;
+  j["double_sided"] = r.double_sided;
+  j["generated_normals"] = r.generated_normals;
+  j["textures"] = r.textures;
+  j["alpha_modes"] = alpha_modes(r);
+  j["precision"] = to_string(r.precision);
+  j["aov"] = r.aov;
+  j["pipelines"] = nlohmann::ordered_json::array();
+  const auto names = Specialization::names();
+  for (const PipelineVariant& v : r.pipeline_variants()) {
+    std::string reason;  // the text after "model: " of its line in r.reasons
+    for (const std::string& line : r.reasons)
+      if (line.rfind(std::string(to_string(v.model)) + ":", 0) == 0) {
+        reason = line.substr(line.find(':') + 2);
         break;
       }
-    out += "\", \"specialization\": {";
+    nlohmann::ordered_json constants = nlohmann::ordered_json::object();
     const auto values = v.specialization.values();
-    const auto names = Specialization::names();
-    for (size_t k = 0; k < values.size(); ++k)
-      out += std::string(k ? ", " : "") + "\"" + names[k] + "\": " + std::to_string(values[k]);
-    out += "}}";
+    for (size_t k = 0; k < values.size(); ++k) constants[names[k]] = values[k];
+    j["pipelines"].push_back({{"shading", to_string(v.model)}, {"name", v.name()}, {"reason", reason},
+                              {"specialization", constants}});
   }
-  out += "]\n}\n";
-  return out;
+  // Material names are the user's bytes: invalid UTF-8 is replaced, not passed on as invalid JSON.
+  return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace vkphong
