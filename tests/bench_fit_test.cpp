@@ -2,9 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "bench/cost_model.h"
 #include "bench/error_metrics.h"
+#include "bench/report.h"
 #include "bench/runner.h"
 
 namespace vkphong::bench {
@@ -100,6 +102,43 @@ TEST(Summary, MedianMinMax) {
   EXPECT_EQ(s.median, 2.5);
   EXPECT_EQ(s.min, 1);
   EXPECT_EQ(s.max, 10);
+}
+
+// The text table's columns line up whatever the names' lengths: every column
+// of every row starts where its header does (reduced-normals/uber, a long
+// scene path and phong-fp64-mesh were wider than their columns).
+TEST(BenchTable, ColumnsLineUpForLongNames) {
+  BenchReport report;
+  for (const char* shading : {"phong", "reduced-normals"})
+    for (const char* pipeline : {"specialised", "uber"}) {
+      RunResult r;
+      r.scene = std::string("scenes/") + shading + "/a-rather-long-file-name.gltf";
+      r.shading = shading;
+      r.pipeline = pipeline;
+      r.width = 1920;
+      r.height = 1080;
+      r.errors.push_back({});
+      r.errors.back().reference = "phong-fp64-mesh";
+      report.runs.push_back(r);
+    }
+  std::istringstream table(to_table(report));
+  std::string line;
+  std::getline(table, line);  // device:
+  std::getline(table, line);
+  const std::string header = line;
+  size_t rows = 0;
+  while (std::getline(table, line) && line.rfind("fit ", 0) != 0) {
+    ++rows;
+    // The left-aligned columns (scene, shading, gpu, cpu, reference) start where their headers do.
+    for (const char* name : {"shading", "gpu ms", "cpu ms", "reference"}) {
+      const size_t at = header.find(name);
+      ASSERT_NE(at, std::string::npos);
+      EXPECT_NE(line[at], ' ') << name << " in\n" << header << "\n" << line;
+      EXPECT_EQ(line[at - 1], ' ') << name << " in\n" << header << "\n" << line;
+    }
+    EXPECT_EQ(line.size(), header.size()) << "\n" << header << "\n" << line;  // right-aligned columns end alike
+  }
+  EXPECT_EQ(rows, 4u);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "bench/report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -84,10 +85,24 @@ std::string to_csv(const BenchReport& report) {
 std::string to_table(const BenchReport& report) {
   std::ostringstream o;
   o << "device: " << report.device << " (" << report.driver << ")\n";
+  // The text columns as wide as their longest entry (a file path, "reduced-normals/uber", "phong-fp64-mesh").
+  auto shading = [](const RunResult& r) { return r.shading + (r.pipeline == "uber" ? "/uber" : ""); };
+  auto reference = [](const RunResult& r) { return r.errors.empty() ? std::string("-") : r.errors[0].reference; };
+  size_t scene_w = 5, shading_w = 7, reference_w = 9;  // the headers'
+  for (const auto& r : report.runs) {
+    scene_w = std::max(scene_w, r.scene.size());
+    shading_w = std::max(shading_w, shading(r).size());
+    reference_w = std::max(reference_w, reference(r).size());
+  }
+  auto pad = [](std::string text, size_t width) {
+    if (text.size() < width) text.resize(width, ' ');
+    return text;
+  };
   char line[512];
-  std::snprintf(line, sizeof line, "%-18s %-13s %9s %9s %5s %9s  %-22s %-22s %10s %10s  %-13s %9s %9s\n", "scene", "shading",
-                "size", "tris", "lights", "covered", "gpu ms med [min-max]", "cpu ms med [min-max]", "vs inv",
-                "fs inv", "reference", "rmse", "p99 rel");
+  std::snprintf(line, sizeof line, " %9s %9s %6s %9s  %-22s %-22s %10s %10s  ", "size", "tris", "lights", "covered",
+                "gpu ms med [min-max]", "cpu ms med [min-max]", "vs inv", "fs inv");
+  o << pad("scene", scene_w) << " " << pad("shading", shading_w) << line << pad("reference", reference_w);
+  std::snprintf(line, sizeof line, " %9s %9s\n", "rmse", "p99 rel");
   o << line;
   for (const auto& r : report.runs) {
     char gpu[64], cpu[64], size[32], rmse[32] = "-", p99[32] = "-";  // "-": no error computed (--no-error)
@@ -98,10 +113,11 @@ std::string to_table(const BenchReport& report) {
     std::snprintf(gpu, sizeof gpu, "%.3f [%.3f-%.3f]", r.gpu_ms.median, r.gpu_ms.min, r.gpu_ms.max);
     std::snprintf(cpu, sizeof cpu, "%.3f [%.3f-%.3f]", r.cpu_ms.median, r.cpu_ms.min, r.cpu_ms.max);
     std::snprintf(size, sizeof size, "%dx%d", r.width, r.height);
-    std::snprintf(line, sizeof line, "%-18s %-13s %9s %9zu %5zu %9zu  %-22s %-22s %10llu %10llu  %-13s %9s %9s\n",
-                  r.scene.c_str(), (r.shading + (r.pipeline == "uber" ? "/uber" : "")).c_str(), size, r.triangles, r.lights, r.covered_pixels, gpu, cpu,
-                  (unsigned long long)r.vs_invocations, (unsigned long long)r.fs_invocations,
-                  r.errors.empty() ? "-" : r.errors[0].reference.c_str(), rmse, p99);
+    std::snprintf(line, sizeof line, " %9s %9zu %6zu %9zu  %-22s %-22s %10llu %10llu  ", size, r.triangles, r.lights,
+                  r.covered_pixels, gpu, cpu, (unsigned long long)r.vs_invocations,
+                  (unsigned long long)r.fs_invocations);
+    o << pad(r.scene, scene_w) << " " << pad(shading(r), shading_w) << line << pad(reference(r), reference_w);
+    std::snprintf(line, sizeof line, " %9s %9s\n", rmse, p99);
     o << line;
   }
   for (const auto& f : report.fits) {
