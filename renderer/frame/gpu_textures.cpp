@@ -26,13 +26,6 @@ VkSamplerAddressMode address_mode(int wrap) {
 
 bool uses_mipmaps(int min_filter) { return min_filter != kNearest && min_filter != kLinear; }
 
-void barrier(VkCommandBuffer cmd, VkImage image, uint32_t level, uint32_t levels, VkImageLayout from, VkImageLayout to,
-             VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
-             VkAccessFlags2 dst_access) {
-  vk::image_barrier(cmd, image, {VK_IMAGE_ASPECT_COLOR_BIT, level, levels, 0, 1}, from, to, src_stage, src_access,
-                    dst_stage, dst_access);
-}
-
 }  // namespace
 
 GpuTextures::GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures) : device_(ctx.device()) {
@@ -79,18 +72,19 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
   vk::Buffer staging(ctx, t.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   std::memcpy(staging.mapped(), t.rgba.data(), t.rgba.size());
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    barrier(cmd, e.image, 0, levels, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-            VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-            VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    vk::image_barrier(cmd, e.image, {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1}, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {uint32_t(t.width), uint32_t(t.height), 1};
     vkCmdCopyBufferToImage(cmd, staging.handle(), e.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
     int32_t w = t.width, h = t.height;
     for (uint32_t level = 1; level < levels; ++level) {
-      barrier(cmd, e.image, level - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-              VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-              VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+      vk::image_barrier(cmd, e.image, {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 1, 0, 1},
+                        VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
       const int32_t nw = std::max(1, w / 2), nh = std::max(1, h / 2);
       VkImageBlit b{};
       b.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
@@ -99,16 +93,17 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
       b.dstOffsets[1] = {nw, nh, 1};
       vkCmdBlitImage(cmd, e.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, e.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                      1, &b, VK_FILTER_LINEAR);
-      barrier(cmd, e.image, level - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-              VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+      vk::image_barrier(cmd, e.image, {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 1, 0, 1},
+                        VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                        VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT,
+                        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
       w = nw;
       h = nh;
     }
-    barrier(cmd, e.image, levels - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    vk::image_barrier(cmd, e.image, {VK_IMAGE_ASPECT_COLOR_BIT, levels - 1, 1, 0, 1},
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
   });
 
   VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};

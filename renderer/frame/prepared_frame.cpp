@@ -33,12 +33,7 @@ constexpr VkQueryPipelineStatisticFlags kStatistics =
     VK_QUERY_PIPELINE_STATISTIC_COMPUTE_SHADER_INVOCATIONS_BIT;
 constexpr int kStatisticCount = 9;
 
-// A single-level, single-layer image of `aspect`.
-void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
-                   VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
-                   VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
-  vk::image_barrier(cmd, image, {aspect, 0, 1, 0, 1}, from, to, src_stage, src_access, dst_stage, dst_access);
-}
+using vk::image_barrier;
 
 void record_copy_to_buffer(VkCommandBuffer cmd, VkImage image, VkBuffer buffer, int width, int height) {
   image_barrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,

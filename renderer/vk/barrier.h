@@ -25,6 +25,14 @@ inline void image_barrier(VkCommandBuffer cmd, VkImage image, const VkImageSubre
   vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+// The same for a single-level, single-layer image (the attachments): all of its `aspect`.
+inline void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
+                          VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                          VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
+  image_barrier(cmd, image, VkImageSubresourceRange{aspect, 0, 1, 0, 1}, from, to, src_stage, src_access, dst_stage,
+                dst_access);
+}
+
 inline void memory_barrier(VkCommandBuffer cmd, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
                            VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
   VkMemoryBarrier2 b{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
