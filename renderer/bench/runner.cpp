@@ -13,6 +13,7 @@
 #include "frame/render_target.h"
 #include "scene/gltf_loader.h"
 #include "util/error.h"
+#include "util/parse.h"
 #include "vk/context.h"
 
 #ifdef VKPHONG_HAVE_MESHOPTIMIZER
@@ -84,14 +85,12 @@ std::vector<Variant> variants_of(const std::string& spec_text, const BenchOption
   for (const std::string& value : o.sweep.values) {
     ProceduralSpec s = spec;
     int w = o.width, h = o.height;
-    char* end = nullptr;
     if (sweep == "size") {
       if (std::sscanf(value.c_str(), "%dx%d", &w, &h) != 2 || w < 1 || h < 1 || w > 16384 || h > 16384)
         fail(ErrorKind::Usage, "--sweep size=" + value + ": expected WxH");
     } else {
-      const double x = std::strtod(value.c_str(), &end);
-      if (end == value.c_str() || *end != '\0' || !(x >= 1 && x <= 1e8))
-        fail(ErrorKind::Usage, "--sweep " + sweep + ": bad value \"" + value + "\"");
+      const double x = parse_real(value).value_or(0.0);
+      if (!(x >= 1 && x <= 1e8)) fail(ErrorKind::Usage, "--sweep " + sweep + ": bad value \"" + value + "\"");
       if (sweep == "tessellation") s.triangles = size_t(x);
       else if (sweep == "lights") {
         if (x > 256) fail(ErrorKind::Usage, "--sweep lights: at most 256");
@@ -253,18 +252,7 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           RunResult& r = results[k];
           r.gpu_ms = summarize(r.gpu_ms_frames);
           r.cpu_ms = summarize(r.cpu_ms_frames);
-          r.has_statistics = last[k].has_statistics;
-          r.input_vertices = last[k].input_vertices;
-          r.input_primitives = last[k].input_primitives;
-          r.vs_invocations = last[k].vs_invocations;
-          r.gs_invocations = last[k].gs_invocations;
-          r.gs_primitives = last[k].gs_primitives;
-          r.clipping_invocations = last[k].clipping_invocations;
-          r.clipping_primitives = last[k].clipping_primitives;
-          r.fs_invocations = last[k].fs_invocations;
-          r.cs_invocations = last[k].cs_invocations;
-          r.reduced_interpolated = last[k].reduced_interpolated;
-          r.reduced_fallback = last[k].reduced_fallback;
+          static_cast<FrameCounts&>(r) = last[k];
           const Image image = frames[k]->read_image();
           r.covered_pixels = covered_pixels(image);
           for (const auto& [name, ref] : references) r.errors.push_back(compare_images(image, ref, name));

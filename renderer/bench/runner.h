@@ -14,6 +14,7 @@
 
 #include "bench/cost_model.h"
 #include "bench/error_metrics.h"
+#include "frame/frame_counts.h"
 #include "frame/render_settings.h"
 #include "scene/scene.h"
 
@@ -48,7 +49,7 @@ struct BenchOptions {
 struct TimeStats { double median = 0, min = 0, max = 0; };
 TimeStats summarize(std::vector<double> values);
 
-struct RunResult {
+struct RunResult : FrameCounts {  // the counts of the run's last frame
   std::string scene, shading, pipeline, specular, precision;  // pipeline: "specialised" or "uber"
   std::string sweep_name, sweep_value;
   std::string color_format = "rgba32f";
@@ -58,11 +59,6 @@ struct RunResult {
   int frames = 0;
   TimeStats gpu_ms, cpu_ms;
   std::vector<double> gpu_ms_frames, cpu_ms_frames;
-  bool has_statistics = false;
-  uint64_t input_vertices = 0, input_primitives = 0, vs_invocations = 0, gs_invocations = 0, gs_primitives = 0;
-  uint64_t clipping_invocations = 0, clipping_primitives = 0, fs_invocations = 0;
-  uint64_t cs_invocations = 0;                             // reduced-normals' compute passes
-  uint64_t reduced_interpolated = 0, reduced_fallback = 0;  // reduced-normals' off-lattice pixels
   bool vertex_cache = false;
   std::vector<ErrorStats> errors;   // [0] is the primary ("error" in the JSON)
   double bytes_written = 0;         // colour + depth attachments, once each

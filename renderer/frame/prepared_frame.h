@@ -8,6 +8,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "frame/frame_counts.h"
 #include "frame/render_settings.h"
 #include "frame/render_target.h"
 #include "image/image.h"
@@ -23,16 +24,10 @@ class PipelineSet;
 class ReducedNormalsPass;
 
 // One submitted frame: timestamps around the draws, the CPU time from submit
-// to fence, and the exact pipeline-statistics counts.
-struct FrameStats {
+// to fence, and the exact counts.
+struct FrameStats : FrameCounts {
   double gpu_ms = 0.0;
   double cpu_ms = 0.0;
-  bool has_statistics = false;
-  uint64_t input_vertices = 0, input_primitives = 0, vs_invocations = 0, gs_invocations = 0, gs_primitives = 0;
-  uint64_t clipping_invocations = 0, clipping_primitives = 0, fs_invocations = 0;
-  uint64_t cs_invocations = 0;  // reduced-normals' lighting passes
-  // reduced-normals: covered off-lattice pixels filled from neighbours / lit themselves (edge test failed).
-  uint64_t reduced_interpolated = 0, reduced_fallback = 0;
 };
 
 class PreparedFrame {
