@@ -1,4 +1,5 @@
 #include "bench/procedural.h"
+#include "util/parse.h"
 
 #include <algorithm>
 #include <cmath>
@@ -75,9 +76,8 @@ bool parse_procedural(const std::string& text, ProceduralSpec& spec) {
   if (name != "sphere" && name != "torus") return false;
   spec.shape = name == "sphere" ? Shape::Sphere : Shape::Torus;
   if (!count.empty()) {
-    char* end = nullptr;
-    double t = std::strtod(count.c_str(), &end);
-    if (end == count.c_str() || *end != '\0' || !(t >= 1 && t <= 1e8)) return false;
+    const double t = parse_real(count).value_or(0.0);
+    if (!(t >= 1 && t <= 1e8)) return false;
     spec.triangles = size_t(t);
   }
   return true;

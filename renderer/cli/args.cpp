@@ -1,10 +1,9 @@
 #include "cli/args.h"
 
-#include <cerrno>
 #include <cmath>
-#include <cstdlib>
 
 #include "util/error.h"
+#include "util/parse.h"
 
 namespace vkphong::cli {
 
@@ -51,22 +50,19 @@ std::optional<std::string> Args::value(const std::string& name) const {
 std::optional<int> Args::integer(const std::string& name, int min, int max) const {
   auto v = value(name);
   if (!v) return std::nullopt;
-  char* end = nullptr;
-  errno = 0;
-  long n = std::strtol(v->c_str(), &end, 10);
-  if (v->empty() || *end != '\0' || errno || n < min || n > max)
+  const auto n = parse_integer(*v);
+  if (!n || *n < min || *n > max)
     fail(ErrorKind::Usage, name + " " + *v + ": expected an integer from " + std::to_string(min) + " to " +
                                std::to_string(max));
-  return int(n);
+  return int(*n);
 }
 
 std::optional<double> Args::real(const std::string& name) const {
   auto v = value(name);
   if (!v) return std::nullopt;
-  char* end = nullptr;
-  double d = std::strtod(v->c_str(), &end);
-  if (v->empty() || *end != '\0' || !std::isfinite(d)) fail(ErrorKind::Usage, name + " " + *v + ": expected a number");
-  return d;
+  const auto d = parse_real(*v);
+  if (!d || !std::isfinite(*d)) fail(ErrorKind::Usage, name + " " + *v + ": expected a number");
+  return *d;
 }
 
 std::optional<std::pair<int, int>> Args::size(const std::string& name, int max) const {
@@ -74,11 +70,10 @@ std::optional<std::pair<int, int>> Args::size(const std::string& name, int max) 
   if (!v) return std::nullopt;
   auto x = v->find('x');
   auto parse = [&](const std::string& s) {
-    char* end = nullptr;
-    long n = std::strtol(s.c_str(), &end, 10);
-    if (s.empty() || *end != '\0' || n < 1 || n > max)
+    const auto n = parse_integer(s);
+    if (!n || *n < 1 || *n > max)
       fail(ErrorKind::Usage, name + " " + *v + ": expected WxH with each from 1 to " + std::to_string(max));
-    return int(n);
+    return int(*n);
   };
   if (x == std::string::npos) fail(ErrorKind::Usage, name + " " + *v + ": expected WxH, e.g. 1024x768");
   return std::make_pair(parse(v->substr(0, x)), parse(v->substr(x + 1)));

@@ -4,7 +4,6 @@
 // CI script can tell "the images differ" (1) from "the check is broken" (2).
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <sstream>
 
@@ -18,6 +17,7 @@
 #include "image/exr.h"
 #include "image/heatmap.h"
 #include "util/error.h"
+#include "util/parse.h"
 
 namespace vkphong::cli {
 using namespace vkphong::regress;
@@ -55,11 +55,9 @@ double threshold(const Args& args, const std::string& name, const std::string& a
   auto v = args.value(name);
   if (!v) v = args.value(alias);
   if (!v) return fallback;
-  char* end = nullptr;
-  const double d = std::strtod(v->c_str(), &end);
-  if (v->empty() || *end != '\0' || std::isnan(d) || d < 0)
-    fail(ErrorKind::Usage, name + " " + *v + ": expected a number >= 0 (or inf)");
-  return d;
+  const auto d = parse_real(*v);
+  if (!d || std::isnan(*d) || *d < 0) fail(ErrorKind::Usage, name + " " + *v + ": expected a number >= 0 (or inf)");
+  return *d;
 }
 
 std::vector<std::string> split_list(const std::string& s) {

@@ -23,6 +23,7 @@
 #include "regress/manifest.h"
 #include "regress/runner.h"
 #include "util/error.h"
+#include "util/parse.h"
 
 namespace vkphong::cli {
 
@@ -55,10 +56,9 @@ namespace {
 using namespace vkphong::regress;
 
 int parse_int(const std::string& s, const std::string& what) {
-  char* end = nullptr;
-  const long v = std::strtol(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || v < 0 || v > 1000000) fail(ErrorKind::Usage, what + " " + s + ": expected an integer");
-  return int(v);
+  const auto v = parse_integer(s);
+  if (!v || *v < 0 || *v > 1000000) fail(ErrorKind::Usage, what + " " + s + ": expected an integer");
+  return int(*v);
 }
 
 std::pair<int, int> parse_shard(const std::string& s) {
