@@ -7,7 +7,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 # -Wno-missing-field-initializers: Vulkan structs are initialised as {sType} and zero the rest.
-add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -Werror=switch)  # enum switches have no default
 
 find_package(Vulkan REQUIRED)
 find_package(glm CONFIG REQUIRED)

@@ -30,11 +30,19 @@ gpu::Material to_gpu(const Material& m) {
   return g;
 }
 
+// No default: a new LightType without its tag fails the build (-Werror=switch).
+uint32_t gpu_tag(LightType type) {
+  switch (type) {
+    case LightType::Directional: return gpu::kLightDirectional;
+    case LightType::Point: return gpu::kLightPoint;
+    case LightType::Spot: return gpu::kLightSpot;
+  }
+  return gpu::kLightSpot;  // not reached: every enumerator is handled above
+}
+
 gpu::Light to_gpu(const Light& l) {
   gpu::Light g{};
-  uint32_t type = l.type == LightType::Directional ? gpu::kLightDirectional
-                  : l.type == LightType::Point     ? gpu::kLightPoint
-                                                   : gpu::kLightSpot;
+  const uint32_t type = gpu_tag(l.type);
   g.position = glm::vec4(glm::vec3(l.position), 1.0f);
   g.direction = glm::vec4(glm::vec3(l.direction), float(l.range));
   g.intensity = glm::vec4(glm::vec3(l.intensity), float(l.spot_exponent.value_or(0.0)));
@@ -100,10 +108,10 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
 
   std::vector<gpu::Material> materials;
   for (const Material& m : scene.materials) materials.push_back(to_gpu(m));
-  // Directional lights first, then point lights, then spots: the specialised
-  // shaders loop over each type with a constant count (shaders/lighting.glsl).
+  // By type, in kLightTypes' order: the specialised shaders loop over each
+  // type with a constant count (shaders/lighting.glsl).
   std::vector<gpu::Light> lights;
-  for (LightType type : {LightType::Directional, LightType::Point, LightType::Spot})
+  for (LightType type : kLightTypes)
     for (const Light& l : scene.lights)
       if (l.type == type) lights.push_back(to_gpu(l));
   light_count_ = uint32_t(lights.size());

@@ -18,11 +18,11 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
   r.ambient = scene.ambient != glm::dvec3(0.0);
   r.default_lights = scene.default_lights;
   for (const Light& l : scene.lights) {
-    if (l.type == LightType::Directional) {
-      ++r.directional_lights;
-      continue;
+    switch (l.type) {  // no default: a new type fails the build (-Werror=switch), not counted as a spot
+      case LightType::Directional: ++r.directional_lights; continue;  // no attenuation, no cone
+      case LightType::Point: ++r.point_lights; break;
+      case LightType::Spot: ++r.spot_lights; break;
     }
-    (l.type == LightType::Point ? r.point_lights : r.spot_lights)++;
     if (l.custom_attenuation) r.custom_attenuation = true;
     else if (l.range > 0.0) r.range_window = true;
     else r.inverse_square = true;

@@ -18,6 +18,9 @@ namespace vkphong {
 struct Specialization {
   bool uber = true;
   uint32_t directional_lights = 0, point_lights = 0, spot_lights = 0;
+  static_assert(sizeof(kLightTypes) / sizeof(kLightTypes[0]) == 3,
+                "a new light type needs its count here and in values()/names(), its constant in "
+                "shaders/specialization.glsl, and its loop in shade() (lighting.glsl) and highlight_bound.glsl");
   bool inverse_square = true, range_window = true, custom_attenuation = true;
   bool smooth_spot = true, warn_spot = true;
   bool specular = true, schlick = true, transmission = true, double_sided = true;
