@@ -156,7 +156,8 @@ run render "$SCENE" -o "$OUT/forced.exr" --size 64x48 --lights default
   die "--lights default: expected one note, got: $(cat "$TMP/stderr")"
 [ "$(exr_attribute "$OUT/forced.exr" vkphong:lights)" = default ] || die "--lights default: vkphong:lights is not \"default\""
 run info "$TMP/unlit.gltf" --json
-grep -q '"lights": {"source": "default", "directional": 2' "$TMP/stdout" || die "info --json: the unlit scene's lights are not the default rig"
+python3 -c 'import json, sys; l = json.load(open(sys.argv[1]))["lights"]; sys.exit(not (l["source"] == "default" and l["directional"] == 2))' \
+  "$TMP/stdout" || die "info --json: the unlit scene's lights are not the default rig"
 run info "$TMP/unlit.gltf" --lights scene
 grep -q "^lights: the scene's, 0 directional" "$TMP/stdout" || die "info --lights scene: $(grep ^lights "$TMP/stdout")"
 run render "$SCENE" -o "$OUT/x.exr" --lights none
