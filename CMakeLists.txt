@@ -7,7 +7,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 # -Wno-missing-field-initializers: Vulkan structs are initialised as {sType} and zero the rest.
-add_compile_options(-Wall -Wextra -Wno-missing-field-initializers)
+add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -Werror=switch)  # enum switches have no default
 
 find_package(Vulkan REQUIRED)
 find_package(glm CONFIG REQUIRED)
@@ -78,6 +78,7 @@ add_library(vkphong_core STATIC
   renderer/reference/lighting.cpp
   renderer/vk/check.cpp
   renderer/vk/context.cpp
+  renderer/vk/validation_log.cpp
   renderer/vk/buffer.cpp
   renderer/vk/image.cpp
   renderer/shading/embedded_spirv.cpp

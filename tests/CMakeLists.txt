@@ -11,6 +11,7 @@ add_executable(vkphong_unit_tests
   gltf_writer.cpp
   assets.cpp
   bench_fit_test.cpp
+  info_json_test.cpp
   lights_camera_test.cpp
   mip_chain_test.cpp
 )
@@ -47,6 +48,7 @@ add_executable(vkphong_device_tests
   fast_phong_test.cpp
   fast_phong_closed_form_test.cpp
   fast_phong_sphere_test.cpp
+  validation_log_test.cpp
   assets.cpp
 )
 target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main ZLIB::ZLIB)

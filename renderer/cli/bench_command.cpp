@@ -147,14 +147,16 @@ int bench_command(const std::vector<std::string>& argv) {
   }
   outputs.refuse_inputs(scene_files);
 
-  vk::Context ctx;
-  bench::BenchReport report = bench::run_bench(ctx, o);
+  bench::BenchReport report;
+  std::shared_ptr<const vk::ValidationLog> validation;
+  {  // the device lives only this long: the layer reports leaks as it is destroyed
+    vk::Context ctx;
+    validation = ctx.validation_log();
+    report = bench::run_bench(ctx, o);
+  }
+  validation->require_none();
   if (o.progress)
     for (const std::string& n : report.notes) note(n);
-  auto messages = ctx.validation_messages();
-  if (!messages.empty())
-    fail(ErrorKind::Device, "Vulkan validation reported " + std::to_string(messages.size()) +
-                                " message(s), the first: " + messages.front());
   InputSet read;
   read.add(report.source_files);  // the scenes' buffers and images too
   outputs.refuse_inputs(read);

@@ -26,6 +26,7 @@
 #include "regress/runner.h"
 #include "regress/sharding.h"
 #include "util/error.h"
+#include "util/parse.h"
 
 namespace vkphong::cli {
 
@@ -66,10 +67,9 @@ namespace {
 using namespace vkphong::regress;
 
 int parse_int(const std::string& s, const std::string& what) {
-  char* end = nullptr;
-  const long v = std::strtol(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || v < 0 || v > 1000000) fail(ErrorKind::Usage, what + " " + s + ": expected an integer");
-  return int(v);
+  const auto v = parse_integer(s);
+  if (!v || *v < 0 || *v > 1000000) fail(ErrorKind::Usage, what + " " + s + ": expected an integer");
+  return int(*v);
 }
 
 std::string self_binary() {

@@ -27,41 +27,16 @@ VkSamplerAddressMode address_mode(int wrap) {
 
 bool uses_mipmaps(int min_filter) { return min_filter != kNearest && min_filter != kLinear; }
 
-void barrier(VkCommandBuffer cmd, VkImage image, uint32_t level, uint32_t levels, VkImageLayout from, VkImageLayout to,
-             VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
-             VkAccessFlags2 dst_access) {
-  vk::image_barrier(cmd, image, {VK_IMAGE_ASPECT_COLOR_BIT, level, levels, 0, 1}, from, to, src_stage, src_access,
-                    dst_stage, dst_access);
-}
-
 }  // namespace
 
 GpuTextures::GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures) : device_(ctx.device()) {
-  try {
-    for (const Texture& t : textures) entries_.push_back(upload(ctx, t));
-    Texture white;
-    white.rgba = {255, 255, 255, 255};
-    white.min_filter = kNearest;
-    white.mag_filter = kNearest;
-    entries_.push_back(upload(ctx, white));
-  } catch (...) {
-    release();
-    throw;
-  }
+  for (const Texture& t : textures) entries_.push_back(upload(ctx, t));
+  Texture white;
+  white.rgba = {255, 255, 255, 255};
+  white.min_filter = kNearest;
+  white.mag_filter = kNearest;
+  entries_.push_back(upload(ctx, white));
   for (const Entry& e : entries_) descriptors_.push_back({e.sampler, e.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
-}
-
-GpuTextures::~GpuTextures() { release(); }
-
-void GpuTextures::release() {
-  for (Entry& e : entries_) {
-    if (e.sampler) vkDestroySampler(device_, e.sampler, nullptr);
-    if (e.view) vkDestroyImageView(device_, e.view, nullptr);
-    if (e.image) vkDestroyImage(device_, e.image, nullptr);
-    if (e.memory) vkFreeMemory(device_, e.memory, nullptr);
-    e = Entry{};
-  }
-  entries_.clear();
 }
 
 GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t) {
@@ -87,17 +62,13 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
   ici.tiling = VK_IMAGE_TILING_OPTIMAL;
   ici.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   ici.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VK_CHECK(vkCreateImage(device_, &ici, nullptr, &e.image));
+  VK_CHECK(vkCreateImage(device_, &ici, nullptr, e.image.put({device_})));
   VkMemoryRequirements req;
   vkGetImageMemoryRequirements(device_, e.image, &req);
   VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   mai.allocationSize = req.size;
   mai.memoryTypeIndex = ctx.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VkResult r = vkAllocateMemory(device_, &mai, nullptr, &e.memory);
-  if (r != VK_SUCCESS) {
-    vkDestroyImage(device_, e.image, nullptr);
-    VK_CHECK(r);
-  }
+  VK_CHECK(vkAllocateMemory(device_, &mai, nullptr, e.memory.put({device_})));
   VK_CHECK(vkBindImageMemory(device_, e.image, e.memory, 0));
 
   // Every level in one staging buffer, one copy region each (RGBA8 levels
@@ -119,14 +90,15 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
   add(0, t.width, t.height, t.rgba);
   for (size_t k = 0; k < chain.size(); ++k) add(uint32_t(k + 1), chain[k].width, chain[k].height, chain[k].rgba);
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    barrier(cmd, e.image, 0, levels, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-            VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-            VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    vk::image_barrier(cmd, e.image, {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1}, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
     vkCmdCopyBufferToImage(cmd, staging.handle(), e.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                            uint32_t(regions.size()), regions.data());
-    barrier(cmd, e.image, 0, levels, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    vk::image_barrier(cmd, e.image, {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1},
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
   });
 
   VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
@@ -134,7 +106,7 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
   vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
   vci.format = format;
   vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1};
-  VK_CHECK(vkCreateImageView(device_, &vci, nullptr, &e.view));
+  VK_CHECK(vkCreateImageView(device_, &vci, nullptr, e.view.put({device_})));
 
   VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   sci.magFilter = t.mag_filter == kNearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
@@ -149,7 +121,7 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
   sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
   sci.minLod = 0.0f;
   sci.maxLod = float(levels - 1);  // NEAREST and LINEAR min filters: the base level only
-  VK_CHECK(vkCreateSampler(device_, &sci, nullptr, &e.sampler));
+  VK_CHECK(vkCreateSampler(device_, &sci, nullptr, e.sampler.put({device_})));
   return e;
 }
 

@@ -35,12 +35,7 @@ constexpr VkQueryPipelineStatisticFlags kStatistics =
     VK_QUERY_PIPELINE_STATISTIC_COMPUTE_SHADER_INVOCATIONS_BIT;
 constexpr int kStatisticCount = 9;
 
-// A single-level, single-layer image of `aspect`.
-void image_barrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, VkImageLayout from,
-                   VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
-                   VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
-  vk::image_barrier(cmd, image, {aspect, 0, 1, 0, 1}, from, to, src_stage, src_access, dst_stage, dst_access);
-}
+using vk::image_barrier;
 
 void record_copy_to_buffer(VkCommandBuffer cmd, VkImage image, VkBuffer buffer, int width, int height) {
   image_barrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
@@ -193,14 +188,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   record(pipelines.layout(), by_model, blend_by_model, camera.eye());
 }
 
-PreparedFrame::~PreparedFrame() {
-  VkDevice device = ctx_.device();
-  if (fence_) vkDestroyFence(device, fence_, nullptr);
-  if (cmd_) vkFreeCommandBuffers(device, ctx_.command_pool(), 1, &cmd_);
-  if (statistics_) vkDestroyQueryPool(device, statistics_, nullptr);
-  if (timestamps_) vkDestroyQueryPool(device, timestamps_, nullptr);
-  if (descriptor_pool_) vkDestroyDescriptorPool(device, descriptor_pool_, nullptr);
-}
+PreparedFrame::~PreparedFrame() = default;
 
 void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout) {
   const auto& textures = gpu_scene_->textures().descriptors();
@@ -213,7 +201,7 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
   dpi.maxSets = 1 + texture_count;
   dpi.poolSizeCount = 4;
   dpi.pPoolSizes = sizes;
-  VK_CHECK(vkCreateDescriptorPool(ctx_.device(), &dpi, nullptr, &descriptor_pool_));
+  VK_CHECK(vkCreateDescriptorPool(ctx_.device(), &dpi, nullptr, descriptor_pool_.put({ctx_.device()})));
   VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   dsai.descriptorPool = descriptor_pool_;
   dsai.descriptorSetCount = 1;
@@ -375,13 +363,13 @@ void PreparedFrame::create_queries() {
   VkQueryPoolCreateInfo qpi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
   qpi.queryType = VK_QUERY_TYPE_TIMESTAMP;
   qpi.queryCount = 2;
-  VK_CHECK(vkCreateQueryPool(ctx_.device(), &qpi, nullptr, &timestamps_));
+  VK_CHECK(vkCreateQueryPool(ctx_.device(), &qpi, nullptr, timestamps_.put({ctx_.device()})));
   if (ctx_.has_pipeline_statistics()) {
     VkQueryPoolCreateInfo spi{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     spi.queryType = VK_QUERY_TYPE_PIPELINE_STATISTICS;
     spi.queryCount = 1;
     spi.pipelineStatistics = kStatistics;
-    VK_CHECK(vkCreateQueryPool(ctx_.device(), &spi, nullptr, &statistics_));
+    VK_CHECK(vkCreateQueryPool(ctx_.device(), &spi, nullptr, statistics_.put({ctx_.device()})));
   }
 }
 
@@ -392,9 +380,9 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
   ai.commandPool = ctx_.command_pool();
   ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
   ai.commandBufferCount = 1;
-  VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &ai, &cmd_));
+  VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &ai, cmd_.put({ctx_.device(), ctx_.command_pool()})));
   VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VK_CHECK(vkCreateFence(ctx_.device(), &fci, nullptr, &fence_));
+  VK_CHECK(vkCreateFence(ctx_.device(), &fci, nullptr, fence_.put({ctx_.device()})));
   VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
   VK_CHECK(vkBeginCommandBuffer(cmd_, &bi));
   VkCommandBuffer cmd = cmd_;
@@ -532,13 +520,13 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
 }
 
 FrameStats PreparedFrame::draw() {
-  VK_CHECK(vkResetFences(ctx_.device(), 1, &fence_));
+  VK_CHECK(vkResetFences(ctx_.device(), 1, fence_.address()));
   VkSubmitInfo si{VK_STRUCTURE_TYPE_SUBMIT_INFO};
   si.commandBufferCount = 1;
-  si.pCommandBuffers = &cmd_;
+  si.pCommandBuffers = cmd_.address();
   const auto start = std::chrono::steady_clock::now();
   VK_CHECK(vkQueueSubmit(ctx_.queue(), 1, &si, fence_));
-  VK_CHECK(vkWaitForFences(ctx_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
+  VK_CHECK(vkWaitForFences(ctx_.device(), 1, fence_.address(), VK_TRUE, UINT64_MAX));
   FrameStats stats;
   stats.cpu_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   uint64_t ticks[2] = {0, 0};

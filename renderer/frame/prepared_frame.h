@@ -9,11 +9,13 @@
 
 #include <vulkan/vulkan.h>
 
+#include "frame/frame_counts.h"
 #include "frame/render_settings.h"
 #include "frame/render_target.h"
 #include "image/image.h"
 #include "scene/scene.h"
 #include "vk/buffer.h"
+#include "vk/handle.h"
 #include "vk/image.h"
 
 namespace vkphong {
@@ -25,15 +27,9 @@ class ReducedNormalsPass;
 // One submitted frame: timestamps around everything the frame does (its clears
 // and draws), the CPU time from submit to fence, and the exact
 // pipeline-statistics counts.
-struct FrameStats {
+struct FrameStats : FrameCounts {
   double gpu_ms = 0.0;
   double cpu_ms = 0.0;
-  bool has_statistics = false;
-  uint64_t input_vertices = 0, input_primitives = 0, vs_invocations = 0, gs_invocations = 0, gs_primitives = 0;
-  uint64_t clipping_invocations = 0, clipping_primitives = 0, fs_invocations = 0;
-  uint64_t cs_invocations = 0;  // reduced-normals' lighting passes
-  // reduced-normals: covered off-lattice pixels filled from neighbours / lit themselves (edge test failed).
-  uint64_t reduced_interpolated = 0, reduced_fallback = 0;
 };
 
 class PreparedFrame {
@@ -41,7 +37,7 @@ class PreparedFrame {
   // `pipelines` render settings.color_format with settings.samples (FrameRenderer::pipelines_for).
   PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, const Scene& scene, const RenderSettings& settings,
                 const Camera& camera, int width, int height, bool in_place_readback);
-  ~PreparedFrame();
+  ~PreparedFrame();  // out of line: GpuScene and ReducedNormalsPass are incomplete here
   PreparedFrame(const PreparedFrame&) = delete;
   PreparedFrame& operator=(const PreparedFrame&) = delete;
 
@@ -89,11 +85,11 @@ class PreparedFrame {
   // buffer, for the fill-based clear (empty where the image is not linear).
   std::vector<vk::ImageMemoryAlias> fill_aliases_;
   VkRect2D render_area_{};
-  VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
+  vk::UniqueDescriptorPool descriptor_pool_;  // owns set_ and texture_sets_
   VkDescriptorSet set_ = VK_NULL_HANDLE;
-  VkQueryPool timestamps_ = VK_NULL_HANDLE, statistics_ = VK_NULL_HANDLE;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-  VkFence fence_ = VK_NULL_HANDLE;
+  vk::UniqueQueryPool timestamps_, statistics_;
+  vk::UniqueCommandBuffer cmd_;
+  vk::UniqueFence fence_;
 };
 
 }  // namespace vkphong

@@ -26,13 +26,6 @@ struct Params {  // shaders/reduced_normals.glsl ParamsBlock
 
 uint32_t groups(uint32_t n) { return (n + kLocalSize - 1) / kLocalSize; }
 
-void color_barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to,
-                   VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
-                   VkAccessFlags2 dst_access) {
-  vk::image_barrier(cmd, image, {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1}, from, to, src_stage, src_access, dst_stage,
-                    dst_access);
-}
-
 }  // namespace
 
 bool ReducedNormalsPass::storage_supported(const vk::Context& ctx, VkFormat format, bool linear) {
@@ -80,14 +73,15 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dci.bindingCount = 3;
   dci.pBindings = set0;
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &dci, nullptr, &set_layouts_[0]));
+  VK_CHECK(vkCreateDescriptorSetLayout(device, &dci, nullptr, set_layouts_[0].put({device})));
   dci.bindingCount = uint32_t(set1.size());
   dci.pBindings = set1.data();
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &dci, nullptr, &set_layouts_[1]));
+  VK_CHECK(vkCreateDescriptorSetLayout(device, &dci, nullptr, set_layouts_[1].put({device})));
+  const VkDescriptorSetLayout set_layouts[2] = {set_layouts_[0], set_layouts_[1]};
   VkPipelineLayoutCreateInfo lci{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   lci.setLayoutCount = 2;
-  lci.pSetLayouts = set_layouts_;
-  VK_CHECK(vkCreatePipelineLayout(device, &lci, nullptr, &layout_));
+  lci.pSetLayouts = set_layouts;
+  VK_CHECK(vkCreatePipelineLayout(device, &lci, nullptr, layout_.put({device})));
 
   VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
                                   {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3},
@@ -96,11 +90,11 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   dpi.maxSets = 2;
   dpi.poolSizeCount = 3;
   dpi.pPoolSizes = sizes;
-  VK_CHECK(vkCreateDescriptorPool(device, &dpi, nullptr, &pool_));
+  VK_CHECK(vkCreateDescriptorPool(device, &dpi, nullptr, pool_.put({device})));
   VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   dsai.descriptorPool = pool_;
   dsai.descriptorSetCount = 2;
-  dsai.pSetLayouts = set_layouts_;
+  dsai.pSetLayouts = set_layouts;
   VK_CHECK(vkAllocateDescriptorSets(device, &dsai, sets_));
 
   VkDescriptorBufferInfo infos[] = {{buffers.frame, 0, VK_WHOLE_SIZE},
@@ -143,34 +137,23 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   VkSpecializationInfo si{uint32_t(entries.size()), entries.data(), values.size() * sizeof(uint32_t), values.data()};
   for (auto [file, pipeline] : {std::pair{"reduced_normals_lattice.comp", &lattice_},
                                 std::pair{"reduced_normals_fill.comp", &fill_}}) {
-    VkShaderModule module = create_shader_module(device, embedded_spirv(file, precision, aov));
+    const vk::UniqueShaderModule module = create_shader_module(device, embedded_spirv(file, precision, aov));
     VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
                 "main", &si};
     ci.layout = layout_;
-    VkResult r = vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, pipeline);
-    vkDestroyShaderModule(device, module, nullptr);
-    VK_CHECK(r);
+    VK_CHECK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, pipeline->put({device})));
   }
-}
-
-ReducedNormalsPass::~ReducedNormalsPass() {
-  VkDevice device = ctx_.device();
-  if (fill_) vkDestroyPipeline(device, fill_, nullptr);
-  if (lattice_) vkDestroyPipeline(device, lattice_, nullptr);
-  if (pool_) vkDestroyDescriptorPool(device, pool_, nullptr);
-  if (layout_) vkDestroyPipelineLayout(device, layout_, nullptr);
-  for (VkDescriptorSetLayout l : set_layouts_)
-    if (l) vkDestroyDescriptorSetLayout(device, l, nullptr);
 }
 
 void ReducedNormalsPass::begin_gbuffer(VkCommandBuffer cmd, const vk::Image& depth) const {
   std::vector<VkRenderingAttachmentInfo> atts;
   for (const vk::Image& g : gbuffer_) {
     // The previous submission's compute reads are done (the fence); the old contents are discarded.
-    color_barrier(cmd, g.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                  VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_NONE,
-                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    vk::image_barrier(cmd, g.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
     VkRenderingAttachmentInfo att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     att.imageView = g.view();
     att.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -200,13 +183,13 @@ void ReducedNormalsPass::light(VkCommandBuffer cmd, const std::vector<vk::Image>
   constexpr VkPipelineStageFlags2 compute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
   constexpr VkAccessFlags2 rw = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
   for (const vk::Image& g : gbuffer_)
-    color_barrier(cmd, g.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_GENERAL,
-                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, compute,
-                  VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    vk::image_barrier(cmd, g.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                      VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, compute, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
   for (const vk::Image& o : outputs)  // every pixel is written below: nothing to keep
-    color_barrier(cmd, o.handle(), VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
-                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_NONE, compute, rw);
-  vk::image_barrier(cmd, depth.handle(), {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1},
+    vk::image_barrier(cmd, o.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_GENERAL,
+                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_NONE, compute, rw);
+  vk::image_barrier(cmd, depth.handle(), VK_IMAGE_ASPECT_DEPTH_BIT,
                     VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                     VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
@@ -224,9 +207,10 @@ void ReducedNormalsPass::light(VkCommandBuffer cmd, const std::vector<vk::Image>
   vkCmdDispatch(cmd, groups((per_row + 1) * (s - 1)), groups(uint32_t(height_)), 1);
 
   for (const vk::Image& o : outputs)
-    color_barrier(cmd, o.handle(), VK_IMAGE_LAYOUT_GENERAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, compute,
-                  VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                  VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    vk::image_barrier(cmd, o.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,
+                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
   vk::memory_barrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                  VK_ACCESS_2_HOST_READ_BIT);
 }
