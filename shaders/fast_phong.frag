@@ -35,9 +35,9 @@ vec3 evaluate(vec3 v[6], float wt[6]) {
 }
 
 void main() {
-  Material m = materials[draw.material];
-  vec4 uv = vec4(fp_object_bary_uv.zw, fp_uv1);
-  vec4 texel = base_texel(m, uv);
+  Material m = material;
+  TexCoord c = tex_coord(vec4(fp_object_bary_uv.zw, fp_uv1));
+  vec4 texel = base_texel(m, c);
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * fp_alpha_depth.x);
   vec2 b2 = fp_mode.x > 0.5 ? fp_screen_bary : fp_object_bary_uv.xy;
   // Interpolation can land a hair outside the triangle at its edges (b_i ~ -1e-3
@@ -47,14 +47,16 @@ void main() {
   b /= b.x + b.y + b.z;  // >= 1: clamping only raised negative coordinates
   float wt[6];
   quadratic_weights(b, wt);
-  vec3 emission = finite_non_negative(m.emission.rgb) * emissive_texel(m, uv);
+  vec3 emission = finite_non_negative(m.emission.rgb) * emissive_texel(m, c);
   vec3 tint = has_texture(m) ? texel.rgb : vec3(1.0);
 #ifdef VKPHONG_AOV
   vec3 ambient = tint * evaluate(fp_a, wt), diffuse = tint * evaluate(fp_b, wt);
   vec3 specular = evaluate(fp_c, wt), transmitted = evaluate(fp_d, wt);
   vec3 beauty = emission + ambient + diffuse + specular + transmitted;
-  vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
-  vec3 N = fp_mode.y * usable_normal(fp_normal, face);
+  vec3 N = fp_normal;  // as phong.frag
+  if (normalisable(N)) N /= length(N);
+  else N = face_normal(gl_PrimitiveID);
+  N *= fp_mode.y;
   write_outputs(beauty, emission, ambient, diffuse, specular, transmitted, N, fp_alpha_depth.y);
 #else
   vec3 beauty = emission + tint * evaluate(fp_a, wt) + evaluate(fp_b, wt);

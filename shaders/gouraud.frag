@@ -22,16 +22,17 @@ layout(location = 13) in float in_depth;
 #endif
 
 void main() {
-  Material m = materials[draw.material];
-  vec4 texel = base_texel(m, in_uv);
+  Material m = material;
+  TexCoord c = tex_coord(in_uv);
+  vec4 texel = base_texel(m, c);
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_alpha);
   // The vertices shaded with the untextured colour; the texel scales the
   // ambient and diffuse part per fragment (nothing added without a texture).
   vec3 beauty = gl_FrontFacing ? in_front : in_back;
   if (has_texture(m)) beauty += (texel.rgb - 1.0) * (gl_FrontFacing ? in_front_textured : in_back_textured);
   // Emission x the emissive texel; the ambient x the occlusion factor (after the base texel).
-  vec3 emissive = emissive_texel(m, in_uv);
-  float occlusion = occlusion_factor(m, in_uv);
+  vec3 emissive = emissive_texel(m, c);
+  float occlusion = occlusion_factor(m, c);
   if (has_map(m, kMapEmissive)) beauty += (emissive - 1.0) * finite_non_negative(m.emission.rgb);
   if (has_map(m, kMapOcclusion)) beauty += (occlusion - 1.0) * texel.rgb * (gl_FrontFacing ? in_front_ambient : in_back_ambient);
 #ifdef VKPHONG_AOV

@@ -37,7 +37,7 @@ void write_terms(LightingTerms t, bool back) {
 
 void main() {
   // The params map read at the vertex; the base colour is applied per fragment.
-  Material m = vertex_material(materials[draw.material], in_uv);
+  Material m = vertex_material(material, in_uv);
   vec3 N = normalize(in_normal);  // the loader guarantees a usable vertex normal
   LightingTerms front = shade(m, in_position, N, frame.eye.xyz, in_color.rgb);
   // A back face is only drawn for double-sided materials, lit with the flipped normal.

@@ -27,10 +27,11 @@ layout(location = 13) in vec3 in_raw_normal;
 layout(location = 14) flat in uint in_flags;
 
 void main() {
-  Material m = materials[draw.material];
-  vec4 texel = base_texel(m, in_uv);
+  Material m = material;
+  TexCoord c = tex_coord(in_uv);
+  vec4 texel = base_texel(m, c);
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_position_alpha.w);
-  vec3 emissive = emissive_texel(m, in_uv);
+  vec3 emissive = emissive_texel(m, c);
   const bool front = gl_FrontFacing;
 #ifdef VKPHONG_AOV
   vec3 t[5];
@@ -43,11 +44,12 @@ void main() {
   // blocks separately) skips it on unflagged triangles: measured in
   // docs/shading-hybrid.md.
   if ((in_flags & (front ? 1u : 2u)) != 0u) {
-    vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
-    vec3 N = usable_normal(in_raw_normal, face);
+    vec3 N = in_raw_normal;  // as phong.frag
+    if (normalisable(N)) N /= length(N);
+    else N = face_normal(gl_PrimitiveID);
     if (!front) N = -N;  // only double-sided materials draw back faces
     // The material with its maps at this fragment (ks, n per texel), as phong.frag.
-    specular = shade(textured_material(m, in_uv, texel), in_position_alpha.xyz, N, frame.eye.xyz, vec3(1.0)).specular;
+    specular = shade(textured_material(m, c, texel), in_position_alpha.xyz, N, frame.eye.xyz, vec3(1.0)).specular;
   }
   // The vertices shaded with the untextured colour; the texel scales the
   // ambient and diffuse part per fragment, as in gouraud.frag.

@@ -14,13 +14,17 @@ layout(location = 3) in vec4 in_uv;
 layout(location = 4) in vec4 in_tangent;
 
 void main() {
-  Material m = materials[draw.material];
-  vec4 texel = base_texel(m, in_uv);
+  Material m = material;
+  TexCoord c = tex_coord(in_uv);
+  vec4 texel = base_texel(m, c);
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_color.a);
-  vec3 face = face_normals[draw.first_triangle + gl_PrimitiveID].xyz;
-  vec3 N = mapped_normal(m, in_uv, usable_normal(in_normal, face), in_tangent);
+  // The face normal only where the interpolated one cannot be normalised.
+  vec3 N = in_normal;
+  if (normalisable(N)) N /= length(N);
+  else N = face_normal(gl_PrimitiveID);
+  N = mapped_normal(m, c, N, in_tangent);
   if (!gl_FrontFacing) N = -N;  // only double-sided materials draw back faces
-  LightingTerms t = shade(textured_material(m, in_uv, texel), in_position, N, frame.eye.xyz, in_color.rgb);
+  LightingTerms t = shade(textured_material(m, c, texel), in_position, N, frame.eye.xyz, in_color.rgb);
   float depth = dot(in_position - frame.eye.xyz, frame.view_axis.xyz);
   write_outputs(total(t), t.emission, t.ambient, t.diffuse, t.specular, t.transmitted, N, depth);
 }

@@ -121,7 +121,7 @@ mkfifo fifo
 run render "$SCENE" -o fifo "${SMALL[@]}"
 expect_one_error 1 "render -o FIFO without a reader"
 grep -q 'no reader' "$TMP/stderr" || die "render -o FIFO: the error does not say why"
-cat fifo >from-fifo &
+timeout 60 cat fifo >from-fifo &
 reader=$!
 run render "$SCENE" -o fifo "${SMALL[@]}"
 wait $reader
@@ -151,9 +151,10 @@ if mount -t tmpfs -o size=64k tmpfs small 2>/dev/null; then
   [ $status -eq 0 ] || die "render into the small file system: exit $status"
   exr_pages=$(( ($(stat -c %s small/a.exr) + 4095) / 4096 )) png_pages=$(( ($(stat -c %s small/a.png) + 4095) / 4096 ))
   umount small
-  # Room for the old pair and a new EXR, not for the new PNG too: the EXR is
-  # staged (written), the PNG fails, neither may be replaced.
-  mount -t tmpfs -o size=$(( (2 * exr_pages + png_pages) * 4 ))k tmpfs small
+  # Room for the old pair and one page more: the new pair (at least a page
+  # each) cannot both be staged beside it, whatever the images compress to;
+  # one of them fails, and neither may be replaced.
+  mount -t tmpfs -o size=$(( (exr_pages + png_pages + 1) * 4 ))k tmpfs small
   run render "$SCENE" -o small/a.exr --png small/a.png --size 64x48
   cp small/a.exr old.exr
   cp small/a.png old.png
@@ -175,7 +176,10 @@ else
 fi
 # A file-size limit (SIGXFSZ is ignored by vkphong: EFBIG, one line).
 cp good.exr keep.exr
-(ulimit -f 8; run render "$SCENE" -o keep.exr --size 256x192; expect_one_error 1 "render past ulimit -f") || exit 1
+# (In a command substitution: the subshell's own messages go to a pipe, which
+# the limit does not cover, not to a log file past 8 KiB.)
+out=$(ulimit -f 8; run render "$SCENE" -o keep.exr --size 256x192; expect_one_error 1 "render past ulimit -f" 2>&1) ||
+  { echo "$out"; exit 1; }
 cmp -s good.exr keep.exr || die "ulimit -f: the previous output was replaced"
 no_leftovers . "render past ulimit -f"
 pass "a file-size limit is one error line; the previous output stays"
@@ -299,7 +303,8 @@ pass "regress's filesystem errors are one line with the reason"
 # The reports are all or nothing: past a 2 KiB file-size limit junit.xml fits, report.html does not.
 run regress reg/m.json -o rep
 sum_before=$(cat rep/junit.xml rep/report.html rep/results.json | md5sum)
-(ulimit -f 2; run regress reg/m.json -o rep; expect_one_error 1 "regress past ulimit -f") || exit 1
+out=$(ulimit -f 2; run regress reg/m.json -o rep; expect_one_error 1 "regress past ulimit -f" 2>&1) ||
+  { echo "$out"; exit 1; }
 [ "$(cat rep/junit.xml rep/report.html rep/results.json | md5sum)" = "$sum_before" ] || die "regress: a failed report write replaced another report"
 no_leftovers rep "regress past ulimit -f"
 pass "regress commits junit.xml, report.html and results.json together"

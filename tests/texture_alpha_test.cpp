@@ -21,6 +21,7 @@
 #include "png_data.h"
 #include "requirements/requirements.h"
 #include "scene/gltf_loader.h"
+#include "textured_quads.h"
 
 namespace vkphong::test {
 namespace {
@@ -42,88 +43,14 @@ std::vector<unsigned char> test_texels() {
   return t;
 }
 
-struct Quad {
-  double z = 0.0;
-  glm::dvec2 uv0{0.0, 0.0}, uv1{1.0, 1.0};  // uv at the top-left and bottom-right corners
-  json material;
-};
+using Quad = TexturedQuad;
 
-// Quads [-1, 1]^2 at their z facing +Z, in file order, an orthographic camera
-// on +Z seeing exactly [-1, 1]^2, one directional light along -Z (Il = 1).
 std::string write_scene(const std::string& path, const std::vector<Quad>& quads, const json& sampler,
                         const std::vector<unsigned char>& texels = test_texels()) {
-  std::vector<float> data;
-  for (const Quad& q : quads) {
-    const float zz = float(q.z);
-    const float p[] = {-1, 1, zz, 1, 1, zz, 1, -1, zz, -1, -1, zz};
-    const float n[] = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
-    const float uv[] = {float(q.uv0.x), float(q.uv0.y), float(q.uv1.x), float(q.uv0.y),
-                        float(q.uv1.x), float(q.uv1.y), float(q.uv0.x), float(q.uv1.y)};
-    data.insert(data.end(), p, p + 12);
-    data.insert(data.end(), n, n + 12);
-    data.insert(data.end(), uv, uv + 8);
-  }
-  std::vector<unsigned char> bin(reinterpret_cast<unsigned char*>(data.data()),
-                                 reinterpret_cast<unsigned char*>(data.data() + data.size()));
-  const uint16_t idx[] = {0, 3, 2, 0, 2, 1};
-  const size_t index_offset = bin.size();
-  bin.insert(bin.end(), reinterpret_cast<const unsigned char*>(idx), reinterpret_cast<const unsigned char*>(idx) + 12);
-  json doc;
-  doc["asset"] = {{"version", "2.0"}};
-  doc["extensionsUsed"] = {"KHR_lights_punctual", "KHR_materials_common", "KHR_texture_transform"};
-  doc["buffers"] = {{{"byteLength", bin.size()}, {"uri", "data:application/octet-stream;base64," + base64(bin)}}};
-  doc["bufferViews"] = json::array();
-  doc["accessors"] = json::array();
-  doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", index_offset}, {"byteLength", 12}});
-  doc["accessors"].push_back({{"bufferView", 0}, {"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}});
-  doc["meshes"] = json::array();
-  doc["materials"] = json::array();
-  doc["nodes"] = json::array();
-  json roots = json::array();
-  for (size_t k = 0; k < quads.size(); ++k) {
-    const size_t base = k * 32 * 4;
-    const int v = int(doc["bufferViews"].size());
-    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", base}, {"byteLength", 48}});
-    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", base + 48}, {"byteLength", 48}});
-    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", base + 96}, {"byteLength", 32}});
-    const int a = int(doc["accessors"].size());
-    doc["accessors"].push_back({{"bufferView", v}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"},
-                                {"min", {-1, -1, quads[k].z}}, {"max", {1, 1, quads[k].z}}});
-    doc["accessors"].push_back({{"bufferView", v + 1}, {"componentType", 5126}, {"count", 4}, {"type", "VEC3"}});
-    doc["accessors"].push_back({{"bufferView", v + 2}, {"componentType", 5126}, {"count", 4}, {"type", "VEC2"}});
-    doc["materials"].push_back(quads[k].material);
-    doc["meshes"].push_back({{"primitives", {{{"attributes", {{"POSITION", a}, {"NORMAL", a + 1}, {"TEXCOORD_0", a + 2}}},
-                                              {"indices", 0}, {"material", k}}}}});
-    roots.push_back(int(doc["nodes"].size()));
-    doc["nodes"].push_back({{"mesh", k}});
-  }
-  doc["images"] = {{{"uri", "data:image/png;base64," + base64(png_rgba(kTex, kTex, texels))}}};
-  doc["samplers"] = {sampler};
-  doc["textures"] = {{{"source", 0}, {"sampler", 0}}};
-  doc["cameras"] = {{{"type", "orthographic"}, {"orthographic", {{"xmag", 1.0}, {"ymag", 1.0}, {"znear", 0.1}, {"zfar", 10.0}}}}};
-  roots.push_back(int(doc["nodes"].size()));
-  doc["nodes"].push_back({{"camera", 0}, {"translation", {0, 0, 3}}});
-  doc["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "directional"}, {"intensity", 1.0}}};
-  roots.push_back(int(doc["nodes"].size()));
-  doc["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
-  doc["scenes"] = {{{"nodes", roots}}};
-  doc["scene"] = 0;
-  FILE* f = std::fopen(path.c_str(), "w");
-  const std::string text = doc.dump();
-  std::fwrite(text.data(), 1, text.size(), f);
-  std::fclose(f);
-  return path;
+  return write_textured_quads(path, quads, sampler, {kTex, kTex, texels});
 }
 
 const json kNearestRepeat = {{"magFilter", 9728}, {"minFilter", 9728}, {"wrapS", 10497}, {"wrapT", 10497}};
-
-// LAMBERT, kd = white x texture (KHR_materials_common values.diffuse = [0]).
-json lambert_textured(const std::string& alpha_mode = "OPAQUE", double transparency = 1.0) {
-  json m = {{"extensions", {{"KHR_materials_common",
-                             {{"technique", "LAMBERT"}, {"values", {{"diffuse", {0}}, {"transparency", transparency}}}}}}},
-            {"alphaMode", alpha_mode}};
-  return m;
-}
 
 json lambert_colour(glm::dvec3 kd, const std::string& alpha_mode = "OPAQUE", double transparency = 1.0) {
   return {{"extensions", {{"KHR_materials_common",
@@ -381,10 +308,9 @@ TEST_F(TextureAlphaTest, BlendIsOverCompositedBackToFront) {
 
 // LINEAR_MIPMAP_LINEAR on a square minified 2x (each pixel covers 2x2
 // texels: 16 pixels across uv 0..8 of the 4-texel texture, REPEAT) reads mip
-// level 1: the mean of the 2x2 block, averaged in linear space (the blit
-// filters the sRGB image as linear values). Pixels next to the diagonal
-// between the two triangles are skipped (llvmpipe's derivatives there mix in
-// level 2). Tolerance 1e-2: the level is rounded to 8-bit sRGB again.
+// level 1: the mean of the 2x2 block, averaged in linear space
+// (frame/mip_chain.h), at every pixel, the diagonal between the two
+// triangles included. Tolerance 1e-2: the level is rounded to 8-bit sRGB again.
 TEST_F(TextureAlphaTest, MipmapsAverageMinifiedTexels) {
   const json sampler = {{"magFilter", 9729}, {"minFilter", 9987}, {"wrapS", 10497}, {"wrapT", 10497}};
   constexpr int kPixels = 16;
@@ -398,7 +324,6 @@ TEST_F(TextureAlphaTest, MipmapsAverageMinifiedTexels) {
   int checked = 0;
   for (int y = 0; y < kPixels; ++y)
     for (int x = 0; x < kPixels; ++x) {
-      if (std::abs(x - y) <= 2) continue;
       glm::dvec3 mean(0.0);
       for (int j = 0; j < 2; ++j)
         for (int i = 0; i < 2; ++i) mean += texel_linear((2 * (y % 2) + j) * kTex + 2 * (x % 2) + i) / 4.0;
@@ -465,13 +390,14 @@ TEST_F(TextureAlphaTest, MissingOrUndecodableImageIsOneErrorNamingIt) {
   std::ifstream in(path);
   json doc = json::parse(std::string(std::istreambuf_iterator<char>(in), {}));
   in.close();
-  doc["images"][0]["uri"] = "data:image/png;base64," + base64({1, 2, 3, 4, 5, 6, 7, 8});
+  // A PNG signature, then garbage: a corrupt PNG (bytes of no known format only warn: docs/robustness.md).
+  doc["images"][0]["uri"] = "data:image/png;base64," + base64({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 1, 2, 3, 4});
   std::ofstream(path) << doc.dump();
   try {
     load_gltf(path);
     FAIL() << "loaded";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("images[0]: cannot decode"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("images[0]: the PNG data cannot be decoded"), std::string::npos) << e.what();
   }
   doc["images"][0]["uri"] = "missing.png";
   std::ofstream(path) << doc.dump();
@@ -479,7 +405,8 @@ TEST_F(TextureAlphaTest, MissingOrUndecodableImageIsOneErrorNamingIt) {
     load_gltf(path);
     FAIL() << "loaded";
   } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("images[0]: the image is missing"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("images[0].uri \"missing.png\""), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("no such file"), std::string::npos) << e.what();
   }
 }
 

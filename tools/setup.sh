@@ -10,12 +10,12 @@
 set -euo pipefail
 
 render=(
-  g++ make cmake pkg-config  # not build-essential: its dpkg-dev brings perl (~10 MB), needed only to package
+  g++ make cmake pkg-config  # not build-essential: its dpkg-dev (2 MB with its deps) is needed only to package
   mesa-vulkan-drivers libvulkan-dev  # lavapipe, the Vulkan loader and headers
   glslang-tools  # glslangValidator: GLSL -> SPIR-V at build time
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libopenexr-dev libimath-dev zlib1g-dev
-  libmeshoptimizer-dev  # vkphong bench --vertex-cache
+  libmeshoptimizer-dev  # vkphong bench --vertex-cache; EXT/KHR_meshopt_compression
   libdraco-dev libwebp-dev libpng-dev libjpeg62-turbo-dev  # glTF decoders: Draco meshes, WebP/PNG/JPEG textures
 )
 test=(

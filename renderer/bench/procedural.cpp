@@ -1,6 +1,10 @@
 #include "bench/procedural.h"
+#include "util/parse.h"
+
+#include "util/error.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 
 namespace vkphong::bench {
@@ -75,10 +79,14 @@ bool parse_procedural(const std::string& text, ProceduralSpec& spec) {
   if (name != "sphere" && name != "torus") return false;
   spec.shape = name == "sphere" ? Shape::Sphere : Shape::Torus;
   if (!count.empty()) {
-    char* end = nullptr;
-    double t = std::strtod(count.c_str(), &end);
-    if (end == count.c_str() || *end != '\0' || !(t >= 1 && t <= 1e8)) return false;
-    spec.triangles = size_t(t);
+    const std::optional<double> t = parse_real(count);
+    if (!t || !(*t >= 1 && *t <= 1e8)) {
+      // "sphere:0" names a procedural scene with a count out of range, unless a file has that name.
+      std::error_code ec;
+      if (std::filesystem::exists(text, ec)) return false;
+      fail(ErrorKind::Usage, text + ": a procedural scene (" + name + "[:T]) takes T from 1 to 100000000 triangles");
+    }
+    spec.triangles = size_t(*t);
   }
   return true;
 }

@@ -103,19 +103,24 @@ int render_command(const std::vector<std::string>& argv) {
   std::vector<std::string> lighting_notes;
   resolve_lighting(scene, settings, &lighting_notes);
 
-  vk::Context ctx;
-  FrameRendererOptions options;
-  if (!args.flag("--no-cache")) options.pipeline_cache_path = PipelineCache::default_path(ctx);
-  FrameRenderer renderer(ctx, options);
-  const double device_ms = since_start();
-  RenderResult result = renderer.render(scene, settings);
-  result.notes.insert(result.notes.end(), lighting_notes.begin(), lighting_notes.end());
-  for (const auto& n : result.notes) note(n);
-  for (const auto& w : renderer.save_pipeline_cache()) warning(w);
-  auto messages = ctx.validation_messages();
-  if (!messages.empty())
-    fail(ErrorKind::Device, "Vulkan validation reported " + std::to_string(messages.size()) +
-                                " message(s), the first: " + messages.front());
+  RenderResult result;
+  std::string device;
+  double device_ms = 0.0;
+  std::shared_ptr<const vk::ValidationLog> validation;
+  {  // the device lives only this long: the layer reports leaks as it is destroyed
+    vk::Context ctx;
+    validation = ctx.validation_log();
+    device = ctx.device_name() + " (" + ctx.driver_info() + ")";
+    FrameRendererOptions options;
+    if (!args.flag("--no-cache")) options.pipeline_cache_path = PipelineCache::default_path(ctx);
+    FrameRenderer renderer(ctx, options);
+    device_ms = since_start();
+    result = renderer.render(scene, settings);
+    result.notes.insert(result.notes.end(), lighting_notes.begin(), lighting_notes.end());
+    for (const auto& n : result.notes) note(n);
+    for (const auto& w : renderer.save_pipeline_cache()) warning(w);
+  }
+  validation->require_none();
 
   const double render_ms = since_start();
   ExrWriteOptions exr;
@@ -128,7 +133,7 @@ int render_command(const std::vector<std::string>& argv) {
                     {"vkphong:lights", scene.default_lights ? "default" : "scene"},
                     {"vkphong:size", std::to_string(result.image.width) + "x" + std::to_string(result.image.height)},
                     {"vkphong:version", VKPHONG_VERSION},
-                    {"vkphong:device", ctx.device_name() + " (" + ctx.driver_info() + ")"},
+                    {"vkphong:device", device},
                     {"vkphong:render_ms", std::to_string(render_ms)},
                     {"vkphong:gpu_draw_ms", std::to_string(result.gpu_draw_ms)}};
   // Only when not the default, so default renders' headers stay as they were.

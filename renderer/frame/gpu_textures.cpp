@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 
+#include "frame/mip_chain.h"
 #include "shaders/gpu_types.h"
 #include "util/error.h"
 #include "vk/buffer.h"
@@ -26,55 +27,29 @@ VkSamplerAddressMode address_mode(int wrap) {
 
 bool uses_mipmaps(int min_filter) { return min_filter != kNearest && min_filter != kLinear; }
 
-void barrier(VkCommandBuffer cmd, VkImage image, uint32_t level, uint32_t levels, VkImageLayout from, VkImageLayout to,
-             VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
-             VkAccessFlags2 dst_access) {
-  vk::image_barrier(cmd, image, {VK_IMAGE_ASPECT_COLOR_BIT, level, levels, 0, 1}, from, to, src_stage, src_access,
-                    dst_stage, dst_access);
-}
-
 }  // namespace
 
 GpuTextures::GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures) : device_(ctx.device()) {
-  try {
-    for (const Texture& t : textures) entries_.push_back(upload(ctx, t));
-    Texture white;
-    white.rgba = {255, 255, 255, 255};
-    white.min_filter = kNearest;
-    white.mag_filter = kNearest;
-    entries_.push_back(upload(ctx, white));
-  } catch (...) {
-    release();
-    throw;
-  }
+  for (const Texture& t : textures) entries_.push_back(upload(ctx, t));
+  Texture white;
+  white.rgba = {255, 255, 255, 255};
+  white.min_filter = kNearest;
+  white.mag_filter = kNearest;
+  entries_.push_back(upload(ctx, white));
   for (const Entry& e : entries_) descriptors_.push_back({e.sampler, e.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
 }
 
-GpuTextures::~GpuTextures() { release(); }
-
-void GpuTextures::release() {
-  for (Entry& e : entries_) {
-    if (e.sampler) vkDestroySampler(device_, e.sampler, nullptr);
-    if (e.view) vkDestroyImageView(device_, e.view, nullptr);
-    if (e.image) vkDestroyImage(device_, e.image, nullptr);
-    if (e.memory) vkFreeMemory(device_, e.memory, nullptr);
-    e = Entry{};
-  }
-  entries_.clear();
-}
-
 GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t) {
-  // Colour maps are sRGB-encoded (the sampler decodes them); data maps
-  // (metallic-roughness, occlusion, normal) are linear.
+  // Colour textures are sRGB-encoded: the SRGB format makes the sampler
+  // decode before it filters. Data textures (srgb false) are linear UNORM.
   const VkFormat format = t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
-  VkFormatProperties props;
-  vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), format, &props);
-  const VkFormatFeatureFlags blit = VK_FORMAT_FEATURE_BLIT_SRC_BIT | VK_FORMAT_FEATURE_BLIT_DST_BIT |
-                                    VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
-  const bool can_blit = (props.optimalTilingFeatures & blit) == blit;
-  uint32_t levels = 1;
-  if (uses_mipmaps(t.min_filter) && can_blit)
-    while ((std::max(t.width, t.height) >> levels) > 0) ++levels;
+  // The mip chain is made on the CPU (frame/mip_chain.h: linear-space
+  // averages, exact weights for odd sizes), not with vkCmdBlitImage: a 2:1
+  // linear blit drops texels of odd-sized levels, and lavapipe's sRGB blit
+  // rounds the average a code off (measured: 0.4962 for 0.5029).
+  const std::vector<MipLevel> chain =
+      uses_mipmaps(t.min_filter) ? mip_chain(t.width, t.height, t.rgba, t.srgb) : std::vector<MipLevel>{};
+  const uint32_t levels = 1 + uint32_t(chain.size());
 
   Entry e;
   VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
@@ -85,54 +60,45 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
   ici.arrayLayers = 1;
   ici.samples = VK_SAMPLE_COUNT_1_BIT;
   ici.tiling = VK_IMAGE_TILING_OPTIMAL;
-  ici.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT;
+  ici.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
   ici.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VK_CHECK(vkCreateImage(device_, &ici, nullptr, &e.image));
+  VK_CHECK(vkCreateImage(device_, &ici, nullptr, e.image.put({device_})));
   VkMemoryRequirements req;
   vkGetImageMemoryRequirements(device_, e.image, &req);
   VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   mai.allocationSize = req.size;
   mai.memoryTypeIndex = ctx.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VkResult r = vkAllocateMemory(device_, &mai, nullptr, &e.memory);
-  if (r != VK_SUCCESS) {
-    vkDestroyImage(device_, e.image, nullptr);
-    VK_CHECK(r);
-  }
+  VK_CHECK(vkAllocateMemory(device_, &mai, nullptr, e.memory.put({device_})));
   VK_CHECK(vkBindImageMemory(device_, e.image, e.memory, 0));
 
-  vk::Buffer staging(ctx, t.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-  std::memcpy(staging.mapped(), t.rgba.data(), t.rgba.size());
-  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    barrier(cmd, e.image, 0, levels, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-            VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-            VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  // Every level in one staging buffer, one copy region each (RGBA8 levels
+  // keep the 4-byte offset alignment a copy needs).
+  size_t bytes = t.rgba.size();
+  for (const MipLevel& m : chain) bytes += m.rgba.size();
+  vk::Buffer staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  std::vector<VkBufferImageCopy> regions;
+  size_t offset = 0;
+  auto add = [&](uint32_t level, int w, int h, const std::vector<uint8_t>& rgba) {
+    std::memcpy(static_cast<uint8_t*>(staging.mapped()) + offset, rgba.data(), rgba.size());
     VkBufferImageCopy region{};
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-    region.imageExtent = {uint32_t(t.width), uint32_t(t.height), 1};
-    vkCmdCopyBufferToImage(cmd, staging.handle(), e.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-    int32_t w = t.width, h = t.height;
-    for (uint32_t level = 1; level < levels; ++level) {
-      barrier(cmd, e.image, level - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-              VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-              VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
-      const int32_t nw = std::max(1, w / 2), nh = std::max(1, h / 2);
-      VkImageBlit b{};
-      b.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level - 1, 0, 1};
-      b.srcOffsets[1] = {w, h, 1};
-      b.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
-      b.dstOffsets[1] = {nw, nh, 1};
-      vkCmdBlitImage(cmd, e.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, e.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                     1, &b, VK_FILTER_LINEAR);
-      barrier(cmd, e.image, level - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-              VK_ACCESS_2_TRANSFER_READ_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-              VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-      w = nw;
-      h = nh;
-    }
-    barrier(cmd, e.image, levels - 1, 1, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-            VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    region.bufferOffset = offset;
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+    region.imageExtent = {uint32_t(w), uint32_t(h), 1};
+    regions.push_back(region);
+    offset += rgba.size();
+  };
+  add(0, t.width, t.height, t.rgba);
+  for (size_t k = 0; k < chain.size(); ++k) add(uint32_t(k + 1), chain[k].width, chain[k].height, chain[k].rgba);
+  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+    vk::image_barrier(cmd, e.image, {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1}, VK_IMAGE_LAYOUT_UNDEFINED,
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    vkCmdCopyBufferToImage(cmd, staging.handle(), e.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                           uint32_t(regions.size()), regions.data());
+    vk::image_barrier(cmd, e.image, {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1},
+                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
   });
 
   VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
@@ -140,7 +106,7 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
   vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
   vci.format = format;
   vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1};
-  VK_CHECK(vkCreateImageView(device_, &vci, nullptr, &e.view));
+  VK_CHECK(vkCreateImageView(device_, &vci, nullptr, e.view.put({device_})));
 
   VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   sci.magFilter = t.mag_filter == kNearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
@@ -155,7 +121,7 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
   sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
   sci.minLod = 0.0f;
   sci.maxLod = float(levels - 1);  // NEAREST and LINEAR min filters: the base level only
-  VK_CHECK(vkCreateSampler(device_, &sci, nullptr, &e.sampler));
+  VK_CHECK(vkCreateSampler(device_, &sci, nullptr, e.sampler.put({device_})));
   return e;
 }
 

@@ -1,7 +1,8 @@
 // The scene's textures on the device: one sampled image per glTF texture
-// (VK_FORMAT_R8G8B8A8_SRGB, so shaders read linear values; a full mip chain
-// made with vkCmdBlitImage) with its glTF sampler, plus a 1x1 white texture
-// that untextured draws bind (set kSetTexture), so every descriptor is valid.
+// (VK_FORMAT_R8G8B8A8_SRGB, so shaders read linear values, or UNORM for
+// linear data; with a *_MIPMAP_* minFilter a full mip chain made on the CPU,
+// frame/mip_chain.h) with its glTF sampler, plus a 1x1 white texture that
+// untextured draws bind (set kSetTexture), so every descriptor is valid.
 #pragma once
 
 #include <vector>
@@ -9,6 +10,7 @@
 #include <vulkan/vulkan.h>
 
 #include "scene/scene.h"
+#include "vk/handle.h"
 
 namespace vkphong {
 namespace vk { class Context; }
@@ -16,7 +18,6 @@ namespace vk { class Context; }
 class GpuTextures {
  public:
   GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures);
-  ~GpuTextures();
   GpuTextures(const GpuTextures&) = delete;
   GpuTextures& operator=(const GpuTextures&) = delete;
 
@@ -24,13 +25,12 @@ class GpuTextures {
   const std::vector<VkDescriptorImageInfo>& descriptors() const { return descriptors_; }
 
  private:
-  struct Entry {
-    VkImage image = VK_NULL_HANDLE;
-    VkDeviceMemory memory = VK_NULL_HANDLE;
-    VkImageView view = VK_NULL_HANDLE;
-    VkSampler sampler = VK_NULL_HANDLE;
+  struct Entry {  // destroyed in reverse: sampler, view, image, then its memory
+    vk::UniqueMemory memory;
+    vk::UniqueRawImage image;
+    vk::UniqueImageView view;
+    vk::UniqueSampler sampler;
   };
-  void release();
   Entry upload(const vk::Context& ctx, const Texture& t);
 
   VkDevice device_;

@@ -5,15 +5,18 @@
 
 #include <array>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <vulkan/vulkan.h>
 
+#include "frame/frame_counts.h"
 #include "frame/render_settings.h"
 #include "frame/render_target.h"
 #include "image/image.h"
 #include "scene/scene.h"
 #include "vk/buffer.h"
+#include "vk/handle.h"
 #include "vk/image.h"
 
 namespace vkphong {
@@ -22,17 +25,12 @@ class GpuScene;
 class PipelineSet;
 class ReducedNormalsPass;
 
-// One submitted frame: timestamps around the draws, the CPU time from submit
-// to fence, and the exact pipeline-statistics counts.
-struct FrameStats {
+// One submitted frame: timestamps around everything the frame does (its clears
+// and draws), the CPU time from submit to fence, and the exact
+// pipeline-statistics counts.
+struct FrameStats : FrameCounts {
   double gpu_ms = 0.0;
   double cpu_ms = 0.0;
-  bool has_statistics = false;
-  uint64_t input_vertices = 0, input_primitives = 0, vs_invocations = 0, gs_invocations = 0, gs_primitives = 0;
-  uint64_t clipping_invocations = 0, clipping_primitives = 0, fs_invocations = 0;
-  uint64_t cs_invocations = 0;  // reduced-normals' lighting passes
-  // reduced-normals: covered off-lattice pixels filled from neighbours / lit themselves (edge test failed).
-  uint64_t reduced_interpolated = 0, reduced_fallback = 0;
 };
 
 class PreparedFrame {
@@ -40,7 +38,7 @@ class PreparedFrame {
   // `pipelines` render settings.color_format with settings.samples (FrameRenderer::pipelines_for).
   PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, const Scene& scene, const RenderSettings& settings,
                 const Camera& camera, int width, int height, bool in_place_readback);
-  ~PreparedFrame();
+  ~PreparedFrame();  // out of line: GpuScene and ReducedNormalsPass are incomplete here
   PreparedFrame(const PreparedFrame&) = delete;
   PreparedFrame& operator=(const PreparedFrame&) = delete;
 
@@ -53,10 +51,19 @@ class PreparedFrame {
   // Bytes the attachments take, written once per frame: colour (single-sample,
   // plus the MSAA images) and depth (per sample).
   double attachment_bytes() const;
+  // What each frame clears and renders (render_area.h): the whole image unless
+  // RenderSettings::bounded_render_area found a smaller one.
+  VkRect2D render_area() const { return render_area_; }
 
  private:
   void create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout);
   void create_queries();
+  // Once, before the first frame: every colour image into the layout it keeps
+  // between frames, and cleared where the frames' render area does not reach.
+  void prepare_attachments();
+  // The frame's clears of the render area, inside the timestamps (outside the
+  // render pass where that is cheaper); returns the colour and depth load ops.
+  std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> record_clears(VkCommandBuffer cmd) const;
   // `opaque` and `blend`: one pipeline per shading model (null where unused);
   // BLEND draws go last, sorted back to front from `eye`.
   void record(VkPipelineLayout layout, const VkPipeline* opaque, const VkPipeline* blend, const glm::dvec3& eye);
@@ -76,11 +83,15 @@ class PreparedFrame {
   std::vector<vk::Image> msaa_colors_;  // samples_ > 1 only: drawn into, resolved into colors_
   vk::Image depth_;                     // samples_ per pixel
   std::vector<vk::Buffer> readbacks_;
-  VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
+  // Per drawn colour image (msaa_colors_, else colors_): its memory as a
+  // buffer, for the fill-based clear (empty where the image is not linear).
+  std::vector<vk::ImageMemoryAlias> fill_aliases_;
+  VkRect2D render_area_{};
+  vk::UniqueDescriptorPool descriptor_pool_;  // owns set_ and texture_sets_
   VkDescriptorSet set_ = VK_NULL_HANDLE;
-  VkQueryPool timestamps_ = VK_NULL_HANDLE, statistics_ = VK_NULL_HANDLE;
-  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
-  VkFence fence_ = VK_NULL_HANDLE;
+  vk::UniqueQueryPool timestamps_, statistics_;
+  vk::UniqueCommandBuffer cmd_;
+  vk::UniqueFence fence_;
 };
 
 }  // namespace vkphong

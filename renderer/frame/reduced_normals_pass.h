@@ -14,6 +14,7 @@
 
 #include "shading/pipeline_variant.h"
 #include "vk/buffer.h"
+#include "vk/handle.h"
 #include "vk/image.h"
 
 namespace vkphong {
@@ -22,6 +23,10 @@ namespace vk { class Context; }
 // The edge test's thresholds (docs/shading-reduced-normals.md says why these).
 inline constexpr float kReducedNormalsMinCos = 0.94f;     // neighbour normals within ~20 degrees
 inline constexpr float kReducedNormalsMaxDepthGap = 0.01f;  // interpolated depth within 1% of the pixel's
+// Neighbour colours (COLOR_0 x texel) within 1% of the pixel's, per channel:
+// the interpolation carries lighting, not texture, across pixels; a texel edge
+// is lit per pixel like a material edge.
+inline constexpr float kReducedNormalsMaxColourGap = 0.01f;
 
 // Counts of the last frame's off-lattice covered pixels.
 struct ReducedNormalsCounts {
@@ -38,9 +43,6 @@ class ReducedNormalsPass {
   // `outputs`: the frame's colour attachments (beauty, + AOVs), created with STORAGE usage.
   ReducedNormalsPass(const vk::Context& ctx, const Specialization& specialization, Precision precision, bool aov,
                      int width, int height, int step, const Buffers& buffers, const std::vector<vk::Image>& outputs);
-  ~ReducedNormalsPass();
-  ReducedNormalsPass(const ReducedNormalsPass&) = delete;
-  ReducedNormalsPass& operator=(const ReducedNormalsPass&) = delete;
 
   // Whether `format` images can be storage images with this tiling (the outputs' usage).
   static bool storage_supported(const vk::Context& ctx, VkFormat format, bool linear);
@@ -55,17 +57,16 @@ class ReducedNormalsPass {
   void light(VkCommandBuffer cmd, const std::vector<vk::Image>& outputs, const vk::Image& depth) const;
 
   ReducedNormalsCounts counts() const;  // after the frame's fence
-  int step() const { return step_; }
 
  private:
   const vk::Context& ctx_;
   int width_, height_, step_;
   std::vector<vk::Image> gbuffer_;
   vk::Buffer params_, counters_;
-  VkDescriptorSetLayout set_layouts_[2] = {VK_NULL_HANDLE, VK_NULL_HANDLE};
-  VkPipelineLayout layout_ = VK_NULL_HANDLE;
-  VkPipeline lattice_ = VK_NULL_HANDLE, fill_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  vk::UniqueDescriptorSetLayout set_layouts_[2];
+  vk::UniquePipelineLayout layout_;
+  vk::UniquePipeline lattice_, fill_;
+  vk::UniqueDescriptorPool pool_;  // owns sets_
   VkDescriptorSet sets_[2] = {VK_NULL_HANDLE, VK_NULL_HANDLE};
 };
 

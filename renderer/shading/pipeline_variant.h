@@ -18,22 +18,27 @@ namespace vkphong {
 struct Specialization {
   bool uber = true;
   uint32_t directional_lights = 0, point_lights = 0, spot_lights = 0;
+  static_assert(sizeof(kLightTypes) / sizeof(kLightTypes[0]) == 3,
+                "a new light type needs its count here and in values()/names(), its constant in "
+                "shaders/specialization.glsl, and its loop in shade() (lighting.glsl) and highlight_bound.glsl");
   bool inverse_square = true, range_window = true, custom_attenuation = true;
   bool smooth_spot = true, warn_spot = true;
   bool specular = true, schlick = true, transmission = true, double_sided = true;
   bool textures = true, alpha_modes = true;  // appended: ids 13, 14
-  // Material maps beyond the base colour (appended: ids 15 to 18).
+  bool lights_in_uniform = false;             // appended: id 15 (bindings.glsl's light_at)
+  // Material maps beyond the base colour (appended: ids 16 to 19).
   bool param_maps = true, emissive_maps = true, occlusion_maps = true, normal_maps = true;
 
   std::vector<uint32_t> values() const {
     return {uber, directional_lights, point_lights, spot_lights, inverse_square, range_window, custom_attenuation,
             smooth_spot, warn_spot, specular, schlick, transmission, double_sided, textures, alpha_modes,
-            param_maps, emissive_maps, occlusion_maps, normal_maps};
+            lights_in_uniform, param_maps, emissive_maps, occlusion_maps, normal_maps};
   }
   static std::vector<const char*> names() {
     return {"uber", "directional_lights", "point_lights", "spot_lights", "inverse_square", "range_window",
             "custom_attenuation", "smooth_spot", "warn_spot", "specular", "schlick", "transmission", "double_sided",
-            "textures", "alpha_modes", "param_maps", "emissive_maps", "occlusion_maps", "normal_maps"};
+            "textures", "alpha_modes", "lights_in_uniform", "param_maps", "emissive_maps", "occlusion_maps",
+            "normal_maps"};
   }
 };
 
