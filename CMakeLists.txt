@@ -27,6 +27,17 @@ set(SHADER_SOURCES shaders/flat.geom shaders/flat.frag shaders/gouraud.vert shad
                    shaders/reduced_normals_fill.comp)
 set(SHADER_OUT ${CMAKE_BINARY_DIR}/shaders)
 file(MAKE_DIRECTORY ${SHADER_OUT})
+# light_types.glsl (the light tags, their count constants and loops) is written
+# from the C++ table kLightTypes, so shaders and host cannot disagree on it.
+add_executable(light_types_glsl renderer/shading/light_types_glsl.cpp)
+target_include_directories(light_types_glsl PRIVATE ${CMAKE_SOURCE_DIR}/renderer)
+add_custom_command(
+  OUTPUT ${SHADER_OUT}/light_types.glsl
+  COMMAND light_types_glsl ${SHADER_OUT}/light_types.glsl
+  DEPENDS light_types_glsl
+  COMMENT "light_types.glsl from kLightTypes"
+  VERBATIM)
+list(APPEND SHADER_INCLUDES ${SHADER_OUT}/light_types.glsl)
 set(SHADER_HEADERS)
 set(SPIRV_INCLUDES "")
 set(SPIRV_ENTRIES "")
@@ -43,7 +54,7 @@ foreach(src IN LISTS SHADER_SOURCES)
       endif()
       add_custom_command(
         OUTPUT ${out}
-        COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 --quiet ${defines} --vn spv_${var} -o ${out}
+        COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 --quiet ${defines} -I${SHADER_OUT} --vn spv_${var} -o ${out}
                 ${CMAKE_SOURCE_DIR}/${src}
         DEPENDS ${src} ${SHADER_INCLUDES}
         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}

@@ -17,10 +17,8 @@ using uint = uint32_t;
 #define VKPHONG_CONST const uint
 #endif
 
-// Light.kind.x
-VKPHONG_CONST kLightDirectional = 0;
-VKPHONG_CONST kLightPoint = 1;
-VKPHONG_CONST kLightSpot = 2;
+// Light.kind.x: the light's type, LightTypeInfo::gpu_tag (renderer/scene/
+// light_types.h); the shaders name the tags in the generated light_types.glsl.
 // Material.flags.x and FrameConstants.options.x (0 there: no override)
 VKPHONG_CONST kSpecularNone = 0;
 VKPHONG_CONST kSpecularPhong = 1;

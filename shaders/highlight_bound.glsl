@@ -117,13 +117,10 @@ bool highlight_possible(Material m, vec3 P[3], vec3 Nv[3], bool back) {
       Light light = light_at(i);
       sum += light_highlight_bound(light, light.kind.x, m, model, N, V, P);
     }
-  } else {  // the light buffer's order, as in shade()
-    for (uint i = 0u; i < kDirectionalLights; ++i)
-      sum += light_highlight_bound(light_at(i), kLightDirectional, m, model, N, V, P);
-    for (uint i = 0u; i < kPointLights; ++i)
-      sum += light_highlight_bound(light_at(kDirectionalLights + i), kLightPoint, m, model, N, V, P);
-    for (uint i = 0u; i < kSpotLights; ++i)
-      sum += light_highlight_bound(light_at(kDirectionalLights + kPointLights + i), kLightSpot, m, model, N, V, P);
+  } else {  // the light buffer's order, as in shade() (light_types.glsl)
+#define VKPHONG_BOUND(light, type) sum += light_highlight_bound(light, type, m, model, N, V, P)
+    VKPHONG_FOR_EACH_LIGHT(VKPHONG_BOUND)
+#undef VKPHONG_BOUND
   }
   return !(sum <= kHighlightThreshold);  // NaN flags
 }

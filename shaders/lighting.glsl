@@ -169,13 +169,10 @@ LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) 
         Light light = light_at(i);
         accumulate(light, light.kind.x, s, diffuse, specular, transmitted);
       }
-    } else {  // the light buffer holds the directional lights, then the point lights, then the spots
-      for (uint i = 0u; i < kDirectionalLights; ++i)
-        accumulate(light_at(i), kLightDirectional, s, diffuse, specular, transmitted);
-      for (uint i = 0u; i < kPointLights; ++i)
-        accumulate(light_at(kDirectionalLights + i), kLightPoint, s, diffuse, specular, transmitted);
-      for (uint i = 0u; i < kSpotLights; ++i)
-        accumulate(light_at(kDirectionalLights + kPointLights + i), kLightSpot, s, diffuse, specular, transmitted);
+    } else {  // each type's lights with a constant count, in the light buffer's order (light_types.glsl)
+#define VKPHONG_ACCUMULATE(light, type) accumulate(light, type, s, diffuse, specular, transmitted)
+      VKPHONG_FOR_EACH_LIGHT(VKPHONG_ACCUMULATE)
+#undef VKPHONG_ACCUMULATE
     }
   }
   LightingTerms t;

@@ -6,9 +6,10 @@
 // over frame.options.y lights with a type switch per light; otherwise the light
 // loops have constant trip counts per type and unused terms fold away.
 layout(constant_id = 0) const bool kUber = true;
-layout(constant_id = 1) const uint kDirectionalLights = 0u;
-layout(constant_id = 2) const uint kPointLights = 0u;
-layout(constant_id = 3) const uint kSpotLights = 0u;
+// ids 1-3: the light counts per type, kDirectionalLights, kPointLights and
+// kSpotLights, with the light tags and loops, generated from the C++ table
+// (renderer/scene/light_types.h); the next new light type takes id 20.
+#include "light_types.glsl"
 layout(constant_id = 4) const bool kInverseSquare = true;
 layout(constant_id = 5) const bool kRangeWindow = true;
 layout(constant_id = 6) const bool kCustomAttenuation = true;

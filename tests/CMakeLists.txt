@@ -57,7 +57,8 @@ add_executable(vkphong_device_tests
 )
 target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main ZLIB::ZLIB)
 target_include_directories(vkphong_device_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(vkphong_device_tests PRIVATE VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(vkphong_device_tests PRIVATE VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                   VKPHONG_SHADER_OUT="${SHADER_OUT}")
 gtest_discover_tests(vkphong_device_tests DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS device ENVIRONMENT "VKPHONG_VALIDATION=1")
 

@@ -128,6 +128,34 @@ TEST_F(LightingModelTest, EveryTermMatchesTheReferenceInItsOwnLayer) {
   }
 }
 
+// Driven by the light-type table (scene/light_types.h): each type of
+// kLightTypes alone, specialised (its count constant and its loop, from the
+// generated light_types.glsl) and --uber (the tag switch), against the reference.
+// A new type fails here until everything_scene() has one and the shaders light
+// it as the reference does.
+TEST_F(LightingModelTest, EachLightTypeAloneMatchesTheReference) {
+  PlaneSetup s = everything_scene();
+  Scene scene = load_gltf(write_plane_scene(s, dir_ + "/types.gltf"));
+  const std::vector<Light> all = scene.lights;
+  for (const LightTypeInfo& type : kLightTypes) {
+    scene.lights.clear();
+    for (const Light& l : all)
+      if (l.type == type.type) scene.lights.push_back(l);
+    ASSERT_FALSE(scene.lights.empty()) << "everything_scene() has no " << type.name << " light";
+    const std::vector<PixelReference> refs = phong_reference(scene, s);
+    for (bool uber : {false, true}) {
+      RenderSettings settings;
+      settings.width = s.width;
+      settings.height = s.height;
+      settings.shading = ShadingModel::Phong;
+      settings.uber = uber;
+      const double err = max_rel_error(render(scene, settings).image, refs, "",
+                                       [](const PixelReference& r) { return r.terms.total(); });
+      EXPECT_LT(err, 1e-4) << type.name << (uber ? " uber" : " specialised");
+    }
+  }
+}
+
 TEST_F(LightingModelTest, LayersSumToTheBeautyImageUnderEveryModelAndPrecision) {
   PlaneSetup s = everything_scene();
   for (ShadingModel model : kAllShadingModels)

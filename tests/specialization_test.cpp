@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <cstring>
 #include <fstream>
+#include <map>
+#include <regex>
 
 #include <zlib.h>
 
@@ -54,8 +56,8 @@ Scene load(const PlaneSetup& s, const std::string& name) {
 
 TEST(Requirements, LambertOnlySceneNeedsOnlyDiffuseFromOneDirectionalLight) {
   SceneRequirements r = analyse(load(lambert_scene(), "lambert"), {});
-  EXPECT_EQ(r.directional_lights, 1u);
-  EXPECT_EQ(r.point_lights + r.spot_lights, 0u);
+  EXPECT_EQ(r.lights_of(LightType::Directional), 1u);
+  EXPECT_EQ(r.lights_of(LightType::Point) + r.lights_of(LightType::Spot), 0u);
   EXPECT_FALSE(r.inverse_square || r.range_window || r.custom_attenuation || r.smooth_spot || r.warn_spot);
   EXPECT_FALSE(r.phong_specular || r.blinn_specular || r.schlick || r.transmission || r.double_sided);
   const Specialization s = r.specialization();
@@ -65,11 +67,47 @@ TEST(Requirements, LambertOnlySceneNeedsOnlyDiffuseFromOneDirectionalLight) {
   EXPECT_EQ(r.pipeline_variants()[0].model, ShadingModel::Phong);
 }
 
+// The constants the host sets (Specialization::constants()) are the ones the
+// shaders declare: the same ids with the same names (snake_case in C++,
+// kCamelCase in GLSL), in shaders/specialization.glsl and the generated
+// light_types.glsl. Ids are unique and leave no gap.
+TEST(Specialization, HostConstantsAreTheShadersConstants) {
+  std::map<uint32_t, std::string> glsl;
+  for (const std::string& path : {std::string(VKPHONG_SOURCE_DIR) + "/shaders/specialization.glsl",
+                                 std::string(VKPHONG_SHADER_OUT) + "/light_types.glsl"}) {
+    std::ifstream in(path);
+    ASSERT_TRUE(in) << path;
+    const std::regex decl(R"(layout\(constant_id = (\d+)\) const \w+ (k\w+))");
+    for (std::string line; std::getline(in, line);) {
+      std::smatch m;
+      if (std::regex_search(line, m, decl)) {
+        EXPECT_TRUE(glsl.emplace(std::stoul(m[1]), m[2]).second) << line;
+      }
+    }
+  }
+  const auto constants = Specialization{}.constants();
+  ASSERT_EQ(constants.size(), glsl.size());
+  for (size_t i = 0; i < constants.size(); ++i) {
+    EXPECT_EQ(constants[i].id, i);
+    std::string camel = "k";
+    bool upper = true;
+    for (char c : constants[i].name) {
+      if (c == '_') {
+        upper = true;
+      } else {
+        camel += upper ? char(std::toupper(c)) : c;
+        upper = false;
+      }
+    }
+    EXPECT_EQ(glsl[constants[i].id], camel) << "constant_id " << constants[i].id;
+  }
+}
+
 TEST(Requirements, MixedSceneNeedsEveryTermItUses) {
   SceneRequirements r = analyse(load(mixed_scene(), "mixed"), {});
-  EXPECT_EQ(r.directional_lights, 1u);
-  EXPECT_EQ(r.point_lights, 3u);
-  EXPECT_EQ(r.spot_lights, 1u);
+  EXPECT_EQ(r.lights_of(LightType::Directional), 1u);
+  EXPECT_EQ(r.lights_of(LightType::Point), 3u);
+  EXPECT_EQ(r.lights_of(LightType::Spot), 1u);
   EXPECT_TRUE(r.inverse_square);
   EXPECT_TRUE(r.range_window);
   EXPECT_TRUE(r.custom_attenuation);

@@ -6,6 +6,7 @@
 # SPIR-V instructions. lavapipe folds the same constants (NIR) at pipeline
 # creation; spirv-opt only stands in for it (it does not fold x * 1.0, say).
 #   tools/lean-shaders.sh OTHER_CHECKOUT [THIS_CHECKOUT]
+# Each checkout built in its build/ (shaders/light_types.glsl is generated there).
 set -euo pipefail
 other=${1:?usage: tools/lean-shaders.sh OTHER_CHECKOUT [THIS_CHECKOUT]}
 this=${2:-$(cd "$(dirname "$0")/.." && pwd)}
@@ -13,7 +14,7 @@ spec="0:false 1:1 2:0 3:0 4:false 5:false 6:false 7:false 8:false 9:true 10:fals
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 count() {  # checkout, shader
-  glslangValidator -V --target-env vulkan1.3 -I"$1/shaders" "$1/shaders/$2" -o "$tmp/a.spv" >/dev/null
+  glslangValidator -V --target-env vulkan1.3 -I"$1/shaders" -I"$1/build/shaders" "$1/shaders/$2" -o "$tmp/a.spv" >/dev/null
   spirv-opt --set-spec-const-default-value "$spec" "$tmp/a.spv" -o "$tmp/b.spv" 2>/dev/null
   spirv-opt --freeze-spec-const --fold-spec-const-op-composite -O "$tmp/b.spv" -o "$tmp/c.spv"
   spirv-dis "$tmp/c.spv" | sed -n '/OpFunction /,/OpFunctionEnd/p' | wc -l

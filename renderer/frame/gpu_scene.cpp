@@ -48,19 +48,9 @@ gpu::Material to_gpu(const Material& m) {
   return g;
 }
 
-// No default: a new LightType without its tag fails the build (-Werror=switch).
-uint32_t gpu_tag(LightType type) {
-  switch (type) {
-    case LightType::Directional: return gpu::kLightDirectional;
-    case LightType::Point: return gpu::kLightPoint;
-    case LightType::Spot: return gpu::kLightSpot;
-  }
-  return gpu::kLightSpot;  // not reached: every enumerator is handled above
-}
-
 gpu::Light to_gpu(const Light& l) {
   gpu::Light g{};
-  const uint32_t type = gpu_tag(l.type);
+  const uint32_t type = light_type_info(l.type).gpu_tag;
   g.position = glm::vec4(glm::vec3(l.position), 1.0f);
   g.direction = glm::vec4(glm::vec3(l.direction), float(l.range));
   g.intensity = glm::vec4(glm::vec3(l.intensity), float(l.spot_exponent.value_or(0.0)));
@@ -146,9 +136,9 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
   // By type, in kLightTypes' order: the specialised shaders loop over each
   // type with a constant count (shaders/lighting.glsl).
   std::vector<gpu::Light> lights;
-  for (LightType type : kLightTypes)
+  for (const LightTypeInfo& type : kLightTypes)
     for (const Light& l : scene.lights)
-      if (l.type == type) lights.push_back(to_gpu(l));
+      if (l.type == type.type) lights.push_back(to_gpu(l));
   light_count_ = uint32_t(lights.size());
 
   constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;

@@ -7,6 +7,7 @@
 #include "shaders/gpu_types.h"
 #include "shading/attachments.h"
 #include "shading/embedded_spirv.h"
+#include "shading/specialization_info.h"
 #include "util/error.h"
 #include "vk/barrier.h"
 #include "vk/check.h"
@@ -130,17 +131,13 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   static_assert(kOutputBinding == 2 + kReducedNormalsGBufferAttachments, "outputs follow the G-buffer");
   vkUpdateDescriptorSets(device, uint32_t(writes.size()), writes.data(), 0, nullptr);
 
-  // Both passes get the lighting's specialization constants, as the graphics pipelines do.
-  const std::vector<uint32_t> values = specialization.values();
-  std::vector<VkSpecializationMapEntry> entries;
-  for (uint32_t i = 0; i < values.size(); ++i) entries.push_back({i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)});
-  VkSpecializationInfo si{uint32_t(entries.size()), entries.data(), values.size() * sizeof(uint32_t), values.data()};
+  const SpecializationInfo si(specialization);  // the lighting's constants, as the graphics pipelines get them
   for (auto [file, pipeline] : {std::pair{"reduced_normals_lattice.comp", &lattice_},
                                 std::pair{"reduced_normals_fill.comp", &fill_}}) {
     const vk::UniqueShaderModule module = create_shader_module(device, embedded_spirv(file, precision, aov));
     VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
     ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module,
-                "main", &si};
+                "main", si.get()};
     ci.layout = layout_;
     VK_CHECK(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &ci, nullptr, pipeline->put({device})));
   }

@@ -58,8 +58,14 @@ glm::dvec3 transmitted_half_vector(const glm::dvec3& L, const glm::dvec3& V, dou
   return length > kZeroLength ? h / length : L;
 }
 
+// The switches on the light type have no default: a new type fails the build
+// (-Werror=switch) until the reference says how it lights.
 double attenuation(const Light& light, double distance) {
-  if (light.type == LightType::Directional) return 1.0;  // a light at infinity
+  switch (light.type) {
+    case LightType::Directional: return 1.0;  // a light at infinity
+    case LightType::Point:
+    case LightType::Spot: break;
+  }
   const double d = distance;
   const glm::dvec3& a = light.attenuation;
   const double denominator = light.custom_attenuation ? a.x + a.y * d + a.z * d * d : d * d;
@@ -100,7 +106,11 @@ double warn_spot(const Light& light, double cd, double s) {
 }  // namespace
 
 double spot_factor(const Light& light, const glm::dvec3& L) {
-  if (light.type != LightType::Spot) return 1.0;
+  switch (light.type) {
+    case LightType::Directional:
+    case LightType::Point: return 1.0;
+    case LightType::Spot: break;
+  }
   // Cosine between the spot axis and the ray from the light to the surface.
   const double cd = glm::dot(light.direction, -L);
   return light.spot_exponent ? warn_spot(light, cd, *light.spot_exponent) : smooth_spot(light, cd);
@@ -108,15 +118,20 @@ double spot_factor(const Light& light, const glm::dvec3& L) {
 
 LightSample sample_light(const Light& light, const glm::dvec3& position, const glm::dvec3& normal) {
   LightSample sample;
-  if (light.type == LightType::Directional) {
-    sample.L = -light.direction;  // direction is the way the light travels
-    sample.distance = std::numeric_limits<double>::infinity();
-  } else {
-    const glm::dvec3 to_light = light.position - position;
-    sample.distance = glm::length(to_light);
-    // A light on the surface has no direction; take the normal so it lights the
-    // point head-on (its attenuation clamps to 1e12 rather than going infinite).
-    sample.L = sample.distance <= kZeroLength ? normal : to_light / sample.distance;
+  switch (light.type) {
+    case LightType::Directional:
+      sample.L = -light.direction;  // direction is the way the light travels
+      sample.distance = std::numeric_limits<double>::infinity();
+      break;
+    case LightType::Point:
+    case LightType::Spot: {
+      const glm::dvec3 to_light = light.position - position;
+      sample.distance = glm::length(to_light);
+      // A light on the surface has no direction; take the normal so it lights the
+      // point head-on (its attenuation clamps to 1e12 rather than going infinite).
+      sample.L = sample.distance <= kZeroLength ? normal : to_light / sample.distance;
+      break;
+    }
   }
   sample.attenuation = attenuation(light, sample.distance);
   sample.spot = spot_factor(light, sample.L);

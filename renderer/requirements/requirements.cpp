@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <map>
+#include <numeric>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -20,15 +21,14 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
   r.ambient = scene.ambient != glm::dvec3(0.0);
   r.default_lights = scene.default_lights;
   for (const Light& l : scene.lights) {
-    switch (l.type) {  // no default: a new type fails the build (-Werror=switch), not counted as a spot
-      case LightType::Directional: ++r.directional_lights; continue;  // no attenuation, no cone
-      case LightType::Point: ++r.point_lights; break;
-      case LightType::Spot: ++r.spot_lights; break;
+    const LightTypeInfo& type = light_type_info(l.type);
+    ++r.lights[size_t(l.type)];
+    if (type.attenuated) {
+      if (l.custom_attenuation) r.custom_attenuation = true;
+      else if (l.range > 0.0) r.range_window = true;
+      else r.inverse_square = true;
     }
-    if (l.custom_attenuation) r.custom_attenuation = true;
-    else if (l.range > 0.0) r.range_window = true;
-    else r.inverse_square = true;
-    if (l.type == LightType::Spot) (l.spot_exponent ? r.warn_spot : r.smooth_spot) = true;
+    if (type.cone) (l.spot_exponent ? r.warn_spot : r.smooth_spot) = true;
   }
   std::set<ShadingModel> models;
   std::set<int> textures;
@@ -84,9 +84,7 @@ Specialization SceneRequirements::specialization() const {
   if (uber) return Specialization{};
   Specialization s;
   s.uber = false;
-  s.directional_lights = directional_lights;
-  s.point_lights = point_lights;
-  s.spot_lights = spot_lights;
+  s.lights = lights;
   s.inverse_square = inverse_square;
   s.range_window = range_window;
   s.custom_attenuation = custom_attenuation;
@@ -98,7 +96,7 @@ Specialization SceneRequirements::specialization() const {
   s.double_sided = double_sided;
   s.textures = textures > 0;
   s.alpha_modes = alpha_mask || alpha_blend;
-  s.lights_in_uniform = directional_lights + point_lights + spot_lights <= gpu::kMaxUniformLights;
+  s.lights_in_uniform = std::accumulate(lights.begin(), lights.end(), 0u) <= gpu::kMaxUniformLights;
   s.param_maps = param_maps;
   s.emissive_maps = emissive_maps;
   s.occlusion_maps = occlusion_maps;
@@ -132,8 +130,10 @@ std::string describe(const SceneRequirements& r) {
   std::string modes;
   for (const std::string& m : alpha_modes(r)) modes += (modes.empty() ? "" : ", ") + m;
   if (modes.empty()) modes = "none";
+  std::string counts;  // ", 1 directional, 0 point, 0 spot"
+  for (const LightTypeInfo& t : kLightTypes) counts += ", " + std::to_string(r.lights[size_t(t.type)]) + " " + t.name;
   std::snprintf(buf, sizeof buf,
-                "lights: %s, %u directional, %u point, %u spot\n"
+                "lights: %s%s\n"
                 "attenuation: inverse square %s, range window %s, custom %s\n"
                 "spot models: smooth %s, Warn %s\n"
                 "specular: Phong %s, Blinn %s, Schlick W(theta) %s\n"
@@ -141,8 +141,7 @@ std::string describe(const SceneRequirements& r) {
                 "vertex colours %s, double-sided %s, generated normals %s, textures %u, alpha modes %s\n"
                 "material maps: params %s, emissive %s, occlusion %s, normal %s\n"
                 "precision %s, AOVs %s\n",
-                r.default_lights ? "vkphong's default rig" : "the scene's", r.directional_lights, r.point_lights,
-                r.spot_lights, yes(r.inverse_square), yes(r.range_window),
+                r.default_lights ? "vkphong's default rig" : "the scene's", counts.c_str(), yes(r.inverse_square), yes(r.range_window),
                 yes(r.custom_attenuation), yes(r.smooth_spot), yes(r.warn_spot), yes(r.phong_specular),
                 yes(r.blinn_specular), yes(r.schlick), yes(r.transmission), yes(r.emission), yes(r.ambient),
                 yes(r.constant_materials), yes(r.vertex_colors), yes(r.double_sided), yes(r.generated_normals),
@@ -154,9 +153,8 @@ std::string describe(const SceneRequirements& r) {
   out += "pipelines a render builds:\n";
   for (const PipelineVariant& v : r.pipeline_variants()) {
     out += "  " + v.name() + ":";
-    const auto values = v.specialization.values();
-    const auto names = Specialization::names();
-    for (size_t i = 1; i < values.size(); ++i) out += " " + std::string(names[i]) + "=" + std::to_string(values[i]);
+    for (const Specialization::Constant& c : v.specialization.constants())
+      if (c.name != "uber") out += " " + c.name + "=" + std::to_string(c.value);
     out += "\n";
   }
   return out;
@@ -166,10 +164,8 @@ std::string to_json(const SceneRequirements& r, const Scene& scene) {
   nlohmann::ordered_json j;
   j["vertices"] = scene.vertex_count();
   j["triangles"] = scene.triangle_count();
-  j["lights"] = {{"source", r.default_lights ? "default" : "scene"},
-                {"directional", r.directional_lights},
-                {"point", r.point_lights},
-                {"spot", r.spot_lights}};
+  j["lights"] = {{"source", r.default_lights ? "default" : "scene"}};
+  for (const LightTypeInfo& t : kLightTypes) j["lights"][t.name] = r.lights[size_t(t.type)];
   j["attenuation"] = {{"inverse_square", r.inverse_square}, {"range_window", r.range_window}, {"custom", r.custom_attenuation}};
   j["spot_models"] = {{"smooth", r.smooth_spot}, {"warn", r.warn_spot}};
   j["terms"] = {{"phong_specular", r.phong_specular}, {"blinn_specular", r.blinn_specular}, {"schlick", r.schlick},
@@ -185,7 +181,6 @@ std::string to_json(const SceneRequirements& r, const Scene& scene) {
   j["precision"] = to_string(r.precision);
   j["aov"] = r.aov;
   j["pipelines"] = nlohmann::ordered_json::array();
-  const auto names = Specialization::names();
   for (const PipelineVariant& v : r.pipeline_variants()) {
     std::string reason;  // the text after "model: " of its line in r.reasons
     for (const std::string& line : r.reasons)
@@ -194,8 +189,7 @@ std::string to_json(const SceneRequirements& r, const Scene& scene) {
         break;
       }
     nlohmann::ordered_json constants = nlohmann::ordered_json::object();
-    const auto values = v.specialization.values();
-    for (size_t k = 0; k < values.size(); ++k) constants[names[k]] = values[k];
+    for (const Specialization::Constant& c : v.specialization.constants()) constants[c.name] = c.value;
     j["pipelines"].push_back({{"shading", to_string(v.model)}, {"name", v.name()}, {"reason", reason},
                               {"specialization", constants}});
   }

@@ -4,6 +4,7 @@
 // compiler drops every term and light loop the scene does not use.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 #include <utility>
@@ -15,10 +16,10 @@
 namespace vkphong {
 
 struct SceneRequirements {
-  // Lights, by type (the light buffer is ordered directional, point, spot).
-  uint32_t directional_lights = 0, point_lights = 0, spot_lights = 0;
-  bool inverse_square = false, range_window = false, custom_attenuation = false;  // point and spot lights
-  bool smooth_spot = false, warn_spot = false;
+  std::array<uint32_t, kLightTypeCount> lights{};  // how many of each LightType
+  uint32_t lights_of(LightType t) const { return lights[size_t(t)]; }
+  bool inverse_square = false, range_window = false, custom_attenuation = false;  // attenuated types' laws
+  bool smooth_spot = false, warn_spot = false;  // the cone models of types with a cone
   bool default_lights = false;  // the lights and ambient are vkphong's rig (resolve_lighting), not the file's
   // Terms and material features, over the materials the primitives use.
   bool phong_specular = false, blinn_specular = false, schlick = false, transmission = false;

@@ -11,6 +11,8 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/light_types.h"
+
 namespace vkphong {
 
 // Where the lighting model is evaluated. The order indexes pipeline arrays.
@@ -115,13 +117,6 @@ struct Material {
 enum class Precision : uint8_t { Fp16, Fp32, Fp64 };
 const char* to_string(Precision p);
 std::optional<Precision> parse_precision(const std::string& s);
-
-enum class LightType : uint8_t { Directional, Point, Spot };
-// Every type once, in the light buffer's order (the shaders loop over each
-// type in turn). A new type goes here; the build (-Werror=switch) then names
-// each switch that must handle it, and shading/pipeline_variant.h's
-// static_assert the shader loops and specialization constants.
-inline constexpr LightType kLightTypes[] = {LightType::Directional, LightType::Point, LightType::Spot};
 
 struct Light {
   std::string name;

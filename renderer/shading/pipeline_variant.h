@@ -4,6 +4,8 @@
 // permutations of the same sources, see CMakeLists.txt).
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -12,15 +14,12 @@
 
 namespace vkphong {
 
-// The specialization constants of the lighting code (shaders/specialization.glsl,
-// same order). `uber` keeps every term and a runtime loop over all lights with a
-// type switch per light: the unspecialised pipeline, kept to measure the saving.
+// The specialization constants of the lighting code (shaders/specialization.glsl).
+// `uber` keeps every term and a runtime loop over all lights with a type switch
+// per light: the unspecialised pipeline, kept to measure the saving.
 struct Specialization {
   bool uber = true;
-  uint32_t directional_lights = 0, point_lights = 0, spot_lights = 0;
-  static_assert(sizeof(kLightTypes) / sizeof(kLightTypes[0]) == 3,
-                "a new light type needs its count here and in values()/names(), its constant in "
-                "shaders/specialization.glsl, and its loop in shade() (lighting.glsl) and highlight_bound.glsl");
+  std::array<uint32_t, kLightTypeCount> lights{};  // by LightType: constant kLightTypes[t].count_constant_id
   bool inverse_square = true, range_window = true, custom_attenuation = true;
   bool smooth_spot = true, warn_spot = true;
   bool specular = true, schlick = true, transmission = true, double_sided = true;
@@ -29,16 +28,34 @@ struct Specialization {
   // Material maps beyond the base colour (appended: ids 16 to 19).
   bool param_maps = true, emissive_maps = true, occlusion_maps = true, normal_maps = true;
 
-  std::vector<uint32_t> values() const {
-    return {uber, directional_lights, point_lights, spot_lights, inverse_square, range_window, custom_attenuation,
-            smooth_spot, warn_spot, specular, schlick, transmission, double_sided, textures, alpha_modes,
-            lights_in_uniform, param_maps, emissive_maps, occlusion_maps, normal_maps};
-  }
-  static std::vector<const char*> names() {
-    return {"uber", "directional_lights", "point_lights", "spot_lights", "inverse_square", "range_window",
-            "custom_attenuation", "smooth_spot", "warn_spot", "specular", "schlick", "transmission", "double_sided",
-            "textures", "alpha_modes", "lights_in_uniform", "param_maps", "emissive_maps", "occlusion_maps",
-            "normal_maps"};
+  struct Constant {
+    uint32_t id;  // constant_id in the shaders
+    std::string name;
+    uint32_t value;
+  };
+  // Every constant, by id (the light counts' ids from kLightTypes).
+  std::vector<Constant> constants() const {
+    std::vector<Constant> c = {{0, "uber", uber},
+                               {4, "inverse_square", inverse_square},
+                               {5, "range_window", range_window},
+                               {6, "custom_attenuation", custom_attenuation},
+                               {7, "smooth_spot", smooth_spot},
+                               {8, "warn_spot", warn_spot},
+                               {9, "specular", specular},
+                               {10, "schlick", schlick},
+                               {11, "transmission", transmission},
+                               {12, "double_sided", double_sided},
+                               {13, "textures", textures},
+                               {14, "alpha_modes", alpha_modes},
+                               {15, "lights_in_uniform", lights_in_uniform},
+                               {16, "param_maps", param_maps},
+                               {17, "emissive_maps", emissive_maps},
+                               {18, "occlusion_maps", occlusion_maps},
+                               {19, "normal_maps", normal_maps}};
+    for (const LightTypeInfo& t : kLightTypes)
+      c.push_back({t.count_constant_id, std::string(t.name) + "_lights", lights[size_t(t.type)]});
+    std::sort(c.begin(), c.end(), [](const Constant& a, const Constant& b) { return a.id < b.id; });
+    return c;
   }
 };
 
@@ -53,7 +70,7 @@ struct PipelineVariant {
   // Identifies the pipeline: every field that changes the compiled code or state.
   std::vector<uint32_t> key() const {
     std::vector<uint32_t> k = {uint32_t(model), uint32_t(precision), uint32_t(aov), uint32_t(blend)};
-    for (uint32_t v : specialization.values()) k.push_back(v);
+    for (const Specialization::Constant& c : specialization.constants()) k.push_back(c.value);
     return k;
   }
   std::string name() const {

@@ -9,6 +9,7 @@
 
 #include "shaders/gpu_types.h"
 #include "shading/embedded_spirv.h"
+#include "shading/specialization_info.h"
 #include "shading/vertex_formats.h"
 #include "vk/check.h"
 #include "vk/context.h"
@@ -125,21 +126,15 @@ vk::UniquePipeline PipelineSet::create(const PipelineVariant& variant) const {
   const vk::UniqueShaderModule gs = program.geometry ? create_shader_module(device_, *program.geometry)
                                                      : vk::UniqueShaderModule();
 
-  // Both stages get every constant (shaders/specialization.glsl); a stage that
-  // does not declare one ignores it.
-  const std::vector<uint32_t> values = variant.specialization.values();
-  std::vector<VkSpecializationMapEntry> entries;
-  for (uint32_t i = 0; i < values.size(); ++i) entries.push_back({i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)});
-  VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(), values.size() * sizeof(uint32_t),
-                                      values.data()};
+  const SpecializationInfo specialization(variant.specialization);  // every stage gets every constant
   std::vector<VkPipelineShaderStageCreateInfo> stages = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main",
-       &specialization},
+       specialization.get()},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main",
-       &specialization}};
+       specialization.get()}};
   if (gs)
     stages.push_back({VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_GEOMETRY_BIT,
-                      gs, "main", &specialization});
+                      gs, "main", specialization.get()});
 
   VkVertexInputBindingDescription binding{0, program.stride, VK_VERTEX_INPUT_RATE_VERTEX};
   VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};

@@ -1,0 +1,48 @@
+// The light types, once: every other place that depends on the set of types
+// (the light buffer's order and tags, the specialization constants counting
+// each type, the shaders' light loops, `vkphong info`) derives from kLightTypes.
+// shaders/ get it as the generated light_types.glsl (renderer/shading/
+// light_types_glsl.cpp). A new type is one enumerator and one row here; the
+// build then names what must say how it lights (reference/lighting.cpp's
+// switches, -Werror=switch), and LightTypesTest.EveryTypeMatchesTheReference
+// fails until lighting.glsl does the same.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace vkphong {
+
+enum class LightType : uint8_t { Directional, Point, Spot };
+
+struct LightTypeInfo {
+  LightType type;
+  const char* name;            // in `vkphong info`: "2 point", JSON lights.point, constant point_lights
+  const char* glsl_tag;        // the GLSL name of gpu_tag (Light.kind.x)
+  const char* glsl_count;      // the GLSL name of the specialization constant counting this type
+  uint32_t gpu_tag;            // Light.kind.x
+  uint32_t count_constant_id;  // constant_id of glsl_count (shaders/specialization.glsl's numbering)
+  bool attenuated;             // falls off with distance (SceneRequirements' attenuation laws)
+  bool cone;                   // has a spot cone (SceneRequirements' spot models)
+};
+
+// In the light buffer's order: the lights of kLightTypes[0], then of [1], ...
+// (a type's range starts at the sum of the counts before it). A new type takes
+// the next free constant_id (specialization.glsl lists the ids in use).
+inline constexpr LightTypeInfo kLightTypes[] = {
+    {LightType::Directional, "directional", "kLightDirectional", "kDirectionalLights", 0, 1, false, false},
+    {LightType::Point, "point", "kLightPoint", "kPointLights", 1, 2, true, false},
+    {LightType::Spot, "spot", "kLightSpot", "kSpotLights", 2, 3, true, true},
+};
+inline constexpr size_t kLightTypeCount = sizeof(kLightTypes) / sizeof(kLightTypes[0]);
+
+constexpr bool light_types_in_enum_order() {
+  for (size_t i = 0; i < kLightTypeCount; ++i)
+    if (size_t(kLightTypes[i].type) != i || kLightTypes[i].gpu_tag != i) return false;
+  return true;
+}
+static_assert(light_types_in_enum_order(), "kLightTypes: row i is LightType(i), GPU tag i");
+
+constexpr const LightTypeInfo& light_type_info(LightType t) { return kLightTypes[size_t(t)]; }
+
+}  // namespace vkphong
