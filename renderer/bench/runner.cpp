@@ -119,31 +119,14 @@ TimeStats summarize(std::vector<double> v) {
   return s;
 }
 
+// The model's cost terms (kShadingModels) applied to the frame's counts.
 double estimate_flops(ShadingModel model, uint64_t vs, uint64_t fs, size_t lights, uint64_t gs,
                       uint64_t lit_pixels) {
   const double per_evaluation = kFlopsPerEvaluation + kFlopsPerLight * double(lights);
-  switch (model) {
-    case ShadingModel::Phong:
-      return double(fs) * per_evaluation;
-    case ShadingModel::Hybrid:
-      // Gouraud's vertex evaluations plus the per-fragment specular on flagged
-      // triangles only (unflagged ones skip it, docs/shading-hybrid.md); the
-      // flag count is not in the statistics, so every fragment is counted as a
-      // whole evaluation: an upper bound.
-      return (double(vs) + double(fs)) * per_evaluation;
-    case ShadingModel::FastPhong:
-      // The geometry shader lights six points per triangle it emits (the back
-      // faces it drops return before shading); each fragment then evaluates
-      // the polynomial.
-      return 6.0 * double(gs) * per_evaluation + double(fs) * kFlopsPerQuadraticFragment;
-    case ShadingModel::ReducedNormals:
-      return double(lit_pixels) * per_evaluation;
-    case ShadingModel::Flat:
-      // Once per triangle, in the geometry shader (back faces included: culling comes after it).
-      return double(gs) * per_evaluation;
-    default:
-      return double(vs) * per_evaluation;
-  }
+  const ShadingCost& c = shading_model_info(model).cost;
+  const double evaluations =
+      c.vertex * double(vs) + c.fragment * double(fs) + c.primitive * double(gs) + c.lit_pixel * double(lit_pixels);
+  return evaluations * per_evaluation + c.quadratic_fragment * double(fs) * kFlopsPerQuadraticFragment;
 }
 
 std::vector<BenchReport::Fit> fit_runs(const std::vector<RunResult>& runs) {

@@ -83,14 +83,16 @@ bool needs_per_fragment_material(const Material& m) {
 ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model) {
   const Material& m = scene.materials[p.material];
   const ShadingModel model = override_model ? *override_model : m.shading.value_or(ShadingModel::Phong);
-  // reduced-normals defers only what its G-buffer holds; the rest is Phong, forward (as BLEND draws are).
-  if (model == ShadingModel::ReducedNormals && needs_per_fragment_material(m)) return ShadingModel::Phong;
+  // A deferred model (reduced-normals) defers only what its G-buffer holds; the
+  // rest is Phong, forward (as BLEND draws are).
+  if (shading_model_info(model).stage == LightingStage::Deferred && needs_per_fragment_material(m))
+    return ShadingModel::Phong;
   return model;
 }
 
 GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model) {
   std::vector<SmoothVertex> smooth;
-  std::vector<gpu::FlatTriangle> flat;  // by face-normal index, once any draw is flat
+  std::vector<gpu::FlatTriangle> flat;  // by face-normal index, once any draw reads per-triangle inputs
   std::vector<uint32_t> indices;
   std::vector<glm::vec4> face_normals;
 
@@ -110,8 +112,8 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
     for (size_t t = 0; t < p.triangle_count(); ++t)
       face_normals.emplace_back(triangle_normal(p, t), 0.0f);
 
-    if (d.model == ShadingModel::Flat) {
-      flat.resize(d.first_triangle);  // the triangles before: not flat, never read
+    if (shading_model_info(d.model).per_triangle_inputs) {
+      flat.resize(d.first_triangle);  // the triangles before: never read
       for (size_t t = 0; t < p.triangle_count(); ++t) {
         const uint32_t* tri = &p.indices[3 * t];
         glm::vec3 centroid = (p.positions[tri[0]] + p.positions[tri[1]] + p.positions[tri[2]]) / 3.0f;

@@ -150,7 +150,9 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   // reduced-normals' compute passes write the single-sample attachments as
   // rgba32f storage images (shaders/reduced_normals.glsl's format qualifiers):
   // neither MSAA nor rgba16f can be combined with it.
-  const bool reduced = bool(by_model[int(ShadingModel::ReducedNormals)]);
+  for (ShadingModel m : kAllShadingModels)
+    if (by_model[int(m)] && shading_model_info(m).stage == LightingStage::Deferred) deferred_model_ = m;
+  const bool reduced = deferred_model_.has_value();
   if (reduced && (samples_ != VK_SAMPLE_COUNT_1_BIT || color_format_ != ColorFormat::Rgba32f))
     fail(ErrorKind::Usage, "reduced-normals lights pixels in a compute pass that writes rgba32f, one sample per "
                            "pixel: it cannot be combined with --samples > 1 or --color-format rgba16f");
@@ -464,9 +466,9 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
   // draws below then load (frame/reduced_normals_pass.h).
   if (reduced_) {
     reduced_->begin_gbuffer(cmd, depth_);
-    bind(pipelines[int(ShadingModel::ReducedNormals)], ShadingModel::ReducedNormals);
+    bind(pipelines[int(*deferred_model_)], *deferred_model_);
     for (const DrawItem& d : gpu_scene.draws())
-      if (d.model == ShadingModel::ReducedNormals && !d.blend) draw(d);
+      if (d.model == *deferred_model_ && !d.blend) draw(d);
     reduced_->light(cmd, colors_, depth_);
   }
 
@@ -505,7 +507,7 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
 
     // Opaque and MASK draws first, grouped by shading model.
     for (int m = 0; m < kShadingModelCount; ++m) {
-      if (!pipelines[m] || (reduced_ && ShadingModel(m) == ShadingModel::ReducedNormals)) continue;
+      if (!pipelines[m] || deferred_model_ == ShadingModel(m)) continue;
       bind(pipelines[m], ShadingModel(m));
       for (const DrawItem& d : gpu_scene.draws())
         if (d.model == ShadingModel(m) && !d.blend) draw(d);

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -75,6 +76,7 @@ class PreparedFrame {
   VkSampleCountFlagBits samples_;
   std::unique_ptr<GpuScene> gpu_scene_;
   std::unique_ptr<ReducedNormalsPass> reduced_;  // when a draw is opaque/MASK reduced-normals
+  std::optional<ShadingModel> deferred_model_;    // the model (LightingStage::Deferred) reduced_ lights
   std::vector<VkDescriptorSet> texture_sets_;  // set 1 per distinct combination of material maps
   std::vector<std::array<int, kMapSlotCount>> materials_maps_;  // per material: its texture per map slot, -1 for none
   std::vector<uint32_t> material_set_;         // per material: its index in texture_sets_

@@ -2,10 +2,11 @@
 // (the light buffer's order and tags, the specialization constants counting
 // each type, the shaders' light loops, `vkphong info`) derives from kLightTypes.
 // shaders/ get it as the generated light_types.glsl (renderer/shading/
-// light_types_glsl.cpp). A new type is one enumerator and one row here; the
-// build then names what must say how it lights (reference/lighting.cpp's
-// switches, -Werror=switch), and LightTypesTest.EveryTypeMatchesTheReference
-// fails until lighting.glsl does the same.
+// light_types_glsl.cpp). A new type is one enumerator and one row here (the
+// build checks both); the build then names what must say how it lights
+// (reference/lighting.cpp's switches, -Werror=switch), and
+// LightingModelTest.EachLightTypeAloneMatchesTheReference fails until a test
+// scene has one and lighting.glsl lights it as the reference does.
 #pragma once
 
 #include <cstddef>
@@ -42,6 +43,17 @@ constexpr bool light_types_in_enum_order() {
   return true;
 }
 static_assert(light_types_in_enum_order(), "kLightTypes: row i is LightType(i), GPU tag i");
+// A new enumerator fails the build in this switch (-Werror=switch); made the
+// last, it then needs its row for the static_assert.
+constexpr LightType kLastLightType = LightType::Spot;
+constexpr void every_light_type_has_a_row(LightType t) {
+  switch (t) {
+    case LightType::Directional:
+    case LightType::Point:
+    case LightType::Spot: break;
+  }
+}
+static_assert(size_t(kLastLightType) + 1 == kLightTypeCount, "kLightTypes: one row per LightType");
 
 constexpr const LightTypeInfo& light_type_info(LightType t) { return kLightTypes[size_t(t)]; }
 

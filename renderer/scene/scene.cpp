@@ -4,17 +4,7 @@
 
 namespace vkphong {
 
-const char* to_string(ShadingModel m) {
-  switch (m) {
-    case ShadingModel::Flat: return "flat";
-    case ShadingModel::Gouraud: return "gouraud";
-    case ShadingModel::Phong: return "phong";
-    case ShadingModel::Hybrid: return "hybrid";
-    case ShadingModel::FastPhong: return "fast-phong";
-    case ShadingModel::ReducedNormals: return "reduced-normals";
-  }
-  return "?";
-}
+const char* to_string(ShadingModel m) { return shading_model_info(m).name; }
 
 const char* to_string(SpecularModel m) {
   switch (m) {
@@ -51,7 +41,14 @@ std::optional<ShadingModel> parse_shading_model(const std::string& s) {
   return std::nullopt;
 }
 
-const char* shading_model_names() { return "flat, gouraud, phong, hybrid, fast-phong, reduced-normals"; }
+const char* shading_model_names() {
+  static const std::string names = [] {
+    std::string s;
+    for (const ShadingModelInfo& m : kShadingModels) s += (s.empty() ? "" : ", ") + std::string(m.name);
+    return s;
+  }();
+  return names.c_str();
+}
 
 std::optional<SpecularModel> parse_specular_model(const std::string& s) {
   if (s == "phong") return SpecularModel::Phong;

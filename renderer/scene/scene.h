@@ -12,18 +12,11 @@
 #include <glm/glm.hpp>
 
 #include "scene/light_types.h"
+#include "scene/shading_models.h"
 
 namespace vkphong {
 
-// Where the lighting model is evaluated. The order indexes pipeline arrays.
-// Hybrid, FastPhong and ReducedNormals: the lecture's ways to get Phong's
-// quality nearer Gouraud's cost (docs/lighting.md, "Faster Phong").
-enum class ShadingModel : uint8_t { Flat, Gouraud, Phong, Hybrid, FastPhong, ReducedNormals };
-inline constexpr int kShadingModelCount = 6;
-inline constexpr ShadingModel kAllShadingModels[kShadingModelCount] = {
-    ShadingModel::Flat,   ShadingModel::Gouraud,   ShadingModel::Phong,
-    ShadingModel::Hybrid, ShadingModel::FastPhong, ShadingModel::ReducedNormals};
-// "flat, gouraud, phong, hybrid, fast-phong, reduced-normals", for messages.
+// "flat, gouraud, phong, hybrid, fast-phong, reduced-normals" (kShadingModels' names), for messages.
 const char* shading_model_names();
 
 // Which highlight term a material uses. None: LAMBERT and CONSTANT materials.

@@ -15,7 +15,6 @@
 #include "vk/context.h"
 
 #include "shading/attachments.h"
-#include "util/error.h"
 
 namespace vkphong {
 namespace {
@@ -35,8 +34,8 @@ struct ShadingModelProgram {
 
 ShadingModelProgram program_for(const PipelineVariant& v) {
   constexpr VkFormat v3 = VK_FORMAT_R32G32B32_SFLOAT, v4 = VK_FORMAT_R32G32B32A32_SFLOAT;
-  // The per-vertex models (gouraud.vert, hybrid.vert) light with vertex
-  // normals and read no tangent; phong.vert passes it on for normal maps.
+  // The models that light in the vertex stage (gouraud.vert, hybrid.vert) light
+  // with vertex normals and read no tangent; phong.vert passes it on for normal maps.
   const std::vector<VkVertexInputAttributeDescription> lit_per_vertex = {
       {0, 0, v3, offsetof(SmoothVertex, position)},
       {1, 0, v3, offsetof(SmoothVertex, normal)},
@@ -44,31 +43,20 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
       {3, 0, v4, offsetof(SmoothVertex, uv)}};
   std::vector<VkVertexInputAttributeDescription> smooth = lit_per_vertex;
   smooth.push_back({4, 0, v4, offsetof(SmoothVertex, tangent)});
-  switch (v.model) {
-    case ShadingModel::Flat:
-      // The shared vertices through Phong's vertex stage; the geometry shader
-      // lights each triangle once.
-      return {spirv("phong.vert", v), spirv("flat.frag", v), sizeof(SmoothVertex), smooth, spirv("flat.geom", v)};
-    case ShadingModel::Gouraud:
-      return {spirv("gouraud.vert", v), spirv("gouraud.frag", v), sizeof(SmoothVertex), lit_per_vertex};
-    case ShadingModel::Phong:
-      return {spirv("phong.vert", v), spirv("phong.frag", v), sizeof(SmoothVertex), smooth};
-    case ShadingModel::Hybrid:  // the geometry shader flags the triangles that need Phong's specular
-      return {spirv("hybrid.vert", v), spirv("hybrid.frag", v), sizeof(SmoothVertex), lit_per_vertex,
-              spirv("hybrid.geom", v)};
-    case ShadingModel::FastPhong:
-      // Phong's vertex stage as it is (it only passes position, normal, colour
-      // and coordinates on); the geometry shader lights six points per triangle.
-      return {spirv("phong.vert", v), spirv("fast_phong.frag", v), sizeof(SmoothVertex), smooth,
-              spirv("fast_phong.geom", v)};
-    case ShadingModel::ReducedNormals:
-      // Opaque/MASK draws fill the G-buffer that frame/reduced_normals_pass
-      // lights; BLEND draws cannot be deferred, so they are Phong, forward.
-      if (v.blend) return {spirv("phong.vert", v), spirv("phong.frag", v), sizeof(SmoothVertex), smooth};
-      return {spirv("phong.vert", v), spirv("reduced_normals_gbuffer.frag", v), sizeof(SmoothVertex), smooth,
-              std::nullopt, uint32_t(kReducedNormalsGBufferAttachments)};
+  const ShadingModelInfo& m = shading_model_info(v.model);
+  // A deferred model's BLEND draws cannot be deferred: they are Phong, forward.
+  if (m.stage == LightingStage::Deferred && v.blend) {
+    PipelineVariant phong = v;
+    phong.model = ShadingModel::Phong;
+    return program_for(phong);
   }
-  fail(ErrorKind::Usage, std::string("--shading ") + to_string(v.model) + ": no pipeline");
+  const bool vertex_lit = m.stage == LightingStage::Vertex || m.stage == LightingStage::VertexAndFragment;
+  ShadingModelProgram p{spirv(m.vertex, v), spirv(m.fragment, v), sizeof(SmoothVertex),
+                        vertex_lit ? lit_per_vertex : smooth};
+  if (m.geometry) p.geometry = spirv(m.geometry, v);
+  // A deferred model's draws fill its G-buffer (frame/reduced_normals_pass lights it).
+  if (m.stage == LightingStage::Deferred) p.color_attachments = uint32_t(kReducedNormalsGBufferAttachments);
+  return p;
 }
 
 }  // namespace

@@ -1,0 +1,105 @@
+// The shading models, once: what every layer needs to know of a model (its
+// name, its shader files, where it lights, what a frame of it costs) is its
+// row in kShadingModels. A new model is one enumerator, its shader files (in
+// CMakeLists.txt's SHADER_SOURCES) and one row here; the bench's flops
+// estimate, the pipelines, the names in messages and the every-model tests
+// follow the table.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+namespace vkphong {
+
+// Where the lighting model is evaluated. The order indexes pipeline arrays.
+// Hybrid, FastPhong and ReducedNormals: the lecture's ways to get Phong's
+// quality nearer Gouraud's cost (docs/lighting.md, "Faster Phong").
+enum class ShadingModel : uint8_t { Flat, Gouraud, Phong, Hybrid, FastPhong, ReducedNormals };
+
+// Where a model evaluates the lighting equation.
+enum class LightingStage : uint8_t {
+  Triangle,           // in the geometry shader, per triangle (or per point of it)
+  Vertex,             // in the vertex shader; the fragments interpolate
+  VertexAndFragment,  // per vertex, and again per fragment where the vertices cannot tell
+  Fragment,           // per fragment
+  Deferred,           // per pixel of a G-buffer, in compute passes (frame/reduced_normals_pass)
+};
+
+// The bench's flops estimate of a frame (bench/runner.cpp): lighting
+// evaluations = vertex x vs invocations + fragment x fs invocations +
+// primitive x gs primitives + lit_pixel x lit pixels, plus quadratic_fragment x
+// fs invocations of fast-phong's per-fragment polynomial.
+struct ShadingCost {
+  double vertex = 0, fragment = 0, primitive = 0, lit_pixel = 0, quadratic_fragment = 0;
+};
+
+struct ShadingModelInfo {
+  ShadingModel model;
+  const char* name;  // --shading, extras.shading, reports
+  // The pipeline's shader files (embedded SPIR-V names); geometry may be null.
+  const char* vertex;
+  const char* geometry;
+  const char* fragment;
+  LightingStage stage;
+  // Reads the per-triangle inputs (gpu::FlatTriangle: centroid, mean colour and
+  // coordinates) that GpuScene builds for its draws.
+  bool per_triangle_inputs;
+  ShadingCost cost;
+};
+
+inline constexpr ShadingModelInfo kShadingModels[] = {
+    // Once per triangle, in the geometry shader (back faces included: culling comes after it).
+    {ShadingModel::Flat, "flat", "phong.vert", "flat.geom", "flat.frag", LightingStage::Triangle, true, {0, 0, 1, 0, 0}},
+    {ShadingModel::Gouraud, "gouraud", "gouraud.vert", nullptr, "gouraud.frag", LightingStage::Vertex, false,
+     {1, 0, 0, 0, 0}},
+    {ShadingModel::Phong, "phong", "phong.vert", nullptr, "phong.frag", LightingStage::Fragment, false, {0, 1, 0, 0, 0}},
+    // Gouraud's vertex evaluations plus the per-fragment specular on flagged
+    // triangles only (unflagged ones skip it, docs/shading-hybrid.md); the flag
+    // count is not in the statistics, so every fragment is counted as a whole
+    // evaluation: an upper bound.
+    {ShadingModel::Hybrid, "hybrid", "hybrid.vert", "hybrid.geom", "hybrid.frag", LightingStage::VertexAndFragment,
+     false, {1, 1, 0, 0, 0}},
+    // Phong's vertex stage as it is; the geometry shader lights six points per
+    // triangle it emits (the back faces it drops return before shading); each
+    // fragment then evaluates the polynomial.
+    {ShadingModel::FastPhong, "fast-phong", "phong.vert", "fast_phong.geom", "fast_phong.frag", LightingStage::Triangle,
+     false, {0, 0, 6, 0, 1}},
+    // Opaque/MASK draws fill the G-buffer that frame/reduced_normals_pass lights
+    // per lit pixel; BLEND draws and per-texel materials are Phong, forward.
+    {ShadingModel::ReducedNormals, "reduced-normals", "phong.vert", nullptr, "reduced_normals_gbuffer.frag",
+     LightingStage::Deferred, false, {0, 0, 0, 1, 0}},
+};
+inline constexpr int kShadingModelCount = int(sizeof(kShadingModels) / sizeof(kShadingModels[0]));
+
+constexpr bool shading_models_in_enum_order() {
+  for (int i = 0; i < kShadingModelCount; ++i)
+    if (int(kShadingModels[i].model) != i) return false;
+  return true;
+}
+static_assert(shading_models_in_enum_order(), "kShadingModels: row i is ShadingModel(i)");
+// A new enumerator fails the build in this switch (-Werror=switch); made the
+// last, it then needs its row for the static_assert.
+constexpr ShadingModel kLastShadingModel = ShadingModel::ReducedNormals;
+constexpr void every_shading_model_has_a_row(ShadingModel m) {
+  switch (m) {
+    case ShadingModel::Flat:
+    case ShadingModel::Gouraud:
+    case ShadingModel::Phong:
+    case ShadingModel::Hybrid:
+    case ShadingModel::FastPhong:
+    case ShadingModel::ReducedNormals: break;
+  }
+}
+static_assert(int(kLastShadingModel) + 1 == kShadingModelCount, "kShadingModels: one row per ShadingModel");
+
+constexpr const ShadingModelInfo& shading_model_info(ShadingModel m) { return kShadingModels[size_t(m)]; }
+
+constexpr std::array<ShadingModel, kShadingModelCount> all_shading_models() {
+  std::array<ShadingModel, kShadingModelCount> all{};
+  for (int i = 0; i < kShadingModelCount; ++i) all[size_t(i)] = kShadingModels[i].model;
+  return all;
+}
+inline constexpr std::array<ShadingModel, kShadingModelCount> kAllShadingModels = all_shading_models();
+
+}  // namespace vkphong
