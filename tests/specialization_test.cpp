@@ -7,6 +7,7 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <regex>
 
 #include <zlib.h>
@@ -14,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "device_fixture.h"
+#include "frame/frame_renderer.h"
 #include "plane_scene.h"
 #include "requirements/requirements.h"
 #include "scene/gltf_loader.h"
@@ -164,6 +166,31 @@ TEST_F(SpecializationTest, SpecialisedAndUberPipelinesGiveTheSameImage) {
   // Two scenes x each model specialised (each scene its own constants), and
   // one --uber pipeline per model that both scenes share, each built once.
   EXPECT_EQ(renderer_->pipelines_created(), 3 * kShadingModelCount);
+}
+
+// A render builds the pipelines of SceneRequirements::pipeline_variants(), the
+// list `vkphong info` prints, and no other: each shipped scene under its own
+// models and under reduced-normals (its forward fallbacks), with and without a
+// BLEND material (one pipeline more, reduced-normals' is Phong's program). A
+// draw without a pipeline in the list fails the render.
+TEST_F(SpecializationTest, RenderBuildsExactlyThePipelinesInfoLists) {
+  for (const char* name : {"default.gltf", "every_term.gltf", "lambert.gltf", "shading_compare.gltf"}) {
+    Scene scene = load_gltf(std::string(VKPHONG_SOURCE_DIR) + "/scenes/" + name);
+    for (bool blend : {false, true}) {
+      if (blend) scene.materials[scene.primitives[0].material].alpha_mode = AlphaMode::Blend;
+      for (std::optional<ShadingModel> shading : {std::optional<ShadingModel>(), std::optional(ShadingModel::ReducedNormals)}) {
+        RenderSettings settings;
+        settings.width = 32;
+        settings.height = 24;
+        settings.shading = shading;
+        const SceneRequirements r = analyse(scene, settings);
+        FrameRenderer fresh(*ctx_);
+        EXPECT_EQ(size_t(fresh.render(scene, settings).pipelines_created), r.pipeline_variants().size())
+            << name << (blend ? " with BLEND" : "") << " --shading " << (shading ? to_string(*shading) : "(scene's)");
+        EXPECT_EQ(r.draws.size(), r.pipeline_variants().size());
+      }
+    }
+  }
 }
 
 TEST_F(SpecializationTest, PipelineCacheFileIsValidatedAndRebuilt) {

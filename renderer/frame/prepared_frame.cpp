@@ -5,6 +5,7 @@
 #include <map>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <tuple>
 
 #include <Imath/half.h>
@@ -124,13 +125,17 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
     for (int s = 0; s < kMapSlotCount; ++s) maps[size_t(s)] = m.maps[s].texture;
     materials_maps_.push_back(maps);
   }
-  // Specialised to what the scene uses, or every term with runtime switches (--uber).
-  const Specialization specialization = analyse(scene, settings).specialization();
+  // The pipelines are the requirements' list, the one `vkphong info` prints:
+  // one per (model, BLEND) in use, specialised to what the scene uses (or
+  // every term with runtime switches, --uber).
+  const SceneRequirements requirements = analyse(scene, settings);
   VkPipeline by_model[kShadingModelCount] = {}, blend_by_model[kShadingModelCount] = {};
-  for (const DrawItem& d : gpu_scene_->draws()) {
-    VkPipeline* slot = &(d.blend ? blend_by_model : by_model)[int(d.model)];
-    if (!*slot) *slot = pipelines.get({d.model, settings.precision, settings.aov, specialization, d.blend});
-  }
+  for (const PipelineVariant& v : requirements.pipeline_variants())
+    (v.blend ? blend_by_model : by_model)[int(v.model)] = pipelines.get(v);
+  for (const DrawItem& d : gpu_scene_->draws())
+    if (!(d.blend ? blend_by_model : by_model)[int(d.model)])
+      throw std::logic_error(std::string("a ") + to_string(d.model) + (d.blend ? " BLEND" : "") +
+                             " draw has no pipeline in the scene's requirements");  // a bug, not the user's
 
   const double aspect = effective_aspect(camera, width, height);
   gpu::FrameConstants constants{};
@@ -186,7 +191,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   create_descriptors(pipelines.set_layout(), pipelines.texture_set_layout());
   if (reduced)
     reduced_ = std::make_unique<ReducedNormalsPass>(
-        ctx, specialization, settings.precision, settings.aov, width, height, settings.reduced_step,
+        ctx, requirements.specialization(), settings.precision, settings.aov, width, height, settings.reduced_step,
         ReducedNormalsPass::Buffers{frame_constants_.handle(), gpu_scene_->lights().handle(),
                                     gpu_scene_->materials().handle()},
         colors_);

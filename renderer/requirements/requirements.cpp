@@ -82,25 +82,11 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
 
 Specialization SceneRequirements::specialization() const {
   if (uber) return Specialization{};
-  Specialization s;
-  s.uber = false;
-  s.lights = lights;
-  s.inverse_square = inverse_square;
-  s.range_window = range_window;
-  s.custom_attenuation = custom_attenuation;
-  s.smooth_spot = smooth_spot;
-  s.warn_spot = warn_spot;
+  Specialization s(*this);  // the features as found; the rest from the finer findings
   s.specular = phong_specular || blinn_specular;
-  s.schlick = schlick;
-  s.transmission = transmission;
-  s.double_sided = double_sided;
   s.textures = textures > 0;
   s.alpha_modes = alpha_mask || alpha_blend;
   s.lights_in_uniform = std::accumulate(lights.begin(), lights.end(), 0u) <= gpu::kMaxUniformLights;
-  s.param_maps = param_maps;
-  s.emissive_maps = emissive_maps;
-  s.occlusion_maps = occlusion_maps;
-  s.normal_maps = normal_maps;
   return s;
 }
 

@@ -15,20 +15,16 @@
 
 namespace vkphong {
 
-struct SceneRequirements {
-  std::array<uint32_t, kLightTypeCount> lights{};  // how many of each LightType
+// The ShaderFeatures base: what analyse() found that the constants switch as it is.
+struct SceneRequirements : ShaderFeatures {
   uint32_t lights_of(LightType t) const { return lights[size_t(t)]; }
-  bool inverse_square = false, range_window = false, custom_attenuation = false;  // attenuated types' laws
-  bool smooth_spot = false, warn_spot = false;  // the cone models of types with a cone
   bool default_lights = false;  // the lights and ambient are vkphong's rig (resolve_lighting), not the file's
   // Terms and material features, over the materials the primitives use.
-  bool phong_specular = false, blinn_specular = false, schlick = false, transmission = false;
+  bool phong_specular = false, blinn_specular = false;
   bool emission = false, ambient = false, constant_materials = false;
-  bool vertex_colors = false, double_sided = false, generated_normals = false;
+  bool vertex_colors = false, generated_normals = false;
   uint32_t textures = 0;  // distinct base colour textures the drawn materials sample
   bool alpha_opaque = false, alpha_mask = false, alpha_blend = false;  // alphaMode of the drawn materials
-  // Material maps other than the base colour in use (MapSlot Params, Emissive, Occlusion, Normal).
-  bool param_maps = false, emissive_maps = false, occlusion_maps = false, normal_maps = false;
   // Requested by the render.
   bool aov = false;
   bool uber = false;  // --uber: every pipeline keeps every term (Specialization{})

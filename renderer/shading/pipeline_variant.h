@@ -14,19 +14,39 @@
 
 namespace vkphong {
 
+// What a scene uses that a specialization constant switches as it is (the
+// counts per light type, each attenuation law and spot model, Schlick,
+// transmission, double-sided faces, each material map): found by analyse()
+// (SceneRequirements is one) and handed to the pipelines as a whole.
+struct ShaderFeatures {
+  std::array<uint32_t, kLightTypeCount> lights{};  // by LightType: constant kLightTypes[t].count_constant_id
+  bool inverse_square = false, range_window = false, custom_attenuation = false;  // attenuated types' laws
+  bool smooth_spot = false, warn_spot = false;  // the cone models of types with a cone
+  bool schlick = false, transmission = false, double_sided = false;
+  // Material maps beyond the base colour in use (MapSlot Params, Emissive, Occlusion, Normal).
+  bool param_maps = false, emissive_maps = false, occlusion_maps = false, normal_maps = false;
+
+  static ShaderFeatures everything() {  // every switch on, no light count: the uber pipeline's
+    ShaderFeatures f;
+    for (bool* b : {&f.inverse_square, &f.range_window, &f.custom_attenuation, &f.smooth_spot, &f.warn_spot,
+                    &f.schlick, &f.transmission, &f.double_sided, &f.param_maps, &f.emissive_maps,
+                    &f.occlusion_maps, &f.normal_maps})
+      *b = true;
+    return f;
+  }
+};
+
 // The specialization constants of the lighting code (shaders/specialization.glsl).
 // `uber` keeps every term and a runtime loop over all lights with a type switch
 // per light: the unspecialised pipeline, kept to measure the saving.
-struct Specialization {
+struct Specialization : ShaderFeatures {
+  Specialization() : ShaderFeatures(everything()) {}
+  explicit Specialization(const ShaderFeatures& f) : ShaderFeatures(f), uber(false) {}
   bool uber = true;
-  std::array<uint32_t, kLightTypeCount> lights{};  // by LightType: constant kLightTypes[t].count_constant_id
-  bool inverse_square = true, range_window = true, custom_attenuation = true;
-  bool smooth_spot = true, warn_spot = true;
-  bool specular = true, schlick = true, transmission = true, double_sided = true;
-  bool textures = true, alpha_modes = true;  // appended: ids 13, 14
-  bool lights_in_uniform = false;             // appended: id 15 (bindings.glsl's light_at)
-  // Material maps beyond the base colour (appended: ids 16 to 19).
-  bool param_maps = true, emissive_maps = true, occlusion_maps = true, normal_maps = true;
+  // Derived from SceneRequirements' finer findings (requirements.cpp).
+  bool specular = true;                        // any Phong or Blinn highlight
+  bool textures = true, alpha_modes = true;    // any base colour texture; any MASK or BLEND
+  bool lights_in_uniform = false;              // id 15 (bindings.glsl's light_at)
 
   struct Constant {
     uint32_t id;  // constant_id in the shaders
