@@ -7,6 +7,7 @@ add_executable(vkphong_unit_tests
   loader_test.cpp
   loader_robustness_test.cpp
   encoded_fixtures.cpp
+  gltf_bytes.cpp
   material_maps_loader_test.cpp
   material_maps_reference_test.cpp
   crash_replay_test.cpp
@@ -33,6 +34,7 @@ gtest_discover_tests(vkphong_image_tests DISCOVERY_MODE PRE_TEST)
 
 add_executable(vkphong_device_tests
   gltf_writer.cpp
+  gltf_bytes.cpp
   render_closed_form_test.cpp
   render_scenes_test.cpp
   plane_scene.cpp

@@ -5,6 +5,8 @@
 // seed writer (tests/fuzz/make_seeds.cpp).
 #pragma once
 
+#include "gltf_bytes.h"  // Bytes, base64
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -13,7 +15,6 @@
 
 namespace vkphong::test {
 
-using Bytes = std::vector<unsigned char>;
 
 // `rgba` is width * height * 4 bytes. PNG: colour type 6 (RGBA), or with
 // `grey` set colour type 0 from the red channel; `bits` 8 or 16 (16: each
@@ -30,6 +31,5 @@ Bytes encode_draco(const std::vector<glm::vec3>& positions, const std::vector<ui
 Bytes encode_meshopt_vertices(const void* vertices, size_t count, size_t stride);
 Bytes encode_meshopt_triangles(const std::vector<uint32_t>& indices, size_t vertex_count);
 
-std::string base64(const Bytes& b);
 
 }  // namespace vkphong::test

@@ -1,5 +1,7 @@
 #include "gltf_writer.h"
 
+#include "gltf_bytes.h"
+
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -8,27 +10,6 @@
 #include <gtest/gtest.h>
 
 namespace vkphong::test {
-namespace {
-
-std::string base64(const std::vector<unsigned char>& in) {
-  static const char* t = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  size_t i = 0;
-  for (; i + 2 < in.size(); i += 3) {
-    uint32_t v = (in[i] << 16) | (in[i + 1] << 8) | in[i + 2];
-    out += {t[v >> 18], t[(v >> 12) & 63], t[(v >> 6) & 63], t[v & 63]};
-  }
-  if (i + 1 == in.size()) {
-    uint32_t v = in[i] << 16;
-    out += {t[v >> 18], t[(v >> 12) & 63], '=', '='};
-  } else if (i + 2 == in.size()) {
-    uint32_t v = (in[i] << 16) | (in[i + 1] << 8);
-    out += {t[v >> 18], t[(v >> 12) & 63], t[(v >> 6) & 63], '='};
-  }
-  return out;
-}
-
-}  // namespace
 
 TestMesh grid_plane(float h, int n, float z0) {
   TestMesh m;
@@ -136,7 +117,14 @@ std::string GltfWriter::write(const std::string& path) {
   doc["buffers"] = {{{"byteLength", bin_.size()},
                      {"uri", "data:application/octet-stream;base64," + base64(bin_)}}};
   if (doc["materials"].empty()) doc.erase("materials");
-  std::ofstream(path) << doc.dump(1);
+  return write_json(doc, path, 1);
+}
+
+std::string write_json(const nlohmann::json& doc, const std::string& path, int indent) {
+  std::ofstream out(path);
+  out << doc.dump(indent);
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path);
   return path;
 }
 

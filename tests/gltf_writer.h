@@ -24,6 +24,9 @@ TestMesh grid_plane(float half_size, int n, float z0 = 0.0f);
 nlohmann::json common_material(const std::string& technique, glm::vec3 ambient, glm::vec3 diffuse, glm::vec3 specular,
                                double shininess, const nlohmann::json& extras = nullptr);
 
+// Writes `doc` (nlohmann's dump(indent)) to `path` and returns the path.
+std::string write_json(const nlohmann::json& doc, const std::string& path, int indent = -1);
+
 class GltfWriter {
  public:
   GltfWriter();

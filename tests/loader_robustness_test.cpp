@@ -173,29 +173,13 @@ TEST_F(LoaderRobustness, NonBase64DataUriIsPercentDecoded) {
   EXPECT_HAS(error_of(write("bad64.gltf", d)), "base64");
 }
 
-Bytes glb(const json& doc, const Bytes& bin) {
-  std::string j = doc.dump();
-  while (j.size() % 4) j += ' ';
-  Bytes out = {'g', 'l', 'T', 'F', 2, 0, 0, 0, 0, 0, 0, 0};
-  auto u32 = [&](uint32_t v) { for (int k = 0; k < 4; ++k) out.push_back(uint8_t(v >> (8 * k))); };
-  u32(uint32_t(j.size()));
-  out.insert(out.end(), {'J', 'S', 'O', 'N'});
-  out.insert(out.end(), j.begin(), j.end());
-  u32(uint32_t(bin.size()));
-  out.insert(out.end(), {'B', 'I', 'N', 0});
-  out.insert(out.end(), bin.begin(), bin.end());
-  const uint32_t total = uint32_t(out.size());
-  for (int k = 0; k < 4; ++k) out[8 + k] = uint8_t(total >> (8 * k));
-  return out;
-}
-
 TEST_F(LoaderRobustness, GlbBinChunkMayBePaddedPastByteLength) {
   json d = triangle_doc();
   d["buffers"][0].erase("uri");
   d["buffers"][0]["byteLength"] = 66;  // the chunk holds 68: padding
-  EXPECT_EQ(load_gltf(write_bytes("padded.glb", glb(d, triangle_bytes()))).triangle_count(), 1u);
+  EXPECT_EQ(load_gltf(write_bytes("padded.glb", test::glb_bytes(d, triangle_bytes()))).triangle_count(), 1u);
   d["buffers"][0]["byteLength"] = 72;  // more than the chunk holds: refused, never read past it
-  const std::string e = error_of(write_bytes("short.glb", glb(d, triangle_bytes())));
+  const std::string e = error_of(write_bytes("short.glb", test::glb_bytes(d, triangle_bytes())));
   EXPECT_HAS(e, "buffers[0]");
   EXPECT_HAS(e, "BIN chunk holds 68 bytes");
 }
@@ -272,11 +256,11 @@ TEST_F(LoaderRobustness, ImageBufferViewPastItsBufferIsRefusedBeforeAnyDecoder) 
   d["buffers"][0].erase("uri");
   d["buffers"][0]["byteLength"] = bin.size();
   d["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 68}, {"byteLength", png.size() + 4096}});
-  const std::string e = error_of(write_bytes("overread.glb", glb(d, bin)));
+  const std::string e = error_of(write_bytes("overread.glb", test::glb_bytes(d, bin)));
   EXPECT_HAS(e, "bufferViews[3]");
   EXPECT_HAS(e, "run past the end of buffers[0]");
   d["bufferViews"][3]["byteLength"] = png.size();  // the same file, in bounds: decodes
-  EXPECT_EQ(load_gltf(write_bytes("inbounds.glb", glb(d, bin))).textures[0].rgba, pattern());
+  EXPECT_EQ(load_gltf(write_bytes("inbounds.glb", test::glb_bytes(d, bin))).textures[0].rgba, pattern());
 }
 
 TEST_F(LoaderRobustness, WebpSourceFirstBasisuFallbackUsed) {

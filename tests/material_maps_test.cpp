@@ -107,11 +107,7 @@ std::string write_quad(const std::string& path, const QuadScene& q) {
                   {{"rotation", q.light_rotation}, {"translation", {0, 0, 2}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}}};
   doc["scenes"] = {{{"nodes", {0, 1, 2}}, {"extras", {{"ambient", {q.ambient.x, q.ambient.y, q.ambient.z}}}}}};
   doc["scene"] = 0;
-  FILE* f = std::fopen(path.c_str(), "w");
-  const std::string text = doc.dump();
-  std::fwrite(text.data(), 1, text.size(), f);
-  std::fclose(f);
-  return path;
+  return write_json(doc, path);
 }
 
 json info(int index, int texcoord = 0) { return {{"index", index}, {"texCoord", texcoord}}; }

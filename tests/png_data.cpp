@@ -7,20 +7,6 @@
 
 namespace vkphong::test {
 
-std::string base64(const std::vector<unsigned char>& in) {
-  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  for (size_t i = 0; i < in.size(); i += 3) {
-    uint32_t v = uint32_t(in[i]) << 16 | (i + 1 < in.size() ? uint32_t(in[i + 1]) << 8 : 0) |
-                 (i + 2 < in.size() ? uint32_t(in[i + 2]) : 0);
-    out += k[(v >> 18) & 63];
-    out += k[(v >> 12) & 63];
-    out += i + 1 < in.size() ? k[(v >> 6) & 63] : '=';
-    out += i + 2 < in.size() ? k[v & 63] : '=';
-  }
-  return out;
-}
-
 // A minimal RGBA8 PNG (zlib from the system), rows top to bottom.
 std::vector<unsigned char> png_rgba(int w, int h, const std::vector<unsigned char>& rgba) {
   std::vector<unsigned char> raw;

@@ -2,12 +2,13 @@
 // data: URI payload, and the sRGB decode the GPU applies to colour maps.
 #pragma once
 
+#include "gltf_bytes.h"  // base64
+
 #include <string>
 #include <vector>
 
 namespace vkphong::test {
 
-std::string base64(const std::vector<unsigned char>& in);
 // A minimal RGBA8 PNG (zlib from the system), rows top to bottom.
 std::vector<unsigned char> png_rgba(int w, int h, const std::vector<unsigned char>& rgba);
 // "data:image/png;base64,..." of png_rgba.

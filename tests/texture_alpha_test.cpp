@@ -392,7 +392,7 @@ TEST_F(TextureAlphaTest, MissingOrUndecodableImageIsOneErrorNamingIt) {
   in.close();
   // A PNG signature, then garbage: a corrupt PNG (bytes of no known format only warn: docs/robustness.md).
   doc["images"][0]["uri"] = "data:image/png;base64," + base64({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 1, 2, 3, 4});
-  std::ofstream(path) << doc.dump();
+  write_json(doc, path);
   try {
     load_gltf(path);
     FAIL() << "loaded";
@@ -400,7 +400,7 @@ TEST_F(TextureAlphaTest, MissingOrUndecodableImageIsOneErrorNamingIt) {
     EXPECT_NE(std::string(e.what()).find("images[0]: the PNG data cannot be decoded"), std::string::npos) << e.what();
   }
   doc["images"][0]["uri"] = "missing.png";
-  std::ofstream(path) << doc.dump();
+  write_json(doc, path);
   try {
     load_gltf(path);
     FAIL() << "loaded";

@@ -77,11 +77,7 @@ std::string write_textured_quads(const std::string& path, const std::vector<Text
   doc["nodes"].push_back({{"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
   doc["scenes"] = {{{"nodes", roots}}};
   doc["scene"] = 0;
-  FILE* f = std::fopen(path.c_str(), "w");
-  const std::string text = doc.dump();
-  std::fwrite(text.data(), 1, text.size(), f);
-  std::fclose(f);
-  return path;
+  return write_json(doc, path);
 }
 
 

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "gltf_writer.h"  // write_json
 #include "png_data.h"  // base64, png_rgba, srgb_to_linear
 
 namespace vkphong::test {

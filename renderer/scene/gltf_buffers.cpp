@@ -7,8 +7,6 @@
 namespace vkphong {
 namespace {
 
-void mark_unusable(tinygltf::Buffer& b, const std::string& why) { b.extensions[kUnusable] = tinygltf::Value(why); }
-
 // Declared in the buffer, bytes unknown: accessors read zeros (as without a bufferView).
 constexpr const char* kNoData = "vkphong:no-data";
 

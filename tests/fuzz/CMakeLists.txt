@@ -44,6 +44,6 @@ target_link_options(image_fuzzer PRIVATE -fsanitize=fuzzer)
 # The generated seeds (PNG/JPEG/WebP corner cases, glTF carrying them, Draco,
 # meshopt), written with the real encoders by tools/fuzz.sh at run time.
 find_package(nlohmann_json REQUIRED)
-add_executable(make_seeds make_seeds.cpp ${ROOT}/tests/encoded_fixtures.cpp)
+add_executable(make_seeds make_seeds.cpp ${ROOT}/tests/encoded_fixtures.cpp ${ROOT}/tests/gltf_bytes.cpp)
 target_include_directories(make_seeds PRIVATE ${ROOT}/tests)
 target_link_libraries(make_seeds PRIVATE loader_fuzz_core nlohmann_json::nlohmann_json)

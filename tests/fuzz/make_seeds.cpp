@@ -77,18 +77,7 @@ Bytes glb(json doc, const Bytes& image) {
   doc["buffers"][0] = {{"byteLength", bin.size()}};
   doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 68}, {"byteLength", image.size()}});
   doc["images"][0] = {{"bufferView", 3}, {"mimeType", "image/png"}};
-  std::string j = doc.dump();
-  while (j.size() % 4) j += ' ';
-  Bytes out = {'g', 'l', 'T', 'F', 2, 0, 0, 0, 0, 0, 0, 0};
-  auto u32 = [&](uint32_t v) { for (int k = 0; k < 4; ++k) out.push_back(uint8_t(v >> (8 * k))); };
-  u32(uint32_t(j.size()));
-  out.insert(out.end(), {'J', 'S', 'O', 'N'});
-  out.insert(out.end(), j.begin(), j.end());
-  u32(uint32_t(bin.size()));
-  out.insert(out.end(), {'B', 'I', 'N', 0});
-  out.insert(out.end(), bin.begin(), bin.end());
-  for (int k = 0; k < 4; ++k) out[8 + k] = uint8_t(out.size() >> (8 * k));
-  return out;
+  return t::glb_bytes(doc, bin);
 }
 
 }  // namespace
