@@ -402,81 +402,98 @@ void PreparedFrame::create_queries() {
   }
 }
 
-// Recorded once; draw() submits it again for every frame.
-void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines, const VkPipeline* blend_pipelines,
-                           const glm::dvec3& eye) {
-  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-  ai.commandPool = ctx_.command_pool();
-  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-  ai.commandBufferCount = 1;
-  VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &ai, cmd_.put({ctx_.device(), ctx_.command_pool()})));
-  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-  VK_CHECK(vkCreateFence(ctx_.device(), &fci, nullptr, fence_.put({ctx_.device()})));
-  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  VK_CHECK(vkBeginCommandBuffer(cmd_, &bi));
-  VkCommandBuffer cmd = cmd_;
-  const int width = width_, height = height_;
-  const GpuScene& gpu_scene = *gpu_scene_;
+namespace {
 
-  vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
-  if (statistics_) vkCmdResetQueryPool(cmd, statistics_, 0, 1);
-  // The span begins before the clears: they are part of what the frame costs.
-  vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
-  if (statistics_) vkCmdBeginQuery(cmd, statistics_, 0, 0);
-  VkAttachmentLoadOp color_op = VK_ATTACHMENT_LOAD_OP_LOAD, depth_op = VK_ATTACHMENT_LOAD_OP_LOAD;
-  if (reduced_) {  // its passes clear depth and write every pixel of the colour images
-    for (const vk::Image& color : colors_)
-      image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
-                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
-    image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
-                  VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
-                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
-  } else {
-    std::tie(color_op, depth_op) = record_clears(cmd);
+// Binds pipelines and records draws, rebinding set 0 (at the material's
+// dynamic offset) and set 1 (the material's maps) only when they change.
+class DrawRecorder {
+ public:
+  DrawRecorder(VkCommandBuffer cmd, VkPipelineLayout layout, const GpuScene& scene, VkDescriptorSet set,
+               const std::vector<VkDescriptorSet>& texture_sets, const std::vector<uint32_t>& material_set)
+      : cmd_(cmd), layout_(layout), scene_(scene), set_(set), texture_sets_(texture_sets), material_set_(material_set) {}
+
+  void bind(VkPipeline pipeline) const {
+    vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    VkDeviceSize offset = 0;
+    VkBuffer vb = scene_.smooth_vertices().handle();
+    vkCmdBindVertexBuffers(cmd_, 0, 1, &vb, &offset);
+    vkCmdBindIndexBuffer(cmd_, scene_.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
   }
 
-  VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
-  const VkRect2D scissor = render_area_;
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
-  auto bind = [&](VkPipeline pipeline, ShadingModel) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    VkDeviceSize offset = 0;
-    VkBuffer vb = gpu_scene.smooth_vertices().handle();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &offset);
-    vkCmdBindIndexBuffer(cmd, gpu_scene.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
-  };
-  VkDescriptorSet bound_texture = VK_NULL_HANDLE;
-  int64_t bound_material = -1;
-  auto draw = [&](const DrawItem& d) {
-    if (int64_t(d.material) != bound_material) {  // set 0 again, at the material's dynamic offset
-      const uint32_t offset = d.material * gpu_scene.uniform_material_stride();
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set_, 1, &offset);
-      bound_material = d.material;
+  void draw(const DrawItem& d) {
+    if (int64_t(d.material) != bound_material_) {  // set 0 again, at the material's dynamic offset
+      const uint32_t offset = d.material * scene_.uniform_material_stride();
+      vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 1, &offset);
+      bound_material_ = d.material;
     }
     VkDescriptorSet ts = texture_sets_[material_set_[d.material]];
-    if (ts != bound_texture) {
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, gpu::kSetTexture, 1, &ts, 0, nullptr);
-      bound_texture = ts;
+    if (ts != bound_texture_) {
+      vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, gpu::kSetTexture, 1, &ts, 0, nullptr);
+      bound_texture_ = ts;
     }
-    vkCmdSetCullMode(cmd, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+    vkCmdSetCullMode(cmd_, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
     gpu::DrawConstants dc{d.material, d.first_triangle};
-    vkCmdPushConstants(cmd, layout, kGraphicsStages, 0, sizeof(dc), &dc);
-    vkCmdDrawIndexed(cmd, d.index_count, 1, d.first_index, d.vertex_offset, 0);
-  };
-  // reduced-normals first: its G-buffer pass clears the shared depth buffer and
-  // its compute passes write every pixel of the attachments, which the forward
-  // draws below then load (frame/reduced_normals_pass.h).
-  if (reduced_) {
-    reduced_->begin_gbuffer(cmd, depth_);
-    bind(pipelines[int(*deferred_model_)], *deferred_model_);
-    for (const DrawItem& d : gpu_scene.draws())
-      if (d.model == *deferred_model_ && !d.blend) draw(d);
-    reduced_->light(cmd, colors_, depth_);
+    vkCmdPushConstants(cmd_, layout_, kGraphicsStages, 0, sizeof(dc), &dc);
+    vkCmdDrawIndexed(cmd_, d.index_count, 1, d.first_index, d.vertex_offset, 0);
   }
 
+  // Opaque and MASK draws first, grouped by shading model (`skip`: drawn
+  // already, into the deferred G-buffer); then BLEND draws, back to front by the
+  // distance of their bounding-box centre from the eye (ties keep file order).
+  void forward_draws(const VkPipeline* opaque, const VkPipeline* blend, std::optional<ShadingModel> skip,
+                     const glm::dvec3& eye) {
+    for (int m = 0; m < kShadingModelCount; ++m) {
+      if (!opaque[m] || skip == ShadingModel(m)) continue;
+      bind(opaque[m]);
+      for (const DrawItem& d : scene_.draws())
+        if (d.model == ShadingModel(m) && !d.blend) draw(d);
+    }
+    std::vector<const DrawItem*> blended;
+    for (const DrawItem& d : scene_.draws())
+      if (d.blend) blended.push_back(&d);
+    std::stable_sort(blended.begin(), blended.end(), [&](const DrawItem* a, const DrawItem* b) {
+      return glm::distance(a->center, eye) > glm::distance(b->center, eye);
+    });
+    int bound = -1;
+    for (const DrawItem* d : blended) {
+      if (int(d->model) != bound) {
+        bind(blend[int(d->model)]);
+        bound = int(d->model);
+      }
+      draw(*d);
+    }
+  }
+
+ private:
+  VkCommandBuffer cmd_;
+  VkPipelineLayout layout_;
+  const GpuScene& scene_;
+  VkDescriptorSet set_;
+  const std::vector<VkDescriptorSet>& texture_sets_;
+  const std::vector<uint32_t>& material_set_;
+  VkDescriptorSet bound_texture_ = VK_NULL_HANDLE;
+  int64_t bound_material_ = -1;
+};
+
+}  // namespace
+
+// reduced-normals' passes clear depth and write every pixel of the colour
+// images: the frame starts by discarding their contents.
+void PreparedFrame::record_deferred_start(VkCommandBuffer cmd) const {
+  for (const vk::Image& color : colors_)
+    image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                  VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+  image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+}
+
+// The forward pass over the frame's attachments (MSAA: drawn multisampled,
+// resolved into colors_), loading or clearing them as `color_op`/`depth_op` say.
+void PreparedFrame::begin_forward_rendering(VkCommandBuffer cmd, VkAttachmentLoadOp color_op,
+                                            VkAttachmentLoadOp depth_op) const {
   std::vector<VkRenderingAttachmentInfo> color_atts;
   for (size_t a = 0; a < colors_.size(); ++a) {
     VkRenderingAttachmentInfo att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
@@ -509,41 +526,65 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
   ri.pColorAttachments = color_atts.data();
   ri.pDepthAttachment = &depth_att;
   vkCmdBeginRendering(cmd, &ri);
+}
 
-    // Opaque and MASK draws first, grouped by shading model.
-    for (int m = 0; m < kShadingModelCount; ++m) {
-      if (!pipelines[m] || deferred_model_ == ShadingModel(m)) continue;
-      bind(pipelines[m], ShadingModel(m));
-      for (const DrawItem& d : gpu_scene.draws())
-        if (d.model == ShadingModel(m) && !d.blend) draw(d);
-    }
-    // Then BLEND draws, back to front by the distance of their bounding-box
-    // centre from the eye (ties keep file order).
-    std::vector<const DrawItem*> blended;
-    for (const DrawItem& d : gpu_scene.draws())
-      if (d.blend) blended.push_back(&d);
-    std::stable_sort(blended.begin(), blended.end(), [&](const DrawItem* a, const DrawItem* b) {
-      return glm::distance(a->center, eye) > glm::distance(b->center, eye);
-    });
-    int bound = -1;
-    for (const DrawItem* d : blended) {
-      if (int(d->model) != bound) {
-        bind(blend_pipelines[int(d->model)], d->model);
-        bound = int(d->model);
-      }
-      draw(*d);
-    }
-    vkCmdEndRendering(cmd);
-  if (statistics_) vkCmdEndQuery(cmd, statistics_, 0);
-  vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, timestamps_, 1);
+// The colour images to the host: in place (to GENERAL, host-visible) or copied
+// into the readback buffers.
+void PreparedFrame::record_readback(VkCommandBuffer cmd) const {
   for (size_t a = 0; a < colors_.size(); ++a) {
     if (in_place_readback_)
       image_barrier(cmd, colors_[a].handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                     VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
     else
-      record_copy_to_buffer(cmd, colors_[a].handle(), readbacks_[a].handle(), width, height);
+      record_copy_to_buffer(cmd, colors_[a].handle(), readbacks_[a].handle(), width_, height_);
   }
+}
+
+// Recorded once; draw() submits it again for every frame.
+void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines, const VkPipeline* blend_pipelines,
+                           const glm::dvec3& eye) {
+  VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  ai.commandPool = ctx_.command_pool();
+  ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  ai.commandBufferCount = 1;
+  VK_CHECK(vkAllocateCommandBuffers(ctx_.device(), &ai, cmd_.put({ctx_.device(), ctx_.command_pool()})));
+  VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VK_CHECK(vkCreateFence(ctx_.device(), &fci, nullptr, fence_.put({ctx_.device()})));
+  VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  VK_CHECK(vkBeginCommandBuffer(cmd_, &bi));
+  VkCommandBuffer cmd = cmd_;
+
+  vkCmdResetQueryPool(cmd, timestamps_, 0, 2);
+  if (statistics_) vkCmdResetQueryPool(cmd, statistics_, 0, 1);
+  // The span begins before the clears: they are part of what the frame costs.
+  vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
+  if (statistics_) vkCmdBeginQuery(cmd, statistics_, 0, 0);
+  VkAttachmentLoadOp color_op = VK_ATTACHMENT_LOAD_OP_LOAD, depth_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+  if (reduced_) record_deferred_start(cmd);
+  else std::tie(color_op, depth_op) = record_clears(cmd);
+
+  VkViewport viewport{0.0f, 0.0f, float(width_), float(height_), 0.0f, 1.0f};
+  const VkRect2D scissor = render_area_;
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  DrawRecorder recorder(cmd, layout, *gpu_scene_, set_, texture_sets_, material_set_);
+  // The deferred model first: its G-buffer pass clears the shared depth buffer
+  // and its compute passes write every pixel of the attachments, which the
+  // forward draws below then load (frame/reduced_normals_pass.h).
+  if (reduced_) {
+    reduced_->begin_gbuffer(cmd, depth_);
+    recorder.bind(pipelines[int(*deferred_model_)]);
+    for (const DrawItem& d : gpu_scene_->draws())
+      if (d.model == *deferred_model_ && !d.blend) recorder.draw(d);
+    reduced_->light(cmd, colors_, depth_);
+  }
+  begin_forward_rendering(cmd, color_op, depth_op);
+  recorder.forward_draws(pipelines, blend_pipelines, deferred_model_, eye);
+  vkCmdEndRendering(cmd);
+  if (statistics_) vkCmdEndQuery(cmd, statistics_, 0);
+  vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, timestamps_, 1);
+  record_readback(cmd);
   VK_CHECK(vkEndCommandBuffer(cmd));
 }
 

@@ -68,6 +68,9 @@ class PreparedFrame {
   // `opaque` and `blend`: one pipeline per shading model (null where unused);
   // BLEND draws go last, sorted back to front from `eye`.
   void record(VkPipelineLayout layout, const VkPipeline* opaque, const VkPipeline* blend, const glm::dvec3& eye);
+  void record_deferred_start(VkCommandBuffer cmd) const;
+  void begin_forward_rendering(VkCommandBuffer cmd, VkAttachmentLoadOp color_op, VkAttachmentLoadOp depth_op) const;
+  void record_readback(VkCommandBuffer cmd) const;
 
   const vk::Context& ctx_;
   int width_, height_;
