@@ -40,16 +40,24 @@ regress "$MANIFEST" -o "$TMP/ours" -j2
 total=$(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["cases"]))' "$MANIFEST")
 [ "$(junit_names "$TMP/ours/junit.xml" | wc -l)" -eq "$total" ] || die "our goldens: JUnit does not list all $total cases"
 [ "$(junit_attr "$TMP/ours/junit.xml" failures)" = 0 ] || die "our goldens: JUnit failures"
+# Cases of each asset folder are skipped (with a message) exactly when that folder is absent.
 assets=${VKPHONG_ASSETS:-$ROOT/../shared/assets}
-asset_cases=$(grep -c '"scene": "${assets}' "$MANIFEST")
-if [ -d "$assets/khronos" ]; then
-  [ "$(junit_attr "$TMP/ours/junit.xml" skipped)" = 0 ] || die "assets present but cases skipped"
-  pass "our goldens: $total cases pass, assets included"
-else
-  [ "$(junit_attr "$TMP/ours/junit.xml" skipped)" = "$asset_cases" ] || die "assets absent: expected $asset_cases skipped"
-  grep -q "^skipped: .*asset not found" "$TMP/out" || die "assets absent: no skip message"
-  pass "our goldens: $((total - asset_cases)) cases pass, $asset_cases asset cases skipped (no assets at $assets)"
-fi
+assets_next=${VKPHONG_ASSETS_NEXT:-$ROOT/../shared/assets-next}
+expected_skips=0
+for pair in "assets:$assets" "assets_next:$assets_next"; do
+  var=${pair%%:*} dir=${pair#*:}
+  n=$(grep -c "\"scene\": \"\${$var}/" "$MANIFEST" || true)
+  [ "$n" -gt 0 ] || die "our goldens: no case reads \${$var}"
+  if [ -d "$dir" ]; then
+    pass "our goldens: the $n \${$var} cases ran ($dir)"
+  else
+    expected_skips=$((expected_skips + n))
+    grep -q "^skipped: .*asset not found" "$TMP/out" || die "\${$var} absent: no skip message"
+    pass "our goldens: $n \${$var} cases skipped (no assets at $dir)"
+  fi
+done
+[ "$(junit_attr "$TMP/ours/junit.xml" skipped)" = "$expected_skips" ] || die "our goldens: expected $expected_skips skipped cases"
+pass "our goldens: $total cases, $expected_skips skipped"
 for f in report.html results.json cases/default-phong-phong/new.png cases/default-phong-phong/golden.png \
          cases/default-phong-phong/heatmap.png; do
   [ -s "$TMP/ours/$f" ] || die "our goldens: no $f"

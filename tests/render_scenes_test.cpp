@@ -4,9 +4,11 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <iostream>
 
 #include <gtest/gtest.h>
 
+#include "assets.h"
 #include "device_fixture.h"
 #include "scene/gltf_loader.h"
 
@@ -85,17 +87,19 @@ TEST_F(SceneRenderTest, RendersAreBitIdenticalWhenRepeated) {
   EXPECT_EQ(0, std::memcmp(a.image.pixels.data(), b.image.pixels.data(), a.image.pixels.size() * sizeof(float)));
 }
 
+// Every glTF/GLB of the shared assets and of assets-next (files that needed newer
+// support: Draco, specular-glossiness with every map), malformed/ left out.
 std::vector<std::string> asset_files() {
   std::vector<std::string> files;
-  const char* env = std::getenv("VKPHONG_ASSETS");
-  std::filesystem::path dir = env ? env : std::string(VKPHONG_SOURCE_DIR) + "/../shared/assets";
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) return files;
-  for (auto& e : std::filesystem::recursive_directory_iterator(dir, ec)) {
-    const std::string p = e.path().string();
-    if (p.find("/malformed/") != std::string::npos) continue;
-    const auto ext = e.path().extension();
-    if (ext == ".gltf" || ext == ".glb") files.push_back(p);
+  for (const auto& dir : {assets_dir(), assets_next_dir()}) {
+    if (!dir) continue;
+    std::error_code ec;
+    for (auto& e : std::filesystem::recursive_directory_iterator(*dir, ec)) {
+      const std::string p = e.path().string();
+      if (p.find("/malformed/") != std::string::npos) continue;
+      const auto ext = e.path().extension();
+      if (ext == ".gltf" || ext == ".glb") files.push_back(p);
+    }
   }
   std::sort(files.begin(), files.end());
   return files;
@@ -104,8 +108,13 @@ std::vector<std::string> asset_files() {
 TEST_F(SceneRenderTest, EveryAssetRendersUnderEveryShadingModel) {
   std::vector<std::string> files = asset_files();
   if (files.empty()) GTEST_SKIP() << "no test assets: set VKPHONG_ASSETS or provide ../shared/assets";
+  if (!assets_next_dir()) std::cout << "[ note ] no ../shared/assets-next (VKPHONG_ASSETS_NEXT): its files are not rendered\n";
   for (const std::string& f : files) {
     Scene scene = load_gltf(f);
+    // The shipped files use only what vkphong draws: no map is ignored, nothing is dropped
+    // or replaced; the one warning allowed is for animation (vkphong draws the rest pose).
+    for (const std::string& w : scene.warnings)
+      EXPECT_EQ(w, "not supported, ignored: animations (the rest pose is drawn)") << f;
     for (ShadingModel m : kAllShadingModels) {
       RenderSettings s;
       s.width = 64;

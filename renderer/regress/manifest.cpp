@@ -131,7 +131,7 @@ Manifest load_manifest(const std::string& path) {
   } catch (const json::parse_error& e) {
     fail(ErrorKind::Input, path + ": not valid JSON: " + e.what());
   }
-  check_keys(cx, root, "manifest", {"vkphong_regress", "assets", "defaults", "cases", "comment"});
+  check_keys(cx, root, "manifest", {"vkphong_regress", "assets", "assets_next", "defaults", "cases", "comment"});
   if (!root.contains("vkphong_regress") || root["vkphong_regress"] != 1)
     cx.bad("vkphong_regress", "expected 1 (the manifest format version)");
 
@@ -139,11 +139,14 @@ Manifest load_manifest(const std::string& path) {
   m.path = path;
   m.dir = fs::path(path).parent_path().string();
   if (m.dir.empty()) m.dir = ".";
-  const char* env_assets = std::getenv("VKPHONG_ASSETS");
-  if (env_assets && *env_assets)
-    m.assets_dir = env_assets;
-  else
-    m.assets_dir = resolve(m.dir, get_string(cx, root, "assets", "manifest", "assets"));
+  // Each asset folder: its environment variable wins over the manifest's key.
+  const auto asset_root = [&](const char* env_name, const char* key, const char* fallback) {
+    const char* env = std::getenv(env_name);
+    if (env && *env) return std::string(env);
+    return resolve(m.dir, get_string(cx, root, key, "manifest", fallback));
+  };
+  m.assets_dir = asset_root("VKPHONG_ASSETS", "assets", "assets");
+  m.assets_next_dir = asset_root("VKPHONG_ASSETS_NEXT", "assets_next", "assets-next");
 
   Case defaults;
   defaults.size = "160x120";
@@ -180,14 +183,14 @@ Manifest load_manifest(const std::string& path) {
     if (!names.insert(k.name).second) cx.bad(where + ".name", "\"" + k.name + "\" is used twice");
     k.scene_as_written = get_string(cx, c, "scene", where, "");
     if (k.scene_as_written.empty()) cx.bad(where + ".scene", "missing");
-    const std::string var = "${assets}";
-    if (k.scene_as_written.rfind(var, 0) == 0) {
+    k.scene = resolve(m.dir, k.scene_as_written);
+    for (const auto& [var, dir] : {std::pair{"${assets}/", &m.assets_dir}, std::pair{"${assets_next}/", &m.assets_next_dir}}) {
+      const std::string prefix = var;
+      if (k.scene_as_written.rfind(prefix, 0) != 0) continue;
       k.uses_assets = true;
-      std::string rest = k.scene_as_written.substr(var.size());
+      std::string rest = k.scene_as_written.substr(prefix.size());
       while (!rest.empty() && rest[0] == '/') rest.erase(0, 1);
-      k.scene = (fs::path(m.assets_dir) / rest).lexically_normal().string();
-    } else {
-      k.scene = resolve(m.dir, k.scene_as_written);
+      k.scene = (fs::path(*dir) / rest).lexically_normal().string();
     }
     k.shading = get_string(cx, c, "shading", where, k.shading);
     if (!k.shading.empty() && !parse_shading_model(k.shading))

@@ -13,7 +13,7 @@ struct Case {
   std::string name;            // unique, [A-Za-z0-9._-]+: names the output folder and the JUnit test
   std::string scene;           // the scene path, resolved (relative to the manifest's folder)
   std::string scene_as_written;
-  bool uses_assets = false;    // the scene path starts with ${assets}
+  bool uses_assets = false;    // the scene path starts with ${assets} or ${assets_next}
   std::string shading;         // flat | gouraud | phong | "" (the materials' own)
   std::string specular;        // phong | blinn | "" (the materials' own)
   std::string size;            // WxH
@@ -31,7 +31,9 @@ struct Case {
 struct Manifest {
   std::string path;
   std::string dir;         // the manifest's folder: relative paths start here
-  std::string assets_dir;  // ${assets}: $VKPHONG_ASSETS, else the manifest's "assets" (relative to dir)
+  std::string assets_dir;       // ${assets}: $VKPHONG_ASSETS, else the manifest's "assets" (relative to dir)
+  std::string assets_next_dir;  // ${assets_next}: $VKPHONG_ASSETS_NEXT, else "assets_next" (files that
+                                // need newer support, e.g. Draco: kept apart from the assets)
   std::vector<Case> cases;
 };
 
