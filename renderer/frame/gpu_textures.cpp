@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "frame/mip_chain.h"
+#include "util/parallel.h"
 #include "shaders/gpu_types.h"
 #include "util/error.h"
 #include "vk/buffer.h"
@@ -30,16 +31,24 @@ bool uses_mipmaps(int min_filter) { return min_filter != kNearest && min_filter 
 }  // namespace
 
 GpuTextures::GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures) : device_(ctx.device()) {
-  for (const Texture& t : textures) entries_.push_back(upload(ctx, t));
+  // The mip chains are the CPU's work: make them on every hardware thread, then upload in order.
+  std::vector<std::vector<MipLevel>> chains(textures.size());
+  const auto errors = parallel_for(textures.size(), [&](size_t i) {
+    const Texture& t = textures[i];
+    if (uses_mipmaps(t.min_filter)) chains[i] = mip_chain(t.width, t.height, t.rgba, t.srgb);
+  });
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
+  for (size_t i = 0; i < textures.size(); ++i) entries_.push_back(upload(ctx, textures[i], chains[i]));
   Texture white;
   white.rgba = {255, 255, 255, 255};
   white.min_filter = kNearest;
   white.mag_filter = kNearest;
-  entries_.push_back(upload(ctx, white));
+  entries_.push_back(upload(ctx, white, {}));
   for (const Entry& e : entries_) descriptors_.push_back({e.sampler, e.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
 }
 
-GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t) {
+GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t, const std::vector<MipLevel>& chain) {
   // Colour textures are sRGB-encoded: the SRGB format makes the sampler
   // decode before it filters. Data textures (srgb false) are linear UNORM.
   const VkFormat format = t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
@@ -47,8 +56,6 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t)
   // averages, exact weights for odd sizes), not with vkCmdBlitImage: a 2:1
   // linear blit drops texels of odd-sized levels, and lavapipe's sRGB blit
   // rounds the average a code off (measured: 0.4962 for 0.5029).
-  const std::vector<MipLevel> chain =
-      uses_mipmaps(t.min_filter) ? mip_chain(t.width, t.height, t.rgba, t.srgb) : std::vector<MipLevel>{};
   const uint32_t levels = 1 + uint32_t(chain.size());
 
   Entry e;

@@ -9,6 +9,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "frame/mip_chain.h"
 #include "scene/scene.h"
 #include "vk/handle.h"
 
@@ -31,7 +32,8 @@ class GpuTextures {
     vk::UniqueImageView view;
     vk::UniqueSampler sampler;
   };
-  Entry upload(const vk::Context& ctx, const Texture& t);
+  // `chain`: levels 1.. of t (empty without mipmaps), made beforehand for every texture at once.
+  Entry upload(const vk::Context& ctx, const Texture& t, const std::vector<MipLevel>& chain);
 
   VkDevice device_;
   std::vector<Entry> entries_;  // the scene's, then the white texture

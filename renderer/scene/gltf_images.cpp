@@ -1,5 +1,7 @@
 #include "scene/gltf_images.h"
 
+#include <algorithm>
+#include <exception>
 #include <map>
 #include <optional>
 
@@ -8,6 +10,7 @@
 #include "scene/gltf_messages.h"
 #include "scene/image_decode.h"
 #include "util/error.h"
+#include "util/parallel.h"
 
 namespace vkphong {
 namespace {
@@ -70,37 +73,82 @@ class TextureImages {
     return std::nullopt;
   }
 
+ // Decodes, on every hardware thread, the image each texture tries first (EXT_texture_webp's,
+  // else its source); choose() then finds them done. Failures are kept and raised by
+  // choose() in texture order, so a file with several bad images reports the same one.
+  void decode_first_choices() {
+    std::vector<int> first;
+    for (const tinygltf::Texture& tex : model_.textures) {
+      const int webp = extension_source(tex, "EXT_texture_webp");
+      const int index = webp != -1 ? webp : tex.source;
+      if (index >= 0 && size_t(index) < model_.images.size() && !decoded_.count(index) &&
+          std::find(first.begin(), first.end(), index) == first.end())
+        first.push_back(index);
+    }
+    std::vector<Decoded> results(first.size());
+    const auto errors = parallel_for(first.size(), [&](size_t i) { results[i] = read_and_decode(first[i]); });
+    for (size_t i = 0; i < first.size(); ++i) decoded_[first[i]] = {std::move(results[i]), errors[i]};
+  }
+
  private:
-  // Decodes images[index] once; the format its bytes are in.
-  ImageFormat decode(int index) {
-    auto done = formats_.find(index);
-    if (done != formats_.end()) return done->second;
+  struct Decoded {
+    ImageFormat format = ImageFormat::Unknown;
+    DecodedImage image;  // empty unless decodable(format)
+  };
+
+  // Reads images[index] and decodes it when vkphong can; touches nothing shared
+  // but reads of the model, so several run at once.
+  Decoded read_and_decode(int index) const {
     const std::string where = "images[" + std::to_string(index) + "]";
     const std::vector<unsigned char> bytes = encoded_bytes(model_, index, folder_, limits_);
-    const ImageFormat f = sniff_image(bytes.data(), bytes.size());
-    if (decodable(f)) {
-      DecodedImage d;
+    Decoded d;
+    d.format = sniff_image(bytes.data(), bytes.size());
+    if (decodable(d.format)) {
       try {
-        d = decode_image_bytes(bytes.data(), bytes.size(), limits_.max_pixels);
+        d.image = decode_image_bytes(bytes.data(), bytes.size(), limits_.max_pixels);
       } catch (const Error& e) {
         fail(e.kind(), where + ": " + e.what());
       }
+    }
+    return d;
+  }
+
+  // Decodes images[index] once (or takes what decode_first_choices made); the format its bytes are in.
+  ImageFormat decode(int index) {
+    auto done = formats_.find(index);
+    if (done != formats_.end()) return done->second;
+    Decoded d;
+    auto early = decoded_.find(index);
+    if (early != decoded_.end()) {
+      if (early->second.error) std::rethrow_exception(early->second.error);
+      d = std::move(early->second.result);
+      decoded_.erase(early);
+    } else {
+      d = read_and_decode(index);
+    }
+    if (decodable(d.format)) {
       tinygltf::Image& img = model_.images[size_t(index)];
-      img.width = d.width;
-      img.height = d.height;
+      img.width = d.image.width;
+      img.height = d.image.height;
       img.component = 4;
       img.bits = 8;
       img.pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
-      img.image = std::move(d.rgba);
+      img.image = std::move(d.image.rgba);
     }
-    formats_[index] = f;
-    return f;
+    formats_[index] = d.format;
+    return d.format;
   }
+
+  struct Early {
+    Decoded result;
+    std::exception_ptr error;
+  };
 
   tinygltf::Model& model_;
   const SceneFolder& folder_;
   const ImageLimits& limits_;
   std::map<int, ImageFormat> formats_;
+  std::map<int, Early> decoded_;
 };
 
 }  // namespace
@@ -108,6 +156,7 @@ class TextureImages {
 void decode_texture_images(tinygltf::Model& model, const SceneFolder& folder, const ImageLimits& limits,
                            std::vector<std::string>& warnings) {
   TextureImages images(model, folder, limits);
+  images.decode_first_choices();
   std::string untextured;
   int white = -1;
   for (size_t t = 0; t < model.textures.size(); ++t) {

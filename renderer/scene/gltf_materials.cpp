@@ -326,16 +326,21 @@ std::vector<Texture> convert_textures(const tinygltf::Model& model) {
       fail(ErrorKind::Input, at + ": the image is missing or could not be decoded (PNG and JPEG are read)");
     t.width = img.width;
     t.height = img.height;
-    t.rgba.resize(size_t(t.width) * size_t(t.height) * 4);
-    for (size_t p = 0; p < size_t(t.width) * size_t(t.height); ++p) {
-      uint8_t c[4] = {0, 0, 0, 255};
-      for (int k = 0; k < comps; ++k) {
-        const size_t o = (p * size_t(comps) + size_t(k)) * size_t(bytes);
-        c[k] = bytes == 1 ? img.image[o] : img.image[o + 1];  // 16-bit: little-endian high byte
+    const size_t pixels = size_t(t.width) * size_t(t.height);
+    if (comps == 4 && bytes == 1) {  // what vkphong's own decoders give: one copy, no pass per texel
+      t.rgba.assign(img.image.begin(), img.image.begin() + std::ptrdiff_t(pixels * 4));
+    } else {
+      t.rgba.resize(pixels * 4);
+      for (size_t p = 0; p < pixels; ++p) {
+        uint8_t c[4] = {0, 0, 0, 255};
+        for (int k = 0; k < comps; ++k) {
+          const size_t o = (p * size_t(comps) + size_t(k)) * size_t(bytes);
+          c[k] = bytes == 1 ? img.image[o] : img.image[o + 1];  // 16-bit: little-endian high byte
+        }
+        if (comps == 1) c[1] = c[2] = c[0];                       // grey
+        if (comps == 2) { c[3] = c[1]; c[1] = c[2] = c[0]; }      // grey + alpha
+        std::copy(c, c + 4, t.rgba.begin() + std::ptrdiff_t(p * 4));
       }
-      if (comps == 1) c[1] = c[2] = c[0];                       // grey
-      if (comps == 2) { c[3] = c[1]; c[1] = c[2] = c[0]; }      // grey + alpha
-      std::copy(c, c + 4, t.rgba.begin() + std::ptrdiff_t(p * 4));
     }
     if (src.sampler >= 0) {
       if (size_t(src.sampler) >= model.samplers.size())
