@@ -93,6 +93,7 @@ add_library(vkphong_core STATIC
   renderer/frame/reduced_normals_pass.cpp
   renderer/frame/render_target.cpp
   renderer/frame/render_area.cpp
+  renderer/frame/frame_memory.cpp
   renderer/requirements/requirements.cpp
   renderer/regress/figures.cpp
   renderer/regress/manifest.cpp

@@ -16,6 +16,7 @@ add_executable(vkphong_unit_tests
   info_json_test.cpp
   lights_camera_test.cpp
   mip_chain_test.cpp
+  frame_memory_test.cpp
 )
 # The encoders the loader tests write their images and compressed geometry with.
 target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main ${VKPHONG_LOADER_LIBRARIES})

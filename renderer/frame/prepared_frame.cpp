@@ -9,6 +9,7 @@
 
 #include <Imath/half.h>
 
+#include "frame/frame_memory.h"
 #include "frame/gpu_scene.h"
 #include "frame/render_area.h"
 #include "frame/reduced_normals_pass.h"
@@ -118,6 +119,10 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
     fail(ErrorKind::Device, "--precision fp16 needs shaderFloat16, which " + ctx.device_name() + " lacks");
   if (settings.precision == Precision::Fp64 && !ctx.has_float64())
     fail(ErrorKind::Device, "--precision fp64 needs shaderFloat64, which " + ctx.device_name() + " lacks");
+  {  // refused before anything is allocated when the attachments cannot fit the device
+    const int attachments = settings.aov ? kAovAttachmentCount : kBeautyAttachmentCount;
+    check_frame_memory(ctx, width, height, color_format_, int(samples_), attachments, !in_place_readback);
+  }
   gpu_scene_ = std::make_unique<GpuScene>(ctx, scene, settings.shading);
   for (const Material& m : scene.materials) {
     std::array<int, gpu::kMapCount> maps;
