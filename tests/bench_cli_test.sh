@@ -100,6 +100,14 @@ expect_one_error_no_output 2 "reduced-normals --samples 4"
 run bench sphere:200 --shading reduced-normals "${SMALL[@]}" --color-format rgba16f --json "$TMP/bad.json"
 expect_one_error_no_output 2 "reduced-normals --color-format rgba16f"
 pass "bad --color-format / --samples refused, no output"
+# A procedural scene's triangle count out of range: the range, not "cannot read the file".
+for spec in sphere:0 sphere:999999999 sphere:-5 sphere:abc; do
+  run bench "$spec" "${SMALL[@]}" --json "$TMP/bad.json"
+  expect_one_error_no_output 2 "bench $spec"
+  grep -q "a procedural scene (sphere\[:T\]) takes T from 1 to" "$TMP/stderr" ||
+    die "bench $spec: the error does not give the triangle range: $(cat "$TMP/stderr")"
+done
+pass "procedural scenes out of range: one line naming the triangle range"
 
 # ---------------------------------------------------------------- tiny sweeps
 run bench sphere:200 --shading gouraud "${SMALL[@]}" --no-error --sweep size=32x24,64x48 --json "$TMP/size.json"
