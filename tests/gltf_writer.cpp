@@ -2,8 +2,10 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <system_error>
 
 #include <gtest/gtest.h>
 
@@ -140,12 +142,34 @@ std::string GltfWriter::write(const std::string& path) {
   return path;
 }
 
+namespace {
+// The folders make_temp_dir made, removed when the test program exits (keep them
+// to look at a failure with VKPHONG_KEEP_TEST_FILES=1).
+struct TempDirs {
+  std::vector<std::string> dirs;
+  ~TempDirs() {
+    const char* keep = std::getenv("VKPHONG_KEEP_TEST_FILES");
+    if (keep && *keep && std::string(keep) != "0") return;
+    for (const std::string& d : dirs) {
+      std::error_code ec;
+      std::filesystem::remove_all(d, ec);
+    }
+  }
+};
+TempDirs& temp_dirs() {
+  static TempDirs dirs;
+  return dirs;
+}
+}  // namespace
+
 std::string make_temp_dir(const std::string& tag) {
+  TempDirs& registry = temp_dirs();  // constructed first, so destroyed after every user of the folders
   std::string pattern = ::testing::TempDir() + "vkphong_" + tag + "_XXXXXX";
   std::vector<char> buf(pattern.begin(), pattern.end());
   buf.push_back('\0');
   if (!mkdtemp(buf.data())) throw std::runtime_error("mkdtemp failed");
-  return std::string(buf.data());
+  registry.dirs.emplace_back(buf.data());
+  return registry.dirs.back();
 }
 
 }  // namespace vkphong::test

@@ -49,6 +49,6 @@ class GltfWriter {
 };
 
 // A fresh empty directory under the test temp dir.
-std::string make_temp_dir(const std::string& tag);
+std::string make_temp_dir(const std::string& tag);  // removed at exit (VKPHONG_KEEP_TEST_FILES=1 keeps it)
 
 }  // namespace vkphong::test
