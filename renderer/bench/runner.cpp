@@ -145,6 +145,84 @@ std::vector<BenchReport::Fit> fit_runs(const std::vector<RunResult>& runs) {
   return fits;
 }
 
+namespace {
+
+RenderSettings base_settings(const Variant& v, const BenchOptions& o) {
+  RenderSettings base;
+  base.width = v.width;
+  base.height = v.height;
+  base.specular = o.specular;
+  base.precision = o.precision;
+  base.color_format = o.color_format;
+  base.samples = o.msaa_samples;
+  base.bounded_render_area = o.bounded_render_area;
+  return base;
+}
+
+// The references a variant's images are compared with, once per variant: the
+// mesh reference (fp64 Phong into RGBA32F, one sample, whatever is benched),
+// and before it the exact sphere where the scene is one. Sets *camera.
+std::vector<std::pair<std::string, Image>> references_of(FrameRenderer& renderer, const Variant& v,
+                                                         const RenderSettings& base,
+                                                         std::optional<SpecularModel> specular, Camera* camera) {
+  std::vector<std::pair<std::string, Image>> references;
+  RenderSettings ref = base;
+  ref.shading = ShadingModel::Phong;
+  ref.precision = Precision::Fp64;
+  ref.color_format = ColorFormat::Rgba32f;
+  ref.samples = 1;
+  auto frame = renderer.prepare(v.scene, ref, camera);
+  frame->draw();
+  references.emplace_back("phong-fp64-mesh", frame->read_image());
+  if (v.exact_sphere)
+    references.insert(references.begin(),
+                      {"exact-sphere", exact_sphere_image(v.scene, *camera, v.width, v.height, specular)});
+  return references;
+}
+
+// What a run is of, before it runs.
+RunResult new_run(const Variant& v, ShadingModel model, bool uber, const BenchOptions& o) {
+  RunResult r;
+  r.scene = v.label;
+  r.shading = to_string(model);
+  r.pipeline = uber ? "uber" : "specialised";
+  r.specular = o.specular ? to_string(*o.specular) : "per material";
+  r.precision = to_string(o.precision);
+  r.color_format = to_string(o.color_format);
+  r.msaa_samples = o.msaa_samples;
+  r.sweep_name = o.sweep.name;
+  r.sweep_value = v.sweep_value;
+  r.width = v.width;
+  r.height = v.height;
+  r.vertices = v.scene.vertex_count();
+  r.triangles = v.scene.triangle_count();
+  r.lights = v.scene.lights.size();
+  r.frames = o.frames;
+  r.vertex_cache = o.vertex_cache;
+  return r;
+}
+
+// After its frames: times, the last frame's counts, its image's errors, what it wrote, its flops.
+void finish_run(RunResult& r, ShadingModel model, const PreparedFrame& frame, const FrameStats& last,
+                const std::vector<std::pair<std::string, Image>>& references) {
+  r.gpu_ms = summarize(r.gpu_ms_frames);
+  r.cpu_ms = summarize(r.cpu_ms_frames);
+  static_cast<FrameCounts&>(r) = last;
+  const Image image = frame.read_image();
+  r.covered_pixels = covered_pixels(image);
+  for (const auto& [name, ref] : references) r.errors.push_back(compare_images(image, ref, name));
+  const VkRect2D area = frame.render_area();
+  r.render_area[0] = area.offset.x;
+  r.render_area[1] = area.offset.y;
+  r.render_area[2] = int(area.extent.width);
+  r.render_area[3] = int(area.extent.height);
+  r.bytes_written = frame.attachment_bytes();  // colour (+ MSAA) + D32 depth, once each
+  const uint64_t lit = r.covered_pixels > r.reduced_interpolated ? r.covered_pixels - r.reduced_interpolated : 0;
+  r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights, r.gs_primitives, lit);
+}
+
+}  // namespace
+
 BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
   if (o.scenes.empty()) fail(ErrorKind::Usage, "bench needs at least one scene (a .gltf/.glb, sphere[:T] or torus[:T])");
   BenchReport report;
@@ -166,38 +244,15 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
   for (auto& variants : all)
     for (Variant& v : variants) {
       if (o.vertex_cache) optimise_vertex_cache(v.scene);
-      RenderSettings base;
-      base.width = v.width;
-      base.height = v.height;
-      base.specular = o.specular;
-      base.precision = o.precision;
-      base.color_format = o.color_format;
-      base.samples = o.msaa_samples;
-      base.bounded_render_area = o.bounded_render_area;
+      const RenderSettings base = base_settings(v, o);
       // A file without lights is drawn with the default rig, as render draws it
       // (procedural scenes always carry their own lights and ambient).
       std::vector<std::string> lighting;
       resolve_lighting(v.scene, base, &lighting);
       for (const std::string& n : lighting) report.notes.push_back(v.label + ": " + n);
-      // The references, once per variant.
-      std::vector<std::pair<std::string, Image>> references;
       Camera camera;
-      if (o.error) {
-        // The mesh reference: fp64 Phong into RGBA32F, one sample, whatever is benched.
-        RenderSettings ref = base;
-        ref.shading = ShadingModel::Phong;
-        ref.precision = Precision::Fp64;
-        ref.color_format = ColorFormat::Rgba32f;
-        ref.samples = 1;
-        auto frame = renderer.prepare(v.scene, ref, &camera);
-        frame->draw();
-        references.emplace_back("phong-fp64-mesh", frame->read_image());
-        if (v.exact_sphere) {
-          auto spec = o.specular;
-          references.insert(references.begin(),
-                            {"exact-sphere", exact_sphere_image(v.scene, camera, v.width, v.height, spec)});
-        }
-      }
+      const std::vector<std::pair<std::string, Image>> references =
+          o.error ? references_of(renderer, v, base, o.specular, &camera) : std::vector<std::pair<std::string, Image>>{};
       for (ShadingModel model : o.models) {
         ++done;
         if (o.progress)
@@ -214,24 +269,7 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           settings.uber = uber;
           std::vector<std::string> notes;
           frames.push_back(renderer.prepare(v.scene, settings, &camera, &notes));
-          RunResult r;
-          r.scene = v.label;
-          r.shading = to_string(model);
-          r.pipeline = uber ? "uber" : "specialised";
-          r.specular = o.specular ? to_string(*o.specular) : "per material";
-          r.precision = to_string(o.precision);
-          r.color_format = to_string(o.color_format);
-          r.msaa_samples = o.msaa_samples;
-          r.sweep_name = o.sweep.name;
-          r.sweep_value = v.sweep_value;
-          r.width = v.width;
-          r.height = v.height;
-          r.vertices = v.scene.vertex_count();
-          r.triangles = v.scene.triangle_count();
-          r.lights = v.scene.lights.size();
-          r.frames = o.frames;
-          r.vertex_cache = o.vertex_cache;
-          results.push_back(std::move(r));
+          results.push_back(new_run(v, model, uber, o));
         }
         for (int i = 0; i < o.warmup; ++i)
           for (auto& frame : frames) frame->draw();
@@ -243,22 +281,8 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
             results[k].cpu_ms_frames.push_back(last[k].cpu_ms);
           }
         for (size_t k = 0; k < frames.size(); ++k) {
-          RunResult& r = results[k];
-          r.gpu_ms = summarize(r.gpu_ms_frames);
-          r.cpu_ms = summarize(r.cpu_ms_frames);
-          static_cast<FrameCounts&>(r) = last[k];
-          const Image image = frames[k]->read_image();
-          r.covered_pixels = covered_pixels(image);
-          for (const auto& [name, ref] : references) r.errors.push_back(compare_images(image, ref, name));
-          const VkRect2D area = frames[k]->render_area();
-          r.render_area[0] = area.offset.x;
-          r.render_area[1] = area.offset.y;
-          r.render_area[2] = int(area.extent.width);
-          r.render_area[3] = int(area.extent.height);
-          r.bytes_written = frames[k]->attachment_bytes();  // colour (+ MSAA) + D32 depth, once each
-          const uint64_t lit = r.covered_pixels > r.reduced_interpolated ? r.covered_pixels - r.reduced_interpolated : 0;
-          r.flops_estimate = estimate_flops(model, r.vs_invocations, r.fs_invocations, r.lights, r.gs_primitives, lit);
-          report.runs.push_back(std::move(r));
+          finish_run(results[k], model, *frames[k], last[k], references);
+          report.runs.push_back(std::move(results[k]));
         }
       }
     }

@@ -48,8 +48,10 @@ Verdict decide_verdict(const CompareResult& r, const CompareThresholds& t) {
   return Verdict::Pass;
 }
 
-CompareResult compare_images(const Image& a, const Image& b, const CompareThresholds& t,
-                             const std::vector<std::string>& channels) {
+namespace {
+
+// Thresholds in range, both images well formed and of one size.
+void check_inputs(const Image& a, const Image& b, const CompareThresholds& t) {
   check_threshold(t.fail, "fail threshold");
   check_threshold(t.fail_relative, "fail relative threshold");
   check_threshold(t.fail_percent, "fail percent");
@@ -63,11 +65,11 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareThresh
   if (a.width != b.width || a.height != b.height)
     fail(ErrorKind::Input, "different sizes: " + std::to_string(a.width) + "x" + std::to_string(a.height) + " vs " +
                                std::to_string(b.width) + "x" + std::to_string(b.height));
+}
 
-  CompareResult r;
-  r.width = a.width;
-  r.height = a.height;
-  r.pixels = size_t(a.width) * size_t(a.height);
+// The channels compared: `channels` (each in both images, once), or all of
+// them when both images have the same set.
+std::vector<std::string> compared_channels(const Image& a, const Image& b, const std::vector<std::string>& channels) {
   if (channels.empty()) {
     std::set<std::string> sa(a.channels.begin(), a.channels.end()), sb(b.channels.begin(), b.channels.end());
     if (sa != sb) {
@@ -79,15 +81,28 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareThresh
       fail(ErrorKind::Input, "different channels: only in A: " + join(only_a) + "; only in B: " + join(only_b) +
                                  " (choose the shared ones with --channels)");
     }
-    r.channels = a.channels;
+    return a.channels;
   } else {
     for (const auto& c : channels) {
       if (a.channel_index(c) < 0) fail(ErrorKind::Input, "channel " + c + " is not in A (" + join(a.channels) + ")");
       if (b.channel_index(c) < 0) fail(ErrorKind::Input, "channel " + c + " is not in B (" + join(b.channels) + ")");
       if (std::count(channels.begin(), channels.end(), c) > 1) fail(ErrorKind::Usage, "channel " + c + " named twice");
     }
-    r.channels = channels;
+    return channels;
   }
+}
+
+}  // namespace
+
+CompareResult compare_images(const Image& a, const Image& b, const CompareThresholds& t,
+                             const std::vector<std::string>& channels) {
+  check_inputs(a, b, t);
+
+  CompareResult r;
+  r.width = a.width;
+  r.height = a.height;
+  r.pixels = size_t(a.width) * size_t(a.height);
+  r.channels = compared_channels(a, b, channels);
 
   const size_t nc = r.channels.size(), na = a.channels.size(), nb = b.channels.size();
   std::vector<int> ia(nc), ib(nc);

@@ -56,6 +56,16 @@ void prefer_lavapipe_manifest(VkPhysicalDeviceType preferred) {
     }
 }
 
+uint32_t graphics_queue_family(VkPhysicalDevice device) {
+  uint32_t family_count = 0;
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &family_count, nullptr);
+  std::vector<VkQueueFamilyProperties> families(family_count);
+  vkGetPhysicalDeviceQueueFamilyProperties(device, &family_count, families.data());
+  for (uint32_t i = 0; i < family_count; ++i)
+    if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) return i;
+  fail(ErrorKind::Device, "the Vulkan device has no graphics queue");
+}
+
 }  // namespace
 
 bool ContextOptions::validation_requested_by_environment() {
@@ -76,7 +86,19 @@ Context::Context(const ContextOptions& options) {
   // command line promises one line per error, so silence it (unless the user set it).
   setenv("MESA_VK_IGNORE_CONFORMANCE_WARNING", "1", 0);
   prefer_lavapipe_manifest(options.preferred_type);
+  create_instance(options.validation);
+  physical_device_ = choose_device(instance_.get(), options.preferred_type);
+  read_properties();
+  const uint32_t queue_family = graphics_queue_family(physical_device_);
+  create_device(queue_family);
+  VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  pci.queueFamilyIndex = queue_family;
+  VK_CHECK(vkCreateCommandPool(device(), &pci, nullptr, command_pool_.put({device()})));
+}
 
+// The instance, with the validation layer and its messenger when asked for.
+void Context::create_instance(bool validation) {
   VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
   app.pApplicationName = "vkphong";
   app.pEngineName = "vkphong";
@@ -90,7 +112,7 @@ Context::Context(const ContextOptions& options) {
       VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
   messenger_info.pfnUserCallback = &Context::on_message;
   messenger_info.pUserData = log_.get();
-  if (options.validation) {
+  if (validation) {
     if (!layer_available(kValidationLayer))
       fail(ErrorKind::Device, "validation requested but VK_LAYER_KHRONOS_validation is not installed "
                               "(Debian package vulkan-validationlayers)");
@@ -104,14 +126,14 @@ Context::Context(const ContextOptions& options) {
   ici.ppEnabledLayerNames = layers.data();
   ici.enabledExtensionCount = uint32_t(extensions.size());
   ici.ppEnabledExtensionNames = extensions.data();
-  if (options.validation) ici.pNext = &messenger_info;  // also catch instance creation messages
+  if (validation) ici.pNext = &messenger_info;  // also catch instance creation messages
   VkResult r = vkCreateInstance(&ici, nullptr, instance_.put({}));
   if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
     fail(ErrorKind::Device, std::string("no usable Vulkan driver (") + result_name(r) +
                                 "); install mesa-vulkan-drivers or check VK_DRIVER_FILES");
   VK_CHECK(r);
 
-  if (options.validation) {
+  if (validation) {
     VkInstance instance = instance_.get();
     auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
         vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
@@ -119,8 +141,9 @@ Context::Context(const ContextOptions& options) {
         vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
     VK_CHECK(create(instance, &messenger_info, nullptr, messenger_.put({instance, destroy})));
   }
+}
 
-  physical_device_ = choose_device(instance_.get(), options.preferred_type);
+void Context::read_properties() {
   vkGetPhysicalDeviceMemoryProperties(physical_device_, &memory_properties_);
   VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
   VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
@@ -128,16 +151,11 @@ Context::Context(const ContextOptions& options) {
   vkGetPhysicalDeviceProperties2(physical_device_, &props2);
   properties_ = props2.properties;
   driver_info_ = std::string(driver.driverName) + " " + driver.driverInfo;
+}
 
-  uint32_t family_count = 0;
-  vkGetPhysicalDeviceQueueFamilyProperties(physical_device_, &family_count, nullptr);
-  std::vector<VkQueueFamilyProperties> families(family_count);
-  vkGetPhysicalDeviceQueueFamilyProperties(physical_device_, &family_count, families.data());
-  uint32_t queue_family = UINT32_MAX;
-  for (uint32_t i = 0; i < family_count; ++i)
-    if (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) { queue_family = i; break; }
-  if (queue_family == UINT32_MAX) fail(ErrorKind::Device, "the Vulkan device has no graphics queue");
-
+// The features vkphong needs (geometry shaders, dynamic rendering, sync2) and
+// the optional ones the device has (fp16, fp64, statistics, independent blend).
+void Context::create_device(uint32_t queue_family) {
   VkPhysicalDeviceFeatures supported{};
   vkGetPhysicalDeviceFeatures(physical_device_, &supported);
   VkPhysicalDeviceVulkan12Features supported12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
@@ -178,11 +196,6 @@ Context::Context(const ContextOptions& options) {
   dci.pQueueCreateInfos = &qci;
   VK_CHECK(vkCreateDevice(physical_device_, &dci, nullptr, device_.put({})));
   vkGetDeviceQueue(device(), queue_family, 0, &queue_);
-
-  VkCommandPoolCreateInfo pci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-  pci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  pci.queueFamilyIndex = queue_family;
-  VK_CHECK(vkCreateCommandPool(device(), &pci, nullptr, command_pool_.put({device()})));
 }
 
 Context::~Context() = default;

@@ -59,6 +59,9 @@ class Context {
   }
 
  private:
+  void create_instance(bool validation);
+  void read_properties();
+  void create_device(uint32_t queue_family);
   UniqueCommandBuffer begin_one_time() const;
   void end_and_wait(VkCommandBuffer cmd) const;
   static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT,
