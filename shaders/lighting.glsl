@@ -64,15 +64,17 @@ real spot_factor(Light light, uint type, real3 L) {
   return t * t;
 }
 
-real phong_specular(real3 N, real3 L, real3 V, real n) {
-  real3 R = real(2) * dot(N, L) * N - L;  // reflect(-L, N)
-  return specular_power(dot(R, V), n);
-}
-
-real blinn_specular(real3 N, real3 L, real3 V, real n) {
+// The highlight's cosine, R.V (Phong) or N.H (Blinn); 0 where H is undefined.
+// The caller raises it to n once: a shader runs both sides of a per-material
+// choice for every fragment, so one power instead of one per model.
+real highlight_cosine(uint model, real3 N, real3 L, real3 V) {
+  if (model == kSpecularPhong) {
+    real3 R = real(2) * dot(N, L) * N - L;  // reflect(-L, N)
+    return dot(R, V);
+  }
   real3 h = L + V;
   real len = length(h);
-  return len > kMinHalfVector ? specular_power(dot(N, h / len), n) : real(0);
+  return len > kMinHalfVector ? dot(N, h / len) : real(0);
 }
 
 // smoothstep(0, kTerminatorWidth, N.L), written out so every precision agrees.
@@ -124,7 +126,7 @@ void accumulate(Light light, uint type, Surface s, inout real3 diffuse, inout re
   real NdotL = dot(s.N, L);
   diffuse += w * s.kd * max(NdotL, real(0));
   if ((kUber || kSpecular) && NdotL > real(0) && s.specular_model != kSpecularNone) {
-    real spec = s.specular_model == kSpecularPhong ? phong_specular(s.N, L, s.V, s.n) : blinn_specular(s.N, L, s.V, s.n);
+    real spec = specular_power(highlight_cosine(s.specular_model, s.N, L, s.V), s.n);
     real3 weight = (kUber || kSchlick) && s.schlick ? schlick_weight(s.ks, NdotL) : s.ks;
     specular += w * weight * (spec * terminator_fade(NdotL));
   }

@@ -3,6 +3,7 @@
 // and the model per fragment with the material's maps applied.
 #extension GL_GOOGLE_include_directive : require
 #include "bindings.glsl"
+#include "flat_constants.glsl"  // frame, the material and the first lights from flat inputs
 #include "lighting.glsl"
 #include "texturing.glsl"
 #include "outputs.glsl"
@@ -14,7 +15,8 @@ layout(location = 3) in vec4 in_uv;
 layout(location = 4) in vec4 in_tangent;
 
 void main() {
-  Material m = material;
+  read_flat_constants();
+  Material m = flat_material();
   TexCoord c = tex_coord(in_uv);
   vec4 texel = base_texel(m, c);
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_color.a);

@@ -2,6 +2,8 @@
 // Phong shading: pass the world-space position and normal on; the model runs per fragment.
 #extension GL_GOOGLE_include_directive : require
 #include "bindings.glsl"
+#define VKPHONG_FLAT_CONSTANTS_OUT
+#include "flat_constants.glsl"
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
@@ -21,5 +23,6 @@ void main() {
   out_color = in_color;
   out_uv = in_uv;
   out_tangent = in_tangent;
+  write_flat_constants();
   gl_Position = frame.view_proj * vec4(in_position, 1.0);
 }

@@ -1,0 +1,106 @@
+// The per-draw values a fragment shader lights with (the frame's eye, ambient
+// and specular override, the material's lighting fields, the first
+// kFlatLights lights), handed from the vertex stage as flat varyings.
+//
+// Why: lavapipe (Mesa 22.3) compiles every uniform-buffer and push-constant
+// load in a fragment shader into an 8-lane gather with a bounds check per lane,
+// about 18 instructions per dword per 8 fragments, repeated for every 8
+// fragments: the ~30 dwords Phong reads were over half of its compiled
+// fragment shader (docs/peers.md). A flat input is set up once per triangle and
+// read once per 4x4 block. The values arrive bit for bit (flat interpolation
+// copies), so the lighting and the image are the same.
+//
+// The vertex shader defines VKPHONG_FLAT_CONSTANTS_OUT and calls
+// write_flat_constants(); the fragment shader includes this after
+// bindings.glsl and before lighting.glsl, calls read_flat_constants() first in
+// main() and takes its material from flat_material(). Fields the specialised
+// fragment shader does not read are dropped with their varyings at link time.
+// Needs bindings.glsl.
+#ifndef VKPHONG_FLAT_CONSTANTS_GLSL
+#define VKPHONG_FLAT_CONSTANTS_GLSL
+
+// With kUber the light count is dynamic: everything stays in the buffers.
+const bool kFlatConstants = !kUber;
+#define VKPHONG_FLAT_LIGHTS 2
+const uint kFlatLights = VKPHONG_FLAT_LIGHTS;
+
+#ifdef VKPHONG_FLAT_CONSTANTS_OUT
+#define VKPHONG_FLAT flat out
+#else
+#define VKPHONG_FLAT flat in
+#endif
+// Locations 5-26, after the interpolated varyings of phong.vert (0-4).
+layout(location = 5) VKPHONG_FLAT vec4 fc_frame[2];  // eye, ambient
+layout(location = 7) VKPHONG_FLAT uvec4 fc_options;
+layout(location = 8) VKPHONG_FLAT vec4 fc_material[6];  // ambient, diffuse, specular, emission, transmission, refraction
+layout(location = 14) VKPHONG_FLAT uvec4 fc_material_flags;
+layout(location = 15) VKPHONG_FLAT vec4 fc_lights[5 * VKPHONG_FLAT_LIGHTS];  // position, direction, intensity, attenuation, cone
+layout(location = 25) VKPHONG_FLAT uvec4 fc_light_kinds[VKPHONG_FLAT_LIGHTS];
+#undef VKPHONG_FLAT
+
+// The light count of a specialised pipeline (lighting.glsl's loops).
+uint flat_light_count() { return kDirectionalLights + kPointLights + kSpotLights; }
+
+#ifdef VKPHONG_FLAT_CONSTANTS_OUT
+void write_flat_constants() {
+  if (!kFlatConstants) return;
+  fc_frame[0] = frame.eye;
+  fc_frame[1] = frame.ambient;
+  fc_options = frame.options;
+  Material m = material;
+  fc_material[0] = m.ambient;
+  fc_material[1] = m.diffuse;
+  fc_material[2] = m.specular;
+  fc_material[3] = m.emission;
+  fc_material[4] = m.transmission;
+  fc_material[5] = m.refraction;
+  fc_material_flags = m.flags;
+  for (uint i = 0u; i < kFlatLights; ++i) {
+    if (i >= flat_light_count()) break;
+    Light l = light_at(i);
+    fc_lights[5u * i] = l.position;
+    fc_lights[5u * i + 1u] = l.direction;
+    fc_lights[5u * i + 2u] = l.intensity;
+    fc_lights[5u * i + 3u] = l.attenuation;
+    fc_lights[5u * i + 4u] = l.cone;
+    fc_light_kinds[i] = l.kind;
+  }
+}
+#else
+// What lighting.glsl reads as `frame` in this shader (set by read_flat_constants()).
+FrameConstants g_flat_frame;
+
+void read_flat_constants() {
+  g_flat_frame = frame;  // the fields not handed over (view_axis for the AOVs) stay uniform loads
+  if (!kFlatConstants) return;
+  g_flat_frame.eye = fc_frame[0];
+  g_flat_frame.ambient = fc_frame[1];
+  g_flat_frame.options = fc_options;
+}
+
+// The draw's material with its lighting fields from the flat inputs (the map
+// fields, read only in textured scenes, stay uniform loads).
+Material flat_material() {
+  Material m = material;
+  if (!kFlatConstants) return m;
+  m.ambient = fc_material[0];
+  m.diffuse = fc_material[1];
+  m.specular = fc_material[2];
+  m.emission = fc_material[3];
+  m.transmission = fc_material[4];
+  m.refraction = fc_material[5];
+  m.flags = fc_material_flags;
+  return m;
+}
+
+// light_at() for lighting.glsl: the first kFlatLights from the flat inputs.
+Light flat_light_at(uint i) {
+  if (!kFlatConstants || i >= kFlatLights) return light_at(i);
+  return Light(fc_lights[5u * i], fc_lights[5u * i + 1u], fc_lights[5u * i + 2u], fc_lights[5u * i + 3u],
+               fc_lights[5u * i + 4u], fc_light_kinds[i]);
+}
+
+#define frame g_flat_frame
+#define light_at flat_light_at
+#endif
+#endif
