@@ -197,6 +197,6 @@ vec3 total(LightingTerms t) {
 // triangle's own geometric normal.
 bool normalisable(vec3 n) {
   float len = length(n);
-  return len > 1e-20 && !isnan(len) && !isinf(len);
+  return len > 1e-20 && len <= 3.402823466e38;  // false for NaN (every comparison is) and Inf
 }
 vec3 usable_normal(vec3 n, vec3 face_normal) { return normalisable(n) ? n / length(n) : face_normal; }

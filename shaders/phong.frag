@@ -23,7 +23,7 @@ void main() {
   // The face normal only where the interpolated one cannot be normalised.
   vec3 N = in_normal;
   if (normalisable(N)) N /= length(N);
-  else N = face_normal(gl_PrimitiveID);
+  else N = flat_face_normal(gl_PrimitiveID);
   N = mapped_normal(m, c, N, in_tangent);
   if (!gl_FrontFacing) N = -N;  // only double-sided materials draw back faces
   LightingTerms t = shade(textured_material(m, c, texel), in_position, N, frame.eye.xyz, in_color.rgb);

@@ -283,7 +283,58 @@ def report(results_dir):
                 lines.append(f"| {model}{' (vertex cache)' if tag == 'vc' else ''} | {shading} "
                              f"| {run['vs_invocations']:,} | {3 * run['triangles']:,} "
                              f"| {run['fs_invocations']:,} | {run['covered_pixels']:,} |")
+    lines += increment_table(table, order)
     return "\n".join(lines) + "\n"
+
+
+# The issue-15 targets of the whole frame (vkphong / glmark2, same round).
+FRAME_TARGETS = {"gouraud": 1.3, "phong": 1.5}
+
+
+def per_round(a, b):
+    """Medians and ranges of a[i] / b[i] over the rounds both have."""
+    n = min(len(a), len(b))
+    return [a[i] / b[i] for i in range(n) if b[i] > 0]
+
+
+def increment_table(table, order):
+    """Per round: each shading's ratio to glmark2, and Phong's per-fragment
+    increment over Gouraud ((Phong - Gouraud) / fs_invocations at one light),
+    vkphong's against glmark2's. glmark2's fragment count is taken as
+    vkphong's (both shade whole 4x4 blocks; measured equal within 8 % on the
+    spinning cat, docs/peers.md)."""
+    lines = ["", "Per round (same round, vkphong as built, submit->fence / glmark2 FrameTime):", "",
+             "| model | shading | ratio median (min-max) | target | Phong - Gouraud, ns per fragment: vkphong / glmark2 "
+             "| increment ratio (target 1.5) |",
+             "|---|---|---|---|---|---|"]
+    for model in sorted({k[0] for k in table}, key=lambda m: (order.get(m, 9), m)):
+        g, p = table.get((model, "gouraud"), {}), table.get((model, "phong"), {})
+        for shading, e in (("gouraud", g), ("phong", p)):
+            r = per_round(e.get("vk_cpu_asis", []), e.get("glmark2", []))
+            if not r:
+                continue
+            target = FRAME_TARGETS[shading]
+            cell = f"{statistics.median(r):.2f} ({min(r):.2f}-{max(r):.2f})"
+            verdict = f"<= {target}: {'met' if statistics.median(r) <= target else 'not met'}"
+            inc = "-"
+            inc_ratio = "-"
+            run = p.get("run_asis") or {}
+            fs = run.get("fs_invocations")
+            if shading == "phong" and fs:
+                vk_inc = per_round_diff(p.get("vk_cpu_asis", []), g.get("vk_cpu_asis", []))
+                gl_inc = per_round_diff(p.get("glmark2", []), g.get("glmark2", []))
+                if vk_inc and gl_inc:
+                    vk_ns, gl_ns = statistics.median(vk_inc) * 1e6 / fs, statistics.median(gl_inc) * 1e6 / fs
+                    inc = f"{vk_ns:.2f} / {gl_ns:.2f} (fs {fs:,})"
+                    if gl_ns > 0:
+                        inc_ratio = f"{vk_ns / gl_ns:.2f} ({'met' if vk_ns / gl_ns <= 1.5 else 'not met'})"
+            lines.append(f"| {model} | {shading} | {cell} | {verdict} | {inc} | {inc_ratio} |")
+    return lines
+
+
+def per_round_diff(a, b):
+    n = min(len(a), len(b))
+    return [a[i] - b[i] for i in range(n)]
 
 
 def main(argv):
