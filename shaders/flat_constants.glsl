@@ -43,29 +43,37 @@ layout(location = 27) VKPHONG_FLAT uint fc_first_triangle;  // draw.first_triang
 uint flat_light_count() { return kDirectionalLights + kPointLights + kSpotLights; }
 
 #ifdef VKPHONG_FLAT_CONSTANTS_OUT
+// Writes what the specialised fragment shader can read, nothing more: lavapipe
+// keeps every written output in each vertex (and sets it up per triangle)
+// whether the fragment shader reads it or not. Each condition is a superset of
+// where lighting.glsl reads the field.
 void write_flat_constants() {
   if (!kFlatConstants) return;
   fc_frame[0] = frame.eye;
   fc_frame[1] = frame.ambient;
-  fc_options = frame.options;
+  if (kSpecular) fc_options = frame.options;
   Material m = material;
   fc_material[0] = m.ambient;
   fc_material[1] = m.diffuse;
-  fc_material[2] = m.specular;
+  if (kSpecular) fc_material[2] = m.specular;
   fc_material[3] = m.emission;
-  fc_material[4] = m.transmission;
-  fc_material[5] = m.refraction;
+  if (kTransmission) {
+    fc_material[4] = m.transmission;
+    fc_material[5] = m.refraction;
+  }
   fc_material_flags = m.flags;
   fc_first_triangle = draw.first_triangle;
   for (uint i = 0u; i < kFlatLights; ++i) {
     if (i >= flat_light_count()) break;
+    // lighting.glsl's order: the directional lights, then the point lights, then the spots.
+    bool directional = i < kDirectionalLights, spot = i >= kDirectionalLights + kPointLights;
     Light l = light_at(i);
-    fc_lights[5u * i] = l.position;
-    fc_lights[5u * i + 1u] = l.direction;
+    if (!directional) fc_lights[5u * i] = l.position;
+    if (!directional ? spot || kRangeWindow : true) fc_lights[5u * i + 1u] = l.direction;  // range in w
     fc_lights[5u * i + 2u] = l.intensity;
-    fc_lights[5u * i + 3u] = l.attenuation;
-    fc_lights[5u * i + 4u] = l.cone;
-    fc_light_kinds[i] = l.kind;
+    if (!directional && kCustomAttenuation) fc_lights[5u * i + 3u] = l.attenuation;
+    if (spot) fc_lights[5u * i + 4u] = l.cone;
+    if (!directional && (kCustomAttenuation || kWarnSpot)) fc_light_kinds[i] = l.kind;
   }
 }
 #else
