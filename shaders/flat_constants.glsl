@@ -12,15 +12,16 @@
 //
 // The vertex shader defines VKPHONG_FLAT_CONSTANTS_OUT and calls
 // write_flat_constants(); the fragment shader includes this after
-// bindings.glsl and before lighting.glsl, calls read_flat_constants() first in
-// main() and takes its material from flat_material(). Fields the specialised
+// bindings.glsl and before lighting.glsl, calls read_draw_constants() first in
+// main() and takes its material from draw_material(). Fields the specialised
 // fragment shader does not read are dropped with their varyings at link time.
 // Needs bindings.glsl.
 #ifndef VKPHONG_FLAT_CONSTANTS_GLSL
 #define VKPHONG_FLAT_CONSTANTS_GLSL
 
-// With kUber the light count is dynamic: everything stays in the buffers.
-const bool kFlatConstants = !kUber;
+// kFlatConstants (specialization.glsl) chooses this path: never with kUber (a
+// dynamic light count); off for dense meshes, where the cost per vertex and
+// per triangle exceeds the saving per fragment (docs/peers.md).
 #define VKPHONG_FLAT_LIGHTS 2
 const uint kFlatLights = VKPHONG_FLAT_LIGHTS;
 
@@ -77,10 +78,10 @@ void write_flat_constants() {
   }
 }
 #else
-// What lighting.glsl reads as `frame` in this shader (set by read_flat_constants()).
+// What lighting.glsl reads as `frame` in this shader (set by read_draw_constants()).
 FrameConstants g_flat_frame;
 
-void read_flat_constants() {
+void read_draw_constants() {
   g_flat_frame = frame;  // the fields not handed over (view_axis for the AOVs) stay uniform loads
   if (!kFlatConstants) return;
   g_flat_frame.eye = fc_frame[0];
@@ -90,7 +91,7 @@ void read_flat_constants() {
 
 // The draw's material with its lighting fields from the flat inputs (the map
 // fields, read only in textured scenes, stay uniform loads).
-Material flat_material() {
+Material draw_material() {
   Material m = material;
   if (!kFlatConstants) return m;
   m.ambient = fc_material[0];
@@ -104,7 +105,7 @@ Material flat_material() {
 }
 
 // face_normal() with the draw's first triangle from the flat input.
-vec3 flat_face_normal(uint primitive) {
+vec3 draw_face_normal(uint primitive) {
   if (!kFlatConstants) return face_normal(primitive);
   return face_normals[fc_first_triangle + primitive].xyz;
 }

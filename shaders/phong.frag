@@ -1,32 +1,4 @@
 #version 450
-// Phong shading: the interpolated normal, renormalised (and normal-mapped),
-// and the model per fragment with the material's maps applied.
 #extension GL_GOOGLE_include_directive : require
-#include "bindings.glsl"
-#include "flat_constants.glsl"  // frame, the material and the first lights from flat inputs
-#include "lighting.glsl"
-#include "texturing.glsl"
-#include "outputs.glsl"
-
-layout(location = 0) in vec3 in_position;
-layout(location = 1) in vec3 in_normal;
-layout(location = 2) in vec4 in_color;
-layout(location = 3) in vec4 in_uv;
-layout(location = 4) in vec4 in_tangent;
-
-void main() {
-  read_flat_constants();
-  Material m = flat_material();
-  TexCoord c = tex_coord(in_uv);
-  vec4 texel = base_texel(m, c);
-  g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_color.a);
-  // The face normal only where the interpolated one cannot be normalised.
-  vec3 N = in_normal;
-  if (normalisable(N)) N /= length(N);
-  else N = flat_face_normal(gl_PrimitiveID);
-  N = mapped_normal(m, c, N, in_tangent);
-  if (!gl_FrontFacing) N = -N;  // only double-sided materials draw back faces
-  LightingTerms t = shade(textured_material(m, c, texel), in_position, N, frame.eye.xyz, in_color.rgb);
-  float depth = dot(in_position - frame.eye.xyz, frame.view_axis.xyz);
-  write_outputs(total(t), t.emission, t.ambient, t.diffuse, t.specular, t.transmitted, N, depth);
-}
+// Phong shading: the model per fragment (phong_fragment.glsl), the per-draw values from uniform loads.
+#include "phong_fragment.glsl"

@@ -32,4 +32,8 @@ layout(constant_id = 16) const bool kParamMaps = true;
 layout(constant_id = 17) const bool kEmissiveMaps = true;
 layout(constant_id = 18) const bool kOcclusionMaps = true;
 layout(constant_id = 19) const bool kNormalMaps = true;
+// Appended: the per-draw lighting values reach the fragment stage as flat
+// varyings (flat_constants.glsl) rather than uniform loads; chosen per render
+// by the triangles' expected size (renderer/requirements).
+layout(constant_id = 20) const bool kFlatConstants = false;
 #endif

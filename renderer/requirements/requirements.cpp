@@ -18,6 +18,11 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
   r.uber = settings.uber;
   r.precision = settings.precision;
   r.ambient = scene.ambient != glm::dvec3(0.0);
+  {  // an unset size is vkphong's default order of magnitude (1080p); only a threshold reads it
+    const double pixels = settings.width > 0 && settings.height > 0 ? double(settings.width) * settings.height
+                                                                    : 1920.0 * 1080.0;
+    r.pixels_per_triangle = pixels / double(std::max<size_t>(scene.triangle_count(), 1));
+  }
   r.default_lights = scene.default_lights;
   for (const Light& l : scene.lights) {
     switch (l.type) {  // no default: a new type fails the build (-Werror=switch), not counted as a spot
@@ -103,6 +108,12 @@ Specialization SceneRequirements::specialization() const {
   s.emissive_maps = emissive_maps;
   s.occlusion_maps = occlusion_maps;
   s.normal_maps = normal_maps;
+  // Flat varyings cost per vertex and per triangle (lavapipe stores every output
+  // in every vertex and sets each up per triangle); uniform loads cost ~18
+  // instructions per dword per 8 fragments. Measured (docs/peers.md): faster from
+  // ~100 pixels per triangle (glmark2's cat 144: 0.88x), even at ~30 (bunny),
+  // 1.45x slower at 1 (sphere:2000000 at 1080p).
+  s.flat_constants = pixels_per_triangle >= 32.0;
   return s;
 }
 

@@ -28,6 +28,9 @@ struct SceneRequirements {
   bool alpha_opaque = false, alpha_mask = false, alpha_blend = false;  // alphaMode of the drawn materials
   // Material maps other than the base colour in use (MapSlot Params, Emissive, Occlusion, Normal).
   bool param_maps = false, emissive_maps = false, occlusion_maps = false, normal_maps = false;
+  // Image pixels per scene triangle: large triangles get the per-draw values as
+  // flat varyings (Specialization::flat_constants), small ones uniform loads.
+  double pixels_per_triangle = 0.0;
   // Requested by the render.
   bool aov = false;
   bool uber = false;  // --uber: every pipeline keeps every term (Specialization{})

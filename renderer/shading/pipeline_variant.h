@@ -28,17 +28,18 @@ struct Specialization {
   bool lights_in_uniform = false;             // appended: id 15 (bindings.glsl's light_at)
   // Material maps beyond the base colour (appended: ids 16 to 19).
   bool param_maps = true, emissive_maps = true, occlusion_maps = true, normal_maps = true;
+  bool flat_constants = false;  // appended: id 20 (shaders/flat_constants.glsl)
 
   std::vector<uint32_t> values() const {
     return {uber, directional_lights, point_lights, spot_lights, inverse_square, range_window, custom_attenuation,
             smooth_spot, warn_spot, specular, schlick, transmission, double_sided, textures, alpha_modes,
-            lights_in_uniform, param_maps, emissive_maps, occlusion_maps, normal_maps};
+            lights_in_uniform, param_maps, emissive_maps, occlusion_maps, normal_maps, flat_constants};
   }
   static std::vector<const char*> names() {
     return {"uber", "directional_lights", "point_lights", "spot_lights", "inverse_square", "range_window",
             "custom_attenuation", "smooth_spot", "warn_spot", "specular", "schlick", "transmission", "double_sided",
             "textures", "alpha_modes", "lights_in_uniform", "param_maps", "emissive_maps", "occlusion_maps",
-            "normal_maps"};
+            "normal_maps", "flat_constants"};
   }
 };
 

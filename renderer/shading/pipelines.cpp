@@ -43,6 +43,13 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
       {3, 0, v4, offsetof(SmoothVertex, uv)}};
   std::vector<VkVertexInputAttributeDescription> smooth = lit_per_vertex;
   smooth.push_back({4, 0, v4, offsetof(SmoothVertex, tangent)});
+  // The per-draw values as flat varyings or as uniform loads (Specialization::flat_constants):
+  // two shader pairs, since lavapipe carries every declared output in every vertex.
+  const auto phong = [&]() -> ShadingModelProgram {
+    const bool f = v.specialization.flat_constants;
+    return {spirv(f ? "phong_flat.vert" : "phong.vert", v), spirv(f ? "phong_flat.frag" : "phong.frag", v),
+            sizeof(SmoothVertex), smooth};
+  };
   switch (v.model) {
     case ShadingModel::Flat:
       // The shared vertices through Phong's vertex stage; the geometry shader
@@ -51,7 +58,7 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
     case ShadingModel::Gouraud:
       return {spirv("gouraud.vert", v), spirv("gouraud.frag", v), sizeof(SmoothVertex), lit_per_vertex};
     case ShadingModel::Phong:
-      return {spirv("phong.vert", v), spirv("phong.frag", v), sizeof(SmoothVertex), smooth};
+      return phong();
     case ShadingModel::Hybrid:  // the geometry shader flags the triangles that need Phong's specular
       return {spirv("hybrid.vert", v), spirv("hybrid.frag", v), sizeof(SmoothVertex), lit_per_vertex,
               spirv("hybrid.geom", v)};
@@ -63,7 +70,7 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
     case ShadingModel::ReducedNormals:
       // Opaque/MASK draws fill the G-buffer that frame/reduced_normals_pass
       // lights; BLEND draws cannot be deferred, so they are Phong, forward.
-      if (v.blend) return {spirv("phong.vert", v), spirv("phong.frag", v), sizeof(SmoothVertex), smooth};
+      if (v.blend) return phong();
       return {spirv("phong.vert", v), spirv("reduced_normals_gbuffer.frag", v), sizeof(SmoothVertex), smooth,
               std::nullopt, uint32_t(kReducedNormalsGBufferAttachments)};
   }

@@ -1,0 +1,38 @@
+// Phong's fragment stage (phong.frag; phong_flat.frag reads the per-draw values
+// from flat varyings, flat_constants.glsl): the interpolated normal,
+// renormalised (and normal-mapped), and the model per fragment with the
+// material's maps applied.
+#include "bindings.glsl"
+#ifdef VKPHONG_FLAT_CONSTANTS_IN
+#include "flat_constants.glsl"  // frame, the material and the first lights from flat inputs
+#else
+void read_draw_constants() {}
+Material draw_material() { return material; }
+vec3 draw_face_normal(uint primitive) { return face_normal(primitive); }
+#endif
+#include "lighting.glsl"
+#include "texturing.glsl"
+#include "outputs.glsl"
+
+layout(location = 0) in vec3 in_position;
+layout(location = 1) in vec3 in_normal;
+layout(location = 2) in vec4 in_color;
+layout(location = 3) in vec4 in_uv;
+layout(location = 4) in vec4 in_tangent;
+
+void main() {
+  read_draw_constants();
+  Material m = draw_material();
+  TexCoord c = tex_coord(in_uv);
+  vec4 texel = base_texel(m, c);
+  g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_color.a);
+  // The face normal only where the interpolated one cannot be normalised.
+  vec3 N = in_normal;
+  if (normalisable(N)) N /= length(N);
+  else N = draw_face_normal(gl_PrimitiveID);
+  N = mapped_normal(m, c, N, in_tangent);
+  if (!gl_FrontFacing) N = -N;  // only double-sided materials draw back faces
+  LightingTerms t = shade(textured_material(m, c, texel), in_position, N, frame.eye.xyz, in_color.rgb);
+  float depth = dot(in_position - frame.eye.xyz, frame.view_axis.xyz);
+  write_outputs(total(t), t.emission, t.ambient, t.diffuse, t.specular, t.transmitted, N, depth);
+}
