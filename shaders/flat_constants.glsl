@@ -1,6 +1,6 @@
 // The per-draw values a fragment shader lights with (the frame's eye, ambient
-// and specular override, the material's lighting fields, the first
-// kFlatLights lights), handed from the vertex stage as flat varyings.
+// and specular override, the material's lighting fields, and the lights when
+// there are at most kFlatLights), handed from the vertex stage as flat varyings.
 //
 // Why: lavapipe (Mesa 22.3) compiles every uniform-buffer and push-constant
 // load in a fragment shader into an 8-lane gather with a bounds check per lane,
@@ -65,7 +65,7 @@ void write_flat_constants() {
   fc_material_flags = m.flags;
   fc_first_triangle = draw.first_triangle;
   for (uint i = 0u; i < kFlatLights; ++i) {
-    if (i >= flat_light_count()) break;
+    if (i >= flat_light_count() || flat_light_count() > kFlatLights) break;  // see flat_lights()
     // lighting.glsl's order: the directional lights, then the point lights, then the spots.
     bool directional = i < kDirectionalLights, spot = i >= kDirectionalLights + kPointLights;
     Light l = light_at(i);
@@ -110,9 +110,17 @@ vec3 draw_face_normal(uint primitive) {
   return face_normals[fc_first_triangle + primitive].xyz;
 }
 
-// light_at() for lighting.glsl: the first kFlatLights from the flat inputs.
+// Whether the lights travel flat: only when all of them fit, so that the light
+// loops (at most kFlatLights iterations) unroll and index the inputs with
+// constants. With more lights a loop may stay a loop, and a dynamic index
+// into the inputs beside the buffer read would cost both (sphere:20000 with 64
+// lights: 740-764 ms with 2 of them flat against 340-563 ms with none,
+// interleaved); then every light is a uniform load, as without flat constants.
+bool flat_lights() { return kFlatConstants && flat_light_count() <= kFlatLights; }
+
+// light_at() for lighting.glsl: the lights from the flat inputs when they all fit.
 Light flat_light_at(uint i) {
-  if (!kFlatConstants || i >= kFlatLights) return light_at(i);
+  if (!flat_lights()) return light_at(i);
   return Light(fc_lights[5u * i], fc_lights[5u * i + 1u], fc_lights[5u * i + 2u], fc_lights[5u * i + 3u],
                fc_lights[5u * i + 4u], fc_light_kinds[i]);
 }
