@@ -812,6 +812,24 @@ TEST_F(LoaderRejects, NodeInstanceExplosion) {
   expect_rejected(p, {"node instances"});
 }
 
+TEST_F(LoaderRejects, NodeInstancesAreCountedExactlyBeforeAnyIsBuilt) {
+  // Three levels below the root, each listing the next twice: 1 + 2 + 4 + 8 = 15 node instances.
+  std::string p = triangle_file(dir_, "dag3.gltf", [](json& d) {
+    json nodes = json::array();
+    for (int i = 0; i < 3; ++i) nodes.push_back({{"children", {i + 1, i + 1}}});
+    nodes.push_back({{"mesh", 0}});
+    d["nodes"] = nodes;
+    d["scenes"][0]["nodes"] = {0};
+  });
+  LoadOptions o;
+  o.max_node_instances = 15;
+  EXPECT_EQ(load_gltf(p, o).primitives.size(), 8u);  // 15 are within a limit of 15; the leaf is drawn 8 times
+  o.max_node_instances = 14;
+  auto e = load_error(p, o);
+  ASSERT_TRUE(e);
+  EXPECT_NE(std::string(e->what()).find("more than 14 node instances"), std::string::npos) << e->what();
+}
+
 TEST_F(LoaderRejects, GeometryPastTheLimit) {
   // A POSITION accessor without a bufferView (all zeros) needs no bytes in the file.
   std::string p = triangle_file(dir_, "zeros.gltf", [](json& d) {

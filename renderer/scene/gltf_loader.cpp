@@ -100,10 +100,42 @@ class SceneBuilder {
     path.pop_back();
   }
 
+  // Counts the node instances the roots expand to before any is built, so a
+  // few hundred bytes asking for 2^40 instances are refused at once instead of
+  // after a million visits (each node's count is its subtree's, memoised and
+  // saturated past the limit; cycles and depth are refused as add_node would).
+  void check_instance_count(const std::vector<int>& roots) {
+    std::vector<uint64_t> count(model_.nodes.size(), 0);  // 0: not counted yet
+    std::vector<char> open(model_.nodes.size(), 0);
+    uint64_t total = 0;
+    for (int root : roots) {
+      total = std::min(total + subtree_instances(root, count, open, 0), saturated());
+      if (total > options_.max_node_instances)
+        fail(ErrorKind::Input, "nodes[" + std::to_string(root) + "]: the node hierarchy expands to more than " +
+                                   std::to_string(options_.max_node_instances) + " node instances");
+    }
+  }
+
   void note_unsupported(const std::string& what) { unsupported_.insert(what); }
   const std::set<std::string>& unsupported() const { return unsupported_; }
 
  private:
+  uint64_t saturated() const { return uint64_t(options_.max_node_instances) + 1; }
+
+  uint64_t subtree_instances(int index, std::vector<uint64_t>& count, std::vector<char>& open, size_t depth) {
+    const std::string where = "nodes[" + std::to_string(index) + "]";
+    if (index < 0 || size_t(index) >= model_.nodes.size()) fail(ErrorKind::Input, where + " does not exist");
+    if (open[size_t(index)]) fail(ErrorKind::Input, where + ": node hierarchy has a cycle");
+    if (depth > 1024) fail(ErrorKind::Input, where + ": node hierarchy is deeper than 1024");
+    if (count[size_t(index)]) return count[size_t(index)];
+    open[size_t(index)] = 1;
+    uint64_t n = 1;
+    for (int child : model_.nodes[size_t(index)].children)
+      n = std::min(n + subtree_instances(child, count, open, depth + 1), saturated());
+    open[size_t(index)] = 0;
+    return count[size_t(index)] = n;
+  }
+
   const tinygltf::Model& model_;
   Scene& scene_;
   const LoadOptions& options_;
@@ -242,6 +274,7 @@ Scene build_scene(ParsedModel parsed, const std::string& path, const LoadOptions
       if (!is_child[i]) roots.push_back(int(i));
   }
   std::vector<int> path_stack;
+  builder.check_instance_count(roots);
   for (int root : roots) builder.add_node(root, glm::dmat4(1.0), path_stack);
   if (!model.animations.empty()) builder.note_unsupported("animations (the rest pose is drawn)");
   if (!model.skins.empty()) builder.note_unsupported("skins");
