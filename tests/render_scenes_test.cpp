@@ -2,9 +2,12 @@
 // lavapipe: finite, non-negative, non-trivial images, no validation message,
 // and only the pipelines the scene needs.
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
+#include <stdexcept>
 
 #include <gtest/gtest.h>
 
@@ -105,6 +108,23 @@ std::vector<std::string> asset_files() {
   return files;
 }
 
+// The shading models the every-asset test renders with: all six, or the ones
+// $VKPHONG_TEST_MODELS lists (comma-separated). tools/sanitize.sh lists one: ASan
+// instruments only vkphong's host code, which is the same for every model but the
+// pipelines it builds, and 174 renders under ASan were its slowest test (164 s).
+std::vector<ShadingModel> models_to_test() {
+  const char* env = std::getenv("VKPHONG_TEST_MODELS");
+  if (!env || !*env) return {std::begin(kAllShadingModels), std::end(kAllShadingModels)};
+  std::vector<ShadingModel> models;
+  std::stringstream list(env);
+  for (std::string name; std::getline(list, name, ',');) {
+    auto m = parse_shading_model(name);
+    if (!m) throw std::runtime_error("VKPHONG_TEST_MODELS: unknown shading model " + name);
+    models.push_back(*m);
+  }
+  return models;
+}
+
 TEST_F(SceneRenderTest, EveryAssetRendersUnderEveryShadingModel) {
   std::vector<std::string> files = asset_files();
   if (files.empty()) GTEST_SKIP() << "no test assets: set VKPHONG_ASSETS or provide ../shared/assets";
@@ -115,7 +135,7 @@ TEST_F(SceneRenderTest, EveryAssetRendersUnderEveryShadingModel) {
     // or replaced; the one warning allowed is for animation (vkphong draws the rest pose).
     for (const std::string& w : scene.warnings)
       EXPECT_EQ(w, "not supported, ignored: animations (the rest pose is drawn)") << f;
-    for (ShadingModel m : kAllShadingModels) {
+    for (ShadingModel m : models_to_test()) {
       RenderSettings s;
       s.width = 64;
       s.height = 48;
