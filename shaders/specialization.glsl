@@ -8,7 +8,7 @@
 layout(constant_id = 0) const bool kUber = true;
 // ids 1-3: the light counts per type, kDirectionalLights, kPointLights and
 // kSpotLights, with the light tags and loops, generated from the C++ table
-// (renderer/scene/light_types.h); the next new light type takes id 20.
+// (renderer/scene/light_types.h); the next new light type takes id 21.
 #include "light_types.glsl"
 layout(constant_id = 4) const bool kInverseSquare = true;
 layout(constant_id = 5) const bool kRangeWindow = true;
@@ -33,4 +33,8 @@ layout(constant_id = 16) const bool kParamMaps = true;
 layout(constant_id = 17) const bool kEmissiveMaps = true;
 layout(constant_id = 18) const bool kOcclusionMaps = true;
 layout(constant_id = 19) const bool kNormalMaps = true;
+// Appended: the per-draw lighting values reach the fragment stage as flat
+// varyings (flat_constants.glsl) rather than uniform loads; chosen per render
+// by the triangles' expected size (renderer/requirements).
+layout(constant_id = 20) const bool kFlatConstants = false;
 #endif

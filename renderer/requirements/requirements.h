@@ -25,6 +25,9 @@ struct SceneRequirements : ShaderFeatures {
   bool vertex_colors = false, generated_normals = false;
   uint32_t textures = 0;  // distinct base colour textures the drawn materials sample
   bool alpha_opaque = false, alpha_mask = false, alpha_blend = false;  // alphaMode of the drawn materials
+  // Image pixels per scene triangle: large triangles get the per-draw values as
+  // flat varyings (Specialization::flat_constants), small ones uniform loads.
+  double pixels_per_triangle = 0.0;
   // Requested by the render.
   bool aov = false;
   bool uber = false;  // --uber: every pipeline keeps every term (Specialization{})

@@ -46,6 +46,10 @@ struct ShadingModelInfo {
   // coordinates) that GpuScene builds for its draws.
   bool per_triangle_inputs;
   ShadingCost cost;
+  // The pair used instead of vertex/fragment with Specialization::flat_constants
+  // (the per-draw values as flat varyings); null: the model has one pair.
+  const char* flat_constants_vertex = nullptr;
+  const char* flat_constants_fragment = nullptr;
 };
 
 inline constexpr ShadingModelInfo kShadingModels[] = {
@@ -53,7 +57,8 @@ inline constexpr ShadingModelInfo kShadingModels[] = {
     {ShadingModel::Flat, "flat", "phong.vert", "flat.geom", "flat.frag", LightingStage::Triangle, true, {0, 0, 1, 0, 0}},
     {ShadingModel::Gouraud, "gouraud", "gouraud.vert", nullptr, "gouraud.frag", LightingStage::Vertex, false,
      {1, 0, 0, 0, 0}},
-    {ShadingModel::Phong, "phong", "phong.vert", nullptr, "phong.frag", LightingStage::Fragment, false, {0, 1, 0, 0, 0}},
+    {ShadingModel::Phong, "phong", "phong.vert", nullptr, "phong.frag", LightingStage::Fragment, false, {0, 1, 0, 0, 0},
+     "phong_flat.vert", "phong_flat.frag"},
     // Gouraud's vertex evaluations plus the per-fragment specular on flagged
     // triangles only (unflagged ones skip it, docs/shading-hybrid.md); the flag
     // count is not in the statistics, so every fragment is counted as a whole

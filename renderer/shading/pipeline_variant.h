@@ -47,6 +47,7 @@ struct Specialization : ShaderFeatures {
   bool specular = true;                        // any Phong or Blinn highlight
   bool textures = true, alpha_modes = true;    // any base colour texture; any MASK or BLEND
   bool lights_in_uniform = false;              // id 15 (bindings.glsl's light_at)
+  bool flat_constants = false;                 // id 20 (shaders/flat_constants.glsl)
 
   struct Constant {
     uint32_t id;  // constant_id in the shaders
@@ -71,7 +72,8 @@ struct Specialization : ShaderFeatures {
                                {16, "param_maps", param_maps},
                                {17, "emissive_maps", emissive_maps},
                                {18, "occlusion_maps", occlusion_maps},
-                               {19, "normal_maps", normal_maps}};
+                               {19, "normal_maps", normal_maps},
+                               {20, "flat_constants", flat_constants}};
     for (const LightTypeInfo& t : kLightTypes)
       c.push_back({t.count_constant_id, std::string(t.name) + "_lights", lights[size_t(t.type)]});
     std::sort(c.begin(), c.end(), [](const Constant& a, const Constant& b) { return a.id < b.id; });

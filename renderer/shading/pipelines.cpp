@@ -51,7 +51,12 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
     return program_for(phong);
   }
   const bool vertex_lit = m.stage == LightingStage::Vertex || m.stage == LightingStage::VertexAndFragment;
-  ShadingModelProgram p{spirv(m.vertex, v), spirv(m.fragment, v), sizeof(SmoothVertex),
+  // The per-draw values as flat varyings or as uniform loads (Specialization::flat_constants):
+  // a model's own shader pair for each, where it has two (lavapipe carries every
+  // declared output in every vertex).
+  const bool flat = v.specialization.flat_constants && m.flat_constants_vertex;
+  ShadingModelProgram p{spirv(flat ? m.flat_constants_vertex : m.vertex, v),
+                        spirv(flat ? m.flat_constants_fragment : m.fragment, v), sizeof(SmoothVertex),
                         vertex_lit ? lit_per_vertex : smooth};
   if (m.geometry) p.geometry = spirv(m.geometry, v);
   // A deferred model's draws fill its G-buffer (frame/reduced_normals_pass lights it).
