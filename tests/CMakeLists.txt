@@ -7,6 +7,7 @@ add_executable(vkphong_unit_tests
   loader_test.cpp
   loader_robustness_test.cpp
   encoded_fixtures.cpp
+  gltf_bytes.cpp
   material_maps_loader_test.cpp
   material_maps_reference_test.cpp
   crash_replay_test.cpp
@@ -34,6 +35,7 @@ gtest_discover_tests(vkphong_image_tests DISCOVERY_MODE PRE_TEST)
 
 add_executable(vkphong_device_tests
   gltf_writer.cpp
+  gltf_bytes.cpp
   render_closed_form_test.cpp
   render_scenes_test.cpp
   plane_scene.cpp
@@ -58,7 +60,8 @@ add_executable(vkphong_device_tests
 )
 target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main ZLIB::ZLIB)
 target_include_directories(vkphong_device_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(vkphong_device_tests PRIVATE VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_compile_definitions(vkphong_device_tests PRIVATE VKPHONG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+                                                   VKPHONG_SHADER_OUT="${SHADER_OUT}")
 gtest_discover_tests(vkphong_device_tests DISCOVERY_MODE PRE_TEST
                      PROPERTIES LABELS device ENVIRONMENT "VKPHONG_VALIDATION=1")
 

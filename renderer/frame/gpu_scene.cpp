@@ -48,19 +48,9 @@ gpu::Material to_gpu(const Material& m) {
   return g;
 }
 
-// No default: a new LightType without its tag fails the build (-Werror=switch).
-uint32_t gpu_tag(LightType type) {
-  switch (type) {
-    case LightType::Directional: return gpu::kLightDirectional;
-    case LightType::Point: return gpu::kLightPoint;
-    case LightType::Spot: return gpu::kLightSpot;
-  }
-  return gpu::kLightSpot;  // not reached: every enumerator is handled above
-}
-
 gpu::Light to_gpu(const Light& l) {
   gpu::Light g{};
-  const uint32_t type = gpu_tag(l.type);
+  const uint32_t type = light_type_info(l.type).gpu_tag;
   g.position = glm::vec4(glm::vec3(l.position), 1.0f);
   g.direction = glm::vec4(glm::vec3(l.direction), float(l.range));
   g.intensity = glm::vec4(glm::vec3(l.intensity), float(l.spot_exponent.value_or(0.0)));
@@ -93,14 +83,16 @@ bool needs_per_fragment_material(const Material& m) {
 ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model) {
   const Material& m = scene.materials[p.material];
   const ShadingModel model = override_model ? *override_model : m.shading.value_or(ShadingModel::Phong);
-  // reduced-normals defers only what its G-buffer holds; the rest is Phong, forward (as BLEND draws are).
-  if (model == ShadingModel::ReducedNormals && needs_per_fragment_material(m)) return ShadingModel::Phong;
+  // A deferred model (reduced-normals) defers only what its G-buffer holds; the
+  // rest is Phong, forward (as BLEND draws are).
+  if (shading_model_info(model).stage == LightingStage::Deferred && needs_per_fragment_material(m))
+    return ShadingModel::Phong;
   return model;
 }
 
 GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model) {
   std::vector<SmoothVertex> smooth;
-  std::vector<gpu::FlatTriangle> flat;  // by face-normal index, once any draw is flat
+  std::vector<gpu::FlatTriangle> flat;  // by face-normal index, once any draw reads per-triangle inputs
   std::vector<uint32_t> indices;
   std::vector<glm::vec4> face_normals;
 
@@ -120,8 +112,8 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
     for (size_t t = 0; t < p.triangle_count(); ++t)
       face_normals.emplace_back(triangle_normal(p, t), 0.0f);
 
-    if (d.model == ShadingModel::Flat) {
-      flat.resize(d.first_triangle);  // the triangles before: not flat, never read
+    if (shading_model_info(d.model).per_triangle_inputs) {
+      flat.resize(d.first_triangle);  // the triangles before: never read
       for (size_t t = 0; t < p.triangle_count(); ++t) {
         const uint32_t* tri = &p.indices[3 * t];
         glm::vec3 centroid = (p.positions[tri[0]] + p.positions[tri[1]] + p.positions[tri[2]]) / 3.0f;
@@ -146,9 +138,9 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
   // By type, in kLightTypes' order: the specialised shaders loop over each
   // type with a constant count (shaders/lighting.glsl).
   std::vector<gpu::Light> lights;
-  for (LightType type : kLightTypes)
+  for (const LightTypeInfo& type : kLightTypes)
     for (const Light& l : scene.lights)
-      if (l.type == type) lights.push_back(to_gpu(l));
+      if (l.type == type.type) lights.push_back(to_gpu(l));
   light_count_ = uint32_t(lights.size());
 
   constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;

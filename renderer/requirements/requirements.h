@@ -4,6 +4,7 @@
 // compiler drops every term and light loop the scene does not use.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 #include <utility>
@@ -14,20 +15,16 @@
 
 namespace vkphong {
 
-struct SceneRequirements {
-  // Lights, by type (the light buffer is ordered directional, point, spot).
-  uint32_t directional_lights = 0, point_lights = 0, spot_lights = 0;
-  bool inverse_square = false, range_window = false, custom_attenuation = false;  // point and spot lights
-  bool smooth_spot = false, warn_spot = false;
+// The ShaderFeatures base: what analyse() found that the constants switch as it is.
+struct SceneRequirements : ShaderFeatures {
+  uint32_t lights_of(LightType t) const { return lights[size_t(t)]; }
   bool default_lights = false;  // the lights and ambient are vkphong's rig (resolve_lighting), not the file's
   // Terms and material features, over the materials the primitives use.
-  bool phong_specular = false, blinn_specular = false, schlick = false, transmission = false;
+  bool phong_specular = false, blinn_specular = false;
   bool emission = false, ambient = false, constant_materials = false;
-  bool vertex_colors = false, double_sided = false, generated_normals = false;
+  bool vertex_colors = false, generated_normals = false;
   uint32_t textures = 0;  // distinct base colour textures the drawn materials sample
   bool alpha_opaque = false, alpha_mask = false, alpha_blend = false;  // alphaMode of the drawn materials
-  // Material maps other than the base colour in use (MapSlot Params, Emissive, Occlusion, Normal).
-  bool param_maps = false, emissive_maps = false, occlusion_maps = false, normal_maps = false;
   // Image pixels per scene triangle: large triangles get the per-draw values as
   // flat varyings (Specialization::flat_constants), small ones uniform loads.
   double pixels_per_triangle = 0.0;

@@ -11,17 +11,12 @@
 
 #include <glm/glm.hpp>
 
+#include "scene/light_types.h"
+#include "scene/shading_models.h"
+
 namespace vkphong {
 
-// Where the lighting model is evaluated. The order indexes pipeline arrays.
-// Hybrid, FastPhong and ReducedNormals: the lecture's ways to get Phong's
-// quality nearer Gouraud's cost (docs/lighting.md, "Faster Phong").
-enum class ShadingModel : uint8_t { Flat, Gouraud, Phong, Hybrid, FastPhong, ReducedNormals };
-inline constexpr int kShadingModelCount = 6;
-inline constexpr ShadingModel kAllShadingModels[kShadingModelCount] = {
-    ShadingModel::Flat,   ShadingModel::Gouraud,   ShadingModel::Phong,
-    ShadingModel::Hybrid, ShadingModel::FastPhong, ShadingModel::ReducedNormals};
-// "flat, gouraud, phong, hybrid, fast-phong, reduced-normals", for messages.
+// "flat, gouraud, phong, hybrid, fast-phong, reduced-normals" (kShadingModels' names), for messages.
 const char* shading_model_names();
 
 // Which highlight term a material uses. None: LAMBERT and CONSTANT materials.
@@ -115,13 +110,6 @@ struct Material {
 enum class Precision : uint8_t { Fp16, Fp32, Fp64 };
 const char* to_string(Precision p);
 std::optional<Precision> parse_precision(const std::string& s);
-
-enum class LightType : uint8_t { Directional, Point, Spot };
-// Every type once, in the light buffer's order (the shaders loop over each
-// type in turn). A new type goes here; the build (-Werror=switch) then names
-// each switch that must handle it, and shading/pipeline_variant.h's
-// static_assert the shader loops and specialization constants.
-inline constexpr LightType kLightTypes[] = {LightType::Directional, LightType::Point, LightType::Spot};
 
 struct Light {
   std::string name;

@@ -9,12 +9,12 @@
 
 #include "shaders/gpu_types.h"
 #include "shading/embedded_spirv.h"
+#include "shading/specialization_info.h"
 #include "shading/vertex_formats.h"
 #include "vk/check.h"
 #include "vk/context.h"
 
 #include "shading/attachments.h"
-#include "util/error.h"
 
 namespace vkphong {
 namespace {
@@ -34,8 +34,8 @@ struct ShadingModelProgram {
 
 ShadingModelProgram program_for(const PipelineVariant& v) {
   constexpr VkFormat v3 = VK_FORMAT_R32G32B32_SFLOAT, v4 = VK_FORMAT_R32G32B32A32_SFLOAT;
-  // The per-vertex models (gouraud.vert, hybrid.vert) light with vertex
-  // normals and read no tangent; phong.vert passes it on for normal maps.
+  // The models that light in the vertex stage (gouraud.vert, hybrid.vert) light
+  // with vertex normals and read no tangent; phong.vert passes it on for normal maps.
   const std::vector<VkVertexInputAttributeDescription> lit_per_vertex = {
       {0, 0, v3, offsetof(SmoothVertex, position)},
       {1, 0, v3, offsetof(SmoothVertex, normal)},
@@ -43,38 +43,25 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
       {3, 0, v4, offsetof(SmoothVertex, uv)}};
   std::vector<VkVertexInputAttributeDescription> smooth = lit_per_vertex;
   smooth.push_back({4, 0, v4, offsetof(SmoothVertex, tangent)});
-  // The per-draw values as flat varyings or as uniform loads (Specialization::flat_constants):
-  // two shader pairs, since lavapipe carries every declared output in every vertex.
-  const auto phong = [&]() -> ShadingModelProgram {
-    const bool f = v.specialization.flat_constants;
-    return {spirv(f ? "phong_flat.vert" : "phong.vert", v), spirv(f ? "phong_flat.frag" : "phong.frag", v),
-            sizeof(SmoothVertex), smooth};
-  };
-  switch (v.model) {
-    case ShadingModel::Flat:
-      // The shared vertices through Phong's vertex stage; the geometry shader
-      // lights each triangle once.
-      return {spirv("phong.vert", v), spirv("flat.frag", v), sizeof(SmoothVertex), smooth, spirv("flat.geom", v)};
-    case ShadingModel::Gouraud:
-      return {spirv("gouraud.vert", v), spirv("gouraud.frag", v), sizeof(SmoothVertex), lit_per_vertex};
-    case ShadingModel::Phong:
-      return phong();
-    case ShadingModel::Hybrid:  // the geometry shader flags the triangles that need Phong's specular
-      return {spirv("hybrid.vert", v), spirv("hybrid.frag", v), sizeof(SmoothVertex), lit_per_vertex,
-              spirv("hybrid.geom", v)};
-    case ShadingModel::FastPhong:
-      // Phong's vertex stage as it is (it only passes position, normal, colour
-      // and coordinates on); the geometry shader lights six points per triangle.
-      return {spirv("phong.vert", v), spirv("fast_phong.frag", v), sizeof(SmoothVertex), smooth,
-              spirv("fast_phong.geom", v)};
-    case ShadingModel::ReducedNormals:
-      // Opaque/MASK draws fill the G-buffer that frame/reduced_normals_pass
-      // lights; BLEND draws cannot be deferred, so they are Phong, forward.
-      if (v.blend) return phong();
-      return {spirv("phong.vert", v), spirv("reduced_normals_gbuffer.frag", v), sizeof(SmoothVertex), smooth,
-              std::nullopt, uint32_t(kReducedNormalsGBufferAttachments)};
+  const ShadingModelInfo& m = shading_model_info(v.model);
+  // A deferred model's BLEND draws cannot be deferred: they are Phong, forward.
+  if (m.stage == LightingStage::Deferred && v.blend) {
+    PipelineVariant phong = v;
+    phong.model = ShadingModel::Phong;
+    return program_for(phong);
   }
-  fail(ErrorKind::Usage, std::string("--shading ") + to_string(v.model) + ": no pipeline");
+  const bool vertex_lit = m.stage == LightingStage::Vertex || m.stage == LightingStage::VertexAndFragment;
+  // The per-draw values as flat varyings or as uniform loads (Specialization::flat_constants):
+  // a model's own shader pair for each, where it has two (lavapipe carries every
+  // declared output in every vertex).
+  const bool flat = v.specialization.flat_constants && m.flat_constants_vertex;
+  ShadingModelProgram p{spirv(flat ? m.flat_constants_vertex : m.vertex, v),
+                        spirv(flat ? m.flat_constants_fragment : m.fragment, v), sizeof(SmoothVertex),
+                        vertex_lit ? lit_per_vertex : smooth};
+  if (m.geometry) p.geometry = spirv(m.geometry, v);
+  // A deferred model's draws fill its G-buffer (frame/reduced_normals_pass lights it).
+  if (m.stage == LightingStage::Deferred) p.color_attachments = uint32_t(kReducedNormalsGBufferAttachments);
+  return p;
 }
 
 }  // namespace
@@ -132,21 +119,15 @@ vk::UniquePipeline PipelineSet::create(const PipelineVariant& variant) const {
   const vk::UniqueShaderModule gs = program.geometry ? create_shader_module(device_, *program.geometry)
                                                      : vk::UniqueShaderModule();
 
-  // Both stages get every constant (shaders/specialization.glsl); a stage that
-  // does not declare one ignores it.
-  const std::vector<uint32_t> values = variant.specialization.values();
-  std::vector<VkSpecializationMapEntry> entries;
-  for (uint32_t i = 0; i < values.size(); ++i) entries.push_back({i, i * uint32_t(sizeof(uint32_t)), sizeof(uint32_t)});
-  VkSpecializationInfo specialization{uint32_t(entries.size()), entries.data(), values.size() * sizeof(uint32_t),
-                                      values.data()};
+  const SpecializationInfo specialization(variant.specialization);  // every stage gets every constant
   std::vector<VkPipelineShaderStageCreateInfo> stages = {
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_VERTEX_BIT, vs, "main",
-       &specialization},
+       specialization.get()},
       {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_FRAGMENT_BIT, fs, "main",
-       &specialization}};
+       specialization.get()}};
   if (gs)
     stages.push_back({VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_GEOMETRY_BIT,
-                      gs, "main", &specialization});
+                      gs, "main", specialization.get()});
 
   VkVertexInputBindingDescription binding{0, program.stride, VK_VERTEX_INPUT_RATE_VERTEX};
   VkPipelineVertexInputStateCreateInfo vertex_input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
