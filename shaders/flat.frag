@@ -1,49 +1,5 @@
 #version 450
 // Flat shading: one colour per triangle, not interpolated.
 #extension GL_GOOGLE_include_directive : require
-#include "bindings.glsl"
-#include "specialization.glsl"
-#include "texturing.glsl"
-#include "outputs.glsl"
-
-layout(location = 0) flat in vec3 in_front;
-layout(location = 1) flat in vec3 in_back;
-layout(location = 14) flat in vec3 in_front_textured;
-layout(location = 15) flat in vec3 in_back_textured;
-layout(location = 16) flat in vec4 in_uv;
-layout(location = 17) flat in float in_alpha;
-layout(location = 18) flat in vec3 in_front_ambient;
-layout(location = 19) flat in vec3 in_back_ambient;
-#ifdef VKPHONG_AOV
-layout(location = 2) flat in vec3 in_front_terms[5];
-layout(location = 7) flat in vec3 in_back_terms[5];
-layout(location = 12) flat in vec3 in_normal;
-layout(location = 13) in float in_depth;
-#endif
-
-void main() {
-  Material m = material;
-  // One texel per triangle, at the centroid's coordinates, from the base
-  // level (constant coordinates have no footprint to filter).
-  TexCoord c = constant_tex_coord(in_uv);
-  vec4 texel = base_texel(m, c);
-  g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_alpha);
-  vec3 beauty = gl_FrontFacing ? in_front : in_back;
-  if (has_texture(m)) beauty += (texel.rgb - 1.0) * (gl_FrontFacing ? in_front_textured : in_back_textured);
-  // Emission x the emissive texel; the ambient x the occlusion factor (after the base texel).
-  vec3 emissive = emissive_texel(m, c);
-  float occlusion = occlusion_factor(m, c);
-  if (has_map(m, kMapEmissive)) beauty += (emissive - 1.0) * finite_non_negative(m.emission.rgb);
-  if (has_map(m, kMapOcclusion)) beauty += (occlusion - 1.0) * texel.rgb * (gl_FrontFacing ? in_front_ambient : in_back_ambient);
-#ifdef VKPHONG_AOV
-  vec3 t[5];
-  for (int i = 0; i < 5; ++i) t[i] = gl_FrontFacing ? in_front_terms[i] : in_back_terms[i];
-  t[0] *= emissive;
-  t[1] *= texel.rgb * occlusion;
-  t[2] *= texel.rgb;
-  vec3 N = gl_FrontFacing ? in_normal : -in_normal;
-  write_outputs(beauty, t[0], t[1], t[2], t[3], t[4], N, in_depth);
-#else
-  write_outputs(beauty, vec3(0), vec3(0), vec3(0), vec3(0), vec3(0), vec3(0), 0.0);
-#endif
-}
+#define VKPHONG_FLAT_SHADING
+#include "vertex_lit_fragment.glsl"
