@@ -94,6 +94,82 @@ std::vector<std::string> compared_channels(const Image& a, const Image& b, const
 
 }  // namespace
 
+namespace {
+
+// The running figures over every compared value, as idiff accumulates them.
+struct Accumulator {
+  const CompareThresholds& t;
+  CompareResult& r;
+  double sum = 0, sum_sq = 0, sum_rel = 0, peak = 1.0, max_error = 0;
+  size_t max_pixel = 0;
+  int max_c = 0;
+
+  // One pixel's values (a and b at the compared channels); returns its largest difference.
+  float add_pixel(size_t p, const std::vector<double>& va, const std::vector<double>& vb) {
+    bool warned = false, failed = false;
+    float pixel_max = 0;
+    const auto count = [&](bool warn, bool fail) {
+      if (warn && !warned) ++r.warn_pixels, warned = true;
+      if (fail && !failed) ++r.fail_pixels, failed = true;
+    };
+    for (size_t c = 0; c < va.size(); ++c) {
+      if (!std::isfinite(va[c]) || !std::isfinite(vb[c])) {
+        // NaN matches NaN and an infinity the same infinity (+inf vs -inf does
+        // not: idiff 2.4 passes that, max error 0); any other mix is an
+        // infinite error. Unlike idiff (which counts only some of them), every
+        // such value fails and warns, and makes the mean, RMS and relative
+        // figures infinite (idiff reports a mean of 0 for them).
+        if ((std::isnan(va[c]) && std::isnan(vb[c])) || va[c] == vb[c]) continue;
+        ++r.nonfinite_mismatches;
+        pixel_max = std::numeric_limits<float>::infinity();
+        count(true, true);
+        if (std::isfinite(max_error)) note_max(std::numeric_limits<double>::infinity(), p, c);
+        continue;
+      }
+      peak = std::max(peak, std::max(va[c], vb[c]));
+      // idiff computes the difference of two floats in float, then widens it.
+      const double f = std::fabs(double(float(va[c]) - float(vb[c])));
+      sum += f;
+      sum_sq += f * f;
+      const double mean_abs = 0.5 * (std::fabs(va[c]) + std::fabs(vb[c]));
+      const double rel = mean_abs > 0 ? f / mean_abs : 0.0;
+      sum_rel += rel;
+      r.max_relative_error = std::max(r.max_relative_error, rel);
+      if (f > max_error) note_max(f, p, c);
+      pixel_max = std::max(pixel_max, float(f));
+      count(f > t.warn && f > t.warn_relative * mean_abs, f > t.fail && f > t.fail_relative * mean_abs);
+    }
+    return pixel_max;
+  }
+
+  void note_max(double error, size_t p, size_t c) {
+    max_error = error;
+    max_pixel = p;
+    max_c = int(c);
+  }
+
+  // The means, RMS, PSNR and the largest difference's place, into r.
+  void finish(size_t channel_count) {
+    const double nvals = double(r.pixels) * double(channel_count);
+    const double inf = std::numeric_limits<double>::infinity();
+    const bool nonfinite = r.nonfinite_mismatches > 0;
+    r.mean_error = nonfinite ? inf : sum / nvals;
+    r.rms_error = nonfinite ? inf : std::sqrt(sum_sq / nvals);
+    r.peak = peak;
+    r.psnr = nonfinite ? -inf : r.rms_error > 0 ? 20.0 * std::log10(peak / r.rms_error) : inf;
+    r.mean_relative_error = nonfinite ? inf : sum_rel / nvals;
+    if (nonfinite) r.max_relative_error = inf;
+    r.max_error = max_error;
+    r.max_x = int(max_pixel % size_t(r.width));
+    r.max_y = int(max_pixel / size_t(r.width));
+    r.max_channel = r.channels[size_t(max_c)];
+    r.warn_pixel_percent = 100.0 * double(r.warn_pixels) / double(r.pixels);
+    r.fail_pixel_percent = 100.0 * double(r.fail_pixels) / double(r.pixels);
+  }
+};
+
+}  // namespace
+
 CompareResult compare_images(const Image& a, const Image& b, const CompareThresholds& t,
                              const std::vector<std::string>& channels) {
   check_inputs(a, b, t);
@@ -111,80 +187,20 @@ CompareResult compare_images(const Image& a, const Image& b, const CompareThresh
     ib[c] = b.channel_index(r.channels[c]);
   }
   r.pixel_error.assign(r.pixels, 0.0f);
-  double sum = 0, sum_sq = 0, sum_rel = 0, peak = 1.0;
-  double max_error = 0;
-  size_t max_pixel = 0;
-  int max_c = 0;
+  Accumulator acc{t, r};
+  std::vector<double> va(nc), vb(nc);
   for (size_t p = 0; p < r.pixels; ++p) {
-    const float* pa = &a.pixels[p * na];
-    const float* pb = &b.pixels[p * nb];
-    bool warned = false, failed = false;
-    float pixel_max = 0;
     for (size_t c = 0; c < nc; ++c) {
-      const double va = pa[ia[c]], vb = pb[ib[c]];
-      if (!std::isfinite(va) || !std::isfinite(vb)) {
-        // NaN matches NaN and an infinity the same infinity (+inf vs -inf does
-        // not: idiff 2.4 passes that, max error 0); any other mix is an
-        // infinite error. Unlike idiff (which counts only some of them), every
-        // such value fails and warns, and makes the mean, RMS and relative
-        // figures infinite (idiff reports a mean of 0 for them).
-        if ((std::isnan(va) && std::isnan(vb)) || va == vb) continue;
-        ++r.nonfinite_mismatches;
-        pixel_max = std::numeric_limits<float>::infinity();
-        if (!warned) ++r.warn_pixels, warned = true;
-        if (!failed) ++r.fail_pixels, failed = true;
-        if (std::isfinite(max_error)) {
-          max_error = std::numeric_limits<double>::infinity();
-          max_pixel = p;
-          max_c = int(c);
-        }
-        continue;
-      }
-      peak = std::max(peak, std::max(va, vb));
-      // idiff computes the difference of two floats in float, then widens it.
-      const double f = std::fabs(double(float(va) - float(vb)));
-      sum += f;
-      sum_sq += f * f;
-      const double mean_abs = 0.5 * (std::fabs(va) + std::fabs(vb));
-      const double rel = mean_abs > 0 ? f / mean_abs : 0.0;
-      sum_rel += rel;
-      r.max_relative_error = std::max(r.max_relative_error, rel);
-      if (f > max_error) {
-        max_error = f;
-        max_pixel = p;
-        max_c = int(c);
-      }
-      pixel_max = std::max(pixel_max, float(f));
-      if (!warned && f > t.warn && f > t.warn_relative * mean_abs) {
-        ++r.warn_pixels;
-        warned = true;
-      }
-      if (!failed && f > t.fail && f > t.fail_relative * mean_abs) {
-        ++r.fail_pixels;
-        failed = true;
-      }
+      va[c] = a.pixels[p * na + size_t(ia[c])];
+      vb[c] = b.pixels[p * nb + size_t(ib[c])];
     }
-    r.pixel_error[p] = pixel_max;
+    r.pixel_error[p] = acc.add_pixel(p, va, vb);
   }
-  const double nvals = double(r.pixels) * double(nc);
-  const double inf = std::numeric_limits<double>::infinity();
-  const bool nonfinite = r.nonfinite_mismatches > 0;
-  r.mean_error = nonfinite ? inf : sum / nvals;
-  r.rms_error = nonfinite ? inf : std::sqrt(sum_sq / nvals);
-  r.peak = peak;
-  r.psnr = nonfinite ? -inf : r.rms_error > 0 ? 20.0 * std::log10(peak / r.rms_error) : inf;
-  r.mean_relative_error = nonfinite ? inf : sum_rel / nvals;
-  if (nonfinite) r.max_relative_error = inf;
-  r.max_error = max_error;
-  r.max_x = int(max_pixel % size_t(r.width));
-  r.max_y = int(max_pixel / size_t(r.width));
-  r.max_channel = r.channels[size_t(max_c)];
+  acc.finish(nc);
   for (size_t c = 0; c < nc; ++c) {
-    r.max_a.push_back(a.pixels[max_pixel * na + size_t(ia[c])]);
-    r.max_b.push_back(b.pixels[max_pixel * nb + size_t(ib[c])]);
+    r.max_a.push_back(a.pixels[acc.max_pixel * na + size_t(ia[c])]);
+    r.max_b.push_back(b.pixels[acc.max_pixel * nb + size_t(ib[c])]);
   }
-  r.warn_pixel_percent = 100.0 * double(r.warn_pixels) / double(r.pixels);
-  r.fail_pixel_percent = 100.0 * double(r.fail_pixels) / double(r.pixels);
   r.verdict = decide_verdict(r, t);
   return r;
 }
