@@ -133,6 +133,17 @@ if(meshoptimizer_FOUND)
   target_compile_definitions(vkphong_core PRIVATE VKPHONG_HAVE_MESHOPTIMIZER)
 endif()
 
+# The core and the command line compiled as unity batches (CMake's UNITY_BUILD: each
+# batch of sources one translation unit, so the heavy headers, tinygltf's and
+# nlohmann's JSON among them, are parsed once a batch). A fresh Release build of the
+# core: 69 s instead of 114 s on 2 cores (107 s user instead of 191 s). On for the
+# scripts' builds (tools/build.sh, tools/sanitize.sh: what CI and a new user build);
+# off by default, so a developer's edit recompiles one file, not its batch.
+option(VKPHONG_UNITY_BUILD "compile vkphong_core and vkphong as unity batches" OFF)
+if(VKPHONG_UNITY_BUILD)
+  set_target_properties(vkphong_core PROPERTIES UNITY_BUILD ON)
+endif()
+
 add_executable(vkphong
   renderer/cli/main.cpp
   renderer/cli/args.cpp
@@ -147,6 +158,9 @@ add_executable(vkphong
   renderer/cli/completion.cpp
 )
 target_link_libraries(vkphong PRIVATE vkphong_core)
+if(VKPHONG_UNITY_BUILD)
+  set_target_properties(vkphong PROPERTIES UNITY_BUILD ON)
+endif()
 
 # The git commit vkphong --version names (cmake/build_info.cmake).
 include(cmake/build_info.cmake)

@@ -12,7 +12,7 @@ build=${VKPHONG_BUILD_DIR:-$root/build}
 job=${1:-all}
 shift || true
 bash "$root/tools/setup.sh" "$job"
-config=(-DCMAKE_BUILD_TYPE=Release)
+config=(-DCMAKE_BUILD_TYPE=Release -DVKPHONG_UNITY_BUILD=ON)  # unity batches: CMakeLists.txt says why
 [ "$job" = test ] && config+=(-DVKPHONG_BUILD_TESTS=ON)
 [ "$job" = package ] && config+=(-DVKPHONG_BUILD_TESTS=OFF)  # packaging builds only what it installs
 # ccache, when installed, makes a rebuild in a fresh clone cost seconds, not minutes.

@@ -24,7 +24,7 @@ bash "$root/tools/setup.sh" sanitize
 # compile time of -g (tinygltf_impl.cpp: 55 s user against 102 s).
 flags="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
 # Build type "Sanitize" has no flags of its own: CMAKE_CXX_FLAGS is the whole story.
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS="$flags" \
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS="$flags" -DVKPHONG_UNITY_BUILD=ON \
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 cmake --build "$build" -j"$(nproc)" >/dev/null
 

@@ -7,10 +7,6 @@
 namespace vkphong {
 namespace {
 
-uint32_t le32(const unsigned char* p) {
-  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
-}
-
 constexpr uint32_t kJson = 0x4E4F534A, kBin = 0x004E4942;
 
 }  // namespace

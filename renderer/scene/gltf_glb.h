@@ -10,6 +10,11 @@ namespace vkphong {
 
 bool has_glb_magic(const unsigned char* bytes, size_t size);
 
+// A little-endian 32-bit field of the header or a chunk header.
+inline uint32_t le32(const unsigned char* p) {
+  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
+}
+
 struct GlbChunks {
   const char* json = nullptr;
   size_t json_size = 0;

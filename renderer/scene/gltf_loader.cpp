@@ -145,10 +145,6 @@ class SceneBuilder {
   size_t visits_ = 0;
 };
 
-uint32_t le32(const unsigned char* p) {
-  return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
-}
-
 // The scene file's bytes, judged before they are read: a GLB is read up to the
 // length its header declares (refused first when that is past the file), and a
 // file that is neither GLB nor starts like JSON is refused from its first bytes.
