@@ -1,6 +1,7 @@
 #include "gltf_bytes.h"
 
 #include <cstdint>
+#include <cstring>
 
 namespace vkphong::test {
 
@@ -34,6 +35,17 @@ Bytes glb_bytes(const nlohmann::json& doc, const Bytes& bin) {
   const uint32_t total = uint32_t(out.size());
   for (int k = 0; k < 4; ++k) out[8 + k] = uint8_t(total >> (8 * k));
   return out;
+}
+
+Bytes triangle_bytes() {
+  const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const uint16_t idx[4] = {0, 1, 2, 0};
+  const float uv[6] = {0, 0, 1, 0, 0, 1};
+  Bytes b(68);
+  std::memcpy(b.data(), pos, 36);
+  std::memcpy(b.data() + 36, idx, 8);
+  std::memcpy(b.data() + 44, uv, 24);
+  return b;
 }
 
 }  // namespace vkphong::test

@@ -17,4 +17,8 @@ std::string base64(const Bytes& b);
 // then a BIN chunk holding `bin` exactly as given (callers pad it, or test its padding).
 Bytes glb_bytes(const nlohmann::json& doc, const Bytes& bin);
 
+// A triangle (0,0,0) (1,0,0) (0,1,0) with texcoords, 68 bytes: POSITION at 0..35,
+// uint16 indices at 36..41 (+2 padding), TEXCOORD_0 at 44..67.
+Bytes triangle_bytes();
+
 }  // namespace vkphong::test

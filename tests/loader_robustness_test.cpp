@@ -29,18 +29,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 using test::Bytes;
 
-// A triangle (0,0,0) (1,0,0) (0,1,0) with texcoords: POSITION at 0..35,
-// uint16 indices at 36..41 (+2 padding), TEXCOORD_0 at 44..67.
-Bytes triangle_bytes() {
-  const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-  const uint16_t idx[4] = {0, 1, 2, 0};
-  const float uv[6] = {0, 0, 1, 0, 0, 1};
-  Bytes b(68);
-  std::memcpy(b.data(), pos, 36);
-  std::memcpy(b.data() + 36, idx, 8);
-  std::memcpy(b.data() + 44, uv, 24);
-  return b;
-}
+using test::triangle_bytes;
 
 json triangle_doc(const Bytes& bin = triangle_bytes()) {
   return {{"asset", {{"version", "2.0"}}},

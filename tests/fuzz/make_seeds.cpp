@@ -36,13 +36,7 @@ std::string uri(const Bytes& b, const char* mime) { return std::string("data:") 
 
 // The triangle of tests/fuzz/make_corpus.py with a base colour texture.
 json textured(const json& image) {
-  const float pos[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
-  const uint16_t idx[4] = {0, 1, 2, 0};
-  const float uv[6] = {0, 0, 1, 0, 0, 1};
-  Bytes bin(68);
-  std::memcpy(bin.data(), pos, 36);
-  std::memcpy(bin.data() + 36, idx, 8);
-  std::memcpy(bin.data() + 44, uv, 24);
+  const Bytes bin = t::triangle_bytes();
   return {{"asset", {{"version", "2.0"}}}, {"scenes", {{{"nodes", {0}}}}}, {"nodes", {{{"mesh", 0}}}},
           {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"TEXCOORD_0", 2}}}, {"indices", 1}, {"material", 0}}}}}}},
           {"materials", {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}}}},
@@ -56,22 +50,8 @@ json textured(const json& image) {
 }
 
 Bytes glb(json doc, const Bytes& image) {
-  // Buffer 0 becomes the BIN chunk: the triangle's 68 bytes and the image after them.
-  std::string u = doc["buffers"][0]["uri"];
-  Bytes bin = [&] {
-    std::string b64 = u.substr(u.find(',') + 1);
-    Bytes out;
-    uint32_t acc = 0;
-    int bits = 0;
-    for (char c : b64) {
-      const char* tbl = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-      const char* at = std::strchr(tbl, c);
-      if (!at || c == '\0') continue;
-      acc = (acc << 6) | uint32_t(at - tbl), bits += 6;
-      if (bits >= 8) bits -= 8, out.push_back(uint8_t(acc >> bits));
-    }
-    return out;
-  }();
+  // Buffer 0 (textured()'s data: URI) becomes the BIN chunk: the triangle's 68 bytes and the image after them.
+  Bytes bin = t::triangle_bytes();
   bin.insert(bin.end(), image.begin(), image.end());
   while (bin.size() % 4) bin.push_back(0);
   doc["buffers"][0] = {{"byteLength", bin.size()}};
