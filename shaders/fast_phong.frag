@@ -54,7 +54,7 @@ void main() {
   vec3 specular = evaluate(fp_c, wt), transmitted = evaluate(fp_d, wt);
   vec3 beauty = emission + ambient + diffuse + specular + transmitted;
   vec3 N = fp_normal;  // as phong.frag
-  if (normalisable(N)) N /= length(N);
+  if (!kNormalFallback || normalisable(N)) N /= length(N);
   else N = face_normal(gl_PrimitiveID);
   N *= fp_mode.y;
   write_outputs(beauty, emission, ambient, diffuse, specular, transmitted, N, fp_alpha_depth.y);

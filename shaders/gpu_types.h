@@ -65,6 +65,20 @@ VKPHONG_CONST kAlphaOpaque = 0;
 VKPHONG_CONST kAlphaMask = 1;
 VKPHONG_CONST kAlphaBlend = 2;
 
+// Baked constants (Specialization::baked_values, shaders/baked_constants.glsl):
+// a Phong pipeline made for one material gets the per-draw lighting values as
+// specialization constants, one dword each from id kBakedFirstId on: the
+// frame's eye, ambient and options (offset 0), the material's ambient,
+// diffuse, specular, emission, transmission, refraction and flags (offset
+// kBakedMaterialOffset), then per light, at most kBakedLights of them, its
+// position, direction, intensity, attenuation, cone and kind (offset
+// kBakedLightsOffset + kBakedLightDwords x light).
+VKPHONG_CONST kBakedFirstId = 64;
+VKPHONG_CONST kBakedMaterialOffset = 12;
+VKPHONG_CONST kBakedLightsOffset = 40;
+VKPHONG_CONST kBakedLightDwords = 24;
+VKPHONG_CONST kBakedLights = 4;
+
 struct Material {
   vec4 ambient;       // rgb: ka x colour, w: alphaCutoff (MASK)
   vec4 diffuse;       // rgb: kd x colour, w: opacity

@@ -45,7 +45,7 @@ void main() {
   // docs/shading-hybrid.md.
   if ((in_flags & (front ? 1u : 2u)) != 0u) {
     vec3 N = in_raw_normal;  // as phong.frag
-    if (normalisable(N)) N /= length(N);
+    if (!kNormalFallback || normalisable(N)) N /= length(N);
     else N = face_normal(gl_PrimitiveID);
     if (!front) N = -N;  // only double-sided materials draw back faces
     // The material with its maps at this fragment (ks, n per texel), as phong.frag.

@@ -6,9 +6,7 @@
 #ifdef VKPHONG_FLAT_CONSTANTS_IN
 #include "flat_constants.glsl"  // frame, the material and the first lights from flat inputs
 #else
-void read_draw_constants() {}
-Material draw_material() { return material; }
-vec3 draw_face_normal(uint primitive) { return face_normal(primitive); }
+#include "baked_constants.glsl"  // or, in a pipeline made for one material, from specialization constants
 #endif
 #include "lighting.glsl"
 #include "texturing.glsl"
@@ -25,14 +23,15 @@ void main() {
   Material m = draw_material();
   TexCoord c = tex_coord(in_uv);
   vec4 texel = base_texel(m, c);
-  g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * in_color.a);
+  vec4 color = kVertexColors ? in_color : vec4(1.0);  // white when no primitive has COLOR_0
+  g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * color.a);
   // The face normal only where the interpolated one cannot be normalised.
   vec3 N = in_normal;
-  if (normalisable(N)) N /= length(N);
+  if (!kNormalFallback || normalisable(N)) N /= length(N);
   else N = draw_face_normal(gl_PrimitiveID);
   N = mapped_normal(m, c, N, in_tangent);
   if (!gl_FrontFacing) N = -N;  // only double-sided materials draw back faces
-  LightingTerms t = shade(textured_material(m, c, texel), in_position, N, frame.eye.xyz, in_color.rgb);
+  LightingTerms t = shade(textured_material(m, c, texel), in_position, N, frame.eye.xyz, color.rgb);
   float depth = dot(in_position - frame.eye.xyz, frame.view_axis.xyz);
   write_outputs(total(t), t.emission, t.ambient, t.diffuse, t.specular, t.transmitted, N, depth);
 }

@@ -23,7 +23,7 @@ void main() {
   vec4 texel = base_texel(m, tex_coord(in_uv));
   fragment_alpha(m, m.diffuse.w * texel.a * in_color.a);  // MASK discards here; only opaque/MASK draws come here
   vec3 N = in_normal;  // as phong.frag
-  if (normalisable(N)) N /= length(N);
+  if (!kNormalFallback || normalisable(N)) N /= length(N);
   else N = face_normal(gl_PrimitiveID);
   if (!gl_FrontFacing) N = -N;
   g_position = vec4(in_position, float(draw.material));

@@ -8,7 +8,7 @@
 layout(constant_id = 0) const bool kUber = true;
 // ids 1-3: the light counts per type, kDirectionalLights, kPointLights and
 // kSpotLights, with the light tags and loops, generated from the C++ table
-// (renderer/scene/light_types.h); the next new light type takes id 21.
+// (renderer/scene/light_types.h); the next new light type takes id 24.
 #include "light_types.glsl"
 layout(constant_id = 4) const bool kInverseSquare = true;
 layout(constant_id = 5) const bool kRangeWindow = true;
@@ -37,4 +37,15 @@ layout(constant_id = 19) const bool kNormalMaps = true;
 // varyings (flat_constants.glsl) rather than uniform loads; chosen per render
 // by the triangles' expected size (renderer/requirements).
 layout(constant_id = 20) const bool kFlatConstants = false;
+// Appended: the per-draw lighting values are specialization constants of a
+// pipeline made for one material (baked_constants.glsl; renderer/requirements
+// decides). Wins over kFlatConstants where both could apply.
+layout(constant_id = 21) const bool kBakedConstants = false;
+// Appended: whether an interpolated normal can fail to normalise (some
+// triangle's vertex normals can cancel: renderer/scene/normals.h). Without it
+// the fallback to the face normal, a per-lane buffer read, folds away.
+layout(constant_id = 22) const bool kNormalFallback = true;
+// Appended: whether any drawn primitive has COLOR_0 (else every vertex colour
+// is white and its interpolation and products fold away).
+layout(constant_id = 23) const bool kVertexColors = true;
 #endif

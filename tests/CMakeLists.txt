@@ -18,6 +18,7 @@ add_executable(vkphong_unit_tests
   lights_camera_test.cpp
   mip_chain_test.cpp
   frame_memory_test.cpp
+  normal_fallback_test.cpp
 )
 # The encoders the loader tests write their images and compressed geometry with.
 target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main ${VKPHONG_LOADER_LIBRARIES})
@@ -42,6 +43,7 @@ add_executable(vkphong_device_tests
   lighting_model_test.cpp
   extremes_test.cpp
   specialization_test.cpp
+  baked_constants_test.cpp
   bench_test.cpp
   texture_alpha_test.cpp
   texture_filtering_test.cpp

@@ -23,8 +23,10 @@ namespace {
 using nlohmann::json;
 
 // Lattice pixels against Phong: both evaluate shade() on bit-identical fp32
-// inputs, and on lavapipe the compute and fragment compilations agree to the
-// bit (measured): exactly equal. (A driver that contracted the arithmetic
+// inputs read from the same uniform buffers (the Phong frames here are drawn
+// without baked constants, which lavapipe folds a few ulps differently), and
+// on lavapipe the compute and fragment compilations agree to the bit
+// (measured): exactly equal. (A driver that contracted the arithmetic
 // differently per stage would need a few ulps here.)
 constexpr double kLatticeRel = 0.0;
 // Interpolated pixels against the mean of the Phong neighbours: one or two
@@ -45,6 +47,7 @@ class ReducedNormalsTest : public DeviceTest {
     s.height = h;
     s.shading = model;
     s.aov = aov;
+    s.max_baked_materials = 0;  // see kLatticeRel
     auto frame = renderer_->prepare(scene, s);
     Frame f;
     f.stats = frame->draw();

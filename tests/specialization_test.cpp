@@ -187,7 +187,11 @@ TEST_F(SpecializationTest, RenderBuildsExactlyThePipelinesInfoLists) {
         FrameRenderer fresh(*ctx_);
         EXPECT_EQ(size_t(fresh.render(scene, settings).pipelines_created), r.pipeline_variants().size())
             << name << (blend ? " with BLEND" : "") << " --shading " << (shading ? to_string(*shading) : "(scene's)");
-        EXPECT_EQ(r.draws.size(), r.pipeline_variants().size());
+        size_t expected = 0;  // one per draw group, or one per material where the pipelines bake theirs
+        for (const SceneRequirements::DrawGroup& g : r.draws)
+          expected += r.specialization().baked_constants && shading_model_info(g.model).baked_constants
+                          ? g.materials.size() : 1;
+        EXPECT_EQ(expected, r.pipeline_variants().size());
       }
     }
   }

@@ -40,7 +40,8 @@ std::string to_json(const BenchReport& report) {
         {"clipping_invocations", r.clipping_invocations}, {"clipping_primitives", r.clipping_primitives},
         {"statistics", r.has_statistics}, {"vertex_cache_optimised", r.vertex_cache},
         {"bytes_written", r.bytes_written}, {"flops_estimate", r.flops_estimate},
-        {"color_format", r.color_format}, {"msaa_samples", r.msaa_samples}};
+        {"color_format", r.color_format}, {"msaa_samples", r.msaa_samples},
+        {"per_draw_values", r.per_draw_values}};
     // What each frame cleared and rendered (frame/render_area.h).
     run["render_area"] = {{"x", r.render_area[0]}, {"y", r.render_area[1]}, {"width", r.render_area[2]},
                           {"height", r.render_area[3]}};

@@ -11,6 +11,7 @@
 #include "bench/procedural.h"
 #include "frame/frame_renderer.h"
 #include "frame/render_target.h"
+#include "requirements/requirements.h"
 #include "scene/gltf_loader.h"
 #include "util/error.h"
 #include "util/parse.h"
@@ -156,6 +157,9 @@ RenderSettings base_settings(const Variant& v, const BenchOptions& o) {
   base.color_format = o.color_format;
   base.samples = o.msaa_samples;
   base.bounded_render_area = o.bounded_render_area;
+  // The bench draws each frame many times: a pipeline per material pays for
+  // itself (RenderSettings::max_baked_materials); the JSON says what each run used.
+  base.max_baked_materials = SceneRequirements::kMaxBakedMaterials;
   return base;
 }
 
@@ -270,6 +274,7 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           std::vector<std::string> notes;
           frames.push_back(renderer.prepare(v.scene, settings, &camera, &notes));
           results.push_back(new_run(v, model, uber, o));
+          results.back().per_draw_values = analyse(v.scene, settings).per_draw_values(model);
         }
         for (int i = 0; i < o.warmup; ++i)
           for (auto& frame : frames) frame->draw();

@@ -67,6 +67,7 @@ struct RunResult : FrameCounts {  // the counts of the run's last frame
   double bytes_written = 0;         // colour + depth attachments, once each
   double flops_estimate = 0;        // lighting arithmetic, see docs/bench.md
   int render_area[4] = {0, 0, 0, 0};  // x, y, width, height: what each frame cleared and rendered
+  std::string per_draw_values;        // SceneRequirements::per_draw_values of the run's model
 };
 
 struct BenchReport {

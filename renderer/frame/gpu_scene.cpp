@@ -142,6 +142,8 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
     for (const Light& l : scene.lights)
       if (l.type == type.type) lights.push_back(to_gpu(l));
   light_count_ = uint32_t(lights.size());
+  gpu_lights_ = lights;
+  gpu_materials_ = materials;
 
   constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   if (!smooth.empty()) {

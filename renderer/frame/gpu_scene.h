@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "frame/gpu_textures.h"
+#include "shaders/gpu_types.h"
 #include "scene/scene.h"
 #include "vk/buffer.h"
 
@@ -45,6 +46,9 @@ class GpuScene {
   uint32_t uniform_material_stride() const { return uniform_material_stride_; }
   const vk::Buffer& lights() const { return lights_; }
   uint32_t light_count() const { return light_count_; }
+  // What the uniform buffers hold, on the host: baked constants are made from it.
+  const std::vector<gpu::Material>& gpu_materials() const { return gpu_materials_; }
+  const std::vector<gpu::Light>& gpu_lights() const { return gpu_lights_; }  // light_count() of them
   const GpuTextures& textures() const { return *textures_; }
 
  private:
@@ -52,6 +56,8 @@ class GpuScene {
   vk::Buffer smooth_vertices_, flat_triangles_, indices_, face_normals_, materials_, uniform_materials_, lights_;
   uint32_t uniform_material_stride_ = 0;
   uint32_t light_count_ = 0;
+  std::vector<gpu::Material> gpu_materials_;
+  std::vector<gpu::Light> gpu_lights_;
   std::unique_ptr<GpuTextures> textures_;
 };
 

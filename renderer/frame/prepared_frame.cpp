@@ -10,6 +10,7 @@
 
 #include <Imath/half.h>
 
+#include "frame/draw_pipelines.h"
 #include "frame/frame_memory.h"
 #include "frame/gpu_scene.h"
 #include "frame/render_area.h"
@@ -18,6 +19,7 @@
 #include "scene/camera.h"
 #include "shaders/gpu_types.h"
 #include "shading/attachments.h"
+#include "shading/baked_constants.h"
 #include "shading/pipelines.h"
 #include "util/error.h"
 #include "vk/barrier.h"
@@ -134,14 +136,6 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   // one per (model, BLEND) in use, specialised to what the scene uses (or
   // every term with runtime switches, --uber).
   const SceneRequirements requirements = analyse(scene, settings);
-  VkPipeline by_model[kShadingModelCount] = {}, blend_by_model[kShadingModelCount] = {};
-  for (const PipelineVariant& v : requirements.pipeline_variants())
-    (v.blend ? blend_by_model : by_model)[int(v.model)] = pipelines.get(v);
-  for (const DrawItem& d : gpu_scene_->draws())
-    if (!(d.blend ? blend_by_model : by_model)[int(d.model)])
-      throw std::logic_error(std::string("a ") + to_string(d.model) + (d.blend ? " BLEND" : "") +
-                             " draw has no pipeline in the scene's requirements");  // a bug, not the user's
-
   const double aspect = effective_aspect(camera, width, height);
   gpu::FrameConstants constants{};
   constants.view_proj = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera));
@@ -154,6 +148,18 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   frame_constants_ = vk::Buffer(ctx, sizeof(constants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
   std::memcpy(frame_constants_.mapped(), &constants, sizeof(constants));
 
+  DrawPipelines draw_pipelines;
+  for (PipelineVariant v : requirements.pipeline_variants()) {
+    if (v.baked_material)  // the uniform buffers' values, compiled in
+      v.specialization.baked_values =
+          baked_values(constants, gpu_scene_->gpu_materials().at(*v.baked_material), gpu_scene_->gpu_lights());
+    draw_pipelines.add(v, pipelines.get(v));
+  }
+  for (const DrawItem& d : gpu_scene_->draws())
+    if (!draw_pipelines.of(d))
+      throw std::logic_error(std::string("a ") + to_string(d.model) + (d.blend ? " BLEND" : "") +
+                             " draw has no pipeline in the scene's requirements");  // a bug, not the user's
+
   // Reading the attachment in place saves a 16-byte-per-pixel copy and a second
   // allocation whose first touch costs page faults (measured in docs/performance.md).
   const int attachment_count = settings.aov ? kAovAttachmentCount : kBeautyAttachmentCount;
@@ -161,7 +167,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   // rgba32f storage images (shaders/reduced_normals.glsl's format qualifiers):
   // neither MSAA nor rgba16f can be combined with it.
   for (ShadingModel m : kAllShadingModels)
-    if (by_model[int(m)] && shading_model_info(m).stage == LightingStage::Deferred) deferred_model_ = m;
+    if (draw_pipelines.uses(m) && shading_model_info(m).stage == LightingStage::Deferred) deferred_model_ = m;
   const bool reduced = deferred_model_.has_value();
   if (reduced && (samples_ != VK_SAMPLE_COUNT_1_BIT || color_format_ != ColorFormat::Rgba32f))
     fail(ErrorKind::Usage, "reduced-normals lights pixels in a compute pass that writes rgba32f, one sample per "
@@ -202,7 +208,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
         colors_);
   create_queries();
   if (!reduced) prepare_attachments();
-  record(pipelines.layout(), by_model, blend_by_model, camera.eye());
+  record(pipelines.layout(), draw_pipelines, camera.eye());
 }
 
 PreparedFrame::~PreparedFrame() = default;
@@ -417,15 +423,17 @@ class DrawRecorder {
                const std::vector<VkDescriptorSet>& texture_sets, const std::vector<uint32_t>& material_set)
       : cmd_(cmd), layout_(layout), scene_(scene), set_(set), texture_sets_(texture_sets), material_set_(material_set) {}
 
-  void bind(VkPipeline pipeline) const {
-    vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    VkDeviceSize offset = 0;
-    VkBuffer vb = scene_.smooth_vertices().handle();
-    vkCmdBindVertexBuffers(cmd_, 0, 1, &vb, &offset);
-    vkCmdBindIndexBuffer(cmd_, scene_.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
-  }
-
-  void draw(const DrawItem& d) {
+  // Draws d with its pipeline, bound (with the vertex and index buffers) when it changes.
+  void draw(const DrawPipelines& pipelines, const DrawItem& d) {
+    const VkPipeline pipeline = pipelines.of(d);
+    if (pipeline != bound_pipeline_) {
+      vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+      VkDeviceSize offset = 0;
+      VkBuffer vb = scene_.smooth_vertices().handle();
+      vkCmdBindVertexBuffers(cmd_, 0, 1, &vb, &offset);
+      vkCmdBindIndexBuffer(cmd_, scene_.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
+      bound_pipeline_ = pipeline;
+    }
     if (int64_t(d.material) != bound_material_) {  // set 0 again, at the material's dynamic offset
       const uint32_t offset = d.material * scene_.uniform_material_stride();
       vkCmdBindDescriptorSets(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 1, &offset);
@@ -445,13 +453,11 @@ class DrawRecorder {
   // Opaque and MASK draws first, grouped by shading model (`skip`: drawn
   // already, into the deferred G-buffer); then BLEND draws, back to front by the
   // distance of their bounding-box centre from the eye (ties keep file order).
-  void forward_draws(const VkPipeline* opaque, const VkPipeline* blend, std::optional<ShadingModel> skip,
-                     const glm::dvec3& eye) {
-    for (int m = 0; m < kShadingModelCount; ++m) {
-      if (!opaque[m] || skip == ShadingModel(m)) continue;
-      bind(opaque[m]);
+  void forward_draws(const DrawPipelines& pipelines, std::optional<ShadingModel> skip, const glm::dvec3& eye) {
+    for (ShadingModel m : kAllShadingModels) {
+      if (skip == m) continue;
       for (const DrawItem& d : scene_.draws())
-        if (d.model == ShadingModel(m) && !d.blend) draw(d);
+        if (d.model == m && !d.blend) draw(pipelines, d);
     }
     std::vector<const DrawItem*> blended;
     for (const DrawItem& d : scene_.draws())
@@ -459,14 +465,7 @@ class DrawRecorder {
     std::stable_sort(blended.begin(), blended.end(), [&](const DrawItem* a, const DrawItem* b) {
       return glm::distance(a->center, eye) > glm::distance(b->center, eye);
     });
-    int bound = -1;
-    for (const DrawItem* d : blended) {
-      if (int(d->model) != bound) {
-        bind(blend[int(d->model)]);
-        bound = int(d->model);
-      }
-      draw(*d);
-    }
+    for (const DrawItem* d : blended) draw(pipelines, *d);
   }
 
  private:
@@ -476,6 +475,7 @@ class DrawRecorder {
   VkDescriptorSet set_;
   const std::vector<VkDescriptorSet>& texture_sets_;
   const std::vector<uint32_t>& material_set_;
+  VkPipeline bound_pipeline_ = VK_NULL_HANDLE;
   VkDescriptorSet bound_texture_ = VK_NULL_HANDLE;
   int64_t bound_material_ = -1;
 };
@@ -547,8 +547,7 @@ void PreparedFrame::record_readback(VkCommandBuffer cmd) const {
 }
 
 // Recorded once; draw() submits it again for every frame.
-void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines, const VkPipeline* blend_pipelines,
-                           const glm::dvec3& eye) {
+void PreparedFrame::record(VkPipelineLayout layout, const DrawPipelines& pipelines, const glm::dvec3& eye) {
   VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
   ai.commandPool = ctx_.command_pool();
   ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
@@ -579,13 +578,12 @@ void PreparedFrame::record(VkPipelineLayout layout, const VkPipeline* pipelines,
   // forward draws below then load (frame/reduced_normals_pass.h).
   if (reduced_) {
     reduced_->begin_gbuffer(cmd, depth_);
-    recorder.bind(pipelines[int(*deferred_model_)]);
     for (const DrawItem& d : gpu_scene_->draws())
-      if (d.model == *deferred_model_ && !d.blend) recorder.draw(d);
+      if (d.model == *deferred_model_ && !d.blend) recorder.draw(pipelines, d);
     reduced_->light(cmd, colors_, depth_);
   }
   begin_forward_rendering(cmd, color_op, depth_op);
-  recorder.forward_draws(pipelines, blend_pipelines, deferred_model_, eye);
+  recorder.forward_draws(pipelines, deferred_model_, eye);
   vkCmdEndRendering(cmd);
   if (statistics_) vkCmdEndQuery(cmd, statistics_, 0);
   vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, timestamps_, 1);

@@ -22,6 +22,7 @@
 
 namespace vkphong {
 namespace vk { class Context; }
+class DrawPipelines;
 class GpuScene;
 class PipelineSet;
 class ReducedNormalsPass;
@@ -65,9 +66,8 @@ class PreparedFrame {
   // The frame's clears of the render area, inside the timestamps (outside the
   // render pass where that is cheaper); returns the colour and depth load ops.
   std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> record_clears(VkCommandBuffer cmd) const;
-  // `opaque` and `blend`: one pipeline per shading model (null where unused);
-  // BLEND draws go last, sorted back to front from `eye`.
-  void record(VkPipelineLayout layout, const VkPipeline* opaque, const VkPipeline* blend, const glm::dvec3& eye);
+  // Each draw with its pipeline; BLEND draws go last, sorted back to front from `eye`.
+  void record(VkPipelineLayout layout, const DrawPipelines& pipelines, const glm::dvec3& eye);
   void record_deferred_start(VkCommandBuffer cmd) const;
   void begin_forward_rendering(VkCommandBuffer cmd, VkAttachmentLoadOp color_op, VkAttachmentLoadOp depth_op) const;
   void record_readback(VkCommandBuffer cmd) const;

@@ -1,6 +1,7 @@
 // What a render is asked for, independent of the scene.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 
 #include "scene/default_lights.h"
@@ -27,6 +28,14 @@ struct RenderSettings {
   // Each frame clears and renders only the screen-space bounds of what it
   // draws (frame/render_area.h); false: the whole image, every frame.
   bool bounded_render_area = true;
+  // Phong pipelines with each material's lighting values compiled in
+  // (Specialization::baked_constants) when a scene's Phong draws use at most
+  // this many materials: each is a pipeline (~50 ms of lavapipe compile time)
+  // and saves a few ms per frame. 1, a render's: only where it adds no
+  // pipeline; the bench, which draws a frame many times, takes
+  // SceneRequirements::kMaxBakedMaterials; 0: never (tests that need the
+  // uniform-buffer arithmetic bit for bit).
+  uint32_t max_baked_materials = 1;
 };
 
 }  // namespace vkphong

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "frame/gpu_scene.h"
+#include "scene/normals.h"
 
 namespace vkphong {
 
@@ -37,7 +38,8 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
   }
   std::set<ShadingModel> models;
   std::set<int> textures;
-  std::set<std::pair<ShadingModel, bool>> draws;
+  std::map<std::pair<ShadingModel, bool>, std::set<uint32_t>> draws;
+  std::set<uint32_t> bakeable;
   // Per shading model: how many primitives chose it, and through what.
   std::map<ShadingModel, std::map<std::string, std::set<std::string>>> why;
   for (const Primitive& p : scene.primitives) {
@@ -45,7 +47,9 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     const Material& m = scene.materials[p.material];
     const ShadingModel model = shading_of(scene, p, settings.shading);
     models.insert(model);
-    draws.insert({model, m.alpha_mode == AlphaMode::Blend});
+    draws[{model, m.alpha_mode == AlphaMode::Blend}].insert(p.material);
+    if (shading_model_info(model).baked_constants) bakeable.insert(p.material);
+    if (can_interpolate_to_zero(p)) r.normal_fallback = true;
     const ShadingModel asked = settings.shading ? *settings.shading : m.shading.value_or(ShadingModel::Phong);
     why[model][asked != model ? "reduced-normals' forward fallback for per-texel maps"
                : settings.shading ? "--shading" : m.shading ? "extras.shading" : "the default"].insert(m.name);
@@ -72,7 +76,13 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
   }
   r.shading_models.assign(models.begin(), models.end());
   r.textures = uint32_t(textures.size());
-  r.draws.assign(draws.begin(), draws.end());
+  for (const auto& [kind, materials] : draws)
+    r.draws.push_back({kind.first, kind.second, std::vector<uint32_t>(materials.begin(), materials.end())});
+  r.bakeable_materials = uint32_t(bakeable.size());
+  r.max_baked_materials = std::min(settings.max_baked_materials, SceneRequirements::kMaxBakedMaterials);
+  // MSAA lights a partly covered pixel at its centre, which may lie outside the
+  // triangle: the interpolation weights are no longer all >= 0.
+  if (settings.samples > 1) r.normal_fallback = true;
   for (const auto& [model, sources] : why) {
     std::string line = std::string(to_string(model)) + ":";
     for (const auto& [source, materials] : sources) {
@@ -98,13 +108,35 @@ Specialization SceneRequirements::specialization() const {
   // ~100 pixels per triangle (glmark2's cat 144: 0.88x), even at ~30 (bunny),
   // 1.45x slower at 1 (sphere:2000000 at 1080p).
   s.flat_constants = pixels_per_triangle >= 32.0;
+  // Constants instead of either, at the price of a pipeline per material
+  // (RenderSettings::max_baked_materials says how many are worth it).
+  s.baked_constants = bakeable_materials > 0 && bakeable_materials <= max_baked_materials;
   return s;
 }
 
 std::vector<PipelineVariant> SceneRequirements::pipeline_variants() const {
   std::vector<PipelineVariant> v;
-  for (const auto& [m, blend] : draws) v.push_back({m, precision, aov, specialization(), blend});
+  const Specialization s = specialization();
+  for (const DrawGroup& g : draws) {
+    if (!(s.baked_constants && shading_model_info(g.model).baked_constants)) {
+      Specialization plain = s;
+      plain.baked_constants = false;
+      v.push_back({g.model, precision, aov, plain, g.blend});
+      continue;
+    }
+    Specialization baked = s;
+    baked.flat_constants = false;
+    for (uint32_t m : g.materials) v.push_back({g.model, precision, aov, baked, g.blend, m});
+  }
   return v;
+}
+
+const char* SceneRequirements::per_draw_values(ShadingModel model) const {
+  const Specialization s = specialization();
+  const ShadingModelInfo& m = shading_model_info(model);
+  if (s.baked_constants && m.baked_constants) return "baked constants";
+  if (s.flat_constants && m.flat_constants_fragment) return "flat varyings";
+  return "uniform loads";
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 #include <utility>
@@ -22,22 +23,38 @@ struct SceneRequirements : ShaderFeatures {
   // Terms and material features, over the materials the primitives use.
   bool phong_specular = false, blinn_specular = false;
   bool emission = false, ambient = false, constant_materials = false;
-  bool vertex_colors = false, generated_normals = false;
+  bool generated_normals = false;
   uint32_t textures = 0;  // distinct base colour textures the drawn materials sample
   bool alpha_opaque = false, alpha_mask = false, alpha_blend = false;  // alphaMode of the drawn materials
   // Image pixels per scene triangle: large triangles get the per-draw values as
   // flat varyings (Specialization::flat_constants), small ones uniform loads.
   double pixels_per_triangle = 0.0;
+  // Distinct materials of the draws whose model can bake them
+  // (ShadingModelInfo::baked_constants), and how many may be (RenderSettings).
+  uint32_t bakeable_materials = 0, max_baked_materials = 0;
   // Requested by the render.
   bool aov = false;
   bool uber = false;  // --uber: every pipeline keeps every term (Specialization{})
   Precision precision = Precision::Fp32;
   std::vector<ShadingModel> shading_models;  // in use, in enum order
-  std::vector<std::pair<ShadingModel, bool>> draws;  // (model, BLEND) pairs in use: one pipeline each
+  // The (model, BLEND) pairs in use, each with its materials: one pipeline
+  // each, or one per material with baked constants.
+  struct DrawGroup {
+    ShadingModel model;
+    bool blend;
+    std::vector<uint32_t> materials;  // ascending
+  };
+  std::vector<DrawGroup> draws;
   std::vector<std::string> reasons;          // one line per shading model: why it is in use
 
+  // The most materials whose pipelines get baked constants (one pipeline each):
+  // 4 add at most ~150 ms of pipeline creation (docs/peers.md).
+  static constexpr uint32_t kMaxBakedMaterials = 4;
   Specialization specialization() const;  // the constants every pipeline of this render gets
   std::vector<PipelineVariant> pipeline_variants() const;
+  // How `model`'s fragment shader gets the per-draw lighting values in this
+  // render: "baked constants", "flat varyings" or "uniform loads" (the bench JSON's per_draw_values).
+  const char* per_draw_values(ShadingModel model) const;
 };
 
 SceneRequirements analyse(const Scene& scene, const RenderSettings& settings);

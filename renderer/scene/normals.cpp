@@ -61,6 +61,42 @@ void generate_vertex_normals(Primitive& p) {
   p.generated_normals = true;
 }
 
+// The closest point of a triangle to a point, by the Voronoi region it falls
+// in (Ericson, Real-Time Collision Detection, 5.1.5), here to the origin.
+double distance_to_origin(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 ab = b - a, ac = c - a, ap = -a;
+  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0.0 && d2 <= 0.0) return glm::length(a);
+  const glm::dvec3 bp = -b;
+  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0.0 && d4 <= d3) return glm::length(b);
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0) return glm::length(a + d1 / (d1 - d3) * ab);
+  const glm::dvec3 cp = -c;
+  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0.0 && d5 <= d6) return glm::length(c);
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0) return glm::length(a + d2 / (d2 - d6) * ac);
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0.0 && d4 - d3 >= 0.0 && d5 - d6 >= 0.0)
+    return glm::length(b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b));
+  const double denom = 1.0 / (va + vb + vc);  // inside: by its barycentric coordinates
+  return glm::length(a + ab * (vb * denom) + ac * (vc * denom));
+}
+
+bool can_interpolate_to_zero(const Primitive& p) {
+  if (p.indices.empty()) return false;
+  if (p.normals.empty()) return true;
+  for (const glm::vec3& n : p.normals)
+    if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) return true;
+  for (size_t t = 0; t + 2 < p.indices.size(); t += 3) {
+    const double d = distance_to_origin(glm::dvec3(p.normals[p.indices[t]]), glm::dvec3(p.normals[p.indices[t + 1]]),
+                                        glm::dvec3(p.normals[p.indices[t + 2]]));
+    if (!(d >= kMinInterpolatedNormal)) return true;
+  }
+  return false;
+}
+
 size_t repair_vertex_normals(Primitive& p) {
   size_t bad = 0;
   for (const glm::vec3& n : p.normals) bad += !usable(n);

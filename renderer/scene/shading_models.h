@@ -50,6 +50,10 @@ struct ShadingModelInfo {
   // (the per-draw values as flat varyings); null: the model has one pair.
   const char* flat_constants_vertex = nullptr;
   const char* flat_constants_fragment = nullptr;
+  // Its fragment shader reads the per-draw values from specialization
+  // constants with Specialization::baked_constants (shaders/baked_constants.glsl):
+  // one pipeline per material then.
+  bool baked_constants = false;
 };
 
 inline constexpr ShadingModelInfo kShadingModels[] = {
@@ -58,7 +62,7 @@ inline constexpr ShadingModelInfo kShadingModels[] = {
     {ShadingModel::Gouraud, "gouraud", "gouraud.vert", nullptr, "gouraud.frag", LightingStage::Vertex, false,
      {1, 0, 0, 0, 0}},
     {ShadingModel::Phong, "phong", "phong.vert", nullptr, "phong.frag", LightingStage::Fragment, false, {0, 1, 0, 0, 0},
-     "phong_flat.vert", "phong_flat.frag"},
+     "phong_flat.vert", "phong_flat.frag", true},
     // Gouraud's vertex evaluations plus the per-fragment specular on flagged
     // triangles only (unflagged ones skip it, docs/shading-hybrid.md); the flag
     // count is not in the statistics, so every fragment is counted as a whole

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,12 +26,16 @@ struct ShaderFeatures {
   bool schlick = false, transmission = false, double_sided = false;
   // Material maps beyond the base colour in use (MapSlot Params, Emissive, Occlusion, Normal).
   bool param_maps = false, emissive_maps = false, occlusion_maps = false, normal_maps = false;
+  bool vertex_colors = false;  // any drawn primitive has COLOR_0
+  // Some triangle's vertex normals can interpolate to a normal that cannot be
+  // normalised (can_interpolate_to_zero, scene/normals.h): the face-normal fallback is kept.
+  bool normal_fallback = false;
 
   static ShaderFeatures everything() {  // every switch on, no light count: the uber pipeline's
     ShaderFeatures f;
     for (bool* b : {&f.inverse_square, &f.range_window, &f.custom_attenuation, &f.smooth_spot, &f.warn_spot,
                     &f.schlick, &f.transmission, &f.double_sided, &f.param_maps, &f.emissive_maps,
-                    &f.occlusion_maps, &f.normal_maps})
+                    &f.occlusion_maps, &f.normal_maps, &f.vertex_colors, &f.normal_fallback})
       *b = true;
     return f;
   }
@@ -48,6 +53,11 @@ struct Specialization : ShaderFeatures {
   bool textures = true, alpha_modes = true;    // any base colour texture; any MASK or BLEND
   bool lights_in_uniform = false;              // id 15 (bindings.glsl's light_at)
   bool flat_constants = false;                 // id 20 (shaders/flat_constants.glsl)
+  bool baked_constants = false;                // id 21 (shaders/baked_constants.glsl)
+  // With baked_constants: the per-draw lighting values, one dword each at ids
+  // gpu::kBakedFirstId on (baked_values(), shading/baked_constants.h). Data, not
+  // switches: not among constants().
+  std::vector<uint32_t> baked_values;
 
   struct Constant {
     uint32_t id;  // constant_id in the shaders
@@ -73,7 +83,10 @@ struct Specialization : ShaderFeatures {
                                {17, "emissive_maps", emissive_maps},
                                {18, "occlusion_maps", occlusion_maps},
                                {19, "normal_maps", normal_maps},
-                               {20, "flat_constants", flat_constants}};
+                               {20, "flat_constants", flat_constants},
+                               {21, "baked_constants", baked_constants},
+                               {22, "normal_fallback", normal_fallback},
+                               {23, "vertex_colors", vertex_colors}};
     for (const LightTypeInfo& t : kLightTypes)
       c.push_back({t.count_constant_id, std::string(t.name) + "_lights", lights[size_t(t.type)]});
     std::sort(c.begin(), c.end(), [](const Constant& a, const Constant& b) { return a.id < b.id; });
@@ -88,16 +101,21 @@ struct PipelineVariant {
   Specialization specialization;
   // BLEND materials: "over" blending, depth test without depth writes.
   bool blend = false;
+  // With Specialization::baked_constants: the one material this pipeline draws.
+  std::optional<uint32_t> baked_material;
 
   // Identifies the pipeline: every field that changes the compiled code or state.
   std::vector<uint32_t> key() const {
     std::vector<uint32_t> k = {uint32_t(model), uint32_t(precision), uint32_t(aov), uint32_t(blend)};
     for (const Specialization::Constant& c : specialization.constants()) k.push_back(c.value);
+    k.push_back(baked_material.value_or(~0u));
+    k.insert(k.end(), specialization.baked_values.begin(), specialization.baked_values.end());
     return k;
   }
   std::string name() const {
     return std::string(to_string(model)) + "/" + to_string(precision) + (aov ? "/aov" : "") + (blend ? "/blend" : "") +
-           (specialization.uber ? "/uber" : "/specialised");
+           (specialization.uber ? "/uber" : "/specialised") +
+           (baked_material ? "/material " + std::to_string(*baked_material) : "");
   }
 };
 

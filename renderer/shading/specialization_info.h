@@ -8,6 +8,7 @@
 
 #include <vulkan/vulkan.h>
 
+#include "shaders/gpu_types.h"
 #include "shading/pipeline_variant.h"
 
 namespace vkphong {
@@ -18,6 +19,10 @@ class SpecializationInfo {
     for (const Specialization::Constant& c : s.constants()) {
       entries_.push_back({c.id, uint32_t(values_.size() * sizeof(uint32_t)), sizeof(uint32_t)});
       values_.push_back(c.value);
+    }
+    for (size_t i = 0; i < s.baked_values.size(); ++i) {
+      entries_.push_back({gpu::kBakedFirstId + uint32_t(i), uint32_t(values_.size() * sizeof(uint32_t)), sizeof(uint32_t)});
+      values_.push_back(s.baked_values[i]);
     }
     info_ = {uint32_t(entries_.size()), entries_.data(), values_.size() * sizeof(uint32_t), values_.data()};
   }
