@@ -1,5 +1,6 @@
 // Phong's fragment stage (phong.frag; phong_flat.frag reads the per-draw values
-// from flat varyings, flat_constants.glsl): the interpolated normal,
+// from flat varyings, flat_constants.glsl; phong_lean.frag only position and
+// normal, phong_vertex.glsl): the interpolated normal,
 // renormalised (and normal-mapped), and the model per fragment with the
 // material's maps applied.
 #include "bindings.glsl"
@@ -14,9 +15,13 @@
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
+#ifdef VKPHONG_LEAN_VARYINGS  // phong_lean.vert's two outputs (phong_vertex.glsl)
+const vec4 in_color = vec4(1.0), in_uv = vec4(0.0), in_tangent = vec4(0.0);
+#else
 layout(location = 2) in vec4 in_color;
 layout(location = 3) in vec4 in_uv;
 layout(location = 4) in vec4 in_tangent;
+#endif
 
 void main() {
   read_draw_constants();

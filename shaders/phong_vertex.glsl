@@ -9,22 +9,30 @@
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
+layout(location = 0) out vec3 out_position;
+layout(location = 1) out vec3 out_normal;
+// VKPHONG_LEAN_VARYINGS (phong_lean.vert, gouraud_lean.vert; renderer/shading
+// picks them for untextured scenes without COLOR_0 or AOVs): the other inputs
+// and outputs are not declared at all. lavapipe fetches every declared input
+// and stores every declared output in every vertex, used or not (measured in
+// docs/peers.md).
+#ifndef VKPHONG_LEAN_VARYINGS
 layout(location = 2) in vec4 in_color;
 layout(location = 3) in vec4 in_uv;       // TEXCOORD_0, TEXCOORD_1
 layout(location = 4) in vec4 in_tangent;  // normal maps only
-
-layout(location = 0) out vec3 out_position;
-layout(location = 1) out vec3 out_normal;
 layout(location = 2) out vec4 out_color;
 layout(location = 3) out vec4 out_uv;
 layout(location = 4) out vec4 out_tangent;
+#endif
 
 void main() {
   out_position = in_position;
   out_normal = in_normal;
+#ifndef VKPHONG_LEAN_VARYINGS
   out_color = in_color;
   out_uv = in_uv;
   out_tangent = in_tangent;
+#endif
 #ifdef VKPHONG_FLAT_CONSTANTS_OUT
   write_flat_constants();
 #endif

@@ -14,6 +14,13 @@
 #include "outputs.glsl"
 
 layout(location = 0) VKPHONG_VERTEX_LIT_IN vec3 in_front;
+#ifdef VKPHONG_LEAN_VARYINGS  // gouraud_lean.vert's one output
+#define in_back in_front
+const vec3 in_front_textured = vec3(0.0), in_back_textured = vec3(0.0);
+const vec4 in_uv = vec4(0.0);
+const float in_alpha = 1.0;
+const vec3 in_front_ambient = vec3(0.0), in_back_ambient = vec3(0.0);
+#else
 layout(location = 1) VKPHONG_VERTEX_LIT_IN vec3 in_back;
 layout(location = 14) VKPHONG_VERTEX_LIT_IN vec3 in_front_textured;
 layout(location = 15) VKPHONG_VERTEX_LIT_IN vec3 in_back_textured;
@@ -21,6 +28,7 @@ layout(location = 16) VKPHONG_VERTEX_LIT_IN vec4 in_uv;
 layout(location = 17) VKPHONG_VERTEX_LIT_IN float in_alpha;
 layout(location = 18) VKPHONG_VERTEX_LIT_IN vec3 in_front_ambient;
 layout(location = 19) VKPHONG_VERTEX_LIT_IN vec3 in_back_ambient;
+#endif
 #ifdef VKPHONG_AOV
 layout(location = 2) VKPHONG_VERTEX_LIT_IN vec3 in_front_terms[5];
 layout(location = 7) VKPHONG_VERTEX_LIT_IN vec3 in_back_terms[5];

@@ -50,6 +50,11 @@ struct ShadingModelInfo {
   // (the per-draw values as flat varyings); null: the model has one pair.
   const char* flat_constants_vertex = nullptr;
   const char* flat_constants_fragment = nullptr;
+  // The pair used for an untextured scene without COLOR_0 or AOVs (Gouraud's:
+  // also single-sided), declaring only the varyings such a scene needs
+  // (lavapipe fetches and stores every declared one); null: none.
+  const char* lean_vertex = nullptr;
+  const char* lean_fragment = nullptr;
   // Its fragment shader reads the per-draw values from specialization
   // constants with Specialization::baked_constants (shaders/baked_constants.glsl):
   // one pipeline per material then.
@@ -60,9 +65,9 @@ inline constexpr ShadingModelInfo kShadingModels[] = {
     // Once per triangle, in the geometry shader (back faces included: culling comes after it).
     {ShadingModel::Flat, "flat", "phong.vert", "flat.geom", "flat.frag", LightingStage::Triangle, true, {0, 0, 1, 0, 0}},
     {ShadingModel::Gouraud, "gouraud", "gouraud.vert", nullptr, "gouraud.frag", LightingStage::Vertex, false,
-     {1, 0, 0, 0, 0}},
+     {1, 0, 0, 0, 0}, nullptr, nullptr, "gouraud_lean.vert", "gouraud_lean.frag"},
     {ShadingModel::Phong, "phong", "phong.vert", nullptr, "phong.frag", LightingStage::Fragment, false, {0, 1, 0, 0, 0},
-     "phong_flat.vert", "phong_flat.frag", true},
+     "phong_flat.vert", "phong_flat.frag", "phong_lean.vert", "phong_lean.frag", true},
     // Gouraud's vertex evaluations plus the per-fragment specular on flagged
     // triangles only (unflagged ones skip it, docs/shading-hybrid.md); the flag
     // count is not in the statistics, so every fragment is counted as a whole

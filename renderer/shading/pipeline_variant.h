@@ -59,6 +59,12 @@ struct Specialization : ShaderFeatures {
   // switches: not among constants().
   std::vector<uint32_t> baked_values;
 
+  // Nothing per vertex but position and normal is read: no base colour or
+  // other map, no COLOR_0 (ShadingModelInfo::lean_vertex).
+  bool untextured_white() const {
+    return !textures && !param_maps && !emissive_maps && !occlusion_maps && !normal_maps && !vertex_colors;
+  }
+
   struct Constant {
     uint32_t id;  // constant_id in the shaders
     std::string name;

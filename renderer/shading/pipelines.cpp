@@ -55,9 +55,13 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
   // a model's own shader pair for each, where it has two (lavapipe carries every
   // declared output in every vertex).
   const bool flat = v.specialization.flat_constants && m.flat_constants_vertex;
-  ShadingModelProgram p{spirv(flat ? m.flat_constants_vertex : m.vertex, v),
-                        spirv(flat ? m.flat_constants_fragment : m.fragment, v), sizeof(SmoothVertex),
-                        vertex_lit ? lit_per_vertex : smooth};
+  // Or the pair with only position and normal in (and out), for a scene that needs no more.
+  const bool lean = !flat && m.lean_vertex && !v.aov && v.specialization.untextured_white() &&
+                    (m.stage != LightingStage::Vertex || !v.specialization.double_sided);
+  ShadingModelProgram p{spirv(flat ? m.flat_constants_vertex : lean ? m.lean_vertex : m.vertex, v),
+                        spirv(flat ? m.flat_constants_fragment : lean ? m.lean_fragment : m.fragment, v),
+                        sizeof(SmoothVertex), vertex_lit ? lit_per_vertex : smooth};
+  if (lean) p.attributes.resize(2);  // position, normal: what the lean vertex shaders declare
   if (m.geometry) p.geometry = spirv(m.geometry, v);
   // A deferred model's draws fill its G-buffer (frame/reduced_normals_pass lights it).
   if (m.stage == LightingStage::Deferred) p.color_attachments = uint32_t(kReducedNormalsGBufferAttachments);
