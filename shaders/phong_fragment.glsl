@@ -32,8 +32,16 @@ void main() {
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * color.a);
   // The face normal only where the interpolated one cannot be normalised.
   vec3 N = in_normal;
+#ifdef VKPHONG_LEAN_VARYINGS
+  // The lean pair is chosen only without normal_fallback, and does not mention
+  // gl_PrimitiveID at all: a fragment shader that reads it, even in code a
+  // constant folds away, costs lavapipe a primitive assembler per draw
+  // (~50 ns per triangle, docs/peers.md).
+  N /= length(N);
+#else
   if (!kNormalFallback || normalisable(N)) N /= length(N);
   else N = draw_face_normal(gl_PrimitiveID);
+#endif
   N = mapped_normal(m, c, N, in_tangent);
   if (!gl_FrontFacing) N = -N;  // only double-sided materials draw back faces
   LightingTerms t = shade(textured_material(m, c, texel), in_position, N, frame.eye.xyz, color.rgb);

@@ -45,7 +45,7 @@ assert len(j["runs"]) == runs, "%d runs, expected %d" % (len(j["runs"]), runs)
 keys = ("scene shading specular precision width height vertices triangles lights covered_pixels frames "
         "gpu_ms cpu_ms gpu_ms_frames cpu_ms_frames vs_invocations fs_invocations primitives input_vertices "
         "clipping_invocations clipping_primitives statistics vertex_cache_optimised bytes_written "
-        "flops_estimate sweep error errors color_format msaa_samples render_area").split()
+        "flops_estimate sweep error errors color_format msaa_samples render_area per_draw_values").split()
 for r in j["runs"]:
     for k in keys:
         assert k in r, "run key " + k
@@ -53,6 +53,8 @@ for r in j["runs"]:
         assert math.isfinite(r["gpu_ms"][s]) and r["gpu_ms"][s] > 0, "gpu_ms." + s
     assert len(r["gpu_ms_frames"]) == r["frames"] == 2
     assert r["color_format"] == fmt and r["msaa_samples"] == msaa, (r["color_format"], r["msaa_samples"])
+    # The sphere has one material: the bench bakes Phong's values; Gouraud's vertex stage reads uniforms.
+    assert r["per_draw_values"] == ("baked constants" if r["shading"] == "phong" else "uniform loads"), r
     # Colour (+ the MSAA images) once, D32 depth per sample.
     px = r["width"] * r["height"]
     cb = 16 if fmt == "rgba32f" else 8
@@ -71,7 +73,8 @@ python3 - "$TMP/a.csv" <<'PY' || die "CSV check"
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 assert len(rows) == 2, len(rows)
-for k in ("scene", "shading", "gpu_ms_median", "fs_invocations", "rmse", "color_format", "msaa_samples"):
+for k in ("scene", "shading", "gpu_ms_median", "fs_invocations", "rmse", "color_format", "msaa_samples",
+          "per_draw_values"):
     assert k in rows[0], k
 assert rows[0]["color_format"] == "rgba32f" and rows[0]["msaa_samples"] == "1"
 float(rows[0]["gpu_ms_median"]); float(rows[0]["rmse"])

@@ -68,7 +68,7 @@ std::string to_csv(const BenchReport& report) {
   o << "scene,shading,specular,precision,sweep,sweep_value,width,height,vertices,triangles,lights,covered_pixels,"
        "frames,gpu_ms_median,gpu_ms_min,gpu_ms_max,cpu_ms_median,cpu_ms_min,cpu_ms_max,input_vertices,primitives,"
        "vs_invocations,clipping_invocations,clipping_primitives,fs_invocations,error_reference,rmse,max_rel,p99_rel,"
-       "color_format,msaa_samples\n";
+       "color_format,msaa_samples,per_draw_values\n";
   for (const auto& r : report.runs) {
     o << '"' << r.scene << "\"," << r.shading << ',' << r.specular << ',' << r.precision << ',' << r.sweep_name << ','
       << r.sweep_value << ',' << r.width << ',' << r.height << ',' << r.vertices << ',' << r.triangles << ','
@@ -81,7 +81,7 @@ std::string to_csv(const BenchReport& report) {
     else
       o << r.errors[0].reference << ',' << r.errors[0].rmse << ',' << r.errors[0].max_rel << ','
         << r.errors[0].p99_rel;
-    o << ',' << r.color_format << ',' << r.msaa_samples << '\n';
+    o << ',' << r.color_format << ',' << r.msaa_samples << ',' << r.per_draw_values << '\n';
   }
   return o.str();
 }
