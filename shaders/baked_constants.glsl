@@ -84,8 +84,6 @@ Material draw_material() {
   return m;
 }
 
-vec3 draw_face_normal(uint primitive) { return face_normal(primitive); }
-
 // light_at() for lighting.glsl: the constants when every light has them. The
 // specialised light loops have constant trip counts and unroll, so `i` is a
 // constant and the choice folds.

@@ -30,14 +30,13 @@ const uint kFlatLights = VKPHONG_FLAT_LIGHTS;
 #else
 #define VKPHONG_FLAT flat in
 #endif
-// Locations 5-27, after the interpolated varyings of phong.vert (0-4).
+// Locations 5-26, after the interpolated varyings of phong.vert (0-4).
 layout(location = 5) VKPHONG_FLAT vec4 fc_frame[2];  // eye, ambient
 layout(location = 7) VKPHONG_FLAT uvec4 fc_options;
 layout(location = 8) VKPHONG_FLAT vec4 fc_material[6];  // ambient, diffuse, specular, emission, transmission, refraction
 layout(location = 14) VKPHONG_FLAT uvec4 fc_material_flags;
 layout(location = 15) VKPHONG_FLAT vec4 fc_lights[5 * VKPHONG_FLAT_LIGHTS];  // position, direction, intensity, attenuation, cone
 layout(location = 25) VKPHONG_FLAT uvec4 fc_light_kinds[VKPHONG_FLAT_LIGHTS];
-layout(location = 27) VKPHONG_FLAT uint fc_first_triangle;  // draw.first_triangle, for the face normal
 #undef VKPHONG_FLAT
 
 // The light count of a specialised pipeline (lighting.glsl's loops).
@@ -63,7 +62,6 @@ void write_flat_constants() {
     fc_material[5] = m.refraction;
   }
   fc_material_flags = m.flags;
-  fc_first_triangle = draw.first_triangle;
   for (uint i = 0u; i < kFlatLights; ++i) {
     if (i >= flat_light_count() || flat_light_count() > kFlatLights) break;  // see flat_lights()
     // lighting.glsl's order: the directional lights, then the point lights, then the spots.
@@ -102,12 +100,6 @@ Material draw_material() {
   m.refraction = fc_material[5];
   m.flags = fc_material_flags;
   return m;
-}
-
-// face_normal() with the draw's first triangle from the flat input.
-vec3 draw_face_normal(uint primitive) {
-  if (!kFlatConstants) return face_normal(primitive);
-  return face_normals[fc_first_triangle + primitive].xyz;
 }
 
 // Whether the lights travel flat: only when all of them fit, so that the light

@@ -12,6 +12,7 @@
 #include "lighting.glsl"
 #include "texturing.glsl"
 #include "outputs.glsl"
+#include "face_normal.glsl"
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
@@ -24,6 +25,8 @@ layout(location = 4) in vec4 in_tangent;
 #endif
 
 void main() {
+  // First: derivatives need uniform control flow, before any discard (MASK).
+  vec3 face = face_normal_from_derivatives(in_position);
   read_draw_constants();
   Material m = draw_material();
   TexCoord c = tex_coord(in_uv);
@@ -32,16 +35,8 @@ void main() {
   g_alpha = fragment_alpha(m, m.diffuse.w * texel.a * color.a);
   // The face normal only where the interpolated one cannot be normalised.
   vec3 N = in_normal;
-#ifdef VKPHONG_LEAN_VARYINGS
-  // The lean pair is chosen only without normal_fallback, and does not mention
-  // gl_PrimitiveID at all: a fragment shader that reads it, even in code a
-  // constant folds away, costs lavapipe a primitive assembler per draw
-  // (~50 ns per triangle, docs/peers.md).
-  N /= length(N);
-#else
   if (!kNormalFallback || normalisable(N)) N /= length(N);
-  else N = draw_face_normal(gl_PrimitiveID);
-#endif
+  else N = normalize(face);
   N = mapped_normal(m, c, N, in_tangent);
   if (!gl_FrontFacing) N = -N;  // only double-sided materials draw back faces
   LightingTerms t = shade(textured_material(m, c, texel), in_position, N, frame.eye.xyz, color.rgb);

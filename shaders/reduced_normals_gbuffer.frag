@@ -8,6 +8,7 @@
 #include "bindings.glsl"
 #include "lighting.glsl"  // normalisable; shade() itself is not called here
 #include "texturing.glsl"
+#include "face_normal.glsl"
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
@@ -19,12 +20,13 @@ layout(location = 1) out vec4 g_normal;    // xyz: shaded unit normal (facing-co
 layout(location = 2) out vec4 g_color;     // rgb: COLOR_0 x texel; w: surface id + 1 (0 = nothing drawn)
 
 void main() {
+  vec3 face = face_normal_from_derivatives(in_position);  // first: uniform control flow, before a discard
   Material m = material;
   vec4 texel = base_texel(m, tex_coord(in_uv));
   fragment_alpha(m, m.diffuse.w * texel.a * in_color.a);  // MASK discards here; only opaque/MASK draws come here
   vec3 N = in_normal;  // as phong.frag
   if (!kNormalFallback || normalisable(N)) N /= length(N);
-  else N = face_normal(gl_PrimitiveID);
+  else N = normalize(face);
   if (!gl_FrontFacing) N = -N;
   g_position = vec4(in_position, float(draw.material));
   g_normal = vec4(N, dot(in_position - frame.eye.xyz, frame.view_axis.xyz));

@@ -1,6 +1,7 @@
 // The face-normal fallback on the GPU: a fragment whose interpolated normal is
-// exactly zero is lit with the triangle's geometric normal, and the pipelines
-// drop the fallback (and, in Phong's lean pair, gl_PrimitiveID) only where no
+// exactly zero is lit with the triangle's geometric normal (from the
+// position's derivatives, shaders/face_normal.glsl), in the lean Phong pair and
+// in the full one (--aov), and the pipelines compile the fallback wherever an
 // interpolated normal can vanish (can_interpolate_to_zero, scene/normals.h).
 #include <cmath>
 #include <string>
@@ -47,22 +48,24 @@ TEST_F(NormalFallbackRenderTest, AVanishingNormalIsLitWithTheFaceNormal) {
   RenderSettings settings;
   settings.width = settings.height = kSize;
   ASSERT_TRUE(analyse(scene, settings).normal_fallback);
-  {
-    const ShadingModel model = ShadingModel::Phong;
-    settings.shading = model;
+  settings.shading = ShadingModel::Phong;
+  for (bool aov : {false, true}) {  // phong_lean.frag, phong.frag's AOV build
+    const char* model = aov ? "phong --aov" : "phong";
+    settings.aov = aov;
     const RenderResult r = render(scene, settings);
     const Image& img = r.image;
+    ASSERT_EQ(img.channels[0], "R");
     // Off the line: lit (0.5) where the normal is +Z (x + y < -1, j > i + 32), unlit where -Z.
-    EXPECT_NEAR(img.at(2, 60, 0), 0.5f, 1e-6f) << to_string(model);
-    EXPECT_EQ(img.at(10, 30, 0), 0.0f) << to_string(model);
-    EXPECT_EQ(img.at(10, 30, 3), 1.0f) << to_string(model) << ": inside the triangle";
+    EXPECT_NEAR(img.at(2, 60, 0), 0.5f, 1e-6f) << model;
+    EXPECT_EQ(img.at(10, 30, 0), 0.0f) << model;
+    EXPECT_EQ(img.at(10, 30, 3), 1.0f) << model << ": inside the triangle";
     // On it: the face normal, +Z (the counter-clockwise side, towards the camera).
     int on_line = 0;
     for (int i = 0; i < 32; ++i) {
       const int j = i + 32;
       on_line += std::abs(img.at(i, j, 0) - 0.5f) <= 1e-6f;
     }
-    EXPECT_EQ(on_line, 32) << to_string(model) << ": pixels on the zero line lit with the face normal";
+    EXPECT_EQ(on_line, 32) << model << ": pixels on the zero line lit with the face normal";
   }
 }
 

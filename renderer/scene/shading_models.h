@@ -51,9 +51,8 @@ struct ShadingModelInfo {
   const char* flat_constants_vertex = nullptr;
   const char* flat_constants_fragment = nullptr;
   // The pair used for an untextured scene without COLOR_0 or AOVs (Gouraud's:
-  // also single-sided; Phong's: also without the face-normal fallback),
-  // declaring only the varyings such a scene needs (lavapipe fetches and stores
-  // every declared one); null: none.
+  // also single-sided), declaring only the varyings such a scene needs
+  // (lavapipe fetches and stores every declared one); null: none.
   const char* lean_vertex = nullptr;
   const char* lean_fragment = nullptr;
   // Its fragment shader reads the per-draw values from specialization

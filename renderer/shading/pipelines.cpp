@@ -55,11 +55,9 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
   // a model's own shader pair for each, where it has two (lavapipe carries every
   // declared output in every vertex).
   const bool flat = v.specialization.flat_constants && m.flat_constants_vertex;
-  // Or the pair with only position and normal in (and out), for a scene that
-  // needs no more (Phong's also without the face-normal fallback: phong_fragment.glsl).
+  // Or the pair with only position and normal in (and out), for a scene that needs no more.
   const bool lean = !flat && m.lean_vertex && !v.aov && v.specialization.untextured_white() &&
-                    (m.stage != LightingStage::Vertex ? !v.specialization.normal_fallback
-                                                      : !v.specialization.double_sided);
+                    (m.stage != LightingStage::Vertex || !v.specialization.double_sided);
   ShadingModelProgram p{spirv(flat ? m.flat_constants_vertex : lean ? m.lean_vertex : m.vertex, v),
                         spirv(flat ? m.flat_constants_fragment : lean ? m.lean_fragment : m.fragment, v),
                         sizeof(SmoothVertex), vertex_lit ? lit_per_vertex : smooth};
