@@ -133,8 +133,9 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
     materials_maps_.push_back(maps);
   }
   // The pipelines are the requirements' list, the one `vkphong info` prints:
-  // one per (model, BLEND) in use, specialised to what the scene uses (or
-  // every term with runtime switches, --uber).
+  // one per (model, BLEND) in use, or per material where its values are baked
+  // in, specialised to what the scene uses (or every term with runtime
+  // switches, --uber).
   const SceneRequirements requirements = analyse(scene, settings);
   const double aspect = effective_aspect(camera, width, height);
   gpu::FrameConstants constants{};
