@@ -61,34 +61,26 @@ VKPHONG_BAKED_LIGHT(3)
 // What lighting.glsl reads as `frame` in this shader (set by read_draw_constants()).
 FrameConstants g_baked_frame;
 
+// view_axis (the depth AOV) stays a uniform load.
 void read_draw_constants() {
-  g_baked_frame = frame;  // view_axis (the depth AOV) stays a uniform load
-  if (!kBakedConstants) return;
-  g_baked_frame.eye = kb_eye;
-  g_baked_frame.ambient = kb_ambient;
-  g_baked_frame.options = kb_options;
+  g_baked_frame = frame;  // copied, not selected with ?: (the uniform block's type is another SPIR-V type)
+  if (kBakedConstants) g_baked_frame = frame_with_lighting(kb_eye, kb_ambient, kb_options);
 }
 
 // The draw's material with its lighting fields from the constants (the map
 // fields, read only in textured scenes, stay uniform loads).
 Material draw_material() {
-  Material m = material;
-  if (!kBakedConstants) return m;
-  m.ambient = kb_material_ambient;
-  m.diffuse = kb_material_diffuse;
-  m.specular = kb_material_specular;
-  m.emission = kb_material_emission;
-  m.transmission = kb_material_transmission;
-  m.refraction = kb_material_refraction;
-  m.flags = kb_material_flags;
-  return m;
+  if (!kBakedConstants) return material;
+  return material_with_lighting(vec4[6](kb_material_ambient, kb_material_diffuse, kb_material_specular,
+                                        kb_material_emission, kb_material_transmission, kb_material_refraction),
+                                kb_material_flags);
 }
 
 // light_at() for lighting.glsl: the constants when every light has them. The
 // specialised light loops have constant trip counts and unroll, so `i` is a
 // constant and the choice folds.
 Light baked_light_at(uint i) {
-  if (!kBakedConstants || kDirectionalLights + kPointLights + kSpotLights > kBakedLights) return light_at(i);
+  if (!kBakedConstants || specialised_light_count() > kBakedLights) return light_at(i);
   if (i == 0u) return baked_light0();
   if (i == 1u) return baked_light1();
   if (i == 2u) return baked_light2();

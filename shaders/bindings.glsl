@@ -20,5 +20,31 @@ Light light_at(uint i) {
   return lights[i];
 }
 
+// How many lights a specialised pipeline loops over (lighting.glsl's loops).
+uint specialised_light_count() { return kDirectionalLights + kPointLights + kSpotLights; }
+
+// The frame and the draw's material with their lighting fields taken from
+// elsewhere (flat_constants.glsl's flat inputs, baked_constants.glsl's
+// specialization constants); every other field stays the uniform block's.
+FrameConstants frame_with_lighting(vec4 eye, vec4 ambient, uvec4 options) {
+  FrameConstants f = frame;
+  f.eye = eye;
+  f.ambient = ambient;
+  f.options = options;
+  return f;
+}
+// fields: ambient, diffuse, specular, emission, transmission, refraction (Material's order).
+Material material_with_lighting(vec4 fields[6], uvec4 flags) {
+  Material m = material;
+  m.ambient = fields[0];
+  m.diffuse = fields[1];
+  m.specular = fields[2];
+  m.emission = fields[3];
+  m.transmission = fields[4];
+  m.refraction = fields[5];
+  m.flags = flags;
+  return m;
+}
+
 // The geometric normal of the draw's triangle `primitive` (gl_PrimitiveID).
 vec3 face_normal(uint primitive) { return face_normals[draw.first_triangle + primitive].xyz; }

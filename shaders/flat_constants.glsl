@@ -39,9 +39,6 @@ layout(location = 15) VKPHONG_FLAT vec4 fc_lights[5 * VKPHONG_FLAT_LIGHTS];  // 
 layout(location = 25) VKPHONG_FLAT uvec4 fc_light_kinds[VKPHONG_FLAT_LIGHTS];
 #undef VKPHONG_FLAT
 
-// The light count of a specialised pipeline (lighting.glsl's loops).
-uint flat_light_count() { return kDirectionalLights + kPointLights + kSpotLights; }
-
 #ifdef VKPHONG_FLAT_CONSTANTS_OUT
 // Writes what the specialised fragment shader can read, nothing more: lavapipe
 // keeps every written output in each vertex (and sets it up per triangle)
@@ -63,7 +60,7 @@ void write_flat_constants() {
   }
   fc_material_flags = m.flags;
   for (uint i = 0u; i < kFlatLights; ++i) {
-    if (i >= flat_light_count() || flat_light_count() > kFlatLights) break;  // see flat_lights()
+    if (i >= specialised_light_count() || specialised_light_count() > kFlatLights) break;  // see flat_lights()
     // lighting.glsl's order: the directional lights, then the point lights, then the spots.
     bool directional = i < kDirectionalLights, spot = i >= kDirectionalLights + kPointLights;
     Light l = light_at(i);
@@ -79,27 +76,17 @@ void write_flat_constants() {
 // What lighting.glsl reads as `frame` in this shader (set by read_draw_constants()).
 FrameConstants g_flat_frame;
 
+// The fields not handed over (view_axis for the AOVs) stay uniform loads.
 void read_draw_constants() {
-  g_flat_frame = frame;  // the fields not handed over (view_axis for the AOVs) stay uniform loads
-  if (!kFlatConstants) return;
-  g_flat_frame.eye = fc_frame[0];
-  g_flat_frame.ambient = fc_frame[1];
-  g_flat_frame.options = fc_options;
+  g_flat_frame = frame;  // copied, not selected with ?: (the uniform block's type is another SPIR-V type)
+  if (kFlatConstants) g_flat_frame = frame_with_lighting(fc_frame[0], fc_frame[1], fc_options);
 }
 
 // The draw's material with its lighting fields from the flat inputs (the map
 // fields, read only in textured scenes, stay uniform loads).
 Material draw_material() {
-  Material m = material;
-  if (!kFlatConstants) return m;
-  m.ambient = fc_material[0];
-  m.diffuse = fc_material[1];
-  m.specular = fc_material[2];
-  m.emission = fc_material[3];
-  m.transmission = fc_material[4];
-  m.refraction = fc_material[5];
-  m.flags = fc_material_flags;
-  return m;
+  if (!kFlatConstants) return material;
+  return material_with_lighting(fc_material, fc_material_flags);
 }
 
 // Whether the lights travel flat: only when all of them fit, so that the light
@@ -108,7 +95,7 @@ Material draw_material() {
 // into the inputs beside the buffer read would cost both (sphere:20000 with 64
 // lights: 740-764 ms with 2 of them flat against 340-563 ms with none,
 // interleaved); then every light is a uniform load, as without flat constants.
-bool flat_lights() { return kFlatConstants && flat_light_count() <= kFlatLights; }
+bool flat_lights() { return kFlatConstants && specialised_light_count() <= kFlatLights; }
 
 // light_at() for lighting.glsl: the lights from the flat inputs when they all fit.
 Light flat_light_at(uint i) {
