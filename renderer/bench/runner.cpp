@@ -274,7 +274,7 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           std::vector<std::string> notes;
           frames.push_back(renderer.prepare(v.scene, settings, &camera, &notes));
           results.push_back(new_run(v, model, uber, o));
-          results.back().per_draw_values = analyse(v.scene, settings).per_draw_values(model);
+          results.back().per_draw_values = frames.back()->per_draw_values(model);
         }
         for (int i = 0; i < o.warmup; ++i)
           for (auto& frame : frames) frame->draw();

@@ -137,6 +137,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   // in, specialised to what the scene uses (or every term with runtime
   // switches, --uber).
   const SceneRequirements requirements = analyse(scene, settings);
+  for (ShadingModel m : kAllShadingModels) per_draw_values_[int(m)] = requirements.per_draw_values(m);
   const double aspect = effective_aspect(camera, width, height);
   gpu::FrameConstants constants{};
   constants.view_proj = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera));

@@ -56,6 +56,9 @@ class PreparedFrame {
   // What each frame clears and renders (render_area.h): the whole image unless
   // RenderSettings::bounded_render_area found a smaller one.
   VkRect2D render_area() const { return render_area_; }
+  // How `model`'s fragment shader gets its per-draw lighting values in this
+  // frame (SceneRequirements::per_draw_values; the bench JSON reports it).
+  const char* per_draw_values(ShadingModel model) const { return per_draw_values_[int(model)]; }
 
  private:
   void create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout);
@@ -80,6 +83,7 @@ class PreparedFrame {
   std::unique_ptr<GpuScene> gpu_scene_;
   std::unique_ptr<ReducedNormalsPass> reduced_;  // when a draw is opaque/MASK reduced-normals
   std::optional<ShadingModel> deferred_model_;    // the model (LightingStage::Deferred) reduced_ lights
+  std::array<const char*, kShadingModelCount> per_draw_values_{};
   std::vector<VkDescriptorSet> texture_sets_;  // set 1 per distinct combination of material maps
   std::vector<std::array<int, kMapSlotCount>> materials_maps_;  // per material: its texture per map slot, -1 for none
   std::vector<uint32_t> material_set_;         // per material: its index in texture_sets_

@@ -49,7 +49,7 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     models.insert(model);
     draws[{model, m.alpha_mode == AlphaMode::Blend}].insert(p.material);
     if (shading_model_info(model).baked_constants) bakeable.insert(p.material);
-    if (can_interpolate_to_zero(p)) r.normal_fallback = true;
+    if (!r.normal_fallback && can_interpolate_to_zero(p)) r.normal_fallback = true;  // one primitive decides
     const ShadingModel asked = settings.shading ? *settings.shading : m.shading.value_or(ShadingModel::Phong);
     why[model][asked != model ? "reduced-normals' forward fallback for per-texel maps"
                : settings.shading ? "--shading" : m.shading ? "extras.shading" : "the default"].insert(m.name);
