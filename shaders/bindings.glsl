@@ -10,7 +10,6 @@ layout(set = 0, binding = kBindingMaterial, std140) uniform MaterialBlock { Mate
 layout(set = 0, binding = kBindingUniformLights, std140) uniform UniformLightBlock { Light uniform_lights[kMaxUniformLights]; };
 layout(set = 0, binding = kBindingLights, std430) readonly buffer LightBlock { Light lights[]; };
 layout(set = 0, binding = kBindingFaceNormals, std430) readonly buffer FaceNormalBlock { vec4 face_normals[]; };
-layout(set = 0, binding = kBindingFlatTriangles, std430) readonly buffer FlatTriangleBlock { FlatTriangle flat_triangles[]; };
 layout(push_constant) uniform DrawBlock { DrawConstants draw; };
 
 // Light i of the light buffer (lighting.glsl's order); the branch not taken

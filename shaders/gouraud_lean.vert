@@ -4,4 +4,4 @@
 #ifndef VKPHONG_AOV  // the AOV builds keep every varying: the host never picks this pair with AOVs
 #define VKPHONG_LEAN_VARYINGS
 #endif
-#include "gouraud_vertex.glsl"
+#include "vertex_lit_vertex.glsl"

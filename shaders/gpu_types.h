@@ -37,8 +37,6 @@ VKPHONG_CONST kBindingMaterial = 4;
 // 128 x 96 bytes = 12 KiB, within every device's maxUniformBufferRange (>= 16 KiB).
 VKPHONG_CONST kBindingUniformLights = 5;
 VKPHONG_CONST kMaxUniformLights = 128;
-// Flat shading's per-triangle inputs (FlatTriangle), by face-normal index.
-VKPHONG_CONST kBindingFlatTriangles = 6;
 // Descriptor set 1 (kSetTexture), one per material, bound per draw: binding
 // kBindingMaps + slot is the material's map in that slot (kMap*), or a 1x1
 // white texture. (Not an array indexed by material: lavapipe lacks
@@ -112,14 +110,6 @@ struct FrameConstants {
   vec4 view_axis;    // xyz unit direction the camera looks along (for the depth AOV)
   vec4 ambient;      // rgb: the scene's Ia
   uvec4 options;     // x: specular override, y: light count
-};
-
-// Flat shading lights each triangle once (flat.geom) with these, computed on
-// the host exactly as the per-vertex stream they replace was.
-struct FlatTriangle {
-  vec4 center;  // xyz: the centroid
-  vec4 color;     // the mean of the triangle's vertex colours
-  vec4 uv;        // the means of its TEXCOORD_0 (xy) and TEXCOORD_1 (zw): the centroid's
 };
 
 // Per draw.

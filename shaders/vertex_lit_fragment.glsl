@@ -1,7 +1,7 @@
 // The fragment stage of the models that light their vertices (flat and
 // gouraud): the colour lit per vertex, scaled per fragment by the base, emissive
 // and occlusion texels. flat.frag defines VKPHONG_FLAT_SHADING: its inputs are
-// flat (one value per triangle, from flat.geom) and its texel constant;
+// flat (one value per triangle, from flat.vert) and its texel constant;
 // gouraud.frag interpolates them. Everything else is one code.
 #ifdef VKPHONG_FLAT_SHADING
 #define VKPHONG_VERTEX_LIT_IN flat in
@@ -14,7 +14,7 @@
 #include "outputs.glsl"
 
 layout(location = 0) VKPHONG_VERTEX_LIT_IN vec3 in_front;
-#ifdef VKPHONG_LEAN_VARYINGS  // gouraud_lean.vert's one output
+#ifdef VKPHONG_LEAN_VARYINGS  // gouraud_lean.vert's and flat_lean.vert's one output
 #define in_back in_front
 const vec3 in_front_textured = vec3(0.0), in_back_textured = vec3(0.0);
 const vec4 in_uv = vec4(0.0);

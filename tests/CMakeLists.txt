@@ -19,6 +19,7 @@ add_executable(vkphong_unit_tests
   mip_chain_test.cpp
   frame_memory_test.cpp
   normal_fallback_test.cpp
+  provoking_layout_test.cpp
 )
 # The encoders the loader tests write their images and compressed geometry with.
 target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main ${VKPHONG_LOADER_LIBRARIES})

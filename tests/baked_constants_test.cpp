@@ -1,7 +1,8 @@
-// Phong pipelines with a material's lighting values baked in as specialization
-// constants (shaders/baked_constants.glsl) draw the image the uniform-buffer
-// pipeline draws: the same arithmetic on the same fp32 numbers, which lavapipe
-// folds and reassociates where they are constants.
+// Pipelines with a material's lighting values baked in as specialization
+// constants (shaders/baked_constants.glsl: Phong's fragment stage, flat's and
+// Gouraud's vertex stage) draw the image the uniform-buffer pipeline draws:
+// the same arithmetic on the same fp32 numbers, which lavapipe folds and
+// reassociates where they are constants.
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -17,10 +18,11 @@ namespace vkphong::test {
 namespace {
 
 // Baked against uniform loads, per channel value: lavapipe's NIR may
-// reassociate a product of constants (a few fp32 ulps, ~1e-7 relative), and a
-// highlight raises that to its shininess n (here up to 80): 1e-5 relative,
-// with an absolute floor for values near 0.
-constexpr double kBakedRel = 1e-5, kBakedAbs = 1e-6;
+// reassociate a product of constants (a few fp32 ulps: up to 3 x 1.2e-7
+// relative), and a highlight raises that to its shininess n (here up to 80):
+// 3e-5 relative, with an absolute floor for values near 0. (Measured: Phong
+// and flat 2e-7 relative, Gouraud's vertex stage up to 2e-5.)
+constexpr double kBakedRel = 3e-5, kBakedAbs = 1e-6;
 
 // every_term.gltf (each term, each light type and attenuation law) cut to its
 // first `materials` materials' primitives, and to its first `lights` lights.
@@ -35,32 +37,46 @@ Scene every_term(size_t materials, size_t lights) {
 
 class BakedConstantsTest : public DeviceTest {
  protected:
-  // Renders `scene` with Phong baked (up to kMaxBakedMaterials) and not, and compares.
-  void expect_same_image(const Scene& scene, const char* what) {
+  // Renders `scene` with each model that bakes, baked (up to kMaxBakedMaterials) and not, and compares.
+  void expect_same_image(const Scene& scene, const std::string& scene_name) {
+    for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud, ShadingModel::Flat})
+      expect_same_image(scene, model, scene_name + ", " + shading_model_info(model).name);
+  }
+  void expect_same_image(const Scene& scene, ShadingModel model, const std::string& what_string) {
+    const char* what = what_string.c_str();
     RenderSettings settings;
     settings.width = 160;
     settings.height = 120;
-    settings.shading = ShadingModel::Phong;
+    settings.shading = model;
     settings.max_baked_materials = SceneRequirements::kMaxBakedMaterials;
     const SceneRequirements r = analyse(scene, settings);
     ASSERT_TRUE(r.specialization().baked_constants) << what;
     const RenderResult baked = render(scene, settings);
-    EXPECT_EQ(size_t(baked.pipelines_created), r.bakeable_materials) << what << ": one pipeline per material";
+    // (The renderer counts every pipeline it made in this test.)
+    EXPECT_EQ(size_t(baked.pipelines_created - pipelines_before_), r.bakeable_materials)
+        << what << ": one pipeline per material";
     settings.max_baked_materials = 0;
     ASSERT_FALSE(analyse(scene, settings).specialization().baked_constants);
     const RenderResult plain = render(scene, settings);
+    pipelines_before_ = plain.pipelines_created;
     ASSERT_EQ(baked.image.pixels.size(), plain.image.pixels.size());
     double worst = 0.0;
-    size_t lit = 0;
+    size_t lit = 0, worst_at = 0;
     for (size_t i = 0; i < plain.image.pixels.size(); ++i) {
       const double a = baked.image.pixels[i], b = plain.image.pixels[i];
       lit += b > 0.01;
-      worst = std::max(worst, std::abs(a - b) / (kBakedRel * std::max(std::abs(a), std::abs(b)) + kBakedAbs));
+      const double d = std::abs(a - b) / (kBakedRel * std::max(std::abs(a), std::abs(b)) + kBakedAbs);
+      if (d > worst) {
+        worst = d;
+        worst_at = i;
+      }
     }
-    std::printf("%s: %zu values > 0.01, worst difference %.3g of the tolerance\n", what, lit, worst);
+    std::printf("%s: %zu values > 0.01, worst difference %.3g of the tolerance (value %zu: %.9g against %.9g)\n", what,
+                lit, worst, worst_at, baked.image.pixels[worst_at], plain.image.pixels[worst_at]);
     EXPECT_GT(lit, plain.image.pixels.size() / 10) << what << ": the comparison must see lit pixels";
     EXPECT_LE(worst, 1.0) << what;
   }
+  int pipelines_before_ = 0;
 };
 
 // Four materials and two lights: every value a constant.

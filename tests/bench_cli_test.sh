@@ -53,8 +53,10 @@ for r in j["runs"]:
         assert math.isfinite(r["gpu_ms"][s]) and r["gpu_ms"][s] > 0, "gpu_ms." + s
     assert len(r["gpu_ms_frames"]) == r["frames"] == 2
     assert r["color_format"] == fmt and r["msaa_samples"] == msaa, (r["color_format"], r["msaa_samples"])
-    # The sphere has one material: the bench bakes Phong's values; Gouraud's vertex stage reads uniforms.
-    assert r["per_draw_values"] == ("baked constants" if r["shading"] == "phong" else "uniform loads"), r
+    # The sphere has one material: the bench bakes its values into flat's, Gouraud's
+    # and Phong's pipelines (the others read uniforms).
+    baked = r["shading"] in ("flat", "gouraud", "phong")
+    assert r["per_draw_values"] == ("baked constants" if baked else "uniform loads"), r
     # Colour (+ the MSAA images) once, D32 depth per sample.
     px = r["width"] * r["height"]
     cb = 16 if fmt == "rgba32f" else 8

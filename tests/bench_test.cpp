@@ -85,11 +85,11 @@ TEST_F(BenchTest, PipelineStatisticsAreExact) {
     const uint64_t t = r.triangles;
     EXPECT_EQ(r.input_primitives, t);
     EXPECT_EQ(r.input_vertices, 3 * t);
-    // A geometry stage runs once per triangle (flat, hybrid, fast-phong) and what it
+    // A geometry stage runs once per triangle (hybrid, fast-phong) and what it
     // emits is clipped: fast-phong drops the back faces it need not light.
-    const bool geometry = r.shading == "flat" || r.shading == "hybrid" || r.shading == "fast-phong";
+    const bool geometry = r.shading == "hybrid" || r.shading == "fast-phong";
     EXPECT_EQ(r.gs_invocations, geometry ? t : 0u);
-    if (r.shading == "hybrid" || r.shading == "flat") {
+    if (r.shading == "hybrid") {
       EXPECT_EQ(r.gs_primitives, t);
     }
     if (r.shading == "fast-phong") {
@@ -100,8 +100,11 @@ TEST_F(BenchTest, PipelineStatisticsAreExact) {
     EXPECT_EQ(r.clipping_invocations, clipped);
     EXPECT_EQ(r.clipping_primitives, clipped);
     EXPECT_EQ(r.cs_invocations > 0, r.shading == "reduced-normals");
-    // Every model shares the indexed vertices (flat too: it lights per triangle, issue 15).
-    EXPECT_EQ(r.vs_invocations, r.vertices);
+    // Every model shares the indexed vertices. Flat's provoking-vertex layout
+    // (scene/provoking_layout.h) has one vertex per triangle on these closed
+    // meshes (T = 2V - 4 and 2V): each vertex lit once, for the one triangle it
+    // provokes; none copied in vain, none lit twice (issue 15).
+    EXPECT_EQ(r.vs_invocations, r.shading == "flat" ? t : r.vertices);
     EXPECT_EQ(r.fs_invocations % 16, 0u);
     EXPECT_GE(r.fs_invocations, r.covered_pixels);
   }

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "scene/normals.h"
+#include "scene/provoking_layout.h"
 #include "shaders/gpu_types.h"
 #include "shading/vertex_formats.h"
 #include "vk/context.h"
@@ -90,9 +91,13 @@ ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<Sh
   return model;
 }
 
+const vk::Buffer& GpuScene::vertices_of(const DrawItem& d) const {
+  return shading_model_info(d.model).per_triangle_inputs ? flat_vertices_ : smooth_vertices_;
+}
+
 GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model) {
   std::vector<SmoothVertex> smooth;
-  std::vector<gpu::FlatTriangle> flat;  // by face-normal index, once any draw reads per-triangle inputs
+  std::vector<FlatVertex> flat;
   std::vector<uint32_t> indices;
   std::vector<glm::vec4> face_normals;
 
@@ -112,24 +117,29 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
     for (size_t t = 0; t < p.triangle_count(); ++t)
       face_normals.emplace_back(triangle_normal(p, t), 0.0f);
 
-    if (shading_model_info(d.model).per_triangle_inputs) {
-      flat.resize(d.first_triangle);  // the triangles before: never read
-      for (size_t t = 0; t < p.triangle_count(); ++t) {
-        const uint32_t* tri = &p.indices[3 * t];
-        glm::vec3 centroid = (p.positions[tri[0]] + p.positions[tri[1]] + p.positions[tri[2]]) / 3.0f;
-        glm::vec4 color = (color_at(p, tri[0]) + color_at(p, tri[1]) + color_at(p, tri[2])) / 3.0f;
-        glm::vec4 uv = (uv_at(p, tri[0]) + uv_at(p, tri[1]) + uv_at(p, tri[2])) / 3.0f;
-        flat.push_back({glm::vec4(centroid, 1.0f), color, uv});
-      }
-    }
-    // Every model draws the shared, indexed vertices.
-    d.vertex_offset = int32_t(smooth.size());
     d.first_index = uint32_t(indices.size());
     d.index_count = uint32_t(p.indices.size());
-    for (size_t i = 0; i < p.positions.size(); ++i)
-      smooth.push_back({p.positions[i], p.normals[i], color_at(p, uint32_t(i)), uv_at(p, uint32_t(i)),
-                        tangent_at(p, uint32_t(i))});
-    indices.insert(indices.end(), p.indices.begin(), p.indices.end());
+    if (shading_model_info(d.model).per_triangle_inputs) {
+      // Flat: its own stream, each triangle's values on the vertex that provokes it.
+      const ProvokingLayout layout = provoking_layout(p.indices, uint32_t(p.positions.size()));
+      d.vertex_offset = int32_t(flat.size());
+      for (size_t i = 0; i < layout.source_vertex.size(); ++i) {
+        const uint32_t* tri = &p.indices[3 * size_t(layout.triangle[i])];
+        const glm::vec3 centroid = (p.positions[tri[0]] + p.positions[tri[1]] + p.positions[tri[2]]) / 3.0f;
+        const glm::vec4 color = (color_at(p, tri[0]) + color_at(p, tri[1]) + color_at(p, tri[2])) / 3.0f;
+        const glm::vec4 uv = (uv_at(p, tri[0]) + uv_at(p, tri[1]) + uv_at(p, tri[2])) / 3.0f;
+        flat.push_back({p.positions[layout.source_vertex[i]], glm::vec3(face_normals[d.first_triangle + layout.triangle[i]]),
+                        color, uv, centroid});
+      }
+      indices.insert(indices.end(), layout.indices.begin(), layout.indices.end());
+    } else {
+      // Every other model draws the shared, indexed vertices.
+      d.vertex_offset = int32_t(smooth.size());
+      for (size_t i = 0; i < p.positions.size(); ++i)
+        smooth.push_back({p.positions[i], p.normals[i], color_at(p, uint32_t(i)), uv_at(p, uint32_t(i)),
+                          tangent_at(p, uint32_t(i))});
+      indices.insert(indices.end(), p.indices.begin(), p.indices.end());
+    }
     if (d.index_count) draws_.push_back(d);
   }
 
@@ -146,11 +156,9 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
   gpu_materials_ = materials;
 
   constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  if (!smooth.empty()) {
-    smooth_vertices_ = vk::Buffer::with_data(ctx, smooth, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    indices_ = vk::Buffer::with_data(ctx, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
-  }
-  flat_triangles_ = vk::Buffer::with_data(ctx, flat, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  if (!smooth.empty()) smooth_vertices_ = vk::Buffer::with_data(ctx, smooth, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  if (!flat.empty()) flat_vertices_ = vk::Buffer::with_data(ctx, flat, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  if (!indices.empty()) indices_ = vk::Buffer::with_data(ctx, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   face_normals_ = vk::Buffer::with_data(ctx, face_normals, storage);
   materials_ = vk::Buffer::with_data(ctx, materials, storage);
   const VkDeviceSize align = std::max<VkDeviceSize>(ctx.properties().limits.minUniformBufferOffsetAlignment, 1);

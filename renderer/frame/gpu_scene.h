@@ -19,7 +19,7 @@ struct DrawItem {
   bool double_sided;
   uint32_t first_index;      // into the index buffer
   uint32_t index_count;
-  int32_t vertex_offset;     // into the vertex stream
+  int32_t vertex_offset;     // into the vertex stream of its model (GpuScene::vertices_of)
   uint32_t first_triangle;   // into the face-normal buffer
   bool blend = false;        // alphaMode BLEND: drawn after the opaque draws, back to front
   glm::dvec3 center{0.0};    // of the primitive's bounding box (the BLEND sort key's point)
@@ -35,8 +35,10 @@ class GpuScene {
   GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model);
 
   const std::vector<DrawItem>& draws() const { return draws_; }
-  const vk::Buffer& smooth_vertices() const { return smooth_vertices_; }
-  const vk::Buffer& flat_triangles() const { return flat_triangles_; }  // gpu::FlatTriangle per triangle
+  const vk::Buffer& smooth_vertices() const { return smooth_vertices_; }  // SmoothVertex
+  const vk::Buffer& flat_vertices() const { return flat_vertices_; }      // FlatVertex, flat's draws'
+  // The stream a draw's model reads (its vertex_offset's).
+  const vk::Buffer& vertices_of(const DrawItem& d) const;
   const vk::Buffer& indices() const { return indices_; }
   const vk::Buffer& face_normals() const { return face_normals_; }
   const vk::Buffer& materials() const { return materials_; }
@@ -53,7 +55,7 @@ class GpuScene {
 
  private:
   std::vector<DrawItem> draws_;
-  vk::Buffer smooth_vertices_, flat_triangles_, indices_, face_normals_, materials_, uniform_materials_, lights_;
+  vk::Buffer smooth_vertices_, flat_vertices_, indices_, face_normals_, materials_, uniform_materials_, lights_;
   uint32_t uniform_material_stride_ = 0;
   uint32_t light_count_ = 0;
   std::vector<gpu::Material> gpu_materials_;

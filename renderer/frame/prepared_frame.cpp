@@ -245,8 +245,6 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
        {gpu_scene_->materials().handle(), 0, VK_WHOLE_SIZE}},
       {gpu::kBindingFaceNormals, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
        {gpu_scene_->face_normals().handle(), 0, VK_WHOLE_SIZE}},
-      {gpu::kBindingFlatTriangles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-       {gpu_scene_->flat_triangles().handle(), 0, VK_WHOLE_SIZE}},
       // One material, at the draw's dynamic offset.
       {gpu::kBindingMaterial, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
        {gpu_scene_->uniform_materials().handle(), 0, sizeof(gpu::Material)}},
@@ -430,11 +428,17 @@ class DrawRecorder {
     const VkPipeline pipeline = pipelines.of(d);
     if (pipeline != bound_pipeline_) {
       vkCmdBindPipeline(cmd_, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-      VkDeviceSize offset = 0;
-      VkBuffer vb = scene_.smooth_vertices().handle();
-      vkCmdBindVertexBuffers(cmd_, 0, 1, &vb, &offset);
-      vkCmdBindIndexBuffer(cmd_, scene_.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
       bound_pipeline_ = pipeline;
+    }
+    const VkBuffer vertices = scene_.vertices_of(d).handle();
+    if (vertices != bound_vertices_) {
+      VkDeviceSize offset = 0;
+      vkCmdBindVertexBuffers(cmd_, 0, 1, &vertices, &offset);
+      bound_vertices_ = vertices;
+    }
+    if (!index_buffer_bound_) {
+      vkCmdBindIndexBuffer(cmd_, scene_.indices().handle(), 0, VK_INDEX_TYPE_UINT32);
+      index_buffer_bound_ = true;
     }
     if (int64_t(d.material) != bound_material_) {  // set 0 again, at the material's dynamic offset
       const uint32_t offset = d.material * scene_.uniform_material_stride();
@@ -478,6 +482,8 @@ class DrawRecorder {
   const std::vector<VkDescriptorSet>& texture_sets_;
   const std::vector<uint32_t>& material_set_;
   VkPipeline bound_pipeline_ = VK_NULL_HANDLE;
+  VkBuffer bound_vertices_ = VK_NULL_HANDLE;
+  bool index_buffer_bound_ = false;
   VkDescriptorSet bound_texture_ = VK_NULL_HANDLE;
   int64_t bound_material_ = -1;
 };

@@ -19,7 +19,7 @@ enum class ShadingModel : uint8_t { Flat, Gouraud, Phong, Hybrid, FastPhong, Red
 
 // Where a model evaluates the lighting equation.
 enum class LightingStage : uint8_t {
-  Triangle,           // in the geometry shader, per triangle (or per point of it)
+  Triangle,           // per triangle (flat: on the vertex that provokes it; fast-phong: per point of it, in the geometry shader)
   Vertex,             // in the vertex shader; the fragments interpolate
   VertexAndFragment,  // per vertex, and again per fragment where the vertices cannot tell
   Fragment,           // per fragment
@@ -42,8 +42,9 @@ struct ShadingModelInfo {
   const char* geometry;
   const char* fragment;
   LightingStage stage;
-  // Reads the per-triangle inputs (gpu::FlatTriangle: centroid, mean colour and
-  // coordinates) that GpuScene builds for its draws.
+  // Draws the per-triangle stream (FlatVertex: each triangle's centroid, face
+  // normal, mean colour and coordinates on the vertex that provokes it) that
+  // GpuScene builds for its draws, instead of the shared SmoothVertex one.
   bool per_triangle_inputs;
   ShadingCost cost;
   // The pair used instead of vertex/fragment with Specialization::flat_constants
@@ -62,10 +63,12 @@ struct ShadingModelInfo {
 };
 
 inline constexpr ShadingModelInfo kShadingModels[] = {
-    // Once per triangle, in the geometry shader (back faces included: culling comes after it).
-    {ShadingModel::Flat, "flat", "phong.vert", "flat.geom", "flat.frag", LightingStage::Triangle, true, {0, 0, 1, 0, 0}},
+    // Once per triangle, on the vertex that provokes it (a vertex that provokes
+    // none is lit too: vs invocations count every evaluation).
+    {ShadingModel::Flat, "flat", "flat.vert", nullptr, "flat.frag", LightingStage::Triangle, true, {1, 0, 0, 0, 0},
+     nullptr, nullptr, "flat_lean.vert", "flat_lean.frag", true},
     {ShadingModel::Gouraud, "gouraud", "gouraud.vert", nullptr, "gouraud.frag", LightingStage::Vertex, false,
-     {1, 0, 0, 0, 0}, nullptr, nullptr, "gouraud_lean.vert", "gouraud_lean.frag"},
+     {1, 0, 0, 0, 0}, nullptr, nullptr, "gouraud_lean.vert", "gouraud_lean.frag", true},
     {ShadingModel::Phong, "phong", "phong.vert", nullptr, "phong.frag", LightingStage::Fragment, false, {0, 1, 0, 0, 0},
      "phong_flat.vert", "phong_flat.frag", "phong_lean.vert", "phong_lean.frag", true},
     // Gouraud's vertex evaluations plus the per-fragment specular on flagged

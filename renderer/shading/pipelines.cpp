@@ -43,6 +43,13 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
       {3, 0, v4, offsetof(SmoothVertex, uv)}};
   std::vector<VkVertexInputAttributeDescription> smooth = lit_per_vertex;
   smooth.push_back({4, 0, v4, offsetof(SmoothVertex, tangent)});
+  // flat.vert's: the provoked triangle's values (location 4: where it is lit).
+  const std::vector<VkVertexInputAttributeDescription> per_triangle = {
+      {0, 0, v3, offsetof(FlatVertex, position)},
+      {1, 0, v3, offsetof(FlatVertex, normal)},
+      {2, 0, v4, offsetof(FlatVertex, color)},
+      {3, 0, v4, offsetof(FlatVertex, uv)},
+      {4, 0, v3, offsetof(FlatVertex, centroid)}};
   const ShadingModelInfo& m = shading_model_info(v.model);
   // A deferred model's BLEND draws cannot be deferred: they are Phong, forward.
   if (m.stage == LightingStage::Deferred && v.blend) {
@@ -55,13 +62,18 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
   // a model's own shader pair for each, where it has two (lavapipe carries every
   // declared output in every vertex).
   const bool flat = v.specialization.flat_constants && m.flat_constants_vertex;
-  // Or the pair with only position and normal in (and out), for a scene that needs no more.
+  // Or the pair with only position and normal in (and out), for a scene that
+  // needs no more (the vertex-lit ones carry the front colour only).
   const bool lean = !flat && m.lean_vertex && !v.aov && v.specialization.untextured_white() &&
-                    (m.stage != LightingStage::Vertex || !v.specialization.double_sided);
+                    (m.stage == LightingStage::Fragment || !v.specialization.double_sided);
   ShadingModelProgram p{spirv(flat ? m.flat_constants_vertex : lean ? m.lean_vertex : m.vertex, v),
                         spirv(flat ? m.flat_constants_fragment : lean ? m.lean_fragment : m.fragment, v),
-                        sizeof(SmoothVertex), vertex_lit ? lit_per_vertex : smooth};
-  if (lean) p.attributes.resize(2);  // position, normal: what the lean vertex shaders declare
+                        m.per_triangle_inputs ? uint32_t(sizeof(FlatVertex)) : uint32_t(sizeof(SmoothVertex)),
+                        m.per_triangle_inputs ? per_triangle : vertex_lit ? lit_per_vertex : smooth};
+  if (lean) {  // what the lean vertex shaders declare: position, normal (and flat's centroid)
+    p.attributes.resize(m.per_triangle_inputs ? 5 : 2);
+    p.attributes.erase(p.attributes.begin() + 2, p.attributes.begin() + (m.per_triangle_inputs ? 4 : 2));
+  }
   if (m.geometry) p.geometry = spirv(m.geometry, v);
   // A deferred model's draws fill its G-buffer (frame/reduced_normals_pass lights it).
   if (m.stage == LightingStage::Deferred) p.color_attachments = uint32_t(kReducedNormalsGBufferAttachments);
@@ -81,8 +93,7 @@ PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat
       {gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
       {gpu::kBindingFaceNormals, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
       {gpu::kBindingMaterial, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, stages, nullptr},
-      {gpu::kBindingUniformLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
-      {gpu::kBindingFlatTriangles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr}};
+      {gpu::kBindingUniformLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}};
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dci.bindingCount = uint32_t(std::size(bindings));
   dci.pBindings = bindings;
