@@ -118,6 +118,26 @@ TEST_F(BenchTest, PipelineStatisticsAreExact) {
   }
 }
 
+// Flat lights each triangle once on dense closed meshes too, where the draw
+// module re-shades a vertex whose index has left its cache: the layout's
+// non-provoking references go to a copy still in the cache (measured 1.02 and
+// 1.015 per triangle here; 1.5 when each copy is made at its own triangle).
+TEST_F(BenchTest, FlatShadesAboutOneVertexPerTriangle) {
+  BenchOptions o = small({"sphere:20000", "torus:20000"});
+  o.error = false;
+  o.models = {ShadingModel::Flat};
+  o.frames = 1;
+  BenchReport report = run_bench(*ctx_, o);
+  ASSERT_EQ(report.runs.size(), 2u);
+  for (const auto& r : report.runs) {
+    SCOPED_TRACE(r.scene);
+    ASSERT_TRUE(r.has_statistics);
+    EXPECT_EQ(r.gs_invocations, 0u);
+    EXPECT_GE(r.vs_invocations, r.triangles);
+    EXPECT_LE(double(r.vs_invocations), 1.05 * double(r.triangles));
+  }
+}
+
 // A screen-filling rectangle of two triangles (orthographic): llvmpipe counts
 // 16 fragment-shader invocations per 4x4 block a triangle touches, so the count
 // is 16 x (blocks touched by the first + by the second), counted here on the CPU
