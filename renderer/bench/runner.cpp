@@ -48,8 +48,9 @@ struct Variant {
 
 void optimise_vertex_cache(Scene& scene) {
 #ifdef VKPHONG_HAVE_MESHOPTIMIZER
-  for (Primitive& p : scene.primitives)
-    meshopt_optimizeVertexCache(p.indices.data(), p.indices.data(), p.indices.size(), p.positions.size());
+  for (Primitive& p : scene.primitives)  // not BLEND: a blended primitive's triangle order is its blending order
+    if (scene.materials[p.material].alpha_mode != AlphaMode::Blend)
+      meshopt_optimizeVertexCache(p.indices.data(), p.indices.data(), p.indices.size(), p.positions.size());
 #else
   (void)scene;
   fail(ErrorKind::Usage, "--vertex-cache: this build has no meshoptimizer (install libmeshoptimizer-dev and rebuild)");

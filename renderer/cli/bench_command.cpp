@@ -43,6 +43,7 @@ const char* const kBenchHelp =
     "                        size=WxH,... | samples=1,4,16,... (a rect light's samples)\n"
     "  --no-error            skip the references and the error\n"
     "  --vertex-cache        reorder indices with meshoptimizer's vertex-cache optimiser\n"
+    "                        (not those of BLEND materials: their order is their blending order)\n"
     "  --render-area A       bounded | whole: each frame clears and renders the\n"
     "                        screen-space bounds of the scene (default) or the\n"
     "                        whole image (to measure a full clear)\n"
