@@ -159,6 +159,11 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
   if (!smooth.empty()) smooth_vertices_ = vk::Buffer::with_data(ctx, smooth, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   if (!flat.empty()) flat_vertices_ = vk::Buffer::with_data(ctx, flat, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
   if (!indices.empty()) indices_ = vk::Buffer::with_data(ctx, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  // Only hybrid's and fast-phong's shaders read the face normals (16 bytes a
+  // triangle); otherwise the binding gets one unread entry.
+  const bool read = std::any_of(draws_.begin(), draws_.end(),
+                                [](const DrawItem& d) { return shading_model_info(d.model).reads_face_normals; });
+  if (!read || face_normals.empty()) face_normals.assign(1, glm::vec4(0.0f));
   face_normals_ = vk::Buffer::with_data(ctx, face_normals, storage);
   materials_ = vk::Buffer::with_data(ctx, materials, storage);
   const VkDeviceSize align = std::max<VkDeviceSize>(ctx.properties().limits.minUniformBufferOffsetAlignment, 1);

@@ -60,6 +60,9 @@ struct ShadingModelInfo {
   // constants with Specialization::baked_constants (shaders/baked_constants.glsl):
   // one pipeline per material then.
   bool baked_constants = false;
+  // Its shaders read the face-normal buffer (bindings.glsl's face_normal(), by
+  // gl_PrimitiveID): GpuScene uploads it only for a scene drawn with such a model.
+  bool reads_face_normals = false;
 };
 
 inline constexpr ShadingModelInfo kShadingModels[] = {
@@ -76,12 +79,12 @@ inline constexpr ShadingModelInfo kShadingModels[] = {
     // count is not in the statistics, so every fragment is counted as a whole
     // evaluation: an upper bound.
     {ShadingModel::Hybrid, "hybrid", "hybrid.vert", "hybrid.geom", "hybrid.frag", LightingStage::VertexAndFragment,
-     false, {1, 1, 0, 0, 0}},
+     false, {1, 1, 0, 0, 0}, nullptr, nullptr, nullptr, nullptr, false, true},
     // Phong's vertex stage as it is; the geometry shader lights six points per
     // triangle it emits (the back faces it drops return before shading); each
     // fragment then evaluates the polynomial.
     {ShadingModel::FastPhong, "fast-phong", "phong.vert", "fast_phong.geom", "fast_phong.frag", LightingStage::Triangle,
-     false, {0, 0, 6, 0, 1}},
+     false, {0, 0, 6, 0, 1}, nullptr, nullptr, nullptr, nullptr, false, true},
     // Opaque/MASK draws fill the G-buffer that frame/reduced_normals_pass lights
     // per lit pixel; BLEND draws and per-texel materials are Phong, forward.
     {ShadingModel::ReducedNormals, "reduced-normals", "phong.vert", nullptr, "reduced_normals_gbuffer.frag",
