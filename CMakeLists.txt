@@ -47,6 +47,11 @@ foreach(src IN LISTS SHADER_SOURCES)
   string(REPLACE "." "_" stem ${name})
   foreach(precision 16 32 64)
     foreach(aov 0 1)
+      # The lean pairs (*_lean.*) declare only what a scene without maps, COLOR_0
+      # or AOVs reads: the host never picks them with AOVs, so no AOV build.
+      if(aov AND name MATCHES "_lean\\.")
+        continue()
+      endif()
       set(var ${stem}_p${precision}_a${aov})
       set(out ${SHADER_OUT}/${var}.spv.h)
       set(defines -DVKPHONG_PRECISION=${precision})
