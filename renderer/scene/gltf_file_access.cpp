@@ -118,7 +118,10 @@ fs::path SceneFolder::resolve(const std::string& uri, const std::string& where) 
   if (r != root_.end())
     fail(ErrorKind::Input, where + ": refusing " + quoted(uri) + " (a symlink out of the folder): external files "
                                    "must lie inside the scene's folder");
-  resolved_.push_back(p);
+  {
+    const std::lock_guard<std::mutex> lock(resolved_mutex_);  // the image decoders resolve in parallel
+    resolved_.push_back(p);
+  }
   return p;
 }
 

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -33,11 +34,14 @@ class SceneFolder {
   // How a message names the folder a URI is looked for in.
   std::string describe() const;
   // Every path resolve() returned (the files the scene reads: Scene::source_files).
+  // resolve() may run on several threads at once (images are decoded in
+  // parallel); read this once they are done.
   const std::vector<std::filesystem::path>& resolved() const { return resolved_; }
 
  private:
   std::filesystem::path root_;  // canonical
   std::string base_dir_;
+  mutable std::mutex resolved_mutex_;
   mutable std::vector<std::filesystem::path> resolved_;
 };
 

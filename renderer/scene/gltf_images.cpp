@@ -97,7 +97,8 @@ class TextureImages {
   };
 
   // Reads images[index] and decodes it when vkphong can; touches nothing shared
-  // but reads of the model, so several run at once.
+  // but reads of the model and the folder's list of resolved paths (which
+  // locks), so several run at once.
   Decoded read_and_decode(int index) const {
     const std::string where = "images[" + std::to_string(index) + "]";
     const std::vector<unsigned char> bytes = encoded_bytes(model_, index, folder_, limits_);
