@@ -1,20 +1,22 @@
-// The per-draw values a Phong fragment shader lights with (the frame's eye,
+// The per-draw values a shader lights with (Phong's fragment stage, flat's and
+// Gouraud's vertex stage: the frame's eye,
 // ambient and specular override, the material's lighting fields, and the
 // lights when there are at most kBakedLights) as specialization constants of a
 // pipeline made for one material (kBakedConstants): lavapipe folds them into
 // the code, as glmark2's compile-time light and material are.
 //
 // Why: lavapipe (Mesa 22.3) compiles every uniform-buffer and push-constant
-// load in a fragment shader into an 8-lane gather (flat_constants.glsl says
-// more); flat varyings avoid that but cost per vertex and per triangle. A
-// constant costs nothing per fragment, and it folds: a white light's product,
+// load in a shader into an 8-lane gather (flat_constants.glsl says more);
+// flat varyings avoid that but cost per vertex and per triangle. A constant
+// costs nothing per invocation, and it folds: a white light's product,
 // a (1, 0, 0) attenuation, the highlight model not chosen. The price is one
 // pipeline per material (renderer/requirements caps how many). The values are
 // the bits of the uniform buffers' (renderer/shading/baked_constants.cpp), so
 // the lighting is the same arithmetic on the same numbers.
 //
-// The layout (ids, order) is gpu_types.h's kBaked*. Included by phong.frag's
-// fragment stage after bindings.glsl and before lighting.glsl; main() calls
+// The layout (ids, order) is gpu_types.h's kBaked*. Included by
+// phong_fragment.glsl and vertex_lit_vertex.glsl after bindings.glsl and
+// before lighting.glsl; main() calls
 // read_draw_constants() first and takes its material from draw_material().
 #ifndef VKPHONG_BAKED_CONSTANTS_GLSL
 #define VKPHONG_BAKED_CONSTANTS_GLSL

@@ -4,11 +4,6 @@
 // interpolated; and flat's (flat.vert, VKPHONG_FLAT_SHADING), the model at the
 // centroid of the triangle the vertex provokes, with its face normal, its
 // colours flat (the stream: FlatVertex, scene/provoking_layout.h).
-#ifdef VKPHONG_FLAT_SHADING
-#define VKPHONG_VERTEX_LIT_OUT flat out
-#else
-#define VKPHONG_VERTEX_LIT_OUT out
-#endif
 #include "bindings.glsl"
 #include "baked_constants.glsl"  // in a pipeline made for one material, the values from specialization constants
 #include "lighting.glsl"
@@ -19,35 +14,22 @@ layout(location = 1) in vec3 in_normal;
 #ifdef VKPHONG_FLAT_SHADING
 layout(location = 4) in vec3 in_centroid;
 #endif
-layout(location = 0) VKPHONG_VERTEX_LIT_OUT vec3 out_front;
 #ifdef VKPHONG_LEAN_VARYINGS  // single-sided, untextured, white: the front colour is all
 const vec4 in_color = vec4(1.0);
 const vec4 in_uv = vec4(0.0);
 #else
 layout(location = 2) in vec4 in_color;
 layout(location = 3) in vec4 in_uv;  // TEXCOORD_0, TEXCOORD_1
-
-layout(location = 1) VKPHONG_VERTEX_LIT_OUT vec3 out_back;
-// What the texel multiplies (ambient + diffuse), its coordinates, COLOR_0's alpha.
-layout(location = 14) VKPHONG_VERTEX_LIT_OUT vec3 out_front_textured;
-layout(location = 15) VKPHONG_VERTEX_LIT_OUT vec3 out_back_textured;
-layout(location = 16) VKPHONG_VERTEX_LIT_OUT vec4 out_uv;
-layout(location = 17) VKPHONG_VERTEX_LIT_OUT float out_alpha;
-// The ambient term alone, for an occlusion map (written only when a material has one).
-layout(location = 18) VKPHONG_VERTEX_LIT_OUT vec3 out_front_ambient;
-layout(location = 19) VKPHONG_VERTEX_LIT_OUT vec3 out_back_ambient;
 #endif
-#ifdef VKPHONG_AOV
-layout(location = 2) VKPHONG_VERTEX_LIT_OUT vec3 out_front_terms[5];  // emission, ambient, diffuse, specular, transmitted
-layout(location = 7) VKPHONG_VERTEX_LIT_OUT vec3 out_back_terms[5];
-layout(location = 12) VKPHONG_VERTEX_LIT_OUT vec3 out_normal;
-layout(location = 13) out float out_depth;
+#define VKPHONG_VERTEX_LIT_VARYING out
+#include "vertex_lit_interface.glsl"
 
+#ifdef VKPHONG_AOV
 void write_terms(LightingTerms t, bool back) {
   vec3 terms[5] = vec3[5](t.emission, t.ambient, t.diffuse, t.specular, t.transmitted);
   for (int i = 0; i < 5; ++i) {
-    if (back) out_back_terms[i] = terms[i];
-    else out_front_terms[i] = terms[i];
+    if (back) vl_back_terms[i] = terms[i];
+    else vl_front_terms[i] = terms[i];
   }
 }
 #endif
@@ -65,21 +47,21 @@ void main() {
   LightingTerms front = shade(m, lit_point, N, frame.eye.xyz, in_color.rgb);
   // A back face is only drawn for double-sided materials, lit with the flipped normal.
   LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, lit_point, -N, frame.eye.xyz, in_color.rgb) : front;
-  out_front = total(front);
+  vl_front = total(front);
 #ifndef VKPHONG_LEAN_VARYINGS
-  out_back = total(back);
-  out_front_textured = front.ambient + front.diffuse;
-  out_back_textured = back.ambient + back.diffuse;
-  out_uv = in_uv;
-  out_alpha = in_color.a;
-  out_front_ambient = kOcclusionMaps || kUber ? front.ambient : vec3(0.0);
-  out_back_ambient = kOcclusionMaps || kUber ? back.ambient : vec3(0.0);
+  vl_back = total(back);
+  vl_front_textured = front.ambient + front.diffuse;
+  vl_back_textured = back.ambient + back.diffuse;
+  vl_uv = in_uv;
+  vl_alpha = in_color.a;
+  vl_front_ambient = kOcclusionMaps || kUber ? front.ambient : vec3(0.0);
+  vl_back_ambient = kOcclusionMaps || kUber ? back.ambient : vec3(0.0);
 #endif
 #ifdef VKPHONG_AOV
   write_terms(front, false);
   write_terms(back, true);
-  out_normal = N;
-  out_depth = dot(in_position - frame.eye.xyz, frame.view_axis.xyz);
+  vl_normal = N;
+  vl_depth = dot(in_position - frame.eye.xyz, frame.view_axis.xyz);
 #endif
   gl_Position = frame.view_proj * vec4(in_position, 1.0);
 }

@@ -56,7 +56,7 @@ class PreparedFrame {
   // What each frame clears and renders (render_area.h): the whole image unless
   // RenderSettings::bounded_render_area found a smaller one.
   VkRect2D render_area() const { return render_area_; }
-  // How `model`'s fragment shader gets its per-draw lighting values in this
+  // How `model`'s lighting stage gets its per-draw lighting values in this
   // frame (SceneRequirements::per_draw_values; the bench JSON reports it).
   const char* per_draw_values(ShadingModel model) const { return per_draw_values_[int(model)]; }
 

@@ -52,7 +52,7 @@ struct SceneRequirements : ShaderFeatures {
   static constexpr uint32_t kMaxBakedMaterials = 4;
   Specialization specialization() const;  // the constants every pipeline of this render gets
   std::vector<PipelineVariant> pipeline_variants() const;
-  // How `model`'s fragment shader gets the per-draw lighting values in this
+  // How `model`'s lighting stage gets the per-draw lighting values in this
   // render: "baked constants", "flat varyings" or "uniform loads" (the bench JSON's per_draw_values).
   const char* per_draw_values(ShadingModel model) const;
 };
