@@ -1,5 +1,6 @@
 #include "shading/pipelines.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <iterator>
@@ -70,9 +71,11 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
                         spirv(flat ? m.flat_constants_fragment : lean ? m.lean_fragment : m.fragment, v),
                         m.per_triangle_inputs ? uint32_t(sizeof(FlatVertex)) : uint32_t(sizeof(SmoothVertex)),
                         m.per_triangle_inputs ? per_triangle : vertex_lit ? lit_per_vertex : smooth};
-  if (lean) {  // what the lean vertex shaders declare: position, normal (and flat's centroid)
-    p.attributes.resize(m.per_triangle_inputs ? 5 : 2);
-    p.attributes.erase(p.attributes.begin() + 2, p.attributes.begin() + (m.per_triangle_inputs ? 4 : 2));
+  if (lean) {  // only what the lean vertex shaders declare: position, normal, and flat's centroid
+    auto undeclared = [&](const VkVertexInputAttributeDescription& a) {
+      return a.location >= 2 && !(m.per_triangle_inputs && a.location == 4);
+    };
+    p.attributes.erase(std::remove_if(p.attributes.begin(), p.attributes.end(), undeclared), p.attributes.end());
   }
   if (m.geometry) p.geometry = spirv(m.geometry, v);
   // A deferred model's draws fill its G-buffer (frame/reduced_normals_pass lights it).
