@@ -1,8 +1,16 @@
-// The fragment outputs: the beauty image, and in the --aov builds
-// (VKPHONG_AOV) the normal, the depth and each term in its own attachment.
-// Attachment order is kAttachments in renderer/shading/attachments.h.
+// The fragment outputs: the beauty image, in four single-channel planes (R, G,
+// B, A: llvmpipe stores them far cheaper than one RGBA32F pixel); in the --aov
+// builds (VKPHONG_AOV) as one RGBA attachment followed by the normal, the depth
+// and each term in its own. Attachment order is renderer/shading/attachments.h.
+// A plane keeps its output's first component; the fourth is the alpha its
+// BLEND state reads.
+#ifndef VKPHONG_AOV
+layout(location = 0) out vec4 out_r;
+layout(location = 1) out vec4 out_g;
+layout(location = 2) out vec4 out_b;
+layout(location = 3) out vec4 out_a;
+#else
 layout(location = 0) out vec4 out_color;
-#ifdef VKPHONG_AOV
 layout(location = 1) out vec4 out_normal_depth;  // xyz: the shaded normal; w: distance along the view axis
 layout(location = 2) out vec4 out_emission;
 layout(location = 3) out vec4 out_ambient;
@@ -19,8 +27,16 @@ float g_alpha = 1.0;
 
 void write_outputs(vec3 beauty, vec3 emission, vec3 ambient, vec3 diffuse, vec3 specular, vec3 transmitted,
                    vec3 normal, float depth) {
+#ifndef VKPHONG_AOV
+  const vec3 c = finite_non_negative(beauty);
+  out_r = vec4(c.r, 0.0, 0.0, g_alpha);
+  out_g = vec4(c.g, 0.0, 0.0, g_alpha);
+  out_b = vec4(c.b, 0.0, 0.0, g_alpha);
+  // g_alpha is 1 but in BLEND draws, where the plane blends 1 x src alpha +
+  // dst x (1 - src alpha): the RGBA attachment's alpha, (1, 1 - src alpha), exactly.
+  out_a = vec4(1.0, 0.0, 0.0, g_alpha);
+#else
   out_color = vec4(finite_non_negative(beauty), g_alpha);
-#ifdef VKPHONG_AOV
   out_normal_depth = vec4(normal, depth);
   out_emission = vec4(finite_non_negative(emission), g_alpha);
   out_ambient = vec4(finite_non_negative(ambient), g_alpha);

@@ -87,7 +87,7 @@ TEST_F(RenderTargetTest, Rgba16fOverflowIsAnErrorNotAnInfImage) {
 }
 
 TEST_F(RenderTargetTest, Msaa4CoverageIsFractionalOnlyAtTheSilhouette) {
-  if (!(supported_sample_counts(*ctx_, vk_color_format(ColorFormat::Rgba32f)) & VK_SAMPLE_COUNT_4_BIT))
+  if (!(supported_sample_counts(*ctx_, ColorFormat::Rgba32f) & VK_SAMPLE_COUNT_4_BIT))
     GTEST_SKIP() << ctx_->device_name() << " has no 4-sample rendering";
   const PlaneSetup s = lit_plane(2.0);
   Scene scene = load_gltf(write_plane_scene(s, make_temp_dir("msaa") + "/plane.gltf"));
@@ -143,7 +143,7 @@ TEST_F(RenderTargetTest, Msaa4CoverageIsFractionalOnlyAtTheSilhouette) {
 TEST_F(RenderTargetTest, UnsupportedSampleCountsAreRefused) {
   const PlaneSetup s = lit_plane(2.0);
   Scene scene = load_gltf(write_plane_scene(s, make_temp_dir("msaa-bad") + "/plane.gltf"));
-  const VkSampleCountFlags counts = supported_sample_counts(*ctx_, vk_color_format(ColorFormat::Rgba32f));
+  const VkSampleCountFlags counts = supported_sample_counts(*ctx_, ColorFormat::Rgba32f);
   int unsupported = 0;
   for (int n = 2; n <= 64 && !unsupported; n *= 2)
     if (!(counts & uint32_t(n))) unsupported = n;

@@ -17,6 +17,7 @@
 
 #include "assets.h"
 #include "device_fixture.h"
+#include "frame/render_target.h"
 #include "gltf_writer.h"
 #include "png_data.h"
 #include "requirements/requirements.h"
@@ -358,6 +359,47 @@ TEST_F(TextureAlphaTest, BlendedAovLayersSumToTheBeautyAndKeepTheOpaqueDepth) {
         }
         EXPECT_NEAR(img.at(x, y, depth), 3.0, 1e-4) << to_string(model);  // the opaque square at z = 0
       }
+  }
+}
+
+// Without AOVs the beauty is drawn into four single-channel planes, with them
+// into one RGBA attachment (shading/attachments.h); the two must hold the same
+// pixels, BLEND over an opaque textured square and its alpha included (the A
+// plane blends 1 x src alpha where the RGBA attachment's alpha blends with
+// (1, 1 - src alpha)), also resolved from 4 samples. Against the AOV builds
+// of the shaders, whose arithmetic differs by an instruction or two: within
+// 1e-6 absolute on values <= 1 (measured: at most 1.2e-7, one or two fp32 ulps).
+TEST_F(TextureAlphaTest, PlanarBeautyHoldsTheRgbaBeautysPixels) {
+  // The BLEND square reaches beyond the opaque one: alpha 0.4 there, 1 over it, 0 outside.
+  Scene scene = load_gltf(write_scene(dir_ + "/planar.gltf",
+                                      {{0.5, {0, 0}, {1, 1}, lambert_colour({0.1, 0.8, 0.3}, "BLEND", 0.4), 0.8},
+                                       {0.0, {0, 0}, {1, 1}, lambert_textured(), 0.6}},
+                                      kNearestRepeat));
+  RenderSettings s;
+  s.width = s.height = kSize;
+  for (int samples : {1, 4}) {
+    if (samples > 1 && !(supported_sample_counts(*ctx_, s.color_format) & VK_SAMPLE_COUNT_4_BIT)) continue;
+    s.samples = samples;
+    for (ShadingModel model : kAllShadingModels) {
+      if (samples > 1 && shading_model_info(model).stage == LightingStage::Deferred) continue;  // refused with MSAA
+      s.shading = model;
+      s.aov = false;
+      const Image planar = render(scene, s).image;
+      s.aov = true;
+      const Image rgba = render(scene, s).image;
+      ASSERT_EQ(planar.channels, (std::vector<std::string>{"R", "G", "B", "A"}));
+      double worst = 0.0;
+      size_t partial = 0;  // pixels where the BLEND square's alpha shows
+      for (int y = 0; y < kSize; ++y)
+        for (int x = 0; x < kSize; ++x) {
+          for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(double(planar.at(x, y, c)) - rgba.at(x, y, c)));
+          partial += planar.at(x, y, 3) > 0.0f && planar.at(x, y, 3) < 1.0f;
+        }
+      std::printf("%s, %d sample(s): planar vs RGBA beauty, max abs difference %.3g\n", to_string(model), samples, worst);
+      EXPECT_LE(worst, 1e-6) << to_string(model) << ", " << samples << " sample(s)";
+      EXPECT_GT(planar.at(kSize / 2, kSize / 2, 0), 0.0f);  // something is drawn where the squares overlap
+      EXPECT_GT(partial, 0u) << "no alpha between 0 and 1 to compare";
+    }
   }
 }
 

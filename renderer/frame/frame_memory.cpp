@@ -9,6 +9,7 @@
 #include <vulkan/vulkan.h>
 
 #include "frame/render_target.h"
+#include "shading/attachments.h"
 #include "util/error.h"
 #include "vk/context.h"
 
@@ -17,7 +18,7 @@ namespace {
 
 constexpr uint64_t kDepthBytesPerSample = 4;  // kDepthFormat, D32_SFLOAT
 
-constexpr uint64_t kHostBytesPerPixel = 16;   // the image read back: 4 floats per pixel and layer
+constexpr uint64_t kHostBytesPerComponent = 4;  // the image read back: a float per pixel and component
 
 struct Limits {
   uint64_t max_allocation = UINT64_MAX;  // the device's maxMemoryAllocationSize
@@ -43,34 +44,37 @@ bool fits(const FrameMemory& m, const Limits& limits) {
 
 }  // namespace
 
-FrameMemory frame_memory(int width, int height, ColorFormat format, int samples, int attachments,
-                         bool readback_buffers) {
+FrameMemory frame_memory(int width, int height, ColorFormat format, int samples, bool aov, bool readback_buffers) {
   const uint64_t pixels = uint64_t(std::max(width, 0)) * uint64_t(std::max(height, 0));
-  const uint64_t color = pixels * color_bytes_per_pixel(format);
   const uint64_t s = uint64_t(std::max(samples, 1));
-  const uint64_t msaa_color = s > 1 ? color * s : 0, depth = pixels * kDepthBytesPerSample * s;
+  const uint64_t depth = pixels * kDepthBytesPerSample * s;
   FrameMemory m;
-  m.largest_allocation = std::max({color, msaa_color, depth});
-  m.total = uint64_t(attachments) * (color + msaa_color + (readback_buffers ? color : 0) + pixels * kHostBytesPerPixel) +
-            depth;
+  m.largest_allocation = depth;
+  m.total = depth;
+  for (const AttachmentChannels& a : frame_attachments(aov)) {
+    const uint64_t color = pixels * uint64_t(a.components) * color_bytes_per_component(format);
+    const uint64_t msaa_color = s > 1 ? color * s : 0;
+    m.largest_allocation = std::max({m.largest_allocation, color, msaa_color});
+    m.total += color + msaa_color + (readback_buffers ? color : 0) + pixels * uint64_t(a.components) * kHostBytesPerComponent;
+  }
   return m;
 }
 
-void check_frame_memory(const vk::Context& ctx, int width, int height, ColorFormat format, int samples,
-                        int attachments, bool readback_buffers) {
+void check_frame_memory(const vk::Context& ctx, int width, int height, ColorFormat format, int samples, bool aov,
+                        bool readback_buffers) {
   const Limits limits = limits_of(ctx);
-  const FrameMemory need = frame_memory(width, height, format, samples, attachments, readback_buffers);
+  const FrameMemory need = frame_memory(width, height, format, samples, aov, readback_buffers);
   if (fits(need, limits)) return;
   double lo = 0.0, hi = 1.0;  // the largest scale of (width, height) that fits, by bisection
   for (int i = 0; i < 40; ++i) {
     const double mid = 0.5 * (lo + hi);
     const FrameMemory m = frame_memory(std::max(1, int(width * mid)), std::max(1, int(height * mid)), format, samples,
-                                       attachments, readback_buffers);
+                                       aov, readback_buffers);
     (fits(m, limits) ? lo : hi) = mid;
   }
   const std::string what = std::string(to_string(format)) +
                            (samples > 1 ? ", " + std::to_string(samples) + " samples" : "") +
-                           (attachments > 1 ? ", " + std::to_string(attachments) + " AOV layers" : "");
+                           (aov ? ", " + std::to_string(frame_attachments(true).size()) + " AOV layers" : "");
   const std::string why =
       need.largest_allocation > limits.max_allocation
           ? "its largest image needs " + describe_bytes(need.largest_allocation) + ", more than the " +

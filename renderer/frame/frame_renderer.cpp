@@ -58,8 +58,8 @@ PipelineSet& FrameRenderer::pipelines_for(const RenderSettings& settings) {
   const VkSampleCountFlagBits samples = checked_sample_count(ctx_, settings.color_format, settings.samples);
   std::unique_ptr<PipelineSet>& set = pipelines_[{settings.color_format, settings.samples}];
   if (!set)
-    set = std::make_unique<PipelineSet>(ctx_, vk_color_format(settings.color_format), kDepthFormat, cache_->handle(),
-                                        samples);
+    set = std::make_unique<PipelineSet>(ctx_, vk_color_format(settings.color_format, 4),
+                                        vk_color_format(settings.color_format, 1), kDepthFormat, cache_->handle(), samples);
   return *set;
 }
 
@@ -92,7 +92,8 @@ std::unique_ptr<PreparedFrame> FrameRenderer::prepare(const Scene& scene, const 
   if (camera_out) *camera_out = camera;
   PipelineSet& pipelines = pipelines_for(settings);
   const bool in_place =
-      in_place_readback_ && vk::Image::host_readable_attachment_supported(ctx_, vk_color_format(settings.color_format));
+      in_place_readback_ && vk::Image::host_readable_attachment_supported(ctx_, vk_color_format(settings.color_format, 4)) &&
+      vk::Image::host_readable_attachment_supported(ctx_, vk_color_format(settings.color_format, 1));
   return std::make_unique<PreparedFrame>(ctx_, pipelines, scene, settings, camera, width, height, in_place);
 }
 

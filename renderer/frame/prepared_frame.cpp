@@ -29,8 +29,6 @@
 namespace vkphong {
 namespace {
 
-constexpr int kChannels = 4;  // per attachment
-
 // The exact counts the bench reports, in this order (VkQueryPipelineStatisticFlagBits order).
 constexpr VkQueryPipelineStatisticFlags kStatistics =
     VK_QUERY_PIPELINE_STATISTIC_INPUT_ASSEMBLY_VERTICES_BIT | VK_QUERY_PIPELINE_STATISTIC_INPUT_ASSEMBLY_PRIMITIVES_BIT |
@@ -64,35 +62,40 @@ float component(const char* row, int index, ColorFormat format) {
 
 // The attachments as one interleaved image: R, G, B, A, then each AOV layer's
 // named channels (attachments.h). Row 0 is the top row in every source.
-Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<vk::Buffer>& readbacks, int width,
-                       int height, ColorFormat format) {
+Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<vk::Buffer>& readbacks,
+                       AttachmentLayout layout, int width, int height, ColorFormat format) {
   Image image;
   image.width = width;
   image.height = height;
-  std::vector<std::pair<size_t, int>> sources;  // (attachment, component) per output channel
-  for (size_t a = 0; a < colors.size(); ++a)
-    for (int c = 0; c < kChannels; ++c)
-      if (const char* name = kAttachments[a].channels[size_t(c)]) {
-        image.channels.push_back(name);
-        sources.emplace_back(a, c);
-      }
-  const size_t nc = image.channels.size();
-  const VkDeviceSize row_bytes = VkDeviceSize(width) * color_bytes_per_pixel(format);
-  if (format == ColorFormat::Rgba32f && colors.size() == 1 && readbacks.empty() && colors[0].row_pitch() == row_bytes) {
-    // The common case, the beauty image alone and tightly packed: one copy.
-    const float* src = static_cast<const float*>(colors[0].mapped());
-    image.pixels.assign(src, src + size_t(width) * height * kChannels);
-    return image;
-  }
-  image.pixels.resize(size_t(width) * height * nc);
-  for (size_t k = 0; k < nc; ++k) {
-    const auto [a, c] = sources[k];
+  struct Source {
+    const char* base;       // the attachment's first row
+    VkDeviceSize pitch;     // bytes per row
+    int components, component;
+  };
+  std::vector<Source> sources;  // per output channel
+  for (size_t a = 0; a < layout.size(); ++a) {
+    const VkDeviceSize row_bytes = VkDeviceSize(width) * layout[a].components * color_bytes_per_component(format);
     const char* base = static_cast<const char*>(readbacks.empty() ? colors[a].mapped() : readbacks[a].mapped());
     const VkDeviceSize pitch = readbacks.empty() ? colors[a].row_pitch() : row_bytes;
-    for (int y = 0; y < height; ++y) {
-      const char* row = base + y * pitch;
-      float* out = image.pixels.data() + size_t(y) * width * nc + k;
-      for (int x = 0; x < width; ++x) out[size_t(x) * nc] = component(row, x * kChannels + c, format);
+    for (int c = 0; c < layout[a].components; ++c)
+      if (const char* name = layout[a].channels[size_t(c)]) {
+        image.channels.push_back(name);
+        sources.push_back({base, pitch, layout[a].components, c});
+      }
+  }
+  const size_t nc = image.channels.size();
+  image.pixels.resize(size_t(width) * height * nc);
+  for (int y = 0; y < height; ++y) {
+    float* out = image.pixels.data() + size_t(y) * width * nc;
+    for (size_t k = 0; k < nc; ++k) {
+      const Source& s = sources[k];
+      const char* row = s.base + y * s.pitch;
+      if (format == ColorFormat::Rgba32f && s.components == 1) {  // a plane of floats: the common case
+        const float* in = reinterpret_cast<const float*>(row);
+        for (int x = 0; x < width; ++x) out[size_t(x) * nc + k] = in[x];
+      } else {
+        for (int x = 0; x < width; ++x) out[size_t(x) * nc + k] = component(row, x * s.components + s.component, format);
+      }
     }
   }
   return image;
@@ -117,15 +120,14 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
                              bool in_place_readback)
     : ctx_(ctx), width_(width), height_(height), in_place_readback_(in_place_readback),
       color_format_(settings.color_format),
+      attachments_(frame_attachments(settings.aov)),
       samples_(pipelines.samples()) {  // the set FrameRenderer chose (and checked) for these settings
   if (settings.precision == Precision::Fp16 && !ctx.has_float16())
     fail(ErrorKind::Device, "--precision fp16 needs shaderFloat16, which " + ctx.device_name() + " lacks");
   if (settings.precision == Precision::Fp64 && !ctx.has_float64())
     fail(ErrorKind::Device, "--precision fp64 needs shaderFloat64, which " + ctx.device_name() + " lacks");
-  {  // refused before anything is allocated when the attachments cannot fit the device
-    const int attachments = settings.aov ? kAovAttachmentCount : kBeautyAttachmentCount;
-    check_frame_memory(ctx, width, height, color_format_, int(samples_), attachments, !in_place_readback);
-  }
+  // refused before anything is allocated when the attachments cannot fit the device
+  check_frame_memory(ctx, width, height, color_format_, int(samples_), settings.aov, !in_place_readback);
   gpu_scene_ = std::make_unique<GpuScene>(ctx, scene, settings.shading);
   for (const Material& m : scene.materials) {
     std::array<int, gpu::kMapCount> maps;
@@ -164,9 +166,8 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
 
   // Reading the attachment in place saves a 16-byte-per-pixel copy and a second
   // allocation whose first touch costs page faults (measured in docs/performance.md).
-  const int attachment_count = settings.aov ? kAovAttachmentCount : kBeautyAttachmentCount;
   // reduced-normals' compute passes write the single-sample attachments as
-  // rgba32f storage images (shaders/reduced_normals.glsl's format qualifiers):
+  // r32f/rgba32f storage images (shaders/reduced_normals.glsl's format qualifiers):
   // neither MSAA nor rgba16f can be combined with it.
   for (ShadingModel m : kAllShadingModels)
     if (draw_pipelines.uses(m) && shading_model_info(m).stage == LightingStage::Deferred) deferred_model_ = m;
@@ -174,19 +175,20 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   if (reduced && (samples_ != VK_SAMPLE_COUNT_1_BIT || color_format_ != ColorFormat::Rgba32f))
     fail(ErrorKind::Usage, "reduced-normals lights pixels in a compute pass that writes rgba32f, one sample per "
                            "pixel: it cannot be combined with --samples > 1 or --color-format rgba16f");
-  const VkFormat color_format = vk_color_format(color_format_);
-  if (reduced && !ReducedNormalsPass::storage_supported(ctx, color_format, in_place_readback_))
-    in_place_readback = in_place_readback_ = false;
-  for (int a = 0; a < attachment_count; ++a)
-    colors_.emplace_back(ctx, width, height, color_format,
+  for (const AttachmentChannels& a : attachments_)
+    if (reduced && !ReducedNormalsPass::storage_supported(ctx, vk_color_format(color_format_, a.components),
+                                                          in_place_readback_))
+      in_place_readback = in_place_readback_ = false;
+  for (const AttachmentChannels& a : attachments_)
+    colors_.emplace_back(ctx, width, height, vk_color_format(color_format_, a.components),
                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                              VK_IMAGE_USAGE_TRANSFER_DST_BIT | (reduced ? VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT) : 0u),
                          VK_IMAGE_ASPECT_COLOR_BIT, in_place_readback);
   // MSAA: draw into multisampled images, resolved at the end of rendering into
   // colors_ (the same readback as without MSAA). Depth is per sample and never read.
   if (samples_ != VK_SAMPLE_COUNT_1_BIT)
-    for (int a = 0; a < attachment_count; ++a)
-      msaa_colors_.emplace_back(ctx, width, height, color_format,
+    for (const AttachmentChannels& a : attachments_)
+      msaa_colors_.emplace_back(ctx, width, height, vk_color_format(color_format_, a.components),
                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                                 VK_IMAGE_ASPECT_COLOR_BIT, false, samples_);
   depth_ = vk::Image(ctx, width, height, kDepthFormat,
@@ -196,10 +198,10 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   // reduced-normals' compute passes write every pixel: its frames keep the whole image.
   render_area_ = settings.bounded_render_area && !reduced ? drawn_bounds(scene, constants.view_proj, width, height)
                                                           : VkRect2D{{0, 0}, {uint32_t(width), uint32_t(height)}};
-  const VkDeviceSize row_bytes = VkDeviceSize(width) * color_bytes_per_pixel(color_format_);
   if (!in_place_readback)
-    for (int a = 0; a < attachment_count; ++a)
-      readbacks_.emplace_back(ctx, row_bytes * height, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+    for (const AttachmentChannels& a : attachments_)
+      readbacks_.emplace_back(ctx, VkDeviceSize(width) * height * a.components * color_bytes_per_component(color_format_),
+                              VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
   create_descriptors(pipelines.set_layout(), pipelines.texture_set_layout());
   if (reduced)
@@ -637,14 +639,14 @@ FrameStats PreparedFrame::draw() {
 }
 
 Image PreparedFrame::read_image() const {
-  Image image = read_attachments(colors_, readbacks_, width_, height_, color_format_);
+  Image image = read_attachments(colors_, readbacks_, attachments_, width_, height_, color_format_);
   if (color_format_ == ColorFormat::Rgba16f) check_half_range(image);
   return image;
 }
 
 double PreparedFrame::attachment_bytes() const {
   const double pixels = double(width_) * height_;
-  const double color = pixels * double(color_bytes_per_pixel(color_format_)) * double(colors_.size());
+  const double color = pixels * double(color_bytes_per_component(color_format_)) * double(attachments_.components());
   return color * (1.0 + (msaa_colors_.empty() ? 0.0 : double(samples_))) + pixels * 4.0 * double(samples_);
 }
 

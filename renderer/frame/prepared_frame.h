@@ -13,6 +13,7 @@
 
 #include "frame/frame_counts.h"
 #include "frame/render_settings.h"
+#include "shading/attachments.h"
 #include "frame/render_target.h"
 #include "image/image.h"
 #include "scene/scene.h"
@@ -79,6 +80,7 @@ class PreparedFrame {
   int width_, height_;
   bool in_place_readback_;
   ColorFormat color_format_;
+  AttachmentLayout attachments_;  // of colors_ (and msaa_colors_): planar beauty, or the AOV layers
   VkSampleCountFlagBits samples_;
   std::unique_ptr<GpuScene> gpu_scene_;
   std::unique_ptr<ReducedNormalsPass> reduced_;  // when a draw is opaque/MASK reduced-normals

@@ -5,11 +5,13 @@
 
 namespace vkphong {
 
-VkFormat vk_color_format(ColorFormat format) {
-  return format == ColorFormat::Rgba16f ? VK_FORMAT_R16G16B16A16_SFLOAT : VK_FORMAT_R32G32B32A32_SFLOAT;
+VkFormat vk_color_format(ColorFormat format, int components) {
+  const bool half = format == ColorFormat::Rgba16f;
+  if (components == 1) return half ? VK_FORMAT_R16_SFLOAT : VK_FORMAT_R32_SFLOAT;
+  return half ? VK_FORMAT_R16G16B16A16_SFLOAT : VK_FORMAT_R32G32B32A32_SFLOAT;
 }
 
-size_t color_bytes_per_pixel(ColorFormat format) { return format == ColorFormat::Rgba16f ? 8 : 16; }
+size_t color_bytes_per_component(ColorFormat format) { return format == ColorFormat::Rgba16f ? 2 : 4; }
 
 const char* to_string(ColorFormat format) { return format == ColorFormat::Rgba16f ? "rgba16f" : "rgba32f"; }
 
@@ -19,10 +21,11 @@ std::optional<ColorFormat> parse_color_format(const std::string& name) {
   return std::nullopt;
 }
 
-VkSampleCountFlags supported_sample_counts(const vk::Context& ctx, VkFormat color) {
+VkSampleCountFlags supported_sample_counts(const vk::Context& ctx, ColorFormat color) {
   const VkPhysicalDeviceLimits& limits = ctx.properties().limits;
   VkSampleCountFlags counts = limits.framebufferColorSampleCounts & limits.framebufferDepthSampleCounts;
-  for (auto [format, usage] : {std::pair{color, VkImageUsageFlags(VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT)},
+  constexpr VkImageUsageFlags kColor = VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT;
+  for (auto [format, usage] : {std::pair{vk_color_format(color, 4), kColor}, std::pair{vk_color_format(color, 1), kColor},
                                std::pair{kDepthFormat, VkImageUsageFlags(VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT)}}) {
     VkImageFormatProperties p{};
     if (vkGetPhysicalDeviceImageFormatProperties(ctx.physical_device(), format, VK_IMAGE_TYPE_2D,
@@ -41,7 +44,7 @@ std::string describe_sample_counts(VkSampleCountFlags counts) {
 }
 
 VkSampleCountFlagBits checked_sample_count(const vk::Context& ctx, ColorFormat color, int samples) {
-  const VkSampleCountFlags counts = supported_sample_counts(ctx, vk_color_format(color));
+  const VkSampleCountFlags counts = supported_sample_counts(ctx, color);
   // A power of two from 1 to 64 is a VkSampleCountFlagBits; anything else never is.
   const bool power_of_two = samples >= 1 && samples <= 64 && (samples & (samples - 1)) == 0;
   if (!power_of_two || !(counts & uint32_t(samples)))

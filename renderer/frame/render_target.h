@@ -16,14 +16,17 @@ namespace vk { class Context; }
 inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 inline constexpr float kHalfFloatMax = 65504.0f;  // the largest finite RGBA16F value
 
-VkFormat vk_color_format(ColorFormat format);
-size_t color_bytes_per_pixel(ColorFormat format);  // 16 or 8
+// An attachment of `components` channels (1: a plane of the planar beauty, 4:
+// RGBA; shading/attachments.h) in the colour format's precision.
+VkFormat vk_color_format(ColorFormat format, int components = 4);
+size_t color_bytes_per_component(ColorFormat format);  // 4 or 2
 const char* to_string(ColorFormat format);          // "rgba32f", "rgba16f"
 std::optional<ColorFormat> parse_color_format(const std::string& name);
 
-// The sample counts (bit mask) the device renders with `color` + kDepthFormat:
-// framebufferColor/DepthSampleCounts and the formats' optimal-tiling sampleCounts.
-VkSampleCountFlags supported_sample_counts(const vk::Context& ctx, VkFormat color);
+// The sample counts (bit mask) the device renders with `color` (both its 4- and
+// 1-channel formats) + kDepthFormat: framebufferColor/DepthSampleCounts and the
+// formats' optimal-tiling sampleCounts.
+VkSampleCountFlags supported_sample_counts(const vk::Context& ctx, ColorFormat color);
 // `samples` as a flag bit; fails (ErrorKind::Device, one line naming the
 // supported counts) when the device cannot render with it.
 VkSampleCountFlagBits checked_sample_count(const vk::Context& ctx, ColorFormat color, int samples);

@@ -85,9 +85,10 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
 
 }  // namespace
 
-PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat depth_format, VkPipelineCache cache,
-                         VkSampleCountFlagBits samples)
-    : device_(ctx.device()), color_format_(color_format), depth_format_(depth_format), samples_(samples), cache_(cache),
+PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat plane_format, VkFormat depth_format,
+                         VkPipelineCache cache, VkSampleCountFlagBits samples)
+    : device_(ctx.device()), color_format_(color_format), plane_format_(plane_format), depth_format_(depth_format),
+      samples_(samples), cache_(cache),
       independent_blend_(ctx.has_independent_blend()) {
   constexpr VkShaderStageFlags stages = kGraphicsStages;
   VkDescriptorSetLayoutBinding bindings[] = {
@@ -174,14 +175,18 @@ vk::UniquePipeline PipelineSet::create(const PipelineVariant& variant) const {
   depth.depthTestEnable = VK_TRUE;
   depth.depthWriteEnable = variant.blend ? VK_FALSE : VK_TRUE;  // BLEND: test against the opaque depth only
   depth.depthCompareOp = VK_COMPARE_OP_GREATER;  // reversed depth: 1 at znear, 0 at infinity
-  const uint32_t attachments = program.color_attachments.value_or(variant.aov ? kAovAttachmentCount : kBeautyAttachmentCount);
+  // The frame's attachments (planar beauty, or the AOV layers), or a deferred model's G-buffer.
+  const AttachmentLayout layout = frame_attachments(variant.aov);
+  const uint32_t attachments = program.color_attachments.value_or(uint32_t(layout.size()));
   VkPipelineColorBlendAttachmentState attachment{};
   attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
                               VK_COLOR_COMPONENT_A_BIT;
   if (variant.blend) {
     // "Over": RGB with (src alpha, 1 - src alpha), A with (1, 1 - src alpha) so
     // that A stays coverage-like. The term layers blend alike (their alpha is
-    // the fragment's); the normal/depth layer keeps the opaque surface's.
+    // the fragment's); the normal/depth layer keeps the opaque surface's. The
+    // beauty's A plane blends as a colour, 1 x src alpha (outputs.glsl): the
+    // same, exactly.
     attachment.blendEnable = VK_TRUE;
     attachment.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
     attachment.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
@@ -193,8 +198,11 @@ vk::UniquePipeline PipelineSet::create(const PipelineVariant& variant) const {
   std::vector<VkPipelineColorBlendAttachmentState> blend_states(attachments, attachment);
   // normal/depth: not written, so the opaque surface's stays (needs independentBlend;
   // without it the layer blends like the others).
-  if (variant.blend && attachments > 1 && independent_blend_) blend_states[1] = VkPipelineColorBlendAttachmentState{};
+  if (variant.blend && variant.aov && independent_blend_) blend_states[1] = VkPipelineColorBlendAttachmentState{};
   std::vector<VkFormat> formats(attachments, color_format_);
+  if (!program.color_attachments)
+    for (uint32_t a = 0; a < attachments; ++a)
+      if (layout[a].components == 1) formats[a] = plane_format_;
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = attachments;
   blend.pAttachments = blend_states.data();

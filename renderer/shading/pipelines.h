@@ -24,9 +24,11 @@ inline constexpr VkShaderStageFlags kGraphicsStages =
 class PipelineSet {
  public:
   // `cache` (may be VK_NULL_HANDLE) speeds up creation; PipelineSet does not own it.
-  // Every pipeline renders into `color_format` attachments with `samples` per pixel.
-  PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat depth_format, VkPipelineCache cache,
-              VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
+  // Every pipeline renders with `samples` per pixel into the attachments of
+  // shading/attachments.h: `color_format` for the 4-channel ones, `plane_format`
+  // (the same precision, one channel) for the planes of the beauty.
+  PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat plane_format, VkFormat depth_format,
+              VkPipelineCache cache, VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT);
   PipelineSet(const PipelineSet&) = delete;
   PipelineSet& operator=(const PipelineSet&) = delete;
 
@@ -42,7 +44,7 @@ class PipelineSet {
   vk::UniquePipeline create(const PipelineVariant& variant) const;
 
   VkDevice device_;
-  VkFormat color_format_, depth_format_;
+  VkFormat color_format_, plane_format_, depth_format_;
   VkSampleCountFlagBits samples_;
   VkPipelineCache cache_;
   bool independent_blend_ = false;
