@@ -345,9 +345,18 @@ std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> PreparedFrame::record_clears(V
   const std::vector<vk::Image>& drawn = msaa ? msaa_colors_ : colors_;
   const VkImageLayout rest = resting_layout(msaa, in_place_readback_);
   VkAttachmentLoadOp color_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+  // The fill clears the render area's rows whole, the render pass the area
+  // alone; both run on lavapipe's one queue thread. Per byte the render pass's
+  // clear of a plane costs ~1.4 times the fill (whole 1920x1080 frames, 4
+  // planes: 1.2-1.5 against 1.6-2.6 ms) and of an RGBA32F pixel far more (a
+  // 16-byte copy per pixel), so a plane is cleared by the render pass where
+  // the area spans less than 70 % of the rows (the cat: 860 of 1920 pixels;
+  // its Gouraud frame 5.97 -> 5.57 ms, medians of 8 interleaved rounds).
+  const bool narrow = uint64_t(render_area_.extent.width) * 10 < uint64_t(width_) * 7;
   for (size_t a = 0; a < drawn.size(); ++a) {
     const vk::Image& image = drawn[a];
-    if (const vk::ImageMemoryAlias& alias = fill_aliases_[a]) {
+    const vk::ImageMemoryAlias& alias = fill_aliases_[a];
+    if (alias && !(narrow && attachments_[a].components == 1)) {
       // The render area's rows, whole (one contiguous range; what lies beside
       // the area is 0 already): zero bits are (0, 0, 0, 0).
       const VkDeviceSize pitch = image.row_pitch();
