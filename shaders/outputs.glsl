@@ -3,7 +3,8 @@
 // builds (VKPHONG_AOV) as one RGBA attachment followed by the normal, the depth
 // and each term in its own. Attachment order is renderer/shading/attachments.h.
 // A plane keeps its output's first component; the fourth is the alpha its
-// BLEND state reads.
+// BLEND state reads. Where the frame has no A plane (alpha is coverage) out_a
+// meets no attachment and is dropped.
 #ifndef VKPHONG_AOV
 layout(location = 0) out vec4 out_r;
 layout(location = 1) out vec4 out_g;
@@ -29,7 +30,9 @@ void write_outputs(vec3 beauty, vec3 emission, vec3 ambient, vec3 diffuse, vec3 
                    vec3 normal, float depth) {
 #ifndef VKPHONG_AOV
   const vec3 c = finite_non_negative(beauty);
-  out_r = vec4(c.r, 0.0, 0.0, g_alpha);
+  // The sign bit cleared (a +0 where the guard left -0): a frame without an A
+  // plane reads a drawn pixel from it (renderer/shading/attachments.h).
+  out_r = vec4(uintBitsToFloat(floatBitsToUint(c.r) & 0x7fffffffu), 0.0, 0.0, g_alpha);
   out_g = vec4(c.g, 0.0, 0.0, g_alpha);
   out_b = vec4(c.b, 0.0, 0.0, g_alpha);
   // g_alpha is 1 but in BLEND draws, where the plane blends 1 x src alpha +

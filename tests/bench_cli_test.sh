@@ -57,9 +57,10 @@ for r in j["runs"]:
     # and Phong's pipelines (the others read uniforms).
     baked = r["shading"] in ("flat", "gouraud", "phong")
     assert r["per_draw_values"] == ("baked constants" if baked else "uniform loads"), r
-    # Colour (+ the MSAA images) once, D32 depth per sample.
+    # Colour (+ the MSAA images) once, D32 depth per sample. The opaque sphere's
+    # beauty is 3 planes (alpha in R's sign) with one sample, 4 with MSAA.
     px = r["width"] * r["height"]
-    cb = 16 if fmt == "rgba32f" else 8
+    cb = (4 if fmt == "rgba32f" else 2) * (3 if msaa == 1 else 4)
     want = px * cb * (1 + (msaa if msaa > 1 else 0)) + px * 4 * msaa
     assert r["bytes_written"] == want, (r["bytes_written"], want)
     assert r["covered_pixels"] > 0

@@ -362,43 +362,71 @@ TEST_F(TextureAlphaTest, BlendedAovLayersSumToTheBeautyAndKeepTheOpaqueDepth) {
   }
 }
 
-// Without AOVs the beauty is drawn into four single-channel planes, with them
-// into one RGBA attachment (shading/attachments.h); the two must hold the same
-// pixels, BLEND over an opaque textured square and its alpha included (the A
-// plane blends 1 x src alpha where the RGBA attachment's alpha blends with
-// (1, 1 - src alpha)), also resolved from 4 samples. Against the AOV builds
-// of the shaders, whose arithmetic differs by an instruction or two: within
-// 1e-6 absolute on values <= 1 (measured: at most 1.2e-7, one or two fp32 ulps).
+// Without AOVs the beauty is drawn into single-channel planes, with them into
+// one RGBA attachment (shading/attachments.h); the two must hold the same
+// pixels. A frame with a BLEND draw has an A plane, which blends 1 x src alpha
+// where the RGBA attachment's alpha blends with (1, 1 - src alpha); an opaque
+// frame of one sample has none: its alpha is coverage, read from the R plane's
+// sign bit (MASK's discarded texels and a black square's +0 red included).
+// Also resolved from 4 samples (always an A plane) and in RGBA16F. Against the
+// AOV builds of the shaders, whose arithmetic differs by an instruction or
+// two: within 1e-6 absolute on values <= 1 (measured: at most 1.2e-7, one or
+// two fp32 ulps; RGBA16F identical).
 TEST_F(TextureAlphaTest, PlanarBeautyHoldsTheRgbaBeautysPixels) {
-  // The BLEND square reaches beyond the opaque one: alpha 0.4 there, 1 over it, 0 outside.
-  Scene scene = load_gltf(write_scene(dir_ + "/planar.gltf",
+  // BLEND: the square reaches beyond the opaque one: alpha 0.4 there, 1 over it, 0 outside.
+  Scene blend = load_gltf(write_scene(dir_ + "/planar-blend.gltf",
                                       {{0.5, {0, 0}, {1, 1}, lambert_colour({0.1, 0.8, 0.3}, "BLEND", 0.4), 0.8},
                                        {0.0, {0, 0}, {1, 1}, lambert_textured(), 0.6}},
                                       kNearestRepeat));
-  RenderSettings s;
-  s.width = s.height = kSize;
-  for (int samples : {1, 4}) {
-    if (samples > 1 && !(supported_sample_counts(*ctx_, s.color_format) & VK_SAMPLE_COUNT_4_BIT)) continue;
-    s.samples = samples;
+  // Opaque: a black square (red +0, alpha 1) before a MASK square (alpha 0 where it discards).
+  Scene opaque = load_gltf(write_scene(dir_ + "/planar-opaque.gltf",
+                                       {{0.5, {0, 0}, {1, 1}, lambert_colour({0.0, 0.0, 0.0}), 0.25},
+                                        {0.0, {0, 0}, {1, 1}, lambert_textured("MASK"), 0.6}},
+                                       kNearestRepeat));
+  struct Case {
+    const char* name;
+    const Scene* scene;
+    ColorFormat format;
+    int samples;
+    bool whole;  // the whole image cleared per frame (a fill of its memory), not the render area (the render pass)
+  };
+  constexpr ColorFormat f32 = ColorFormat::Rgba32f, f16 = ColorFormat::Rgba16f;
+  for (const Case& k : {Case{"BLEND", &blend, f32, 1, false}, Case{"BLEND", &blend, f32, 4, false},
+                        Case{"opaque", &opaque, f32, 1, false}, Case{"opaque", &opaque, f32, 1, true},
+                        Case{"opaque", &opaque, f32, 4, false}, Case{"opaque", &opaque, f16, 1, false},
+                        Case{"opaque", &opaque, f16, 1, true}}) {
+    if (k.samples > 1 && !(supported_sample_counts(*ctx_, k.format) & VK_SAMPLE_COUNT_4_BIT)) continue;
+    RenderSettings s;
+    s.width = s.height = kSize;
+    s.samples = k.samples;
+    s.color_format = k.format;
+    s.bounded_render_area = !k.whole;
     for (ShadingModel model : kAllShadingModels) {
-      if (samples > 1 && shading_model_info(model).stage == LightingStage::Deferred) continue;  // refused with MSAA
+      if (k.samples > 1 && shading_model_info(model).stage == LightingStage::Deferred) continue;  // refused with MSAA
+      if (k.format != ColorFormat::Rgba32f && shading_model_info(model).stage == LightingStage::Deferred) continue;
+      const std::string what = std::string(k.name) + ", " + to_string(model) + ", " + to_string(k.format) + ", " +
+                               std::to_string(k.samples) + " sample(s)" + (k.whole ? ", whole image" : "");
       s.shading = model;
       s.aov = false;
-      const Image planar = render(scene, s).image;
+      const Image planar = render(*k.scene, s).image;
       s.aov = true;
-      const Image rgba = render(scene, s).image;
-      ASSERT_EQ(planar.channels, (std::vector<std::string>{"R", "G", "B", "A"}));
+      const Image rgba = render(*k.scene, s).image;
+      ASSERT_EQ(planar.channels, (std::vector<std::string>{"R", "G", "B", "A"})) << what;
       double worst = 0.0;
-      size_t partial = 0;  // pixels where the BLEND square's alpha shows
+      size_t partial = 0, uncovered = 0, black = 0;
       for (int y = 0; y < kSize; ++y)
         for (int x = 0; x < kSize; ++x) {
           for (int c = 0; c < 4; ++c) worst = std::max(worst, std::abs(double(planar.at(x, y, c)) - rgba.at(x, y, c)));
-          partial += planar.at(x, y, 3) > 0.0f && planar.at(x, y, 3) < 1.0f;
+          const float a = planar.at(x, y, 3);
+          partial += a > 0.0f && a < 1.0f;
+          uncovered += a == 0.0f;
+          black += a == 1.0f && planar.at(x, y, 0) == 0.0f;
         }
-      std::printf("%s, %d sample(s): planar vs RGBA beauty, max abs difference %.3g\n", to_string(model), samples, worst);
-      EXPECT_LE(worst, 1e-6) << to_string(model) << ", " << samples << " sample(s)";
-      EXPECT_GT(planar.at(kSize / 2, kSize / 2, 0), 0.0f);  // something is drawn where the squares overlap
-      EXPECT_GT(partial, 0u) << "no alpha between 0 and 1 to compare";
+      std::printf("%s: planar vs RGBA beauty, max abs difference %.3g\n", what.c_str(), worst);
+      EXPECT_LE(worst, 1e-6) << what;
+      EXPECT_GT(uncovered, 0u) << what;
+      if (k.scene == &blend) EXPECT_GT(partial, 0u) << what << ": no alpha between 0 and 1 to compare";
+      if (k.scene == &opaque && k.samples == 1) EXPECT_GT(black, 0u) << what << ": no drawn black pixel";
     }
   }
 }

@@ -67,21 +67,31 @@ Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<v
   Image image;
   image.width = width;
   image.height = height;
+  // How an output channel comes from its component: as stored, or (the R plane
+  // carrying coverage) its magnitude, or 1 where its sign bit is clear.
+  enum class Read { Value, Magnitude, Coverage };
   struct Source {
     const char* base;       // the attachment's first row
     VkDeviceSize pitch;     // bytes per row
     int components, component;
+    Read read;
   };
   std::vector<Source> sources;  // per output channel
   for (size_t a = 0; a < layout.size(); ++a) {
     const VkDeviceSize row_bytes = VkDeviceSize(width) * layout[a].components * color_bytes_per_component(format);
     const char* base = static_cast<const char*>(readbacks.empty() ? colors[a].mapped() : readbacks[a].mapped());
     const VkDeviceSize pitch = readbacks.empty() ? colors[a].row_pitch() : row_bytes;
+    const Read read = layout.coverage_in_sign && a == 0 ? Read::Magnitude : Read::Value;
     for (int c = 0; c < layout[a].components; ++c)
       if (const char* name = layout[a].channels[size_t(c)]) {
         image.channels.push_back(name);
-        sources.push_back({base, pitch, layout[a].components, c});
+        sources.push_back({base, pitch, layout[a].components, c, read});
       }
+  }
+  if (layout.coverage_in_sign) {  // A after B, from the R plane
+    image.channels.push_back("A");
+    sources.push_back(sources.front());
+    sources.back().read = Read::Coverage;
   }
   const size_t nc = image.channels.size();
   image.pixels.resize(size_t(width) * height * nc);
@@ -90,11 +100,16 @@ Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<v
     for (size_t k = 0; k < nc; ++k) {
       const Source& s = sources[k];
       const char* row = s.base + y * s.pitch;
-      if (format == ColorFormat::Rgba32f && s.components == 1) {  // a plane of floats: the common case
+      if (format == ColorFormat::Rgba32f && s.components == 1 && s.read == Read::Value) {  // a plane of floats
         const float* in = reinterpret_cast<const float*>(row);
         for (int x = 0; x < width; ++x) out[size_t(x) * nc + k] = in[x];
-      } else {
-        for (int x = 0; x < width; ++x) out[size_t(x) * nc + k] = component(row, x * s.components + s.component, format);
+        continue;
+      }
+      for (int x = 0; x < width; ++x) {
+        const float v = component(row, x * s.components + s.component, format);
+        out[size_t(x) * nc + k] = s.read == Read::Value       ? v
+                                  : s.read == Read::Magnitude ? std::fabs(v)
+                                                              : (std::signbit(v) ? 0.0f : 1.0f);
       }
     }
   }
@@ -120,7 +135,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
                              bool in_place_readback)
     : ctx_(ctx), width_(width), height_(height), in_place_readback_(in_place_readback),
       color_format_(settings.color_format),
-      attachments_(frame_attachments(settings.aov)),
+      attachments_(frame_attachments(settings.aov, true)),  // final once the requirements are known
       samples_(pipelines.samples()) {  // the set FrameRenderer chose (and checked) for these settings
   if (settings.precision == Precision::Fp16 && !ctx.has_float16())
     fail(ErrorKind::Device, "--precision fp16 needs shaderFloat16, which " + ctx.device_name() + " lacks");
@@ -140,6 +155,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   // switches, --uber).
   const SceneRequirements requirements = analyse(scene, settings);
   for (ShadingModel m : kAllShadingModels) per_draw_values_[int(m)] = requirements.per_draw_values(m);
+  attachments_ = frame_attachments(settings.aov, requirements.alpha_plane);
   const double aspect = effective_aspect(camera, width, height);
   gpu::FrameConstants constants{};
   constants.view_proj = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera));
@@ -307,16 +323,27 @@ VkImageLayout resting_layout(bool msaa_image, bool in_place_readback) {
 
 constexpr VkImageSubresourceRange kColorRange{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
 constexpr VkClearColorValue kClearColor{{0.0f, 0.0f, 0.0f, 0.0f}};  // alpha 0: not covered; AOVs 0 where nothing is drawn
+constexpr VkClearColorValue kUncoveredRed{{-0.0f, 0.0f, 0.0f, 0.0f}};  // the R plane carrying coverage in its sign
+
+// What attachment `a` of `layout` is cleared to; as the 32-bit pattern of a
+// fill too (two half-float pixels per dword in RGBA16F's planes).
+const VkClearColorValue& clear_value(AttachmentLayout layout, size_t a) {
+  return layout.coverage_in_sign && a == 0 ? kUncoveredRed : kClearColor;
+}
+uint32_t clear_bits(AttachmentLayout layout, size_t a, ColorFormat format) {
+  if (!(layout.coverage_in_sign && a == 0)) return 0u;
+  return format == ColorFormat::Rgba16f ? 0x80008000u : kUncoveredRedBits;
+}
 constexpr VkPipelineStageFlags2 kAttachmentStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 constexpr VkAccessFlags2 kAttachmentAccess = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
 
-// vkCmdClearColorImage of all of `image` (its contents discarded first), left in `to`.
-void clear_color_image(VkCommandBuffer cmd, VkImage image, VkImageLayout to, VkPipelineStageFlags2 dst_stage,
-                       VkAccessFlags2 dst_access) {
+// vkCmdClearColorImage of all of `image` to `value` (its contents discarded first), left in `to`.
+void clear_color_image(VkCommandBuffer cmd, VkImage image, const VkClearColorValue& value, VkImageLayout to,
+                       VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
   image_barrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                 VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_CLEAR_BIT,
                 VK_ACCESS_2_TRANSFER_WRITE_BIT);
-  vkCmdClearColorImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &kClearColor, 1, &kColorRange);
+  vkCmdClearColorImage(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &value, 1, &kColorRange);
   image_barrier(cmd, image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, to,
                 VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, dst_stage, dst_access);
 }
@@ -327,14 +354,15 @@ void PreparedFrame::prepare_attachments() {
   const bool whole = covers(render_area_, width_, height_);
   ctx_.submit_and_wait([&](VkCommandBuffer cmd) {
     for (const auto* images : {&colors_, &msaa_colors_})
-      for (const vk::Image& color : *images) {
+      for (size_t a = 0; a < images->size(); ++a) {
+        const vk::Image& color = (*images)[a];
         const VkImageLayout rest = resting_layout(images == &msaa_colors_, in_place_readback_);
         if (whole)  // every frame clears all of it
           image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, rest,
                         VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE);
         else
-          clear_color_image(cmd, color.handle(), rest, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
-                            VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
+          clear_color_image(cmd, color.handle(), clear_value(attachments_, a), rest,
+                            VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
       }
   });
 }
@@ -358,20 +386,20 @@ std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> PreparedFrame::record_clears(V
     const vk::ImageMemoryAlias& alias = fill_aliases_[a];
     if (alias && !(narrow && attachments_[a].components == 1)) {
       // The render area's rows, whole (one contiguous range; what lies beside
-      // the area is 0 already): zero bits are (0, 0, 0, 0).
+      // the area is cleared already): zero bits are (0, 0, 0, 0), kUncoveredRedBits -0.0.
       const VkDeviceSize pitch = image.row_pitch();
       const VkDeviceSize first = image.subresource_offset() + VkDeviceSize(render_area_.offset.y) * pitch;
       const VkDeviceSize bytes = std::min(VkDeviceSize(render_area_.extent.height) * pitch, alias.size() - first);
       image_barrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, whole ? VK_IMAGE_LAYOUT_UNDEFINED : rest,
                     VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
                     VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-      vkCmdFillBuffer(cmd, alias.handle(), first, bytes / 4 * 4, 0u);
+      vkCmdFillBuffer(cmd, alias.handle(), first, bytes / 4 * 4, clear_bits(attachments_, a, color_format_));
       image_barrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
                     VK_ACCESS_2_TRANSFER_WRITE_BIT, kAttachmentStage, kAttachmentAccess);
     } else if (whole) {
-      clear_color_image(cmd, image.handle(), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, kAttachmentStage,
-                        kAttachmentAccess);
+      clear_color_image(cmd, image.handle(), clear_value(attachments_, a), VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                        kAttachmentStage, kAttachmentAccess);
     } else {
       // A part of the image: the render pass clears its render area (it draws
       // something there, so the clear runs inside the timestamps).
@@ -525,7 +553,7 @@ void PreparedFrame::begin_forward_rendering(VkCommandBuffer cmd, VkAttachmentLoa
     att.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
     att.loadOp = color_op;
     att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-    att.clearValue.color = kClearColor;
+    att.clearValue.color = clear_value(attachments_, a);
     if (!msaa_colors_.empty()) {
       // Float formats resolve only by AVERAGE: every layer, the normal/depth one
       // too, is the mean of its samples (at a silhouette, mixed with the cleared 0).

@@ -2,6 +2,7 @@
 
 #include "shaders/gpu_types.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <numeric>
@@ -75,6 +76,10 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     if (m.transmission != glm::dvec3(0.0)) r.transmission = true;
   }
   r.shading_models.assign(models.begin(), models.end());
+  r.alpha_plane = r.alpha_blend || settings.samples > 1 ||
+                  std::any_of(models.begin(), models.end(), [](ShadingModel m) {
+                    return shading_model_info(m).stage == LightingStage::Deferred;
+                  });
   r.textures = uint32_t(textures.size());
   for (const auto& [kind, materials] : draws)
     r.draws.push_back({kind.first, kind.second, std::vector<uint32_t>(materials.begin(), materials.end())});
@@ -121,12 +126,12 @@ std::vector<PipelineVariant> SceneRequirements::pipeline_variants() const {
     if (!(s.baked_constants && shading_model_info(g.model).baked_constants)) {
       Specialization plain = s;
       plain.baked_constants = false;
-      v.push_back({g.model, precision, aov, plain, g.blend});
+      v.push_back({g.model, precision, aov, plain, g.blend, std::nullopt, alpha_plane});
       continue;
     }
     Specialization baked = s;
     baked.flat_constants = false;
-    for (uint32_t m : g.materials) v.push_back({g.model, precision, aov, baked, g.blend, m});
+    for (uint32_t m : g.materials) v.push_back({g.model, precision, aov, baked, g.blend, m, alpha_plane});
   }
   return v;
 }

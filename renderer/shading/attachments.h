@@ -1,11 +1,16 @@
 // The colour attachments of a frame and the EXR channels each becomes.
 //
-// Without AOVs the beauty image is planar: four single-channel attachments,
-// R, G, B and A. llvmpipe stores a 4-channel fp32 pixel of a 4x4 block by
+// Without AOVs the beauty image is planar: single-channel attachments, R, G,
+// B (and A). llvmpipe stores a 4-channel fp32 pixel of a 4x4 block by
 // widening each lane's coverage mask to the pixel's four channels one lane at
 // a time (~230 of the 450 x86 instructions of Gouraud's fragment shader on
 // glmark2's cat); a single-channel attachment takes the mask as it is (4
 // planes: 296 instructions in all; docs/peers.md has the frame times).
+// Where alpha can only be coverage (no BLEND draw, one sample, no deferred
+// model: every written pixel is a fragment's, alpha 1, every other one the
+// clear's 0) there is no A plane: the R plane is cleared to -0.0 and a
+// fragment writes its red with the sign bit clear (radiance is never
+// negative), so the sign says whether the pixel was drawn.
 // With --aov the beauty is one 4-channel attachment followed by the layers, in
 // the order of the outputs in shaders/outputs.glsl: planes would need 10
 // attachments, more than lavapipe's 8.
@@ -13,6 +18,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 namespace vkphong {
 
@@ -28,6 +34,11 @@ inline constexpr std::array<AttachmentChannels, 4> kPlanarBeautyAttachments = {{
     {"", 1, {"B", nullptr, nullptr, nullptr}},
     {"", 1, {"A", nullptr, nullptr, nullptr}},
 }};
+inline constexpr std::array<AttachmentChannels, 3> kCoverageBeautyAttachments = {{
+    {"", 1, {"R", nullptr, nullptr, nullptr}},  // and A from its sign bit
+    {"", 1, {"G", nullptr, nullptr, nullptr}},
+    {"", 1, {"B", nullptr, nullptr, nullptr}},
+}};
 inline constexpr std::array<AttachmentChannels, 7> kAovAttachments = {{
     {"", 4, {"R", "G", "B", "A"}},
     {"normal", 4, {"normal.X", "normal.Y", "normal.Z", "depth.Z"}},
@@ -38,10 +49,11 @@ inline constexpr std::array<AttachmentChannels, 7> kAovAttachments = {{
     {"transmitted", 4, {"transmitted.R", "transmitted.G", "transmitted.B", nullptr}},
 }};
 
-// The attachments of a frame with or without AOVs, as a (pointer, count) view.
+// The attachments of a frame, as a (pointer, count) view.
 struct AttachmentLayout {
   const AttachmentChannels* begin_;
   size_t size_;
+  bool coverage_in_sign = false;  // no A plane: A is 1 where the R plane's sign bit is clear
   const AttachmentChannels* begin() const { return begin_; }
   const AttachmentChannels* end() const { return begin_ + size_; }
   size_t size() const { return size_; }
@@ -52,10 +64,15 @@ struct AttachmentLayout {
     return n;
   }
 };
-inline AttachmentLayout frame_attachments(bool aov) {
-  return aov ? AttachmentLayout{kAovAttachments.data(), kAovAttachments.size()}
-             : AttachmentLayout{kPlanarBeautyAttachments.data(), kPlanarBeautyAttachments.size()};
+// `alpha_plane`: whether a draw's alpha can be other than coverage
+// (SceneRequirements::alpha_plane); without AOVs only.
+inline AttachmentLayout frame_attachments(bool aov, bool alpha_plane) {
+  if (aov) return {kAovAttachments.data(), kAovAttachments.size()};
+  if (alpha_plane) return {kPlanarBeautyAttachments.data(), kPlanarBeautyAttachments.size()};
+  return {kCoverageBeautyAttachments.data(), kCoverageBeautyAttachments.size(), true};
 }
+// The R plane's clear value where it carries coverage: -0.0f, as bits.
+inline constexpr uint32_t kUncoveredRedBits = 0x80000000u;
 
 // reduced-normals' G-buffer (shaders/reduced_normals_gbuffer.frag): position +
 // material, normal + depth, colour + surface id; 4-channel, the frame's colour format.

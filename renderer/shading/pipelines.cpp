@@ -176,7 +176,7 @@ vk::UniquePipeline PipelineSet::create(const PipelineVariant& variant) const {
   depth.depthWriteEnable = variant.blend ? VK_FALSE : VK_TRUE;  // BLEND: test against the opaque depth only
   depth.depthCompareOp = VK_COMPARE_OP_GREATER;  // reversed depth: 1 at znear, 0 at infinity
   // The frame's attachments (planar beauty, or the AOV layers), or a deferred model's G-buffer.
-  const AttachmentLayout layout = frame_attachments(variant.aov);
+  const AttachmentLayout layout = frame_attachments(variant.aov, variant.alpha_plane);
   const uint32_t attachments = program.color_attachments.value_or(uint32_t(layout.size()));
   VkPipelineColorBlendAttachmentState attachment{};
   attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
