@@ -29,13 +29,12 @@ layout(set = 1, binding = 1, std430) buffer CounterBlock {
 layout(set = 1, binding = 2, rgba32f) uniform readonly image2D g_position;
 layout(set = 1, binding = 3, rgba32f) uniform readonly image2D g_normal;
 layout(set = 1, binding = 4, rgba32f) uniform readonly image2D g_color;
-// The outputs, in shading/attachments.h order (the beauty in R, G, B, A planes
-// but with AOVs). Read back (lit lattice pixels) by the fill pass, hence not writeonly.
+// The outputs, in shading/attachments.h order (a reduced-normals frame holds
+// its beauty in one RGBA attachment, BeautyLayout::Rgba). Read back (lit
+// lattice pixels) by the fill pass, hence not writeonly.
+layout(set = 1, binding = 5, rgba32f) uniform image2D out_color;
 #ifdef VKPHONG_AOV
 const int kOutputs = 7;
-layout(set = 1, binding = 5, rgba32f) uniform image2D out_color;
-void store_beauty(ivec2 p, vec4 v) { imageStore(out_color, p, v); }
-vec3 load_beauty(ivec2 p) { return imageLoad(out_color, p).rgb; }
 layout(set = 1, binding = 6, rgba32f) uniform image2D out_normal_depth;
 layout(set = 1, binding = 7, rgba32f) uniform image2D out_emission;
 layout(set = 1, binding = 8, rgba32f) uniform image2D out_ambient;
@@ -43,18 +42,7 @@ layout(set = 1, binding = 9, rgba32f) uniform image2D out_diffuse;
 layout(set = 1, binding = 10, rgba32f) uniform image2D out_specular;
 layout(set = 1, binding = 11, rgba32f) uniform image2D out_transmitted;
 #else
-const int kOutputs = 4;
-layout(set = 1, binding = 5, r32f) uniform image2D out_r;
-layout(set = 1, binding = 6, r32f) uniform image2D out_g;
-layout(set = 1, binding = 7, r32f) uniform image2D out_b;
-layout(set = 1, binding = 8, r32f) uniform image2D out_a;
-void store_beauty(ivec2 p, vec4 v) {
-  imageStore(out_r, p, vec4(v.r));
-  imageStore(out_g, p, vec4(v.g));
-  imageStore(out_b, p, vec4(v.b));
-  imageStore(out_a, p, vec4(v.a));
-}
-vec3 load_beauty(ivec2 p) { return vec3(imageLoad(out_r, p).r, imageLoad(out_g, p).r, imageLoad(out_b, p).r); }
+const int kOutputs = 1;
 #endif
 
 ivec2 image_size() { return ivec2(params.size_step.xy); }
@@ -92,7 +80,7 @@ struct PixelValue {
 void store(ivec2 p, GSample g, PixelValue value) {
   bool covered = g.surface > 0.0;
   float a = covered ? 1.0 : 0.0;  // alpha: coverage, as the forward models' clear/draw
-  store_beauty(p, vec4(finite_non_negative(value.v[0]), a));
+  imageStore(out_color, p, vec4(finite_non_negative(value.v[0]), a));
 #ifdef VKPHONG_AOV
   imageStore(out_normal_depth, p, covered ? vec4(g.N, g.depth) : vec4(0.0));
   imageStore(out_emission, p, vec4(finite_non_negative(value.v[2]), a));
@@ -127,7 +115,7 @@ void light_pixel(ivec2 p, GSample g) {
 // A lit lattice pixel's stored values (written by the lattice pass).
 PixelValue load_value(ivec2 p) {
   PixelValue value = zero_value();
-  value.v[0] = load_beauty(p);
+  value.v[0] = imageLoad(out_color, p).rgb;
 #ifdef VKPHONG_AOV
   value.v[2] = imageLoad(out_emission, p).rgb;
   value.v[3] = imageLoad(out_ambient, p).rgb;

@@ -51,7 +51,7 @@ FrameMemory frame_memory(int width, int height, ColorFormat format, int samples,
   FrameMemory m;
   m.largest_allocation = depth;
   m.total = depth;
-  for (const AttachmentChannels& a : frame_attachments(aov, true)) {  // with an A plane: the most
+  for (const AttachmentChannels& a : frame_attachments(aov, BeautyLayout::Planes)) {  // with an A plane: the most
     const uint64_t color = pixels * uint64_t(a.components) * color_bytes_per_component(format);
     const uint64_t msaa_color = s > 1 ? color * s : 0;
     m.largest_allocation = std::max({m.largest_allocation, color, msaa_color});
@@ -74,7 +74,7 @@ void check_frame_memory(const vk::Context& ctx, int width, int height, ColorForm
   }
   const std::string what = std::string(to_string(format)) +
                            (samples > 1 ? ", " + std::to_string(samples) + " samples" : "") +
-                           (aov ? ", " + std::to_string(frame_attachments(true, true).size()) + " AOV layers" : "");
+                           (aov ? ", " + std::to_string(frame_attachments(true, BeautyLayout::Planes).size()) + " AOV layers" : "");
   const std::string why =
       need.largest_allocation > limits.max_allocation
           ? "its largest image needs " + describe_bytes(need.largest_allocation) + ", more than the " +

@@ -135,7 +135,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
                              bool in_place_readback)
     : ctx_(ctx), width_(width), height_(height), in_place_readback_(in_place_readback),
       color_format_(settings.color_format),
-      attachments_(frame_attachments(settings.aov, true)),  // final once the requirements are known
+      attachments_(frame_attachments(settings.aov, BeautyLayout::Planes)),  // final once the requirements are known
       samples_(pipelines.samples()) {  // the set FrameRenderer chose (and checked) for these settings
   if (settings.precision == Precision::Fp16 && !ctx.has_float16())
     fail(ErrorKind::Device, "--precision fp16 needs shaderFloat16, which " + ctx.device_name() + " lacks");
@@ -155,7 +155,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   // switches, --uber).
   const SceneRequirements requirements = analyse(scene, settings);
   for (ShadingModel m : kAllShadingModels) per_draw_values_[int(m)] = requirements.per_draw_values(m);
-  attachments_ = frame_attachments(settings.aov, requirements.alpha_plane);
+  attachments_ = frame_attachments(settings.aov, requirements.beauty);
   const double aspect = effective_aspect(camera, width, height);
   gpu::FrameConstants constants{};
   constants.view_proj = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera));
@@ -183,7 +183,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   // Reading the attachment in place saves a 16-byte-per-pixel copy and a second
   // allocation whose first touch costs page faults (measured in docs/performance.md).
   // reduced-normals' compute passes write the single-sample attachments as
-  // r32f/rgba32f storage images (shaders/reduced_normals.glsl's format qualifiers):
+  // rgba32f storage images (shaders/reduced_normals.glsl's format qualifiers):
   // neither MSAA nor rgba16f can be combined with it.
   for (ShadingModel m : kAllShadingModels)
     if (draw_pipelines.uses(m) && shading_model_info(m).stage == LightingStage::Deferred) deferred_model_ = m;

@@ -76,10 +76,12 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     if (m.transmission != glm::dvec3(0.0)) r.transmission = true;
   }
   r.shading_models.assign(models.begin(), models.end());
-  r.alpha_plane = r.alpha_blend || settings.samples > 1 ||
-                  std::any_of(models.begin(), models.end(), [](ShadingModel m) {
-                    return shading_model_info(m).stage == LightingStage::Deferred;
-                  });
+  const bool deferred = std::any_of(models.begin(), models.end(), [](ShadingModel m) {
+    return shading_model_info(m).stage == LightingStage::Deferred;
+  });
+  r.beauty = deferred                                     ? BeautyLayout::Rgba
+             : r.alpha_blend || settings.samples > 1 ? BeautyLayout::Planes
+                                                          : BeautyLayout::CoveragePlanes;
   r.textures = uint32_t(textures.size());
   for (const auto& [kind, materials] : draws)
     r.draws.push_back({kind.first, kind.second, std::vector<uint32_t>(materials.begin(), materials.end())});
@@ -126,12 +128,12 @@ std::vector<PipelineVariant> SceneRequirements::pipeline_variants() const {
     if (!(s.baked_constants && shading_model_info(g.model).baked_constants)) {
       Specialization plain = s;
       plain.baked_constants = false;
-      v.push_back({g.model, precision, aov, plain, g.blend, std::nullopt, alpha_plane});
+      v.push_back({g.model, precision, aov, plain, g.blend, std::nullopt, beauty});
       continue;
     }
     Specialization baked = s;
     baked.flat_constants = false;
-    for (uint32_t m : g.materials) v.push_back({g.model, precision, aov, baked, g.blend, m, alpha_plane});
+    for (uint32_t m : g.materials) v.push_back({g.model, precision, aov, baked, g.blend, m, beauty});
   }
   return v;
 }

@@ -34,11 +34,11 @@ struct SceneRequirements : ShaderFeatures {
   uint32_t bakeable_materials = 0, max_baked_materials = 0;
   // Requested by the render.
   bool aov = false;
-  // Whether the beauty needs an A plane: some draw's alpha can be other than
-  // its coverage (BLEND, MSAA's partial coverage, reduced-normals' compute
-  // passes, which write alpha themselves). Else alpha rides in the R plane's
-  // sign bit (shading/attachments.h).
-  bool alpha_plane = true;
+  // How the beauty is held without AOVs (shading/attachments.h): one RGBA
+  // attachment for a deferred model's compute passes; else planes, with an A
+  // plane where some draw's alpha can be other than its coverage (BLEND,
+  // MSAA's partial coverage), alpha in the R plane's sign bit otherwise.
+  BeautyLayout beauty = BeautyLayout::Planes;
   bool uber = false;  // --uber: every pipeline keeps every term (Specialization{})
   Precision precision = Precision::Fp32;
   std::vector<ShadingModel> shading_models;  // in use, in enum order

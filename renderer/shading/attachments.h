@@ -6,14 +6,17 @@
 // a time (~230 of the 450 x86 instructions of Gouraud's fragment shader on
 // glmark2's cat); a single-channel attachment takes the mask as it is (4
 // planes: 296 instructions in all; docs/peers.md has the frame times).
-// Where alpha can only be coverage (no BLEND draw, one sample, no deferred
-// model: every written pixel is a fragment's, alpha 1, every other one the
-// clear's 0) there is no A plane: the R plane is cleared to -0.0 and a
-// fragment writes its red with the sign bit clear (radiance is never
-// negative), so the sign says whether the pixel was drawn.
+// Where alpha can only be coverage (no BLEND draw, one sample: every written
+// pixel is a fragment's, alpha 1, every other one the clear's 0) there is no
+// A plane: the R plane is cleared to -0.0 and a fragment writes its red with
+// the sign bit clear (radiance is never negative), so the sign says whether
+// the pixel was drawn.
 // With --aov the beauty is one 4-channel attachment followed by the layers, in
 // the order of the outputs in shaders/outputs.glsl: planes would need 10
-// attachments, more than lavapipe's 8.
+// attachments, more than lavapipe's 8. A frame of reduced-normals keeps one
+// 4-channel beauty too: its compute passes store a pixel per image store, and
+// four planes cost it ~17 % (1080p, 120 -> 141 ms); its forward draws use the
+// AOV builds of their shaders, whose location 0 is that attachment.
 #pragma once
 
 #include <array>
@@ -64,12 +67,21 @@ struct AttachmentLayout {
     return n;
   }
 };
-// `alpha_plane`: whether a draw's alpha can be other than coverage
-// (SceneRequirements::alpha_plane); without AOVs only.
-inline AttachmentLayout frame_attachments(bool aov, bool alpha_plane) {
+// How a frame without AOVs holds its beauty (SceneRequirements::beauty decides).
+enum class BeautyLayout {
+  Planes,          // R, G, B, A planes: some draw's alpha is not its coverage (BLEND, MSAA)
+  CoveragePlanes,  // R, G, B planes, A in R's sign bit
+  Rgba,            // one RGBA attachment: reduced-normals' frames
+};
+inline AttachmentLayout frame_attachments(bool aov, BeautyLayout beauty) {
   if (aov) return {kAovAttachments.data(), kAovAttachments.size()};
-  if (alpha_plane) return {kPlanarBeautyAttachments.data(), kPlanarBeautyAttachments.size()};
-  return {kCoverageBeautyAttachments.data(), kCoverageBeautyAttachments.size(), true};
+  switch (beauty) {
+    case BeautyLayout::Planes: return {kPlanarBeautyAttachments.data(), kPlanarBeautyAttachments.size()};
+    case BeautyLayout::CoveragePlanes:
+      return {kCoverageBeautyAttachments.data(), kCoverageBeautyAttachments.size(), true};
+    case BeautyLayout::Rgba: break;
+  }
+  return {kAovAttachments.data(), 1};  // the AOV layout's beauty alone
 }
 // The R plane's clear value where it carries coverage: -0.0f, as bits.
 inline constexpr uint32_t kUncoveredRedBits = 0x80000000u;

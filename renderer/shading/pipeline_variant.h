@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "scene/scene.h"
+#include "shading/attachments.h"
 
 namespace vkphong {
 
@@ -109,16 +110,16 @@ struct PipelineVariant {
   bool blend = false;
   // With Specialization::baked_constants: the one material this pipeline draws.
   std::optional<uint32_t> baked_material;
-  // The frame's beauty has an A plane (shading/attachments.h); without one,
-  // a pipeline draws into the R, G and B planes only. Not with AOVs.
-  bool alpha_plane = true;
+  // How the frame holds its beauty without AOVs (shading/attachments.h): the
+  // attachments a pipeline draws into.
+  BeautyLayout beauty = BeautyLayout::Planes;
 
   // Identifies the pipeline: every field that changes the compiled code or state.
   std::vector<uint32_t> key() const {
     std::vector<uint32_t> k = {uint32_t(model), uint32_t(precision), uint32_t(aov), uint32_t(blend)};
     for (const Specialization::Constant& c : specialization.constants()) k.push_back(c.value);
     k.push_back(baked_material.value_or(~0u));
-    k.push_back(uint32_t(alpha_plane));
+    k.push_back(uint32_t(beauty));
     k.insert(k.end(), specialization.baked_values.begin(), specialization.baked_values.end());
     return k;
   }

@@ -20,7 +20,13 @@
 namespace vkphong {
 namespace {
 
-Spirv spirv(const char* file, const PipelineVariant& v) { return embedded_spirv(file, v.precision, v.aov); }
+// A forward model in a frame with one RGBA beauty attachment (BeautyLayout::Rgba)
+// runs the AOV build of its shaders: its location 0 is that attachment, and
+// the layers' outputs meet none.
+bool aov_build(const PipelineVariant& v) {
+  return v.aov || (v.beauty == BeautyLayout::Rgba && shading_model_info(v.model).stage != LightingStage::Deferred);
+}
+Spirv spirv(const char* file, const PipelineVariant& v) { return embedded_spirv(file, v.precision, aov_build(v)); }
 
 // What distinguishes one shading model's pipeline from another's.
 struct ShadingModelProgram {
@@ -65,7 +71,7 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
   const bool flat = v.specialization.flat_constants && m.flat_constants_vertex;
   // Or the pair with only position and normal in (and out), for a scene that
   // needs no more (the vertex-lit ones carry the front colour only).
-  const bool lean = !flat && m.lean_vertex && !v.aov && v.specialization.untextured_white() &&
+  const bool lean = !flat && m.lean_vertex && !aov_build(v) && v.specialization.untextured_white() &&
                     (m.stage == LightingStage::Fragment || !v.specialization.double_sided);
   ShadingModelProgram p{spirv(flat ? m.flat_constants_vertex : lean ? m.lean_vertex : m.vertex, v),
                         spirv(flat ? m.flat_constants_fragment : lean ? m.lean_fragment : m.fragment, v),
@@ -176,7 +182,7 @@ vk::UniquePipeline PipelineSet::create(const PipelineVariant& variant) const {
   depth.depthWriteEnable = variant.blend ? VK_FALSE : VK_TRUE;  // BLEND: test against the opaque depth only
   depth.depthCompareOp = VK_COMPARE_OP_GREATER;  // reversed depth: 1 at znear, 0 at infinity
   // The frame's attachments (planar beauty, or the AOV layers), or a deferred model's G-buffer.
-  const AttachmentLayout layout = frame_attachments(variant.aov, variant.alpha_plane);
+  const AttachmentLayout layout = frame_attachments(variant.aov, variant.beauty);
   const uint32_t attachments = program.color_attachments.value_or(uint32_t(layout.size()));
   VkPipelineColorBlendAttachmentState attachment{};
   attachment.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
