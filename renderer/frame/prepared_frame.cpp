@@ -384,16 +384,19 @@ std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> PreparedFrame::record_clears(V
   for (size_t a = 0; a < drawn.size(); ++a) {
     const vk::Image& image = drawn[a];
     const vk::ImageMemoryAlias& alias = fill_aliases_[a];
-    if (alias && !(narrow && attachments_[a].components == 1)) {
-      // The render area's rows, whole (one contiguous range; what lies beside
-      // the area is cleared already): zero bits are (0, 0, 0, 0), kUncoveredRedBits -0.0.
-      const VkDeviceSize pitch = image.row_pitch();
-      const VkDeviceSize first = image.subresource_offset() + VkDeviceSize(render_area_.offset.y) * pitch;
-      const VkDeviceSize bytes = std::min(VkDeviceSize(render_area_.extent.height) * pitch, alias.size() - first);
+    // The render area's rows, whole (one contiguous range; what lies beside
+    // the area is cleared already): zero bits are (0, 0, 0, 0), kUncoveredRedBits
+    // -0.0. A fill writes whole dwords: a range that is not (an odd-width RGBA16F
+    // plane without row padding) is the render pass's to clear.
+    const VkDeviceSize pitch = image.row_pitch();
+    const VkDeviceSize first = image.subresource_offset() + VkDeviceSize(render_area_.offset.y) * pitch;
+    const VkDeviceSize bytes =
+        alias ? std::min(VkDeviceSize(render_area_.extent.height) * pitch, alias.size() - first) : 0;
+    if (alias && first % 4 == 0 && bytes % 4 == 0 && !(narrow && attachments_[a].components == 1)) {
       image_barrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, whole ? VK_IMAGE_LAYOUT_UNDEFINED : rest,
                     VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
                     VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-      vkCmdFillBuffer(cmd, alias.handle(), first, bytes / 4 * 4, clear_bits(attachments_, a, color_format_));
+      vkCmdFillBuffer(cmd, alias.handle(), first, bytes, clear_bits(attachments_, a, color_format_));
       image_barrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_GENERAL,
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
                     VK_ACCESS_2_TRANSFER_WRITE_BIT, kAttachmentStage, kAttachmentAccess);
