@@ -80,7 +80,7 @@ class PreparedFrame {
   int width_, height_;
   bool in_place_readback_;
   ColorFormat color_format_;
-  AttachmentLayout attachments_;  // of colors_ (and msaa_colors_): planar beauty, or the AOV layers
+  AttachmentLayout attachments_;  // of colors_ (and msaa_colors_): the beauty's planes, its RGBA, or the AOV layers
   VkSampleCountFlagBits samples_;
   std::unique_ptr<GpuScene> gpu_scene_;
   std::unique_ptr<ReducedNormalsPass> reduced_;  // when a draw is opaque/MASK reduced-normals

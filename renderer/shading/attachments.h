@@ -5,7 +5,7 @@
 // widening each lane's coverage mask to the pixel's four channels one lane at
 // a time (~230 of the 450 x86 instructions of Gouraud's fragment shader on
 // glmark2's cat); a single-channel attachment takes the mask as it is (4
-// planes: 296 instructions in all; docs/peers.md has the frame times).
+// planes: 296 instructions in all, 3: 265; docs/peers.md has the frame times).
 // Where alpha can only be coverage (no BLEND draw, one sample: every written
 // pixel is a fragment's, alpha 1, every other one the clear's 0) there is no
 // A plane: the R plane is cleared to -0.0 and a fragment writes its red with
