@@ -425,8 +425,12 @@ TEST_F(TextureAlphaTest, PlanarBeautyHoldsTheRgbaBeautysPixels) {
       std::printf("%s: planar vs RGBA beauty, max abs difference %.3g\n", what.c_str(), worst);
       EXPECT_LE(worst, 1e-6) << what;
       EXPECT_GT(uncovered, 0u) << what;
-      if (k.scene == &blend) EXPECT_GT(partial, 0u) << what << ": no alpha between 0 and 1 to compare";
-      if (k.scene == &opaque && k.samples == 1) EXPECT_GT(black, 0u) << what << ": no drawn black pixel";
+      if (k.scene == &blend) {
+        EXPECT_GT(partial, 0u) << what << ": no alpha between 0 and 1 to compare";
+      }
+      if (k.scene == &opaque && k.samples == 1) {
+        EXPECT_GT(black, 0u) << what << ": no drawn black pixel";
+      }
     }
   }
 }
