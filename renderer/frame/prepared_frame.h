@@ -13,10 +13,10 @@
 
 #include "frame/frame_counts.h"
 #include "frame/render_settings.h"
-#include "shading/attachments.h"
 #include "frame/render_target.h"
 #include "image/image.h"
 #include "scene/scene.h"
+#include "shading/attachments.h"
 #include "vk/buffer.h"
 #include "vk/handle.h"
 #include "vk/image.h"
