@@ -81,6 +81,10 @@ set_tests_properties(bench_cli PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALI
 add_test(NAME outputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 set_tests_properties(outputs PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
+# Inputs that are not the user's (docs/robustness.md): hostile manifests, shard folders, OUT folders, FIFOs.
+add_test(NAME hostile_inputs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
+set_tests_properties(hostile_inputs PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
 
 # Image comparison, heatmap, regress manifest and reports: no device.
 add_executable(vkphong_compare_tests compare_test.cpp sharding_test.cpp)

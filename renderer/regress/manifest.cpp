@@ -183,6 +183,9 @@ Manifest load_manifest(const std::string& path) {
     if (!names.insert(k.name).second) cx.bad(where + ".name", "\"" + k.name + "\" is used twice");
     k.scene_as_written = get_string(cx, c, "scene", where, "");
     if (k.scene_as_written.empty()) cx.bad(where + ".scene", "missing");
+    if (k.scene_as_written[0] == '-')
+      cx.bad(where + ".scene", "\"" + k.scene_as_written + "\" starts with '-' (it would read as an option); write ./" +
+                                   k.scene_as_written);
     k.scene = resolve(m.dir, k.scene_as_written);
     for (const auto& [var, dir] : {std::pair{"${assets}/", &m.assets_dir}, std::pair{"${assets_next}/", &m.assets_next_dir}}) {
       const std::string prefix = var;

@@ -47,12 +47,17 @@ int report_rank(Outcome o) { return int(o); }
 bool is_failure(Outcome o) { return o == Outcome::Error || o == Outcome::Missing || o == Outcome::Fail; }
 
 std::vector<std::string> render_arguments(const Case& c, const std::string& output) {
-  std::vector<std::string> a = {"render", c.scene, "-o", output, "--size", c.size};
+  std::vector<std::string> a = {"render", "-o", output, "--size", c.size};
   if (!c.shading.empty()) a.insert(a.end(), {"--shading", c.shading});
   if (!c.specular.empty()) a.insert(a.end(), {"--specular", c.specular});
   if (!c.precision.empty()) a.insert(a.end(), {"--precision", c.precision});
   if (c.half) a.push_back("--half");
   a.insert(a.end(), c.options.begin(), c.options.end());
+  // The scene last, after "--": whatever it is spelled like, the child reads
+  // it as the scene, never as an option (a scene "--png=/x" would otherwise
+  // write /x). "./" on top, for a render that predates "--".
+  a.push_back("--");
+  a.push_back(c.scene.rfind('-', 0) == 0 ? "./" + c.scene : c.scene);
   return a;
 }
 
