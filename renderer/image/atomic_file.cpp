@@ -49,6 +49,46 @@ bool write_all(int fd, const std::vector<unsigned char>& bytes) {
   return true;
 }
 
+// A name's own identity (lstat: a symlink is itself, not what it points to).
+FileIdentity identify_name(const std::string& path) {
+  FileIdentity id;
+  struct stat st {};
+  id.resolved = path;
+  if (lstat(path.c_str(), &st) != 0) return id;
+  id.exists = true;
+  id.dev = st.st_dev;
+  id.ino = st.st_ino;
+  return id;
+}
+
+// A hidden name beside `target` (".NAME.KIND.PID.N") that no file has yet.
+std::string unused_name_beside(const std::string& target, const char* kind, unsigned counter) {
+  const auto [dir, name] = split_path(target);
+  return join(dir, "." + name + "." + kind + "." + std::to_string(getpid()) + "." + std::to_string(counter));
+}
+
+// Keeps the file at `target` under a hidden name beside it until the run's
+// renames are done; "" when there is none. A hard link leaves `target` in
+// place; where links are refused (no hard links on the file system, EXDEV for
+// a bind mount, EPERM for chattr +i) the file is renamed aside instead, which
+// fails the same way for a file that cannot be replaced at all.
+std::string keep_previous(const std::string& target, int& err) {
+  struct stat st {};
+  err = 0;
+  if (lstat(target.c_str(), &st) != 0) return "";
+  for (unsigned counter = 0; counter < 1000; ++counter) {
+    const std::string backup = unused_name_beside(target, "old", counter);
+    if (link(target.c_str(), backup.c_str()) == 0) return backup;
+    if (errno == EEXIST) continue;
+    if (rename(target.c_str(), backup.c_str()) == 0) return backup;
+    err = errno;
+    if (err == EBUSY || err == EXDEV) err = EBUSY;  // a mount point: say so
+    return "";
+  }
+  err = EEXIST;
+  return "";
+}
+
 }  // namespace
 
 bool FileIdentity::same_file(const FileIdentity& other) const {
@@ -113,7 +153,7 @@ OutputSet::~OutputSet() {
   for (auto& o : outputs_) o->drop_temp();
 }
 
-void OutputSet::add(const std::string& path, const std::string& option) {
+void OutputSet::add(const std::string& path, const std::string& option, Place place) {
   auto o = std::make_unique<Output>();
   o->path = path;
   o->label = option.empty() ? path : option + " " + path;
@@ -122,7 +162,12 @@ void OutputSet::add(const std::string& path, const std::string& option) {
   if (name.empty() || name == "." || name == "..") fail_write(path, "not a file name (a folder?)");
 
   struct stat st {};
-  if (lstat(path.c_str(), &st) == 0) {
+  if (place == Place::Owned && lstat(path.c_str(), &st) == 0 && !S_ISDIR(st.st_mode)) {
+    // Ours to replace, whatever it is: the rename replaces the name itself.
+    const std::string d = real_path(dir);
+    if (d.empty()) fail_write(path, std::strerror(errno));
+    o->target = join(d, name);
+  } else if (lstat(path.c_str(), &st) == 0) {
     if (stat(path.c_str(), &st) != 0) {
       if (errno == ENOENT) fail_write(path, "a symlink to a missing file (not written through; name the file itself)");
       fail_write(path, std::strerror(errno));
@@ -153,7 +198,7 @@ void OutputSet::add(const std::string& path, const std::string& option) {
   }
   if (!o->stream && access(split_path(o->target).first.c_str(), W_OK) != 0)
     fail_write(path, std::strerror(errno));
-  o->id = identify(path);
+  o->id = place == Place::Owned ? identify_name(o->target) : identify(path);
 
   std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& other : outputs_)
@@ -250,19 +295,57 @@ void OutputSet::commit() {
     if (close(fd) != 0) fail_write(o->path, std::strerror(errno));
     o->staged = false;
   }
-  for (auto& o : outputs_) {
-    if (o->stream || o->temp.empty()) continue;
-    if (std::rename(o->temp.c_str(), o->target.c_str()) != 0) fail_write(o->path, std::strerror(errno));
-    interrupts::remove_temporary(o->slot);
-    o->temp.clear();
-    o->slot = -1;
-    o->staged = false;
+  rename_all();
+}
+
+void OutputSet::rename_all() {
+  const interrupts::Hold hold;  // no signal between the first rename and the last
+  struct Step {
+    Output* o;
+    std::string backup;
+    bool renamed = false;
+  };
+  std::vector<Step> steps;
+  for (auto& o : outputs_)
+    if (!o->stream && !o->temp.empty()) steps.push_back({o.get(), ""});
+  const bool several = steps.size() > 1;
+  // Puts every previous file back (a kept link is dropped, a file renamed
+  // aside returns), removes new files, and fails naming the output and why.
+  auto undo = [&](const Output& failed, int err) {
+    for (Step& s : steps) {
+      const char* target = s.o->target.c_str();
+      struct stat st {};
+      if (s.renamed && !s.backup.empty()) std::rename(s.backup.c_str(), target);
+      else if (s.renamed) unlink(target);
+      else if (!s.backup.empty() && lstat(target, &st) == 0) unlink(s.backup.c_str());
+      else if (!s.backup.empty()) std::rename(s.backup.c_str(), target);
+    }
+    std::string why = std::strerror(err);
+    if (err == EBUSY) why += " (a mount point, e.g. a bind-mounted file: it cannot be replaced)";
+    if (err == EPERM) why += " (an immutable or append-only file?)";
+    fail_write(failed.path, why + (several ? "; no output of this run was replaced" : ""));
+  };
+  for (Step& s : steps) {
+    int err = 0;
+    s.backup = keep_previous(s.o->target, err);
+    if (err) undo(*s.o, err);
+  }
+  for (Step& s : steps) {
+    if (std::rename(s.o->temp.c_str(), s.o->target.c_str()) != 0) undo(*s.o, errno);
+    s.renamed = true;
+  }
+  for (Step& s : steps) {
+    if (!s.backup.empty()) unlink(s.backup.c_str());
+    interrupts::remove_temporary(s.o->slot);
+    s.o->temp.clear();
+    s.o->slot = -1;
+    s.o->staged = false;
   }
 }
 
-void write_bytes_atomically(const std::string& target, const std::vector<unsigned char>& bytes) {
+void write_bytes_atomically(const std::string& target, const std::vector<unsigned char>& bytes, Place place) {
   OutputSet one;
-  one.add(target);
+  one.add(target, "", place);
   one.stage(target, bytes);
   one.commit();
 }

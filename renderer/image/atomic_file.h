@@ -38,6 +38,15 @@ class InputSet {
   std::vector<std::pair<std::string, FileIdentity>> inputs_;
 };
 
+// Who owns the place an output is written to.
+enum class Place {
+  User,   // named by the user: a symlink is written through, a FIFO or a
+          // character device written to (see OutputSet::add)
+  Owned,  // inside a folder vkphong owns (regress's OUT): whatever is there
+          // (a symlink, a hard link, a FIFO, a device) is replaced by the
+          // rename, never followed, opened or written to
+};
+
 // The outputs of one run, committed together. Thread-safe (regress stages
 // goldens from its worker threads).
 class OutputSet {
@@ -55,27 +64,33 @@ class OutputSet {
   // A regular file (or a symlink to one: written through, the link is kept)
   // is replaced by rename; a character device or FIFO is written to directly
   // at commit (never replaced); a FIFO without a reader is refused then.
-  void add(const std::string& path, const std::string& option = "");
+  void add(const std::string& path, const std::string& option = "", Place place = Place::User);
   // Refuses (Error(Usage)) an output that is one of `inputs`.
   void refuse_inputs(const InputSet& inputs) const;
   // Writes `bytes` for the declared output `path`: a regular file into a new
   // temporary beside it, written and flushed now (a full disk fails here); a
   // stream's bytes are kept for commit. Error(Io) on failure.
   void stage(const std::string& path, const std::vector<unsigned char>& bytes);
-  // Writes the streams, then renames every temporary onto its file. Outputs
-  // never staged are left as they are.
+  // Writes the streams, then renames every temporary onto its file, all or
+  // nothing: each previous file is kept under a hidden name (a hard link, else
+  // renamed aside) before the first rename, so that a file that cannot be
+  // replaced (a bind mount, chattr +i) is found before any is, and a rename
+  // that still fails puts every replaced file back. Signals wait meanwhile.
+  // Outputs never staged are left as they are.
   void commit();
   bool declared(const std::string& path) const;
 
  private:
   struct Output;
   Output& find(const std::string& path) const;
+  void rename_all();
   std::vector<std::unique_ptr<Output>> outputs_;
   mutable std::mutex mutex_;
 };
 
 // A set of one: declare, stage and commit `target` (what write_exr, the PNG
 // writers and the pipeline cache use).
-void write_bytes_atomically(const std::string& target, const std::vector<unsigned char>& bytes);
+void write_bytes_atomically(const std::string& target, const std::vector<unsigned char>& bytes,
+                            Place place = Place::User);
 
 }  // namespace vkphong

@@ -22,6 +22,8 @@ struct TempSlot {
 };
 TempSlot g_temps[kSlots];
 std::atomic<pid_t> g_children[kSlots];
+std::atomic<int> g_holds{0};    // open Hold scopes
+std::atomic<int> g_held{0};     // the first signal that arrived during one
 
 void sleep_ms(long ms) {
   timespec t{ms / 1000, (ms % 1000) * 1000000L};
@@ -30,6 +32,11 @@ void sleep_ms(long ms) {
 }
 
 void on_signal(int sig) {
+  if (g_holds.load() > 0) {
+    int none = 0;
+    g_held.compare_exchange_strong(none, sig);
+    return;
+  }
   const int saved = errno;
   for (TempSlot& s : g_temps)
     if (s.state.load() == 2) unlink(s.path);
@@ -62,6 +69,13 @@ void install() {
   // Past a file-size limit (ulimit -f) a write fails with EFBIG, which is one
   // error line and no output, instead of a core dump.
   signal(SIGXFSZ, SIG_IGN);
+}
+
+Hold::Hold() { g_holds.fetch_add(1); }
+
+Hold::~Hold() {
+  if (g_holds.fetch_sub(1) != 1) return;
+  if (const int sig = g_held.exchange(0)) raise(sig);
 }
 
 int add_temporary(const std::string& path) {

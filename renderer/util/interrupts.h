@@ -30,6 +30,17 @@ void remove_temporary(int slot);
 int add_child(pid_t pid);
 void remove_child(int slot);
 
+// A stretch that a signal must not cut in two (renaming a run's outputs into
+// place, or rolling them back): SIGINT, SIGTERM and SIGHUP arriving meanwhile
+// are held, and the first is acted on when the outermost Hold ends. Nests.
+class Hold {
+ public:
+  Hold();
+  ~Hold();
+  Hold(const Hold&) = delete;
+  Hold& operator=(const Hold&) = delete;
+};
+
 // The handler's child clean-up, also for a timed-out case: SIGTERM to the
 // group, up to `grace_ms` for the child to exit, then SIGKILL; reaps it.
 // Returns the child's wait status.
