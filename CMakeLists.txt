@@ -117,6 +117,8 @@ add_library(vkphong_core STATIC
   renderer/regress/figures.cpp
   renderer/regress/manifest.cpp
   renderer/regress/runner.cpp
+  renderer/regress/case_folder.cpp
+  renderer/util/json_input.cpp
   renderer/regress/junit.cpp
   renderer/regress/html.cpp
   renderer/regress/sharding.cpp

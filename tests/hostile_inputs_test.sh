@@ -108,4 +108,135 @@ fi
 pass "2: a file that cannot be replaced at commit (bind mount, chattr +i) leaves every output as it was"
 fi
 
+# ------------------------------------------------------ 3: links planted inside OUT are replaced, never followed
+if section 3; then
+mkdir -p m3/outside/d m3/out/cases/c m3/out/cases
+manifest m3/m.json '{"name": "c", "scene": "../scene.gltf"}, {"name": "d", "scene": "../scene.gltf", "shading": "flat"}'
+run regress m3/m.json -o m3/goldens --update
+for f in new.png golden.png heatmap.png; do echo "keep $f" >m3/outside/$f; ln -sfn "$TMP/m3/outside/$f" m3/out/cases/c/$f; done
+echo "keep exr" >m3/outside/d/new.exr
+echo "keep log" >m3/outside/d/render.log
+ln -sfn "$TMP/m3/outside/d" m3/out/cases/d
+echo "keep report" >m3/outside/report.html
+ln -sfn "$TMP/m3/outside/report.html" m3/out/report.html
+cp scene.gltf m3/buffer.bin
+ln m3/buffer.bin m3/out/cases/c/render.log
+run regress m3/m.json -o m3/out
+[ $status -eq 0 ] || die "3: regress into an OUT with planted links: exit $status"
+for f in new.png golden.png heatmap.png; do
+  [ "$(cat m3/outside/$f)" = "keep $f" ] || die "3: OUT/cases/c/$f, a symlink out of OUT, was written through"
+  [ ! -L m3/out/cases/c/$f ] && is_png m3/out/cases/c/$f || die "3: OUT/cases/c/$f is not a new PNG"
+done
+[ "$(cat m3/outside/d/new.exr)" = "keep exr" ] && [ "$(cat m3/outside/d/render.log)" = "keep log" ] ||
+  die "3: OUT/cases/d, a symlink to a folder outside, was followed"
+[ ! -L m3/out/cases/d ] && [ -d m3/out/cases/d ] || die "3: OUT/cases/d is not a real folder now"
+[ "$(cat m3/outside/report.html)" = "keep report" ] || die "3: OUT/report.html, a symlink, was written through"
+cmp -s scene.gltf m3/buffer.bin || die "3: OUT/cases/c/render.log, a hard link to a file, emptied that file"
+pass "3: symlinks and hard links planted in OUT (case files, a case folder, the report, render.log) are replaced"
+fi
+
+# ------------------------------------------------------ 9: a golden that is a case's working file
+if section 9; then
+mkdir -p m9/out/cases/bad
+manifest m9/m.json '{"name": "bad", "scene": "../scene.gltf", "golden": "out/cases/bad/new.exr"}'
+cp probe.exr m9/out/cases/bad/new.exr
+run regress m9/m.json -o m9/out --update
+expect_one_error 2 "9: --update, a golden that is OUT/cases/NAME/new.exr"
+cmp -s probe.exr m9/out/cases/bad/new.exr || die "9: the golden at OUT/cases/bad/new.exr was deleted or replaced"
+pass "9: a golden that is a case's working file is refused before any render"
+fi
+
+# ------------------------------------------------------ 10: SIGPIPE
+if section 10; then
+mkdir -p t10
+timeout 60 "$BIN" render scene.gltf -o /dev/stdout --png t10/p.png --size 256x192 2>t10/err | head -c 10 >/dev/null
+st=${PIPESTATUS[0]}
+[ "$st" -eq 1 ] || die "10: render -o /dev/stdout | head -c 10: exit $st, expected 1 (an error line, not SIGPIPE)"
+[ "$(wc -l <t10/err)" -eq 1 ] && grep -q '^vkphong: error: .*pipe' t10/err || die "10: closed pipe: not one error line: $(cat t10/err)"
+no_leftovers t10 "10: render into a closed pipe"
+[ ! -e t10/p.png ] || die "10: the PNG was committed after the stream failed"
+pass "10: a closed pipe is one error line (exit 1), temporaries removed"
+fi
+
+# ------------------------------------------------------ 11: interrupting regress -j2
+if section 11; then
+mkdir -p m11
+cat >m11/slow.sh <<EOF
+#!/bin/sh
+echo \$\$ >>"$TMP/m11/pids"
+sleep 0.3
+exec "$BIN" "\$@"
+EOF
+chmod +x m11/slow.sh
+cases=""
+for i in 1 2 3 4 5 6 7 8; do cases="$cases${cases:+, }{\"name\": \"c$i\", \"scene\": \"../scene.gltf\"}"; done
+manifest m11/m.json "$cases"
+for attempt in 1 2 3; do
+  rm -f m11/pids
+  # SIGTERM: one handler serves SIGINT, SIGTERM and SIGHUP (a script's background job starts with SIGINT ignored).
+  "$BIN" regress m11/m.json -o m11/out -j2 --update --vkphong "$TMP/m11/slow.sh" >/dev/null 2>&1 &
+  pid=$!
+  sleep "0.$((attempt * 3))"
+  kill -TERM $pid
+  wait $pid
+  sleep 1.5
+  for child in $(cat m11/pids 2>/dev/null); do
+    kill -0 "$child" 2>/dev/null && { kill -9 -- "-$child" 2>/dev/null; die "11: attempt $attempt: render $child outlived regress"; }
+  done
+  left=$(find m11 -name '.*.tmp.*' | head -1)
+  [ -z "$left" ] || die "11: attempt $attempt: temporary left: $left"
+  ls m11/*.exr >/dev/null 2>&1 && die "11: attempt $attempt: an interrupted --update wrote a golden"
+done
+pass "11: SIGTERM to regress -j2 stops and reaps every render, leaves no temporary (3 attempts)"
+fi
+
+# ------------------------------------------------------ 12-14: FIFOs where files belong
+if section 12 || section 13 || section 14; then
+mkdir -p m12
+mkfifo m12/fifo.exr
+run diff m12/fifo.exr probe.exr
+expect_one_error 2 "12: diff FIFO.exr"
+grep -q 'FIFO' "$TMP/stderr" || die "12: diff FIFO: the error does not say it is a FIFO"
+manifest m12/m.json '{"name": "f", "scene": "../scene.gltf", "golden": "fifo.exr"}'
+run regress m12/m.json -o m12/out
+[ $status -eq 1 ] && grep -q 'FIFO' "$TMP/stdout" || die "12: regress with a FIFO golden: exit $status, not an error case naming the FIFO"
+pass "12: a FIFO as an EXR input is refused (diff, regress), not waited on"
+manifest m12/m2.json '{"name": "g", "scene": "../scene.gltf"}'
+mkdir -p m12/out2/cases/g
+mkfifo m12/out2/cases/g/render.log
+run regress m12/m2.json -o m12/out2
+[ $status -eq 1 ] || die "13: regress with a FIFO as render.log: exit $status (the case has no golden: 1)"
+[ -f m12/out2/cases/g/render.log ] && [ ! -p m12/out2/cases/g/render.log ] || die "13: render.log is still a FIFO"
+pass "13: a FIFO planted as OUT/cases/NAME/render.log is replaced, not opened"
+mkfifo m12/status
+TEST_SHARD_STATUS_FILE=m12/status run regress m12/m2.json -o m12/out3
+expect_one_error 1 "14: TEST_SHARD_STATUS_FILE naming a FIFO"
+exec 3<>m12/status
+TEST_SHARD_STATUS_FILE=m12/status run regress m12/m2.json -o m12/out3
+exec 3>&-
+expect_one_error 1 "14: TEST_SHARD_STATUS_FILE naming a FIFO with a reader"
+pass "14: TEST_SHARD_STATUS_FILE naming a FIFO is one error line, no hang"
+fi
+
+# ------------------------------------------------------ 16: the pipeline cache
+if section 16; then
+mkdir -p c16
+XDG_CACHE_HOME=$TMP/c16 run render scene.gltf -o c16.exr "${SMALL[@]}"
+cache=$(ls c16/vkphong/pipelines-*.bin 2>/dev/null | head -1)
+[ -n "$cache" ] || die "16: no pipeline cache written under XDG_CACHE_HOME"
+rm -f "$cache"; mkfifo "$cache"
+XDG_CACHE_HOME=$TMP/c16 run render scene.gltf -o c16.exr "${SMALL[@]}"
+[ $status -eq 0 ] && grep -q 'warning: .*pipeline cache.*FIFO' "$TMP/stderr" || die "16: a FIFO as the pipeline cache: exit $status, no warning"
+[ -f "$cache" ] && [ ! -p "$cache" ] || die "16: the FIFO was not replaced by a cache file"
+rm -f "$cache"; ln -s /dev/zero "$cache"
+XDG_CACHE_HOME=$TMP/c16 run render scene.gltf -o c16.exr "${SMALL[@]}"
+[ $status -eq 0 ] && grep -q 'warning: .*pipeline cache' "$TMP/stderr" || die "16: a link to /dev/zero as the pipeline cache: exit $status, no warning"
+echo "user data" >c16/user-file
+rm -f "$cache"; ln -s "$TMP/c16/user-file" "$cache"
+XDG_CACHE_HOME=$TMP/c16 run render scene.gltf -o c16.exr "${SMALL[@]}"
+[ $status -eq 0 ] || die "16: a link to a user file as the pipeline cache: exit $status"
+[ "$(cat c16/user-file)" = "user data" ] || die "16: the pipeline cache wrote through a symlink into a user file"
+pass "16: a FIFO, a link to /dev/zero or to a user file as the pipeline cache: a warning, never a hang or a write through"
+fi
+
 echo "$passed passed"

@@ -2,6 +2,8 @@
 // the goldens, write a JUnit XML and an HTML report. Exit 0: no failures
 // (passes, warnings, skips, updates), 1: a case failed, errored or has no
 // golden, 2: usage or manifest error.
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,6 +20,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "image/atomic_file.h"
+#include "regress/case_folder.h"
 #include "regress/figures.h"
 #include "regress/html.h"
 #include "regress/junit.h"
@@ -122,11 +125,17 @@ void confine_golden(const Manifest& m, const Case& c) {
   // Regress does not know which buffers and images a scene reads; whatever an
   // existing golden is, it must be an EXR to be replaced (not a buffer, a
   // texture, a README).
-  if (fs::exists(resolved, ec)) {
-    std::ifstream in(resolved, std::ios::binary);
+  struct stat st {};
+  if (lstat(resolved.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) refuse_golden(index, c, "a folder, not a file");
+    // Opened without blocking and judged by fstat: a FIFO there cannot hang the check.
+    const int fd = open(resolved.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
     char magic[4] = {};
-    in.read(magic, 4);
-    if (!in || std::memcmp(magic, "\x76\x2f\x31\x01", 4) != 0) refuse_golden(index, c, "an existing file that is not an EXR image");
+    const bool regular = fd >= 0 && fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+    const bool exr = regular && read(fd, magic, 4) == 4 && std::memcmp(magic, "\x76\x2f\x31\x01", 4) == 0;
+    if (fd >= 0) close(fd);
+    if (!regular) refuse_golden(index, c, "not a regular file");
+    if (!exr) refuse_golden(index, c, "an existing file that is not an EXR image");
   }
   make_folder(resolved.parent_path().string(), "the golden's folder");
 }
@@ -233,17 +242,19 @@ int regress_command(const std::vector<std::string>& raw_argv) {
     selected = kept;
   }
   make_folder(run.out_dir, "the output folder");
-  make_folder(run.out_dir + "/cases", "the cases folder");
+  own_folder(run.out_dir + "/cases");  // regress's own: a link there is replaced, never followed
 
   // Every file this run writes at the end, declared now (refused at once when
   // unwritable, colliding or an input) and committed together after the
   // cases: the reports and, with --update, the new goldens.
   OutputSet outputs;
+  // Inside OUT regress owns the tree: a link, FIFO or device at a report's
+  // name is replaced, never followed. A --junit FILE is the user's own.
   const std::string junit = args.value("--junit").value_or(run.out_dir + "/junit.xml");
   const std::string html = run.out_dir + "/report.html", results_path = run.out_dir + "/results.json";
-  outputs.add(junit, "--junit");
-  outputs.add(html, "-o");
-  outputs.add(results_path, "-o");
+  outputs.add(junit, "--junit", args.value("--junit") ? Place::User : Place::Owned);
+  outputs.add(html, "-o", Place::Owned);
+  outputs.add(results_path, "-o", Place::Owned);
   InputSet inputs;
   inputs.add(m.path);
   for (const Case& c : m.cases) {
@@ -258,7 +269,11 @@ int regress_command(const std::vector<std::string>& raw_argv) {
     run.goldens = &outputs;
   }
   outputs.refuse_inputs(inputs);
-  refuse_case_files_as_inputs(m, selected, run.out_dir, inputs);
+  // A case's working files are replaced as it runs: none may be an input,
+  // nor a golden (which --update would otherwise lose with its case's new.exr).
+  InputSet read_or_kept = inputs;
+  for (const Case& c : m.cases) read_or_kept.add(c.golden);
+  refuse_case_files_as_inputs(m, selected, run.out_dir, read_or_kept);
 
   const std::vector<CaseResult> results = run_cases(m, selected, run);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -14,6 +14,8 @@ add_library(vkphong_image STATIC
   heatmap.cpp
   # The interrupt registries: the lowest library that needs them (atomic_file.cpp).
   ../util/interrupts.cpp
+  # Reading files that may be planted (FIFOs, devices): exr.cpp, the regress inputs.
+  ../util/input_file.cpp
 )
 # Users include "image/exr.h", "util/error.h": the include root is renderer/.
 target_include_directories(vkphong_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -247,14 +247,17 @@ void OutputSet::stage(const std::string& path, const std::vector<unsigned char>&
   const auto [dir, name] = split_path(o.target);
   const std::string prefix = join(dir, "." + name + ".tmp." + std::to_string(getpid()) + ".");
   std::string temp;
-  int fd = -1;
-  for (unsigned counter = 0; counter < 1000 && fd < 0; ++counter) {
-    temp = prefix + std::to_string(counter);
-    fd = open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) fail_write(path, std::strerror(errno));
+  int fd = -1, slot = -1;
+  {
+    const interrupts::Creating creating;  // registered before a signal's last sweep
+    for (unsigned counter = 0; counter < 1000 && fd < 0; ++counter) {
+      temp = prefix + std::to_string(counter);
+      fd = open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+      if (fd < 0 && errno != EEXIST) fail_write(path, std::strerror(errno));
+    }
+    if (fd < 0) fail_write(path, "no free temporary file name");
+    slot = interrupts::add_temporary(temp);
   }
-  if (fd < 0) fail_write(path, "no free temporary file name");
-  const int slot = interrupts::add_temporary(temp);
   auto give_up = [&](int err) {
     close(fd);
     unlink(temp.c_str());
@@ -290,7 +293,7 @@ void OutputSet::commit() {
     if (!write_all(fd, o->held)) {
       const int err = errno;
       close(fd);
-      fail_write(o->path, std::strerror(err));
+      fail_write(o->path, err == EPIPE ? "the reader closed the pipe (EPIPE)" : std::strerror(err));
     }
     if (close(fd) != 0) fail_write(o->path, std::strerror(errno));
     o->staged = false;

@@ -25,6 +25,7 @@
 
 #include "image/atomic_file.h"
 #include "util/error.h"
+#include "util/input_file.h"
 
 namespace vkphong {
 namespace {
@@ -151,12 +152,8 @@ namespace {
 std::unique_ptr<Imf::InputFile> open_input(const std::string& path) {
   // Probe with open() first so a missing or unreadable file is reported as
   // an I/O problem and everything OpenEXR rejects afterwards as bad input.
-  const int fd = open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) fail(ErrorKind::Io, "cannot read " + path + ": " + std::strerror(errno));
-  struct stat st {};
-  const bool regular = fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
-  close(fd);
-  if (!regular) fail(ErrorKind::Io, "cannot read " + path + ": not a regular file");
+  // Opened without blocking and judged by fstat: a FIFO is refused, not waited on.
+  close(open_regular_file(path, path));
   try {
     return std::make_unique<Imf::InputFile>(path.c_str());
   } catch (const std::exception& e) {

@@ -1,6 +1,7 @@
 #include "regress/runner.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -20,6 +21,7 @@
 #include "image/exr.h"
 #include "image/heatmap.h"
 #include "image/png.h"
+#include "regress/case_folder.h"
 #include "regress/figures.h"
 #include "util/error.h"
 #include "util/interrupts.h"
@@ -75,7 +77,7 @@ struct ChildExit {
 // Runs `binary args...` with stdout and stderr to `log`, in its own process
 // group (registered, so that a signal to regress takes it down too), for at
 // most `timeout_seconds`: then SIGTERM to its group, SIGKILL 2 s later.
-ChildExit run_child(const std::string& binary, const std::vector<std::string>& args, const std::string& log,
+ChildExit run_child(const std::string& binary, const std::vector<std::string>& args, int log_fd,
                     double timeout_seconds) {
   std::vector<std::string> all = {binary};
   all.insert(all.end(), args.begin(), args.end());
@@ -84,19 +86,28 @@ ChildExit run_child(const std::string& binary, const std::vector<std::string>& a
   argv.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  posix_spawn_file_actions_adddup2(&actions, log_fd, 1);
+  posix_spawn_file_actions_adddup2(&actions, log_fd, 2);
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  // regress ignores SIGPIPE (a write error instead); the child starts with the default.
+  sigset_t defaults;
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGPIPE);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP | POSIX_SPAWN_SETSIGDEF);
   posix_spawnattr_setpgroup(&attr, 0);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, binary.c_str(), &actions, &attr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  posix_spawnattr_destroy(&attr);
-  if (rc != 0) fail(ErrorKind::Io, "cannot run " + binary + ": " + std::strerror(rc));
-  const int slot = interrupts::add_child(pid);
+  int slot = -1;
+  {
+    const interrupts::Creating creating;  // registered before a signal's last sweep
+    const int rc = posix_spawn(&pid, binary.c_str(), &actions, &attr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    posix_spawnattr_destroy(&attr);
+    if (rc != 0) fail(ErrorKind::Io, "cannot run " + binary + ": " + std::strerror(rc));
+    slot = interrupts::add_child(pid);
+  }
   ChildExit exit;
   int status = 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_seconds);
@@ -118,6 +129,10 @@ ChildExit run_child(const std::string& binary, const std::vector<std::string>& a
   interrupts::remove_child(slot);
   exit.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
   return exit;
+}
+
+void write_owned(const std::string& path, const std::vector<unsigned char>& bytes) {
+  write_bytes_atomically(path, bytes, Place::Owned);
 }
 
 // The render's error line (or its last line), for the one-line message.
@@ -160,14 +175,13 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
   const std::string rel = "cases/" + c.name + "/";
   const std::string new_exr = (dir / "new.exr").string();
   try {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec) fail(ErrorKind::Io, "cannot create " + dir.string() + ": " + ec.message());
-    r.render_log = rel + "render.log";
-    fs::remove(new_exr, ec);
-    if (ec) fail(ErrorKind::Io, "cannot remove the old " + new_exr + ": " + ec.message());
+    own_folder(dir.string());  // OUT/cases/NAME: a link there is replaced, never followed
+    clear_case_files(dir.string());
     const double timeout = o.timeout_seconds > 0 ? o.timeout_seconds : c.timeout_seconds;
-    const ChildExit child = run_child(o.vkphong, render_arguments(c, new_exr), (dir / "render.log").string(), timeout);
+    CaseLog log(dir.string());
+    const ChildExit child = run_child(o.vkphong, render_arguments(c, new_exr), log.fd(), timeout);
+    log.finish();
+    r.render_log = rel + "render.log";
     r.render_seconds = seconds_since(start);
     if (child.timed_out || child.status != 0) {
       r.outcome = Outcome::Error;
@@ -181,7 +195,7 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
     }
     r.new_exr = rel + "new.exr";
     const Image fresh = read_exr(new_exr);
-    write_png_preview((dir / "new.png").string(), fresh, 0.0);
+    write_owned((dir / "new.png").string(), encode_png_preview((dir / "new.png").string(), fresh, 0.0));
     r.new_png = rel + "new.png";
 
     if (!fs::exists(c.golden)) {
@@ -200,7 +214,7 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
     Image golden;
     try {
       golden = read_exr(c.golden);
-      write_png_preview((dir / "golden.png").string(), golden, 0.0);
+      write_owned((dir / "golden.png").string(), encode_png_preview((dir / "golden.png").string(), golden, 0.0));
       r.golden_png = rel + "golden.png";
       r.compare = compare_images(golden, fresh, c.thresholds, c.channels);
     } catch (const Error& e) {
@@ -217,7 +231,7 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
     // The scale reaches at least twice the fail threshold, so that noise below it stays dark.
     heat.scale_max = std::max(heatmap_scale(*r.compare, {}), 2 * c.thresholds.fail);
     r.heatmap_scale = heat.scale_max;
-    write_heatmap((dir / "heatmap.png").string(), *r.compare, heat);
+    write_owned((dir / "heatmap.png").string(), encode_heatmap((dir / "heatmap.png").string(), *r.compare, heat));
     r.heatmap_png = rel + "heatmap.png";
     r.message = verdict_line(*r.compare, c.thresholds);
     switch (r.compare->verdict) {

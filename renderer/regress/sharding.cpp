@@ -1,9 +1,15 @@
 #include "regress/sharding.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
-#include <fstream>
+#include <cstring>
 
 #include "util/error.h"
+#include "util/input_file.h"
 
 namespace vkphong::regress {
 namespace {
@@ -61,8 +67,15 @@ Shard resolve_shard(const std::optional<std::string>& flag, const Environment& e
 void touch_shard_status_file(const Environment& env) {
   const char* status = env("TEST_SHARD_STATUS_FILE");
   if (!status || !*status) return;
-  std::ofstream f(status, std::ios::app);
-  if (!f) fail(ErrorKind::Io, std::string("cannot touch TEST_SHARD_STATUS_FILE ") + status);
+  // Without blocking (a FIFO with no reader is ENXIO, not a hang), and only a regular file.
+  const int fd = open(status, O_WRONLY | O_CREAT | O_APPEND | O_NONBLOCK | O_NOCTTY | O_CLOEXEC, 0644);
+  if (fd < 0) fail(ErrorKind::Io, std::string("cannot touch TEST_SHARD_STATUS_FILE ") + status + ": " + std::strerror(errno));
+  struct stat st {};
+  const bool regular = fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+  close(fd);
+  if (!regular)
+    fail(ErrorKind::Io, std::string("cannot touch TEST_SHARD_STATUS_FILE ") + status + ": it is " + file_kind(st.st_mode) +
+                            " (a regular file is needed)");
 }
 
 }  // namespace vkphong::regress

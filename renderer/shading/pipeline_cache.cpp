@@ -9,6 +9,7 @@
 
 #include "image/atomic_file.h"
 #include "util/error.h"
+#include "util/input_file.h"
 #include "vk/check.h"
 #include "vk/context.h"
 
@@ -17,6 +18,7 @@ namespace {
 
 constexpr char kMagic[8] = {'V', 'K', 'P', 'H', 'P', 'C', '0', '1'};
 constexpr size_t kHeaderBytes = 8 + 8 + 4;  // magic, payload size, CRC-32 of the payload
+constexpr uint64_t kMaxCacheBytes = 256ull << 20;  // lavapipe's caches are a few MiB
 
 uint32_t crc(const unsigned char* data, size_t size) {
   return uint32_t(crc32(0L, data, uInt(size)));
@@ -81,10 +83,17 @@ std::optional<std::string> PipelineCache::default_path(const vk::Context& ctx) {
 PipelineCache::PipelineCache(const vk::Context& ctx, std::optional<std::string> path, std::vector<std::string>* warnings)
     : ctx_(ctx), path_(std::move(path)) {
   std::vector<unsigned char> payload;
-  if (path_) {
-    std::ifstream in(*path_, std::ios::binary);
-    if (in) {
-      std::vector<unsigned char> file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (path_ && std::filesystem::exists(std::filesystem::symlink_status(*path_))) {
+    // Our own file: anything else at its name (a FIFO, a link to /dev/zero,
+    // something huge) is a warning, never a hang or an allocation of its size.
+    std::string text;
+    try {
+      text = read_regular_file(*path_, "pipeline cache " + *path_, kMaxCacheBytes);
+    } catch (const Error& e) {
+      if (warnings) warnings->push_back(std::string("pipeline cache not used: ") + e.what() + "; it will be replaced");
+    }
+    if (!text.empty()) {
+      std::vector<unsigned char> file(text.begin(), text.end());
       std::string why;
       auto unwrapped = unwrap(file, &why);
       if (unwrapped && matches_device(*unwrapped, ctx.properties(), &why)) {
@@ -126,7 +135,7 @@ void PipelineCache::save(std::vector<std::string>* warnings) const {
   std::memcpy(file.data() + 16, &sum, 4);
   try {
     std::filesystem::create_directories(std::filesystem::path(*path_).parent_path());
-    write_bytes_atomically(*path_, file);
+    write_bytes_atomically(*path_, file, Place::Owned);  // a link at its name is replaced, not written through
   } catch (const std::exception& e) {
     if (warnings) warnings->push_back(std::string("pipeline cache not saved: ") + e.what());
   }

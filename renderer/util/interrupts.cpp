@@ -10,6 +10,8 @@
 #include <cstring>
 #include <ctime>
 
+#include "util/error.h"
+
 namespace vkphong::interrupts {
 namespace {
 
@@ -24,6 +26,23 @@ TempSlot g_temps[kSlots];
 std::atomic<pid_t> g_children[kSlots];
 std::atomic<int> g_holds{0};    // open Hold scopes
 std::atomic<int> g_held{0};     // the first signal that arrived during one
+std::atomic<bool> g_stopping{false};  // a signal is being handled: create nothing new
+std::atomic<int> g_creating{0};       // threads inside a Creating scope
+thread_local int t_creating = 0;      // this thread's share of it
+
+// One pass: every live temporary removed, every registered child's group
+// sent SIGTERM, then waited for (SIGKILL after 2 s) and reaped.
+void sweep() {
+  for (TempSlot& s : g_temps)
+    if (s.state.load() == 2) {
+      unlink(s.path);
+      s.state.store(0);
+    }
+  for (auto& c : g_children)
+    if (const pid_t pid = c.load(); pid > 0) kill(-pid, SIGTERM);
+  for (auto& c : g_children)
+    if (const pid_t pid = c.exchange(0); pid > 0) terminate_child(pid, 2000);
+}
 
 void sleep_ms(long ms) {
   timespec t{ms / 1000, (ms % 1000) * 1000000L};
@@ -38,12 +57,15 @@ void on_signal(int sig) {
     return;
   }
   const int saved = errno;
-  for (TempSlot& s : g_temps)
-    if (s.state.load() == 2) unlink(s.path);
-  for (auto& c : g_children)
-    if (const pid_t pid = c.load(); pid > 0) kill(-pid, SIGTERM);
-  for (auto& c : g_children)
-    if (const pid_t pid = c.exchange(0); pid > 0) terminate_child(pid, 2000);
+  g_stopping.store(true);
+  // Other threads may be between creating a file or a child and registering
+  // it: sweep until none is (at most ~5 s), then once more.
+  sweep();
+  for (int waited = 0; g_creating.load() - t_creating > 0 && waited < 5000; waited += 10) {
+    sleep_ms(10);
+    sweep();
+  }
+  sweep();
   errno = saved;
   signal(sig, SIG_DFL);
   raise(sig);
@@ -69,6 +91,22 @@ void install() {
   // Past a file-size limit (ulimit -f) a write fails with EFBIG, which is one
   // error line and no output, instead of a core dump.
   signal(SIGXFSZ, SIG_IGN);
+  signal(SIGPIPE, SIG_IGN);
+}
+
+Creating::Creating() {
+  g_creating.fetch_add(1);
+  ++t_creating;
+  if (g_stopping.load()) {
+    --t_creating;
+    g_creating.fetch_sub(1);
+    throw Error(ErrorKind::Io, "interrupted");
+  }
+}
+
+Creating::~Creating() {
+  --t_creating;
+  g_creating.fetch_sub(1);
 }
 
 Hold::Hold() { g_holds.fetch_add(1); }

@@ -15,7 +15,9 @@ namespace vkphong::interrupts {
 // The handler removes every registered temporary, sends SIGTERM to every
 // registered child's process group, waits up to 2 s for them, SIGKILLs the
 // rest and reaps them, then re-raises the signal with its default action (so
-// the exit status says which signal ended the process). Also ignores SIGXFSZ.
+// the exit status says which signal ended the process). Also ignores SIGXFSZ
+// and SIGPIPE (a closed pipe is then a write error, one line, temporaries
+// removed, instead of a silent death).
 void install();
 
 // Registers a temporary file to remove on a signal; returns its slot, or -1
@@ -39,6 +41,19 @@ class Hold {
   ~Hold();
   Hold(const Hold&) = delete;
   Hold& operator=(const Hold&) = delete;
+};
+
+// Brackets the creation of something the handler must clean up (a temporary
+// file, a child) up to its registration: the handler waits for every thread
+// inside one (regress's workers) before its last sweep, and once a signal has
+// arrived a new one throws Error(Io) "interrupted" instead of starting, so
+// nothing is created after the sweep that would outlive the process.
+class Creating {
+ public:
+  Creating();
+  ~Creating();
+  Creating(const Creating&) = delete;
+  Creating& operator=(const Creating&) = delete;
 };
 
 // The handler's child clean-up, also for a timed-out case: SIGTERM to the
