@@ -118,6 +118,7 @@ add_library(vkphong_core STATIC
   renderer/regress/manifest.cpp
   renderer/regress/runner.cpp
   renderer/regress/case_folder.cpp
+  renderer/regress/results_file.cpp
   renderer/util/json_input.cpp
   renderer/regress/junit.cpp
   renderer/regress/html.cpp

@@ -239,4 +239,132 @@ XDG_CACHE_HOME=$TMP/c16 run render scene.gltf -o c16.exr "${SMALL[@]}"
 pass "16: a FIFO, a link to /dev/zero or to a user file as the pipeline cache: a warning, never a hang or a write through"
 fi
 
+# ------------------------------------------------------ 4-6, 15, 18, 19: shard folders from another job
+if section 4 || section 5 || section 6 || section 15 || section 18 || section 19; then
+mkdir -p sh
+manifest sh/m.json '{"name": "a", "scene": "../scene.gltf"}, {"name": "b", "scene": "../scene.gltf", "shading": "flat"}'
+run regress sh/m.json -o sh/u --update
+for i in 0 1; do run regress sh/m.json -o sh/s$i --shard $i/2; [ $status -eq 0 ] || die "shard $i/2: exit $status"; done
+fresh_shards() { rm -rf sh/x0 sh/x1 sh/merged; cp -r sh/s0 sh/x0; cp -r sh/s1 sh/x1; }
+# expect_refused_merge WHAT: exit 2, one line, and nothing written to sh/merged.
+expect_refused_merge() {
+  expect_one_error 2 "$1"
+  grep -q 'type_error\|json.exception' "$TMP/stderr" && die "$1: a library message"
+  [ ! -e sh/merged/report.html ] || die "$1: the refused merge wrote a report"
+}
+fi
+if section 4; then
+fresh_shards
+sed -i 's|<h1>|<script>alert(1)</script><h1>|; s|data-case="a"|data-case="a"><script>alert(2)</script><b x="|' sh/x0/report.html
+echo '<testsuite name="x"><<<not xml' >sh/x0/junit.xml
+run regress --merge sh/merged sh/x0 sh/x1
+[ $status -eq 0 ] || die "4: merging shards with tampered report.html and junit.xml: exit $status"
+grep -qi '<script' sh/merged/report.html && die "4: a shard's <script> reached the merged report"
+well_formed sh/merged/junit.xml || die "4: the merged junit.xml is not well-formed"
+[ "$(grep -c '<testcase ' sh/merged/junit.xml)" -eq 2 ] || die "4: the merged junit.xml does not hold both cases"
+pass "4: --merge rebuilds junit.xml and report.html from results.json (a shard's HTML and XML are not copied)"
+fi
+if section 5; then
+fresh_shards
+echo secret >sh/secret.txt
+rm -f sh/x0/cases/a/new.png; ln -s "$TMP/sh/secret.txt" sh/x0/cases/a/new.png
+run regress --merge sh/merged sh/x0 sh/x1
+expect_refused_merge "5: a symlink in a shard folder"
+grep -rqs secret sh/merged && die "5: --merge published what a shard's symlink points to"
+fresh_shards
+rm -rf sh/x0/cases/a; ln -s "$TMP/sh/s1/cases/b" sh/x0/cases/a
+run regress --merge sh/merged sh/x0 sh/x1
+expect_refused_merge "5: a shard's case folder that is a symlink"
+pass "5: --merge follows no symlink inside a shard folder"
+fi
+if section 6; then
+fresh_shards
+sum=$(cat sh/x0/results.json sh/x0/junit.xml sh/x0/report.html | md5sum)
+run regress --merge sh/x0 sh/x0 sh/x1
+expect_one_error 2 "6: --merge OUT where OUT is a shard"
+run regress --merge sh/x0/inner sh/x0 sh/x1
+expect_one_error 2 "6: --merge OUT inside a shard"
+[ "$(cat sh/x0/results.json sh/x0/junit.xml sh/x0/report.html | md5sum)" = "$sum" ] || die "6: --merge overwrote a shard's files"
+pass "6: --merge refuses an OUT that is, or lies inside, a shard folder"
+fi
+if section 15; then
+fresh_shards
+python3 -c 'import sys; n = int(sys.argv[2]); open(sys.argv[1], "w").write("[" * n + "]" * n)' sh/x0/results.json 30000
+start=$(date +%s)
+run regress --merge sh/merged sh/x0 sh/x1
+expect_refused_merge "15: results.json nested 30,000 deep"
+grep -q 'nested deeper' "$TMP/stderr" || die "15: the error does not say the nesting is too deep"
+python3 -c 'import sys; n = int(sys.argv[2]); open(sys.argv[1], "w").write("{\"a\":" * n + "1" + "}" * n)' sh/x0/results.json 100000
+run regress --merge sh/merged sh/x0 sh/x1
+expect_refused_merge "15: results.json nested 100,000 deep"
+[ $(( $(date +%s) - start )) -lt 10 ] || die "15: deep results.json took 10 s or more"
+python3 -c 'import sys; open(sys.argv[1], "w").write("{\"vkphong_regress\": 1, \"cases\": " + "[" * 100000 + "]" * 100000 + "}")' sh/deep.json
+run regress sh/deep.json -o sh/deep
+expect_one_error 2 "15: a manifest nested 100,000 deep"
+pass "15: JSON nested 30,000 or 100,000 deep (results.json, a manifest) is refused at once"
+fi
+if section 18; then
+fresh_shards
+run regress --merge sh/merged sh/x0
+expect_refused_merge "18: a missing shard"
+grep -q 'shard(s) 1 of 2 missing' "$TMP/stderr" || die "18: the error does not name the missing shard"
+manifest sh/other.json '{"name": "z", "scene": "../scene.gltf"}, {"name": "y", "scene": "../scene.gltf"}, {"name": "w", "scene": "../scene.gltf"}'
+run regress sh/other.json -o sh/o1 --shard 1/2
+run regress --merge sh/merged sh/x0 sh/o1
+expect_refused_merge "18: shards of another manifest"
+run regress sh/m.json -o sh/t1 --shard 1/3
+run regress --merge sh/merged sh/x0 sh/t1
+expect_refused_merge "18: shards of another shard count"
+python3 - sh/x1/results.json <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1])); d["cases"] = []; json.dump(d, open(sys.argv[1], "w"))
+PY
+run regress --merge sh/merged sh/x0 sh/x1
+expect_refused_merge "18: a shard's results.json without its cases"
+echo '[]' >sh/x1/results.json
+run regress --merge sh/merged sh/x0 sh/x1
+expect_refused_merge "18: results.json []"
+pass "18: --merge refuses a missing shard, another manifest or shard count, a shard without its cases"
+fi
+if section 19; then
+for edit in 'd["cases"][0]["outcome"] = 5' 'd["cases"][0]["name"] = ["x"]' 'd["cases"][0]["figures"]["max_pixel"] = "here"' \
+            'd["cases"][0]["name"] = "../../etc"' 'del d["cases"][0]["case"]' 'd["shard"]["count"] = -1'; do
+  fresh_shards
+  python3 - sh/x0/results.json "$edit" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1])); exec(sys.argv[2]); json.dump(d, open(sys.argv[1], "w"))
+PY
+  run regress --merge sh/merged sh/x0 sh/x1
+  expect_refused_merge "19: results.json with $edit"
+  grep -q 'results.json: ' "$TMP/stderr" || die "19: $edit: the error does not name the file"
+done
+pass "19: malformed results.json entries are one usage error naming the file and key (exit 2, nothing written)"
+fi
+
+# ------------------------------------------------------ 8, 17: names that XML or JSON cannot hold as they are
+if section 8; then
+mkdir -p m8
+cp scene.gltf "m8/a$(printf '\xef\xbf\xbe')b$(printf '\xef\xbf\xbf').gltf"
+manifest m8/m.json "{\"name\": \"nc\", \"scene\": \"a\\ufffeb\\uffff.gltf\"}"
+run regress m8/m.json -o m8/out
+[ $status -eq 1 ] || die "8: a scene named with U+FFFE/U+FFFF: exit $status (no golden: 1)"
+well_formed m8/out/junit.xml || die "8: junit.xml with U+FFFE/U+FFFF is not well-formed"
+pass "8: JUnit stays well-formed with U+FFFE and U+FFFF in a scene's name"
+fi
+if section 17; then
+latin=$(printf 'caf\xe9')
+mkdir -p "m17/$latin"
+cp scene.gltf "m17/$latin/s.gltf"
+manifest "m17/$latin/m.json" '{"name": "n", "scene": "s.gltf"}'
+run regress "m17/$latin/m.json" -o m17/out --update
+[ $status -eq 0 ] || die "17: a scene under a Latin-1 folder name: exit $status"
+python3 -c 'import json, sys; json.load(open(sys.argv[1]))' m17/out/results.json || die "17: results.json is not valid JSON"
+grep -q 'caf\\\\xE9' m17/out/results.json || die "17: the Latin-1 byte is not written as \\xE9 in results.json"
+well_formed m17/out/junit.xml || die "17: junit.xml with a Latin-1 path is not well-formed"
+run diff "m17/$latin/n.exr" "m17/$latin/n.exr" --json -
+[ $status -eq 0 ] || die "17: diff --json of identical images under a Latin-1 folder: exit $status"
+python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$TMP/stdout" || die "17: diff --json: not valid JSON"
+pass "17: paths that are not UTF-8 are written as \\xHH in results.json, JUnit and diff --json; the run is kept"
+fi
+
 echo "$passed passed"

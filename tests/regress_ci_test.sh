@@ -41,7 +41,7 @@ import json, sys, xml.etree.ElementTree as E
 root = E.parse(sys.argv[1] + "/junit.xml").getroot()
 assert root.tag == "testsuites" and root.get("tests") == "3" and root.get("failures") == "0", root.attrib
 assert len(root.findall("testsuite")) == 2, "one testsuite per shard"
-assert sorted(r["name"] for r in json.load(open(sys.argv[1] + "/results.json"))) == ["flat", "gouraud", "phong"]
+assert sorted(r["name"] for r in json.load(open(sys.argv[1] + "/results.json"))["cases"]) == ["flat", "gouraud", "phong"]
 PY
 echo "ok: GitLab CI_NODE_INDEX 1..2 of 2 (1-based) run every case once; --merge gives one JUnit file of all 3"
 

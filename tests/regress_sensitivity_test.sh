@@ -48,7 +48,7 @@ PY
 figures() {
   python3 - "$1/results.json" <<'PY'
 import json, sys
-for r in json.load(open(sys.argv[1])):
+for r in json.load(open(sys.argv[1]))["cases"]:
     f = r.get("figures")
     if not f:
         print("  %-22s %-7s %s" % (r["name"], r["outcome"], r["message"])); continue
@@ -58,7 +58,7 @@ for r in json.load(open(sys.argv[1])):
         "inf" if f["psnr"] is None else "%.1f dB" % f["psnr"]))
 PY
 }
-outcomes() { python3 -c 'import json,sys; print(" ".join(sorted(set(r["outcome"] for r in json.load(open(sys.argv[1]))))))' "$1/results.json"; }
+outcomes() { python3 -c 'import json,sys; print(" ".join(sorted(set(r["outcome"] for r in json.load(open(sys.argv[1]))["cases"]))))' "$1/results.json"; }
 
 manifest perturbed \
   "exponent-phong:$TMP/exponent.gltf:phong:default-phong-phong" \

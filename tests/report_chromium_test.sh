@@ -72,7 +72,7 @@ for name, outcome, body in sections:
         fail("%s: no figures" % name)
     if (outcome == "pass") != ("<details>" in body):
         fail("%s: only a pass is collapsed (<details>)" % name)
-if not re.search(r'<testsuites name="vkphong regress" tests="3" failures="1" errors="0" skipped="1">',
+if not re.search(r'<testsuites name="vkphong regress" tests="3" failures="1" errors="0" skipped="1" time="[0-9.]+">',
                  open(os.path.join(out, "junit.xml")).read()):
     fail("the merged junit.xml's totals")
 print("ok: merged DOM shows the 3 cases, failure first, pass collapsed, with their images and figures")

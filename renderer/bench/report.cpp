@@ -6,6 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "util/utf8.h"
+
 namespace vkphong::bench {
 namespace {
 
@@ -60,7 +62,7 @@ std::string to_json(const BenchReport& report) {
                          {"b_ms_per_fragment_light", f.fit.b}, {"rms_residual_ms", f.fit.rms_residual},
                          {"max_abs_residual_ms", f.fit.max_abs_residual}, {"r2", f.fit.r2},
                          {"residuals_ms", f.fit.residuals}, {"samples", f.fit.samples}});
-  return j.dump(2) + "\n";
+  return utf8_json(j).dump(2) + "\n";  // a scene path that is not UTF-8: \xHH, not an exception after the run
 }
 
 std::string to_csv(const BenchReport& report) {

@@ -18,6 +18,7 @@
 #include "image/heatmap.h"
 #include "util/error.h"
 #include "util/parse.h"
+#include "util/utf8.h"
 
 namespace vkphong::cli {
 using namespace vkphong::regress;
@@ -125,7 +126,8 @@ int run_diff(const std::vector<std::string>& argv) {
 
   if (heatmap_path) outputs.stage(*heatmap_path, encode_heatmap(*heatmap_path, r, heat));
   std::string json_text;
-  if (json_path) json_text = diff_json(r, t, path_a, path_b).dump(2) + "\n";
+  // utf8_json: a path that is not UTF-8 is written with \xHH, not an exception.
+  if (json_path) json_text = utf8_json(diff_json(r, t, path_a, path_b)).dump(2) + "\n";
   if (json_path && !json_stdout) outputs.stage(*json_path, std::vector<unsigned char>(json_text.begin(), json_text.end()));
   outputs.commit();
   if (json_stdout) std::fputs(json_text.c_str(), stdout);

@@ -26,6 +26,7 @@
 #include "regress/junit.h"
 #include "regress/manifest.h"
 #include "regress/merge.h"
+#include "regress/results_file.h"
 #include "regress/runner.h"
 #include "regress/sharding.h"
 #include "util/error.h"
@@ -152,22 +153,6 @@ void refuse_case_files_as_inputs(const Manifest& m, const std::vector<size_t>& s
     }
 }
 
-nlohmann::json results_json(const std::vector<CaseResult>& results) {
-  nlohmann::json arr = nlohmann::json::array();
-  for (const auto& r : results) {
-    nlohmann::json j;
-    j["name"] = r.c->name;
-    j["outcome"] = to_string(r.outcome);
-    j["message"] = r.message;
-    if (!r.was.empty()) j["was"] = r.was;
-    j["golden"] = r.c->golden;
-    j["seconds"] = r.seconds;
-    if (r.compare) j["figures"] = diff_json(*r.compare, r.c->thresholds, r.c->golden, r.new_exr);
-    arr.push_back(j);
-  }
-  return arr;
-}
-
 }  // namespace
 
 int regress_command(const std::vector<std::string>& raw_argv) {
@@ -285,7 +270,15 @@ int regress_command(const std::vector<std::string>& raw_argv) {
   stage_text(outputs, html, html_report("vkphong regress: " + m.path +
                                    (shard_count > 1 ? " (shard " + std::to_string(shard_index) + "/" + std::to_string(shard_count) + ")" : ""),
                                results, seconds));
-  stage_text(outputs, results_path, results_json(results).dump(2) + "\n");
+  RunInfo info;
+  info.manifest = m.path;
+  info.manifest_cases = m.cases.size();
+  info.shard_index = shard_index;
+  info.shard_count = shard_count;
+  info.filtered = args.value("--only").has_value();
+  info.suite = suite;
+  info.seconds = seconds;
+  stage_text(outputs, results_path, results_document(info, results).dump(2) + "\n");
   outputs.commit();
 
   size_t failures = 0;

@@ -16,6 +16,7 @@ add_library(vkphong_image STATIC
   ../util/interrupts.cpp
   # Reading files that may be planted (FIFOs, devices): exr.cpp, the regress inputs.
   ../util/input_file.cpp
+  ../util/utf8.cpp
 )
 # Users include "image/exr.h", "util/error.h": the include root is renderer/.
 target_include_directories(vkphong_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -59,6 +59,12 @@ std::string html_page(const std::string& title, const std::vector<std::string>& 
 }
 
 std::string html_report(const std::string& title, const std::vector<CaseResult>& results, double seconds) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f s", seconds);
+  return html_report(title, results, std::string(buf));
+}
+
+std::string html_report(const std::string& title, const std::vector<CaseResult>& results, const std::string& note) {
   std::vector<const CaseResult*> order;
   for (const auto& r : results) order.push_back(&r);
   std::stable_sort(order.begin(), order.end(), [](const CaseResult* a, const CaseResult* b) {
@@ -66,8 +72,6 @@ std::string html_report(const std::string& title, const std::vector<CaseResult>&
   });
   std::vector<std::string> outcomes, sections;
   for (const auto& r : results) outcomes.push_back(to_string(r.outcome));
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f s", seconds);
   for (const CaseResult* r : order) {
     const Case& c = *r->c;
     const std::string outcome = to_string(r->outcome);
@@ -112,7 +116,7 @@ std::string html_report(const std::string& title, const std::vector<CaseResult>&
     h += "</section>\n";
     sections.push_back(h);
   }
-  return html_page(title, outcomes, buf, sections);
+  return html_page(title, outcomes, note, sections);
 }
 
 }  // namespace vkphong::regress

@@ -11,6 +11,7 @@
 
 #include "scene/scene.h"
 #include "util/error.h"
+#include "util/json_input.h"
 
 namespace vkphong::regress {
 
@@ -120,17 +121,10 @@ std::string resolve(const std::string& dir, const std::string& p) {
 }  // namespace
 
 Manifest load_manifest(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(ErrorKind::Io, "cannot read manifest " + path);
-  std::stringstream ss;
-  ss << in.rdbuf();
   Context cx{path};
-  json root;
-  try {
-    root = json::parse(ss.str());
-  } catch (const json::parse_error& e) {
-    fail(ErrorKind::Input, path + ": not valid JSON: " + e.what());
-  }
+  // A regular file only (a FIFO or a folder is one line, not a hang or
+  // "unexpected end of input"), bounded in size and nesting.
+  const json root = read_json_file(path, "manifest " + path, JsonLimits{}, ErrorKind::Input);
   check_keys(cx, root, "manifest", {"vkphong_regress", "assets", "assets_next", "defaults", "cases", "comment"});
   if (!root.contains("vkphong_regress") || root["vkphong_regress"] != 1)
     cx.bad("vkphong_regress", "expected 1 (the manifest format version)");

@@ -1,119 +1,133 @@
 #include "regress/merge.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <deque>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <regex>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
+#include <set>
 
 #include "image/atomic_file.h"
+#include "regress/case_folder.h"
 #include "regress/html.h"
-#include "regress/runner.h"
+#include "regress/junit.h"
+#include "regress/results_file.h"
 #include "util/error.h"
+#include "util/input_file.h"
+#include "util/utf8.h"
 
 namespace vkphong::regress {
 namespace fs = std::filesystem;
 namespace {
 
-std::string read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) fail(ErrorKind::Usage, p.string() + ": cannot read it (not a vkphong regress output folder?)");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+constexpr uint64_t kMaxCopiedBytes = 256ull << 20;  // one image or log of a shard
 
-std::string unescape(std::string s) {
-  static const std::pair<const char*, const char*> kEntities[] = {
-      {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&apos;", "'"}, {"&amp;", "&"}};
-  for (const auto& [from, to] : kEntities)
-    for (size_t p = 0; (p = s.find(from, p)) != std::string::npos; p += std::string(to).size())
-      s.replace(p, std::string(from).size(), to);
-  return s;
-}
-
-int rank_of(const std::string& outcome) {
-  for (Outcome o : {Outcome::Error, Outcome::Missing, Outcome::Fail, Outcome::Updated, Outcome::Warn, Outcome::Pass,
-                    Outcome::Skipped})
-    if (outcome == to_string(o)) return report_rank(o);
-  return -1;
-}
-
-bool failed(const std::string& outcome) {
-  for (Outcome o : {Outcome::Error, Outcome::Missing, Outcome::Fail})
-    if (outcome == to_string(o)) return true;
-  return false;
-}
-
-double attribute(const std::string& element, const std::string& name) {
-  std::smatch m;
-  if (!std::regex_search(element, m, std::regex("\\s" + name + "=\"([^\"]*)\""))) return 0;
-  return std::atof(m[1].str().c_str());
-}
-
-struct MergedCase {
-  std::string name, outcome, message, section;
-  int rank = 0;
-  size_t shard = 0, order = 0;
+struct Shard {
+  std::string dir;
+  LoadedRun run;
 };
 
-// The elements that start with `open` (e.g. "<section ") and end with `close`,
-// in order. Plain searching, not std::regex: libstdc++'s regex recurses per
-// character and a long element would exhaust the stack.
-std::vector<std::string> elements(const std::string& text, const std::string& open, const std::string& close) {
-  std::vector<std::string> out;
-  for (size_t p = text.find(open); p != std::string::npos; p = text.find(open, p)) {
-    const size_t tag_end = text.find('>', p);
-    if (tag_end == std::string::npos) break;
-    size_t end = tag_end + 1;
-    if (text[tag_end - 1] != '/') {  // not self-closing
-      const size_t q = text.find(close, tag_end);
-      if (q == std::string::npos) break;
-      end = q + close.size();
-    }
-    out.push_back(text.substr(p, end - p));
-    p = end;
+// A shard's file as its results.json names it: exactly cases/NAME/FILE, each
+// part a real folder or file (a symlink anywhere in it is refused: a shard
+// cannot make the merge publish what a link points to).
+fs::path shard_file(const Shard& s, const std::string& rel, const std::string& name) {
+  const std::string label = (fs::path(s.dir) / "results.json").string();
+  bool known = false;
+  for (const char* f : {"new.png", "golden.png", "heatmap.png", "render.log"})
+    known = known || rel == "cases/" + name + "/" + f;
+  if (!known) fail(ErrorKind::Usage, label + ": case " + name + ": file \"" + rel + "\" is not one a case writes");
+  fs::path p = s.dir;
+  for (const std::string& part : {std::string("cases"), name, fs::path(rel).filename().string()}) {
+    p /= part;
+    struct stat st {};
+    if (lstat(p.c_str(), &st) != 0) fail(ErrorKind::Usage, p.string() + ": missing (named by " + label + ")");
+    if (S_ISLNK(st.st_mode)) fail(ErrorKind::Usage, p.string() + ": a symlink in a shard folder (not followed)");
   }
-  return out;
+  return p;
 }
 
-// The report's case sections by (escaped) case name, as html_report writes them.
-std::map<std::string, std::string> sections_by_case(const std::string& html) {
-  std::map<std::string, std::string> out;
-  for (const std::string& s : elements(html, "<section class=\"case ", "</section>")) {
-    const std::string key = " data-case=\"";
-    const size_t a = s.find(key), tag_end = s.find('>');
-    if (a == std::string::npos || a > tag_end) continue;
-    const size_t b = s.find('"', a + key.size());
-    out[s.substr(a + key.size(), b - a - key.size())] = s + "\n";
+// A deque: a Shard never moves once read (its results point into its cases).
+using Shards = std::deque<Shard>;
+
+Shards read_shards(const std::vector<std::string>& dirs) {
+  Shards shards;
+  for (const std::string& dir : dirs) {
+    struct stat st {};
+    if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+      fail(ErrorKind::Usage, dir + ": not a folder (a vkphong regress output folder: junit.xml, report.html, results.json)");
+    shards.emplace_back();
+    shards.back().dir = dir;
+    shards.back().run = load_results((fs::path(dir) / "results.json").string());
   }
-  return out;
+  return shards;
 }
 
-// The section with its images' paths made relative to OUT; `copies` gets each
-// image's (source in `dir`, target under OUT/`prefix`). Nothing is written yet.
-std::string relocate_images(const std::string& section, const fs::path& dir, const fs::path& out,
-                            const std::string& prefix, std::vector<std::pair<fs::path, fs::path>>& copies) {
-  static const std::regex src("src=\"([^\"]+)\"");
-  std::string result;
-  auto last = section.cbegin();
-  for (std::sregex_iterator it(section.begin(), section.end(), src), end; it != end; ++it) {
-    const fs::path rel = unescape((*it)[1].str());
-    // Only paths inside the shard's folder: a report cannot make us copy other files.
-    if (rel.is_absolute() || std::find(rel.begin(), rel.end(), "..") != rel.end())
-      fail(ErrorKind::Usage, (dir / "report.html").string() + ": image path " + rel.string() + " leaves the folder");
-    if (!fs::is_regular_file(dir / rel)) fail(ErrorKind::Usage, (dir / rel).string() + ": the report's image is missing");
-    copies.emplace_back(dir / rel, out / prefix / rel);
-    result.append(last, (*it)[0].first);
-    result += "src=\"" + html_escape((fs::path(prefix) / rel).generic_string()) + "\"";
-    last = (*it)[0].second;
+// One manifest, one shard count, every shard once, each with the cases its
+// shard holds: otherwise the merged report would look complete and is not.
+void check_consistent(const Shards& shards) {
+  const RunInfo& first = shards[0].run.info;
+  std::set<int> indices;
+  std::map<std::string, std::string> seen_in;  // case name -> folder
+  for (const Shard& s : shards) {
+    const RunInfo& i = s.run.info;
+    const std::string where = (fs::path(s.dir) / "results.json").string();
+    if (fs::path(i.manifest).filename() != fs::path(first.manifest).filename() || i.manifest_cases != first.manifest_cases)
+      fail(ErrorKind::Usage, where + ": a run of " + i.manifest + " (" + std::to_string(i.manifest_cases) + " cases), " +
+                                 shards[0].dir + " of " + first.manifest + " (" + std::to_string(first.manifest_cases) +
+                                 "): not shards of one manifest");
+    if (i.shard_count != first.shard_count)
+      fail(ErrorKind::Usage, where + ": shard " + std::to_string(i.shard_index) + " of " + std::to_string(i.shard_count) +
+                                 ", but " + shards[0].dir + " is one of " + std::to_string(first.shard_count));
+    for (const auto& r : s.run.results)
+      if (auto [at, fresh] = seen_in.emplace(r.c->name, s.dir); !fresh)
+        fail(ErrorKind::Usage, "case " + r.c->name + " is in both " + at->second + " and " + s.dir + ": the shards overlap");
+    if (!indices.insert(i.shard_index).second)
+      fail(ErrorKind::Usage, where + ": shard " + std::to_string(i.shard_index) + " is given twice: the shards overlap");
+    const size_t expected = shard_cases(i.manifest_cases, i.shard_index, i.shard_count).size();
+    if (!i.filtered && s.run.results.size() != expected)
+      fail(ErrorKind::Usage, where + ": " + std::to_string(s.run.results.size()) + " cases, but shard " +
+                                 std::to_string(i.shard_index) + " of " + std::to_string(i.shard_count) + " has " +
+                                 std::to_string(expected));
   }
-  result.append(last, section.cend());
-  return result;
+  std::string missing;
+  for (int k = 0; k < first.shard_count; ++k)
+    if (!indices.count(k)) missing += (missing.empty() ? "" : ", ") + std::to_string(k);
+  if (!missing.empty())
+    fail(ErrorKind::Usage, "shard(s) " + missing + " of " + std::to_string(first.shard_count) + " missing from the merge");
+}
+
+// OUT may not be, hold or lie inside a shard folder: the merge would replace what it reads.
+void check_out_apart(const fs::path& out, const Shards& shards) {
+  std::error_code ec;
+  const fs::path o = fs::weakly_canonical(fs::absolute(out), ec);
+  auto inside = [](const fs::path& a, const fs::path& b) {  // a is b or below it
+    auto [x, y] = std::mismatch(b.begin(), b.end(), a.begin(), a.end());
+    return x == b.end();
+  };
+  for (const Shard& s : shards) {
+    const fs::path d = fs::weakly_canonical(fs::absolute(s.dir), ec);
+    if (inside(o, d) || inside(d, o))
+      fail(ErrorKind::Usage, "--merge " + out.string() + ": the shard folder " + s.dir +
+                                 (inside(o, d) ? " holds it" : " lies inside it") + "; merge into a folder of its own");
+  }
+}
+
+// The shard's files copied under OUT/shard-K/ (folders made ours, links
+// replaced), and the result's paths pointed at the copies.
+void copy_files(const Shard& s, const fs::path& out, const std::string& prefix, CaseResult& r) {
+  const std::string name = r.c->name;
+  for (std::string* rel : {&r.new_png, &r.golden_png, &r.heatmap_png, &r.render_log}) {
+    if (rel->empty()) continue;
+    const fs::path from = shard_file(s, *rel, name);
+    const std::string bytes = read_regular_file(from.string(), from.string(), kMaxCopiedBytes, ErrorKind::Usage);
+    for (const fs::path& d : {out / prefix, out / prefix / "cases", out / prefix / "cases" / name}) own_folder(d.string());
+    write_bytes_atomically((out / prefix / *rel).string(), std::vector<unsigned char>(bytes.begin(), bytes.end()),
+                           Place::Owned);
+    *rel = prefix + "/" + *rel;
+  }
+  r.new_exr.clear();  // not copied: the report shows the PNGs
 }
 
 }  // namespace
@@ -121,106 +135,57 @@ std::string relocate_images(const std::string& section, const fs::path& dir, con
 MergeSummary merge_shard_outputs(const std::string& out_arg, const std::vector<std::string>& dirs) {
   if (dirs.empty()) fail(ErrorKind::Usage, "--merge OUT DIR...: no shard folders given");
   const fs::path out = out_arg;
-  std::vector<MergedCase> cases;
-  std::map<std::string, std::string> seen_in;  // case name -> folder
-  std::string suites;
-  double tests = 0, failures = 0, errors = 0, skipped = 0, longest = 0;
-  nlohmann::json results = nlohmann::json::array();
-
-  std::vector<std::pair<fs::path, fs::path>> copies;
   // First read and check every folder; write only when all are sound.
-  for (size_t k = 0; k < dirs.size(); ++k) {
-    const fs::path dir = dirs[k];
-    const std::string junit = read_text(dir / "junit.xml");
-    const std::string html = read_text(dir / "report.html");
-    nlohmann::json shard;
-    try {
-      shard = nlohmann::json::parse(read_text(dir / "results.json"));
-    } catch (const nlohmann::json::exception& e) {
-      fail(ErrorKind::Usage, (dir / "results.json").string() + ": " + e.what());
-    }
-    if (!shard.is_array()) fail(ErrorKind::Usage, (dir / "results.json").string() + ": expected an array of cases");
+  Shards shards = read_shards(dirs);
+  check_consistent(shards);
+  check_out_apart(out, shards);
+  for (const Shard& s : shards)
+    for (const auto& r : s.run.results)
+      for (const std::string* rel : {&r.new_png, &r.golden_png, &r.heatmap_png, &r.render_log})
+        if (!rel->empty()) shard_file(s, *rel, r.c->name);
 
-    // JUnit: the shard's <testsuite> elements as they are; the totals summed.
-    for (const std::string& s : elements(junit, "<testsuite ", "</testsuite>")) {
-      const std::string open = s.substr(0, s.find('>'));
-      tests += attribute(open, "tests");
-      failures += attribute(open, "failures");
-      errors += attribute(open, "errors");
-      skipped += attribute(open, "skipped");
-      longest = std::max(longest, attribute(open, "time"));
-      suites += "  " + s + "\n";
-    }
-
-    const auto sections = sections_by_case(html);
-    const std::string prefix = "shard-" + std::to_string(k + 1);
-    for (size_t i = 0; i < shard.size(); ++i) {
-      const auto& r = shard[i];
-      MergedCase c;
-      c.name = r.value("name", "");
-      c.outcome = r.value("outcome", "");
-      c.message = r.value("message", "");
-      c.rank = rank_of(c.outcome);
-      if (c.name.empty() || c.rank < 0)
-        fail(ErrorKind::Usage, (dir / "results.json").string() + ": case " + std::to_string(i) + " has no name or outcome");
-      if (auto [at, fresh] = seen_in.emplace(c.name, dir.string()); !fresh)
-        fail(ErrorKind::Usage, "case " + c.name + " is in both " + at->second + " and " + dir.string() +
-                                   ": the shards overlap");
-      const auto s = sections.find(html_escape(c.name));
-      if (s == sections.end())
-        fail(ErrorKind::Usage, (dir / "report.html").string() + ": no section for case " + c.name +
-                                   " (not the same run as results.json?)");
-      c.section = relocate_images(s->second, dir, out, prefix, copies);
-      c.shard = k;
-      c.order = i;
-      cases.push_back(c);
-      results.push_back(r);
-    }
-  }
-  std::stable_sort(cases.begin(), cases.end(), [](const MergedCase& a, const MergedCase& b) { return a.rank < b.rank; });
-
-  std::vector<std::string> outcomes, sections;
-  MergeSummary summary;
-  for (const auto& c : cases) {
-    outcomes.push_back(c.outcome);
-    sections.push_back(c.section);
-    ++summary.cases;
-    if (failed(c.outcome)) {
-      ++summary.failures;
-      std::printf("%s: %s: %s\n", c.outcome.c_str(), c.name.c_str(), c.message.c_str());
-    }
-  }
-  char note[96];
-  std::snprintf(note, sizeof note, "%zu shards, the longest %.1f s", dirs.size(), longest);
-  auto count = [](double v) { return std::to_string(static_cast<long long>(v)); };
-  const std::string totals = " tests=\"" + count(tests) + "\" failures=\"" + count(failures) + "\" errors=\"" +
-                             count(errors) + "\" skipped=\"" + count(skipped) + "\"";
   std::error_code ec;
   fs::create_directories(out, ec);
   if (ec || !fs::is_directory(out, ec))
     fail(ErrorKind::Io, "cannot create the output folder " + out.string() + ": " +
                             (ec ? ec.message() : std::string("not a directory")));
-  // The three reports are committed together (docs/robustness.md, "Outputs").
-  OutputSet reports;
-  for (const char* name : {"results.json", "junit.xml", "report.html"}) reports.add((out / name).string(), "-o");
-  for (const auto& [from, to] : copies) {
-    fs::create_directories(to.parent_path(), ec);
-    if (ec) fail(ErrorKind::Io, "cannot create " + to.parent_path().string() + ": " + ec.message());
-    const std::string bytes = read_text(from);
-    write_bytes_atomically(to.string(), std::vector<unsigned char>(bytes.begin(), bytes.end()));
+  OutputSet reports;  // committed together (docs/robustness.md, "Outputs")
+  for (const char* name : {"results.json", "junit.xml", "report.html"}) reports.add((out / name).string(), "-o", Place::Owned);
+
+  std::vector<CaseResult> all;
+  std::vector<JunitSuite> suites;
+  double longest = 0;
+  for (size_t k = 0; k < shards.size(); ++k) {
+    Shard& s = shards[k];
+    for (auto& r : s.run.results) copy_files(s, out, "shard-" + std::to_string(k + 1), r);
+    all.insert(all.end(), s.run.results.begin(), s.run.results.end());
+    suites.push_back({s.run.info.suite, &s.run.results, s.run.info.seconds});
+    longest = std::max(longest, s.run.info.seconds);
   }
-  // The report last: it is what a person opens, and it is complete when it exists.
+  MergeSummary summary;
+  for (const auto& r : all) {
+    ++summary.cases;
+    if (!is_failure(r.outcome)) continue;
+    ++summary.failures;
+    std::printf("%s: %s: %s\n", to_string(r.outcome), r.c->name.c_str(), r.message.c_str());
+  }
+  RunInfo info = shards[0].run.info;
+  info.shard_index = 0;
+  info.shard_count = 1;
+  info.filtered = info.filtered || all.size() != info.manifest_cases;
+  info.suite = "vkphong.regress.merged";
+  info.seconds = longest;
+  char note[96];
+  std::snprintf(note, sizeof note, "%zu shards, the longest %.1f s", shards.size(), longest);
   auto stage = [&](const char* name, const std::string& text) {
     reports.stage((out / name).string(), std::vector<unsigned char>(text.begin(), text.end()));
   };
-  stage("results.json", results.dump(2) + "\n");
-  stage("junit.xml", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"vkphong regress\"" + totals + ">\n" +
-                         suites + "</testsuites>\n");
-  stage("report.html", html_page("vkphong regress: " + std::to_string(dirs.size()) + " shards merged", outcomes, note,
-                                 sections));
+  stage("results.json", results_document(info, all).dump(2) + "\n");
+  stage("junit.xml", junit_xml(suites));
+  stage("report.html", html_report("vkphong regress: " + std::to_string(shards.size()) + " shards merged", all, note));
   reports.commit();
   std::printf("regress --merge: %zu cases from %zu shards, %zu failing; report %s, JUnit %s\n", summary.cases,
-              dirs.size(), summary.failures, (out / "report.html").string().c_str(),
+              shards.size(), summary.failures, (out / "report.html").string().c_str(),
               (out / "junit.xml").string().c_str());
   return summary;
 }
