@@ -367,4 +367,43 @@ python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$TMP/stdout" || die
 pass "17: paths that are not UTF-8 are written as \\xHH in results.json, JUnit and diff --json; the run is kept"
 fi
 
+# ------------------------------------------------------ 7, 24: glTF file names
+# tri_scene FILE BUFFER_URI: a one-triangle scene whose buffer is the external file BUFFER_URI.
+tri_scene() {
+  python3 - "$1" "$2" <<'PY'
+import json, struct, sys
+gltf = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+        "buffers": [{"uri": sys.argv[2], "byteLength": 36}], "bufferViews": [{"buffer": 0, "byteLength": 36}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}]}
+json.dump(gltf, open(sys.argv[1], "w"))
+PY
+}
+tri_buffer() { python3 -c 'import struct, sys; open(sys.argv[1], "wb").write(struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0))' "$1"; }
+if section 7; then
+mkdir -p P/assets P/secret
+tri_buffer P/secret/key.bin
+tri_scene 'P/assets/..\evil.gltf' secret/key.bin
+run render 'P/assets/..\evil.gltf' -o e7.exr "${SMALL[@]}"
+[ $status -ne 0 ] || die "7: 'P/assets/..\\evil.gltf' read P/secret/key.bin (the backslash moved the scene's folder)"
+grep -q 'no such file' "$TMP/stderr" || die "7: the error is not that P/assets/secret/key.bin does not exist"
+tri_buffer P/assets/ok.bin
+tri_scene 'P/assets/a\b.gltf' ok.bin
+run render 'P/assets/a\b.gltf' -o e7.exr "${SMALL[@]}"
+[ $status -eq 0 ] || die "7: a scene named 'a\\b.gltf' does not read its own folder's buffer: exit $status"
+pass "7: a backslash in a scene's file name is a byte of the name, not a folder separator"
+fi
+if section 24; then
+mkdir -p p24
+tri_buffer 'p24/a+b.bin'
+tri_scene p24/plus.gltf 'a+b.bin'
+run render p24/plus.gltf -o p24.exr "${SMALL[@]}"
+[ $status -eq 0 ] || die "24: buffer uri 'a+b.bin' is not read as the file a+b.bin: exit $status"
+tri_buffer 'p24/a b.bin'
+tri_scene p24/space.gltf 'a%20b.bin'
+run render p24/space.gltf -o p24.exr "${SMALL[@]}"
+[ $status -eq 0 ] || die "24: buffer uri 'a%20b.bin' is not the file 'a b.bin': exit $status"
+pass "24: '+' in a glTF URI is a plus (percent escapes still decode)"
+fi
+
 echo "$passed passed"

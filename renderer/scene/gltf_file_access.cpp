@@ -61,9 +61,7 @@ std::string url_decoded(const std::string& s) {
   };
   std::string out;
   for (size_t i = 0; i < s.size(); ++i) {
-    if (s[i] == '+') {
-      out += ' ';
-    } else if (s[i] == '%' && s.size() > i + 2) {
+    if (s[i] == '%' && s.size() > i + 2) {
       out += char((hex(static_cast<unsigned char>(s[i + 1])) << 4) | hex(static_cast<unsigned char>(s[i + 2])));
       i += 2;
     } else {

@@ -21,7 +21,8 @@ uint64_t regular_file_size(const std::filesystem::path& path, const std::string&
 std::vector<unsigned char> read_file_prefix(const std::filesystem::path& path, uint64_t bytes,
                                             const std::string& label);
 
-// tinygltf-style url decoding (%XX, '+'), as glTF URIs are written.
+// Percent-decoding (%XX) of a glTF URI (RFC 3986). '+' stays '+': it means a
+// space only in HTML form data, not in a URI's path ("a+b.bin" is that file).
 std::string url_decoded(const std::string& uri);
 
 // The scene's folder: external URIs resolve inside it only. No "~" or "$VAR"

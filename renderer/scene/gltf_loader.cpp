@@ -168,9 +168,11 @@ std::vector<unsigned char> read_scene_file(const std::string& path, const LoadOp
   return read_file_prefix(path, size, path);
 }
 
-// tinygltf's GetBaseDir: the text before the last slash.
+// The text before the last '/'. Not at '\\' too, as tinygltf's GetBaseDir
+// does: on POSIX a backslash is a byte of a file name, and "P/assets/..\\x.gltf"
+// lies in P/assets, not in P (whose files it must not read).
 std::string base_dir_of(const std::string& path) {
-  const size_t slash = path.find_last_of("/\\");
+  const size_t slash = path.rfind('/');
   return slash == std::string::npos ? std::string() : path.substr(0, slash);
 }
 
