@@ -240,7 +240,7 @@ pass "16: a FIFO, a link to /dev/zero or to a user file as the pipeline cache: a
 fi
 
 # ------------------------------------------------------ 4-6, 15, 18, 19: shard folders from another job
-if section 4 || section 5 || section 6 || section 15 || section 18 || section 19; then
+if section 4 || section 5 || section 6 || section 15 || section 18 || section 19 || section 23; then
 mkdir -p sh
 manifest sh/m.json '{"name": "a", "scene": "../scene.gltf"}, {"name": "b", "scene": "../scene.gltf", "shading": "flat"}'
 run regress sh/m.json -o sh/u --update
@@ -404,6 +404,63 @@ tri_scene p24/space.gltf 'a%20b.bin'
 run render p24/space.gltf -o p24.exr "${SMALL[@]}"
 [ $status -eq 0 ] || die "24: buffer uri 'a%20b.bin' is not the file 'a b.bin': exit $status"
 pass "24: '+' in a glTF URI is a plus (percent escapes still decode)"
+fi
+
+# ------------------------------------------------------ 20-23, 25: messages and silent acceptance
+if section 20; then
+run diff probe.exr probe.exr --json - --heatmap /dev/stdout
+expect_one_error 2 "20: diff --json - --heatmap /dev/stdout"
+pass "20: diff --json - with --heatmap /dev/stdout is refused (two outputs, one file)"
+fi
+if section 21 || section 22; then
+mkdir -p m21/d
+manifest m21/m.json '{"name": "c", "scene": "../scene.gltf"}'
+run regress m21/m.json -o m21/out --update
+mkdir -p m21/out/cases/c
+ln -sfn "$TMP/m21/nowhere" m21/out/cases/c/render.log
+run regress m21/m.json -o m21/out
+[ $status -eq 0 ] && [ -f m21/out/cases/c/render.log ] && [ ! -L m21/out/cases/c/render.log ] ||
+  die "21: a symlinked render.log: exit $status, or it is still a link"
+manifest m21/dot.json '{"name": "c", "scene": "../scene.gltf", "golden": "."}'
+run regress m21/dot.json -o m21/out --update
+expect_one_error 2 "21: golden \".\""
+grep -q 'names a folder, not a file' "$TMP/stderr" || die "21: golden \".\": the error does not say it names a folder"
+manifest m21/dir.json '{"name": "c", "scene": "../scene.gltf", "golden": "d"}'
+run regress m21/dir.json -o m21/out --update
+expect_one_error 2 "21: golden naming a folder"
+grep -q 'a folder' "$TMP/stderr" || die "21: a golden naming a folder: the error does not say so"
+run regress m21 -o m21/out
+expect_one_error 2 "22: regress DIR"
+grep -q 'directory' "$TMP/stderr" || die "22: regress DIR: the error does not say it is a folder"
+TEST_SHARD_INDEX=0 TEST_TOTAL_SHARDS=1000000000 run regress m21/m.json -o m21/out
+expect_one_error 2 "22: TEST_TOTAL_SHARDS=1000000000"
+grep -q 'expected 0 to 1000000' "$TMP/stderr" || die "22: TEST_TOTAL_SHARDS=1000000000: the error does not give the range"
+run regress m21/m.json -o m21/out --jobs -3
+expect_one_error 2 "22: --jobs -3"
+grep -q 'expected 1 to' "$TMP/stderr" || die "22: --jobs -3: the error does not give the range"
+cp scene.gltf "$(printf 'm21/esc\033[31m.gltf')"
+run render "$(printf 'm21/esc\033[31m.gltf')" -o m21/out.exr --size 0x0
+grep -q "$(printf '\033')" "$TMP/stderr" && die "22: a raw ESC byte from a scene path reached the terminal"
+pass "21-22: messages name the true cause (render.log link, golden '.' or a folder, regress DIR, ranges); no raw ESC"
+fi
+if section 23; then
+manifest m23.json '{"name": "c", "scene": "scene.gltf"}'
+run regress m23.json -o o23 --only ''
+expect_one_error 2 "23: --only ''"
+run regress --merge o23m sh/s0 sh/s1 --timeout 5
+expect_one_error 2 "23: --merge --timeout"
+grep -q -- '--timeout does not apply' "$TMP/stderr" || die "23: --merge --timeout: the error does not name it"
+run regress --merge o23m sh/s0 sh/s1 --progress
+expect_one_error 2 "23: --merge --progress"
+[ ! -e o23m ] || die "23: a refused --merge wrote its folder"
+pass "23: --only '' is refused; --merge refuses --timeout and --progress"
+fi
+if section 25; then
+manifest m25.json '{"name": "c", "scene": "scene.gltf", "golden": "deep/er/c.exr"}, {"name": "d", "scene": "scene.gltf", "golden": "/abs/d.exr"}'
+run regress m25.json -o o25/x --update
+expect_one_error 2 "25: a refused --update"
+[ ! -e deep ] && [ ! -e o25 ] || die "25: a refused --update left folders behind: $(ls -d deep o25 2>/dev/null)"
+pass "25: a refused --update leaves no folder behind"
 fi
 
 echo "$passed passed"

@@ -110,6 +110,9 @@ int run_diff(const std::vector<std::string>& argv) {
   const auto heatmap_path = args.value("--heatmap");
   if (heatmap_path) outputs.add(*heatmap_path, "--heatmap");
   if (json_path && !json_stdout) outputs.add(*json_path, "--json");
+  // --json - writes to stdout outside the set: the heatmap may not go there too.
+  if (json_stdout && heatmap_path && identify(*heatmap_path).same_file(identify("/dev/stdout")))
+    fail(ErrorKind::Usage, "--heatmap " + *heatmap_path + ": the same file as --json - (stdout; two outputs of one run)");
   InputSet inputs;
   inputs.add(path_a);
   inputs.add(path_b);
@@ -147,7 +150,7 @@ int diff_command(const std::vector<std::string>& argv) {
     std::string msg = e.what();
     for (char& c : msg)
       if (c == '\n' || c == '\r') c = ' ';
-    std::fprintf(stderr, "vkphong: error: %s\n", msg.c_str());
+    std::fprintf(stderr, "vkphong: error: %s\n", terminal_text(msg).c_str());
     return 2;
   }
 }

@@ -14,6 +14,7 @@
 #include "cli/version.h"
 #include "util/error.h"
 #include "util/interrupts.h"
+#include "util/utf8.h"
 
 namespace {
 
@@ -89,10 +90,11 @@ std::vector<vkphong::cli::CommandHelp> command_helps() {
   return out;
 }
 
+// One line, and nothing a terminal would act on (an ESC from a file name).
 std::string one_line(std::string s) {
   for (char& c : s)
     if (c == '\n' || c == '\r') c = ' ';
-  return s;
+  return vkphong::terminal_text(s);
 }
 
 int run_command(const std::string& command, const std::vector<std::string>& rest, char** argv) {

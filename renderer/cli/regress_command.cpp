@@ -31,6 +31,7 @@
 #include "regress/sharding.h"
 #include "util/error.h"
 #include "util/parse.h"
+#include "util/utf8.h"
 
 namespace vkphong::cli {
 
@@ -70,9 +71,11 @@ namespace {
 
 using namespace vkphong::regress;
 
-int parse_int(const std::string& s, const std::string& what) {
+int parse_int(const std::string& s, const std::string& what, long long min, long long max) {
   const auto v = parse_integer(s);
-  if (!v || *v < 0 || *v > 1000000) fail(ErrorKind::Usage, what + " " + s + ": expected an integer");
+  if (!v) fail(ErrorKind::Usage, what + " " + s + ": expected an integer");
+  if (*v < min || *v > max)
+    fail(ErrorKind::Usage, what + " " + s + ": expected " + std::to_string(min) + " to " + std::to_string(max));
   return int(*v);
 }
 
@@ -87,8 +90,36 @@ void stage_text(OutputSet& outputs, const std::string& path, const std::string& 
   outputs.stage(path, std::vector<unsigned char>(text.begin(), text.end()));
 }
 
+// The folders a run created before it started any case: removed again
+// (those still empty, deepest first) when the run is refused before that.
+class MadeFolders {
+ public:
+  MadeFolders() = default;
+  MadeFolders(const MadeFolders&) = delete;
+  MadeFolders& operator=(const MadeFolders&) = delete;
+  ~MadeFolders() {
+    if (!kept_)
+      for (auto it = made_.rbegin(); it != made_.rend(); ++it) rmdir(it->c_str());
+  }
+  // Before `dir` is created: notes each level of it that does not exist yet.
+  void note(const std::string& dir) {
+    std::vector<std::string> missing;
+    std::error_code ec;
+    for (std::filesystem::path p = dir; !p.empty() && !std::filesystem::exists(std::filesystem::symlink_status(p, ec));
+         p = p.parent_path())
+      missing.push_back(p.string());
+    made_.insert(made_.end(), missing.rbegin(), missing.rend());
+  }
+  void keep() { kept_ = true; }
+
+ private:
+  std::vector<std::string> made_;
+  bool kept_ = false;
+};
+
 // create_directories, with the reason in one line when it fails.
-void make_folder(const std::string& dir, const std::string& what) {
+void make_folder(const std::string& dir, const std::string& what, MadeFolders& made) {
+  made.note(dir);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) fail(ErrorKind::Io, "cannot create " + what + " " + dir + ": " + ec.message());
@@ -103,13 +134,14 @@ void make_folder(const std::string& dir, const std::string& what) {
 // --update writes c's golden: it must lie inside the manifest's folder by its
 // resolved path (no absolute path, no "../", no symlink out). Creates the
 // folders it needs (inside).
-void confine_golden(const Manifest& m, const Case& c) {
+void confine_golden(const Manifest& m, const Case& c, MadeFolders& made) {
   namespace fs = std::filesystem;
   const size_t index = size_t(&c - m.cases.data());
   const fs::path written(c.golden_as_written);
   if (written.is_absolute()) refuse_golden(index, c, "an absolute path");
   const fs::path normal = written.lexically_normal();
   if (normal.empty() || *normal.begin() == "..") refuse_golden(index, c, "leaves the folder");
+  if (normal == "." || !written.has_filename()) refuse_golden(index, c, "names a folder, not a file");
   std::error_code ec;
   const fs::path root = fs::canonical(m.dir, ec);
   if (ec) fail(ErrorKind::Io, "cannot resolve the manifest's folder " + m.dir + ": " + ec.message());
@@ -138,7 +170,7 @@ void confine_golden(const Manifest& m, const Case& c) {
     if (!regular) refuse_golden(index, c, "not a regular file");
     if (!exr) refuse_golden(index, c, "an existing file that is not an EXR image");
   }
-  make_folder(resolved.parent_path().string(), "the golden's folder");
+  make_folder(resolved.parent_path().string(), "the golden's folder", made);
 }
 
 // The files a case writes in OUT/cases/NAME/ must not be inputs either.
@@ -173,9 +205,10 @@ int regress_command(const std::vector<std::string>& raw_argv) {
     return 0;
   }
   if (auto out = args.value("--merge")) {
-    for (const char* o : {"-o", "--out", "--junit", "-j", "--jobs", "--shard", "--only", "--vkphong"})
+    for (const char* o : {"-o", "--out", "--junit", "-j", "--jobs", "--shard", "--only", "--vkphong", "--timeout"})
       if (args.value(o)) fail(ErrorKind::Usage, std::string("--merge renders nothing: ") + o + " does not apply");
-    if (args.flag("--update")) fail(ErrorKind::Usage, "--merge renders nothing: --update does not apply");
+    for (const char* f : {"--update", "--progress", "--no-progress"})
+      if (args.flag(f)) fail(ErrorKind::Usage, std::string("--merge renders nothing: ") + f + " does not apply");
     return merge_shard_outputs(*out, args.positionals()).failures ? 1 : 0;
   }
   if (args.positionals().size() != 1) fail(ErrorKind::Usage, "regress needs one manifest (see vkphong regress --help)");
@@ -189,8 +222,7 @@ int regress_command(const std::vector<std::string>& raw_argv) {
   run.out_dir = args.value("-o", "--out").value_or("regress-out");
   if (run.out_dir.empty()) fail(ErrorKind::Usage, "-o: empty folder name");
   auto jobs = args.value("-j", "--jobs");
-  run.jobs = jobs ? parse_int(*jobs, "--jobs") : 1;
-  if (run.jobs < 1) fail(ErrorKind::Usage, "--jobs " + *jobs + ": expected at least 1");
+  run.jobs = jobs ? parse_int(*jobs, "--jobs", 1, 1024) : 1;
   if (auto t = args.value("--timeout")) {
     char* end = nullptr;
     run.timeout_seconds = std::strtod(t->c_str(), &end);
@@ -209,6 +241,9 @@ int regress_command(const std::vector<std::string>& raw_argv) {
   }
   std::vector<size_t> selected = shard_cases(m.cases.size(), shard_index, shard_count);
   if (auto only = args.value("--only")) {
+    // An empty list (a CI variable that was not set) would run nothing and pass.
+    if (only->find_first_not_of(", ") == std::string::npos)
+      fail(ErrorKind::Usage, "--only '" + *only + "': no case names (to run every case, leave --only out)");
     std::vector<std::string> names;
     size_t p = 0;
     while (p <= only->size()) {
@@ -226,7 +261,9 @@ int regress_command(const std::vector<std::string>& raw_argv) {
       if (std::find(names.begin(), names.end(), m.cases[i].name) != names.end()) kept.push_back(i);
     selected = kept;
   }
-  make_folder(run.out_dir, "the output folder");
+  MadeFolders made;  // removed again if the run is refused before its first case
+  make_folder(run.out_dir, "the output folder", made);
+  made.note(run.out_dir + "/cases");
   own_folder(run.out_dir + "/cases");  // regress's own: a link there is replaced, never followed
 
   // Every file this run writes at the end, declared now (refused at once when
@@ -248,7 +285,7 @@ int regress_command(const std::vector<std::string>& raw_argv) {
   }
   if (run.update) {
     for (size_t i : selected) {
-      confine_golden(m, m.cases[i]);
+      confine_golden(m, m.cases[i], made);
       outputs.add(m.cases[i].golden, "cases[" + std::to_string(i) + "] (\"" + m.cases[i].name + "\").golden");
     }
     run.goldens = &outputs;
@@ -260,6 +297,7 @@ int regress_command(const std::vector<std::string>& raw_argv) {
   for (const Case& c : m.cases) read_or_kept.add(c.golden);
   refuse_case_files_as_inputs(m, selected, run.out_dir, read_or_kept);
 
+  made.keep();
   const std::vector<CaseResult> results = run_cases(m, selected, run);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -287,11 +325,11 @@ int regress_command(const std::vector<std::string>& raw_argv) {
     counts[to_string(r.outcome)]++;
     if (is_failure(r.outcome)) {
       ++failures;
-      std::printf("%s: %s: %s\n", to_string(r.outcome), r.c->name.c_str(), r.message.c_str());
+      std::printf("%s: %s: %s\n", to_string(r.outcome), r.c->name.c_str(), terminal_text(r.message).c_str());
     } else if (r.outcome == Outcome::Updated) {
-      std::printf("updated: %s (was %s)\n", r.c->golden.c_str(), r.was.c_str());
+      std::printf("updated: %s (was %s)\n", terminal_text(r.c->golden).c_str(), terminal_text(r.was).c_str());
     } else if (r.outcome == Outcome::Skipped) {
-      std::printf("skipped: %s: %s\n", r.c->name.c_str(), r.message.c_str());
+      std::printf("skipped: %s: %s\n", r.c->name.c_str(), terminal_text(r.message).c_str());
     }
   }
   std::string summary;

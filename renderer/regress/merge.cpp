@@ -167,7 +167,7 @@ MergeSummary merge_shard_outputs(const std::string& out_arg, const std::vector<s
     ++summary.cases;
     if (!is_failure(r.outcome)) continue;
     ++summary.failures;
-    std::printf("%s: %s: %s\n", to_string(r.outcome), r.c->name.c_str(), r.message.c_str());
+    std::printf("%s: %s: %s\n", to_string(r.outcome), r.c->name.c_str(), terminal_text(r.message).c_str());
   }
   RunInfo info = shards[0].run.info;
   info.shard_index = 0;

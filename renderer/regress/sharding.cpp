@@ -17,8 +17,8 @@ namespace {
 int parse_count(const std::string& s, const std::string& what) {
   char* end = nullptr;
   const long v = std::strtol(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || v < 0 || v > 1000000)
-    fail(ErrorKind::Usage, what + " " + s + ": expected an integer");
+  if (s.empty() || *end != '\0') fail(ErrorKind::Usage, what + " " + s + ": expected an integer");
+  if (v < 0 || v > 1000000) fail(ErrorKind::Usage, what + " " + s + ": expected 0 to 1000000");
   return int(v);
 }
 

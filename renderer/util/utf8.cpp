@@ -48,6 +48,20 @@ std::string utf8_or_escaped(const std::string& s) {
   return out;
 }
 
+std::string terminal_text(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) {
+    if ((c < 0x20 && c != '\t') || c == 0x7F) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      out += hex;
+    } else {
+      out += char(c);
+    }
+  }
+  return out;
+}
+
 nlohmann::json utf8_json(const nlohmann::json& j) {
   if (j.is_string()) return utf8_or_escaped(j.get<std::string>());
   if (j.is_array()) {

@@ -16,6 +16,9 @@ size_t utf8_sequence_length(const std::string& s, size_t i);
 unsigned utf8_code_point(const std::string& s, size_t i, size_t n);
 // `s` with every byte that is not part of valid UTF-8 written as "\xHH".
 std::string utf8_or_escaped(const std::string& s);
+// For a terminal: control characters (ESC, BEL, ... and DEL) as "\xHH", so a
+// name from a file cannot move the cursor or recolour the screen; tab kept.
+std::string terminal_text(const std::string& s);
 // The same for every string (and key) in `j`, recursively.
 nlohmann::json utf8_json(const nlohmann::json& j);
 
