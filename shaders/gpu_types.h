@@ -43,7 +43,6 @@ VKPHONG_CONST kMaxUniformLights = 128;
 // shaderSampledImageArrayDynamicIndexing.)
 VKPHONG_CONST kSetTexture = 1;
 VKPHONG_CONST kBindingMaps = 0;
-VKPHONG_CONST kBindingBaseTexture = 0;
 // Map slots (scene.h MapSlot): bit (1 << slot) of Material.maps.x (present)
 // and of Material.maps.y (reads TEXCOORD_1 instead of TEXCOORD_0).
 VKPHONG_CONST kMapBase = 0;

@@ -23,9 +23,10 @@ class FrameClearTest : public test::DeviceTest {
     s.bounded_render_area = true;
     auto bounded = renderer_->prepare(scene, s);
     const VkRect2D area = bounded->render_area();
-    if (expect_smaller)
+    if (expect_smaller) {
       EXPECT_LT(uint64_t(area.extent.width) * area.extent.height, uint64_t(s.width) * s.height / 2)
           << "the sphere covers a third of the image: its bounds should be well inside";
+    }
     // Drawn twice: the second frame must not depend on what the first left behind.
     for (int frame = 0; frame < 2; ++frame) {
       whole->draw();

@@ -11,6 +11,7 @@ set -u
 BUILD=$(cd "$1" && pwd)
 SRC=$(cd "$2" && pwd)
 TMP=$(mktemp -d)
+source "$(dirname "$0")/no_device.sh"
 trap 'rm -rf "$TMP"' EXIT
 die() { echo "FAIL: $1" >&2; [ -s "$TMP/err" ] && sed 's/^/  /' "$TMP/err" | tail -5 >&2; exit 1; }
 export XDG_CACHE_HOME=$TMP/cache
@@ -42,7 +43,7 @@ render() {  # render BINARY SCENE: in an unrelated folder; sets $status
   status=$?
 }
 render "$P/bin/vkphong" render "$P/share/vkphong/scenes/default.gltf"
-if [ $status -ne 0 ] && grep -qi "vulkan\|device" "$TMP/err"; then echo "SKIP: no Vulkan device: $(head -1 "$TMP/err")"; exit 77; fi
+if [ $status -ne 0 ]; then skip_if_no_device "$TMP/err"; fi
 [ $status -eq 0 ] && [ -s "$TMP/elsewhere/out.exr" ] || die "render from the install tree"
 if command -v strace >/dev/null; then
   rm -f "$TMP/elsewhere/out.exr"

@@ -10,10 +10,11 @@ set -u
 BIN=$1
 ROOT=$2
 TMP=$(mktemp -d)
+source "$(dirname "$0")/no_device.sh"
 trap 'rm -rf "$TMP"' EXIT
 die() { echo "FAIL: $1" >&2; [ -s "$TMP/err" ] && sed 's/^/  /' "$TMP/err" | tail -5 >&2; exit 1; }
 if ! "$BIN" render "$ROOT/scenes/shading_compare.gltf" -o "$TMP/probe.exr" --size 16x8 >"$TMP/err" 2>&1; then
-  if grep -qi "vulkan\|device" "$TMP/err"; then echo "SKIP: no Vulkan device: $(head -1 "$TMP/err")"; exit 77; fi
+  skip_if_no_device "$TMP/err"
   die "cannot render"
 fi
 junit_names() { python3 -c 'import sys, xml.etree.ElementTree as E; print(" ".join(sorted(t.get("name") for t in E.parse(sys.argv[1]).iter("testcase"))))' "$1"; }

@@ -9,7 +9,10 @@ std::optional<std::vector<double>> least_squares(const std::vector<std::vector<d
   const size_t n = x.size();
   if (n == 0) return std::nullopt;
   const size_t k = x[0].size();
-  if (n < k) return std::nullopt;
+  // A cost model has a handful of terms; the bound also tells GCC that k + 1 cannot wrap
+  // (without it -Walloc-size-larger-than warns on the matrix below).
+  constexpr size_t kMaxTerms = 64;
+  if (k == 0 || k > kMaxTerms || n < k) return std::nullopt;
   std::vector<double> scale(k, 0.0);
   for (const auto& row : x)
     for (size_t j = 0; j < k; ++j) scale[j] = std::max(scale[j], std::abs(row[j]));

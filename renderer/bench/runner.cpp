@@ -186,6 +186,11 @@ std::vector<std::pair<std::string, Image>> references_of(FrameRenderer& renderer
 }
 
 // What a run is of, before it runs.
+// A prepare() note (a fallback, a clamped value) once per variant and model: the pipeline kinds repeat it.
+void add_note_once(std::vector<std::string>& notes, const std::string& note) {
+  if (std::find(notes.begin(), notes.end(), note) == notes.end()) notes.push_back(note);
+}
+
 RunResult new_run(const Variant& v, ShadingModel model, bool uber, const BenchOptions& o) {
   RunResult r;
   r.scene = v.label;
@@ -274,6 +279,7 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           settings.uber = uber;
           std::vector<std::string> notes;
           frames.push_back(renderer.prepare(v.scene, settings, &camera, &notes));
+          for (const std::string& n : notes) add_note_once(report.notes, v.label + " " + to_string(model) + ": " + n);
           results.push_back(new_run(v, model, uber, o));
           results.back().per_draw_values = frames.back()->per_draw_values(model);
         }

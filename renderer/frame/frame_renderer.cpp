@@ -73,7 +73,6 @@ double FrameRenderer::pipeline_creation_ms() const {
   for (const auto& [key, set] : pipelines_) ms += set->creation_ms();
   return ms;
 }
-bool FrameRenderer::pipeline_cache_loaded() const { return cache_->loaded(); }
 
 std::vector<std::string> FrameRenderer::save_pipeline_cache() {
   std::vector<std::string> warnings = std::move(cache_warnings_);

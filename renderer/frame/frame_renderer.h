@@ -67,7 +67,6 @@ class FrameRenderer {
                                          std::vector<std::string>* notes = nullptr);
   int pipelines_created() const;
   double pipeline_creation_ms() const;
-  bool pipeline_cache_loaded() const;
   // Saves the pipeline cache if it has anything new; returns warnings (and the load's).
   std::vector<std::string> save_pipeline_cache();
 

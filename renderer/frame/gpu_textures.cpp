@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <thread>
 
 #include "frame/mip_chain.h"
 #include "util/parallel.h"
@@ -31,15 +32,25 @@ bool uses_mipmaps(int min_filter) { return min_filter != kNearest && min_filter 
 }  // namespace
 
 GpuTextures::GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures) : device_(ctx.device()) {
-  // The mip chains are the CPU's work: make them on every hardware thread, then upload in order.
-  std::vector<std::vector<MipLevel>> chains(textures.size());
-  const auto errors = parallel_for(textures.size(), [&](size_t i) {
-    const Texture& t = textures[i];
-    if (uses_mipmaps(t.min_filter)) chains[i] = mip_chain(t.width, t.height, t.rgba, t.srgb);
-  });
-  for (const std::exception_ptr& e : errors)
-    if (e) std::rethrow_exception(e);
-  for (size_t i = 0; i < textures.size(); ++i) entries_.push_back(upload(ctx, textures[i], chains[i]));
+  // The mip chains are the CPU's work: made on every hardware thread, a batch of as many
+  // textures as there are threads at a time, each batch uploaded (in order) and its chains
+  // freed before the next is made. All chains at once would hold a third of every texture's
+  // bytes on the host beside the device's copy (lavapipe's device memory is host memory too).
+  const size_t batch = std::max(1u, std::thread::hardware_concurrency());
+  for (size_t first = 0; first < textures.size(); first += batch) {
+    const size_t count = std::min(batch, textures.size() - first);
+    std::vector<std::vector<MipLevel>> chains(count);
+    const auto errors = parallel_for(count, [&](size_t i) {
+      const Texture& t = textures[first + i];
+      if (uses_mipmaps(t.min_filter)) chains[i] = mip_chain(t.width, t.height, t.rgba, t.srgb);
+    });
+    for (const std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(e);
+    for (size_t i = 0; i < count; ++i) {
+      entries_.push_back(upload(ctx, textures[first + i], chains[i]));
+      chains[i] = {};
+    }
+  }
   Texture white;
   white.rgba = {255, 255, 255, 255};
   white.min_filter = kNearest;

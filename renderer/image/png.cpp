@@ -148,8 +148,4 @@ std::vector<unsigned char> encode_png_rgb8(const std::string& path, int width, i
   return encode_png(rgb, width, height, 3, path);
 }
 
-void write_png_rgb8(const std::string& path, int width, int height, const std::vector<unsigned char>& rgb) {
-  write_bytes_atomically(path, encode_png_rgb8(path, width, height, rgb));
-}
-
 }  // namespace vkphong

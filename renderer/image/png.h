@@ -20,9 +20,8 @@ void write_png_preview(const std::string& path, const Image& image, double expos
 // The same bytes, for an OutputSet (atomic_file.h); `path` names it in messages.
 std::vector<unsigned char> encode_png_preview(const std::string& path, const Image& image, double exposure_ev);
 
-// Writes `rgb` (width*height*3 bytes, row 0 at the top) as an 8-bit RGB PNG,
-// atomically. Throws Error(Input) for a size mismatch, Error(Io) on failure.
-void write_png_rgb8(const std::string& path, int width, int height, const std::vector<unsigned char>& rgb);
+// `rgb` (width*height*3 bytes, row 0 at the top) as 8-bit RGB PNG bytes, for an OutputSet.
+// Throws Error(Input) for a size mismatch.
 std::vector<unsigned char> encode_png_rgb8(const std::string& path, int width, int height,
                                            const std::vector<unsigned char>& rgb);
 

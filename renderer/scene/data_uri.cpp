@@ -41,13 +41,6 @@ bool split(const std::string& uri, Parts& p) {
 
 bool is_data_uri(const std::string& uri) { return uri.compare(0, 5, "data:") == 0; }
 
-size_t data_uri_decoded_size(const std::string& uri) {
-  Parts p;
-  if (!split(uri, p)) return 0;
-  const size_t n = uri.size() - p.payload;
-  return p.base64 ? n / 4 * 3 + 3 : n;
-}
-
 std::optional<DataUri> decode_data_uri(const std::string& uri, std::string& why) {
   Parts p;
   if (!split(uri, p)) {

@@ -19,7 +19,4 @@ struct DataUri {
 // The decoded payload, or nullopt with `why` set when the URI is malformed.
 std::optional<DataUri> decode_data_uri(const std::string& uri, std::string& why);
 
-// The length the payload decodes to, without decoding (a size check before allocating).
-size_t data_uri_decoded_size(const std::string& uri);
-
 }  // namespace vkphong

@@ -245,7 +245,7 @@ Scene build_scene(ParsedModel parsed, const std::string& path, const LoadOptions
       fail(ErrorKind::Input, "extensionsRequired names " + quoted(ext) + ", which vkphong does not support" +
                                  (ext == "KHR_texture_basisu" ? " (KTX2 textures: convert them to PNG or JPEG)" : ""));
 
-  scene.textures = convert_textures(model);
+  scene.textures = convert_textures(parsed.model);  // takes the decoded texels: the one non-const use
   for (size_t i = 0; i < model.materials.size(); ++i)
     scene.materials.push_back(convert_material(model, int(i), scene.warnings));
   assign_texture_encodings(scene.textures, scene.materials);

@@ -1,6 +1,7 @@
 #include "scene/gltf_materials.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 
 #include "util/error.h"
@@ -309,7 +310,13 @@ Material convert_material(const tinygltf::Model& model, int index, std::vector<s
   return m;
 }
 
-std::vector<Texture> convert_textures(const tinygltf::Model& model) {
+std::vector<Texture> convert_textures(tinygltf::Model& model) {
+  // The last texture that reads an image takes its texels instead of a copy: a
+  // texture-heavy file would otherwise hold every decoded image twice until the model is freed.
+  std::vector<size_t> last_reader(model.images.size(), SIZE_MAX);
+  for (size_t i = 0; i < model.textures.size(); ++i)
+    if (model.textures[i].source >= 0 && size_t(model.textures[i].source) < model.images.size())
+      last_reader[size_t(model.textures[i].source)] = i;
   std::vector<Texture> out;
   for (size_t i = 0; i < model.textures.size(); ++i) {
     const tinygltf::Texture& src = model.textures[i];
@@ -318,7 +325,7 @@ std::vector<Texture> convert_textures(const tinygltf::Model& model) {
     t.name = src.name.empty() ? where : src.name;
     if (src.source < 0 || size_t(src.source) >= model.images.size())
       fail(ErrorKind::Input, where + ".source: images[" + std::to_string(src.source) + "] does not exist");
-    const tinygltf::Image& img = model.images[size_t(src.source)];
+    tinygltf::Image& img = model.images[size_t(src.source)];
     const std::string at = "images[" + std::to_string(src.source) + "]";
     const int comps = img.component, bytes = img.bits / 8;
     if (img.width <= 0 || img.height <= 0 || comps < 1 || comps > 4 || (bytes != 1 && bytes != 2) ||
@@ -327,8 +334,14 @@ std::vector<Texture> convert_textures(const tinygltf::Model& model) {
     t.width = img.width;
     t.height = img.height;
     const size_t pixels = size_t(t.width) * size_t(t.height);
-    if (comps == 4 && bytes == 1) {  // what vkphong's own decoders give: one copy, no pass per texel
-      t.rgba.assign(img.image.begin(), img.image.begin() + std::ptrdiff_t(pixels * 4));
+    if (comps == 4 && bytes == 1) {  // what vkphong's own decoders give: no pass per texel
+      if (last_reader[size_t(src.source)] == i) {
+        t.rgba = std::move(img.image);
+        t.rgba.resize(pixels * 4);
+        img.image = {};  // moved from: empty, so no later reader mistakes it for texels
+      } else {
+        t.rgba.assign(img.image.begin(), img.image.begin() + std::ptrdiff_t(pixels * 4));
+      }
     } else {
       t.rgba.resize(pixels * 4);
       for (size_t p = 0; p < pixels; ++p) {

@@ -20,7 +20,7 @@ double shininess_from_roughness(double roughness);
 
 // Every glTF texture with its image decoded to RGBA8 and its sampler; a
 // missing or undecodable image is an error naming images[i].
-std::vector<Texture> convert_textures(const tinygltf::Model& model);
+std::vector<Texture> convert_textures(tinygltf::Model& model);
 
 // Marks each texture sRGB (colour maps) or linear (metallic-roughness,
 // occlusion, normal maps), adding a linear copy of one read both ways.

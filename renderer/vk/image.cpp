@@ -1,6 +1,7 @@
 #include "vk/image.h"
 
 #include <string>
+#include <utility>
 
 #include "util/error.h"
 #include "vk/check.h"
@@ -71,34 +72,15 @@ ImageMemoryAlias::ImageMemoryAlias(const Context& ctx, const Image& image) {
   bci.size = image.memory_size() / 4 * 4;
   bci.usage = VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   bci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-  VkBuffer buffer = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateBuffer(ctx.device(), &bci, nullptr, &buffer));
+  // Owned from creation, so a failed bind (VK_CHECK throws) destroys it too.
+  UniqueRawBuffer buffer;
+  VK_CHECK(vkCreateBuffer(ctx.device(), &bci, nullptr, buffer.put({ctx.device()})));
   VkMemoryRequirements req;
   vkGetBufferMemoryRequirements(ctx.device(), buffer, &req);
-  if (!(req.memoryTypeBits & (1u << image.memory_type())) || req.size > image.memory_size()) {
-    vkDestroyBuffer(ctx.device(), buffer, nullptr);
-    return;
-  }
+  if (!(req.memoryTypeBits & (1u << image.memory_type())) || req.size > image.memory_size()) return;
   VK_CHECK(vkBindBufferMemory(ctx.device(), buffer, image.memory(), 0));
-  device_ = ctx.device();
-  buffer_ = buffer;
+  buffer_ = std::move(buffer);
   size_ = bci.size;
-}
-
-ImageMemoryAlias::~ImageMemoryAlias() {
-  if (buffer_) vkDestroyBuffer(device_, buffer_, nullptr);
-}
-
-ImageMemoryAlias::ImageMemoryAlias(ImageMemoryAlias&& o) noexcept { *this = std::move(o); }
-
-ImageMemoryAlias& ImageMemoryAlias::operator=(ImageMemoryAlias&& o) noexcept {
-  if (this != &o) {
-    if (buffer_) vkDestroyBuffer(device_, buffer_, nullptr);
-    device_ = std::exchange(o.device_, VK_NULL_HANDLE);
-    buffer_ = std::exchange(o.buffer_, VK_NULL_HANDLE);
-    size_ = std::exchange(o.size_, 0);
-  }
-  return *this;
 }
 
 }  // namespace vkphong::vk

@@ -55,19 +55,13 @@ class ImageMemoryAlias {
  public:
   ImageMemoryAlias() = default;
   ImageMemoryAlias(const Context& ctx, const Image& image);
-  ~ImageMemoryAlias();
-  ImageMemoryAlias(ImageMemoryAlias&& other) noexcept;
-  ImageMemoryAlias& operator=(ImageMemoryAlias&& other) noexcept;
-  ImageMemoryAlias(const ImageMemoryAlias&) = delete;
-  ImageMemoryAlias& operator=(const ImageMemoryAlias&) = delete;
 
   VkBuffer handle() const { return buffer_; }
   VkDeviceSize size() const { return size_; }  // a multiple of 4, as vkCmdFillBuffer needs
   explicit operator bool() const { return buffer_ != VK_NULL_HANDLE; }
 
  private:
-  VkDevice device_ = VK_NULL_HANDLE;
-  VkBuffer buffer_ = VK_NULL_HANDLE;
+  UniqueRawBuffer buffer_;  // move-only through its handle
   VkDeviceSize size_ = 0;
 };
 
