@@ -3,7 +3,8 @@
 # meshoptimizer's vertex-cache optimiser (vkphong bench --vertex-cache), A/B
 # interleaved ROUNDS times; prints gpu median and vs_invocations per run.
 set -euo pipefail
-vkphong=${VKPHONG:-build/vkphong}
+root=$(cd "$(dirname "$0")/.." && pwd)
+vkphong=${VKPHONG:-${VKPHONG_BUILD_DIR:-$root/build}/vkphong}  # the binary: tools/README.md
 rounds=${1:-3}
 for r in $(seq "$rounds"); do
   for vc in "" --vertex-cache; do

@@ -8,7 +8,7 @@
 # object in the Mesa shader cache; a fresh MESA_SHADER_CACHE_DIR per run holds
 # exactly this scene's.
 #
-#   tools/compiled-shaders.sh SCENE SHADING [OUT_DIR]    (vkphong: VKPHONG, build/vkphong; SIZE, 1920x1080:
+#   tools/compiled-shaders.sh SCENE SHADING [OUT_DIR]    (vkphong: VKPHONG, else $VKPHONG_BUILD_DIR/vkphong, else build/vkphong; SIZE, 1920x1080:
 #     the specialisation depends on the image size)
 #   tools/compiled-shaders.sh --glmark2 MODEL SHADING [OUT_DIR]
 # OUT_DIR keeps the disassembly (fs.s, vs.s). Needs zstd and objdump.
@@ -24,7 +24,7 @@ if [ "${1:-}" = --glmark2 ]; then
     -b "shading:shading=$shading:model=$model:duration=0.3" >/dev/null 2>&1 || die "glmark2 failed"
 else
   scene=${1:?usage: tools/compiled-shaders.sh SCENE SHADING [OUT_DIR]}; shading=${2:?SHADING}; out=${3:-$cache/out}
-  MESA_SHADER_CACHE_DIR=$cache VKPHONG_NO_REEXEC=1 "${VKPHONG:-build/vkphong}" bench "$scene" --shading "$shading" \
+  MESA_SHADER_CACHE_DIR=$cache VKPHONG_NO_REEXEC=1 "${VKPHONG:-${VKPHONG_BUILD_DIR:-build}/vkphong}" bench "$scene" --shading "$shading" \
     --size "${SIZE:-1920x1080}" --frames 1 --warmup 0 --no-error --quiet >/dev/null || die "vkphong bench failed"
 fi
 mkdir -p "$out"

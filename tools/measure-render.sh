@@ -5,7 +5,7 @@
 # Usage: tools/measure-render.sh [RUNS] [extra render options...]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-bin=${VKPHONG_BUILD_DIR:-$root/build}/vkphong
+bin=${VKPHONG:-${VKPHONG_BUILD_DIR:-$root/build}/vkphong}  # the binary: tools/README.md
 runs=${1:-5}
 shift || true
 out=$(mktemp -d)

@@ -10,7 +10,7 @@
 # Usage: tools/measure-specialization.sh [RUNS]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-bin=${VKPHONG_BUILD_DIR:-$root/build}/vkphong
+bin=${VKPHONG:-${VKPHONG_BUILD_DIR:-$root/build}/vkphong}  # the binary: tools/README.md
 runs=${1:-5}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

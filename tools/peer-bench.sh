@@ -5,7 +5,7 @@
 #
 #   bash tools/peer-bench.sh [ROUNDS] [OUTDIR]        (defaults: 5, build/peers)
 #
-# Environment: VKPHONG (build/vkphong), MODELS ("cat asteroid-high bunny"),
+# Environment: VKPHONG (the binary; else $VKPHONG_BUILD_DIR/vkphong, else build/vkphong), MODELS ("cat asteroid-high bunny"),
 # SIZE (1920x1080), DURATION (glmark2/vkmark seconds per benchmark, 5),
 # FRAMES (vkphong timed frames, 30), VKPHONG_ARGS (extra bench options, e.g.
 # "--color-format rgba16f"; default none).
@@ -22,7 +22,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds=${1:-5}
 out=${2:-build/peers}
-vkphong=${VKPHONG:-build/vkphong}
+root=$(cd "$(dirname "$0")/.." && pwd)
+vkphong=${VKPHONG:-${VKPHONG_BUILD_DIR:-$root/build}/vkphong}
 models=${MODELS:-cat asteroid-high bunny}
 size=${SIZE:-1920x1080}
 duration=${DURATION:-5}

@@ -12,13 +12,15 @@
 #
 #   bash tools/peer-breakdown.sh SCENES_DIR [MODEL] [ROUNDS]
 # SCENES_DIR holds MODEL-gouraud.gltf and MODEL-phong.gltf (tools/peer-bench.sh writes them
-# to OUTDIR/scenes). Environment: VKPHONG (build/vkphong), DURATION (glmark2 s, 3), FRAMES (30).
+# to OUTDIR/scenes). Environment: VKPHONG (the binary; else
+# $VKPHONG_BUILD_DIR/vkphong, else build/vkphong), DURATION (glmark2 s, 3), FRAMES (30).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scenes=${1:?usage: tools/peer-breakdown.sh SCENES_DIR [MODEL] [ROUNDS]}
 model=${2:-cat}
 rounds=${3:-3}
-vk=${VKPHONG:-build/vkphong}
+root=$(cd "$(dirname "$0")/.." && pwd)
+vk=${VKPHONG:-${VKPHONG_BUILD_DIR:-$root/build}/vkphong}
 duration=${DURATION:-3}
 frames=${FRAMES:-30}
 tmp=$(mktemp -d)

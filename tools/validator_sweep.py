@@ -2,7 +2,7 @@
 """Renders every glTF file of a folder that has a glTF-Validator report beside it
 (FILE.report.json, as in the validator's own test/ folder) and sorts the outcomes.
 
-  tools/validator_sweep.py FOLDER [--vkphong build/vkphong] [--jobs 2] [--list]
+  tools/validator_sweep.py FOLDER [--vkphong BINARY (default: $VKPHONG, else build/vkphong)] [--jobs 2] [--list]
 
 A file the validator reports without errors must render (exit 0), or be refused
 only for a documented policy (POLICY below: remote URLs, files outside the
@@ -62,7 +62,9 @@ def run(vkphong, path, timeout):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("folder")
-    ap.add_argument("--vkphong", default=str(pathlib.Path(__file__).resolve().parent.parent / "build" / "vkphong"))
+    # The binary: --vkphong, else $VKPHONG, else $VKPHONG_BUILD_DIR/vkphong, else build/vkphong (tools/README.md).
+    build = os.environ.get("VKPHONG_BUILD_DIR") or str(pathlib.Path(__file__).resolve().parent.parent / "build")
+    ap.add_argument("--vkphong", default=os.environ.get("VKPHONG") or os.path.join(build, "vkphong"))
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--timeout", type=float, default=60)
     ap.add_argument("--list", action="store_true", help="print every defect and refusal of a valid file")
