@@ -14,7 +14,7 @@ install(TARGETS vkphong RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES scenes/default.gltf scenes/shading_compare.gltf scenes/lambert.gltf scenes/every_term.gltf
               scenes/README.md
         DESTINATION ${CMAKE_INSTALL_DATADIR}/vkphong/scenes)
-install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs
         FILES_MATCHING PATTERN "*.md" PATTERN "*.png" PATTERN "bench-data" EXCLUDE)
 
