@@ -148,8 +148,9 @@ fi
 
 # ------------------------------------------------------ 10: SIGPIPE
 if section 10; then
+# 512x384: an EXR of ~300 KB, several times what a pipe holds, so the write meets the closed pipe.
 mkdir -p t10
-timeout 60 "$BIN" render scene.gltf -o /dev/stdout --png t10/p.png --size 256x192 2>t10/err | head -c 10 >/dev/null
+timeout 60 "$BIN" render scene.gltf -o /dev/stdout --png t10/p.png --size 512x384 2>t10/err | head -c 10 >/dev/null
 st=${PIPESTATUS[0]}
 [ "$st" -eq 1 ] || die "10: render -o /dev/stdout | head -c 10: exit $st, expected 1 (an error line, not SIGPIPE)"
 [ "$(wc -l <t10/err)" -eq 1 ] && grep -q '^vkphong: error: .*pipe' t10/err || die "10: closed pipe: not one error line: $(cat t10/err)"
