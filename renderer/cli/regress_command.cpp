@@ -186,6 +186,98 @@ void refuse_case_files_as_inputs(const Manifest& m, const std::vector<size_t>& s
     }
 }
 
+// The cases of `selected` named in --only's comma-separated `list`.
+std::vector<size_t> only_cases(const Manifest& m, const std::vector<size_t>& selected, const std::string& list) {
+  // An empty list (a CI variable that was not set) would run nothing and pass.
+  if (list.find_first_not_of(", ") == std::string::npos)
+    fail(ErrorKind::Usage, "--only '" + list + "': no case names (to run every case, leave --only out)");
+  std::vector<std::string> names;
+  size_t p = 0;
+  while (p <= list.size()) {
+    const size_t q = std::min(list.find(',', p), list.size());
+    if (q > p) names.push_back(list.substr(p, q - p));
+    p = q + 1;
+  }
+  for (const auto& n : names) {
+    bool found = false;
+    for (const auto& c : m.cases) found = found || c.name == n;
+    if (!found) fail(ErrorKind::Usage, "--only: no case named " + n + " in " + m.path);
+  }
+  std::vector<size_t> kept;
+  for (size_t i : selected)
+    if (std::find(names.begin(), names.end(), m.cases[i].name) != names.end()) kept.push_back(i);
+  return kept;
+}
+
+int merge_command(const Args& args, const std::string& out) {
+  for (const char* o : {"-o", "--out", "--junit", "-j", "--jobs", "--shard", "--only", "--vkphong", "--timeout"})
+    if (args.value(o)) fail(ErrorKind::Usage, std::string("--merge renders nothing: ") + o + " does not apply");
+  for (const char* f : {"--update", "--progress", "--no-progress"})
+    if (args.flag(f)) fail(ErrorKind::Usage, std::string("--merge renders nothing: ") + f + " does not apply");
+  return merge_shard_outputs(out, args.positionals()).failures ? 1 : 0;
+}
+
+// Each failing, updated and skipped case as a line on stdout; returns the failures.
+size_t print_results(const std::vector<CaseResult>& results) {
+  size_t failures = 0;
+  for (const auto& r : results) {
+    if (is_failure(r.outcome)) {
+      ++failures;
+      std::printf("%s: %s: %s\n", to_string(r.outcome), r.c->name.c_str(), terminal_text(r.message).c_str());
+    } else if (r.outcome == Outcome::Updated) {
+      std::printf("updated: %s (was %s)\n", terminal_text(r.c->golden).c_str(), terminal_text(r.was).c_str());
+    } else if (r.outcome == Outcome::Skipped) {
+      std::printf("skipped: %s: %s\n", r.c->name.c_str(), terminal_text(r.message).c_str());
+    }
+  }
+  return failures;
+}
+
+// "3 pass, 1 fail", or "none run".
+std::string outcome_counts(const std::vector<CaseResult>& results) {
+  std::map<std::string, int> counts;
+  for (const auto& r : results) counts[to_string(r.outcome)]++;
+  std::string summary;
+  for (const char* k : {"pass", "warn", "updated", "skipped", "fail", "missing", "error"})
+    if (counts.count(k)) summary += (summary.empty() ? "" : ", ") + std::to_string(counts[k]) + " " + k;
+  return summary.empty() ? "none run" : summary;
+}
+
+RunOptions run_options_from(const Args& args) {
+  RunOptions run;
+  run.out_dir = args.value("-o", "--out").value_or("regress-out");
+  if (run.out_dir.empty()) fail(ErrorKind::Usage, "-o: empty folder name");
+  auto jobs = args.value("-j", "--jobs");
+  run.jobs = jobs ? parse_int(*jobs, "--jobs", 1, 1024) : 1;
+  if (auto t = args.value("--timeout")) {
+    char* end = nullptr;
+    run.timeout_seconds = std::strtod(t->c_str(), &end);
+    if (t->empty() || *end != '\0' || !(run.timeout_seconds > 0) || run.timeout_seconds > 86400)
+      fail(ErrorKind::Usage, "--timeout " + *t + ": expected seconds, a number > 0 and at most 86400");
+  }
+  run.update = args.flag("--update");
+  run.progress = args.flag("--progress") || (!args.flag("--no-progress") && isatty(2));
+  run.vkphong = args.value("--vkphong").value_or(self_binary());
+  return run;
+}
+
+struct ReportPaths {
+  std::string junit, html, results;
+};
+
+// The run's three reports, staged in `outputs` (committed with the goldens).
+void stage_reports(OutputSet& outputs, const ReportPaths& paths, RunInfo info, const std::vector<CaseResult>& results) {
+  const bool sharded = info.shard_count > 1;
+  const std::string index = std::to_string(info.shard_index), count = std::to_string(info.shard_count);
+  info.suite = "vkphong.regress." + std::filesystem::path(info.manifest).stem().string() +
+               (sharded ? ".shard" + index + "of" + count : "");
+  stage_text(outputs, paths.junit, junit_xml(info.suite, results, info.seconds));
+  stage_text(outputs, paths.html,
+             html_report("vkphong regress: " + info.manifest + (sharded ? " (shard " + index + "/" + count + ")" : ""),
+                         results, info.seconds));
+  stage_text(outputs, paths.results, results_document(info, results).dump(2) + "\n");
+}
+
 }  // namespace
 
 int regress_command(const std::vector<std::string>& raw_argv) {
@@ -205,13 +297,7 @@ int regress_command(const std::vector<std::string>& raw_argv) {
     std::fputs(kRegressHelp, stdout);
     return 0;
   }
-  if (auto out = args.value("--merge")) {
-    for (const char* o : {"-o", "--out", "--junit", "-j", "--jobs", "--shard", "--only", "--vkphong", "--timeout"})
-      if (args.value(o)) fail(ErrorKind::Usage, std::string("--merge renders nothing: ") + o + " does not apply");
-    for (const char* f : {"--update", "--progress", "--no-progress"})
-      if (args.flag(f)) fail(ErrorKind::Usage, std::string("--merge renders nothing: ") + f + " does not apply");
-    return merge_shard_outputs(*out, args.positionals()).failures ? 1 : 0;
-  }
+  if (auto out = args.value("--merge")) return merge_command(args, *out);
   if (args.positionals().size() != 1) fail(ErrorKind::Usage, "regress needs one manifest (see vkphong regress --help)");
   const auto start = std::chrono::steady_clock::now();
 
@@ -219,21 +305,7 @@ int regress_command(const std::vector<std::string>& raw_argv) {
   const int shard_index = shard.index, shard_count = shard.count;
   touch_shard_status_file();
 
-  RunOptions run;
-  run.out_dir = args.value("-o", "--out").value_or("regress-out");
-  if (run.out_dir.empty()) fail(ErrorKind::Usage, "-o: empty folder name");
-  auto jobs = args.value("-j", "--jobs");
-  run.jobs = jobs ? parse_int(*jobs, "--jobs", 1, 1024) : 1;
-  if (auto t = args.value("--timeout")) {
-    char* end = nullptr;
-    run.timeout_seconds = std::strtod(t->c_str(), &end);
-    if (t->empty() || *end != '\0' || !(run.timeout_seconds > 0) || run.timeout_seconds > 86400)
-      fail(ErrorKind::Usage, "--timeout " + *t + ": expected seconds, a number > 0 and at most 86400");
-  }
-  run.update = args.flag("--update");
-  run.progress = args.flag("--progress") || (!args.flag("--no-progress") && isatty(2));
-  run.vkphong = args.value("--vkphong").value_or(self_binary());
-
+  RunOptions run = run_options_from(args);
   Manifest m;
   try {
     m = load_manifest(args.positionals()[0]);
@@ -241,27 +313,7 @@ int regress_command(const std::vector<std::string>& raw_argv) {
     throw Error(ErrorKind::Usage, e.what());  // a broken manifest is the caller's mistake: exit 2
   }
   std::vector<size_t> selected = shard_cases(m.cases.size(), shard_index, shard_count);
-  if (auto only = args.value("--only")) {
-    // An empty list (a CI variable that was not set) would run nothing and pass.
-    if (only->find_first_not_of(", ") == std::string::npos)
-      fail(ErrorKind::Usage, "--only '" + *only + "': no case names (to run every case, leave --only out)");
-    std::vector<std::string> names;
-    size_t p = 0;
-    while (p <= only->size()) {
-      const size_t q = std::min(only->find(',', p), only->size());
-      if (q > p) names.push_back(only->substr(p, q - p));
-      p = q + 1;
-    }
-    for (const auto& n : names) {
-      bool found = false;
-      for (const auto& c : m.cases) found = found || c.name == n;
-      if (!found) fail(ErrorKind::Usage, "--only: no case named " + n + " in " + m.path);
-    }
-    std::vector<size_t> kept;
-    for (size_t i : selected)
-      if (std::find(names.begin(), names.end(), m.cases[i].name) != names.end()) kept.push_back(i);
-    selected = kept;
-  }
+  if (auto only = args.value("--only")) selected = only_cases(m, selected, *only);
   MadeFolders made;  // removed again if the run is refused before its first case
   make_folder(run.out_dir, "the output folder", made);
   made.note(run.out_dir + "/cases");
@@ -302,43 +354,20 @@ int regress_command(const std::vector<std::string>& raw_argv) {
   const std::vector<CaseResult> results = run_cases(m, selected, run);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const std::string stem = std::filesystem::path(m.path).stem().string();
-  const std::string suite = "vkphong.regress." + stem +
-                            (shard_count > 1 ? ".shard" + std::to_string(shard_index) + "of" + std::to_string(shard_count) : "");
-  stage_text(outputs, junit, junit_xml(suite, results, seconds));
-  stage_text(outputs, html, html_report("vkphong regress: " + m.path +
-                                   (shard_count > 1 ? " (shard " + std::to_string(shard_index) + "/" + std::to_string(shard_count) + ")" : ""),
-                               results, seconds));
   RunInfo info;
   info.manifest = m.path;
   info.manifest_cases = m.cases.size();
   info.shard_index = shard_index;
   info.shard_count = shard_count;
   info.filtered = args.value("--only").has_value();
-  info.suite = suite;
   info.seconds = seconds;
-  stage_text(outputs, results_path, results_document(info, results).dump(2) + "\n");
+  stage_reports(outputs, {junit, html, results_path}, info, results);
   outputs.commit();
 
-  size_t failures = 0;
-  std::map<std::string, int> counts;
-  for (const auto& r : results) {
-    counts[to_string(r.outcome)]++;
-    if (is_failure(r.outcome)) {
-      ++failures;
-      std::printf("%s: %s: %s\n", to_string(r.outcome), r.c->name.c_str(), terminal_text(r.message).c_str());
-    } else if (r.outcome == Outcome::Updated) {
-      std::printf("updated: %s (was %s)\n", terminal_text(r.c->golden).c_str(), terminal_text(r.was).c_str());
-    } else if (r.outcome == Outcome::Skipped) {
-      std::printf("skipped: %s: %s\n", r.c->name.c_str(), terminal_text(r.message).c_str());
-    }
-  }
-  std::string summary;
-  for (const char* k : {"pass", "warn", "updated", "skipped", "fail", "missing", "error"})
-    if (counts.count(k)) summary += (summary.empty() ? "" : ", ") + std::to_string(counts[k]) + " " + k;
+  const size_t failures = print_results(results);
   std::printf("regress: %zu of %zu cases (shard %d/%d): %s in %.1f s; report %s, JUnit %s\n", results.size(),
-              m.cases.size(), shard_index, shard_count, summary.empty() ? "none run" : summary.c_str(), seconds,
-              html.c_str(), junit.c_str());
+              m.cases.size(), shard_index, shard_count, outcome_counts(results).c_str(), seconds, html.c_str(),
+              junit.c_str());
   return failures ? 1 : 0;
 }
 
