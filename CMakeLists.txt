@@ -115,6 +115,7 @@ add_library(vkphong_core STATIC
   renderer/frame/frame_memory.cpp
   renderer/requirements/requirements.cpp
   renderer/regress/figures.cpp
+  renderer/regress/flip_figures.cpp
   renderer/regress/manifest.cpp
   renderer/regress/runner.cpp
   renderer/regress/junit.cpp

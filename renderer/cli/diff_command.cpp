@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -15,7 +16,13 @@
 #include "image/atomic_file.h"
 #include "image/compare.h"
 #include "image/exr.h"
+#include "image/flip_color.h"
+#include "image/flip_compare.h"
+#include "image/flip_heatmap.h"
 #include "image/heatmap.h"
+#include "regress/flip_figures.h"
+#include "scene/gltf_file_access.h"
+#include "scene/image_decode.h"
 #include "util/error.h"
 #include "util/parse.h"
 
@@ -24,6 +31,7 @@ using namespace vkphong::regress;
 
 const char* const kDiffHelp =
     "usage: vkphong diff A.exr B.exr [options]\n"
+    "       vkphong diff A B --metric flip [options]   (A, B: EXR or PNG)\n"
     "\n"
     "Compares two EXR images as OpenImageIO's idiff does and prints the mean,\n"
     "RMS, PSNR, max (with its pixel), relative error and the share of pixels\n"
@@ -46,6 +54,21 @@ const char* const kDiffHelp =
     "  --heatmap OUT.png     the per-pixel max error as a colour map with a legend\n"
     "  --heatmap-max E       the error at the top of the heatmap's scale\n"
     "                        (default: the largest error)\n"
+    "  --metric M            idiff (default) or flip: FLIP of B against A as the\n"
+    "                        reference (Andersson et al. 2020, 2021), whose\n"
+    "                        verdict decides the exit code; the JSON gains\n"
+    "                        \"flip\": {mean, median, max, p99, verdict, ...}\n"
+    "  --flip-mode MODE      hdr: HDR-FLIP of linear EXRs (default for EXRs);\n"
+    "                        preview: LDR-FLIP of the EXRs as render's PNG\n"
+    "                        preview shows them (--exposure EV); PNGs: always LDR\n"
+    "  --exposure EV         the preview's exposure for --flip-mode preview (default 0)\n"
+    "  --ppd P               pixels per degree of the viewing setup (default 67.02:\n"
+    "                        0.7 m from a 0.7 m wide monitor of 3840 pixels)\n"
+    "  --flip-statistic S    mean (default), median, p99 or max: the one thresholded\n"
+    "  --flip-fail T, --flip-warn T\n"
+    "                        fail / warn when it exceeds T (default 0.05, 0.02)\n"
+    "                        (with --metric flip, --heatmap writes the FLIP map in\n"
+    "                        magma, 0 black to 1 pale yellow)\n"
     "  -q, --quiet           print only the verdict line\n"
     "  -h, --help            this text\n";
 
@@ -69,20 +92,91 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-int run_diff(const std::vector<std::string>& argv) {
-  OptionSpec spec{{"--fail", "-fail", "--fail-percent", "-failpercent", "--hard-fail", "-hardfail", "--fail-relative",
-                   "-failrelative", "--allow-failures", "-allowfailures", "--warn", "-warn", "--warn-percent",
-                   "-warnpercent", "--hard-warn", "-hardwarn", "--warn-relative", "-warnrelative", "--relative",
-                   "--channels", "--json", "--heatmap", "--heatmap-max"},
-                  {"-q", "--quiet", "-h", "--help"}};
-  Args args(argv, spec);
-  if (args.flag("-h") || args.flag("--help")) {
-    std::fputs(kDiffHelp, stdout);
-    return 0;
-  }
-  if (args.positionals().size() != 2) fail(ErrorKind::Usage, "diff needs two images (see vkphong diff --help)");
-  const std::string path_a = args.positionals()[0], path_b = args.positionals()[1];
+bool is_png(const std::string& path) {
+  return path.size() >= 4 && (path.compare(path.size() - 4, 4, ".png") == 0 || path.compare(path.size() - 4, 4, ".PNG") == 0);
+}
 
+// A PNG as linear R, G, B (its sRGB codes decoded): what a viewer shows.
+Image read_png_linear(const std::string& path) {
+  const uint64_t size = regular_file_size(path, path);
+  if (size > (uint64_t(1) << 31)) fail(ErrorKind::Input, path + ": too large for a PNG to compare");
+  const std::vector<unsigned char> bytes = read_file_prefix(path, size, path);
+  DecodedImage d;
+  try {
+    d = decode_image_bytes(bytes.data(), bytes.size(), uint64_t(1) << 28);
+  } catch (const Error& e) {
+    throw Error(ErrorKind::Input, path + ": " + e.what());
+  }
+  Image im;
+  im.width = d.width;
+  im.height = d.height;
+  im.channels = {"R", "G", "B"};
+  im.pixels.resize(size_t(d.width) * size_t(d.height) * 3);
+  for (size_t p = 0; p < size_t(d.width) * size_t(d.height); ++p)
+    for (int c = 0; c < 3; ++c) im.pixels[p * 3 + c] = flip::srgb_to_linear(float(d.rgba[p * 4 + c]) / 255.0f);
+  return im;
+}
+
+FlipSettings flip_settings(const Args& args, bool png_inputs) {
+  FlipSettings s;
+  const std::string mode = args.value("--flip-mode").value_or("hdr");
+  if (mode != "hdr" && mode != "preview") fail(ErrorKind::Usage, "--flip-mode " + mode + ": expected hdr or preview");
+  s.mode = png_inputs ? FlipMode::Display : mode == "preview" ? FlipMode::Preview : FlipMode::Hdr;
+  if (auto ev = args.value("--exposure")) {
+    const auto d = parse_real(*ev);
+    if (!d || !std::isfinite(*d)) fail(ErrorKind::Usage, "--exposure " + *ev + ": expected a finite number of stops");
+    s.exposure_ev = *d;
+  }
+  if (auto ppd = args.value("--ppd")) {
+    const auto d = parse_real(*ppd);
+    if (!d || !std::isfinite(*d) || *d <= 0 || *d > 1e4) fail(ErrorKind::Usage, "--ppd " + *ppd + ": expected a number > 0");
+    s.ppd = float(*d);
+  }
+  return s;
+}
+
+FlipThresholds flip_thresholds(const Args& args) {
+  FlipThresholds t;
+  if (auto st = args.value("--flip-statistic")) t.statistic = parse_flip_statistic(*st);
+  t.fail = threshold(args, "--flip-fail", "--flip-fail", t.fail);
+  t.warn = threshold(args, "--flip-warn", "--flip-warn", t.warn);
+  return t;
+}
+
+struct DiffOutputs {
+  OutputSet files;
+  std::optional<std::string> heatmap, json;
+  bool json_stdout = false, quiet = false;
+};
+
+// Both outputs declared first: refused at once when unwritable, colliding,
+// or one of the images compared; committed together.
+void declare_outputs(const Args& args, const std::string& path_a, const std::string& path_b, DiffOutputs& o) {
+  o.quiet = args.flag("-q") || args.flag("--quiet");
+  o.json = args.value("--json");
+  o.json_stdout = o.json && *o.json == "-";
+  o.heatmap = args.value("--heatmap");
+  if (o.heatmap) o.files.add(*o.heatmap, "--heatmap");
+  if (o.json && !o.json_stdout) o.files.add(*o.json, "--json");
+  InputSet inputs;
+  inputs.add(path_a);
+  inputs.add(path_b);
+  o.files.refuse_inputs(inputs);
+}
+
+void finish(DiffOutputs& o, const nlohmann::json& json, const std::string& report, const std::string& verdict) {
+  std::string json_text;
+  if (o.json) json_text = json.dump(2) + "\n";
+  if (o.json && !o.json_stdout) o.files.stage(*o.json, std::vector<unsigned char>(json_text.begin(), json_text.end()));
+  o.files.commit();
+  if (o.json_stdout) std::fputs(json_text.c_str(), stdout);
+  if (!o.json_stdout) {
+    if (!o.quiet) std::fputs(report.c_str(), stdout);
+    std::printf("%s\n", verdict.c_str());
+  }
+}
+
+CompareThresholds idiff_thresholds(const Args& args) {
   CompareThresholds t;
   const double relative = threshold(args, "--relative", "--relative", 0.0);
   t.fail = threshold(args, "--fail", "-fail", t.fail);
@@ -94,46 +188,89 @@ int run_diff(const std::vector<std::string>& argv) {
   t.warn_percent = threshold(args, "--warn-percent", "-warnpercent", t.warn_percent);
   t.hard_warn = threshold(args, "--hard-warn", "-hardwarn", t.hard_warn);
   t.warn_relative = threshold(args, "--warn-relative", "-warnrelative", relative);
+  return t;
+}
+
+CompareResult idiff_figures(const Image& a, const Image& b, const CompareThresholds& t, const Args& args,
+                            const std::string& path_a, const std::string& path_b) {
   std::vector<std::string> channels;
   if (auto c = args.value("--channels")) channels = split_list(*c);
-  HeatmapOptions heat;
-  heat.scale_max = threshold(args, "--heatmap-max", "--heatmap-max", 0.0);
-  heat.mark = t.fail;
-  const bool quiet = args.flag("-q") || args.flag("--quiet");
-  const auto json_path = args.value("--json");
-  const bool json_stdout = json_path && *json_path == "-";
-
-  // Both outputs declared first: refused at once when unwritable, colliding,
-  // or one of the images compared; committed together.
-  OutputSet outputs;
-  const auto heatmap_path = args.value("--heatmap");
-  if (heatmap_path) outputs.add(*heatmap_path, "--heatmap");
-  if (json_path && !json_stdout) outputs.add(*json_path, "--json");
-  InputSet inputs;
-  inputs.add(path_a);
-  inputs.add(path_b);
-  outputs.refuse_inputs(inputs);
-
-  const Image a = read_exr(path_a);
-  const Image b = read_exr(path_b);
-  CompareResult r;
   try {
-    r = compare_images(a, b, t, channels);
+    return compare_images(a, b, t, channels);
   } catch (const Error& e) {
     throw Error(e.kind(), "cannot compare " + path_a + " and " + path_b + ": " + e.what());
   }
+}
 
-  if (heatmap_path) outputs.stage(*heatmap_path, encode_heatmap(*heatmap_path, r, heat));
-  std::string json_text;
-  if (json_path) json_text = diff_json(r, t, path_a, path_b).dump(2) + "\n";
-  if (json_path && !json_stdout) outputs.stage(*json_path, std::vector<unsigned char>(json_text.begin(), json_text.end()));
-  outputs.commit();
-  if (json_stdout) std::fputs(json_text.c_str(), stdout);
-  if (!json_stdout) {
-    if (!quiet) std::fputs(diff_text_report(r, t, path_a, path_b).c_str(), stdout);
-    std::printf("%s\n", verdict_line(r, t).c_str());
+// --metric flip: FLIP decides; EXR pairs keep idiff's figures beside it.
+int run_flip_diff(const Args& args, const std::string& path_a, const std::string& path_b) {
+  const bool png = is_png(path_a) || is_png(path_b);
+  if (png && !(is_png(path_a) && is_png(path_b))) fail(ErrorKind::Usage, "--metric flip compares two EXRs or two PNGs");
+  const FlipSettings settings = flip_settings(args, png);
+  const FlipThresholds ft = flip_thresholds(args);
+  const CompareThresholds t = idiff_thresholds(args);
+  DiffOutputs out;
+  declare_outputs(args, path_a, path_b, out);
+  const Image a = png ? read_png_linear(path_a) : read_exr(path_a);
+  const Image b = png ? read_png_linear(path_b) : read_exr(path_b);
+  FlipComparison f;
+  try {
+    f = compare_flip(a, b, settings, ft);
+  } catch (const Error& e) {
+    throw Error(e.kind(), "cannot compare " + path_a + " and " + path_b + ": " + e.what());
   }
+  nlohmann::json j{{"a", path_a}, {"b", path_b}, {"width", f.width}, {"height", f.height}};
+  std::string report = "Comparing \"" + path_a + "\" and \"" + path_b + "\"\n";
+  if (!png) {
+    const CompareResult r = idiff_figures(a, b, t, args, path_a, path_b);
+    j = diff_json(r, t, path_a, path_b);
+    j["idiff_verdict"] = to_string(r.verdict);
+    report = diff_text_report(r, t, path_a, path_b);
+  }
+  j["metric"] = "flip";
+  j["verdict"] = to_string(f.verdict);
+  j["flip"] = flip_json(f, ft);
+  report += flip_text_report(f, ft);
+  if (out.heatmap) out.files.stage(*out.heatmap, encode_flip_heatmap(*out.heatmap, f.width, f.height, f.error));
+  finish(out, j, report, flip_verdict_line(f, ft));
+  return f.verdict == Verdict::Fail ? 1 : 0;
+}
+
+int run_idiff(const Args& args, const std::string& path_a, const std::string& path_b) {
+  const CompareThresholds t = idiff_thresholds(args);
+  HeatmapOptions heat;
+  heat.scale_max = threshold(args, "--heatmap-max", "--heatmap-max", 0.0);
+  heat.mark = t.fail;
+  DiffOutputs out;
+  declare_outputs(args, path_a, path_b, out);
+  const Image a = read_exr(path_a);
+  const Image b = read_exr(path_b);
+  const CompareResult r = idiff_figures(a, b, t, args, path_a, path_b);
+  if (out.heatmap) out.files.stage(*out.heatmap, encode_heatmap(*out.heatmap, r, heat));
+  finish(out, diff_json(r, t, path_a, path_b), diff_text_report(r, t, path_a, path_b), verdict_line(r, t));
   return r.verdict == Verdict::Fail ? 1 : 0;
+}
+
+int run_diff(const std::vector<std::string>& argv) {
+  OptionSpec spec{{"--fail", "-fail", "--fail-percent", "-failpercent", "--hard-fail", "-hardfail", "--fail-relative",
+                   "-failrelative", "--allow-failures", "-allowfailures", "--warn", "-warn", "--warn-percent",
+                   "-warnpercent", "--hard-warn", "-hardwarn", "--warn-relative", "-warnrelative", "--relative",
+                   "--channels", "--json", "--heatmap", "--heatmap-max", "--metric", "--flip-mode", "--exposure",
+                   "--ppd", "--flip-statistic", "--flip-fail", "--flip-warn"},
+                  {"-q", "--quiet", "-h", "--help"}};
+  Args args(argv, spec);
+  if (args.flag("-h") || args.flag("--help")) {
+    std::fputs(kDiffHelp, stdout);
+    return 0;
+  }
+  if (args.positionals().size() != 2) fail(ErrorKind::Usage, "diff needs two images (see vkphong diff --help)");
+  const std::string path_a = args.positionals()[0], path_b = args.positionals()[1];
+  const std::string metric = args.value("--metric").value_or("idiff");
+  if (metric == "flip") return run_flip_diff(args, path_a, path_b);
+  if (metric != "idiff") fail(ErrorKind::Usage, "--metric " + metric + ": expected idiff or flip");
+  for (const char* flip_only : {"--flip-mode", "--exposure", "--ppd", "--flip-statistic", "--flip-fail", "--flip-warn"})
+    if (args.value(flip_only)) fail(ErrorKind::Usage, std::string(flip_only) + " needs --metric flip");
+  return run_idiff(args, path_a, path_b);
 }
 
 }  // namespace

@@ -12,6 +12,12 @@ add_library(vkphong_image STATIC
   png.cpp
   compare.cpp
   heatmap.cpp
+  flip.cpp
+  flip_filters.cpp
+  flip_ldr.cpp
+  flip_hdr.cpp
+  flip_heatmap.cpp
+  flip_compare.cpp
   # The interrupt registries: the lowest library that needs them (atomic_file.cpp).
   ../util/interrupts.cpp
 )

@@ -1,0 +1,57 @@
+// FLIP, the perceptual difference of a test image against a reference image
+// as a viewer flipping between them sees it (Andersson et al., "FLIP: A
+// Difference Evaluator for Alternating Images", HPG 2020), and HDR-FLIP for
+// linear high dynamic range images (Andersson et al., EGSR 2021): LDR-FLIP
+// of the pair tone mapped at a range of exposures, the largest per pixel.
+// Written after the paper and the reference implementation (NVlabs/flip), whose
+// constants it uses so that the figures agree with it; pure, no files.
+// docs/regression.md says how vkphong uses it.
+#pragma once
+
+#include <vector>
+
+#include "image/flip_filters.h"
+
+namespace vkphong::flip {
+
+// Linear RGB, three floats a pixel, row 0 at the top.
+struct RgbImage {
+  int width = 0, height = 0;
+  std::vector<float> rgb;
+};
+
+// LDR-FLIP: the per-pixel error in [0, 1] (row 0 at the top) of `test` against
+// `reference`, both linear RGB, clamped to [0, 1] first. Same sizes, ppd > 0
+// (checked: Error(Usage) / Error(Input)).
+std::vector<float> ldr_flip(const RgbImage& reference, const RgbImage& test, float ppd = kDefaultPpd);
+
+// HDR-FLIP's exposures (in stops): `count` evenly spaced from `start` to `stop`.
+struct Exposures {
+  float start = 0, stop = 0;
+  int count = 2;
+  // True where the reference is more than half black, so that the paper's
+  // stop exposure (from the median luminance) is infinite: `stop` is then
+  // taken from the median of the non-black pixels instead.
+  bool median_of_nonblack = false;
+};
+
+// The paper's range from the reference image, for the ACES tone mapper:
+// start = log2(x85 / Ymax), stop = log2(x85 / Ymedian), where the tone mapper
+// maps x85 to 0.85; count = max(2, ceil(stop - start)). An all-black
+// reference gives start = stop = 0.
+Exposures hdr_exposures(const RgbImage& reference);
+
+// HDR-FLIP: the maximum over `exposures` of LDR-FLIP between the two images
+// scaled by 2^exposure and tone mapped (ACES fit, as the reference implementation).
+std::vector<float> hdr_flip(const RgbImage& reference, const RgbImage& test, const Exposures& exposures,
+                            float ppd = kDefaultPpd);
+
+// The ACES filmic fit HDR-FLIP tone maps with, per channel, before clamping.
+float aces_tone_map(float linear);
+
+struct Statistics {
+  double mean = 0, median = 0, max = 0, p99 = 0;  // median and p99: nearest rank
+};
+Statistics statistics(const std::vector<float>& error);
+
+}  // namespace vkphong::flip

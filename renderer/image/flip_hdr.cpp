@@ -1,0 +1,77 @@
+// HDR-FLIP: the exposure range from the reference image, the tone mapper, and
+// the maximum of LDR-FLIP over the exposures (Andersson et al. 2021).
+#include <algorithm>
+#include <cmath>
+
+#include "image/flip.h"
+#include "image/flip_color.h"
+
+namespace vkphong::flip {
+namespace {
+
+// The ACES fit as a rational function (c0 x^2 + c1 x + c2) / (c3 x^2 + c4 x + c5),
+// with the reference implementation's 0.6 pre-exposure folded in.
+constexpr float kAces[6] = {0.6f * 0.6f * 2.51f, 0.6f * 0.03f, 0.0f, 0.6f * 0.6f * 2.43f, 0.6f * 0.59f, 0.14f};
+
+// The input the tone mapper maps to `target`: the larger root of
+// (c0 - t c3) x^2 + (c1 - t c4) x + (c2 - t c5) = 0.
+float tone_map_inverse(float target) {
+  const float a = kAces[0] - target * kAces[3], b = kAces[1] - target * kAces[4], c = kAces[2] - target * kAces[5];
+  if (a == 0.0f) return -c / b;
+  const float d1 = -0.5f * (b / a), d2 = std::sqrt(d1 * d1 - c / a);
+  return d1 + d2;
+}
+
+RgbImage exposed_and_tone_mapped(const RgbImage& im, float exposure) {
+  RgbImage out{im.width, im.height, std::vector<float>(im.rgb.size())};
+  const float m = std::pow(2.0f, exposure);
+  for (size_t i = 0; i < im.rgb.size(); ++i) out.rgb[i] = std::min(std::max(aces_tone_map(im.rgb[i] * m), 0.0f), 1.0f);
+  return out;
+}
+
+}  // namespace
+
+float aces_tone_map(float x) {
+  return (x * x * kAces[0] + x * kAces[1] + kAces[2]) / (x * x * kAces[3] + x * kAces[4] + kAces[5]);
+}
+
+Exposures hdr_exposures(const RgbImage& reference) {
+  std::vector<float> lum(reference.rgb.size() / 3);
+  float ymax = 0;
+  for (size_t p = 0; p < lum.size(); ++p) {
+    lum[p] = luminance({reference.rgb[3 * p], reference.rgb[3 * p + 1], reference.rgb[3 * p + 2]});
+    ymax = std::max(ymax, lum[p]);
+  }
+  Exposures e;
+  if (!(ymax > 0)) return e;  // nothing lit: any exposure shows black
+  // The upper median, as the reference implementation's nth_element at n / 2.
+  std::nth_element(lum.begin(), lum.begin() + lum.size() / 2, lum.end());
+  float median = lum[lum.size() / 2];
+  if (!(median > 0)) {
+    e.median_of_nonblack = true;
+    lum.erase(std::remove_if(lum.begin(), lum.end(), [](float v) { return !(v > 0); }), lum.end());
+    std::nth_element(lum.begin(), lum.begin() + lum.size() / 2, lum.end());
+    median = lum[lum.size() / 2];
+  }
+  const float x85 = tone_map_inverse(0.85f);
+  e.start = std::log2(x85 / ymax);
+  e.stop = std::log2(x85 / median);
+  e.count = int(std::max(2.0f, std::ceil(e.stop - e.start)));
+  return e;
+}
+
+std::vector<float> hdr_flip(const RgbImage& reference, const RgbImage& test, const Exposures& exposures, float ppd) {
+  std::vector<float> worst;
+  const int n = std::max(2, exposures.count);
+  const float step = (exposures.stop - exposures.start) / float(n - 1);
+  for (int i = 0; i < n; ++i) {
+    const float exposure = exposures.start + float(i) * step;
+    const std::vector<float> e =
+        ldr_flip(exposed_and_tone_mapped(reference, exposure), exposed_and_tone_mapped(test, exposure), ppd);
+    if (worst.empty()) worst.assign(e.size(), 0.0f);
+    for (size_t p = 0; p < e.size(); ++p) worst[p] = std::max(worst[p], e[p]);
+  }
+  return worst;
+}
+
+}  // namespace vkphong::flip
