@@ -82,6 +82,11 @@ add_test(NAME outputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 set_tests_properties(outputs PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
 
+# FLIP against closed forms and the reference implementation's numbers: no device.
+add_executable(vkphong_flip_tests flip_test.cpp)
+target_link_libraries(vkphong_flip_tests PRIVATE vkphong_core GTest::gtest_main)
+gtest_discover_tests(vkphong_flip_tests DISCOVERY_MODE PRE_TEST)
+
 # Image comparison, heatmap, regress manifest and reports: no device.
 add_executable(vkphong_compare_tests compare_test.cpp sharding_test.cpp)
 target_link_libraries(vkphong_compare_tests PRIVATE vkphong_core GTest::gtest_main)
