@@ -5,6 +5,7 @@
 
 #include "image/flip.h"
 #include "image/flip_color.h"
+#include "image/flip_ldr.h"
 
 namespace vkphong::flip {
 namespace {
@@ -20,13 +21,6 @@ float tone_map_inverse(float target) {
   if (a == 0.0f) return -c / b;
   const float d1 = -0.5f * (b / a), d2 = std::sqrt(d1 * d1 - c / a);
   return d1 + d2;
-}
-
-RgbImage exposed_and_tone_mapped(const RgbImage& im, float exposure) {
-  RgbImage out{im.width, im.height, std::vector<float>(im.rgb.size())};
-  const float m = std::pow(2.0f, exposure);
-  for (size_t i = 0; i < im.rgb.size(); ++i) out.rgb[i] = std::min(std::max(aces_tone_map(im.rgb[i] * m), 0.0f), 1.0f);
-  return out;
 }
 
 }  // namespace
@@ -61,16 +55,11 @@ Exposures hdr_exposures(const RgbImage& reference) {
 }
 
 std::vector<float> hdr_flip(const RgbImage& reference, const RgbImage& test, const Exposures& exposures, float ppd) {
-  std::vector<float> worst;
+  std::vector<float> worst(reference.rgb.size() / 3, 0.0f);
   const int n = std::max(2, exposures.count);
   const float step = (exposures.stop - exposures.start) / float(n - 1);
-  for (int i = 0; i < n; ++i) {
-    const float exposure = exposures.start + float(i) * step;
-    const std::vector<float> e =
-        ldr_flip(exposed_and_tone_mapped(reference, exposure), exposed_and_tone_mapped(test, exposure), ppd);
-    if (worst.empty()) worst.assign(e.size(), 0.0f);
-    for (size_t p = 0; p < e.size(); ++p) worst[p] = std::max(worst[p], e[p]);
-  }
+  for (int i = 0; i < n; ++i)
+    ldr_flip_max_into(reference, test, ppd, ToneMapStep{true, std::pow(2.0f, exposures.start + float(i) * step)}, worst);
   return worst;
 }
 

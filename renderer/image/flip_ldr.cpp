@@ -5,10 +5,12 @@
 // of floats (the loops over x vectorise), a row per job on every core.
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "image/flip.h"
 #include "image/flip_color.h"
+#include "image/flip_ldr.h"
 #include "util/error.h"
 #include "util/parallel.h"
 
@@ -21,9 +23,27 @@ constexpr float kColourExponent = 0.7f, kColourCut = 0.4f, kColourCutMapped = 0.
 // The horizontally filtered planes of one image: the four spatial channels
 // (Y, Cx, and blue-yellow's two factors) and the three feature responses
 // (1st and 2nd x-derivative, Gaussian) of the normalised achromatic channel.
+// A plane of floats that is not zeroed when it grows: every value is written before it is read.
+class Plane {
+ public:
+  void reserve(size_t n) {
+    if (n > size_) data_.reset(new float[n]), size_ = n;
+  }
+  float* data() { return data_.get(); }
+  const float* data() const { return data_.get(); }
+
+ private:
+  std::unique_ptr<float[]> data_;
+  size_t size_ = 0;
+};
+
 struct HorizontalPlanes {
-  std::vector<float> y, cx, cz1, cz2, d1, d2, g;
-  explicit HorizontalPlanes(size_t n) : y(n), cx(n), cz1(n), cz2(n), d1(n), d2(n), g(n) {}
+  Plane y, cx, cz1, cz2, d1, d2, g;
+  // Grows only: HDR-FLIP's exposures and bench's frames reuse the pages
+  // (zeroing and faulting in ~110 MB per 1080p pass cost more than filtering).
+  void reserve_pixels(size_t n) {
+    for (Plane* p : {&y, &cx, &cz1, &cz2, &d1, &d2, &g}) p->reserve(n);
+  }
 };
 
 struct Kernels {
@@ -51,12 +71,15 @@ struct PaddedRow {
   explicit PaddedRow(size_t n) : y(n), cx(n), cz(n), yn(n) {}
 };
 
-void load_row(const RgbImage& im, int row, int pad, PaddedRow& out) {
+// The value LDR-FLIP sees: clamped, after HDR-FLIP's exposure and tone map if any.
+float displayed(float v, const ToneMapStep& step) { return clamp01(step.enabled ? aces_tone_map(v * step.scale) : v); }
+
+void load_row(const RgbImage& im, int row, int pad, const ToneMapStep& step, PaddedRow& out) {
   const int w = im.width;
   for (int i = 0; i < w + 2 * pad; ++i) {
     const int x = std::min(std::max(i - pad, 0), w - 1);
     const float* p = &im.rgb[(size_t(row) * w + x) * 3];
-    const Colour c = xyz_to_ycxcz(linear_rgb_to_xyz({clamp01(p[0]), clamp01(p[1]), clamp01(p[2])}));
+    const Colour c = xyz_to_ycxcz(linear_rgb_to_xyz({displayed(p[0], step), displayed(p[1], step), displayed(p[2], step)}));
     out.y[i] = c.x;
     out.cx[i] = c.y;
     out.cz[i] = c.z;
@@ -64,32 +87,40 @@ void load_row(const RgbImage& im, int row, int pad, PaddedRow& out) {
   }
 }
 
-void filter_rows_horizontally(const RgbImage& im, const Kernels& k, HorizontalPlanes& h) {
+void filter_rows_horizontally(const RgbImage& im, const Kernels& k, const ToneMapStep& step, HorizontalPlanes& h) {
   const int w = im.width;
   parallel_for(size_t(im.height), [&](size_t row) {
     PaddedRow r(size_t(w + 2 * k.pad));
-    load_row(im, int(row), k.pad, r);
+    load_row(im, int(row), k.pad, step, r);
     const size_t at = row * size_t(w);
     const int so = k.pad - k.spatial.radius, fo = k.pad - k.feature.radius;
-    convolve_row(r.y.data(), so, k.spatial.y, &h.y[at], w);
-    convolve_row(r.cx.data(), so, k.spatial.cx, &h.cx[at], w);
-    convolve_row(r.cz.data(), so, k.spatial.cz1, &h.cz1[at], w);
-    convolve_row(r.cz.data(), so, k.spatial.cz2, &h.cz2[at], w);
-    convolve_row(r.yn.data(), fo, k.feature.d1, &h.d1[at], w);
-    convolve_row(r.yn.data(), fo, k.feature.d2, &h.d2[at], w);
-    convolve_row(r.yn.data(), fo, k.feature.gauss, &h.g[at], w);
+    convolve_row(r.y.data(), so, k.spatial.y, h.y.data() + at, w);
+    convolve_row(r.cx.data(), so, k.spatial.cx, h.cx.data() + at, w);
+    convolve_row(r.cz.data(), so, k.spatial.cz1, h.cz1.data() + at, w);
+    convolve_row(r.cz.data(), so, k.spatial.cz2, h.cz2.data() + at, w);
+    convolve_row(r.yn.data(), fo, k.feature.d1, h.d1.data() + at, w);
+    convolve_row(r.yn.data(), fo, k.feature.d2, h.d2.data() + at, w);
+    convolve_row(r.yn.data(), fo, k.feature.gauss, h.g.data() + at, w);
   });
 }
 
-// dst[x] += sum_k w[k] plane[clamp(row + k - radius)][x].
-void convolve_column(const std::vector<float>& plane, int width, int height, int row, const std::vector<float>& w,
-                     float* dst) {
+// A vertical strip of columns [x0, x0 + n): the vertical pass walks it top to
+// bottom, so the rows under the kernels stay in cache from one row to the next.
+struct Strip {
+  int x0, n;
+};
+constexpr int kStripWidth = 128;
+
+// dst[i] = sum_k w[k] plane[clamp(row + k - radius)][x0 + i].
+void convolve_column(const Plane& plane, int width, int height, int row, const Strip& strip,
+                     const std::vector<float>& w, float* dst) {
   const int radius = int(w.size() / 2);
+  std::fill(dst, dst + strip.n, 0.0f);
   for (size_t k = 0; k < w.size(); ++k) {
     const int yy = std::min(std::max(row + int(k) - radius, 0), height - 1);
     const float wk = w[k];
-    const float* s = &plane[size_t(yy) * size_t(width)];
-    for (int x = 0; x < width; ++x) dst[x] += wk * s[x];
+    const float* s = plane.data() + size_t(yy) * size_t(width) + size_t(strip.x0);
+    for (int i = 0; i < strip.n; ++i) dst[i] += wk * s[i];
   }
 }
 
@@ -101,15 +132,15 @@ struct FilteredRow {
 };
 
 void filter_row_vertically(const HorizontalPlanes& h, const Kernels& k, int width, int height, int row,
-                           FilteredRow& f) {
-  convolve_column(h.y, width, height, row, k.spatial.y, f.y.data());
-  convolve_column(h.cx, width, height, row, k.spatial.cx, f.cx.data());
-  convolve_column(h.cz1, width, height, row, k.spatial.cz1, f.cz1.data());
-  convolve_column(h.cz2, width, height, row, k.spatial.cz2, f.cz2.data());
-  convolve_column(h.d1, width, height, row, k.feature.gauss, f.dx.data());
-  convolve_column(h.d2, width, height, row, k.feature.gauss, f.ddx.data());
-  convolve_column(h.g, width, height, row, k.feature.d1, f.dy.data());
-  convolve_column(h.g, width, height, row, k.feature.d2, f.ddy.data());
+                           const Strip& s, FilteredRow& f) {
+  convolve_column(h.y, width, height, row, s, k.spatial.y, f.y.data());
+  convolve_column(h.cx, width, height, row, s, k.spatial.cx, f.cx.data());
+  convolve_column(h.cz1, width, height, row, s, k.spatial.cz1, f.cz1.data());
+  convolve_column(h.cz2, width, height, row, s, k.spatial.cz2, f.cz2.data());
+  convolve_column(h.d1, width, height, row, s, k.feature.gauss, f.dx.data());
+  convolve_column(h.d2, width, height, row, s, k.feature.gauss, f.ddx.data());
+  convolve_column(h.g, width, height, row, s, k.feature.d1, f.dy.data());
+  convolve_column(h.g, width, height, row, s, k.feature.d2, f.ddy.data());
 }
 
 // The filtered colour, back to linear RGB, clamped, to Hunt-adjusted CIELAB.
@@ -151,25 +182,40 @@ void check_pair(const RgbImage& reference, const RgbImage& test, float ppd) {
 
 }  // namespace
 
-std::vector<float> ldr_flip(const RgbImage& reference, const RgbImage& test, float ppd) {
+void ldr_flip_max_into(const RgbImage& reference, const RgbImage& test, float ppd, const ToneMapStep& step,
+                       std::vector<float>& worst) {
   check_pair(reference, test, ppd);
   Kernels k{spatial_filters(ppd), feature_filters(ppd), 0};
   k.pad = std::max(k.spatial.radius, k.feature.radius);
   const int w = reference.width, h = reference.height;
   const size_t n = size_t(w) * size_t(h);
-  HorizontalPlanes hr(n), ht(n);
-  filter_rows_horizontally(reference, k, hr);
-  filter_rows_horizontally(test, k, ht);
+  if (worst.size() != n) fail(ErrorKind::Input, "FLIP: error map of the wrong size");
+  // This thread's planes, named by reference: the worker threads must not see their own (empty) thread_locals.
+  static thread_local HorizontalPlanes reference_planes, test_planes;
+  HorizontalPlanes &hr = reference_planes, &ht = test_planes;
+  hr.reserve_pixels(n);
+  ht.reserve_pixels(n);
+  filter_rows_horizontally(reference, k, step, hr);
+  filter_rows_horizontally(test, k, step, ht);
   const float cmax = max_colour_distance(kColourExponent);
   const ColourScale scale{cmax, kColourCut * cmax};
-  std::vector<float> error(n);
-  parallel_for(size_t(h), [&](size_t row) {
-    FilteredRow fr{size_t(w)}, ft{size_t(w)};
-    filter_row_vertically(hr, k, w, h, int(row), fr);
-    filter_row_vertically(ht, k, w, h, int(row), ft);
-    float* out = &error[row * size_t(w)];
-    for (int x = 0; x < w; ++x) out[x] = std::pow(colour_error(fr, ft, x, scale), 1.0f - feature_error(fr, ft, x));
+  const int strips = (w + kStripWidth - 1) / kStripWidth;
+  parallel_for(size_t(strips), [&](size_t i) {
+    const Strip s{int(i) * kStripWidth, std::min(kStripWidth, w - int(i) * kStripWidth)};
+    FilteredRow fr{size_t(s.n)}, ft{size_t(s.n)};
+    for (int row = 0; row < h; ++row) {
+      filter_row_vertically(hr, k, w, h, row, s, fr);
+      filter_row_vertically(ht, k, w, h, row, s, ft);
+      float* out = &worst[size_t(row) * size_t(w) + size_t(s.x0)];
+      for (int x = 0; x < s.n; ++x)
+        out[x] = std::max(out[x], std::pow(colour_error(fr, ft, x, scale), 1.0f - feature_error(fr, ft, x)));
+    }
   });
+}
+
+std::vector<float> ldr_flip(const RgbImage& reference, const RgbImage& test, float ppd) {
+  std::vector<float> error(size_t(std::max(0, reference.width)) * size_t(std::max(0, reference.height)), 0.0f);
+  ldr_flip_max_into(reference, test, ppd, ToneMapStep{}, error);
   return error;
 }
 
