@@ -61,8 +61,11 @@ TEST_F(BenchTest, JsonHasEveryDocumentedFieldWithSaneValues) {
     }
     EXPECT_EQ(r["gpu_ms_frames"].size(), 3u);
     const auto& e = r["error"];
-    for (const char* k : {"reference", "rmse", "max_rel", "p99_rel"}) EXPECT_TRUE(e.contains(k)) << k;
+    for (const char* k : {"reference", "rmse", "max_rel", "p99_rel", "flip_mean"}) EXPECT_TRUE(e.contains(k)) << k;
     EXPECT_EQ(e["reference"], "exact-sphere");
+    // A faceted or interpolated sphere differs visibly from the exact one, but is far from black against white.
+    EXPECT_GT(e["flip_mean"].get<double>(), 0);
+    EXPECT_LT(e["flip_mean"].get<double>(), 0.5);
     EXPECT_GE(e["rmse"].get<double>(), 0);
     EXPECT_LE(e["p99_rel"].get<double>(), e["max_rel"].get<double>());
     EXPECT_EQ(r["errors"].size(), 2u);

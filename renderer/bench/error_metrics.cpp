@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "image/flip_compare.h"
 #include "util/error.h"
 
 namespace vkphong::bench {
@@ -51,6 +52,7 @@ ErrorStats compare_images(const Image& image, const Image& reference, const std:
       rel.push_back(worst / std::max(ref_max, kRelativeFloor));
     }
   s.compared_pixels = rel.size();
+  s.flip_mean = compare_flip(reference, image, FlipSettings{}, FlipThresholds{}).stats.mean;
   if (rel.empty()) return s;
   s.rmse = std::sqrt(sum_sq / (3.0 * double(rel.size())));
   s.max_rel = *std::max_element(rel.begin(), rel.end());

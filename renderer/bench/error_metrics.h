@@ -5,6 +5,9 @@
 //   max_rel, p99_rel = the maximum and the 99th percentile (nearest rank) of rel.
 // Pixels covered by one image only are counted in coverage_mismatch (the mesh's
 // silhouette against the exact sphere's), not in the error.
+//   flip_mean = the mean HDR-FLIP (image/flip.h, default viewing setup) of the
+//   whole frame against the reference: what a viewer flipping between the
+//   two would see, silhouettes included.
 #pragma once
 
 #include <cstddef>
@@ -19,6 +22,7 @@ inline constexpr double kRelativeFloor = 1e-3;  // below this reference value, t
 struct ErrorStats {
   std::string reference;        // e.g. "phong-fp64-mesh", "exact-sphere"
   double rmse = 0, max_rel = 0, p99_rel = 0;
+  double flip_mean = 0;
   size_t compared_pixels = 0, coverage_mismatch = 0;
 };
 

@@ -13,7 +13,7 @@ nlohmann::json stats_json(const TimeStats& s) { return {{"median", s.median}, {"
 
 nlohmann::json error_json(const ErrorStats& e) {
   return {{"reference", e.reference}, {"rmse", e.rmse}, {"max_rel", e.max_rel}, {"p99_rel", e.p99_rel},
-          {"compared_pixels", e.compared_pixels}, {"coverage_mismatch", e.coverage_mismatch}};
+          {"flip_mean", e.flip_mean},           {"compared_pixels", e.compared_pixels}, {"coverage_mismatch", e.coverage_mismatch}};
 }
 
 }  // namespace
@@ -68,7 +68,7 @@ std::string to_csv(const BenchReport& report) {
   o << "scene,shading,specular,precision,sweep,sweep_value,width,height,vertices,triangles,lights,covered_pixels,"
        "frames,gpu_ms_median,gpu_ms_min,gpu_ms_max,cpu_ms_median,cpu_ms_min,cpu_ms_max,input_vertices,primitives,"
        "vs_invocations,clipping_invocations,clipping_primitives,fs_invocations,error_reference,rmse,max_rel,p99_rel,"
-       "color_format,msaa_samples,per_draw_values\n";
+       "color_format,msaa_samples,per_draw_values,flip_mean\n";
   for (const auto& r : report.runs) {
     o << '"' << r.scene << "\"," << r.shading << ',' << r.specular << ',' << r.precision << ',' << r.sweep_name << ','
       << r.sweep_value << ',' << r.width << ',' << r.height << ',' << r.vertices << ',' << r.triangles << ','
@@ -81,7 +81,9 @@ std::string to_csv(const BenchReport& report) {
     else
       o << r.errors[0].reference << ',' << r.errors[0].rmse << ',' << r.errors[0].max_rel << ','
         << r.errors[0].p99_rel;
-    o << ',' << r.color_format << ',' << r.msaa_samples << ',' << r.per_draw_values << '\n';
+    o << ',' << r.color_format << ',' << r.msaa_samples << ',' << r.per_draw_values << ',';
+    if (!r.errors.empty()) o << r.errors[0].flip_mean;
+    o << '\n';
   }
   return o.str();
 }
@@ -106,13 +108,14 @@ std::string to_table(const BenchReport& report) {
   std::snprintf(line, sizeof line, " %9s %9s %6s %9s  %-22s %-22s %10s %10s  ", "size", "tris", "lights", "covered",
                 "gpu ms med [min-max]", "cpu ms med [min-max]", "vs inv", "fs inv");
   o << pad("scene", scene_w) << " " << pad("shading", shading_w) << line << pad("reference", reference_w);
-  std::snprintf(line, sizeof line, " %9s %9s\n", "rmse", "p99 rel");
+  std::snprintf(line, sizeof line, " %9s %9s %9s\n", "rmse", "p99 rel", "flip mean");
   o << line;
   for (const auto& r : report.runs) {
-    char gpu[64], cpu[64], size[32], rmse[32] = "-", p99[32] = "-";  // "-": no error computed (--no-error)
+    char gpu[64], cpu[64], size[32], rmse[32] = "-", p99[32] = "-", flip[32] = "-";  // "-": no error computed (--no-error)
     if (!r.errors.empty()) {
       std::snprintf(rmse, sizeof rmse, "%.3g", r.errors[0].rmse);
       std::snprintf(p99, sizeof p99, "%.3g", r.errors[0].p99_rel);
+      std::snprintf(flip, sizeof flip, "%.3g", r.errors[0].flip_mean);
     }
     std::snprintf(gpu, sizeof gpu, "%.3f [%.3f-%.3f]", r.gpu_ms.median, r.gpu_ms.min, r.gpu_ms.max);
     std::snprintf(cpu, sizeof cpu, "%.3f [%.3f-%.3f]", r.cpu_ms.median, r.cpu_ms.min, r.cpu_ms.max);
@@ -121,7 +124,7 @@ std::string to_table(const BenchReport& report) {
                   r.covered_pixels, gpu, cpu, (unsigned long long)r.vs_invocations,
                   (unsigned long long)r.fs_invocations);
     o << pad(r.scene, scene_w) << " " << pad(shading(r), shading_w) << line << pad(reference(r), reference_w);
-    std::snprintf(line, sizeof line, " %9s %9s\n", rmse, p99);
+    std::snprintf(line, sizeof line, " %9s %9s %9s\n", rmse, p99, flip);
     o << line;
   }
   for (const auto& f : report.fits) {
