@@ -116,6 +116,7 @@ add_library(vkphong_core STATIC
   renderer/requirements/requirements.cpp
   renderer/regress/figures.cpp
   renderer/regress/flip_figures.cpp
+  renderer/regress/flip_thresholds.cpp
   renderer/regress/manifest.cpp
   renderer/regress/runner.cpp
   renderer/regress/junit.cpp

@@ -96,6 +96,9 @@ gtest_discover_tests(vkphong_compare_tests DISCOVERY_MODE PRE_TEST)
 add_test(NAME diff_vs_idiff
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/diff_vs_idiff_test.py $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 set_tests_properties(diff_vs_idiff PROPERTIES SKIP_RETURN_CODE 77)
+# diff --metric flip and regress's "flip" thresholds end to end.
+add_test(NAME flip_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flip_cli_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
+set_tests_properties(flip_cli PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
 # vkphong regress: our goldens, --update, shards, reports; the thresholds' sensitivity; the HTML report in Chromium.
 foreach(t regress regress_sensitivity report_chromium)
   add_test(NAME ${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})

@@ -2,10 +2,12 @@
 // `vkphong regress` renders and compares with their goldens.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "image/compare.h"
+#include "regress/flip_thresholds.h"
 
 namespace vkphong::regress {
 
@@ -25,6 +27,7 @@ struct Case {
   std::string golden;          // resolved path of the golden EXR
   std::string golden_as_written;
   CompareThresholds thresholds;
+  std::optional<FlipCheck> flip;      // "flip": FLIP against the golden decides the verdict
   std::vector<std::string> channels;  // empty: all
 };
 

@@ -21,6 +21,7 @@
 #include "image/heatmap.h"
 #include "image/png.h"
 #include "regress/figures.h"
+#include "regress/flip_figures.h"
 #include "util/error.h"
 #include "util/interrupts.h"
 
@@ -215,7 +216,14 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
     write_heatmap((dir / "heatmap.png").string(), *r.compare, heat);
     r.heatmap_png = rel + "heatmap.png";
     r.message = verdict_line(*r.compare, c.thresholds);
-    switch (r.compare->verdict) {
+    Verdict verdict = r.compare->verdict;
+    if (c.flip) {
+      r.flip = compare_flip(golden, fresh, c.flip->settings, c.flip->thresholds);
+      r.flip->error = {};
+      r.message = flip_verdict_line(*r.flip, c.flip->thresholds) + " (idiff: " + r.message + ")";
+      verdict = r.flip->verdict;
+    }
+    switch (verdict) {
       case Verdict::Pass: r.outcome = Outcome::Pass; break;
       case Verdict::Warn: r.outcome = Outcome::Warn; break;
       case Verdict::Fail:

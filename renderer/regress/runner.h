@@ -33,6 +33,7 @@ struct CaseResult {
   std::string message;                  // one line: why (the verdict line, the render's error, ...)
   std::string was;                      // for Updated: "missing" or the failing verdict line
   std::optional<CompareResult> compare;
+  std::optional<FlipComparison> flip;  // the case's "flip" check (its per-pixel map not kept)
   double render_seconds = 0, seconds = 0;
   // Relative to the output folder; empty when not written.
   std::string new_exr, new_png, golden_png, heatmap_png, render_log;
