@@ -104,6 +104,7 @@ add_library(vkphong_core STATIC
   renderer/shading/pipelines.cpp
   renderer/shading/baked_constants.cpp
   renderer/shading/pipeline_cache.cpp
+  renderer/shading/auto_shading.cpp
   renderer/frame/gpu_scene.cpp
   renderer/frame/gpu_textures.cpp
   renderer/frame/mip_chain.cpp

@@ -83,7 +83,7 @@ add_test(NAME outputs
 set_tests_properties(outputs PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
 
 # FLIP against closed forms and the reference implementation's numbers: no device.
-add_executable(vkphong_flip_tests flip_test.cpp)
+add_executable(vkphong_flip_tests flip_test.cpp auto_shading_test.cpp)
 target_link_libraries(vkphong_flip_tests PRIVATE vkphong_core GTest::gtest_main)
 gtest_discover_tests(vkphong_flip_tests DISCOVERY_MODE PRE_TEST)
 

@@ -13,6 +13,7 @@
 #include "image/luminance.h"
 #include "image/png.h"
 #include "scene/gltf_loader.h"
+#include "shading/auto_shading.h"
 #include "shading/pipeline_cache.h"
 #include "util/error.h"
 #include "vk/context.h"
@@ -32,7 +33,12 @@ const char* const kRenderHelp =
     "                        camera's aspectRatio, else 1024x768)\n"
     "  --shading MODEL       flat | gouraud | phong | hybrid | fast-phong |\n"
     "                        reduced-normals, for every material (default: each\n"
-    "                        material's extras.shading, else phong)\n"
+    "                        material's extras.shading, else phong); auto: per\n"
+    "                        draw the cheapest model predicted to keep the frame's\n"
+    "                        mean FLIP against Phong in fp64 within --error-budget\n"
+    "  --error-budget E      with --shading auto: that budget, e.g. 0.01\n"
+    "  --explain             with --shading auto: each draw's model, predicted\n"
+    "                        FLIP and cost on stderr\n"
     "  --specular MODEL      phong (R.V) | blinn (N.H), for every lit material\n"
     "                        (default: the material's technique; pbr: blinn)\n"
     "  --camera N            the scene's N-th camera in node-tree order (default:\n"
@@ -61,7 +67,7 @@ const char* const kRenderHelp =
     "  -h, --help            this text\n";
 
 int render_command(const std::vector<std::string>& argv) {
-  OptionSpec spec{{"-o", "--output", "--png", "--exposure"}, {"--half", "--timings", "--gray", "--no-cache", "-h", "--help"}};
+  OptionSpec spec{{"-o", "--output", "--png", "--exposure"}, {"--half", "--timings", "--gray", "--no-cache", "--explain", "-h", "--help"}};
   add_render_options(spec);
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
@@ -75,6 +81,8 @@ int render_command(const std::vector<std::string>& argv) {
   if (!output) fail(ErrorKind::Usage, "render needs -o OUT.exr");
 
   const RenderSettings settings = render_settings_from(args);
+  const std::optional<double> auto_budget = auto_budget_from(args);
+  if (args.flag("--explain") && !auto_budget) fail(ErrorKind::Usage, "--explain needs --shading auto");
   const LoadOptions load = load_options_from(args);
   const double exposure = args.real("--exposure").value_or(0.0);
   const auto png = args.value("--png");
@@ -102,6 +110,15 @@ int render_command(const std::vector<std::string>& argv) {
   for (const auto& w : scene.warnings) warning(scene_path + ": " + w);
   std::vector<std::string> lighting_notes;
   resolve_lighting(scene, settings, &lighting_notes);
+  std::optional<AutoShading> automatic;
+  if (auto_budget) {
+    int width = settings.width, height = settings.height;
+    if (width <= 0 || height <= 0) default_image_size(scene, settings.camera, width, height);
+    const Camera camera = choose_camera(scene, settings.camera, double(width) / height, nullptr);
+    automatic = decide_auto_shading(scene, camera, width, height, *auto_budget);
+    apply_auto_shading(scene, *automatic);
+    if (args.flag("--explain")) std::fputs(explain(*automatic).c_str(), stderr);
+  }
 
   RenderResult result;
   std::string device;
@@ -127,7 +144,7 @@ int render_command(const std::vector<std::string>& argv) {
   exr.half = args.flag("--half");
   const bool one_model = settings.shading.has_value();
   exr.attributes = {{"vkphong:scene", scene_path},
-                    {"vkphong:shading", one_model ? to_string(*settings.shading) : "per material"},
+                    {"vkphong:shading", one_model ? to_string(*settings.shading) : automatic ? "auto" : "per material"},
                     {"vkphong:specular", settings.specular ? to_string(*settings.specular) : "per material"},
                     {"vkphong:precision", to_string(settings.precision)},
                     {"vkphong:lights", scene.default_lights ? "default" : "scene"},
@@ -139,6 +156,10 @@ int render_command(const std::vector<std::string>& argv) {
   // Only when not the default, so default renders' headers stay as they were.
   if (settings.color_format != ColorFormat::Rgba32f) exr.attributes.push_back({"vkphong:color_format", to_string(settings.color_format)});
   if (settings.samples != 1) exr.attributes.push_back({"vkphong:samples", std::to_string(settings.samples)});
+  if (automatic) {
+    exr.attributes.push_back({"vkphong:error_budget", std::to_string(automatic->budget)});
+    exr.attributes.push_back({"vkphong:auto_shading", explain(*automatic)});
+  }
   if (args.flag("--gray")) result.image = to_luminance(result.image);
   ExrWriteReport report;
   outputs.stage(*output, encode_exr(*output, result.image, exr, report));

@@ -7,14 +7,15 @@ namespace vkphong::cli {
 
 void add_render_options(OptionSpec& spec) {
   spec.with_value.insert(
-      {"--size", "--shading", "--specular", "--camera", "--scene", "--precision", "--color-format", "--samples", "--lights"});
+      {"--size", "--shading", "--specular", "--camera", "--scene", "--precision", "--color-format", "--samples", "--lights",
+       "--error-budget"});
   spec.flags.insert({"--aov", "--uber"});
 }
 
 RenderSettings render_settings_from(const Args& args) {
   RenderSettings settings;
   if (auto size = args.size("--size", 16384)) std::tie(settings.width, settings.height) = *size;
-  if (auto s = args.value("--shading")) {
+  if (auto s = args.value("--shading"); s && *s != "auto") {
     settings.shading = parse_shading_model(*s);
     if (!settings.shading) fail(ErrorKind::Usage, "--shading " + *s + ": expected one of " + shading_model_names());
   }
@@ -49,6 +50,18 @@ void read_target_options(const Args& args, ColorFormat& color_format, int& sampl
     if (*n & (*n - 1)) fail(ErrorKind::Usage, "--samples " + std::to_string(*n) + ": expected a power of two (1, 4, ...)");
     samples = *n;
   }
+}
+
+std::optional<double> auto_budget_from(const Args& args) {
+  const bool automatic = args.value("--shading") == std::optional<std::string>("auto");
+  const auto budget = args.real("--error-budget");
+  if (!automatic) {
+    if (budget) fail(ErrorKind::Usage, "--error-budget needs --shading auto");
+    return std::nullopt;
+  }
+  if (!budget) fail(ErrorKind::Usage, "--shading auto needs --error-budget E (the frame's mean FLIP, e.g. 0.01)");
+  if (!(*budget > 0 && *budget <= 1)) fail(ErrorKind::Usage, "--error-budget: expected a mean FLIP in (0, 1]");
+  return budget;
 }
 
 LoadOptions load_options_from(const Args& args) {

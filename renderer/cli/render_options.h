@@ -2,6 +2,7 @@
 // or analyse a scene (render, info), so they parse and mean the same.
 #pragma once
 
+#include <optional>
 #include <set>
 #include <string>
 
@@ -19,5 +20,8 @@ RenderSettings render_settings_from(const Args& args);
 // what the device supports is checked when the frame is prepared). Also bench's.
 void read_target_options(const Args& args, ColorFormat& color_format, int& samples);
 LoadOptions load_options_from(const Args& args);
+// --shading auto --error-budget E: E (> 0, <= 1); nullopt without "auto".
+// --error-budget without --shading auto, or auto without a budget: Error(Usage).
+std::optional<double> auto_budget_from(const Args& args);
 
 }  // namespace vkphong::cli

@@ -1,0 +1,213 @@
+#include "shading/auto_shading.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "scene/camera.h"
+
+namespace vkphong {
+namespace {
+
+// The cost model of docs/bench.md (1080p fits, t0 + a V + b F L): a in ns per
+// vertex, b in ns per fragment and light. t0 is the frame's, not a draw's.
+struct CostRow {
+  ShadingModel model;
+  double a_ns, b_ns;
+};
+constexpr CostRow kCost[] = {{ShadingModel::Flat, 40, 0.12},      {ShadingModel::Gouraud, 42, 0.12},
+                             {ShadingModel::Phong, 22, 2.17},     {ShadingModel::Hybrid, 492, 1.82},
+                             {ShadingModel::FastPhong, 384, 0.36}, {ShadingModel::ReducedNormals, 25, 1.48}};
+
+// The error model: mean FLIP over a draw's pixels against Phong in fp64, as a
+// power of the angle phi its normals turn across a triangle, fitted (as upper
+// envelopes) on the bench's procedural spheres (80 to 327,680 triangles,
+// 480x360, n = 40, ks / (kd + ks) = 0.42, 4 point lights): docs/bench.md.
+// Hybrid and reduced-normals were not fitted: never chosen.
+struct ErrorRow {
+  ShadingModel model;
+  double k, power;
+};
+constexpr ErrorRow kError[] = {{ShadingModel::Flat, 0.37, 1.0},
+                               {ShadingModel::Gouraud, 0.165, 1.25},
+                               {ShadingModel::FastPhong, 0.46, 2.0},
+                               {ShadingModel::Phong, 0.0, 1.0}};
+constexpr double kFittedShininess = 40, kFittedShare = 0.42;
+// Where the fit is trusted: specular exponents within a factor 4 of the fitted one.
+constexpr double kMinShininess = 10, kMaxShininess = 160;
+
+double max_component(const glm::dvec3& v) { return std::max({v.x, v.y, v.z}); }
+
+double angle_between(const glm::vec3& a, const glm::vec3& b) {
+  return std::acos(std::clamp(double(glm::dot(glm::normalize(a), glm::normalize(b))), -1.0, 1.0));
+}
+
+std::string untrusted_reason(const Scene& scene, const Material& m) {
+  if (m.has_map(MapSlot::Normal)) return "a normal map (per-vertex models cannot follow it; not fitted)";
+  if (m.has_map(MapSlot::Params)) return "a specular/roughness map (not fitted)";
+  if (m.alpha_mode == AlphaMode::Blend) return "alpha blending (not fitted)";
+  if (m.lit && max_component(m.specular) > 0 && (m.shininess < kMinShininess || m.shininess > kMaxShininess))
+    return "specular exponent " + std::to_string(int(std::lround(m.shininess))) + " outside the fitted " +
+           std::to_string(int(kMinShininess)) + "-" + std::to_string(int(kMaxShininess));
+  for (const Light& l : scene.lights)
+    if (l.type == LightType::Spot) return "a spot light (not fitted)";
+  return "";
+}
+
+}  // namespace
+
+DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera& camera, int width, int height) {
+  DrawFeatures f;
+  f.triangles = p.triangle_count();
+  f.vertices = p.positions.size();
+  const Material& m = scene.materials[p.material];
+  f.shininess = m.shininess;
+  const double kd = max_component(m.diffuse), ks = max_component(m.specular);
+  f.specular_share = kd + ks > 0 ? ks / (kd + ks) : 0;
+  f.untrusted = untrusted_reason(scene, m);
+  const glm::dmat4 clip = projection_matrix(camera, effective_aspect(camera, width, height)) * view_matrix(camera);
+  // Both windings' areas and angles apart: the visible side is the larger
+  // (a closed mesh shows half its triangles, a sheet facing the camera all).
+  double area[2] = {0, 0}, angle[2] = {0, 0};
+  size_t count[2] = {0, 0};
+  for (size_t t = 0; t < f.triangles; ++t) {
+    glm::dvec2 s[3];
+    bool in_front = true;
+    for (int k = 0; k < 3; ++k) {
+      const glm::dvec4 c = clip * glm::dvec4(glm::dvec3(p.positions[p.indices[3 * t + k]]), 1.0);
+      if (c.w <= 1e-9) in_front = false;
+      s[k] = {(c.x / c.w * 0.5 + 0.5) * width, (c.y / c.w * 0.5 + 0.5) * height};
+    }
+    if (!in_front) continue;
+    const glm::dvec2 centre = (s[0] + s[1] + s[2]) / 3.0;
+    if (centre.x < 0 || centre.y < 0 || centre.x > width || centre.y > height) continue;
+    const double signed_area = 0.5 * ((s[1].x - s[0].x) * (s[2].y - s[0].y) - (s[2].x - s[0].x) * (s[1].y - s[0].y));
+    const int side = signed_area >= 0 ? 0 : 1;
+    const glm::vec3 &n0 = p.normals[p.indices[3 * t]], &n1 = p.normals[p.indices[3 * t + 1]],
+                    &n2 = p.normals[p.indices[3 * t + 2]];
+    area[side] += std::fabs(signed_area);
+    angle[side] += std::max({angle_between(n0, n1), angle_between(n1, n2), angle_between(n0, n2)});
+    ++count[side];
+  }
+  const int v = area[0] >= area[1] ? 0 : 1;
+  f.pixels = std::min(area[v], double(width) * double(height));
+  f.triangle_px = count[v] ? area[v] / double(count[v]) : 0;
+  f.normal_angle = count[v] ? angle[v] / double(count[v]) : 0;
+  return f;
+}
+
+double predicted_draw_flip(const DrawFeatures& f, ShadingModel model) {
+  for (const ErrorRow& e : kError)
+    if (e.model == model) {
+      // Larger exponents and heavier highlights than fitted: scaled up (narrower
+      // lobes show interpolation more); smaller ones keep the fitted value.
+      const double scale = std::max(1.0, std::sqrt(f.shininess / kFittedShininess)) *
+                           std::max(1.0, f.specular_share / kFittedShare);
+      return std::min(1.0, e.k * std::pow(f.normal_angle, e.power) * scale);
+    }
+  return 1.0;  // not fitted
+}
+
+double predicted_draw_ms(const DrawFeatures& f, ShadingModel model, size_t lights) {
+  for (const CostRow& c : kCost)
+    if (c.model == model)
+      return 1e-6 * (c.a_ns * double(f.vertices) + c.b_ns * f.pixels * double(std::max<size_t>(1, lights)));
+  return 0;
+}
+
+namespace {
+
+struct Candidate {
+  ShadingModel model;
+  double flip, ms;  // flip: contribution to the frame mean
+};
+
+}  // namespace
+
+AutoShading decide_auto_shading(const Scene& scene, const Camera& camera, int width, int height, double budget) {
+  const auto start = std::chrono::steady_clock::now();
+  AutoShading d;
+  d.budget = budget;
+  const double frame_pixels = double(width) * double(height);
+  std::vector<std::vector<Candidate>> options(scene.primitives.size());
+  for (size_t i = 0; i < scene.primitives.size(); ++i) {
+    const Primitive& p = scene.primitives[i];
+    const DrawFeatures f = draw_features(scene, p, camera, width, height);
+    DrawChoice c;
+    c.draw = p.name;
+    c.predicted_ms = predicted_draw_ms(f, ShadingModel::Phong, scene.lights.size());
+    d.phong_ms += c.predicted_ms;
+    if (!f.untrusted.empty()) {
+      c.note = "Phong: no trusted prediction (" + f.untrusted + ")";
+    } else {
+      for (const ErrorRow& e : kError)
+        options[i].push_back({e.model, predicted_draw_flip(f, e.model) * f.pixels / frame_pixels,
+                              predicted_draw_ms(f, e.model, scene.lights.size())});
+    }
+    d.draws.push_back(c);
+  }
+  // Greedy: from Phong everywhere (predicted error 0), take the switch that
+  // saves the most time per unit of added error, while the frame stays within E.
+  double spent = 0;
+  for (;;) {
+    double best_ratio = 0;
+    size_t best_draw = 0;
+    const Candidate* best = nullptr;
+    for (size_t i = 0; i < options.size(); ++i)
+      for (const Candidate& o : options[i]) {
+        const double saving = d.draws[i].predicted_ms - o.ms, extra = o.flip - d.draws[i].predicted_flip;
+        if (saving <= 0 || spent + extra > budget) continue;
+        const double ratio = saving / std::max(extra, 1e-12);
+        if (ratio > best_ratio) best_ratio = ratio, best_draw = i, best = &o;
+      }
+    if (!best) break;
+    spent += best->flip - d.draws[best_draw].predicted_flip;
+    d.draws[best_draw].model = best->model;
+    d.draws[best_draw].predicted_flip = best->flip;
+    d.draws[best_draw].predicted_ms = best->ms;
+  }
+  for (const DrawChoice& c : d.draws) d.predicted_flip += c.predicted_flip, d.predicted_ms += c.predicted_ms;
+  d.decide_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return d;
+}
+
+void apply_auto_shading(Scene& scene, const AutoShading& decision) {
+  std::map<std::pair<uint32_t, ShadingModel>, uint32_t> copies;  // (material, model) -> material index
+  std::map<uint32_t, ShadingModel> first;                         // the model a material kept
+  for (size_t i = 0; i < scene.primitives.size() && i < decision.draws.size(); ++i) {
+    Primitive& p = scene.primitives[i];
+    const ShadingModel model = decision.draws[i].model;
+    auto kept = first.find(p.material);
+    if (kept == first.end()) {
+      first[p.material] = model;
+      scene.materials[p.material].shading = model;
+      continue;
+    }
+    if (kept->second == model) continue;
+    auto [it, fresh] = copies.try_emplace({p.material, model}, uint32_t(scene.materials.size()));
+    if (fresh) {
+      Material copy = scene.materials[p.material];
+      copy.shading = model;
+      scene.materials.push_back(copy);
+    }
+    p.material = it->second;
+  }
+}
+
+std::string explain(const AutoShading& d) {
+  std::string s;
+  char line[512];
+  for (const DrawChoice& c : d.draws) {
+    std::snprintf(line, sizeof line, "%s: %s, predicted FLIP %.3g, %.3g ms%s%s\n", c.draw.c_str(), to_string(c.model),
+                  c.predicted_flip, c.predicted_ms, c.note.empty() ? "" : "; ", c.note.c_str());
+    s += line;
+  }
+  std::snprintf(line, sizeof line,
+                "auto (budget %.3g): predicted frame FLIP %.3g, draws %.3g ms (all Phong: %.3g ms); decided in %.3g ms\n",
+                d.budget, d.predicted_flip, d.predicted_ms, d.phong_ms, d.decide_ms);
+  return s + line;
+}
+
+}  // namespace vkphong

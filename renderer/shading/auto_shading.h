@@ -1,0 +1,59 @@
+// --shading auto --error-budget E: per draw (glTF primitive), the cheapest of
+// the six shading models whose predicted error keeps the frame's mean FLIP
+// against per-fragment Phong in fp64 within E. Predicted from what the scene
+// says (each draw's projected triangle size, the angle its normals turn across
+// a triangle, its specular exponent and weight, its maps, the lights), never by
+// rendering the models. The error model, its fit and where it is trusted:
+// docs/bench.md, "--shading auto". Pure CPU.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+#include "scene/shading_models.h"
+
+namespace vkphong {
+
+// What the decision reads of one draw, seen from the camera.
+struct DrawFeatures {
+  size_t triangles = 0, vertices = 0;
+  double pixels = 0;        // projected area of the draw's visible side, pixels (its fragments)
+  double triangle_px = 0;   // mean projected area of one of those triangles, pixels
+  double normal_angle = 0;  // mean over triangles of the largest angle between their vertex normals, radians
+  double shininess = 1, specular_share = 0;  // n; max(ks) / (max(kd) + max(ks))
+  std::string untrusted;    // why no prediction holds for this draw ("" when one does)
+};
+
+struct DrawChoice {
+  std::string draw;            // the primitive's name
+  ShadingModel model = ShadingModel::Phong;
+  double predicted_flip = 0;   // its contribution to the frame's mean FLIP
+  double predicted_ms = 0;     // its GPU time by the cost model
+  std::string note;            // the fallback's reason, if any
+};
+
+struct AutoShading {
+  double budget = 0;
+  std::vector<DrawChoice> draws;  // by primitive index
+  double predicted_flip = 0, predicted_ms = 0;
+  double phong_ms = 0;             // the cost model's frame for all-Phong, for comparison
+  double decide_ms = 0;            // the time the decision took
+};
+
+DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera& camera, int width, int height);
+
+// The predicted mean FLIP over the draw's own pixels, and its GPU ms, for `model`.
+double predicted_draw_flip(const DrawFeatures& f, ShadingModel model);
+double predicted_draw_ms(const DrawFeatures& f, ShadingModel model, size_t lights);
+
+AutoShading decide_auto_shading(const Scene& scene, const Camera& camera, int width, int height, double budget);
+
+// Gives each primitive the model chosen for it (materials copied where the
+// primitives sharing one got different models): render with no --shading after.
+void apply_auto_shading(Scene& scene, const AutoShading& decision);
+
+// One line a draw: "meshes[0].primitives[0]: gouraud, predicted FLIP 0.0012, 0.35 ms", and the totals.
+std::string explain(const AutoShading& decision);
+
+}  // namespace vkphong
