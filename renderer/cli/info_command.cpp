@@ -1,6 +1,7 @@
 #include <cstdio>
 
 #include "cli/args.h"
+#include "cli/auto_shading_choice.h"
 #include "cli/commands.h"
 #include "cli/diagnostics.h"
 #include "cli/render_options.h"
@@ -24,6 +25,8 @@ const char* const kInfoHelp =
     "options:\n"
     "  --json                print JSON instead of text\n"
     "  --shading, --specular, --precision, --aov, --uber: as for render\n"
+    "  --shading auto --error-budget E: also each draw's model, predicted FLIP\n"
+    "                        and cost (JSON: \"auto_shading\")\n"
     "  --scene, --lights, --camera, --size: as for render\n"
     "  -h, --help            this text\n";
 
@@ -41,13 +44,21 @@ int info_command(const std::vector<std::string>& argv) {
   Scene scene = load_gltf(path, load_options_from(args));
   for (const auto& w : scene.warnings) warning(path + ": " + w);
   resolve_lighting(scene, settings, nullptr);  // the lights a render would draw
+  const std::optional<AutoShading> automatic = choose_auto_shading(scene, settings, auto_budget_from(args));
   const SceneRequirements r = analyse(scene, settings);
   if (args.flag("--json")) {
-    std::fputs(to_json(r, scene).c_str(), stdout);
+    std::string text = to_json(r, scene);
+    if (automatic) {
+      nlohmann::json j = nlohmann::json::parse(text);
+      j["auto_shading"] = auto_shading_json(*automatic);
+      text = j.dump(2) + "\n";
+    }
+    std::fputs(text.c_str(), stdout);
   } else {
     std::printf("%s: %zu vertices, %zu triangles, %zu materials\n", path.c_str(), scene.vertex_count(),
                 scene.triangle_count(), scene.materials.size());
     std::fputs(describe(r).c_str(), stdout);
+    if (automatic) std::fputs(explain(*automatic).c_str(), stdout);
   }
   return 0;
 }

@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "cli/args.h"
+#include "cli/auto_shading_choice.h"
 #include "cli/commands.h"
 #include "cli/diagnostics.h"
 #include "cli/render_options.h"
@@ -110,15 +111,8 @@ int render_command(const std::vector<std::string>& argv) {
   for (const auto& w : scene.warnings) warning(scene_path + ": " + w);
   std::vector<std::string> lighting_notes;
   resolve_lighting(scene, settings, &lighting_notes);
-  std::optional<AutoShading> automatic;
-  if (auto_budget) {
-    int width = settings.width, height = settings.height;
-    if (width <= 0 || height <= 0) default_image_size(scene, settings.camera, width, height);
-    const Camera camera = choose_camera(scene, settings.camera, double(width) / height, nullptr);
-    automatic = decide_auto_shading(scene, camera, width, height, *auto_budget);
-    apply_auto_shading(scene, *automatic);
-    if (args.flag("--explain")) std::fputs(explain(*automatic).c_str(), stderr);
-  }
+  const std::optional<AutoShading> automatic = choose_auto_shading(scene, settings, auto_budget);
+  if (automatic && args.flag("--explain")) std::fputs(explain(*automatic).c_str(), stderr);
 
   RenderResult result;
   std::string device;
