@@ -42,6 +42,7 @@ std::string to_json(const BenchReport& report) {
         {"bytes_written", r.bytes_written}, {"flops_estimate", r.flops_estimate},
         {"color_format", r.color_format}, {"msaa_samples", r.msaa_samples},
         {"per_draw_values", r.per_draw_values}};
+    if (!r.auto_verdict.empty()) run["auto_verdict"] = r.auto_verdict;
     // What each frame cleared and rendered (frame/render_area.h).
     run["render_area"] = {{"x", r.render_area[0]}, {"y", r.render_area[1]}, {"width", r.render_area[2]},
                           {"height", r.render_area[3]}};
@@ -127,6 +128,8 @@ std::string to_table(const BenchReport& report) {
     std::snprintf(line, sizeof line, " %9s %9s %9s\n", rmse, p99, flip);
     o << line;
   }
+  for (const auto& r : report.runs)
+    if (!r.auto_verdict.empty()) o << "auto " << r.scene << " " << r.width << "x" << r.height << ": " << r.auto_verdict << "\n";
   for (const auto& f : report.fits) {
     std::snprintf(line, sizeof line,
                   "fit %-8s %s: t0 %.4g ms, a %.4g ns/vertex, c %.4g ns/(vertex*light), b %.4g ns/(fragment*light); "

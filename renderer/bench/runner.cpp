@@ -13,6 +13,7 @@
 #include "frame/render_target.h"
 #include "requirements/requirements.h"
 #include "scene/gltf_loader.h"
+#include "shading/auto_shading.h"
 #include "util/error.h"
 #include "util/parse.h"
 #include "vk/context.h"
@@ -228,6 +229,95 @@ void finish_run(RunResult& r, ShadingModel model, const PreparedFrame& frame, co
 
 }  // namespace
 
+namespace {
+
+// One prepared frame per pipeline kind (specialised, --uber) of `scene` with
+// `settings`, their frames interleaved so both see the same machine noise.
+void time_frames(FrameRenderer& renderer, const Variant& v, const Scene& scene, const RenderSettings& settings,
+                 ShadingModel model, const std::string& label, Camera& camera,
+                 const std::vector<std::pair<std::string, Image>>& references, const BenchOptions& o,
+                 BenchReport& report) {
+  std::vector<std::unique_ptr<PreparedFrame>> frames;
+  std::vector<RunResult> results;
+  for (bool uber : o.uber_modes) {
+    RenderSettings s = settings;
+    s.uber = uber;
+    std::vector<std::string> notes;
+    frames.push_back(renderer.prepare(scene, s, &camera, &notes));
+    results.push_back(new_run(v, model, uber, o));
+    results.back().shading = label;
+    results.back().per_draw_values = frames.back()->per_draw_values(model);
+  }
+  for (int i = 0; i < o.warmup; ++i)
+    for (auto& frame : frames) frame->draw();
+  std::vector<FrameStats> last(frames.size());
+  for (int i = 0; i < o.frames; ++i)
+    for (size_t k = 0; k < frames.size(); ++k) {
+      last[k] = frames[k]->draw();
+      results[k].gpu_ms_frames.push_back(last[k].gpu_ms);
+      results[k].cpu_ms_frames.push_back(last[k].cpu_ms);
+    }
+  for (size_t k = 0; k < frames.size(); ++k) {
+    finish_run(results[k], model, *frames[k], last[k], references);
+    report.runs.push_back(std::move(results[k]));
+  }
+}
+
+void time_model(FrameRenderer& renderer, const Variant& v, const RenderSettings& base, ShadingModel model,
+                Camera& camera, const std::vector<std::pair<std::string, Image>>& references, const BenchOptions& o,
+                BenchReport& report) {
+  RenderSettings settings = base;
+  settings.shading = model;
+  time_frames(renderer, v, v.scene, settings, model, to_string(model), camera, references, o, report);
+}
+
+// The mean FLIP against Phong in fp64 on the same mesh (the budget's reference).
+double flip_vs_phong(const RunResult& r) {
+  for (const ErrorStats& e : r.errors)
+    if (e.reference == "phong-fp64-mesh") return e.flip_mean;
+  return r.errors.empty() ? 1.0 : r.errors[0].flip_mean;
+}
+
+// --shading auto at the budget, timed as the models were, and its verdict:
+// FLIP <= E and GPU time <= 1.1 x that of the fastest single model within E
+// (the variant's runs just before it).
+void time_auto(FrameRenderer& renderer, const Variant& v, const RenderSettings& base, Camera& camera,
+               const std::vector<std::pair<std::string, Image>>& references, const BenchOptions& o,
+               BenchReport& report) {
+  const size_t first = report.runs.size() - o.models.size() * o.uber_modes.size();
+  Scene scene = v.scene;
+  const AutoShading d = decide_auto_shading(scene, camera, v.width, v.height, *o.error_budget);
+  apply_auto_shading(scene, d);
+  RenderSettings settings = base;
+  settings.shading.reset();
+  time_frames(renderer, v, scene, settings, ShadingModel::Phong, "auto", camera, references, o, report);
+  RunResult& a = report.runs.back();
+  const double budget = *o.error_budget;
+  const RunResult* fastest = nullptr;
+  for (size_t i = first; i + 1 < report.runs.size(); ++i)
+    if (flip_vs_phong(report.runs[i]) <= budget && (!fastest || report.runs[i].gpu_ms.median < fastest->gpu_ms.median))
+      fastest = &report.runs[i];
+  const double f = flip_vs_phong(a);
+  char why[256];
+  std::snprintf(why, sizeof why, "FLIP %.3g %s %.3g; %.3f ms vs %s", f, f <= budget ? "<=" : ">", budget,
+                a.gpu_ms.median, fastest ? "" : "no single model within the budget");
+  std::string verdict = why;
+  bool holds = f <= budget;
+  if (fastest) {
+    std::snprintf(why, sizeof why, "%s's %.3f ms (x%.2f)", fastest->shading.c_str(), fastest->gpu_ms.median,
+                  a.gpu_ms.median / std::max(fastest->gpu_ms.median, 1e-9));
+    verdict += why;
+    holds = holds && a.gpu_ms.median <= 1.1 * fastest->gpu_ms.median;
+  }
+  std::string picks;
+  for (const DrawChoice& c : d.draws)
+    if (picks.find(to_string(c.model)) == std::string::npos) picks += (picks.empty() ? "" : ",") + std::string(to_string(c.model));
+  a.auto_verdict = (holds ? "holds: " : "fails: ") + verdict + " (picked " + picks + ", decided in " +
+                   std::to_string(d.decide_ms) + " ms)";
+}
+
+}  // namespace
+
 BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
   if (o.scenes.empty()) fail(ErrorKind::Usage, "bench needs at least one scene (a .gltf/.glb, sphere[:T] or torus[:T])");
   BenchReport report;
@@ -264,33 +354,9 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
           std::fprintf(stderr, "%sbench: [%zu/%zu] %s %s %dx%d%s%s%s", tty ? "\r\033[K" : "", done, total, v.label.c_str(),
                        to_string(model), v.width, v.height, o.sweep.name.empty() ? "" : " ",
                        o.sweep.name.empty() ? "" : (o.sweep.name + "=" + v.sweep_value).c_str(), tty ? "" : "\n");
-        // One prepared frame per pipeline kind (specialised, --uber), their
-        // frames interleaved so both see the same machine noise.
-        std::vector<std::unique_ptr<PreparedFrame>> frames;
-        std::vector<RunResult> results;
-        for (bool uber : o.uber_modes) {
-          RenderSettings settings = base;
-          settings.shading = model;
-          settings.uber = uber;
-          std::vector<std::string> notes;
-          frames.push_back(renderer.prepare(v.scene, settings, &camera, &notes));
-          results.push_back(new_run(v, model, uber, o));
-          results.back().per_draw_values = frames.back()->per_draw_values(model);
-        }
-        for (int i = 0; i < o.warmup; ++i)
-          for (auto& frame : frames) frame->draw();
-        std::vector<FrameStats> last(frames.size());
-        for (int i = 0; i < o.frames; ++i)
-          for (size_t k = 0; k < frames.size(); ++k) {
-            last[k] = frames[k]->draw();
-            results[k].gpu_ms_frames.push_back(last[k].gpu_ms);
-            results[k].cpu_ms_frames.push_back(last[k].cpu_ms);
-          }
-        for (size_t k = 0; k < frames.size(); ++k) {
-          finish_run(results[k], model, *frames[k], last[k], references);
-          report.runs.push_back(std::move(results[k]));
-        }
+        time_model(renderer, v, base, model, camera, references, o, report);
       }
+      if (o.error_budget) time_auto(renderer, v, base, camera, references, o, report);
     }
   if (o.progress && tty) std::fputs("\n", stderr);
   report.fits = fit_runs(report.runs);

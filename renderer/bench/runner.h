@@ -47,6 +47,9 @@ struct BenchOptions {
   std::vector<bool> uber_modes{false};
   // Each frame clears and renders the bounds of what is drawn (false: --render-area whole).
   bool bounded_render_area = true;
+  // --error-budget E: also a run of --shading auto per scene, and its verdict
+  // against the single models (RunResult::auto_verdict).
+  std::optional<double> error_budget;
 };
 
 struct TimeStats { double median = 0, min = 0, max = 0; };
@@ -64,6 +67,9 @@ struct RunResult : FrameCounts {  // the counts of the run's last frame
   std::vector<double> gpu_ms_frames, cpu_ms_frames;
   bool vertex_cache = false;
   std::vector<ErrorStats> errors;   // [0] is the primary ("error" in the JSON)
+  // shading "auto" only: "holds" or "fails: ...", from its FLIP against Phong
+  // fp64 and its time against the fastest single model meeting the budget.
+  std::string auto_verdict;
   double bytes_written = 0;         // colour + depth attachments, once each
   double flops_estimate = 0;        // lighting arithmetic, see docs/bench.md
   int render_area[4] = {0, 0, 0, 0};  // x, y, width, height: what each frame cleared and rendered

@@ -31,6 +31,9 @@ const char* const kBenchHelp =
     "options:\n"
     "  --shading LIST        of flat, gouraud, phong, hybrid, fast-phong,\n"
     "                        reduced-normals (default: all six)\n"
+    "  --error-budget E      also --shading auto at that mean FLIP per scene, and\n"
+    "                        whether it held: its FLIP against Phong in fp64 <= E\n"
+    "                        and its GPU time <= 1.1 x the fastest model within E\n"
     "  --specular MODEL      phong | blinn (default: each material's)\n"
     "  --size WxH            image size (default 1920x1080)\n"
     "  --frames N            timed frames (default 10)\n"
@@ -70,7 +73,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 
 int bench_command(const std::vector<std::string>& argv) {
   OptionSpec spec{{"--shading", "--specular", "--size", "--frames", "--warmup", "--precision", "--lights", "--sweep",
-                   "--json", "--csv", "--pipelines", "--color-format", "--samples", "--render-area"},
+                   "--json", "--csv", "--pipelines", "--color-format", "--samples", "--render-area", "--error-budget"},
                   {"--no-error", "--vertex-cache", "--quiet", "-h", "--help"}};
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
@@ -98,6 +101,11 @@ int bench_command(const std::vector<std::string>& argv) {
   o.frames = args.integer("--frames", 1, 100000).value_or(o.frames);
   o.warmup = args.integer("--warmup", 0, 100000).value_or(o.warmup);
   o.lights = args.integer("--lights", 0, 256).value_or(o.lights);
+  if (auto e = args.real("--error-budget")) {
+    if (!(*e > 0 && *e <= 1)) fail(ErrorKind::Usage, "--error-budget: expected a mean FLIP in (0, 1]");
+    if (args.flag("--no-error")) fail(ErrorKind::Usage, "--error-budget needs the error: not with --no-error");
+    o.error_budget = *e;
+  }
   if (auto p = args.value("--precision")) {
     auto precision = parse_precision(*p);
     if (!precision) fail(ErrorKind::Usage, "--precision " + *p + ": expected fp16, fp32 or fp64");

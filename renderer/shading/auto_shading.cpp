@@ -30,13 +30,15 @@ struct ErrorRow {
   ShadingModel model;
   double k, power;
 };
-constexpr ErrorRow kError[] = {{ShadingModel::Flat, 0.37, 1.0},
-                               {ShadingModel::Gouraud, 0.165, 1.25},
-                               {ShadingModel::FastPhong, 0.46, 2.0},
+constexpr ErrorRow kError[] = {{ShadingModel::Flat, 0.25, 1.0},
+                               {ShadingModel::Gouraud, 0.175, 1.25},
+                               {ShadingModel::FastPhong, 0.23, 2.0},
                                {ShadingModel::Phong, 0.0, 1.0}};
 constexpr double kFittedShininess = 40, kFittedShare = 0.42;
-// Where the fit is trusted: specular exponents within a factor 4 of the fitted one.
-constexpr double kMinShininess = 10, kMaxShininess = 160;
+// Where the fit is trusted: specular exponents up to 4 times the fitted one
+// (a broader lobe than fitted hides interpolation better: the fitted value then
+// over-predicts, which keeps the frame within budget).
+constexpr double kMaxShininess = 160;
 
 double max_component(const glm::dvec3& v) { return std::max({v.x, v.y, v.z}); }
 
@@ -48,9 +50,9 @@ std::string untrusted_reason(const Scene& scene, const Material& m) {
   if (m.has_map(MapSlot::Normal)) return "a normal map (per-vertex models cannot follow it; not fitted)";
   if (m.has_map(MapSlot::Params)) return "a specular/roughness map (not fitted)";
   if (m.alpha_mode == AlphaMode::Blend) return "alpha blending (not fitted)";
-  if (m.lit && max_component(m.specular) > 0 && (m.shininess < kMinShininess || m.shininess > kMaxShininess))
-    return "specular exponent " + std::to_string(int(std::lround(m.shininess))) + " outside the fitted " +
-           std::to_string(int(kMinShininess)) + "-" + std::to_string(int(kMaxShininess));
+  if (m.lit && max_component(m.specular) > 0 && m.shininess > kMaxShininess)
+    return "specular exponent " + std::to_string(int(std::lround(m.shininess))) + " above the fitted range (<= " +
+           std::to_string(int(kMaxShininess)) + ")";
   for (const Light& l : scene.lights)
     if (l.type == LightType::Spot) return "a spot light (not fitted)";
   return "";
