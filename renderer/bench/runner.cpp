@@ -295,8 +295,9 @@ void time_auto(FrameRenderer& renderer, const Variant& v, const RenderSettings& 
   const AutoShading d = decide_auto_shading(scene, camera, v.width, v.height, *o.error_budget);
   apply_auto_shading(scene, d);
   RenderSettings settings = base;
-  settings.shading.reset();
-  time_frames(renderer, v, scene, settings, ShadingModel::Phong, "auto", camera, references, o, report);
+  settings.shading = uniform_model(d);
+  time_frames(renderer, v, scene, settings, settings.shading.value_or(ShadingModel::Phong), "auto", camera, references, o,
+              report);
   RunResult& a = report.runs.back();
   const double budget = *o.error_budget;
   const RunResult* fastest = nullptr;

@@ -4,14 +4,14 @@
 
 namespace vkphong::cli {
 
-std::optional<AutoShading> choose_auto_shading(Scene& scene, const RenderSettings& settings,
-                                               std::optional<double> budget) {
+std::optional<AutoShading> choose_auto_shading(Scene& scene, RenderSettings& settings, std::optional<double> budget) {
   if (!budget) return std::nullopt;
   int width = settings.width, height = settings.height;
   if (width <= 0 || height <= 0) default_image_size(scene, settings.camera, width, height);
   const Camera camera = choose_camera(scene, settings.camera, double(width) / height, nullptr);
   AutoShading d = decide_auto_shading(scene, camera, width, height, *budget);
   apply_auto_shading(scene, d);
+  settings.shading = uniform_model(d);
   return d;
 }
 

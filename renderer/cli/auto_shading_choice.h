@@ -12,9 +12,10 @@
 
 namespace vkphong::cli {
 
-// nullopt without a budget; else decides, gives each primitive its model and returns the decision.
-std::optional<AutoShading> choose_auto_shading(Scene& scene, const RenderSettings& settings,
-                                               std::optional<double> budget);
+// nullopt without a budget; else decides, gives each primitive its model
+// (and `settings` that model as --shading when every draw got the same one:
+// one pipeline) and returns the decision.
+std::optional<AutoShading> choose_auto_shading(Scene& scene, RenderSettings& settings, std::optional<double> budget);
 
 nlohmann::json auto_shading_json(const AutoShading& d);
 

@@ -25,8 +25,8 @@ const char* const kInfoHelp =
     "options:\n"
     "  --json                print JSON instead of text\n"
     "  --shading, --specular, --precision, --aov, --uber: as for render\n"
-    "  --shading auto --error-budget E: also each draw's model, predicted FLIP\n"
-    "                        and cost (JSON: \"auto_shading\")\n"
+    "  --error-budget E      with --shading auto: also each draw's model, its\n"
+    "                        predicted FLIP and cost (JSON: \"auto_shading\")\n"
     "  --scene, --lights, --camera, --size: as for render\n"
     "  -h, --help            this text\n";
 
@@ -40,7 +40,7 @@ int info_command(const std::vector<std::string>& argv) {
   }
   if (args.positionals().size() != 1) fail(ErrorKind::Usage, "info needs exactly one scene file (see vkphong info --help)");
   const std::string path = args.positionals()[0];
-  const RenderSettings settings = render_settings_from(args);
+  RenderSettings settings = render_settings_from(args);
   Scene scene = load_gltf(path, load_options_from(args));
   for (const auto& w : scene.warnings) warning(path + ": " + w);
   resolve_lighting(scene, settings, nullptr);  // the lights a render would draw

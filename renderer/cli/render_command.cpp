@@ -81,7 +81,7 @@ int render_command(const std::vector<std::string>& argv) {
   auto output = args.value("-o", "--output");
   if (!output) fail(ErrorKind::Usage, "render needs -o OUT.exr");
 
-  const RenderSettings settings = render_settings_from(args);
+  RenderSettings settings = render_settings_from(args);
   const std::optional<double> auto_budget = auto_budget_from(args);
   if (args.flag("--explain") && !auto_budget) fail(ErrorKind::Usage, "--explain needs --shading auto");
   const LoadOptions load = load_options_from(args);
@@ -136,7 +136,7 @@ int render_command(const std::vector<std::string>& argv) {
   const double render_ms = since_start();
   ExrWriteOptions exr;
   exr.half = args.flag("--half");
-  const bool one_model = settings.shading.has_value();
+  const bool one_model = settings.shading.has_value() && !automatic;
   exr.attributes = {{"vkphong:scene", scene_path},
                     {"vkphong:shading", one_model ? to_string(*settings.shading) : automatic ? "auto" : "per material"},
                     {"vkphong:specular", settings.specular ? to_string(*settings.specular) : "per material"},

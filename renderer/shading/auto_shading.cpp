@@ -198,6 +198,13 @@ void apply_auto_shading(Scene& scene, const AutoShading& decision) {
   }
 }
 
+std::optional<ShadingModel> uniform_model(const AutoShading& d) {
+  if (d.draws.empty()) return std::nullopt;
+  for (const DrawChoice& c : d.draws)
+    if (c.model != d.draws[0].model) return std::nullopt;
+  return d.draws[0].model;
+}
+
 std::string explain(const AutoShading& d) {
   std::string s;
   char line[512];

@@ -7,6 +7,7 @@
 // docs/bench.md, "--shading auto". Pure CPU.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,10 @@ AutoShading decide_auto_shading(const Scene& scene, const Camera& camera, int wi
 // Gives each primitive the model chosen for it (materials copied where the
 // primitives sharing one got different models): render with no --shading after.
 void apply_auto_shading(Scene& scene, const AutoShading& decision);
+
+// The model every draw got, when they all got one: render with it as --shading
+// (one pipeline, as that model's own render has) rather than per material.
+std::optional<ShadingModel> uniform_model(const AutoShading& decision);
 
 // One line a draw: "meshes[0].primitives[0]: gouraud, predicted FLIP 0.0012, 0.35 ms", and the totals.
 std::string explain(const AutoShading& decision);
