@@ -55,9 +55,13 @@ struct Kernels {
 float clamp01(float v) { return std::min(std::max(v, 0.0f), 1.0f); }
 
 // dst[x] = sum_k w[k] src[x + offset + k], for x in [0, width).
+// The first tap assigns (no zero fill: a memset call per row and plane cost
+// more than the multiply-adds of a tap).
 void convolve_row(const float* src, int offset, const std::vector<float>& w, float* dst, int width) {
-  std::fill(dst, dst + width, 0.0f);
-  for (size_t k = 0; k < w.size(); ++k) {
+  const float w0 = w[0];
+  const float* s0 = src + offset;
+  for (int x = 0; x < width; ++x) dst[x] = w0 * s0[x];
+  for (size_t k = 1; k < w.size(); ++k) {
     const float wk = w[k];
     const float* s = src + offset + int(k);
     for (int x = 0; x < width; ++x) dst[x] += wk * s[x];
@@ -111,15 +115,20 @@ struct Strip {
 };
 constexpr int kStripWidth = 128;
 
-// dst[i] = sum_k w[k] plane[clamp(row + k - radius)][x0 + i].
+// dst[i] = sum_k w[k] plane[clamp(row + k - radius)][x0 + i] (the first tap assigns).
 void convolve_column(const Plane& plane, int width, int height, int row, const Strip& strip,
                      const std::vector<float>& w, float* dst) {
   const int radius = int(w.size() / 2);
-  std::fill(dst, dst + strip.n, 0.0f);
-  for (size_t k = 0; k < w.size(); ++k) {
+  const auto row_of = [&](size_t k) {
     const int yy = std::min(std::max(row + int(k) - radius, 0), height - 1);
+    return plane.data() + size_t(yy) * size_t(width) + size_t(strip.x0);
+  };
+  const float w0 = w[0];
+  const float* s0 = row_of(0);
+  for (int i = 0; i < strip.n; ++i) dst[i] = w0 * s0[i];
+  for (size_t k = 1; k < w.size(); ++k) {
     const float wk = w[k];
-    const float* s = plane.data() + size_t(yy) * size_t(width) + size_t(strip.x0);
+    const float* s = row_of(k);
     for (int i = 0; i < strip.n; ++i) dst[i] += wk * s[i];
   }
 }
