@@ -37,6 +37,11 @@ VKPHONG_CONST kBindingMaterial = 4;
 // 128 x 96 bytes = 12 KiB, within every device's maxUniformBufferRange (>= 16 KiB).
 VKPHONG_CONST kBindingUniformLights = 5;
 VKPHONG_CONST kMaxUniformLights = 128;
+// EXT_mesh_gpu_instancing's per-instance transforms (Instance), read by the
+// vertex stages at gl_InstanceIndex (a draw's firstInstance is its first
+// entry) when specialization constant kInstancing is set; entry 0 is the
+// identity, the one instance of every primitive without instances.
+VKPHONG_CONST kBindingInstances = 6;
 // Descriptor set 1 (kSetTexture), one per material, bound per draw: binding
 // kBindingMaps + slot is the material's map in that slot (kMap*), or a 1x1
 // white texture. (Not an array indexed by material: lavapipe lacks
@@ -56,6 +61,12 @@ VKPHONG_CONST kMapCount = 5;
 VKPHONG_CONST kTexelFactors = 0;
 VKPHONG_CONST kTexelMetallicRoughness = 1;
 VKPHONG_CONST kTexelSpecularGlossiness = 2;
+// Material.flags.y: lit, CONSTANT (emission and ambient only), or the
+// emission times COLOR_0 alone (unlit points and lines, scene.h
+// Material::vertex_colored_emission).
+VKPHONG_CONST kShadeConstant = 0;
+VKPHONG_CONST kShadeLit = 1;
+VKPHONG_CONST kShadeColoredEmission = 2;
 // Material.texture.x when the material has no base colour texture.
 VKPHONG_CONST kNoTexture = 0xffffffffu;
 // Material.texture.y: glTF alphaMode.
@@ -84,7 +95,7 @@ struct Material {
   vec4 emission;      // rgb
   vec4 transmission;  // rgb: kt, w: nt
   vec4 refraction;    // x: eta2 / eta1
-  uvec4 flags;        // x: specular model, y: lit (0 = CONSTANT), z: double sided, w: Schlick W(theta)
+  uvec4 flags;        // x: specular model, y: kShade*, z: double sided, w: Schlick W(theta)
   uvec4 texture;      // x: base colour texture (kNoTexture: none), y: alpha mode
   uvec4 maps;         // x: bit per map present, y: bit per map on TEXCOORD_1, z: texel model (kTexel*)
   vec4 pbr_colour;    // rgb: baseColorFactor / diffuseFactor; w: metallicFactor / glossinessFactor
@@ -93,6 +104,14 @@ struct Material {
   // Per map slot, KHR_texture_transform's matrix rows: u' = dot(uv_rows[2 slot].xyz, (u, v, 1)),
   // v' = dot(uv_rows[2 slot + 1].xyz, (u, v, 1)).
   vec4 uv_rows[10];
+};
+
+// One instance: world = model x vertex; normals go through `normal` (the
+// cofactor matrix of model's upper 3x3, sign kept: the inverse transpose up
+// to a positive scale, defined for singular scales too); renormalised after.
+struct Instance {
+  mat4 model;
+  mat4 normal;
 };
 
 struct Light {

@@ -9,6 +9,7 @@
 #include "bindings.glsl"
 #include "lighting.glsl"
 #include "maps.glsl"
+#include "instancing.glsl"
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
@@ -51,14 +52,15 @@ vec3 all_but_specular(LightingTerms t) {
 void main() {
   // The params map read at the vertex; the base colour is applied per fragment.
   Material m = vertex_material(material, in_uv);
-  vec3 N = normalize(in_normal);  // the loader guarantees a usable vertex normal
-  LightingTerms front = shade(m, in_position, N, frame.eye.xyz, in_color.rgb);
+  const vec3 position = instance_point(in_position), raw_normal = instance_normal(in_normal);
+  vec3 N = normalize(raw_normal);  // the loader guarantees a usable vertex normal
+  LightingTerms front = shade(m, position, N, frame.eye.xyz, in_color.rgb);
   // A back face is only drawn for double-sided materials, lit with the flipped normal.
-  LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, in_position, -N, frame.eye.xyz, in_color.rgb) : front;
+  LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, position, -N, frame.eye.xyz, in_color.rgb) : front;
 #ifdef VKPHONG_AOV
   write_terms(front, false);
   write_terms(back, true);
-  out_normal_depth = vec4(N, dot(in_position - frame.eye.xyz, frame.view_axis.xyz));
+  out_normal_depth = vec4(N, dot(position - frame.eye.xyz, frame.view_axis.xyz));
 #else
   out_front_rest = all_but_specular(front);
   out_back_rest = all_but_specular(back);
@@ -68,7 +70,7 @@ void main() {
   out_back_textured = back.ambient + back.diffuse;
 #endif
   out_uv = in_uv;
-  out_position_alpha = vec4(in_position, in_color.a);
-  out_raw_normal = in_normal;
-  gl_Position = frame.view_proj * vec4(in_position, 1.0);
+  out_position_alpha = vec4(position, in_color.a);
+  out_raw_normal = raw_normal;
+  gl_Position = frame.view_proj * vec4(position, 1.0);
 }

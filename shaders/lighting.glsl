@@ -151,7 +151,7 @@ LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) 
   real3 ambient = real3(frame.ambient.rgb) * real3(m.ambient.rgb) * color;
   real3 diffuse = real3(0), specular = real3(0), transmitted = real3(0);
 
-  if (m.flags.y != 0u) {  // not CONSTANT (emission and ambient only)
+  if (m.flags.y == kShadeLit) {  // not CONSTANT (emission and ambient only)
     Surface s;
     s.P = real3(P_in);
     s.N = real3(N_in);
@@ -178,7 +178,7 @@ LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) 
     }
   }
   LightingTerms t;
-  t.emission = m.emission.rgb;
+  t.emission = m.flags.y == kShadeColoredEmission ? m.emission.rgb * color_in : m.emission.rgb;
   t.ambient = vec3(ambient);
   t.diffuse = vec3(diffuse);
   t.specular = vec3(specular);

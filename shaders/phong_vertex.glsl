@@ -3,6 +3,7 @@
 // world-space position and normal on; the model runs per fragment. Also the
 // vertex stage of flat, fast-phong and the reduced-normals G-buffer.
 #include "bindings.glsl"
+#include "instancing.glsl"
 #ifdef VKPHONG_FLAT_CONSTANTS_OUT
 #include "flat_constants.glsl"
 #endif
@@ -26,15 +27,17 @@ layout(location = 4) out vec4 out_tangent;
 #endif
 
 void main() {
-  out_position = in_position;
-  out_normal = in_normal;
+  const vec3 position = instance_point(in_position);
+  out_position = position;
+  out_normal = instance_normal(in_normal);
 #ifndef VKPHONG_LEAN_VARYINGS
   out_color = in_color;
   out_uv = in_uv;
-  out_tangent = in_tangent;
+  out_tangent = instance_tangent(in_tangent);
 #endif
 #ifdef VKPHONG_FLAT_CONSTANTS_OUT
   write_flat_constants();
 #endif
-  gl_Position = frame.view_proj * vec4(in_position, 1.0);
+  gl_Position = frame.view_proj * vec4(position, 1.0);
+  write_point_size();
 }

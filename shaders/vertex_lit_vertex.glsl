@@ -7,6 +7,7 @@
 #include "bindings.glsl"
 #include "baked_constants.glsl"  // in a pipeline made for one material, the values from specialization constants
 #include "lighting.glsl"
+#include "instancing.glsl"
 #include "maps.glsl"
 
 layout(location = 0) in vec3 in_position;
@@ -38,11 +39,13 @@ void main() {
   read_draw_constants();
   // The params map read at the vertex; the base colour is applied per fragment.
   Material m = vertex_material(draw_material(), in_uv);
+  const vec3 position = instance_point(in_position);
 #ifdef VKPHONG_FLAT_SHADING
-  const vec3 lit_point = in_centroid, N = in_normal;  // a unit face normal already
+  // A unit face normal already, unless an instance scales it.
+  const vec3 lit_point = instance_point(in_centroid), N = kInstancing ? normalize(instance_normal(in_normal)) : in_normal;
 #else
-  const vec3 lit_point = in_position;
-  vec3 N = normalize(in_normal);  // the loader guarantees a usable vertex normal
+  const vec3 lit_point = position;
+  vec3 N = normalize(instance_normal(in_normal));  // the loader guarantees a usable vertex normal
 #endif
   LightingTerms front = shade(m, lit_point, N, frame.eye.xyz, in_color.rgb);
   // A back face is only drawn for double-sided materials, lit with the flipped normal.
@@ -61,7 +64,8 @@ void main() {
   write_terms(front, false);
   write_terms(back, true);
   vl_normal = N;
-  vl_depth = dot(in_position - frame.eye.xyz, frame.view_axis.xyz);
+  vl_depth = dot(position - frame.eye.xyz, frame.view_axis.xyz);
 #endif
-  gl_Position = frame.view_proj * vec4(in_position, 1.0);
+  gl_Position = frame.view_proj * vec4(position, 1.0);
+  write_point_size();
 }

@@ -6,6 +6,7 @@ add_executable(vkphong_unit_tests
   reference_test.cpp
   loader_test.cpp
   loader_robustness_test.cpp
+  instancing_loader_test.cpp
   encoded_fixtures.cpp
   gltf_bytes.cpp
   material_maps_loader_test.cpp
@@ -39,6 +40,8 @@ add_executable(vkphong_device_tests
   gltf_writer.cpp
   gltf_bytes.cpp
   render_closed_form_test.cpp
+  instancing_test.cpp
+  points_lines_test.cpp
   render_scenes_test.cpp
   plane_scene.cpp
   lighting_model_test.cpp

@@ -75,6 +75,11 @@ int GltfWriter::add_mesh(const TestMesh& mesh, int material) {
   return int(doc_["meshes"].size() - 1);
 }
 
+int GltfWriter::add_float_accessor(const std::vector<float>& values, int components) {
+  return add_view_and_accessor(values.data(), values.size() * 4, 5126, components == 4 ? "VEC4" : "VEC3",
+                               values.size() / size_t(components), 34962);
+}
+
 int GltfWriter::add_material(const nlohmann::json& material) {
   doc_["materials"].push_back(material);
   return int(doc_["materials"].size() - 1);

@@ -33,6 +33,9 @@ class GltfWriter {
   // Adds the mesh as meshes[k] with one primitive using `material`; returns k.
   int add_mesh(const TestMesh& mesh, int material);
   int add_material(const nlohmann::json& material);
+  // A float accessor of `components` (3: VEC3, 4: VEC4) per element, e.g. an
+  // EXT_mesh_gpu_instancing attribute or COLOR_0; returns its index.
+  int add_float_accessor(const std::vector<float>& values, int components);
   // A KHR_materials_common material.
   int add_common_material(const std::string& technique, glm::vec3 ambient, glm::vec3 diffuse, glm::vec3 specular,
                           double shininess, const nlohmann::json& extras = nullptr);

@@ -997,13 +997,14 @@ TEST_F(LoaderCommonLights, SpotDefaultsAndOtherForms) {
 TEST_F(LoaderCommonLights, UnsupportedExtensionsAreNamedInOneWarning) {
   std::string p = triangle_file(dir_, "used.gltf", [](json& d) {
     d["extensionsUsed"] = {"KHR_texture_basisu", "EXT_unknown_thing", "KHR_materials_common"};
-    // A second primitive, a line strip: skipped; the first still renders.
+    // A second primitive, a line strip: drawn as lines (no longer "not supported").
     json lines = d["meshes"][0]["primitives"][0];
     lines["mode"] = 3;
     d["meshes"][0]["primitives"].push_back(lines);
   });
   Scene s = load_gltf(p);
-  EXPECT_EQ(s.primitives.size(), 1u);
+  ASSERT_EQ(s.primitives.size(), 2u);
+  EXPECT_EQ(s.primitives[1].topology, Topology::Lines);
   size_t lines = 0;
   std::string line;
   for (const std::string& w : s.warnings)
@@ -1012,8 +1013,9 @@ TEST_F(LoaderCommonLights, UnsupportedExtensionsAreNamedInOneWarning) {
       line = w;
     }
   ASSERT_EQ(lines, 1u);
-  for (const char* name : {"KTX2", "KHR_texture_basisu", "points and lines", "EXT_unknown_thing"})
+  for (const char* name : {"KTX2", "KHR_texture_basisu", "EXT_unknown_thing"})
     EXPECT_NE(line.find(name), std::string::npos) << name << ": " << line;
+  EXPECT_EQ(line.find("points and lines"), std::string::npos) << line;
   EXPECT_EQ(line.find("KHR_materials_common"), std::string::npos) << line;
   // Required (not merely used): an error naming it.
   p = triangle_file(dir_, "req.gltf", [](json& d) { d["extensionsRequired"] = {"KHR_texture_basisu"}; });

@@ -47,6 +47,11 @@ int info_command(const std::vector<std::string>& argv) {
   } else {
     std::printf("%s: %zu vertices, %zu triangles, %zu materials\n", path.c_str(), scene.vertex_count(),
                 scene.triangle_count(), scene.materials.size());
+    const size_t lines = scene.count_of(Topology::Lines), points = scene.count_of(Topology::Points);
+    if (lines || points) std::printf("also drawn: %zu lines, %zu points\n", lines, points);
+    if (scene.instance_count())
+      std::printf("EXT_mesh_gpu_instancing: %zu primitive(s), %zu instances, one instanced draw each\n",
+                  scene.instanced_primitive_count(), scene.instance_count());
     std::fputs(describe(r).c_str(), stdout);
   }
   return 0;

@@ -21,7 +21,8 @@ gpu::Material to_gpu(const Material& m) {
   g.emission = glm::vec4(glm::vec3(m.emission), 0.0f);
   g.transmission = glm::vec4(glm::vec3(m.transmission), float(m.transmission_exponent));
   g.refraction = glm::vec4(float(m.eta2 / m.eta1), 0.0f, 0.0f, 0.0f);
-  g.flags = glm::uvec4(uint32_t(m.specular_model), m.lit ? 1u : 0u, m.double_sided ? 1u : 0u,
+  const uint32_t shade = m.lit ? gpu::kShadeLit : m.vertex_colored_emission ? gpu::kShadeColoredEmission : gpu::kShadeConstant;
+  g.flags = glm::uvec4(uint32_t(m.specular_model), shade, m.double_sided ? 1u : 0u,
                        m.schlick_weight ? 1u : 0u);
   g.ambient.w = float(m.alpha_cutoff);
   const uint32_t alpha = m.alpha_mode == AlphaMode::Mask    ? gpu::kAlphaMask
@@ -61,6 +62,26 @@ gpu::Light to_gpu(const Light& l) {
   return g;
 }
 
+// The instance's placement on the GPU: its matrix and the cofactor matrix of
+// its 3x3 part with det's sign (the inverse transpose times |det|, so that a
+// zero scale along one axis still leaves the other normals their direction).
+gpu::Instance to_gpu_instance(const glm::dmat4& m) {
+  const glm::dmat3 a(m);
+  glm::dmat3 cofactor;
+  cofactor[0] = glm::cross(a[1], a[2]);
+  cofactor[1] = glm::cross(a[2], a[0]);
+  cofactor[2] = glm::cross(a[0], a[1]);
+  if (glm::determinant(a) < 0.0) cofactor = -cofactor;
+  return {glm::mat4(m), glm::mat4(glm::mat3(cofactor))};
+}
+
+// The mean of the instances' bounding-box centres (the BLEND sort key's point).
+glm::dvec3 instances_center(const Primitive& p, const glm::dvec3& local_center) {
+  glm::dvec3 sum(0.0);
+  for (const glm::dmat4& m : p.instances) sum += glm::dvec3(m * glm::dvec4(local_center, 1.0));
+  return sum / double(p.instances.size());
+}
+
 glm::vec4 color_at(const Primitive& p, uint32_t i) { return p.colors.empty() ? glm::vec4(1.0f) : p.colors[i]; }
 glm::vec4 uv_at(const Primitive& p, uint32_t i) {
   const glm::vec2 a = p.texcoords[0].empty() ? glm::vec2(0.0f) : p.texcoords[0][i];
@@ -84,6 +105,10 @@ bool needs_per_fragment_material(const Material& m) {
 ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model) {
   const Material& m = scene.materials[p.material];
   const ShadingModel model = override_model ? *override_model : m.shading.value_or(ShadingModel::Phong);
+  // Flat's provoking layout, hybrid's and fast-phong's geometry shaders and the
+  // G-buffer's face normals are per triangle: points and lines are lit per vertex
+  // (Gouraud) or per fragment (Phong, for every model but Gouraud).
+  if (p.topology != Topology::Triangles) return model == ShadingModel::Gouraud ? model : ShadingModel::Phong;
   // A deferred model (reduced-normals) defers only what its G-buffer holds; the
   // rest is Phong, forward (as BLEND draws are).
   if (shading_model_info(model).stage == LightingStage::Deferred && needs_per_fragment_material(m))
@@ -100,9 +125,16 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
   std::vector<FlatVertex> flat;
   std::vector<uint32_t> indices;
   std::vector<glm::vec4> face_normals;
+  std::vector<gpu::Instance> instances = {to_gpu_instance(glm::dmat4(1.0))};
 
   for (const Primitive& p : scene.primitives) {
     DrawItem d{};
+    d.topology = p.topology;
+    if (!p.instances.empty()) {
+      d.first_instance = uint32_t(instances.size());
+      d.instance_count = uint32_t(p.instances.size());
+      for (const glm::dmat4& m : p.instances) instances.push_back(to_gpu_instance(m));
+    }
     d.model = shading_of(scene, p, override_model);
     d.material = p.material;
     d.double_sided = scene.materials[p.material].double_sided;
@@ -113,6 +145,7 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
       hi = glm::max(hi, glm::dvec3(v));
     }
     if (!p.positions.empty()) d.center = (lo + hi) * 0.5;
+    if (!p.instances.empty()) d.center = instances_center(p, d.center);
     d.first_triangle = uint32_t(face_normals.size());
     for (size_t t = 0; t < p.triangle_count(); ++t)
       face_normals.emplace_back(triangle_normal(p, t), 0.0f);
@@ -165,6 +198,7 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
                                 [](const DrawItem& d) { return shading_model_info(d.model).reads_face_normals; });
   if (!read || face_normals.empty()) face_normals.assign(1, glm::vec4(0.0f));
   face_normals_ = vk::Buffer::with_data(ctx, face_normals, storage);
+  instances_ = vk::Buffer::with_data(ctx, instances, storage);
   materials_ = vk::Buffer::with_data(ctx, materials, storage);
   const VkDeviceSize align = std::max<VkDeviceSize>(ctx.properties().limits.minUniformBufferOffsetAlignment, 1);
   uniform_material_stride_ = uint32_t((sizeof(gpu::Material) + align - 1) / align * align);

@@ -22,12 +22,17 @@ struct DrawItem {
   int32_t vertex_offset;     // into the vertex stream of its model (GpuScene::vertices_of)
   uint32_t first_triangle;   // into the face-normal buffer
   bool blend = false;        // alphaMode BLEND: drawn after the opaque draws, back to front
-  glm::dvec3 center{0.0};    // of the primitive's bounding box (the BLEND sort key's point)
+  glm::dvec3 center{0.0};    // of the primitive's bounding box (the BLEND sort key's point; instanced: their mean)
+  Topology topology = Topology::Triangles;
+  uint32_t first_instance = 0;  // into the instance buffer (firstInstance: gl_InstanceIndex counts from it)
+  uint32_t instance_count = 1;
 };
 
 // Which model shades a primitive: the command line's choice, else the
 // material's extras.shading, else Phong; reduced-normals becomes Phong for a
-// material with per-texel maps its G-buffer cannot hold (docs/scene-format.md).
+// material with per-texel maps its G-buffer cannot hold, and points and lines
+// are Gouraud's or else Phong's (the other models work on whole triangles:
+// docs/scene-format.md).
 ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model);
 
 class GpuScene {
@@ -41,6 +46,7 @@ class GpuScene {
   const vk::Buffer& vertices_of(const DrawItem& d) const;
   const vk::Buffer& indices() const { return indices_; }
   const vk::Buffer& face_normals() const { return face_normals_; }
+  const vk::Buffer& instances() const { return instances_; }  // gpu::Instance; [0] the identity
   const vk::Buffer& materials() const { return materials_; }
   // The materials again, one per `uniform_material_stride()` bytes (the
   // device's uniform offset alignment): the per-draw uniform block's dynamic offset.
@@ -55,7 +61,7 @@ class GpuScene {
 
  private:
   std::vector<DrawItem> draws_;
-  vk::Buffer smooth_vertices_, flat_vertices_, indices_, face_normals_, materials_, uniform_materials_, lights_;
+  vk::Buffer smooth_vertices_, flat_vertices_, indices_, face_normals_, materials_, uniform_materials_, lights_, instances_;
   uint32_t uniform_material_stride_ = 0;
   uint32_t light_count_ = 0;
   std::vector<gpu::Material> gpu_materials_;

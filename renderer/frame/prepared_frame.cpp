@@ -263,6 +263,7 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
        {gpu_scene_->materials().handle(), 0, VK_WHOLE_SIZE}},
       {gpu::kBindingFaceNormals, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
        {gpu_scene_->face_normals().handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingInstances, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {gpu_scene_->instances().handle(), 0, VK_WHOLE_SIZE}},
       // One material, at the draw's dynamic offset.
       {gpu::kBindingMaterial, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
        {gpu_scene_->uniform_materials().handle(), 0, sizeof(gpu::Material)}},
@@ -495,7 +496,7 @@ class DrawRecorder {
     vkCmdSetCullMode(cmd_, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
     gpu::DrawConstants dc{d.material, d.first_triangle};
     vkCmdPushConstants(cmd_, layout_, kGraphicsStages, 0, sizeof(dc), &dc);
-    vkCmdDrawIndexed(cmd_, d.index_count, 1, d.first_index, d.vertex_offset, 0);
+    vkCmdDrawIndexed(cmd_, d.index_count, d.instance_count, d.first_index, d.vertex_offset, d.first_instance);
   }
 
   // Opaque and MASK draws first, grouped by shading model (`skip`: drawn

@@ -181,7 +181,8 @@ LightingTerms shade(const Material& material, const std::vector<Light>& lights, 
                     std::optional<SpecularModel> specular_override) {
   const glm::dvec3 color(point.color);  // alpha is coverage, not shading
   LightingTerms terms;
-  terms.emission = material.emission;
+  // Unlit points and lines: COLOR_0 multiplies the emission too.
+  terms.emission = !material.lit && material.vertex_colored_emission ? material.emission * color : material.emission;
   terms.ambient = ambient_term(material, scene_ambient, color);
   if (!material.lit) return terms;  // CONSTANT: emission and ambient only
 

@@ -102,7 +102,8 @@ SpecularModel effective_specular_model(const Material& material, std::optional<S
 //     specular += w * ks * spec * terminator_fade(N.L)   (spec = 0 unless N.L > 0;
 //                 ks = material.specular, or Schlick's W(theta) with schlick_weight)
 //     transmitted += w * material.transmission * specular_power(N.H', nt)
-// An unlit (CONSTANT) material gets emission and ambient only.
+// An unlit (CONSTANT) material gets emission and ambient only; with
+// vertex_colored_emission the emission is material.emission * color.rgb.
 LightingTerms shade(const Material& material, const std::vector<Light>& lights, const glm::dvec3& scene_ambient,
                     const SurfacePoint& point, const glm::dvec3& eye,
                     std::optional<SpecularModel> specular_override = std::nullopt);

@@ -7,6 +7,7 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -39,7 +40,7 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
   }
   std::set<ShadingModel> models;
   std::set<int> textures;
-  std::map<std::pair<ShadingModel, bool>, std::set<uint32_t>> draws;
+  std::map<std::tuple<ShadingModel, bool, Topology>, std::set<uint32_t>> draws;
   std::set<uint32_t> bakeable;
   // Per shading model: how many primitives chose it, and through what.
   std::map<ShadingModel, std::map<std::string, std::set<std::string>>> why;
@@ -48,11 +49,14 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     const Material& m = scene.materials[p.material];
     const ShadingModel model = shading_of(scene, p, settings.shading);
     models.insert(model);
-    draws[{model, m.alpha_mode == AlphaMode::Blend}].insert(p.material);
+    draws[{model, m.alpha_mode == AlphaMode::Blend, p.topology}].insert(p.material);
+    if (!p.instances.empty()) r.instancing = true;
     if (shading_model_info(model).baked_constants) bakeable.insert(p.material);
     if (!r.normal_fallback && can_interpolate_to_zero(p)) r.normal_fallback = true;  // one primitive decides
     const ShadingModel asked = settings.shading ? *settings.shading : m.shading.value_or(ShadingModel::Phong);
-    why[model][asked != model ? "reduced-normals' forward fallback for per-texel maps"
+    why[model][asked != model && p.topology != Topology::Triangles ? "points and lines (whole triangles only in " +
+                                                                         std::string(to_string(asked)) + ")"
+               : asked != model ? "reduced-normals' forward fallback for per-texel maps"
                : settings.shading ? "--shading" : m.shading ? "extras.shading" : "the default"].insert(m.name);
     if (!p.colors.empty()) r.vertex_colors = true;
     if (p.generated_normals) r.generated_normals = true;
@@ -84,7 +88,8 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
                                                           : BeautyLayout::CoveragePlanes;
   r.textures = uint32_t(textures.size());
   for (const auto& [kind, materials] : draws)
-    r.draws.push_back({kind.first, kind.second, std::vector<uint32_t>(materials.begin(), materials.end())});
+    r.draws.push_back({std::get<0>(kind), std::get<1>(kind), std::vector<uint32_t>(materials.begin(), materials.end()),
+                       std::get<2>(kind)});
   r.bakeable_materials = uint32_t(bakeable.size());
   r.max_baked_materials = std::min(settings.max_baked_materials, SceneRequirements::kMaxBakedMaterials);
   // MSAA lights a partly covered pixel at its centre, which may lie outside the
@@ -103,7 +108,11 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
 }
 
 Specialization SceneRequirements::specialization() const {
-  if (uber) return Specialization{};
+  if (uber) {  // every term; the instances are geometry, not a term: as the scene has them
+    Specialization s;
+    s.instancing = instancing;
+    return s;
+  }
   Specialization s(*this);  // the features as found; the rest from the finer findings
   s.specular = phong_specular || blinn_specular;
   s.textures = textures > 0;
@@ -128,12 +137,14 @@ std::vector<PipelineVariant> SceneRequirements::pipeline_variants() const {
     if (!(s.baked_constants && shading_model_info(g.model).baked_constants)) {
       Specialization plain = s;
       plain.baked_constants = false;
-      v.push_back({g.model, precision, aov, plain, g.blend, std::nullopt, beauty});
+      plain.points = g.topology == Topology::Points;
+      v.push_back({g.model, precision, aov, plain, g.blend, std::nullopt, beauty, g.topology});
       continue;
     }
     Specialization baked = s;
     baked.flat_constants = false;
-    for (uint32_t m : g.materials) v.push_back({g.model, precision, aov, baked, g.blend, m, beauty});
+    baked.points = g.topology == Topology::Points;
+    for (uint32_t m : g.materials) v.push_back({g.model, precision, aov, baked, g.blend, m, beauty, g.topology});
   }
   return v;
 }
@@ -200,6 +211,9 @@ std::string to_json(const SceneRequirements& r, const Scene& scene) {
   nlohmann::ordered_json j;
   j["vertices"] = scene.vertex_count();
   j["triangles"] = scene.triangle_count();
+  j["lines"] = scene.count_of(Topology::Lines);
+  j["points"] = scene.count_of(Topology::Points);
+  j["instancing"] = {{"primitives", scene.instanced_primitive_count()}, {"instances", scene.instance_count()}};
   j["lights"] = {{"source", r.default_lights ? "default" : "scene"}};
   for (const LightTypeInfo& t : kLightTypes) j["lights"][t.name] = r.lights[size_t(t.type)];
   j["attenuation"] = {{"inverse_square", r.inverse_square}, {"range_window", r.range_window}, {"custom", r.custom_attenuation}};

@@ -42,12 +42,13 @@ struct SceneRequirements : ShaderFeatures {
   bool uber = false;  // --uber: every pipeline keeps every term (Specialization{})
   Precision precision = Precision::Fp32;
   std::vector<ShadingModel> shading_models;  // in use, in enum order
-  // The (model, BLEND) pairs in use, each with its materials: one pipeline
+  // The (model, BLEND, topology) triples in use, each with its materials: one pipeline
   // each, or one per material with baked constants.
   struct DrawGroup {
     ShadingModel model;
     bool blend;
     std::vector<uint32_t> materials;  // ascending
+    Topology topology = Topology::Triangles;  // one pipeline per topology drawn
   };
   std::vector<DrawGroup> draws;
   std::vector<std::string> reasons;          // one line per shading model: why it is in use

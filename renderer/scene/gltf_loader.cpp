@@ -14,6 +14,7 @@
 #include "scene/gltf_file_access.h"
 #include "scene/gltf_glb.h"
 #include "scene/gltf_images.h"
+#include "scene/gltf_instancing.h"
 #include "scene/gltf_lights.h"
 #include "scene/gltf_materials.h"
 #include "scene/gltf_meshes.h"
@@ -28,7 +29,7 @@ bool supported(const std::string& ext) {
   static const std::set<std::string> always = {"KHR_materials_common", "KHR_lights_punctual",
                                                 "KHR_materials_emissive_strength", "KHR_mesh_quantization",
                                                 "KHR_texture_transform", "EXT_texture_webp",
-                                                "KHR_materials_pbrSpecularGlossiness"};
+                                                "KHR_materials_pbrSpecularGlossiness", "EXT_mesh_gpu_instancing"};
   if (always.count(ext)) return true;
   if (ext == "KHR_draco_mesh_compression") return have_draco();
   if (ext == "EXT_meshopt_compression" || ext == "KHR_meshopt_compression") return have_meshopt();
@@ -85,8 +86,10 @@ class SceneBuilder {
     const glm::dmat4 world = parent * local_transform(node, where);
     path.push_back(index);
 
-    if (node.mesh >= 0) meshes_.add_mesh(node.mesh, world, where);
+    const auto instances = read_gpu_instances(model_, node, where);
+    if (node.mesh >= 0) meshes_.add_mesh(node.mesh, world, where, instances ? &*instances : nullptr);
     else if (node.mesh < -1) fail(ErrorKind::Input, where + ".mesh: invalid index");
+    else if (instances) scene_.warnings.push_back(where + ": EXT_mesh_gpu_instancing on a node without a mesh; ignored");
     if (node.camera >= 0) {
       if (size_t(node.camera) >= model_.cameras.size()) fail(ErrorKind::Input, where + ".camera: does not exist");
       Camera c = convert_camera(model_.cameras[size_t(node.camera)], node.camera);
@@ -285,11 +288,16 @@ Scene build_scene(ParsedModel parsed, const std::string& path, const LoadOptions
   if (scene.materials.empty()) scene.materials.push_back(default_material());
   scene.bounds_min = glm::dvec3(INFINITY);
   scene.bounds_max = glm::dvec3(-INFINITY);
-  for (const Primitive& p : scene.primitives)
-    for (const glm::vec3& v : p.positions) {
-      scene.bounds_min = glm::min(scene.bounds_min, glm::dvec3(v));
-      scene.bounds_max = glm::max(scene.bounds_max, glm::dvec3(v));
-    }
+  const auto include = [&](const glm::dvec3& v) {
+    scene.bounds_min = glm::min(scene.bounds_min, v);
+    scene.bounds_max = glm::max(scene.bounds_max, v);
+  };
+  for (const Primitive& p : scene.primitives) {
+    if (p.instances.empty())
+      for (const glm::vec3& v : p.positions) include(glm::dvec3(v));
+    for (size_t i = 0; i < p.instances.size(); ++i)  // instanced: the boxes of the instances (a bound, not tight)
+      for (const glm::dvec3& v : instance_box_corners(p, i)) include(v);
+  }
   if (scene.primitives.empty()) scene.bounds_min = scene.bounds_max = glm::dvec3(0.0);
   return scene;
 }

@@ -1,10 +1,13 @@
-// A glTF mesh's primitives to Scene primitives, in world space: positions,
-// normals (generated or repaired), colours, the texture coordinates the
-// material reads, indices (strips and fans as triangle lists, winding kept
-// under mirroring transforms). Geometry is charged against
+// A glTF mesh's primitives to Scene primitives, in world space (or, with
+// EXT_mesh_gpu_instancing, in the mesh's space with one transform per
+// instance): positions, normals (generated or repaired), colours, the texture
+// coordinates the material reads, indices (strips and fans as triangle lists,
+// winding kept under mirroring transforms; loops and strips of lines as line
+// lists; points). Geometry is charged against
 // LoadOptions::max_geometry_bytes before it is read.
 #pragma once
 
+#include <map>
 #include <set>
 #include <string>
 
@@ -20,10 +23,24 @@ class MeshReader {
  public:
   MeshReader(const tinygltf::Model& model, Scene& scene, const LoadOptions& options, std::set<std::string>& unsupported)
       : model_(model), scene_(scene), options_(options), unsupported_(unsupported) {}
-  // meshes[mesh_index] placed by `world`; `node_where` ("nodes[3]") names a dangling index.
-  void add_mesh(int mesh_index, const glm::dmat4& world, const std::string& node_where);
+  // meshes[mesh_index] placed by `world`; `node_where` ("nodes[3]") names a
+  // dangling index. With `instances` (EXT_mesh_gpu_instancing's TRS matrices)
+  // each instance is placed by world x instance.
+  void add_mesh(int mesh_index, const glm::dmat4& world, const std::string& node_where,
+                const std::vector<glm::dmat4>* instances = nullptr);
 
  private:
+  // Where a primitive's vertices go: `bake` is applied as they are read;
+  // `instances`, when not empty, then place them (Primitive::instances).
+  struct Placement {
+    glm::dmat4 bake;
+    bool mirrored;  // det < 0 (of bake, or of every instance): the winding is reversed back
+    std::vector<glm::dmat4> instances;
+  };
+  void add_primitives(int mesh_index, const Placement& place);
+  void add_primitive(const tinygltf::Primitive& src, const std::string& at, const Placement& place);
+  void light_or_unlight(Primitive& p, const std::string& at);
+  uint32_t unlit_material_index(uint32_t material);
   void charge(size_t count, size_t bytes_per_element, const std::string& where);
   size_t accessor_count(int index) const;
   uint32_t default_material_index();
@@ -35,6 +52,7 @@ class MeshReader {
   std::set<std::string>& unsupported_;
   size_t used_ = 0;
   int default_material_ = -1;
+  std::map<uint32_t, uint32_t> unlit_materials_;  // material -> its unlit_points_and_lines() twin
 };
 
 }  // namespace vkphong

@@ -11,6 +11,7 @@ set(VKPHONG_LOADER_SOURCES
   ${_loader}/gltf_buffers.cpp
   ${_loader}/gltf_images.cpp
   ${_loader}/gltf_meshes.cpp
+  ${_loader}/gltf_instancing.cpp
   ${_loader}/gltf_cameras.cpp
   ${_loader}/gltf_lights.cpp
   ${_loader}/gltf_messages.cpp

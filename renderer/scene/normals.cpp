@@ -89,9 +89,13 @@ bool can_interpolate_to_zero(const Primitive& p) {
   if (p.normals.empty()) return true;
   for (const glm::vec3& n : p.normals)
     if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) return true;
-  for (size_t t = 0; t + 2 < p.indices.size(); t += 3) {
-    const double d = distance_to_origin(glm::dvec3(p.normals[p.indices[t]]), glm::dvec3(p.normals[p.indices[t + 1]]),
-                                        glm::dvec3(p.normals[p.indices[t + 2]]));
+  // A line interpolates along its segment, a point not at all: a triangle with
+  // a repeated corner is either.
+  const size_t step = indices_per_primitive(p.topology);
+  for (size_t t = 0; t + step - 1 < p.indices.size(); t += step) {
+    const uint32_t* e = &p.indices[t];
+    const double d = distance_to_origin(glm::dvec3(p.normals[e[0]]), glm::dvec3(p.normals[e[step > 1 ? 1 : 0]]),
+                                        glm::dvec3(p.normals[e[step - 1]]));
     if (!(d >= kMinInterpolatedNormal)) return true;
   }
   return false;

@@ -1,5 +1,7 @@
 #include "scene/scene.h"
 
+#include <cmath>
+
 #include "scene/gltf_materials.h"
 
 namespace vkphong {
@@ -20,6 +22,15 @@ const char* to_string(AlphaMode m) {
     case AlphaMode::Opaque: return "OPAQUE";
     case AlphaMode::Mask: return "MASK";
     case AlphaMode::Blend: return "BLEND";
+  }
+  return "?";
+}
+
+const char* to_string(Topology t) {
+  switch (t) {
+    case Topology::Triangles: return "triangles";
+    case Topology::Lines: return "lines";
+    case Topology::Points: return "points";
   }
   return "?";
 }
@@ -83,15 +94,45 @@ Material default_material() {
   return m;
 }
 
+std::vector<glm::dvec3> instance_box_corners(const Primitive& p, size_t i) {
+  glm::dvec3 lo(INFINITY), hi(-INFINITY);
+  for (const glm::vec3& v : p.positions) {
+    lo = glm::min(lo, glm::dvec3(v));
+    hi = glm::max(hi, glm::dvec3(v));
+  }
+  std::vector<glm::dvec3> corners;
+  if (p.positions.empty()) return corners;
+  for (int c = 0; c < 8; ++c) {
+    const glm::dvec3 local(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z);
+    corners.push_back(glm::dvec3(p.instance(i) * glm::dvec4(local, 1.0)));
+  }
+  return corners;
+}
+
 size_t Scene::vertex_count() const {
   size_t n = 0;
   for (const auto& p : primitives) n += p.positions.size();
   return n;
 }
 
-size_t Scene::triangle_count() const {
+size_t Scene::triangle_count() const { return count_of(Topology::Triangles); }
+
+size_t Scene::count_of(Topology t) const {
   size_t n = 0;
-  for (const auto& p : primitives) n += p.triangle_count();
+  for (const auto& p : primitives)
+    if (p.topology == t) n += p.element_count() * p.instance_count();
+  return n;
+}
+
+size_t Scene::instanced_primitive_count() const {
+  size_t n = 0;
+  for (const auto& p : primitives) n += p.instances.empty() ? 0 : 1;
+  return n;
+}
+
+size_t Scene::instance_count() const {
+  size_t n = 0;
+  for (const auto& p : primitives) n += p.instances.size();
   return n;
 }
 

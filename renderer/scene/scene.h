@@ -79,6 +79,9 @@ struct Material {
   glm::dvec3 emission{0.0};
   SpecularModel specular_model = SpecularModel::Blinn;
   bool lit = true;                     // false: CONSTANT (emission + ambient only)
+  // With lit = false: COLOR_0 multiplies the emission too (the colour of
+  // points and lines without normals, docs/scene-format.md).
+  bool vertex_colored_emission = false;
   std::optional<ShadingModel> shading; // extras.shading; --shading overrides
   bool double_sided = false;
   double opacity = 1.0;
@@ -142,8 +145,17 @@ struct Camera {
   glm::dvec3 eye() const { return glm::dvec3(camera_to_world[3]); }
 };
 
-// One glTF primitive instance, flattened into world space as triangles
-// (counter-clockwise front faces). Normals are unit length and valid.
+// What a primitive's indices draw: glTF modes 4-6 as triangle lists, 1-3 as
+// line lists (LINE_LOOP closed, LINE_STRIP joined), 0 as points.
+enum class Topology : uint8_t { Triangles, Lines, Points };
+const char* to_string(Topology t);
+// Indices per primitive of the topology: 3, 2 or 1.
+inline size_t indices_per_primitive(Topology t) { return t == Topology::Triangles ? 3 : t == Topology::Lines ? 2 : 1; }
+
+// One glTF primitive instance, flattened into world space (counter-clockwise
+// front faces); with `instances` (EXT_mesh_gpu_instancing) its vertices are in
+// the mesh's own space and each instance places them. Normals are unit length
+// and valid (points and lines: only when `lit`).
 struct Primitive {
   std::string name;                   // e.g. "meshes[2].primitives[0]"
   std::vector<glm::vec3> positions;
@@ -152,11 +164,26 @@ struct Primitive {
   std::vector<glm::vec2> texcoords[2];  // TEXCOORD_0 and _1 when the material's maps read them; empty: (0, 0)
   std::vector<glm::vec4> tangents;    // world space, w = handedness; only with a normal map
 
-  std::vector<uint32_t> indices;      // 3 per triangle
+  std::vector<uint32_t> indices;      // indices_per_primitive(topology) per triangle, line or point
+  Topology topology = Topology::Triangles;
   uint32_t material = 0;              // index into Scene::materials
   bool generated_normals = false;     // the file had no NORMAL
-  size_t triangle_count() const { return indices.size() / 3; }
+  // EXT_mesh_gpu_instancing: world = instances[i] x vertex (the node's world
+  // transform x the instance's TRS), drawn as one instanced draw. Empty: one
+  // instance, the vertices already in world space. Every instance of one
+  // Primitive has the same handedness (the loader splits mirrored ones off,
+  // their winding restored as for a mirrored node).
+  std::vector<glm::dmat4> instances;
+  size_t instance_count() const { return instances.empty() ? 1 : instances.size(); }
+  glm::dmat4 instance(size_t i) const { return instances.empty() ? glm::dmat4(1.0) : instances[i]; }
+  size_t triangle_count() const { return topology == Topology::Triangles ? indices.size() / 3 : 0; }
+  size_t element_count() const { return indices.size() / indices_per_primitive(topology); }
 };
+
+// The corners of the box around p's vertices, as placed by p.instances[i]:
+// their convex hull holds every vertex of that instance in world space (eight
+// points per instance, however large the mesh). For an instanced primitive.
+std::vector<glm::dvec3> instance_box_corners(const Primitive& p, size_t i);
 
 struct Scene {
   std::string source;                  // the file it came from
@@ -172,9 +199,12 @@ struct Scene {
   bool default_lights = false;         // lights and ambient are vkphong's rig (scene/default_lights.h)
   std::vector<std::string> warnings;   // one line each, printed by the CLI
 
-  glm::dvec3 bounds_min{0.0}, bounds_max{0.0};
+  glm::dvec3 bounds_min{0.0}, bounds_max{0.0};  // of every instance
   size_t vertex_count() const;
-  size_t triangle_count() const;
+  size_t triangle_count() const;  // drawn: each primitive's triangles times its instances
+  size_t count_of(Topology t) const;  // drawn lines or points, likewise
+  size_t instanced_primitive_count() const;  // primitives with EXT_mesh_gpu_instancing instances
+  size_t instance_count() const;  // their instances, summed
 };
 
 // glTF's default material (baseColor 1, metallic 1, roughness 1) through the

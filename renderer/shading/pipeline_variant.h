@@ -28,6 +28,7 @@ struct ShaderFeatures {
   // Material maps beyond the base colour in use (MapSlot Params, Emissive, Occlusion, Normal).
   bool param_maps = false, emissive_maps = false, occlusion_maps = false, normal_maps = false;
   bool vertex_colors = false;  // any drawn primitive has COLOR_0
+  bool instancing = false;     // any drawn primitive has EXT_mesh_gpu_instancing instances
   // Some triangle's vertex normals can interpolate to a normal that cannot be
   // normalised (can_interpolate_to_zero, scene/normals.h): the face-normal fallback is kept.
   bool normal_fallback = false;
@@ -55,6 +56,7 @@ struct Specialization : ShaderFeatures {
   bool lights_in_uniform = false;              // id 15 (bindings.glsl's light_at)
   bool flat_constants = false;                 // id 20 (shaders/flat_constants.glsl)
   bool baked_constants = false;                // id 21 (shaders/baked_constants.glsl)
+  bool points = false;                         // id 31: set from PipelineVariant::topology
   // With baked_constants: the per-draw lighting values, one dword each at ids
   // gpu::kBakedFirstId on (baked_values(), shading/baked_constants.h). Data, not
   // switches: not among constants().
@@ -93,7 +95,9 @@ struct Specialization : ShaderFeatures {
                                {20, "flat_constants", flat_constants},
                                {21, "baked_constants", baked_constants},
                                {22, "normal_fallback", normal_fallback},
-                               {23, "vertex_colors", vertex_colors}};
+                               {23, "vertex_colors", vertex_colors},
+                               {30, "instancing", instancing},
+                               {31, "points", points}};
     for (const LightTypeInfo& t : kLightTypes)
       c.push_back({t.count_constant_id, std::string(t.name) + "_lights", lights[size_t(t.type)]});
     std::sort(c.begin(), c.end(), [](const Constant& a, const Constant& b) { return a.id < b.id; });
@@ -113,6 +117,8 @@ struct PipelineVariant {
   // How the frame holds its beauty without AOVs (shading/attachments.h): the
   // attachments a pipeline draws into.
   BeautyLayout beauty = BeautyLayout::Planes;
+  // What the draws assemble: triangle lists, line lists or point lists.
+  Topology topology = Topology::Triangles;
 
   // Identifies the pipeline: every field that changes the compiled code or state.
   std::vector<uint32_t> key() const {
@@ -120,13 +126,15 @@ struct PipelineVariant {
     for (const Specialization::Constant& c : specialization.constants()) k.push_back(c.value);
     k.push_back(baked_material.value_or(~0u));
     k.push_back(uint32_t(beauty));
+    k.push_back(uint32_t(topology));
     k.insert(k.end(), specialization.baked_values.begin(), specialization.baked_values.end());
     return k;
   }
   std::string name() const {
     return std::string(to_string(model)) + "/" + to_string(precision) + (aov ? "/aov" : "") + (blend ? "/blend" : "") +
            (specialization.uber ? "/uber" : "/specialised") +
-           (baked_material ? "/material " + std::to_string(*baked_material) : "");
+           (baked_material ? "/material " + std::to_string(*baked_material) : "") +
+           (topology != Topology::Triangles ? std::string("/") + to_string(topology) : "");
   }
 };
 

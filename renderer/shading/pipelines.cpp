@@ -102,6 +102,7 @@ PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat
       {gpu::kBindingLights, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
       {gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
       {gpu::kBindingFaceNormals, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
+      {gpu::kBindingInstances, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
       {gpu::kBindingMaterial, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, stages, nullptr},
       {gpu::kBindingUniformLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}};
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
@@ -162,7 +163,9 @@ vk::UniquePipeline PipelineSet::create(const PipelineVariant& variant) const {
   vertex_input.pVertexAttributeDescriptions = program.attributes.data();
 
   VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  assembly.topology = variant.topology == Topology::Points  ? VK_PRIMITIVE_TOPOLOGY_POINT_LIST
+                      : variant.topology == Topology::Lines ? VK_PRIMITIVE_TOPOLOGY_LINE_LIST
+                                                            : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   VkPipelineViewportStateCreateInfo viewport{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
   viewport.viewportCount = 1;
   viewport.scissorCount = 1;
