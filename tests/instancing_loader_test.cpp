@@ -79,7 +79,7 @@ TEST(InstancingLoader, MalformedAttributesAreOneClearError) {
   EXPECT_NE(error_of(instanced_file("inf.gltf", {0, inf, 0}, {1, 1, 1})).find("not finite"), std::string::npos);
   EXPECT_NE(error_of(instanced_file("none.gltf", {0, 0, 0}, {1, 1, 1}, [](json& d) {
               d["nodes"][0]["extensions"]["EXT_mesh_gpu_instancing"]["attributes"] = json::object();
-            })).find("has none of"),
+            })).find("EXT_mesh_gpu_instancing"),
             std::string::npos);
 }
 

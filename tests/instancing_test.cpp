@@ -109,8 +109,11 @@ class InstancingTest : public DeviceTest {
 // The unit square [-0.5, 0.5]^2 (8 x 8 pixels), translations off the pixel
 // grid by 0.3 pixel so that no edge passes through a pixel centre.
 const TestMesh kSquare = grid_plane(0.5f, 1);
-const std::vector<Placement> kField = {{{-2.0 + 0.3 / 8, -2.0, 0}}, {{1.5, -1.0 + 0.3 / 8, 0}},
-                                       {{-1.0, 1.5 + 0.3 / 8, 0}}, {{2.0 + 0.3 / 8, 2.0 + 0.3 / 8, 0}}};
+// At least 2 units (16 pixels) apart, with the rotated rectangle of
+// EachInstanceLiesAtItsTranslation at the origin: 9-pixel windows around
+// each hold that instance alone.
+const std::vector<Placement> kField = {{{-2.5 + 0.3 / 8, -2.5, 0}}, {{2.0, -2.5 + 0.3 / 8, 0}},
+                                       {{-2.0, 2.0 + 0.3 / 8, 0}}, {{2.5 + 0.3 / 8, 2.5 + 0.3 / 8, 0}}};
 
 TEST_F(InstancingTest, NInstancesCoverNTimesOneInstancesPixels) {
   const Image one = render_file(write_scene(dir_ + "/one.gltf", kSquare, {kField[0]}));
@@ -130,12 +133,12 @@ TEST_F(InstancingTest, EachInstanceLiesAtItsTranslation) {
   const Image img = render_file(write_scene(dir_ + "/placed.gltf", kSquare, field));
   for (size_t i = 0; i < field.size(); ++i) {
     const glm::dvec2 want = to_pixel(field[i].t);
-    const Coverage c = coverage(img, want, 10.0);
+    const Coverage c = coverage(img, want, 9.0);
     EXPECT_EQ(c.count, i + 1 < field.size() ? 64 : 128) << "instance " << i;
     EXPECT_NEAR(c.centroid.x, want.x, 0.5) << "instance " << i;
     EXPECT_NEAR(c.centroid.y, want.y, 0.5) << "instance " << i;
   }
-  const Coverage upright = coverage(img, to_pixel(field.back().t), 10.0);
+  const Coverage upright = coverage(img, to_pixel(field.back().t), 9.0);
   int rows = 0;  // the rectangle is 16 pixels tall: rotated, not merely scaled
   for (int y = 0; y < kSize; ++y) rows += img.at(int(to_pixel(field.back().t).x), y, 3) > 0.5f;
   EXPECT_EQ(rows, 16) << upright.count;
