@@ -94,10 +94,8 @@ size_t MeshReader::accessor_count(int index) const {
 
 void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::string& node_where,
                           const std::vector<glm::dmat4>* instances) {
-  const std::string where = "meshes[" + std::to_string(mesh_index) + "]";
-  if (size_t(mesh_index) >= model_.meshes.size()) fail(ErrorKind::Input, node_where + ".mesh: " + where + " does not exist");
   if (!instances) {
-    add_primitives(mesh_index, Placement{world, glm::determinant(glm::dmat3(world)) < 0.0, {}});
+    add_placed_mesh(mesh_index, Placement{world, glm::determinant(glm::dmat3(world)) < 0.0, {}}, node_where);
     return;
   }
   // EXT_mesh_gpu_instancing: world x instance TRS per instance, the vertices
@@ -110,153 +108,151 @@ void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::st
       const glm::dmat4 m = world * instance;
       if ((glm::determinant(glm::dmat3(m)) < 0.0) == mirrored) place.instances.push_back(m);
     }
-    if (!place.instances.empty()) add_primitives(mesh_index, place);
+    if (!place.instances.empty()) add_placed_mesh(mesh_index, place, node_where);
   }
 }
 
-void MeshReader::add_primitives(int mesh_index, const Placement& place) {
+void MeshReader::add_placed_mesh(int mesh_index, const Placement& place, const std::string& node_where) {
   const std::string where = "meshes[" + std::to_string(mesh_index) + "]";
+  if (size_t(mesh_index) >= model_.meshes.size()) fail(ErrorKind::Input, node_where + ".mesh: " + where + " does not exist");
   const tinygltf::Mesh& mesh = model_.meshes[size_t(mesh_index)];
-  for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
-    const std::string at = where + ".primitives[" + std::to_string(pi) + "]";
-    add_primitive(mesh.primitives[pi], at, place);
-  }
-}
-
-void MeshReader::add_primitive(const tinygltf::Primitive& src, const std::string& at, const Placement& place) {
   const glm::dmat4& world = place.bake;
-  const bool mirrored = place.mirrored;
   const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(world)));
-  const int mode = src.mode == -1 ? TINYGLTF_MODE_TRIANGLES : src.mode;
-  if (mode < TINYGLTF_MODE_POINTS || mode > TINYGLTF_MODE_TRIANGLE_FAN)
-    fail(ErrorKind::Input, at + ".mode: " + std::to_string(src.mode) + " is not a glTF primitive mode (0-6)");
-  if (!src.targets.empty()) note_unsupported("morph targets");
-  auto pos = src.attributes.find("POSITION");
-  if (pos == src.attributes.end()) fail(ErrorKind::Input, at + ": has no POSITION attribute");
-  // Positions and normals (12 bytes each), colours (16), and the temporaries while reading.
-  const size_t vertices = accessor_count(pos->second);
-  charge(vertices, src.attributes.count("COLOR_0") ? 56 : 40, "accessors[" + std::to_string(pos->second) + "]");
-  // Indices: a strip or fan of n becomes up to 3n, plus the index array read.
-  const size_t index_count = src.indices >= 0 ? accessor_count(src.indices) : vertices;
-  charge(index_count, 16, src.indices >= 0 ? "accessors[" + std::to_string(src.indices) + "]" : at);
-  // Texture coordinate sets (8 bytes each) and tangents (16) for the material's maps.
-  if (src.material >= 0 && size_t(src.material) < scene_.materials.size()) {
-    const Material& mm = scene_.materials[size_t(src.material)];
-    size_t extra = mm.has_map(MapSlot::Normal) ? 16 : 0;
-    for (int set = 0; set < 2; ++set)
-      for (const TextureRef& ref : mm.maps)
-        if (ref.present() && ref.texcoord == set) { extra += 8; break; }
-    charge(vertices, extra, at);
-  }
-
-  Primitive p;
-  p.name = at;
-  std::vector<float> positions = read_float_accessor(model_, pos->second, 3);
-  const size_t count = positions.size() / 3;
-  p.positions.resize(count);
-  for (size_t i = 0; i < count; ++i) {
-    glm::dvec4 v(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2], 1.0);
-    p.positions[i] = glm::vec3(world * v);
-    if (!std::isfinite(p.positions[i].x) || !std::isfinite(p.positions[i].y) || !std::isfinite(p.positions[i].z))
-      fail(ErrorKind::Input, "accessors[" + std::to_string(pos->second) + "]: position " + std::to_string(i) +
-                                 " is not finite");
-  }
-  auto nrm = src.attributes.find("NORMAL");
-  if (nrm != src.attributes.end()) {
-    std::vector<float> normals = read_float_accessor(model_, nrm->second, 3);
-    if (normals.size() != positions.size()) fail(ErrorKind::Input, at + ": NORMAL and POSITION counts differ");
-    p.normals.resize(count);
-    for (size_t i = 0; i < count; ++i)
-      p.normals[i] = glm::vec3(normal_matrix * glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]));
-  }
-  auto col = src.attributes.find("COLOR_0");
-  if (col != src.attributes.end()) {
-    const int comps = col->second >= 0 && size_t(col->second) < model_.accessors.size() &&
-                              model_.accessors[size_t(col->second)].type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
-    std::vector<float> colors = read_float_accessor(model_, col->second, comps);
-    if (colors.size() / size_t(comps) != count) fail(ErrorKind::Input, at + ": COLOR_0 and POSITION counts differ");
-    p.colors.resize(count);
-    for (size_t i = 0; i < count; ++i)
-      p.colors[i] = glm::vec4(colors[comps * i], colors[comps * i + 1], colors[comps * i + 2],
-                              comps == 4 ? colors[comps * i + 3] : 1.0f);
-  }
-  // The texture coordinate sets the material's maps read (TEXCOORD_0, _1).
-  const Material* material = src.material >= 0 && size_t(src.material) < scene_.materials.size()
-                                 ? &scene_.materials[size_t(src.material)] : nullptr;
-  for (int set = 0; set < 2 && material; ++set) {
-    bool used = false;
-    for (const TextureRef& ref : material->maps) used |= ref.present() && ref.texcoord == set;
-    if (!used) continue;
-    const std::string name = "TEXCOORD_" + std::to_string(set);
-    auto uv = src.attributes.find(name);
-    if (uv != src.attributes.end()) {
-      std::vector<float> uvs = read_float_accessor(model_, uv->second, 2);
-      if (uvs.size() / 2 != count) fail(ErrorKind::Input, at + ": " + name + " and POSITION counts differ");
-      p.texcoords[set].resize(count);
-      for (size_t i = 0; i < count; ++i) p.texcoords[set][i] = glm::vec2(uvs[2 * i], uvs[2 * i + 1]);
-    } else {
-      scene_.warnings.push_back(at + ": the material's texture needs " + name + ", which is missing; using (0, 0)");
+  const bool mirrored = place.mirrored;
+  for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
+    const tinygltf::Primitive& src = mesh.primitives[pi];
+    const std::string at = where + ".primitives[" + std::to_string(pi) + "]";
+    const int mode = src.mode == -1 ? TINYGLTF_MODE_TRIANGLES : src.mode;
+    if (mode < TINYGLTF_MODE_POINTS || mode > TINYGLTF_MODE_TRIANGLE_FAN)
+      fail(ErrorKind::Input, at + ".mode: " + std::to_string(src.mode) + " is not a glTF primitive mode (0-6)");
+    if (!src.targets.empty()) note_unsupported("morph targets");
+    auto pos = src.attributes.find("POSITION");
+    if (pos == src.attributes.end()) fail(ErrorKind::Input, at + ": has no POSITION attribute");
+    // Positions and normals (12 bytes each), colours (16), and the temporaries while reading.
+    const size_t vertices = accessor_count(pos->second);
+    charge(vertices, src.attributes.count("COLOR_0") ? 56 : 40, "accessors[" + std::to_string(pos->second) + "]");
+    // Indices: a strip or fan of n becomes up to 3n, plus the index array read.
+    const size_t index_count = src.indices >= 0 ? accessor_count(src.indices) : vertices;
+    charge(index_count, 16, src.indices >= 0 ? "accessors[" + std::to_string(src.indices) + "]" : at);
+    // Texture coordinate sets (8 bytes each) and tangents (16) for the material's maps.
+    if (src.material >= 0 && size_t(src.material) < scene_.materials.size()) {
+      const Material& mm = scene_.materials[size_t(src.material)];
+      size_t extra = mm.has_map(MapSlot::Normal) ? 16 : 0;
+      for (int set = 0; set < 2; ++set)
+        for (const TextureRef& ref : mm.maps)
+          if (ref.present() && ref.texcoord == set) { extra += 8; break; }
+      charge(vertices, extra, at);
     }
-  }
-  // TANGENT, for a normal map: xyz is a surface direction (transformed as
-  // positions are), w the handedness, flipped with the winding by a mirroring transform.
-  auto tan = src.attributes.find("TANGENT");
-  if (material && material->has_map(MapSlot::Normal) && tan != src.attributes.end()) {
-    std::vector<float> t = read_float_accessor(model_, tan->second, 4);
-    if (t.size() / 4 != count) fail(ErrorKind::Input, at + ": TANGENT and POSITION counts differ");
-    p.tangents.resize(count);
-    const glm::dmat3 linear(world);
+
+    Primitive p;
+    p.name = at;
+    std::vector<float> positions = read_float_accessor(model_, pos->second, 3);
+    const size_t count = positions.size() / 3;
+    p.positions.resize(count);
     for (size_t i = 0; i < count; ++i) {
-      const glm::vec3 d = glm::vec3(linear * glm::dvec3(t[4 * i], t[4 * i + 1], t[4 * i + 2]));
-      const float w = (t[4 * i + 3] < 0.0f ? -1.0f : 1.0f) * (mirrored ? -1.0f : 1.0f);
-      p.tangents[i] = glm::vec4(std::isfinite(d.x + d.y + d.z) ? d : glm::vec3(0.0f), w);
+      glm::dvec4 v(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2], 1.0);
+      p.positions[i] = glm::vec3(world * v);
+      if (!std::isfinite(p.positions[i].x) || !std::isfinite(p.positions[i].y) || !std::isfinite(p.positions[i].z))
+        fail(ErrorKind::Input, "accessors[" + std::to_string(pos->second) + "]: position " + std::to_string(i) +
+                                   " is not finite");
     }
-  }
+    auto nrm = src.attributes.find("NORMAL");
+    if (nrm != src.attributes.end()) {
+      std::vector<float> normals = read_float_accessor(model_, nrm->second, 3);
+      if (normals.size() != positions.size()) fail(ErrorKind::Input, at + ": NORMAL and POSITION counts differ");
+      p.normals.resize(count);
+      for (size_t i = 0; i < count; ++i)
+        p.normals[i] = glm::vec3(normal_matrix * glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]));
+    }
+    auto col = src.attributes.find("COLOR_0");
+    if (col != src.attributes.end()) {
+      const int comps = col->second >= 0 && size_t(col->second) < model_.accessors.size() &&
+                                model_.accessors[size_t(col->second)].type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
+      std::vector<float> colors = read_float_accessor(model_, col->second, comps);
+      if (colors.size() / size_t(comps) != count) fail(ErrorKind::Input, at + ": COLOR_0 and POSITION counts differ");
+      p.colors.resize(count);
+      for (size_t i = 0; i < count; ++i)
+        p.colors[i] = glm::vec4(colors[comps * i], colors[comps * i + 1], colors[comps * i + 2],
+                                comps == 4 ? colors[comps * i + 3] : 1.0f);
+    }
+    // The texture coordinate sets the material's maps read (TEXCOORD_0, _1).
+    const Material* material = src.material >= 0 && size_t(src.material) < scene_.materials.size()
+                                   ? &scene_.materials[size_t(src.material)] : nullptr;
+    for (int set = 0; set < 2 && material; ++set) {
+      bool used = false;
+      for (const TextureRef& ref : material->maps) used |= ref.present() && ref.texcoord == set;
+      if (!used) continue;
+      const std::string name = "TEXCOORD_" + std::to_string(set);
+      auto uv = src.attributes.find(name);
+      if (uv != src.attributes.end()) {
+        std::vector<float> uvs = read_float_accessor(model_, uv->second, 2);
+        if (uvs.size() / 2 != count) fail(ErrorKind::Input, at + ": " + name + " and POSITION counts differ");
+        p.texcoords[set].resize(count);
+        for (size_t i = 0; i < count; ++i) p.texcoords[set][i] = glm::vec2(uvs[2 * i], uvs[2 * i + 1]);
+      } else {
+        scene_.warnings.push_back(at + ": the material's texture needs " + name + ", which is missing; using (0, 0)");
+      }
+    }
+    // TANGENT, for a normal map: xyz is a surface direction (transformed as
+    // positions are), w the handedness, flipped with the winding by a mirroring transform.
+    auto tan = src.attributes.find("TANGENT");
+    if (material && material->has_map(MapSlot::Normal) && tan != src.attributes.end()) {
+      std::vector<float> t = read_float_accessor(model_, tan->second, 4);
+      if (t.size() / 4 != count) fail(ErrorKind::Input, at + ": TANGENT and POSITION counts differ");
+      p.tangents.resize(count);
+      const glm::dmat3 linear(world);
+      for (size_t i = 0; i < count; ++i) {
+        const glm::vec3 d = glm::vec3(linear * glm::dvec3(t[4 * i], t[4 * i + 1], t[4 * i + 2]));
+        const float w = (t[4 * i + 3] < 0.0f ? -1.0f : 1.0f) * (mirrored ? -1.0f : 1.0f);
+        p.tangents[i] = glm::vec4(std::isfinite(d.x + d.y + d.z) ? d : glm::vec3(0.0f), w);
+      }
+    }
 
-  std::vector<uint32_t> indices;
-  if (src.indices >= 0) {
-    indices = read_index_accessor(model_, src.indices);
-    for (size_t i = 0; i < indices.size(); ++i)
-      if (indices[i] >= count)
-        fail(ErrorKind::Input, "accessors[" + std::to_string(src.indices) + "]: index " + std::to_string(i) + " = " +
-                                   std::to_string(indices[i]) + " is past the vertex count " + std::to_string(count));
-  } else {
-    indices.resize(count);
-    for (size_t i = 0; i < count; ++i) indices[i] = uint32_t(i);
-  }
-  p.topology = topology_of(mode);
-  p.instances = place.instances;
-  if (p.topology != Topology::Triangles) {
-    p.indices = line_or_point_list(mode, std::move(indices));
-  } else {
-    p.indices = triangle_list(mode, std::move(indices), at);
+    std::vector<uint32_t> indices;
+    if (src.indices >= 0) {
+      indices = read_index_accessor(model_, src.indices);
+      for (size_t i = 0; i < indices.size(); ++i)
+        if (indices[i] >= count)
+          fail(ErrorKind::Input, "accessors[" + std::to_string(src.indices) + "]: index " + std::to_string(i) + " = " +
+                                     std::to_string(indices[i]) + " is past the vertex count " + std::to_string(count));
+    } else {
+      indices.resize(count);
+      for (size_t i = 0; i < count; ++i) indices[i] = uint32_t(i);
+    }
+    p.topology = topology_of(mode);
+    p.instances = place.instances;
+    if (p.topology != Topology::Triangles) {
+      p.indices = line_or_point_list(mode, std::move(indices));
+    } else {
+      p.indices = triangle_list(mode, std::move(indices), at);
+    }
     // A mirroring transform turns counter-clockwise faces clockwise: restore the winding.
-    if (mirrored)
+    if (mirrored && p.topology == Topology::Triangles)
       for (size_t t = 0; t + 2 < p.indices.size(); t += 3) std::swap(p.indices[t + 1], p.indices[t + 2]);
-  }
 
-  if (p.topology != Topology::Triangles) {
-    light_or_unlight(p, at);
-  } else if (p.normals.empty()) {
-    generate_vertex_normals(p);
-  } else if (size_t bad = repair_vertex_normals(p)) {
-    scene_.warnings.push_back(at + ": " + std::to_string(bad) + " unusable normal(s) replaced by face normals");
-  }
-  // No TANGENT: generated per vertex from the normal map's coordinates.
-  if (material && material->has_map(MapSlot::Normal) && p.tangents.empty())
-    generate_vertex_tangents(p, material->map(MapSlot::Normal).texcoord);
+    if (p.topology != Topology::Triangles) {
+      light_or_unlight(p, at);
+    } else if (p.normals.empty()) {
+      generate_vertex_normals(p);
+    } else if (size_t bad = repair_vertex_normals(p)) {
+      scene_.warnings.push_back(at + ": " + std::to_string(bad) + " unusable normal(s) replaced by face normals");
+    }
+    // No TANGENT: generated per vertex from the normal map's coordinates.
+    if (material && material->has_map(MapSlot::Normal) && p.tangents.empty())
+      generate_vertex_tangents(p, material->map(MapSlot::Normal).texcoord);
 
-  if (src.material >= 0) {
-    if (size_t(src.material) >= model_.materials.size()) fail(ErrorKind::Input, at + ".material: does not exist");
-    p.material = uint32_t(src.material);
-  } else {
-    p.material = default_material_index();
+    if (src.material >= 0) {
+      if (size_t(src.material) >= model_.materials.size()) fail(ErrorKind::Input, at + ".material: does not exist");
+      p.material = uint32_t(src.material);
+    } else {
+      p.material = default_material_index();
+    }
+    if (p.topology != Topology::Triangles && p.normals.empty()) {
+      p.normals.assign(p.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));  // read by no lighting
+      p.material = unlit_material_index(p.material);
+    }
+    if (!p.indices.empty()) scene_.primitives.push_back(std::move(p));
   }
-  if (p.topology != Topology::Triangles && p.normals.empty()) {
-    p.normals.assign(p.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));  // read by no lighting
-    p.material = unlit_material_index(p.material);
-  }
-  if (!p.indices.empty()) scene_.primitives.push_back(std::move(p));
 }
 
 // Points and lines are lit with their normals when every one is usable;

@@ -37,8 +37,7 @@ class MeshReader {
     bool mirrored;  // det < 0 (of bake, or of every instance): the winding is reversed back
     std::vector<glm::dmat4> instances;
   };
-  void add_primitives(int mesh_index, const Placement& place);
-  void add_primitive(const tinygltf::Primitive& src, const std::string& at, const Placement& place);
+  void add_placed_mesh(int mesh_index, const Placement& place, const std::string& node_where);
   void light_or_unlight(Primitive& p, const std::string& at);
   uint32_t unlit_material_index(uint32_t material);
   void charge(size_t count, size_t bytes_per_element, const std::string& where);
