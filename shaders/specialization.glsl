@@ -8,7 +8,7 @@
 layout(constant_id = 0) const bool kUber = true;
 // ids 1-3: the light counts per type, kDirectionalLights, kPointLights and
 // kSpotLights, with the light tags and loops, generated from the C++ table
-// (renderer/scene/light_types.h); the next new light type takes id 24.
+// (renderer/scene/light_types.h); the next new light type takes id 26.
 #include "light_types.glsl"
 layout(constant_id = 4) const bool kInverseSquare = true;
 layout(constant_id = 5) const bool kRangeWindow = true;
@@ -48,10 +48,10 @@ layout(constant_id = 22) const bool kNormalFallback = true;
 // Appended: whether any drawn primitive has COLOR_0 (else every vertex colour
 // is white and its interpolation and products fold away).
 layout(constant_id = 23) const bool kVertexColors = true;
-// Appended (ids 30 on, leaving 24 to the next light type): whether any drawn
-// primitive has EXT_mesh_gpu_instancing instances (the vertex stages then
-// read the instance buffer: instancing.glsl), and whether this pipeline draws
-// point lists (the vertex stage writes gl_PointSize).
-layout(constant_id = 30) const bool kInstancing = false;
-layout(constant_id = 31) const bool kPoints = false;
+// Appended: whether any drawn primitive has EXT_mesh_gpu_instancing
+// instances (the vertex stages then read the instance buffer:
+// instancing.glsl), and whether this pipeline draws point lists (the vertex
+// stage writes gl_PointSize).
+layout(constant_id = 24) const bool kInstancing = false;
+layout(constant_id = 25) const bool kPoints = false;
 #endif

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "gltf_writer.h"
+#include "requirements/requirements.h"
 #include "scene/gltf_loader.h"
 #include "util/error.h"
 
@@ -51,6 +52,12 @@ TEST(InstancingLoader, InstancesAreNodeWorldTimesTheirTrs) {
   EXPECT_EQ(s.bounds_min, glm::dvec3(10, 0, 0));
   EXPECT_EQ(s.instance_count(), 2u);
   EXPECT_EQ(s.triangle_count(), 2u);
+  // `vkphong info --json` counts them, and the pipelines read the instance buffer.
+  const json info = json::parse(to_json(analyse(s, {}), s));
+  EXPECT_EQ(info["instancing"]["primitives"], 1);
+  EXPECT_EQ(info["instancing"]["instances"], 2);
+  EXPECT_EQ(info["triangles"], 2);
+  EXPECT_EQ(info["pipelines"][0]["specialization"]["instancing"], 1);
 }
 
 TEST(InstancingLoader, MirroredInstancesAreASecondDrawWithTheWindingReversed) {

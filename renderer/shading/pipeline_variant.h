@@ -56,7 +56,7 @@ struct Specialization : ShaderFeatures {
   bool lights_in_uniform = false;              // id 15 (bindings.glsl's light_at)
   bool flat_constants = false;                 // id 20 (shaders/flat_constants.glsl)
   bool baked_constants = false;                // id 21 (shaders/baked_constants.glsl)
-  bool points = false;                         // id 31: set from PipelineVariant::topology
+  bool points = false;                         // id 25: set from PipelineVariant::topology
   // With baked_constants: the per-draw lighting values, one dword each at ids
   // gpu::kBakedFirstId on (baked_values(), shading/baked_constants.h). Data, not
   // switches: not among constants().
@@ -96,8 +96,8 @@ struct Specialization : ShaderFeatures {
                                {21, "baked_constants", baked_constants},
                                {22, "normal_fallback", normal_fallback},
                                {23, "vertex_colors", vertex_colors},
-                               {30, "instancing", instancing},
-                               {31, "points", points}};
+                               {24, "instancing", instancing},
+                               {25, "points", points}};
     for (const LightTypeInfo& t : kLightTypes)
       c.push_back({t.count_constant_id, std::string(t.name) + "_lights", lights[size_t(t.type)]});
     std::sort(c.begin(), c.end(), [](const Constant& a, const Constant& b) { return a.id < b.id; });
