@@ -66,8 +66,10 @@ void main() {
     c[k] = s.specular;
     d[k] = s.transmitted;
 #else
-    a[k] = s.ambient + s.diffuse;
-    b[k] = s.specular + s.transmitted;
+    // What the base texel multiplies (a metal's highlight too), and the rest
+    // but the material's emission (the fragment adds it with its texel).
+    a[k] = s.tinted;
+    b[k] = max(total(s) - s.tinted - s.emission * float(m.flags.y != 2u), vec3(0.0));
 #endif
   }
   // Outputs are undefined after EmitVertex, so the flat ones go with every vertex.

@@ -81,10 +81,10 @@ struct Material {
   vec4 ambient;       // rgb: ka x colour, w: alphaCutoff (MASK)
   vec4 diffuse;       // rgb: kd x colour, w: opacity
   vec4 specular;      // rgb: ks x specular colour, w: shininess n
-  vec4 emission;      // rgb
+  vec4 emission;      // rgb, w: ambient_per_specular (scene.h: how COLOR_0 tints)
   vec4 transmission;  // rgb: kt, w: nt
-  vec4 refraction;    // x: eta2 / eta1
-  uvec4 flags;        // x: specular model, y: lit (0 = CONSTANT), z: double sided, w: Schlick W(theta)
+  vec4 refraction;    // x: eta2 / eta1, yzw: specular_tinted (the part of ks COLOR_0 multiplies)
+  uvec4 flags;        // x: specular model, y: 1 lit, 0 CONSTANT, 2 KHR_materials_unlit, z: double sided, w: Schlick W(theta)
   uvec4 texture;      // x: base colour texture (kNoTexture: none), y: alpha mode
   uvec4 maps;         // x: bit per map present, y: bit per map on TEXCOORD_1, z: texel model (kTexel*)
   vec4 pbr_colour;    // rgb: baseColorFactor / diffuseFactor; w: metallicFactor / glossinessFactor

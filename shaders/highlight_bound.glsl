@@ -107,7 +107,7 @@ float light_highlight_bound(Light light, uint type, Material m, uint model, Cone
 // triangle P with vertex normals Nv, on its front side (back: the flipped normals).
 bool highlight_possible(Material m, vec3 P[3], vec3 Nv[3], bool back) {
   uint model = specular_model_of(m);
-  if (!(kUber || kSpecular) || m.flags.y == 0u || model == kSpecularNone) return false;
+  if (!(kUber || kSpecular) || m.flags.y != 1u || model == kSpecularNone) return false;
   Cone N = cone_of(Nv[0], Nv[1], Nv[2]);
   if (back) N.axis = -N.axis;
   Cone V = cone_towards(frame.eye.xyz, P);

@@ -64,8 +64,10 @@ void main() {
   out_back_rest = all_but_specular(back);
   out_front_specular = front.specular;
   out_back_specular = back.specular;
-  out_front_textured = front.ambient + front.diffuse;
-  out_back_textured = back.ambient + back.diffuse;
+  // Unlit: the base colour is the emission (the texel multiplies it).
+  const bool unlit = m.flags.y == 2u;
+  out_front_textured = unlit ? front.emission : front.ambient + front.diffuse;
+  out_back_textured = unlit ? back.emission : back.ambient + back.diffuse;
 #endif
   out_uv = in_uv;
   out_position_alpha = vec4(in_position, in_color.a);

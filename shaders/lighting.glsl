@@ -27,7 +27,15 @@ struct LightingTerms {
   vec3 diffuse;
   vec3 specular;
   vec3 transmitted;
+  // The part of the total the base colour multiplies (scene.h Material's
+  // tint): the per-vertex models scale it by the base texel per fragment.
+  vec3 tinted;
 };
+
+// COLOR_0's tint (scene.h Material): kd' = kd c, ks' = (ks - t) + t c,
+// ka' = u + (ka - u) c with t = refraction.yzw, u = (ks - t) emission.w.
+vec3 specular_untinted(Material m) { return max(m.specular.rgb - m.refraction.yzw, vec3(0.0)); }
+vec3 ambient_untinted(Material m) { return specular_untinted(m) * m.emission.w; }
 
 // max(c, 0)^n without pow's undefined cases: 0 for c <= 0 whatever n (also
 // n = 0), so a negative base or 0^0 never reaches pow.
@@ -143,21 +151,25 @@ uint specular_model_of(Material m) {
 }
 
 // The whole model at world point P with unit normal N, seen from E. `color`
-// is the vertex colour; it multiplies the ambient and diffuse terms only.
+// is the vertex colour; it tints the material as the tint fields say (above).
 // The terms are not guarded here: non-finite values (an fp16 overflow, say)
 // are made finite once, where they leave the shader (finite.glsl).
 LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) {
   real3 color = real3(color_in);
-  real3 ambient = real3(frame.ambient.rgb) * real3(m.ambient.rgb) * color;
+  real3 ka_fixed = real3(ambient_untinted(m)), ks_fixed = real3(specular_untinted(m));
+  real3 ka_tinted = real3(m.ambient.rgb) - ka_fixed, ks_tinted = real3(m.refraction.yzw) * color;
+  real3 Ia = real3(frame.ambient.rgb);
+  real3 ambient = Ia * (ka_fixed + ka_tinted * color);
   real3 diffuse = real3(0), specular = real3(0), transmitted = real3(0);
+  real3 ks = ks_fixed + ks_tinted;
 
-  if (m.flags.y != 0u) {  // not CONSTANT (emission and ambient only)
+  if (m.flags.y == 1u) {  // lit: not CONSTANT (emission and ambient only) nor unlit
     Surface s;
     s.P = real3(P_in);
     s.N = real3(N_in);
     s.V = normalize(real3(E_in) - s.P);
     s.kd = real3(m.diffuse.rgb) * color;
-    s.ks = real3(m.specular.rgb);
+    s.ks = ks;
     s.kt = real3(m.transmission.rgb);
     s.n = real(m.specular.w);
     s.nt = real(m.transmission.w);
@@ -178,11 +190,15 @@ LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) 
     }
   }
   LightingTerms t;
-  t.emission = m.emission.rgb;
-  t.ambient = vec3(ambient);
+  bool unlit = m.flags.y == 2u;
+  t.emission = unlit ? m.diffuse.rgb * color_in : m.emission.rgb;
+  t.ambient = unlit ? vec3(0.0) : vec3(ambient);
   t.diffuse = vec3(diffuse);
   t.specular = vec3(specular);
   t.transmitted = vec3(transmitted);
+  // The highlight's tinted share: ks_tinted / ks of it, per channel.
+  vec3 share = vec3(ks_tinted / max(ks, real3(kTiny)));
+  t.tinted = unlit ? t.emission : vec3(Ia * ka_tinted * color) + t.diffuse + t.specular * share;
   return t;
 }
 

@@ -35,36 +35,62 @@ vec2 map_coords(Material m, uint slot, vec4 uv) {
   return vec2(dot(m.uv_rows[2u * slot].xyz, p), dot(m.uv_rows[2u * slot + 1u].xyz, p));
 }
 
-// The Blinn exponent from roughness, as the loader's shininess_from_roughness:
-// n = 2/alpha^2 - 2, alpha = roughness^2, clamped to [1, 1e6] (roughness 0: 1e6).
+// The derived pbr mapping, as the loader's scene/pbr_mapping.cpp (the
+// contract: docs/scene-format.md, "Derived mapping of the pbr materials").
+// The Blinn exponent n = 2/alpha^2 - 2, alpha = roughness^2, in [0, 1e6]
+// (roughness 0: 1e6).
 float shininess_from_roughness(float roughness) {
-  float a = roughness * roughness;
+  float r = clamp(roughness, 0.0, 1.0);
+  float a = r * r;
   float a2 = a * a;
-  return a2 > 0.0 ? clamp(2.0 / a2 - 2.0, 1.0, 1e6) : 1e6;
+  return a2 > 0.0 ? clamp(2.0 / a2 - 2.0, 0.0, 1e6) : 1e6;
+}
+
+// E(r), the glTF lobe's head-on albedo (the loader's polynomial fit).
+float pbr_lobe_albedo(float roughness) {
+  float r = clamp(roughness, 0.0, 1.0);
+  float loss = r * r * r * (0.7308 + r * (-5.7452 + r * (21.3175 + r * (-24.5617 + r * 8.9528))));
+  return clamp(1.0 - loss, 0.0, 1.0);
+}
+
+// ks / F0 = (n + 2)/8 E(r) / (1 - 2^-(n + 2)/2); sets n and the tint's
+// ambient_per_specular (E / scale) on m.
+float pbr_lobe(inout Material m, float roughness) {
+  float n = shininess_from_roughness(roughness);
+  float E = pbr_lobe_albedo(roughness);
+  float scale = (n + 2.0) / 8.0 * E / (1.0 - exp2(-(n + 2.0) / 2.0));
+  m.specular.w = n;
+  m.emission.w = E / scale;
+  return scale;
 }
 
 // The factor mapping of the material's texel model, per texel: `base` the
 // base colour texel (white: none), `p` the params texel (used when `params`).
 // Metallic-roughness: c = factor x base, metallic = factor x p.b, roughness =
-// factor x p.g; ambient c, kd c (1 - metallic), ks mix(0.04, c, metallic).
-// Spec-gloss: kd = factor x base, ks = factor x p.rgb, roughness 1 - factor x
-// p.a, ambient max(kd, ks). Otherwise the base texel multiplies ambient and kd.
+// factor x p.g; F0 = mix(0.04, c, metallic), kd = 0.96 c (1 - metallic),
+// ks = F0 scale, ka = kd + F0 E, metallic c's share of ks tinted.
+// Spec-gloss: F0 = factor x p.rgb, roughness 1 - factor x p.a, kd = factor x
+// base x (1 - max F0), ks = F0 scale, ka = kd + F0 E, nothing of ks tinted.
+// Otherwise the base texel multiplies ambient and kd.
 Material map_texels(Material m, vec4 base, bool textured, vec4 p, bool params) {
   if ((textured || params) && m.maps.z == kTexelMetallicRoughness) {
     vec3 c = m.pbr_colour.rgb * base.rgb;
-    float metallic = clamp(m.pbr_colour.w * p.b, 0.0, 1.0);
-    m.ambient.rgb = c;
-    m.diffuse.rgb = c * (1.0 - metallic);
-    m.specular.rgb = mix(vec3(0.04), c, metallic);
-    if (params) m.specular.w = shininess_from_roughness(m.pbr_specular.w * p.g);
+    float metallic = clamp(m.pbr_colour.w * (params ? p.b : 1.0), 0.0, 1.0);
+    float roughness = m.pbr_specular.w * (params ? p.g : 1.0);
+    float scale = pbr_lobe(m, roughness);
+    vec3 f0 = mix(vec3(0.04), c, metallic);
+    m.diffuse.rgb = 0.96 * (1.0 - metallic) * c;
+    m.specular.rgb = f0 * scale;
+    m.refraction.yzw = metallic * c * scale;
+    m.ambient.rgb = m.diffuse.rgb + f0 * (m.emission.w * scale);
   } else if ((textured || params) && m.maps.z == kTexelSpecularGlossiness) {
-    vec3 kd = m.pbr_colour.rgb * base.rgb;
-    if (params) {
-      m.specular.rgb = m.pbr_specular.rgb * p.rgb;
-      m.specular.w = shininess_from_roughness(1.0 - clamp(m.pbr_colour.w * p.a, 0.0, 1.0));
-    }
-    m.ambient.rgb = max(kd, m.specular.rgb);
-    m.diffuse.rgb = kd;
+    vec3 f0 = clamp(m.pbr_specular.rgb * (params ? p.rgb : vec3(1.0)), 0.0, 1.0);
+    float glossiness = clamp(m.pbr_colour.w * (params ? p.a : 1.0), 0.0, 1.0);
+    float scale = pbr_lobe(m, 1.0 - glossiness);
+    m.diffuse.rgb = m.pbr_colour.rgb * base.rgb * (1.0 - max(f0.r, max(f0.g, f0.b)));
+    m.specular.rgb = f0 * scale;
+    m.refraction.yzw = vec3(0.0);
+    m.ambient.rgb = m.diffuse.rgb + f0 * (m.emission.w * scale);
   } else if (textured) {  // the texel multiplies ambient and diffuse, as COLOR_0 does
     m.ambient.rgb *= base.rgb;
     m.diffuse.rgb *= base.rgb;

@@ -50,8 +50,8 @@ void main() {
   vl_front = total(front);
 #ifndef VKPHONG_LEAN_VARYINGS
   vl_back = total(back);
-  vl_front_textured = front.ambient + front.diffuse;
-  vl_back_textured = back.ambient + back.diffuse;
+  vl_front_textured = front.tinted;
+  vl_back_textured = back.tinted;
   vl_uv = in_uv;
   vl_alpha = in_color.a;
   vl_front_ambient = kOcclusionMaps || kUber ? front.ambient : vec3(0.0);

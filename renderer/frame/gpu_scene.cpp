@@ -18,10 +18,10 @@ gpu::Material to_gpu(const Material& m) {
   g.ambient = glm::vec4(glm::vec3(m.ambient), 0.0f);
   g.diffuse = glm::vec4(glm::vec3(m.diffuse), float(m.opacity));
   g.specular = glm::vec4(glm::vec3(m.specular), float(m.shininess));
-  g.emission = glm::vec4(glm::vec3(m.emission), 0.0f);
+  g.emission = glm::vec4(glm::vec3(m.emission), float(m.ambient_per_specular));
   g.transmission = glm::vec4(glm::vec3(m.transmission), float(m.transmission_exponent));
-  g.refraction = glm::vec4(float(m.eta2 / m.eta1), 0.0f, 0.0f, 0.0f);
-  g.flags = glm::uvec4(uint32_t(m.specular_model), m.lit ? 1u : 0u, m.double_sided ? 1u : 0u,
+  g.refraction = glm::vec4(float(m.eta2 / m.eta1), glm::vec3(m.specular_tinted));
+  g.flags = glm::uvec4(uint32_t(m.specular_model), m.unlit ? 2u : m.lit ? 1u : 0u, m.double_sided ? 1u : 0u,
                        m.schlick_weight ? 1u : 0u);
   g.ambient.w = float(m.alpha_cutoff);
   const uint32_t alpha = m.alpha_mode == AlphaMode::Mask    ? gpu::kAlphaMask

@@ -145,8 +145,10 @@ SpecularModel effective_specular_model(const Material& material, std::optional<S
 
 namespace {
 
+// COLOR_0 tints ka's tinted share (scene.h Material: ka' = u + (ka - u) color).
 glm::dvec3 ambient_term(const Material& material, const glm::dvec3& scene_ambient, const glm::dvec3& color) {
-  return scene_ambient * material.ambient * color;
+  const glm::dvec3 u = material.ambient_untinted();
+  return scene_ambient * (u + (material.ambient - u) * color);
 }
 
 // Lambert: the light's irradiance on the surface, times kd and the vertex colour.
@@ -156,14 +158,16 @@ glm::dvec3 diffuse_term(const Material& material, const glm::dvec3& weight, cons
 
 // The highlight of one light. Zero unless N.L > 0: a surface facing away from a
 // light shows no highlight from it (the lecture's formula omits this). The
-// specular colour is not multiplied by the vertex colour.
+// vertex colour tints ks's tinted share: ks' = (ks - t) + t color.
 glm::dvec3 specular_term(const Material& material, SpecularModel model, const glm::dvec3& weight,
-                         const glm::dvec3& N, const glm::dvec3& L, const glm::dvec3& V) {
+                         const glm::dvec3& N, const glm::dvec3& L, const glm::dvec3& V, const glm::dvec3& color) {
   const double n_dot_l = glm::dot(N, L);
   if (model == SpecularModel::None || !(n_dot_l > 0.0)) return glm::dvec3(0.0);
   const double spec = model == SpecularModel::Phong ? phong_specular(N, L, V, material.shininess)
                                                     : blinn_specular(N, L, V, material.shininess);
-  const glm::dvec3 ks = material.schlick_weight ? schlick_weight(material.specular, n_dot_l) : material.specular;
+  const glm::dvec3 tinted = material.specular_tinted;
+  const glm::dvec3 ks0 = glm::max(material.specular - tinted, 0.0) + tinted * color;
+  const glm::dvec3 ks = material.schlick_weight ? schlick_weight(ks0, n_dot_l) : ks0;
   return weight * ks * spec * terminator_fade(n_dot_l);
 }
 
@@ -181,6 +185,10 @@ LightingTerms shade(const Material& material, const std::vector<Light>& lights, 
                     std::optional<SpecularModel> specular_override) {
   const glm::dvec3 color(point.color);  // alpha is coverage, not shading
   LightingTerms terms;
+  if (material.unlit) {  // KHR_materials_unlit: the base colour x COLOR_0, as emission
+    terms.emission = material.diffuse * color;
+    return terms;
+  }
   terms.emission = material.emission;
   terms.ambient = ambient_term(material, scene_ambient, color);
   if (!material.lit) return terms;  // CONSTANT: emission and ambient only
@@ -192,7 +200,7 @@ LightingTerms shade(const Material& material, const std::vector<Light>& lights, 
     const LightSample sample = sample_light(light, point.position, N);
     const glm::dvec3 weight = sample.attenuation * sample.spot * light.intensity;
     terms.diffuse += diffuse_term(material, weight, color, glm::dot(N, sample.L));
-    terms.specular += specular_term(material, model, weight, N, sample.L, V);
+    terms.specular += specular_term(material, model, weight, N, sample.L, V, color);
     terms.transmitted += transmitted_term(material, weight, N, sample.L, V);
   }
   return terms;

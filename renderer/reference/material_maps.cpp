@@ -4,15 +4,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene/pbr_mapping.h"
+
 namespace vkphong::reference {
 namespace {
 
-// The Blinn exponent of a roughness (scene-format.md: n = 2/alpha^2 - 2,
-// alpha = roughness^2, clamped to [1, 1e6]; roughness 0 is 1e6).
-double exponent_of_roughness(double roughness) {
-  const double alpha2 = std::pow(roughness, 4.0);
-  if (!(alpha2 > 0.0)) return 1e6;
-  return std::min(std::max(2.0 / alpha2 - 2.0, 1.0), 1e6);
+// The derived mapping's result onto the material (scene/pbr_mapping.h).
+void set_phong(const PhongFromPbr& p, Material& m) {
+  m.ambient = p.ambient;
+  m.diffuse = p.diffuse;
+  m.specular = p.specular;
+  m.specular_tinted = p.specular_tinted;
+  m.ambient_per_specular = p.ambient_per_specular;
+  m.shininess = p.shininess;
 }
 
 }  // namespace
@@ -23,19 +27,11 @@ Material apply_maps(const Material& material, const MapTexels& texels) {
   const glm::dvec3 b = base ? glm::dvec3(texels.base) : glm::dvec3(1.0);
   const glm::dvec4 p = params ? texels.params : glm::dvec4(1.0);
   if (m.texel_model == TexelModel::MetallicRoughness && (base || params)) {
-    const glm::dvec3 c = m.pbr_colour * b;
     const double metallic = std::clamp(m.metallic * p.b, 0.0, 1.0);
-    m.ambient = c;
-    m.diffuse = (1.0 - metallic) * c;
-    m.specular = 0.04 * (1.0 - metallic) + metallic * c;
-    if (params) m.shininess = exponent_of_roughness(m.roughness * p.g);
+    set_phong(phong_from_metallic_roughness(m.pbr_colour * b, metallic, m.roughness * p.g), m);
   } else if (m.texel_model == TexelModel::SpecularGlossiness && (base || params)) {
-    m.diffuse = m.pbr_colour * b;
-    if (params) {
-      m.specular = m.pbr_specular * glm::dvec3(p);
-      m.shininess = exponent_of_roughness(1.0 - std::clamp(m.glossiness * p.a, 0.0, 1.0));
-    }
-    m.ambient = glm::max(m.diffuse, m.specular);
+    const glm::dvec3 f0 = params ? m.pbr_specular * glm::dvec3(p) : m.pbr_specular;
+    set_phong(phong_from_specular_glossiness(m.pbr_colour * b, f0, m.glossiness * p.a), m);
   } else if (base) {
     m.ambient *= b;
     m.diffuse *= b;

@@ -23,12 +23,11 @@ struct MapTexels {
 
 // The material at a point with its maps applied:
 //  - metallic-roughness: c = baseColorFactor x base, metallic = metallicFactor x params.b,
-//    roughness = roughnessFactor x params.g; ambient = c, kd = c (1 - metallic),
-//    ks = mix(0.04, c, metallic), n = 2/alpha^2 - 2 (alpha = roughness^2) in [1, 1e6]
-//    (n is re-derived only when the params map is present);
-//  - specular-glossiness: kd = diffuseFactor x base, ks = specularFactor x params.rgb,
-//    n from roughness = 1 - glossinessFactor x params.a; ambient = max(kd, ks);
-//  - otherwise (KHR_materials_common): ambient and kd times the base texel;
+//    roughness = roughnessFactor x params.g, then the derived mapping
+//    (scene/pbr_mapping.h, docs/scene-format.md);
+//  - specular-glossiness: diffuse = diffuseFactor x base, F0 = specularFactor x params.rgb,
+//    glossiness = glossinessFactor x params.a, then the same derived mapping;
+//  - otherwise (KHR_materials_common, unlit): ambient and kd times the base texel;
 //  - then emission x emissive, ambient x (1 + strength (occlusion - 1)).
 Material apply_maps(const Material& material, const MapTexels& texels);
 

@@ -28,7 +28,7 @@ bool supported(const std::string& ext) {
   static const std::set<std::string> always = {"KHR_materials_common", "KHR_lights_punctual",
                                                 "KHR_materials_emissive_strength", "KHR_mesh_quantization",
                                                 "KHR_texture_transform", "EXT_texture_webp",
-                                                "KHR_materials_pbrSpecularGlossiness"};
+                                                "KHR_materials_pbrSpecularGlossiness", "KHR_materials_unlit"};
   if (always.count(ext)) return true;
   if (ext == "KHR_draco_mesh_compression") return have_draco();
   if (ext == "EXT_meshopt_compression" || ext == "KHR_meshopt_compression") return have_meshopt();

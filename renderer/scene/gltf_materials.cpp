@@ -152,6 +152,18 @@ void set_map_from_value(const tinygltf::Model& model, Material& m, MapSlot slot,
   set_map(model, m, slot, texture_index(model, index, at + ".index"), int(set), extensions, at, warnings);
 }
 
+// The mapped parameters (pbr_mapping.h), Blinn, lit.
+void apply_phong(const PhongFromPbr& p, Material& m) {
+  m.ambient = p.ambient;
+  m.diffuse = p.diffuse;
+  m.specular = p.specular;
+  m.ambient_per_specular = p.ambient_per_specular;
+  m.specular_tinted = p.specular_tinted;
+  m.shininess = p.shininess;
+  m.specular_model = SpecularModel::Blinn;
+  m.lit = true;
+}
+
 void apply_pbr(const tinygltf::Model& model, const tinygltf::Material& src, Material& m, const std::string& where,
                std::vector<std::string>& warnings) {
   const auto& pbr = src.pbrMetallicRoughness;
@@ -164,24 +176,16 @@ void apply_pbr(const tinygltf::Model& model, const tinygltf::Material& src, Mate
   if (pbr.baseColorFactor.size() >= 3) base = {pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]};
   if (pbr.baseColorFactor.size() == 4) m.opacity = pbr.baseColorFactor[3];
   const double metallic = std::clamp(pbr.metallicFactor, 0.0, 1.0);
-  m.ambient = base;
-  m.diffuse = base * (1.0 - metallic);
-  m.specular = glm::mix(glm::dvec3(0.04), base, metallic);
-  m.shininess = shininess_from_roughness(pbr.roughnessFactor);
-  m.specular_model = SpecularModel::Blinn;
-  m.lit = true;
+  apply_phong(phong_from_metallic_roughness(base, metallic, pbr.roughnessFactor), m);
   m.texel_model = TexelModel::MetallicRoughness;
   m.pbr_colour = base;
   m.metallic = metallic;
   m.roughness = pbr.roughnessFactor;
 }
 
-// KHR_materials_pbrSpecularGlossiness maps directly onto the lecture's terms:
-// kd = diffuseFactor (x diffuseTexture), ks = specularFactor
-// (x specularGlossinessTexture.rgb), n from roughness = 1 - glossiness through
-// the same mapping as pbrMetallicRoughness. The ambient colour is max(kd, ks)
-// per channel: what metallic-roughness's ambient = baseColour is at both ends
-// (a dielectric's kd, a metal's ks), so converted materials look alike.
+// KHR_materials_pbrSpecularGlossiness through the same lobe fit as
+// metallic-roughness (pbr_mapping.h): F0 = specularFactor (x texel.rgb),
+// roughness = 1 - glossiness, kd = diffuseFactor (x diffuseTexture) x (1 - max F0).
 void apply_specular_glossiness(const tinygltf::Model& model, const tinygltf::Value& ext, Material& m,
                                const std::string& where, std::vector<std::string>& warnings) {
   const std::string at = where + ".extensions.KHR_materials_pbrSpecularGlossiness";
@@ -200,12 +204,7 @@ void apply_specular_glossiness(const tinygltf::Model& model, const tinygltf::Val
   if (ext.Has("specularGlossinessTexture"))
     set_map_from_value(model, m, MapSlot::Params, ext.Get("specularGlossinessTexture"),
                        at + ".specularGlossinessTexture", warnings);
-  m.ambient = glm::max(diffuse, specular);
-  m.diffuse = diffuse;
-  m.specular = specular;
-  m.shininess = shininess_from_roughness(1.0 - glossiness);
-  m.specular_model = SpecularModel::Blinn;
-  m.lit = true;
+  apply_phong(phong_from_specular_glossiness(diffuse, specular, glossiness), m);
   m.texel_model = TexelModel::SpecularGlossiness;
   m.pbr_colour = diffuse;
   m.pbr_specular = specular;
@@ -225,6 +224,21 @@ void apply_core_maps(const tinygltf::Model& model, const tinygltf::Material& src
     fail(ErrorKind::Input, where + ": occlusionTexture.strength and normalTexture.scale must be finite");
   m.occlusion_strength = std::clamp(src.occlusionTexture.strength, 0.0, 1.0);
   m.normal_scale = src.normalTexture.scale;
+}
+
+// KHR_materials_unlit: the base colour (diffuse for spec-gloss; x COLOR_0 x
+// the base texel, alpha likewise) is all that is shown, as emission: no
+// lights, no ambient, no other map.
+void make_unlit(Material& m) {
+  m.unlit = true;
+  m.lit = false;
+  m.diffuse = m.pbr_colour;
+  m.ambient = m.specular = m.emission = glm::dvec3(0.0);
+  m.specular_tinted = glm::dvec3(0.0);
+  m.ambient_per_specular = 0.0;
+  m.specular_model = SpecularModel::None;
+  m.texel_model = TexelModel::Factors;  // the base texel multiplies kd, the colour shown
+  for (MapSlot slot : {MapSlot::Params, MapSlot::Emissive, MapSlot::Occlusion, MapSlot::Normal}) m.map(slot) = TextureRef();
 }
 
 std::optional<ShadingModel> shading_extra(const tinygltf::Value& extras, const std::string& where) {
@@ -268,12 +282,6 @@ void apply_lighting_extras(const tinygltf::Value& extras, Material& m, const std
 
 }  // namespace
 
-double shininess_from_roughness(double roughness) {
-  const double alpha = roughness * roughness;
-  if (!(alpha > 0.0)) return kMaxPbrShininess;
-  return std::clamp(2.0 / (alpha * alpha) - 2.0, kMinPbrShininess, kMaxPbrShininess);
-}
-
 Material convert_material(const tinygltf::Model& model, int index, std::vector<std::string>& warnings) {
   const tinygltf::Material& src = model.materials[size_t(index)];
   const std::string where = "materials[" + std::to_string(index) + "]";
@@ -303,6 +311,7 @@ Material convert_material(const tinygltf::Model& model, int index, std::vector<s
                         where + ".extensions.KHR_materials_emissive_strength.emissiveStrength");
     m.emission = rgb(src.emissiveFactor) * strength;
   }
+  if (src.extensions.count("KHR_materials_unlit") && common == src.extensions.end()) make_unlit(m);
   m.double_sided = src.doubleSided;
   m.shading = shading_extra(src.extras, where);
   apply_lighting_extras(src.extras, m, where);

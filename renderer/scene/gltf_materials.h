@@ -1,6 +1,6 @@
 // glTF materials and lights to the Phong model's parameters
-// (docs/scene-format.md): KHR_materials_common, the documented mapping of
-// pbrMetallicRoughness, KHR_lights_punctual, and vkphong's `extras`.
+// (docs/scene-format.md): KHR_materials_common, the derived mapping of
+// pbrMetallicRoughness and spec-gloss (pbr_mapping.h), KHR_materials_unlit, KHR_lights_punctual, and vkphong's `extras`.
 #pragma once
 
 #include <string>
@@ -8,15 +8,10 @@
 
 #include <tiny_gltf.h>
 
+#include "scene/pbr_mapping.h"
 #include "scene/scene.h"
 
 namespace vkphong {
-
-// Blinn exponent from glTF roughness: n = 2/alpha^2 - 2 with alpha = roughness^2,
-// clamped to [kMinPbrShininess, kMaxPbrShininess].
-inline constexpr double kMinPbrShininess = 1.0;
-inline constexpr double kMaxPbrShininess = 1e6;
-double shininess_from_roughness(double roughness);
 
 // Every glTF texture with its image decoded to RGBA8 and its sampler; a
 // missing or undecodable image is an error naming images[i].

@@ -18,6 +18,7 @@ set(VKPHONG_LOADER_SOURCES
   ${_loader}/gltf_meshopt.cpp
   ${_loader}/gltf_accessors.cpp
   ${_loader}/gltf_materials.cpp
+  ${_loader}/pbr_mapping.cpp
   ${_loader}/data_uri.cpp
   ${_loader}/image_decode.cpp
   ${_loader}/tinygltf_impl.cpp)

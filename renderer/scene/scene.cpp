@@ -1,6 +1,7 @@
 #include "scene/scene.h"
 
 #include "scene/gltf_materials.h"
+#include "scene/pbr_mapping.h"
 
 namespace vkphong {
 
@@ -75,11 +76,18 @@ Material default_material() {
   // glTF 2.0's default: baseColor 1, metallic 1, roughness 1, mapped as every pbr material.
   Material m;
   m.name = "glTF default material";
-  m.ambient = glm::dvec3(1.0);
-  m.diffuse = glm::dvec3(0.0);
-  m.specular = glm::dvec3(1.0);
-  m.shininess = shininess_from_roughness(1.0);
+  const PhongFromPbr p = phong_from_metallic_roughness(glm::dvec3(1.0), 1.0, 1.0);
+  m.ambient = p.ambient;
+  m.diffuse = p.diffuse;
+  m.specular = p.specular;
+  m.ambient_per_specular = p.ambient_per_specular;
+  m.specular_tinted = p.specular_tinted;
+  m.shininess = p.shininess;
   m.specular_model = SpecularModel::Blinn;
+  m.texel_model = TexelModel::MetallicRoughness;
+  m.pbr_colour = glm::dvec3(1.0);
+  m.metallic = 1.0;
+  m.roughness = 1.0;
   return m;
 }
 

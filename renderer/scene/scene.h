@@ -75,10 +75,21 @@ struct Material {
   glm::dvec3 ambient{0.0};   // ka x material colour; multiplied by the scene's Ia
   glm::dvec3 diffuse{0.0};   // kd x material colour
   glm::dvec3 specular{0.0};  // ks x specular colour
+  // How COLOR_0 (and, per vertex, the base texel) tints: kd' = kd color,
+  // ks' = (ks - t) + t color, ka' = u + (ka - u) color with t = specular_tinted
+  // and u = (ks - t) ambient_per_specular, the ambient's share of the untinted
+  // highlight. The defaults tint ambient and diffuse only; the pbr mapping
+  // tints a metal's highlight too (scene/pbr_mapping.h).
+  glm::dvec3 specular_tinted{0.0};
+  double ambient_per_specular = 0.0;
+  glm::dvec3 ambient_untinted() const { return (specular - specular_tinted) * ambient_per_specular; }
   double shininess = 1.0;    // n, the specular exponent
   glm::dvec3 emission{0.0};
   SpecularModel specular_model = SpecularModel::Blinn;
   bool lit = true;                     // false: CONSTANT (emission + ambient only)
+  // KHR_materials_unlit: the colour is diffuse x COLOR_0 (x the base texel),
+  // as emission; no lights, no ambient, no other term.
+  bool unlit = false;
   std::optional<ShadingModel> shading; // extras.shading; --shading overrides
   bool double_sided = false;
   double opacity = 1.0;
