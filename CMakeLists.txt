@@ -95,6 +95,7 @@ add_library(vkphong_core STATIC
   ${VKPHONG_LOADER_SOURCES}
   renderer/reference/lighting.cpp
   renderer/reference/material_maps.cpp
+  renderer/reference/gltf_brdf.cpp
   renderer/vk/check.cpp
   renderer/vk/context.cpp
   renderer/vk/validation_log.cpp

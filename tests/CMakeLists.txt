@@ -10,6 +10,7 @@ add_executable(vkphong_unit_tests
   gltf_bytes.cpp
   material_maps_loader_test.cpp
   material_maps_reference_test.cpp
+  pbr_mapping_test.cpp
   crash_replay_test.cpp
   gltf_writer.cpp
   assets.cpp

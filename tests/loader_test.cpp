@@ -1089,19 +1089,26 @@ TEST_F(LoaderConventions, ShadingExtra) {
   EXPECT_FALSE(s.materials[3].shading.has_value());
 }
 
+// The derived mapping's closed forms (docs/scene-format.md), written out here:
+// E(r) the polynomial fit, scale = (n + 2)/8 E / (1 - 2^-(n + 2)/2).
+double documented_lobe_albedo(double r) {
+  return 1.0 - r * r * r * (0.7308 - 5.7452 * r + 21.3175 * r * r - 24.5617 * r * r * r + 8.9528 * r * r * r * r);
+}
+double documented_lobe_scale(double r, double n) {
+  return (n + 2.0) / 8.0 * documented_lobe_albedo(r) / (1.0 - std::pow(2.0, -(n + 2.0) / 2.0));
+}
+
 TEST_F(LoaderConventions, PbrMetallicRoughnessMapping) {
   GltfWriter w;
-  // base (0.8, 0.4, 0.2), metallic 0.25, roughness 0.5:
-  //   diffuse  = base * 0.75                  = (0.6, 0.3, 0.15)
-  //   specular = 0.04 + (base - 0.04) * 0.25  = (0.23, 0.13, 0.08)
-  //   ambient  = base
-  //   alpha = 0.5^2 = 0.25, n = 2 / 0.0625 - 2 = 30
+  // base (0.8, 0.4, 0.2), metallic 0.25, roughness 0.5: alpha = 0.25, n = 2/0.0625 - 2 = 30,
+  //   F0 = 0.04 + (base - 0.04) 0.25 = (0.23, 0.13, 0.08), kd = 0.96 x 0.75 base,
+  //   ks = F0 scale, ka = kd + F0 E, the tinted ks 0.25 base scale.
   w.add_material({{"pbrMetallicRoughness",
                    {{"baseColorFactor", {0.8, 0.4, 0.2, 1.0}}, {"metallicFactor", 0.25}, {"roughnessFactor", 0.5}}}});
   // Fully metallic, roughness 0.8: alpha = 0.64, n = 2/0.4096 - 2 = 2.8828125.
   w.add_material({{"pbrMetallicRoughness",
                    {{"baseColorFactor", {0.5, 0.6, 0.7, 1.0}}, {"metallicFactor", 1.0}, {"roughnessFactor", 0.8}}}});
-  // Roughness 1: n = 2 - 2 = 0, clamped up to 1.
+  // Roughness 1: n = 2 - 2 = 0 (the clamp's lower end, GGX's alpha = 1 lobe exactly).
   w.add_material({{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 1.0}}}});
   // Roughness 0.01: alpha = 1e-4, n = 2e8 - 2, clamped down to 1e6. Roughness 0: 1e6 too.
   w.add_material({{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.01}}}});
@@ -1113,35 +1120,45 @@ TEST_F(LoaderConventions, PbrMetallicRoughnessMapping) {
   ASSERT_EQ(s.materials.size(), 6u);
 
   const Material& a = s.materials[0];
-  EXPECT_VEC3_NEAR(a.ambient, 0.8, 0.4, 0.2, 1e-12);
-  EXPECT_VEC3_NEAR(a.diffuse, 0.6, 0.3, 0.15, 1e-12);
-  EXPECT_VEC3_NEAR(a.specular, 0.23, 0.13, 0.08, 1e-12);
+  const double sa = documented_lobe_scale(0.5, 30.0), ea = documented_lobe_albedo(0.5);
+  EXPECT_VEC3_NEAR(a.diffuse, 0.576, 0.288, 0.144, 1e-12);
+  EXPECT_VEC3_NEAR(a.specular, 0.23 * sa, 0.13 * sa, 0.08 * sa, 1e-12);
+  EXPECT_VEC3_NEAR(a.ambient, 0.576 + 0.23 * ea, 0.288 + 0.13 * ea, 0.144 + 0.08 * ea, 1e-12);
+  EXPECT_VEC3_NEAR(a.specular_tinted, 0.2 * sa, 0.1 * sa, 0.05 * sa, 1e-12);
+  EXPECT_VEC3_NEAR(a.ambient_untinted(), 0.03 * ea, 0.03 * ea, 0.03 * ea, 1e-12);  // 0.04 x 0.75 E
   EXPECT_NEAR(a.shininess, 30.0, 1e-9);
   EXPECT_EQ(a.specular_model, SpecularModel::Blinn);
   EXPECT_TRUE(a.lit);
 
   const Material& b = s.materials[1];
+  const double sb = documented_lobe_scale(0.8, 2.8828125), eb = documented_lobe_albedo(0.8);
   EXPECT_VEC3_NEAR(b.diffuse, 0, 0, 0, 1e-12);
-  EXPECT_VEC3_NEAR(b.specular, 0.5, 0.6, 0.7, 1e-12);
-  EXPECT_VEC3_NEAR(b.ambient, 0.5, 0.6, 0.7, 1e-12);
+  EXPECT_VEC3_NEAR(b.specular, 0.5 * sb, 0.6 * sb, 0.7 * sb, 1e-12);
+  EXPECT_VEC3_NEAR(b.ambient, 0.5 * eb, 0.6 * eb, 0.7 * eb, 1e-12);
+  EXPECT_VEC3_NEAR(b.specular_tinted, 0.5 * sb, 0.6 * sb, 0.7 * sb, 1e-12);  // a metal: all of it
   EXPECT_NEAR(b.shininess, 2.8828125, 1e-9);
 
-  EXPECT_DOUBLE_EQ(s.materials[2].shininess, 1.0);
-  EXPECT_VEC3_NEAR(s.materials[2].diffuse, 1, 1, 1, 1e-12);
-  EXPECT_VEC3_NEAR(s.materials[2].specular, 0.04, 0.04, 0.04, 1e-12);
+  const double s1 = documented_lobe_scale(1.0, 0.0), e1 = documented_lobe_albedo(1.0);
+  EXPECT_DOUBLE_EQ(s.materials[2].shininess, 0.0);
+  EXPECT_VEC3_NEAR(s.materials[2].diffuse, 0.96, 0.96, 0.96, 1e-12);
+  EXPECT_VEC3_NEAR(s.materials[2].specular, 0.04 * s1, 0.04 * s1, 0.04 * s1, 1e-12);
   EXPECT_DOUBLE_EQ(s.materials[3].shininess, 1e6);
   EXPECT_DOUBLE_EQ(s.materials[4].shininess, 1e6);
+  // A mirror's lobe: scale (n + 2)/8 (its own albedo and E are 1 to 1e-6).
+  EXPECT_NEAR(s.materials[4].specular.x / 0.04, (1e6 + 2.0) / 8.0, 1.0);
 
   const Material& d = s.materials[5];
-  EXPECT_VEC3_NEAR(d.ambient, 1, 1, 1, 1e-12);
+  EXPECT_VEC3_NEAR(d.ambient, e1, e1, e1, 1e-12);  // ~0.307: white rough metal reflects 31% head on
   EXPECT_VEC3_NEAR(d.diffuse, 0, 0, 0, 1e-12);
-  EXPECT_VEC3_NEAR(d.specular, 1, 1, 1, 1e-12);
-  EXPECT_DOUBLE_EQ(d.shininess, 1.0);
+  EXPECT_VEC3_NEAR(d.specular, s1, s1, s1, 1e-12);  // 0.25 x 0.307 / 0.5
+  EXPECT_DOUBLE_EQ(d.shininess, 0.0);
   // And the built-in default material is the same mapping.
   const Material def = default_material();
   EXPECT_VEC3_NEAR(def.diffuse, 0, 0, 0, 1e-12);
-  EXPECT_VEC3_NEAR(def.specular, 1, 1, 1, 1e-12);
-  EXPECT_DOUBLE_EQ(def.shininess, 1.0);
+  EXPECT_VEC3_NEAR(def.specular, s1, s1, s1, 1e-12);
+  EXPECT_VEC3_NEAR(def.ambient, e1, e1, e1, 1e-12);
+  EXPECT_VEC3_NEAR(def.specular_tinted, s1, s1, s1, 1e-12);
+  EXPECT_DOUBLE_EQ(def.shininess, 0.0);
 }
 
 TEST_F(LoaderConventions, EmissiveFactorTimesStrength) {
