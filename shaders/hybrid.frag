@@ -25,6 +25,7 @@ layout(location = 11) in vec4 in_uv;
 layout(location = 12) in vec4 in_position_alpha;
 layout(location = 13) in vec3 in_raw_normal;
 layout(location = 14) flat in uint in_flags;
+layout(location = 15) in vec3 in_color;  // COLOR_0's rgb
 
 void main() {
   Material m = material;
@@ -49,7 +50,7 @@ void main() {
     else N = face_normal(gl_PrimitiveID);
     if (!front) N = -N;  // only double-sided materials draw back faces
     // The material with its maps at this fragment (ks, n per texel), as phong.frag.
-    specular = shade(textured_material(m, c, texel), in_position_alpha.xyz, N, frame.eye.xyz, vec3(1.0)).specular;
+    specular = shade(textured_material(m, c, texel), in_position_alpha.xyz, N, frame.eye.xyz, in_color).specular;
   }
   // The vertices shaded with the untextured colour; the texel scales the
   // ambient and diffuse part per fragment, as in gouraud.frag.

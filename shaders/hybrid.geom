@@ -35,11 +35,13 @@ layout(location = 5) out vec3 out_back_textured;
 layout(location = 11) in vec4 in_uv[];
 layout(location = 12) in vec4 in_position_alpha[];
 layout(location = 13) in vec3 in_raw_normal[];
+layout(location = 14) in vec3 in_color[];
 layout(location = 11) out vec4 out_uv;
 layout(location = 12) out vec4 out_position_alpha;
 layout(location = 13) out vec3 out_raw_normal;
 // Bit 0: the front side is flagged; bit 1: the back side.
 layout(location = 14) flat out uint out_flags;
+layout(location = 15) out vec3 out_color;
 
 void main() {
   Material m = material;
@@ -68,6 +70,7 @@ void main() {
     out_uv = in_uv[i];
     out_position_alpha = in_position_alpha[i];
     out_raw_normal = in_raw_normal[i];
+    out_color = in_color[i];
     out_flags = flags;
     EmitVertex();
   }

@@ -2,7 +2,7 @@
 // Hybrid shading, per vertex: the whole model as in gouraud.vert, with the
 // specular kept apart from the rest (hybrid.frag may replace it per fragment),
 // and the position and normal passed on as phong.vert does, for those fragments.
-// Locations stay below 14 because everything passes through hybrid.geom, and
+// Locations stay below 15 because everything passes through hybrid.geom, and
 // lavapipe's maxGeometryInputComponents is 64 (16 locations): the AOV build
 // derives the beauty's parts from the five terms instead of passing them too.
 #extension GL_GOOGLE_include_directive : require
@@ -32,6 +32,8 @@ layout(location = 11) out vec4 out_uv;  // TEXCOORD_0, TEXCOORD_1
 // phong.vert's varyings: world position (w: COLOR_0's alpha), the normal as given (renormalised per fragment).
 layout(location = 12) out vec4 out_position_alpha;
 layout(location = 13) out vec3 out_raw_normal;
+// COLOR_0's rgb, for the per-fragment highlight (it tints a metal's).
+layout(location = 14) out vec3 out_color;
 
 #ifdef VKPHONG_AOV
 void write_terms(LightingTerms t, bool back) {
@@ -72,5 +74,6 @@ void main() {
   out_uv = in_uv;
   out_position_alpha = vec4(in_position, in_color.a);
   out_raw_normal = in_normal;
+  out_color = in_color.rgb;
   gl_Position = frame.view_proj * vec4(in_position, 1.0);
 }

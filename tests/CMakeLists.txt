@@ -43,6 +43,7 @@ add_executable(vkphong_device_tests
   render_scenes_test.cpp
   plane_scene.cpp
   lighting_model_test.cpp
+  pbr_tint_unlit_test.cpp
   extremes_test.cpp
   specialization_test.cpp
   baked_constants_test.cpp
