@@ -123,5 +123,28 @@ TEST(PbrMapping, RoughMetalRadianceIsFlat) {
   EXPECT_LT(worst, 0.11);  // |0.1535 - 0.25| = 0.097 head on, |0.1535 - 0.071| at 80 deg
 }
 
+// Spec-gloss follows the same derivation: a metal-rough material and its
+// spec-gloss twin (metal: diffuse 0, specular = base; dielectric: diffuse =
+// base, specular 0.04; glossiness 1 - roughness) map to the same kd, ks, n and
+// ambient, where the old ambient max(kd, ks) put the specular factor into it.
+TEST(PbrMapping, SpecularGlossinessTwinsMapAlike) {
+  const glm::dvec3 c(0.8, 0.5, 0.2);
+  for (double r : {0.0, 0.3, 0.6, 1.0}) {
+    const PhongFromPbr metal = phong_from_metallic_roughness(c, 1.0, r);
+    const PhongFromPbr metal_sg = phong_from_specular_glossiness(glm::dvec3(0.0), c, 1.0 - r);
+    const PhongFromPbr dielectric = phong_from_metallic_roughness(c, 0.0, r);
+    const PhongFromPbr dielectric_sg = phong_from_specular_glossiness(c, glm::dvec3(0.04), 1.0 - r);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(metal_sg.ambient[k], metal.ambient[k], 1e-12);
+      EXPECT_NEAR(metal_sg.specular[k], metal.specular[k], 1e-9 * metal.specular[k]);
+      EXPECT_NEAR(dielectric_sg.ambient[k], dielectric.ambient[k], 1e-12);
+      EXPECT_NEAR(dielectric_sg.diffuse[k], dielectric.diffuse[k], 1e-12);
+      EXPECT_NEAR(dielectric_sg.specular[k], dielectric.specular[k], 1e-9 * dielectric.specular[k]);
+    }
+    EXPECT_NEAR(metal_sg.shininess, metal.shininess, 1e-9 * metal.shininess);
+    EXPECT_LE(metal_sg.ambient.x, c.x * pbr_lobe_albedo(r) + 1e-12);  // F0 E(r), not max(kd, ks) = c
+  }
+}
+
 }  // namespace
 }  // namespace vkphong::reference
