@@ -240,7 +240,7 @@ TEST_F(MaterialMapsTest, OcclusionScalesTheAmbientTermWithItsStrength) {
       Scene scene;
       Image img = render_quad(q, model, &scene);
       for (int c = 0; c < 3; ++c) {
-        const double full = 0.3 * glm::dvec3(0.9, 0.7, 0.5)[c];
+        const double full = 0.3 * scene.materials[0].ambient[c];  // Ia x ka (the derived mapping)
         EXPECT_NEAR(term(img, "ambient", c, 8, kSize / 2), full * (1.0 - strength), 1e-5) << to_string(model);
         EXPECT_NEAR(term(img, "ambient", c, kSize - 8, kSize / 2), full * (1.0 + strength * (128.0 / 255.0 - 1.0)), 1e-5)
             << to_string(model);
@@ -277,14 +277,15 @@ TEST_F(MaterialMapsTest, NormalMapTiltsTheNormalByTheClosedFormAmount) {
         t.normal = glm::dvec3(decode(left ? flat : tilted, false));
         return t;
       }, 1e-4, what.c_str());
-      // Closed form of the diffuse term: kd x Il x N.L.
+      // Closed form of the diffuse term: kd x Il x N.L, kd = 0.96 x 0.8 (a dielectric's 1 - F0).
+      const double kd = 0.96 * 0.8;
       const glm::dvec3 n = 2.0 * glm::dvec3(decode(tilted, false)) - 1.0;
       const double cosine = n.z / std::sqrt(scale * scale * (n.x * n.x + n.y * n.y) + n.z * n.z);
-      EXPECT_NEAR(term(img, "diffuse", 0, kSize - 8, kSize / 2), 0.8 * cosine, 1e-5) << what;
+      EXPECT_NEAR(term(img, "diffuse", 0, kSize - 8, kSize / 2), kd * cosine, 1e-5) << what;
       const glm::dvec3 f = 2.0 * glm::dvec3(decode(flat, false)) - 1.0;
-      EXPECT_NEAR(term(img, "diffuse", 0, 8, kSize / 2), 0.8 * f.z / glm::length(glm::dvec3(scale * f.x, scale * f.y, f.z)),
+      EXPECT_NEAR(term(img, "diffuse", 0, 8, kSize / 2), kd * f.z / glm::length(glm::dvec3(scale * f.x, scale * f.y, f.z)),
                   1e-5) << what;
-      EXPECT_NEAR(term(img, "diffuse", 0, 8, kSize / 2), 0.8, 1e-4) << what << ": the flat texel is (almost) no map";
+      EXPECT_NEAR(term(img, "diffuse", 0, 8, kSize / 2), kd, 1e-4) << what << ": the flat texel is (almost) no map";
     }
   }
 }
@@ -421,7 +422,7 @@ TEST_F(MaterialMapsTest, PerVertexModelsReadTheParamsMapAtTheVertices) {
     for (int x = 4; x < kSize - 4; x += 7) {
       const double u = (x + 0.5) / kSize;
       for (int c = 0; c < 3; ++c) {
-        const double kd = glm::dvec3(0.8, 0.6, 0.4)[c];
+        const double kd = 0.96 * glm::dvec3(0.8, 0.6, 0.4)[c];  // metallic 0: (1 - 0.04) c
         if (model == ShadingModel::Flat) {
           // Lower-left triangle (centroid u = 1/3: metallic), upper-right (u = 2/3: not).
           EXPECT_NEAR(term(img, "diffuse", c, x, kSize - 2), 0.0, 1e-6) << "flat at " << x;

@@ -1,7 +1,8 @@
 // Base colour textures and alpha modes on the device, against closed forms:
 // a square filling an orthographic view, textured with a tiny PNG written by
 // the test (a data: URI), lit head-on by one directional light so that each
-// pixel is kd x the texel's linear colour (+ a constant highlight for pbr).
+// pixel is kd x the texel's linear colour (pbr: the derived mapping's kd and
+// constant rough highlight).
 // Tolerances are stated per test (measured values in the commit message).
 #include <cmath>
 #include <algorithm>
@@ -22,6 +23,7 @@
 #include "png_data.h"
 #include "requirements/requirements.h"
 #include "scene/gltf_loader.h"
+#include "scene/pbr_mapping.h"
 #include "textured_quads.h"
 
 namespace vkphong::test {
@@ -105,9 +107,13 @@ class TextureAlphaTest : public DeviceTest {
   std::string dir_;
 };
 
-// pbr baseColorTexture x baseColorFactor (kd), NEAREST: at texel centres the
-// pixel is kd x linear(texel) + the constant Blinn highlight 0.04 (n = 1,
-// N.H = 1 head-on). Tolerance 3e-3 absolute: lavapipe's sRGB decode and filtering differ from the exact sRGB curve by up to 2.1e-3 (measured).
+// A roughness-1 dielectric of base colour c lit head on by Il = 1 (the
+// derived mapping, scene/pbr_mapping.h): kd = 0.96 c and the n = 0 highlight
+// ks = 0.04 x pbr_lobe_scale(1), constant.
+glm::dvec3 rough_dielectric(const glm::dvec3& c) { return 0.96 * c + glm::dvec3(0.04 * pbr_lobe_scale(1.0)); }
+
+// pbr baseColorTexture x baseColorFactor (c), NEAREST: at texel centres the
+// pixel is rough_dielectric(c x linear(texel)). Tolerance 3e-3 absolute: lavapipe's sRGB decode and filtering differ from the exact sRGB curve by up to 2.1e-3 (measured).
 TEST_F(TextureAlphaTest, PixelIsKdTimesTheTexelsLinearColourAtTexelCentres) {
   const glm::dvec3 kd(0.8, 0.6, 0.4);
   json m = {{"pbrMetallicRoughness", {{"baseColorFactor", {kd.x, kd.y, kd.z, 1.0}}, {"metallicFactor", 0.0},
@@ -118,7 +124,7 @@ TEST_F(TextureAlphaTest, PixelIsKdTimesTheTexelsLinearColourAtTexelCentres) {
     for (int j = 0; j < kTex; ++j)
       for (int i = 0; i < kTex; ++i) {
         const int x = (2 * i + 1) * kSize / (2 * kTex), y = (2 * j + 1) * kSize / (2 * kTex);
-        const glm::dvec3 want = kd * texel_linear(j * kTex + i) + glm::dvec3(0.04);
+        const glm::dvec3 want = rough_dielectric(kd * texel_linear(j * kTex + i));
         for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(rgb(img, x, y)[c] - want[c]));
         EXPECT_EQ(img.at(x, y, 3), 1.0f);
       }
@@ -188,7 +194,7 @@ TEST_F(TextureAlphaTest, TextureTransformMovesTexels) {
                         Case{{0.1, 0.2}, {1, 1}, 0.6}}) {
     json m = lambert_textured();
     json tt = {{"offset", {k.offset.x, k.offset.y}}, {"scale", {k.scale.x, k.scale.y}}, {"rotation", k.rotation}};
-    // The transform sits on a pbr textureInfo; a pbr material with metallic 0 has a 0.04 highlight.
+    // The transform sits on a pbr textureInfo (a rough dielectric: rough_dielectric()).
     m = {{"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 1.0},
                                    {"baseColorTexture", {{"index", 0}, {"extensions", {{"KHR_texture_transform", tt}}}}}}}};
     Image img = render_file(write_scene(dir_ + "/transform.gltf", {{0.0, {0, 0}, {1, 1}, m}}, kNearestRepeat));
@@ -201,7 +207,7 @@ TEST_F(TextureAlphaTest, TextureTransformMovesTexels) {
         const glm::dvec2 t = glm::dvec2(c * su.x + s * su.y, -s * su.x + c * su.y) + k.offset;
         const int texel = repeat_texel(t);
         if (texel < 0) continue;
-        const glm::dvec3 want = texel_linear(texel) + glm::dvec3(0.04);
+        const glm::dvec3 want = rough_dielectric(texel_linear(texel));
         for (int ch = 0; ch < 3; ++ch) ASSERT_NEAR(img.at(x, y, ch), want[ch], 3e-3) << x << "," << y << " rotation " << k.rotation;
         ++checked;
       }
@@ -224,7 +230,7 @@ TEST_F(TextureAlphaTest, TextureTransformWorkedExampleShowsTheLowerLeftQuadrant)
       int best = -1;
       double best_d = 1e9;
       for (int t = 0; t < kTex * kTex; ++t) {
-        const double d = glm::length(px - texel_linear(t) - glm::dvec3(0.04));
+        const double d = glm::length(px - rough_dielectric(texel_linear(t)));
         if (d < best_d) best_d = d, best = t;
       }
       ASSERT_LT(best_d, 5e-3) << "pixel " << x << "," << y << " is no texel";
