@@ -163,7 +163,7 @@ LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) 
   real3 diffuse = real3(0), specular = real3(0), transmitted = real3(0);
   real3 ks = ks_fixed + ks_tinted;
 
-  if (m.flags.y == 1u) {  // lit: not CONSTANT (emission and ambient only) nor unlit
+  if (m.flags.y == kShadeLit) {  // lit: not CONSTANT (emission and ambient only) nor unlit
     Surface s;
     s.P = real3(P_in);
     s.N = real3(N_in);
@@ -190,8 +190,9 @@ LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) 
     }
   }
   LightingTerms t;
-  bool unlit = m.flags.y == 2u;
-  t.emission = unlit ? m.diffuse.rgb * color_in : m.emission.rgb;
+  bool unlit = m.flags.y == kShadeUnlit;
+  t.emission = unlit ? m.diffuse.rgb * color_in
+               : m.flags.y == kShadeColoredEmission ? m.emission.rgb * color_in : m.emission.rgb;
   t.ambient = unlit ? vec3(0.0) : vec3(ambient);
   t.diffuse = vec3(diffuse);
   t.specular = vec3(specular);

@@ -6,6 +6,7 @@ add_executable(vkphong_unit_tests
   reference_test.cpp
   loader_test.cpp
   loader_robustness_test.cpp
+  instancing_loader_test.cpp
   encoded_fixtures.cpp
   gltf_bytes.cpp
   material_maps_loader_test.cpp
@@ -40,6 +41,8 @@ add_executable(vkphong_device_tests
   gltf_writer.cpp
   gltf_bytes.cpp
   render_closed_form_test.cpp
+  instancing_test.cpp
+  points_lines_test.cpp
   render_scenes_test.cpp
   plane_scene.cpp
   lighting_model_test.cpp
@@ -84,6 +87,11 @@ add_test(NAME outputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outputs_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 set_tests_properties(outputs PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
 
+# FLIP against closed forms and the reference implementation's numbers: no device.
+add_executable(vkphong_flip_tests flip_test.cpp auto_shading_test.cpp)
+target_link_libraries(vkphong_flip_tests PRIVATE vkphong_core GTest::gtest_main)
+gtest_discover_tests(vkphong_flip_tests DISCOVERY_MODE PRE_TEST)
+
 # Image comparison, heatmap, regress manifest and reports: no device.
 add_executable(vkphong_compare_tests compare_test.cpp sharding_test.cpp)
 target_link_libraries(vkphong_compare_tests PRIVATE vkphong_core GTest::gtest_main)
@@ -93,6 +101,9 @@ gtest_discover_tests(vkphong_compare_tests DISCOVERY_MODE PRE_TEST)
 add_test(NAME diff_vs_idiff
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/diff_vs_idiff_test.py $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 set_tests_properties(diff_vs_idiff PROPERTIES SKIP_RETURN_CODE 77)
+# diff --metric flip and regress's "flip" thresholds end to end.
+add_test(NAME flip_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/flip_cli_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
+set_tests_properties(flip_cli PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
 # vkphong regress: our goldens, --update, shards, reports; the thresholds' sensitivity; the HTML report in Chromium.
 foreach(t regress regress_sensitivity report_chromium)
   add_test(NAME ${t} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${t}_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})

@@ -189,7 +189,8 @@ LightingTerms shade(const Material& material, const std::vector<Light>& lights, 
     terms.emission = material.diffuse * color;
     return terms;
   }
-  terms.emission = material.emission;
+  // Unlit points and lines: COLOR_0 multiplies the emission too.
+  terms.emission = !material.lit && material.vertex_colored_emission ? material.emission * color : material.emission;
   terms.ambient = ambient_term(material, scene_ambient, color);
   if (!material.lit) return terms;  // CONSTANT: emission and ambient only
 
