@@ -66,6 +66,7 @@ VKPHONG_CONST kTexelSpecularGlossiness = 2;
 VKPHONG_CONST kShadeConstant = 0;
 VKPHONG_CONST kShadeLit = 1;
 VKPHONG_CONST kShadeColoredEmission = 2;
+VKPHONG_CONST kShadeUnlit = 3;           // KHR_materials_unlit: diffuse x COLOR_0 as emission, nothing else
 // Material.texture.x when the material has no base colour texture.
 VKPHONG_CONST kNoTexture = 0xffffffffu;
 // Material.texture.y: glTF alphaMode.
@@ -91,9 +92,9 @@ struct Material {
   vec4 ambient;       // rgb: ka x colour, w: alphaCutoff (MASK)
   vec4 diffuse;       // rgb: kd x colour, w: opacity
   vec4 specular;      // rgb: ks x specular colour, w: shininess n
-  vec4 emission;      // rgb
+  vec4 emission;      // rgb, w: ambient_per_specular (scene.h: how COLOR_0 tints)
   vec4 transmission;  // rgb: kt, w: nt
-  vec4 refraction;    // x: eta2 / eta1
+  vec4 refraction;    // x: eta2 / eta1, yzw: specular_tinted (the part of ks COLOR_0 multiplies)
   uvec4 flags;        // x: specular model, y: kShade*, z: double sided, w: Schlick W(theta)
   uvec4 texture;      // x: base colour texture (kNoTexture: none), y: alpha mode
   uvec4 maps;         // x: bit per map present, y: bit per map on TEXCOORD_1, z: texel model (kTexel*)

@@ -2,7 +2,7 @@
 // Hybrid shading, per vertex: the whole model as in gouraud.vert, with the
 // specular kept apart from the rest (hybrid.frag may replace it per fragment),
 // and the position and normal passed on as phong.vert does, for those fragments.
-// Locations stay below 14 because everything passes through hybrid.geom, and
+// Locations stay below 15 because everything passes through hybrid.geom, and
 // lavapipe's maxGeometryInputComponents is 64 (16 locations): the AOV build
 // derives the beauty's parts from the five terms instead of passing them too.
 #extension GL_GOOGLE_include_directive : require
@@ -33,6 +33,8 @@ layout(location = 11) out vec4 out_uv;  // TEXCOORD_0, TEXCOORD_1
 // phong.vert's varyings: world position (w: COLOR_0's alpha), the normal as given (renormalised per fragment).
 layout(location = 12) out vec4 out_position_alpha;
 layout(location = 13) out vec3 out_raw_normal;
+// COLOR_0's rgb, for the per-fragment highlight (it tints a metal's).
+layout(location = 14) out vec3 out_color;
 
 #ifdef VKPHONG_AOV
 void write_terms(LightingTerms t, bool back) {
@@ -66,11 +68,14 @@ void main() {
   out_back_rest = all_but_specular(back);
   out_front_specular = front.specular;
   out_back_specular = back.specular;
-  out_front_textured = front.ambient + front.diffuse;
-  out_back_textured = back.ambient + back.diffuse;
+  // Unlit: the base colour is the emission (the texel multiplies it).
+  const bool unlit = m.flags.y == kShadeUnlit;
+  out_front_textured = unlit ? front.emission : front.ambient + front.diffuse;
+  out_back_textured = unlit ? back.emission : back.ambient + back.diffuse;
 #endif
   out_uv = in_uv;
   out_position_alpha = vec4(position, in_color.a);
   out_raw_normal = raw_normal;
+  out_color = in_color.rgb;
   gl_Position = frame.view_proj * vec4(position, 1.0);
 }

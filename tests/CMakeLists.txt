@@ -11,6 +11,7 @@ add_executable(vkphong_unit_tests
   gltf_bytes.cpp
   material_maps_loader_test.cpp
   material_maps_reference_test.cpp
+  pbr_mapping_test.cpp
   crash_replay_test.cpp
   gltf_writer.cpp
   assets.cpp
@@ -45,6 +46,7 @@ add_executable(vkphong_device_tests
   render_scenes_test.cpp
   plane_scene.cpp
   lighting_model_test.cpp
+  pbr_tint_unlit_test.cpp
   extremes_test.cpp
   specialization_test.cpp
   baked_constants_test.cpp
