@@ -95,6 +95,9 @@ add_library(vkphong_core STATIC
   ${VKPHONG_LOADER_SOURCES}
   renderer/reference/lighting.cpp
   renderer/reference/material_maps.cpp
+  renderer/reference/environment.cpp
+  renderer/image/environment_map.cpp
+  renderer/scene/environment.cpp
   renderer/vk/check.cpp
   renderer/vk/context.cpp
   renderer/vk/validation_log.cpp
