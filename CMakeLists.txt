@@ -19,13 +19,14 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # as C arrays in headers in the build tree; spirv_table.h indexes them all.
 set(SHADER_INCLUDES shaders/gpu_types.h shaders/bindings.glsl shaders/precision.glsl shaders/specialization.glsl shaders/lighting.glsl shaders/texturing.glsl
                     shaders/outputs.glsl shaders/highlight_bound.glsl shaders/reduced_normals.glsl
-                    shaders/fast_phong_interface.glsl shaders/flat_constants.glsl shaders/baked_constants.glsl shaders/phong_vertex.glsl shaders/phong_fragment.glsl shaders/vertex_lit_vertex.glsl shaders/vertex_lit_interface.glsl shaders/face_normal.glsl shaders/vertex_lit_fragment.glsl shaders/finite.glsl shaders/maps.glsl)
+                    shaders/fast_phong_interface.glsl shaders/flat_constants.glsl shaders/baked_constants.glsl shaders/phong_vertex.glsl shaders/phong_fragment.glsl shaders/vertex_lit_vertex.glsl shaders/vertex_lit_interface.glsl shaders/face_normal.glsl shaders/vertex_lit_fragment.glsl shaders/finite.glsl shaders/maps.glsl shaders/environment.glsl shaders/environment_common.glsl)
 set(SHADER_SOURCES shaders/flat.vert shaders/flat.frag shaders/flat_lean.vert shaders/flat_lean.frag shaders/gouraud.vert shaders/gouraud.frag
                    shaders/gouraud_lean.vert shaders/gouraud_lean.frag shaders/phong_lean.vert shaders/phong_lean.frag
                    shaders/phong.vert shaders/phong.frag shaders/phong_flat.vert shaders/phong_flat.frag shaders/hybrid.vert shaders/hybrid.geom shaders/hybrid.frag
                    shaders/fast_phong.geom shaders/fast_phong.frag
                    shaders/reduced_normals_gbuffer.frag shaders/reduced_normals_lattice.comp
-                   shaders/reduced_normals_fill.comp)
+                   shaders/reduced_normals_fill.comp
+                   shaders/environment_resample.comp shaders/environment_prefilter.comp shaders/environment_sh.comp)
 set(SHADER_OUT ${CMAKE_BINARY_DIR}/shaders)
 file(MAKE_DIRECTORY ${SHADER_OUT})
 # light_types.glsl (the light tags, their count constants and loops) is written
@@ -113,6 +114,7 @@ add_library(vkphong_core STATIC
   renderer/frame/frame_renderer.cpp
   renderer/frame/prepared_frame.cpp
   renderer/frame/reduced_normals_pass.cpp
+  renderer/frame/environment_pass.cpp
   renderer/frame/render_target.cpp
   renderer/frame/render_area.cpp
   renderer/frame/frame_memory.cpp

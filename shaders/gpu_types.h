@@ -37,6 +37,8 @@ VKPHONG_CONST kBindingMaterial = 4;
 // 128 x 96 bytes = 12 KiB, within every device's maxUniformBufferRange (>= 16 KiB).
 VKPHONG_CONST kBindingUniformLights = 5;
 VKPHONG_CONST kMaxUniformLights = 128;
+// The environment light's SH coefficients and prefiltered lobe levels (shaders/environment.glsl).
+VKPHONG_CONST kBindingEnvironment = 6;
 // Descriptor set 1 (kSetTexture), one per material, bound per draw: binding
 // kBindingMaps + slot is the material's map in that slot (kMap*), or a 1x1
 // white texture. (Not an array indexed by material: lavapipe lacks

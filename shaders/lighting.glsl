@@ -3,6 +3,7 @@
 // the conventions both follow. Vectors: L towards the light, V towards the eye.
 #include "precision.glsl"
 #include "specialization.glsl"
+#include "environment.glsl"
 
 // 1e-12 in fp32 and fp64; fp16 cannot hold it (its smallest normal number is
 // 6.1e-5), so there the guards below use that instead.
@@ -136,6 +137,19 @@ void accumulate(Light light, uint type, Surface s, inout real3 diffuse, inout re
   }
 }
 
+// The environment's two terms at s: occlusion x kd x E(N)/pi, and ks x the
+// lobe's weight x the lobe average about R = reflect(-V, N). Evaluated in
+// fp32 (the prefiltered buffer's precision), then taken to `real`.
+void accumulate_environment(Surface s, real occlusion, inout real3 ambient, inout real3 specular) {
+  vec3 N = vec3(s.N), V = vec3(s.V);
+  ambient += occlusion * s.kd * real3(environment_irradiance(N));
+  if ((kUber || kSpecular) && s.specular_model != kSpecularNone) {
+    float m = environment_lobe_exponent(s.specular_model, float(s.n));
+    vec3 R = 2.0 * dot(N, V) * N - V;
+    specular += s.ks * real3(environment_lobe_weight(m) * environment_lobe(R, m));
+  }
+}
+
 // The material's highlight model after --specular (frame.options.x), which
 // overrides it unless the material has none. hybrid.geom's bound reads it too.
 uint specular_model_of(Material m) {
@@ -176,6 +190,10 @@ LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) 
       VKPHONG_FOR_EACH_LIGHT(VKPHONG_ACCUMULATE)
 #undef VKPHONG_ACCUMULATE
     }
+    // --- environment light (environment.glsl): its diffuse joins the ambient
+    // term it generalises, its reflection the specular term.
+    if (kEnvironment) accumulate_environment(s, real(1.0 - m.map_params.w), ambient, specular);
+    // --- end environment light
   }
   LightingTerms t;
   t.emission = m.emission.rgb;

@@ -48,4 +48,7 @@ layout(constant_id = 22) const bool kNormalFallback = true;
 // Appended: whether any drawn primitive has COLOR_0 (else every vertex colour
 // is white and its interpolation and products fold away).
 layout(constant_id = 23) const bool kVertexColors = true;
+// Appended (id 40, clear of other appended ranges): whether the render has an
+// environment light (environment.glsl); without one its terms fold away.
+layout(constant_id = 40) const bool kEnvironment = true;
 #endif

@@ -67,7 +67,9 @@ Material textured_material(Material m, TexCoord c, vec4 base) {
   vec4 p = params ? sample_map(params_texture, m, kMapParams, c) : vec4(1.0);
   m = map_texels(m, base, has_texture(m), p, params);
   m.emission.rgb *= emissive_texel(m, c);
-  m.ambient.rgb *= occlusion_factor(m, c);
+  float occlusion = occlusion_factor(m, c);
+  m.ambient.rgb *= occlusion;
+  m.map_params.w = 1.0 - occlusion;  // for the environment's diffuse (lighting.glsl)
   return m;
 }
 

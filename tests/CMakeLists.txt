@@ -40,6 +40,7 @@ add_executable(vkphong_device_tests
   gltf_writer.cpp
   gltf_bytes.cpp
   render_closed_form_test.cpp
+  environment_render_test.cpp
   render_scenes_test.cpp
   plane_scene.cpp
   lighting_model_test.cpp

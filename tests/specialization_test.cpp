@@ -90,7 +90,10 @@ TEST(Specialization, HostConstantsAreTheShadersConstants) {
   const auto constants = Specialization{}.constants();
   ASSERT_EQ(constants.size(), glsl.size());
   for (size_t i = 0; i < constants.size(); ++i) {
-    EXPECT_EQ(constants[i].id, i);
+    // Ids are unique and sorted; appended ranges may leave gaps (id 24 is kept
+    // for the next light type, the environment's is 40).
+    if (i > 0) EXPECT_LT(constants[i - 1].id, constants[i].id);
+    EXPECT_TRUE(glsl.count(constants[i].id)) << "constant_id " << constants[i].id << " not in the shaders";
     std::string camel = "k";
     bool upper = true;
     for (char c : constants[i].name) {

@@ -25,6 +25,7 @@ const char* const kInfoHelp =
     "  --json                print JSON instead of text\n"
     "  --shading, --specular, --precision, --aov, --uber: as for render\n"
     "  --scene, --lights, --camera, --size: as for render\n"
+    "  --environment, --environment-rotation, --environment-intensity: as for render\n"
     "  -h, --help            this text\n";
 
 int info_command(const std::vector<std::string>& argv) {

@@ -45,6 +45,11 @@ const char* const kRenderHelp =
     "                        65504 is an error). The EXR stays float unless --half\n"
     "  --samples N           MSAA samples per pixel, averaged: 1 | 4 on lavapipe\n"
     "                        (default 1); A becomes fractional coverage at edges\n"
+    "  --environment E       neutral | none (default), or an equirectangular .exr or\n"
+    "                        .hdr FILE: light from every direction (neutral: a\n"
+    "                        built-in studio)\n"
+    "  --environment-rotation DEG  turn the environment about +Y (default 0)\n"
+    "  --environment-intensity S   multiply the environment (default 1)\n"
     "  --aov                 also write layers normal.X/Y/Z, depth.Z (distance along\n"
     "                        the view axis) and each term: emission.*, ambient.*,\n"
     "                        diffuse.*, specular.*, transmitted.* (they sum to R,G,B)\n"
@@ -131,6 +136,7 @@ int render_command(const std::vector<std::string>& argv) {
                     {"vkphong:specular", settings.specular ? to_string(*settings.specular) : "per material"},
                     {"vkphong:precision", to_string(settings.precision)},
                     {"vkphong:lights", scene.default_lights ? "default" : "scene"},
+                    {"vkphong:environment", describe_environment(environment_settings_from(args))},
                     {"vkphong:size", std::to_string(result.image.width) + "x" + std::to_string(result.image.height)},
                     {"vkphong:version", VKPHONG_VERSION},
                     {"vkphong:device", device},

@@ -1,13 +1,15 @@
 #include "cli/render_options.h"
 
 #include "frame/render_target.h"
+#include "scene/environment.h"
 #include "util/error.h"
 
 namespace vkphong::cli {
 
 void add_render_options(OptionSpec& spec) {
   spec.with_value.insert(
-      {"--size", "--shading", "--specular", "--camera", "--scene", "--precision", "--color-format", "--samples", "--lights"});
+      {"--size", "--shading", "--specular", "--camera", "--scene", "--precision", "--color-format", "--samples", "--lights",
+       "--environment", "--environment-rotation", "--environment-intensity"});
   spec.flags.insert({"--aov", "--uber"});
 }
 
@@ -33,10 +35,20 @@ RenderSettings render_settings_from(const Args& args) {
     if (!mode) fail(ErrorKind::Usage, "--lights " + *l + ": expected auto, scene or default");
     settings.lights = *mode;
   }
+  EnvironmentSettings environment = environment_settings_from(args);
+  if (auto map = resolve_environment(environment)) settings.environment = std::make_shared<const EnvironmentMap>(std::move(*map));
   settings.aov = args.flag("--aov");
   settings.uber = args.flag("--uber");
   read_target_options(args, settings.color_format, settings.samples);
   return settings;
+}
+
+EnvironmentSettings environment_settings_from(const Args& args) {
+  EnvironmentSettings e;
+  if (auto v = args.value("--environment")) e.source = parse_environment_source(*v, e.path);
+  e.rotation = args.real("--environment-rotation").value_or(0.0);
+  e.intensity = args.real("--environment-intensity").value_or(1.0);
+  return e;
 }
 
 void read_target_options(const Args& args, ColorFormat& color_format, int& samples) {

@@ -7,6 +7,7 @@
 
 #include "cli/args.h"
 #include "frame/render_settings.h"
+#include "scene/environment.h"
 #include "scene/gltf_loader.h"
 
 namespace vkphong::cli {
@@ -15,6 +16,8 @@ namespace vkphong::cli {
 // (with a value), --aov --uber (flags).
 void add_render_options(OptionSpec& spec);
 RenderSettings render_settings_from(const Args& args);
+// --environment, --environment-rotation, --environment-intensity (scene/environment.h).
+EnvironmentSettings environment_settings_from(const Args& args);
 // --color-format rgba32f|rgba16f and --samples N (MSAA; a power of two here,
 // what the device supports is checked when the frame is prepared). Also bench's.
 void read_target_options(const Args& args, ColorFormat& color_format, int& samples);

@@ -1,6 +1,7 @@
 #include "frame/frame_renderer.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "frame/render_target.h"
 #include "scene/camera.h"
@@ -86,7 +87,7 @@ std::unique_ptr<PreparedFrame> FrameRenderer::prepare(const Scene& scene, const 
   int width = settings.width, height = settings.height;
   if (width <= 0 || height <= 0) default_image_size(scene, settings.camera, width, height);
   Camera camera = choose_camera(scene, settings.camera, double(width) / height, notes);
-  if (notes && scene.lights.empty() && scene.ambient == glm::dvec3(0.0))
+  if (notes && scene.lights.empty() && scene.ambient == glm::dvec3(0.0) && !settings.environment)
     notes->push_back("the scene has no lights and no extras.ambient: only emission will show");
   if (camera_out) *camera_out = camera;
   PipelineSet& pipelines = pipelines_for(settings);
@@ -100,6 +101,12 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
   RenderResult result;
   std::unique_ptr<PreparedFrame> frame = prepare(scene, settings, &result.camera, &result.notes);
   result.gpu_draw_ms = frame->draw().gpu_ms;
+  if (settings.environment) {  // the one cost an environment adds before the first frame
+    char note[160];
+    std::snprintf(note, sizeof note, "environment %dx%d prefiltered on the device in %.1f ms (timestamps)",
+                  settings.environment->width, settings.environment->height, frame->environment_prefilter_ms());
+    result.notes.push_back(note);
+  }
   result.image = frame->read_image();
   result.pipelines_created = pipelines_created();
   result.pipeline_creation_ms = pipeline_creation_ms();

@@ -11,6 +11,7 @@
 #include <Imath/half.h>
 
 #include "frame/draw_pipelines.h"
+#include "frame/environment_pass.h"
 #include "frame/frame_memory.h"
 #include "frame/gpu_scene.h"
 #include "frame/render_area.h"
@@ -166,6 +167,8 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   constants.options = glm::uvec4(settings.specular ? uint32_t(*settings.specular) : gpu::kSpecularNone,
                                  gpu_scene_->light_count(), 0u, 0u);
   frame_constants_ = vk::Buffer(ctx, sizeof(constants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+  // The environment's prefiltered buffer, computed once here (a zero header without one).
+  environment_ = std::make_unique<EnvironmentPass>(ctx, settings.environment.get());
   std::memcpy(frame_constants_.mapped(), &constants, sizeof(constants));
 
   DrawPipelines draw_pipelines;
@@ -224,7 +227,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
     reduced_ = std::make_unique<ReducedNormalsPass>(
         ctx, requirements.specialization(), settings.precision, settings.aov, width, height, settings.reduced_step,
         ReducedNormalsPass::Buffers{frame_constants_.handle(), gpu_scene_->lights().handle(),
-                                    gpu_scene_->materials().handle()},
+                                    gpu_scene_->materials().handle(), environment_->buffer()},
         colors_);
   create_queries();
   if (!reduced) prepare_attachments();
@@ -233,13 +236,15 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
 
 PreparedFrame::~PreparedFrame() = default;
 
+double PreparedFrame::environment_prefilter_ms() const { return environment_->prefilter_ms(); }
+
 void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout) {
   const auto& textures = gpu_scene_->textures().descriptors();
   const uint32_t texture_count = uint32_t(textures.size());
   const uint32_t material_sets = uint32_t(std::max<size_t>(materials_maps_.size(), 1));  // at most one per material
   VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
                                   {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
-                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4},
+                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5},
                                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, material_sets * gpu::kMapCount}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.maxSets = 1 + material_sets;
@@ -268,7 +273,8 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
        {gpu_scene_->uniform_materials().handle(), 0, sizeof(gpu::Material)}},
       // The first kMaxUniformLights lights (the buffer holds at least that many).
       {gpu::kBindingUniformLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-       {gpu_scene_->lights().handle(), 0, gpu::kMaxUniformLights * sizeof(gpu::Light)}}};
+       {gpu_scene_->lights().handle(), 0, gpu::kMaxUniformLights * sizeof(gpu::Light)}},
+      {gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {environment_->buffer(), 0, VK_WHOLE_SIZE}}};
   std::vector<VkWriteDescriptorSet> writes;
   for (const Binding& b : bindings) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};

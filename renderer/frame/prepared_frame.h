@@ -24,6 +24,7 @@
 namespace vkphong {
 namespace vk { class Context; }
 class DrawPipelines;
+class EnvironmentPass;
 class GpuScene;
 class PipelineSet;
 class ReducedNormalsPass;
@@ -60,6 +61,8 @@ class PreparedFrame {
   // How `model`'s lighting stage gets its per-draw lighting values in this
   // frame (SceneRequirements::per_draw_values; the bench JSON reports it).
   const char* per_draw_values(ShadingModel model) const { return per_draw_values_[int(model)]; }
+  // Device time of the environment's prefilter passes (ms, timestamps; 0 without an environment).
+  double environment_prefilter_ms() const;
 
  private:
   void create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout);
@@ -83,6 +86,7 @@ class PreparedFrame {
   AttachmentLayout attachments_;  // of colors_ (and msaa_colors_): the beauty's planes, its RGBA, or the AOV layers
   VkSampleCountFlagBits samples_;
   std::unique_ptr<GpuScene> gpu_scene_;
+  std::unique_ptr<EnvironmentPass> environment_;  // the environment light's buffer (binding kBindingEnvironment)
   std::unique_ptr<ReducedNormalsPass> reduced_;  // when a draw is opaque/MASK reduced-normals
   std::optional<ShadingModel> deferred_model_;    // the model (LightingStage::Deferred) reduced_ lights
   std::array<const char*, kShadingModelCount> per_draw_values_{};

@@ -65,14 +65,15 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   constexpr VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
   VkDescriptorSetLayoutBinding set0[] = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, cs, nullptr},
                                          {gpu::kBindingLights, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                         {gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}};
+                                         {gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                         {gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}};
   // Set 1: params, counters, the G-buffer, the outputs.
   std::vector<VkDescriptorSetLayoutBinding> set1 = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, cs, nullptr},
                                                     {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}};
   const uint32_t images = uint32_t(gbuffer_.size() + outputs.size());
   for (uint32_t i = 0; i < images; ++i) set1.push_back({2 + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, cs, nullptr});
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  dci.bindingCount = 3;
+  dci.bindingCount = 4;
   dci.pBindings = set0;
   VK_CHECK(vkCreateDescriptorSetLayout(device, &dci, nullptr, set_layouts_[0].put({device})));
   dci.bindingCount = uint32_t(set1.size());
@@ -85,7 +86,7 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   VK_CHECK(vkCreatePipelineLayout(device, &lci, nullptr, layout_.put({device})));
 
   VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
-                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 3},
+                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4},
                                   {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, images}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.maxSets = 2;
@@ -102,7 +103,8 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
                                     {buffers.lights, 0, VK_WHOLE_SIZE},
                                     {buffers.materials, 0, VK_WHOLE_SIZE},
                                     {params_.handle(), 0, VK_WHOLE_SIZE},
-                                    {counters_.handle(), 0, VK_WHOLE_SIZE}};
+                                    {counters_.handle(), 0, VK_WHOLE_SIZE},
+                                    {buffers.environment, 0, VK_WHOLE_SIZE}};
   std::vector<VkDescriptorImageInfo> image_infos;
   for (const vk::Image& g : gbuffer_) image_infos.push_back({VK_NULL_HANDLE, g.view(), VK_IMAGE_LAYOUT_GENERAL});
   for (const vk::Image& o : outputs) image_infos.push_back({VK_NULL_HANDLE, o.view(), VK_IMAGE_LAYOUT_GENERAL});
@@ -119,6 +121,7 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   buffer_write(sets_[0], gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &infos[0]);
   buffer_write(sets_[0], gpu::kBindingLights, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &infos[1]);
   buffer_write(sets_[0], gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &infos[2]);
+  buffer_write(sets_[0], gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &infos[5]);
   buffer_write(sets_[1], 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &infos[3]);
   buffer_write(sets_[1], 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &infos[4]);
   VkWriteDescriptorSet iw{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};

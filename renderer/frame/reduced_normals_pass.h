@@ -38,7 +38,7 @@ class ReducedNormalsPass {
  public:
   // The set-0 buffers shade() reads (frame constants, lights, materials).
   struct Buffers {
-    VkBuffer frame, lights, materials;
+    VkBuffer frame, lights, materials, environment;
   };
   // `outputs`: the frame's colour attachments (beauty, + AOVs), created with STORAGE usage.
   ReducedNormalsPass(const vk::Context& ctx, const Specialization& specialization, Precision precision, bool aov,

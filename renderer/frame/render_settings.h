@@ -2,8 +2,10 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 
+#include "image/environment_map.h"
 #include "scene/default_lights.h"
 #include "scene/scene.h"
 
@@ -36,6 +38,9 @@ struct RenderSettings {
   // SceneRequirements::kMaxBakedMaterials; 0: never (tests that need the
   // uniform-buffer arithmetic bit for bit).
   uint32_t max_baked_materials = 1;
+  // The environment light, rotated and scaled (scene/environment.h's
+  // resolve_environment); none: no environment term, no cost.
+  std::shared_ptr<const EnvironmentMap> environment;
 };
 
 }  // namespace vkphong

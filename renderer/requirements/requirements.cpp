@@ -75,6 +75,7 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     }
     if (m.transmission != glm::dvec3(0.0)) r.transmission = true;
   }
+  r.environment = settings.environment != nullptr;
   r.shading_models.assign(models.begin(), models.end());
   const bool deferred = std::any_of(models.begin(), models.end(), [](ShadingModel m) {
     return shading_model_info(m).stage == LightingStage::Deferred;
@@ -176,13 +177,13 @@ std::string describe(const SceneRequirements& r) {
                 "transmission %s, emission %s, ambient %s, CONSTANT materials %s\n"
                 "vertex colours %s, double-sided %s, generated normals %s, textures %u, alpha modes %s\n"
                 "material maps: params %s, emissive %s, occlusion %s, normal %s\n"
-                "precision %s, AOVs %s\n",
+                "precision %s, AOVs %s, environment light %s\n",
                 r.default_lights ? "vkphong's default rig" : "the scene's", counts.c_str(), yes(r.inverse_square), yes(r.range_window),
                 yes(r.custom_attenuation), yes(r.smooth_spot), yes(r.warn_spot), yes(r.phong_specular),
                 yes(r.blinn_specular), yes(r.schlick), yes(r.transmission), yes(r.emission), yes(r.ambient),
                 yes(r.constant_materials), yes(r.vertex_colors), yes(r.double_sided), yes(r.generated_normals),
                 r.textures, modes.c_str(), yes(r.param_maps), yes(r.emissive_maps), yes(r.occlusion_maps),
-                yes(r.normal_maps), to_string(r.precision), yes(r.aov));
+                yes(r.normal_maps), to_string(r.precision), yes(r.aov), yes(r.environment));
   out += buf;
   out += "shading models in use:\n";
   for (const std::string& reason : r.reasons) out += "  " + reason + "\n";
@@ -208,6 +209,7 @@ std::string to_json(const SceneRequirements& r, const Scene& scene) {
                 {"transmission", r.transmission},     {"emission", r.emission},             {"ambient", r.ambient},
                 {"constant_materials", r.constant_materials}};
   j["vertex_colors"] = r.vertex_colors;
+  j["environment"] = r.environment;
   j["double_sided"] = r.double_sided;
   j["generated_normals"] = r.generated_normals;
   j["textures"] = r.textures;

@@ -31,12 +31,13 @@ struct ShaderFeatures {
   // Some triangle's vertex normals can interpolate to a normal that cannot be
   // normalised (can_interpolate_to_zero, scene/normals.h): the face-normal fallback is kept.
   bool normal_fallback = false;
+  bool environment = false;  // the render has an environment light (id 40)
 
   static ShaderFeatures everything() {  // every switch on, no light count: the uber pipeline's
     ShaderFeatures f;
     for (bool* b : {&f.inverse_square, &f.range_window, &f.custom_attenuation, &f.smooth_spot, &f.warn_spot,
                     &f.schlick, &f.transmission, &f.double_sided, &f.param_maps, &f.emissive_maps,
-                    &f.occlusion_maps, &f.normal_maps, &f.vertex_colors, &f.normal_fallback})
+                    &f.occlusion_maps, &f.normal_maps, &f.vertex_colors, &f.normal_fallback, &f.environment})
       *b = true;
     return f;
   }
@@ -93,7 +94,8 @@ struct Specialization : ShaderFeatures {
                                {20, "flat_constants", flat_constants},
                                {21, "baked_constants", baked_constants},
                                {22, "normal_fallback", normal_fallback},
-                               {23, "vertex_colors", vertex_colors}};
+                               {23, "vertex_colors", vertex_colors},
+                               {40, "environment", environment}};
     for (const LightTypeInfo& t : kLightTypes)
       c.push_back({t.count_constant_id, std::string(t.name) + "_lights", lights[size_t(t.type)]});
     std::sort(c.begin(), c.end(), [](const Constant& a, const Constant& b) { return a.id < b.id; });

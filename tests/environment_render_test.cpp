@@ -1,0 +1,163 @@
+// The environment light on the device against closed forms and the fp64
+// quadrature reference (reference/environment.h), for every shading model and
+// precision. The square of plane_scene.h faces the camera, lit by the
+// environment alone (no lights, no constant ambient).
+#include <cmath>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "device_fixture.h"
+#include "frame/environment_pass.h"
+#include "gltf_writer.h"
+#include "plane_scene.h"
+#include "reference/environment.h"
+#include "scene/gltf_loader.h"
+
+namespace vkphong::test {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+class EnvironmentRenderTest : public DeviceTest {
+ protected:
+  void SetUp() override {
+    DeviceTest::SetUp();
+    dir_ = make_temp_dir("environment");
+  }
+  RenderResult render_plane(const PlaneSetup& s, ShadingModel model, Precision precision,
+                            std::shared_ptr<const EnvironmentMap> env, Scene* loaded = nullptr, bool aov = false) {
+    Scene scene = load_gltf(write_plane_scene(s, dir_ + "/plane.gltf"));
+    RenderSettings settings;
+    settings.width = s.width;
+    settings.height = s.height;
+    settings.shading = model;
+    settings.precision = precision;
+    settings.lights = LightsMode::Scene;  // the file's: none
+    settings.environment = std::move(env);
+    settings.aov = aov;
+    RenderResult r = render(scene, settings);
+    if (loaded) *loaded = std::move(scene);
+    return r;
+  }
+  bool supported(Precision p) const {
+    return p == Precision::Fp32 || (p == Precision::Fp16 ? ctx_->has_float16() : ctx_->has_float64());
+  }
+  std::string dir_;
+};
+
+PlaneSetup square(double n, const char* technique = "PHONG", bool tilted = false) {
+  PlaneSetup s;
+  s.width = 40;
+  s.height = 30;
+  s.tilted_normals = tilted;
+  s.material = common_material(technique, {0, 0, 0}, {0.5f, 0.4f, 0.3f}, {0.3f, 0.4f, 0.5f}, n);
+  return s;
+}
+
+// Relative tolerance per precision: fp32's SH of a constant carries the
+// midpoint quadrature's l > 0 leakage (< 1e-4 of L on the 64x32 level,
+// tests/environment_test.cpp) and fp32 sums over ~2k texels (~1e-6);
+// fp16 stores the terms with an 11-bit mantissa (4.9e-4 relative per
+// operation, a few operations: 3e-3).
+double tolerance(Precision p) { return p == Precision::Fp16 ? 3e-3 : 5e-4; }
+
+// The compute passes' buffer against the CPU: SH9 of the level they project
+// (64 texels wide here: the map itself) as reference::sh9_project gives, to
+// fp32 summation (1e-4 relative); every prefiltered texel of a constant map is L.
+TEST_F(EnvironmentRenderTest, PrefilterBufferMatchesTheCpu) {
+  EnvironmentMap map = neutral_environment(64);
+  for (size_t i = 0; i < map.rgb.size(); i += 3) map.rgb[i + 2] *= 0.5f;  // a colour, so channels differ
+  EnvironmentPass pass(*ctx_, &map);
+  const glm::vec4* b = static_cast<const glm::vec4*>(pass.mapped());
+  reference::Sh9 sh = reference::sh9_project(map);
+  for (int k = 0; k < 9; ++k)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(b[k][c], sh[k][c], 1e-4 * std::abs(sh[0][c])) << k << " " << c;
+  EXPECT_EQ(b[9].x, 64.0f);
+  EXPECT_EQ(b[9].z, float(EnvironmentPass::level_count(64)));
+  EnvironmentMap flat = constant_environment(64, glm::dvec3(0.25, 0.5, 2.0));
+  EnvironmentPass constant(*ctx_, &flat);
+  const glm::vec4* f = static_cast<const glm::vec4*>(constant.mapped());
+  const int texels = (64 * 32 + 32 * 16 + 16 * 8 + 8 * 4);
+  for (int i = 10; i < 10 + texels; ++i) ASSERT_NEAR(f[i].z, 2.0f, 1e-5f) << i;  // fp32 sums of ~400 weights
+}
+
+// A constant environment L: every covered pixel is kd L + ks L 2/(n + 1),
+// whatever the normal and the view, in every model and precision.
+TEST_F(EnvironmentRenderTest, ConstantEnvironmentIsExactInEveryModel) {
+  const glm::dvec3 L(1.0, 2.0, 0.5);
+  auto env = std::make_shared<const EnvironmentMap>(constant_environment(64, L));
+  const double n = 15.0;
+  const glm::dvec3 expected = glm::dvec3(0.5, 0.4, 0.3) * L + glm::dvec3(0.3, 0.4, 0.5) * L * (2.0 / (n + 1.0));
+  for (ShadingModel model : kAllShadingModels)
+    for (Precision p : {Precision::Fp16, Precision::Fp32, Precision::Fp64}) {
+      if (!supported(p)) continue;
+      RenderResult r = render_plane(square(n, "PHONG", true), model, p, env);
+      int covered = 0;
+      double worst = 0.0;
+      for (int y = 0; y < r.image.height; ++y)
+        for (int x = 0; x < r.image.width; ++x) {
+          if (r.image.at(x, y, 3) < 1.0f) continue;
+          ++covered;
+          for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(r.image.at(x, y, c) - expected[c]) / expected[c]);
+        }
+      EXPECT_GT(covered, 100) << to_string(model);
+      EXPECT_LT(worst, tolerance(p)) << to_string(model) << " " << to_string(p);
+    }
+}
+
+// Without an environment the term is absent (zero), not a stale buffer: the
+// square is black with no lights and no ambient.
+TEST_F(EnvironmentRenderTest, NoEnvironmentNoTerm) {
+  RenderResult r = render_plane(square(15.0), ShadingModel::Phong, Precision::Fp32, nullptr);
+  EXPECT_EQ(r.image.at(20, 15, 0), 0.0f);
+  EXPECT_EQ(r.image.at(20, 15, 3), 1.0f);
+}
+
+// The neutral studio on the flat square, Phong per fragment and Blinn: GPU
+// against the quadrature at every 4th pixel, each term from its AOV layer
+// (the environment's diffuse is in ambient.*, its reflection in specular.*).
+// Diffuse: SH9 is within 2.7% of the largest E/pi on this map
+// (tests/environment_test.cpp), so |error| <= 0.027 max(E/pi) kd. Specular:
+// the level of exponent (W/8)^2 = 16 (W = 32; n = 16 Phong and n = 64 Blinn
+// sit exactly on it) holds the lobe over the map averaged in 8x8-texel blocks
+// (0.8 of the lobe's width each), read bilinearly: measured 1.8% of the
+// largest specular; bounded here by 4%.
+TEST_F(EnvironmentRenderTest, NeutralStudioAgainstTheQuadrature) {
+  auto env = std::make_shared<const EnvironmentMap>(neutral_environment(256));
+  const double max_irradiance = reference::environment_irradiance(*env, {0, 1, 0}).x;
+  for (auto [technique, n, blinn] : {std::tuple{"PHONG", 16.0, false}, std::tuple{"BLINN", 64.0, true}}) {
+    PlaneSetup s = square(n, technique);
+    RenderResult r = render_plane(s, ShadingModel::Phong, Precision::Fp32, env, nullptr, true);
+    const int amb = r.image.channel_index("ambient.R"), spec = r.image.channel_index("specular.R");
+    ASSERT_GE(amb, 0);
+    ASSERT_GE(spec, 0);
+    const glm::dvec3 eye(0.0, 0.0, s.camera_distance);
+    const double t = std::tan(s.yfov / 2.0), aspect = double(s.width) / s.height;
+    double worst_diffuse = 0.0, worst_specular = 0.0, largest_specular = 0.0;
+    int checked = 0;
+    for (int y = 1; y < s.height; y += 4)
+      for (int x = 1; x < s.width; x += 4) {
+        if (r.image.at(x, y, 3) < 1.0f) continue;
+        glm::dvec3 dir(t * aspect * (2.0 * (x + 0.5) / s.width - 1.0), t * (1.0 - 2.0 * (y + 0.5) / s.height), -1.0);
+        glm::dvec3 P = eye + dir * s.camera_distance;  // the square lies in z = 0
+        glm::dvec3 V = glm::normalize(eye - P);
+        reference::EnvironmentTerms e = reference::environment_terms(*env, {0, 0, 1}, V, {0.5, 0.4, 0.3},
+                                                                     {0.3, 0.4, 0.5}, n, blinn, 1.0);
+        for (int c = 0; c < 3; ++c) {
+          worst_diffuse = std::max(worst_diffuse, std::abs(r.image.at(x, y, amb + c) - e.diffuse[c]));
+          worst_specular = std::max(worst_specular, std::abs(r.image.at(x, y, spec + c) - e.specular[c]));
+          largest_specular = std::max(largest_specular, e.specular[c]);
+        }
+        ++checked;
+      }
+    EXPECT_GT(checked, 20);
+    EXPECT_LT(worst_diffuse, 0.027 * max_irradiance * 0.5) << technique;
+    EXPECT_LT(worst_specular, 0.04 * largest_specular) << technique;
+    std::printf("%s n=%g: diffuse |GPU - quadrature| %.4f (bound %.4f), specular %.4f of the largest %.4f\n",
+                technique, n, worst_diffuse, 0.027 * max_irradiance * 0.5, worst_specular, largest_specular);
+  }
+}
+
+}  // namespace
+}  // namespace vkphong::test
