@@ -15,9 +15,12 @@ namespace vk { class Context; }
 
 class EnvironmentPass {
  public:
-  // The top level's width: at most this (512: exponent (512/8)^2 = 4096) and
-  // at most the map's width, a power of two, at least 8.
-  static constexpr int kMaxTopWidth = 512;
+  // The top level's width: at most this (256: exponent (256/8)^2 = 1024) and
+  // at most the map's width, a power of two, at least 8. 512 (exponent 4096)
+  // took 0.65 s of device time for a 1024x512 map on lavapipe, more than the
+  // whole 1024x768 render without it (docs/lighting.md): the top level is 3/4
+  // of the work.
+  static constexpr int kMaxTopWidth = 256;
   static int top_width(int map_width);
   static int level_count(int top_width);  // down to width 8 (exponent 1)
 
