@@ -159,5 +159,42 @@ TEST_F(EnvironmentRenderTest, NeutralStudioAgainstTheQuadrature) {
   }
 }
 
+// A rotation of the environment rotates what the surface reflects: a bright
+// red patch on the horizon at -X (azimuth -90 degrees) lies edge-on to the
+// square (normal +Z) and adds nothing; turned by 90 degrees it lies at +Z,
+// in front of the square, where the camera's reflection about the normal
+// points. GPU against the quadrature of each rotated map. A compact bright
+// source is both approximations' worst case: SH9 rings (measured 5.5% of the
+// largest E/pi; bound 12%), and the level of exponent 4 (16x8 texels of 22.5
+// degrees, 0.8 of the lobe's width) spreads the 8x8-texel patch over a texel
+// and bilinear reads blur it further, lowering the lobe's peak (measured 19%
+// low at the patch; bound 25%, against 4% on the smooth studio above).
+TEST_F(EnvironmentRenderTest, RotationTurnsTheReflection) {
+  EnvironmentMap map = neutral_environment(128);
+  for (int y = 28; y < 36; ++y)
+    for (int x = 28; x < 36; ++x) map.rgb[(size_t(y) * 128 + x) * 3] = 40.0f;  // red, around -X
+  const double max_irradiance = reference::environment_irradiance(transform_environment(map, 90.0, 1.0), {0, 0, 1}).x;
+  double previous_red = -1.0;
+  for (double degrees : {0.0, 90.0}) {
+    auto env = std::make_shared<const EnvironmentMap>(transform_environment(map, degrees, 1.0));
+    PlaneSetup s = square(4.0);
+    RenderResult r = render_plane(s, ShadingModel::Phong, Precision::Fp32, env, nullptr, true);
+    const int amb = r.image.channel_index("ambient.R"), spec = r.image.channel_index("specular.R");
+    const glm::dvec3 eye(0.0, 0.0, s.camera_distance);
+    const double t = std::tan(s.yfov / 2.0), aspect = double(s.width) / s.height;
+    const int x = 20, y = 15;
+    glm::dvec3 dir(t * aspect * (2.0 * (x + 0.5) / s.width - 1.0), t * (1.0 - 2.0 * (y + 0.5) / s.height), -1.0);
+    glm::dvec3 V = glm::normalize(eye - (eye + dir * s.camera_distance));
+    reference::EnvironmentTerms e =
+        reference::environment_terms(*env, {0, 0, 1}, V, {0.5, 0.4, 0.3}, {0.3, 0.4, 0.5}, 4.0, false, 1.0);
+    EXPECT_NEAR(r.image.at(x, y, amb), e.diffuse.x, 0.12 * max_irradiance * 0.5) << degrees;
+    std::printf("rotation %g: diffuse GPU %.4f quadrature %.4f, specular GPU %.4f quadrature %.4f\n", degrees,
+                r.image.at(x, y, amb), e.diffuse.x, r.image.at(x, y, spec), e.specular.x);
+    EXPECT_NEAR(r.image.at(x, y, spec), e.specular.x, 0.25 * e.specular.x + 1e-3) << degrees;
+    if (previous_red >= 0.0) EXPECT_GT(r.image.at(x, y, 0), previous_red * 1.5);  // turned into view
+    previous_red = r.image.at(x, y, 0);
+  }
+}
+
 }  // namespace
 }  // namespace vkphong::test
