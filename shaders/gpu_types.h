@@ -42,6 +42,8 @@ VKPHONG_CONST kMaxUniformLights = 128;
 // entry) when specialization constant kInstancing is set; entry 0 is the
 // identity, the one instance of every primitive without instances.
 VKPHONG_CONST kBindingInstances = 6;
+// The environment light's SH coefficients and prefiltered lobe levels (shaders/environment.glsl).
+VKPHONG_CONST kBindingEnvironment = 7;
 // Descriptor set 1 (kSetTexture), one per material, bound per draw: binding
 // kBindingMaps + slot is the material's map in that slot (kMap*), or a 1x1
 // white texture. (Not an array indexed by material: lavapipe lacks

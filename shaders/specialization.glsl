@@ -54,4 +54,7 @@ layout(constant_id = 23) const bool kVertexColors = true;
 // stage writes gl_PointSize).
 layout(constant_id = 24) const bool kInstancing = false;
 layout(constant_id = 25) const bool kPoints = false;
+// Appended: whether the render has an environment light (environment.glsl);
+// without one its terms fold away.
+layout(constant_id = 26) const bool kEnvironment = true;
 #endif

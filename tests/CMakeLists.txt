@@ -22,6 +22,7 @@ add_executable(vkphong_unit_tests
   frame_memory_test.cpp
   normal_fallback_test.cpp
   provoking_layout_test.cpp
+  environment_test.cpp
 )
 # The encoders the loader tests write their images and compressed geometry with.
 target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main ${VKPHONG_LOADER_LIBRARIES})
@@ -41,6 +42,7 @@ add_executable(vkphong_device_tests
   gltf_writer.cpp
   gltf_bytes.cpp
   render_closed_form_test.cpp
+  environment_render_test.cpp
   instancing_test.cpp
   points_lines_test.cpp
   render_scenes_test.cpp

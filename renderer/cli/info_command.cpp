@@ -28,6 +28,7 @@ const char* const kInfoHelp =
     "  --error-budget E      with --shading auto: also each draw's model, its\n"
     "                        predicted FLIP and cost (JSON: \"auto_shading\")\n"
     "  --scene, --lights, --camera, --size: as for render\n"
+    "  --environment, --environment-rotation, --environment-intensity: as for render\n"
     "  -h, --help            this text\n";
 
 int info_command(const std::vector<std::string>& argv) {
