@@ -191,7 +191,9 @@ TEST_F(EnvironmentRenderTest, RotationTurnsTheReflection) {
     std::printf("rotation %g: diffuse GPU %.4f quadrature %.4f, specular GPU %.4f quadrature %.4f\n", degrees,
                 r.image.at(x, y, amb), e.diffuse.x, r.image.at(x, y, spec), e.specular.x);
     EXPECT_NEAR(r.image.at(x, y, spec), e.specular.x, 0.25 * e.specular.x + 1e-3) << degrees;
-    if (previous_red >= 0.0) EXPECT_GT(r.image.at(x, y, 0), previous_red * 1.5);  // turned into view
+    if (previous_red >= 0.0) {
+      EXPECT_GT(r.image.at(x, y, 0), previous_red * 1.5);  // turned into view
+    }
     previous_red = r.image.at(x, y, 0);
   }
 }

@@ -6,11 +6,11 @@
 #include <algorithm>
 #include <filesystem>
 #include <cmath>
+#include "util/math_constants.h"
 
 namespace vkphong::bench {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // A (rows+1) x cols grid of vertices on a parametric surface; rows of quads
 // become two triangles, degenerate pole rows of the sphere one.

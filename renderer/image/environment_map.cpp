@@ -16,11 +16,11 @@
 #define STBI_ONLY_HDR
 #define STBI_NO_STDIO
 #include <stb_image.h>
+#include "util/math_constants.h"
 
 namespace vkphong {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 std::vector<unsigned char> read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include "util/math_constants.h"
 
 namespace vkphong::reference {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // f(w, Omega, L) summed over every texel of the map.
 template <typename F>

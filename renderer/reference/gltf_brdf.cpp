@@ -3,11 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include "util/math_constants.h"
 
 namespace vkphong::reference {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 double schlick(double f0, double v_dot_h) { return f0 + (1.0 - f0) * std::pow(1.0 - std::abs(v_dot_h), 5.0); }
 

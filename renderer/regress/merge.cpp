@@ -24,7 +24,7 @@ namespace {
 
 constexpr uint64_t kMaxCopiedBytes = 256ull << 20;  // one image or log of a shard
 
-struct Shard {
+struct ShardFolder {
   std::string dir;
   LoadedRun run;
 };
@@ -32,7 +32,7 @@ struct Shard {
 // A shard's file as its results.json names it: exactly cases/NAME/FILE, each
 // part a real folder or file (a symlink anywhere in it is refused: a shard
 // cannot make the merge publish what a link points to).
-fs::path shard_file(const Shard& s, const std::string& rel, const std::string& name) {
+fs::path shard_file(const ShardFolder& s, const std::string& rel, const std::string& name) {
   const std::string label = (fs::path(s.dir) / "results.json").string();
   bool known = false;
   for (const char* f : {"new.png", "golden.png", "heatmap.png", "render.log"})
@@ -48,11 +48,11 @@ fs::path shard_file(const Shard& s, const std::string& rel, const std::string& n
   return p;
 }
 
-// A deque: a Shard never moves once read (its results point into its cases).
-using Shards = std::deque<Shard>;
+// A deque: a ShardFolder never moves once read (its results point into its cases).
+using ShardFolders = std::deque<ShardFolder>;
 
-Shards read_shards(const std::vector<std::string>& dirs) {
-  Shards shards;
+ShardFolders read_shards(const std::vector<std::string>& dirs) {
+  ShardFolders shards;
   for (const std::string& dir : dirs) {
     struct stat st {};
     if (stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
@@ -66,11 +66,11 @@ Shards read_shards(const std::vector<std::string>& dirs) {
 
 // One manifest, one shard count, every shard once, each with the cases its
 // shard holds: otherwise the merged report would look complete and is not.
-void check_consistent(const Shards& shards) {
+void check_consistent(const ShardFolders& shards) {
   const RunInfo& first = shards[0].run.info;
   std::set<int> indices;
   std::map<std::string, std::string> seen_in;  // case name -> folder
-  for (const Shard& s : shards) {
+  for (const ShardFolder& s : shards) {
     const RunInfo& i = s.run.info;
     const std::string where = (fs::path(s.dir) / "results.json").string();
     if (fs::path(i.manifest).filename() != fs::path(first.manifest).filename() || i.manifest_cases != first.manifest_cases)
@@ -99,14 +99,14 @@ void check_consistent(const Shards& shards) {
 }
 
 // OUT may not be, hold or lie inside a shard folder: the merge would replace what it reads.
-void check_out_apart(const fs::path& out, const Shards& shards) {
+void check_out_apart(const fs::path& out, const ShardFolders& shards) {
   std::error_code ec;
   const fs::path o = fs::weakly_canonical(fs::absolute(out), ec);
   auto inside = [](const fs::path& a, const fs::path& b) {  // a is b or below it
     auto [x, y] = std::mismatch(b.begin(), b.end(), a.begin(), a.end());
     return x == b.end();
   };
-  for (const Shard& s : shards) {
+  for (const ShardFolder& s : shards) {
     const fs::path d = fs::weakly_canonical(fs::absolute(s.dir), ec);
     if (inside(o, d) || inside(d, o))
       fail(ErrorKind::Usage, "--merge " + out.string() + ": the shard folder " + s.dir +
@@ -116,7 +116,7 @@ void check_out_apart(const fs::path& out, const Shards& shards) {
 
 // The shard's files copied under OUT/shard-K/ (folders made ours, links
 // replaced), and the result's paths pointed at the copies.
-void copy_files(const Shard& s, const fs::path& out, const std::string& prefix, CaseResult& r) {
+void copy_files(const ShardFolder& s, const fs::path& out, const std::string& prefix, CaseResult& r) {
   const std::string name = r.c->name;
   for (std::string* rel : {&r.new_png, &r.golden_png, &r.heatmap_png, &r.render_log}) {
     if (rel->empty()) continue;
@@ -136,10 +136,10 @@ MergeSummary merge_shard_outputs(const std::string& out_arg, const std::vector<s
   if (dirs.empty()) fail(ErrorKind::Usage, "--merge OUT DIR...: no shard folders given");
   const fs::path out = out_arg;
   // First read and check every folder; write only when all are sound.
-  Shards shards = read_shards(dirs);
+  ShardFolders shards = read_shards(dirs);
   check_consistent(shards);
   check_out_apart(out, shards);
-  for (const Shard& s : shards)
+  for (const ShardFolder& s : shards)
     for (const auto& r : s.run.results)
       for (const std::string* rel : {&r.new_png, &r.golden_png, &r.heatmap_png, &r.render_log})
         if (!rel->empty()) shard_file(s, *rel, r.c->name);
@@ -156,7 +156,7 @@ MergeSummary merge_shard_outputs(const std::string& out_arg, const std::vector<s
   std::vector<JunitSuite> suites;
   double longest = 0;
   for (size_t k = 0; k < shards.size(); ++k) {
-    Shard& s = shards[k];
+    ShardFolder& s = shards[k];
     for (auto& r : s.run.results) copy_files(s, out, "shard-" + std::to_string(k + 1), r);
     all.insert(all.end(), s.run.results.begin(), s.run.results.end());
     suites.push_back({s.run.info.suite, &s.run.results, s.run.info.seconds});
