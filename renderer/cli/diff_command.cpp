@@ -25,6 +25,7 @@
 #include "scene/image_decode.h"
 #include "util/error.h"
 #include "util/parse.h"
+#include "util/utf8.h"
 
 namespace vkphong::cli {
 using namespace vkphong::regress;
@@ -158,6 +159,9 @@ void declare_outputs(const Args& args, const std::string& path_a, const std::str
   o.heatmap = args.value("--heatmap");
   if (o.heatmap) o.files.add(*o.heatmap, "--heatmap");
   if (o.json && !o.json_stdout) o.files.add(*o.json, "--json");
+  // --json - writes to stdout outside the set: the heatmap may not go there too.
+  if (o.json_stdout && o.heatmap && identify(*o.heatmap).same_file(identify("/dev/stdout")))
+    fail(ErrorKind::Usage, "--heatmap " + *o.heatmap + ": the same file as --json - (stdout; two outputs of one run)");
   InputSet inputs;
   inputs.add(path_a);
   inputs.add(path_b);
@@ -166,7 +170,8 @@ void declare_outputs(const Args& args, const std::string& path_a, const std::str
 
 void finish(DiffOutputs& o, const nlohmann::json& json, const std::string& report, const std::string& verdict) {
   std::string json_text;
-  if (o.json) json_text = json.dump(2) + "\n";
+  // utf8_json: a path that is not UTF-8 is written with \xHH, not an exception.
+  if (o.json) json_text = utf8_json(json).dump(2) + "\n";
   if (o.json && !o.json_stdout) o.files.stage(*o.json, std::vector<unsigned char>(json_text.begin(), json_text.end()));
   o.files.commit();
   if (o.json_stdout) std::fputs(json_text.c_str(), stdout);
@@ -282,7 +287,7 @@ int diff_command(const std::vector<std::string>& argv) {
     std::string msg = e.what();
     for (char& c : msg)
       if (c == '\n' || c == '\r') c = ' ';
-    std::fprintf(stderr, "vkphong: error: %s\n", msg.c_str());
+    std::fprintf(stderr, "vkphong: error: %s\n", terminal_text(msg).c_str());
     return 2;
   }
 }

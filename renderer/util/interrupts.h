@@ -15,7 +15,9 @@ namespace vkphong::interrupts {
 // The handler removes every registered temporary, sends SIGTERM to every
 // registered child's process group, waits up to 2 s for them, SIGKILLs the
 // rest and reaps them, then re-raises the signal with its default action (so
-// the exit status says which signal ended the process). Also ignores SIGXFSZ.
+// the exit status says which signal ended the process). Also ignores SIGXFSZ
+// and SIGPIPE (a closed pipe is then a write error, one line, temporaries
+// removed, instead of a silent death).
 void install();
 
 // Registers a temporary file to remove on a signal; returns its slot, or -1
@@ -29,6 +31,30 @@ void remove_temporary(int slot);
 // POSIX_SPAWN_SETPGROUP 0); returns its slot or -1 (registry full).
 int add_child(pid_t pid);
 void remove_child(int slot);
+
+// A stretch that a signal must not cut in two (renaming a run's outputs into
+// place, or rolling them back): SIGINT, SIGTERM and SIGHUP arriving meanwhile
+// are held, and the first is acted on when the outermost Hold ends. Nests.
+class Hold {
+ public:
+  Hold();
+  ~Hold();
+  Hold(const Hold&) = delete;
+  Hold& operator=(const Hold&) = delete;
+};
+
+// Brackets the creation of something the handler must clean up (a temporary
+// file, a child) up to its registration: the handler waits for every thread
+// inside one (regress's workers) before its last sweep, and once a signal has
+// arrived a new one throws Error(Io) "interrupted" instead of starting, so
+// nothing is created after the sweep that would outlive the process.
+class Creating {
+ public:
+  Creating();
+  ~Creating();
+  Creating(const Creating&) = delete;
+  Creating& operator=(const Creating&) = delete;
+};
 
 // The handler's child clean-up, also for a timed-out case: SIGTERM to the
 // group, up to `grace_ms` for the child to exit, then SIGKILL; reaps it.
