@@ -125,6 +125,8 @@ add_library(vkphong_core STATIC
   renderer/util/json_input.cpp
   renderer/regress/junit.cpp
   renderer/regress/html.cpp
+  renderer/regress/ci_annotations.cpp
+  renderer/regress/golden_lookup.cpp
   renderer/regress/sharding.cpp
   renderer/regress/merge.cpp
   renderer/bench/procedural.cpp

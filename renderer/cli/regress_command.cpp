@@ -21,7 +21,9 @@
 #include "cli/commands.h"
 #include "image/atomic_file.h"
 #include "regress/case_folder.h"
+#include "regress/ci_annotations.h"
 #include "regress/figures.h"
+#include "regress/golden_lookup.h"
 #include "regress/html.h"
 #include "regress/junit.h"
 #include "regress/manifest.h"
@@ -62,7 +64,9 @@ const char* const kRegressHelp =
     "                    report, rebuilt from the shards' results.json; every\n"
     "                    shard of one manifest once; exit 1 if a case failed\n"
     "  --only NAMES      only these cases (comma-separated names)\n"
-    "  --update          rewrite the goldens of failing or missing cases, list them\n"
+    "  --update          rewrite the goldens of failing or missing cases (with\n"
+    "                    --only NAMES: of those), list them; passes are kept.\n"
+    "                    CI=true: a missing golden fails and is never written\n"
     "  --vkphong BIN     the binary that renders (default: this one)\n"
     "  --progress, --no-progress\n"
     "                    a progress line on stderr (default: when it is a terminal)\n"
@@ -231,6 +235,7 @@ int regress_command(const std::vector<std::string>& raw_argv) {
       fail(ErrorKind::Usage, "--timeout " + *t + ": expected seconds, a number > 0 and at most 86400");
   }
   run.update = args.flag("--update");
+  run.no_new_goldens = in_ci();
   run.progress = args.flag("--progress") || (!args.flag("--no-progress") && isatty(2));
   run.vkphong = args.value("--vkphong").value_or(self_binary());
 
@@ -333,6 +338,8 @@ int regress_command(const std::vector<std::string>& raw_argv) {
       std::printf("skipped: %s: %s\n", r.c->name.c_str(), terminal_text(r.message).c_str());
     }
   }
+  for (const std::string& g : unused_goldens(m)) std::printf("unused golden: %s (no case names it)\n", terminal_text(g).c_str());
+  report_to_ci("vkphong regress: " + m.path, results, m.path);  // GitHub Actions: annotations, job summary
   std::string summary;
   for (const char* k : {"pass", "warn", "updated", "skipped", "fail", "missing", "error"})
     if (counts.count(k)) summary += (summary.empty() ? "" : ", ") + std::to_string(counts[k]) + " " + k;

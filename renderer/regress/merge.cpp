@@ -12,6 +12,7 @@
 #include "image/atomic_file.h"
 #include "regress/case_folder.h"
 #include "regress/html.h"
+#include "regress/ci_annotations.h"
 #include "regress/junit.h"
 #include "regress/results_file.h"
 #include "util/error.h"
@@ -184,6 +185,7 @@ MergeSummary merge_shard_outputs(const std::string& out_arg, const std::vector<s
   stage("junit.xml", junit_xml(suites));
   stage("report.html", html_report("vkphong regress: " + std::to_string(shards.size()) + " shards merged", all, note));
   reports.commit();
+  report_to_ci("vkphong regress: " + std::to_string(shards.size()) + " shards merged", all, info.manifest);  // GitHub Actions
   std::printf("regress --merge: %zu cases from %zu shards, %zu failing; report %s, JUnit %s\n", summary.cases,
               shards.size(), summary.failures, (out / "report.html").string().c_str(),
               (out / "junit.xml").string().c_str());

@@ -200,14 +200,15 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
     r.new_png = rel + "new.png";
 
     if (!fs::exists(c.golden)) {
-      if (o.update) {
+      if (o.update && !o.no_new_goldens) {
         stage_golden(c, fresh, *o.goldens);
         r.outcome = Outcome::Updated;
         r.was = "missing";
         r.message = "golden written: " + c.golden;
       } else {
         r.outcome = Outcome::Missing;
-        r.message = "no golden at " + c.golden + " (vkphong regress --update writes it)";
+        r.message = "no golden at " + c.golden + (o.no_new_goldens ? " (CI=true: never written in CI; run --update locally and commit it)"
+                                                                 : " (vkphong regress --update writes it)");
       }
       r.seconds = seconds_since(start);
       return r;

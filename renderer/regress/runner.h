@@ -45,6 +45,7 @@ struct RunOptions {
   std::string out_dir;   // cases/<name>/{new.exr,new.png,golden.png,heatmap.png,render.log}
   int jobs = 1;
   bool update = false;
+  bool no_new_goldens = false;  // CI=true: a missing golden stays a failure, even with update
   bool progress = false; // a progress line on stderr
   // With update: the set the new goldens are staged in (declared beforehand;
   // regress commits it with the reports, all or nothing).
