@@ -128,3 +128,8 @@ add_test(NAME regress_ci COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_ci_tes
 add_test(NAME regress_github COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_github_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 set_tests_properties(regress_ci regress_github install PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
+
+# CI=true makes regress keep a missing golden a failure, never written; these
+# tests write their own goldens in temporary folders, as a developer does.
+set_tests_properties(outputs hostile_inputs regress report_chromium regress_ci PROPERTIES
+                     ENVIRONMENT_MODIFICATION "CI=unset:")
