@@ -127,6 +127,7 @@ add_library(vkphong_core STATIC
   renderer/regress/html.cpp
   renderer/regress/ci_annotations.cpp
   renderer/regress/golden_lookup.cpp
+  renderer/regress/masks.cpp
   renderer/regress/sharding.cpp
   renderer/regress/merge.cpp
   renderer/bench/procedural.cpp

@@ -103,6 +103,11 @@ std::vector<unsigned char> encode_heatmap(const std::string& path, const Compare
   canvas.fill(0, 0, w, h, {40, 40, 40});
   for (int y = 0; y < r.height; ++y)
     for (int x = 0; x < r.width; ++x) canvas.set(x, y, heat_colour(r.pixel_error[size_t(y) * r.width + x], scale));
+  if (options.ignored && options.ignored->size() == r.pixel_error.size())
+    for (int y = 0; y < r.height; ++y)
+      for (int x = 0; x < r.width; ++x)
+        if ((*options.ignored)[size_t(y) * r.width + x])
+          canvas.set(x, y, ((x + y) / 2) % 2 ? std::array<unsigned char, 3>{40, 90, 200} : std::array<unsigned char, 3>{20, 45, 110});
   const int bar_x0 = 2, bar_x1 = w - 2;
   for (int x = bar_x0; x < bar_x1; ++x) {
     const double e = scale * double(x - bar_x0) / double(bar_x1 - 1 - bar_x0);

@@ -14,6 +14,9 @@ namespace vkphong {
 struct HeatmapOptions {
   double scale_max = 0;  // error shown as the top colour; <= 0: the largest finite error (1e-6 if none)
   double mark = 0;       // a tick at this error on the legend bar; <= 0: none
+  // Pixels not compared (a regress mask), width * height, nonzero = ignored:
+  // hatched in two blues, so that the map shows where nothing was judged.
+  const std::vector<unsigned char>* ignored = nullptr;
 };
 
 // The colour (sRGB 8-bit) of an error `e` on a scale whose top is `scale_max`:

@@ -8,6 +8,7 @@
 
 #include "image/compare.h"
 #include "regress/flip_thresholds.h"
+#include "regress/masks.h"
 
 namespace vkphong::regress {
 
@@ -29,6 +30,7 @@ struct Case {
   CompareThresholds thresholds;
   std::optional<FlipCheck> flip;      // "flip": FLIP against the golden decides the verdict
   std::vector<std::string> channels;  // empty: all
+  MaskSpec mask;                      // "mask": pixels not compared (regress/masks.h)
 };
 
 struct Manifest {

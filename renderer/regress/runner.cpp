@@ -24,6 +24,7 @@
 #include "regress/case_folder.h"
 #include "regress/figures.h"
 #include "regress/flip_figures.h"
+#include "regress/masks.h"
 #include "util/error.h"
 #include "util/interrupts.h"
 
@@ -214,11 +215,21 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
       return r;
     }
     Image golden;
+    std::vector<unsigned char> ignored;  // the mask: 1 = not compared
+    Image masked;
+    const Image* judged = &fresh;        // what is compared: the render, masked
     try {
       golden = read_exr(c.golden);
       write_owned((dir / "golden.png").string(), encode_png_preview((dir / "golden.png").string(), golden, 0.0));
       r.golden_png = rel + "golden.png";
-      r.compare = compare_images(golden, fresh, c.thresholds, c.channels);
+      if (!c.mask.empty()) {  // masked pixels: the golden's own values, then left out of every figure
+        ignored = mask_pixels(c.mask, fresh.width, fresh.height);
+        masked = fresh;  // a copy: --update stages the render as it is
+        hide_masked(ignored, golden, masked);
+        judged = &masked;
+      }
+      r.compare = compare_images(golden, *judged, c.thresholds, c.channels);
+      if (!ignored.empty()) discount_masked(ignored, c.thresholds, *r.compare);
     } catch (const Error& e) {
       if (!o.update) throw;
       stage_golden(c, fresh, *o.goldens);
@@ -233,12 +244,14 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
     // The scale reaches at least twice the fail threshold, so that noise below it stays dark.
     heat.scale_max = std::max(heatmap_scale(*r.compare, {}), 2 * c.thresholds.fail);
     r.heatmap_scale = heat.scale_max;
+    if (!ignored.empty()) heat.ignored = &ignored;
     write_owned((dir / "heatmap.png").string(), encode_heatmap((dir / "heatmap.png").string(), *r.compare, heat));
     r.heatmap_png = rel + "heatmap.png";
     r.message = verdict_line(*r.compare, c.thresholds);
     Verdict verdict = r.compare->verdict;
     if (c.flip) {
-      r.flip = compare_flip(golden, fresh, c.flip->settings, c.flip->thresholds);
+      r.flip = compare_flip(golden, *judged, c.flip->settings, c.flip->thresholds);
+      if (!ignored.empty()) discount_masked(ignored, c.flip->thresholds, *r.flip);
       r.flip->error = {};
       r.message = flip_verdict_line(*r.flip, c.flip->thresholds) + " (idiff: " + r.message + ")";
       verdict = r.flip->verdict;
