@@ -128,6 +128,7 @@ add_library(vkphong_core STATIC
   renderer/regress/ci_annotations.cpp
   renderer/regress/golden_lookup.cpp
   renderer/regress/masks.cpp
+  renderer/regress/percentile_check.cpp
   renderer/regress/sharding.cpp
   renderer/regress/merge.cpp
   renderer/bench/procedural.cpp

@@ -104,6 +104,13 @@ std::string html_report(const std::string& title, const std::vector<CaseResult>&
            row("pixels over fail", std::to_string(k.fail_pixels) + " (" + fmt(k.fail_pixel_percent) + "%)") +
            row("pixels over warn", std::to_string(k.warn_pixels) + " (" + fmt(k.warn_pixel_percent) + "%)");
     }
+    if (r->flip)  // the case's FLIP check (a merged report has it in the message line only)
+      h += row("FLIP", "mean " + fmt(r->flip->stats.mean) + ", median " + fmt(r->flip->stats.median) + ", p99 " +
+                           fmt(r->flip->stats.p99) + ", max " + fmt(r->flip->stats.max));
+    if (c.percentile) h += row("percentile", "p" + fmt(c.percentile->p) + " <= " + fmt(c.percentile->max));
+    if (!c.mask.empty()) h += row("mask", std::to_string(c.mask.rects.size()) + " rectangles" +
+                                              (c.mask.image.empty() ? "" : ", image " + c.mask.image_as_written) +
+                                              " (not compared; hatched blue in the heatmap)");
     h += "</table>\n";
     if (r->outcome != Outcome::Skipped) {
       h += "<div class=\"images\">" + figure(r->golden_png, "golden") + figure(r->new_png, "new") +

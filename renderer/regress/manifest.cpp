@@ -147,7 +147,7 @@ Manifest load_manifest(const std::string& path) {
   if (root.contains("defaults")) {
     const json& d = root["defaults"];
     check_keys(cx, d, "defaults",
-               {"shading", "specular", "size", "precision", "half", "options", "thresholds", "flip", "channels", "timeout", "mask"});
+               {"shading", "specular", "size", "precision", "half", "options", "thresholds", "flip", "channels", "timeout", "mask", "percentile"});
     defaults.shading = get_string(cx, d, "shading", "defaults", "");
     defaults.specular = get_string(cx, d, "specular", "defaults", "");
     defaults.size = get_string(cx, d, "size", "defaults", defaults.size);
@@ -161,6 +161,7 @@ Manifest load_manifest(const std::string& path) {
       defaults.thresholds = read_thresholds(cx, d["thresholds"], "defaults.thresholds", defaults.thresholds);
     if (d.contains("flip")) defaults.flip = read_flip_check(d["flip"], cx.file, "defaults.flip", FlipCheck{});
     if (d.contains("mask")) defaults.mask = read_mask(d["mask"], cx.file, "defaults.mask", m.dir);
+    if (d.contains("percentile")) defaults.percentile = read_percentile_check(d["percentile"], cx.file, "defaults.percentile");
   }
 
   if (!root.contains("cases") || !root["cases"].is_array()) cx.bad("cases", "expected an array of cases");
@@ -170,7 +171,7 @@ Manifest load_manifest(const std::string& path) {
     const std::string where = "cases[" + std::to_string(i) + "]";
     check_keys(cx, c, where,
                {"name", "scene", "shading", "specular", "size", "precision", "half", "options", "golden",
-                "thresholds", "flip", "channels", "comment", "timeout", "mask"});
+                "thresholds", "flip", "channels", "comment", "timeout", "mask", "percentile"});
     Case k = defaults;
     k.name = get_string(cx, c, "name", where, "");
     if (k.name.empty() || k.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") !=
@@ -211,6 +212,7 @@ Manifest load_manifest(const std::string& path) {
     k.golden = resolve(m.dir, k.golden_as_written);
     if (c.contains("thresholds")) k.thresholds = read_thresholds(cx, c["thresholds"], where + ".thresholds", k.thresholds);
     if (c.contains("flip")) k.flip = read_flip_check(c["flip"], cx.file, where + ".flip", k.flip.value_or(FlipCheck{}));
+    if (c.contains("percentile")) k.percentile = read_percentile_check(c["percentile"], cx.file, where + ".percentile");
     if (c.contains("mask")) k.mask = read_mask(c["mask"], cx.file, where + ".mask", m.dir);  // replaces the default
     m.cases.push_back(k);
   }

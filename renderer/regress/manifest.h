@@ -9,6 +9,7 @@
 #include "image/compare.h"
 #include "regress/flip_thresholds.h"
 #include "regress/masks.h"
+#include "regress/percentile_check.h"
 
 namespace vkphong::regress {
 
@@ -30,6 +31,7 @@ struct Case {
   CompareThresholds thresholds;
   std::optional<FlipCheck> flip;      // "flip": FLIP against the golden decides the verdict
   std::vector<std::string> channels;  // empty: all
+  std::optional<PercentileCheck> percentile;  // "percentile": p-th percentile of the error decides
   MaskSpec mask;                      // "mask": pixels not compared (regress/masks.h)
 };
 

@@ -25,6 +25,7 @@
 #include "regress/figures.h"
 #include "regress/flip_figures.h"
 #include "regress/masks.h"
+#include "regress/percentile_check.h"
 #include "util/error.h"
 #include "util/interrupts.h"
 
@@ -255,6 +256,12 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
       r.flip->error = {};
       r.message = flip_verdict_line(*r.flip, c.flip->thresholds) + " (idiff: " + r.message + ")";
       verdict = r.flip->verdict;
+    }
+    if (c.percentile) {  // beside FLIP the worse decides; alone it replaces idiff's verdict
+      const PercentileResult pr = check_percentile(*r.compare, ignored, *c.percentile);
+      const std::string line = percentile_verdict_line(pr, *c.percentile);
+      verdict = c.flip ? std::max(verdict, pr.verdict) : pr.verdict;
+      r.message = c.flip ? line + "; " + r.message : line + " (idiff: " + r.message + ")";
     }
     switch (verdict) {
       case Verdict::Pass: r.outcome = Outcome::Pass; break;
