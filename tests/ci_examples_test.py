@@ -80,6 +80,10 @@ if not any("$CI_NODE_INDEX" in line for line in gl[par[0]]["script"]):
     fail("GitLab: the parallel jobs' output folders do not differ by $CI_NODE_INDEX (artifacts would collide)")
 if not any(par[0] in j.get("needs", []) for j in gl.values() if isinstance(j, dict)):
     fail("GitLab: no job needs the parallel job")
+for name, j in gl.items():  # the JUnit report is what GitLab shows in merge requests
+    if isinstance(j, dict) and any("vkphong regress" in line for line in j.get("script", [])):
+        if not str(j.get("artifacts", {}).get("reports", {}).get("junit", "")).endswith("junit.xml"):
+            fail("GitLab: job %s has no artifacts:reports:junit naming its junit.xml" % name)
 check_commands("GitLab", script)
 print("ok: GitLab example parses; parallel: %d, a folder per CI_NODE_INDEX, merged" % gl[par[0]]["parallel"])
 
