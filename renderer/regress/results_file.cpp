@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "regress/figures.h"
+#include "regress/flip_figures.h"
 #include "util/error.h"
 #include "util/json_input.h"
 #include "util/utf8.h"
@@ -35,6 +36,7 @@ json case_json(const CaseResult& r) {
   j["seconds"] = r.seconds;
   j["render_seconds"] = r.render_seconds;
   if (r.compare) j["figures"] = diff_json(*r.compare, c.thresholds, c.golden, r.new_exr);
+  if (r.flip && c.flip) j["flip"] = flip_json(*r.flip, c.flip->thresholds);  // written for readers; --merge does not need it
   j["case"] = {{"scene", c.scene_as_written}, {"shading", c.shading},   {"specular", c.specular},
                {"size", c.size},              {"precision", c.precision}, {"half", c.half},
                {"options", c.options},        {"golden", c.golden_as_written},
