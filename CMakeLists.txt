@@ -129,6 +129,7 @@ add_library(vkphong_core STATIC
   renderer/regress/golden_lookup.cpp
   renderer/regress/masks.cpp
   renderer/regress/percentile_check.cpp
+  renderer/regress/report_views.cpp
   renderer/regress/sharding.cpp
   renderer/regress/merge.cpp
   renderer/bench/procedural.cpp

@@ -129,10 +129,11 @@ add_test(NAME completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_tes
 add_test(NAME ci_examples COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ci_examples_test.py ${CMAKE_SOURCE_DIR} $<TARGET_FILE:vkphong>)
 set_tests_properties(ci_examples PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME regress_ci COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_ci_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
+add_test(NAME report_views_chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_views_chromium_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 add_test(NAME regress_masks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_masks_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 add_test(NAME regress_github COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_github_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
-set_tests_properties(regress_ci regress_github regress_masks install PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
+set_tests_properties(regress_ci regress_github regress_masks report_views_chromium install PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
 
 # CI=true makes regress keep a missing golden a failure, never written; these
 # tests write their own goldens in temporary folders, as a developer does.

@@ -6,6 +6,7 @@
 
 #include "regress/figures.h"
 #include "regress/junit.h"
+#include "regress/report_views.h"
 
 namespace vkphong::regress {
 
@@ -47,14 +48,14 @@ std::string html_page(const std::string& title, const std::vector<std::string>& 
   std::map<std::string, int> counts;
   for (const auto& o : outcomes) counts[o]++;
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" + html_escape(title) +
-                  "</title><style>" + kStyle + "</style></head><body>\n";
+                  "</title><style>" + kStyle + report_views_style() + "</style></head><body>\n";
   h += "<h1>" + html_escape(title) + "</h1>\n<p class=\"summary\" id=\"summary\"><span>" +
        std::to_string(outcomes.size()) + " cases</span>";
   for (const char* k : {"error", "missing", "fail", "updated", "warn", "pass", "skipped"})
     if (counts.count(k)) h += "<span class=\"count-" + std::string(k) + "\">" + std::to_string(counts[k]) + " " + k + "</span>";
   h += "<span>" + html_escape(note) + "</span></p>\n";
   for (const auto& section : sections) h += section;
-  h += "</body></html>\n";
+  h += std::string("<script>") + report_views_script() + "</script>\n</body></html>\n";
   return h;
 }
 
@@ -112,6 +113,8 @@ std::string html_report(const std::string& title, const std::vector<CaseResult>&
                                               (c.mask.image.empty() ? "" : ", image " + c.mask.image_as_written) +
                                               " (not compared; hatched blue in the heatmap)");
     h += "</table>\n";
+    if (is_failure(r->outcome) && !r->golden_png.empty() && !r->new_png.empty())  // slide, blend, toggle, error map
+      h += report_views(c.name, r->golden_png, r->new_png, r->heatmap_png);
     if (r->outcome != Outcome::Skipped) {
       h += "<div class=\"images\">" + figure(r->golden_png, "golden") + figure(r->new_png, "new") +
            figure(r->heatmap_png, r->heatmap_png.empty() ? "heatmap"
