@@ -81,7 +81,7 @@ std::string report_views(const std::string& name, const std::string& golden, con
          n + "\"></label> <span class=\"hint showing\"></span>"
          "<div><div class=\"stage\"><img class=\"bottom\" src=\"" + xml_escape(golden) + "\" alt=\"golden\">"
          "<img class=\"top\" src=\"" + xml_escape(fresh) + "\" alt=\"new\"><div class=\"divider\"></div></div>"
-         "<div class=\"errormap\">" + (heatmap.empty() ? std::string("(no error map)") : "<img src=\"" + xml_escape(heatmap) + "\" alt=\"error map\">") +
+         "<div class=\"errormap\">" + (heatmap.empty() ? std::string("(no error map)") : "<img class=\"map\" src=\"" + xml_escape(heatmap) + "\" alt=\"error map\">") +
          "</div></div><div class=\"hint\">keys: 1-4 view, Left/Right divider or blend, Space/T toggle</div></div>\n";
 }
 
