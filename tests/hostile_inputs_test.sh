@@ -260,7 +260,8 @@ sed -i 's|<h1>|<script>alert(1)</script><h1>|; s|data-case="a"|data-case="a"><sc
 echo '<testsuite name="x"><<<not xml' >sh/x0/junit.xml
 run regress --merge sh/merged sh/x0 sh/x1
 [ $status -eq 0 ] || die "4: merging shards with tampered report.html and junit.xml: exit $status"
-grep -qi '<script' sh/merged/report.html && die "4: a shard's <script> reached the merged report"
+# The report has its own script (the compare views); the shard's injected ones must not appear.
+grep -q 'alert(' sh/merged/report.html && die "4: a shard's <script> reached the merged report"
 well_formed sh/merged/junit.xml || die "4: the merged junit.xml is not well-formed"
 [ "$(grep -c '<testcase ' sh/merged/junit.xml)" -eq 2 ] || die "4: the merged junit.xml does not hold both cases"
 pass "4: --merge rebuilds junit.xml and report.html from results.json (a shard's HTML and XML are not copied)"
