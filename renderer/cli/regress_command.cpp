@@ -21,7 +21,9 @@
 #include "cli/commands.h"
 #include "image/atomic_file.h"
 #include "regress/case_folder.h"
+#include "regress/ci_annotations.h"
 #include "regress/figures.h"
+#include "regress/golden_lookup.h"
 #include "regress/html.h"
 #include "regress/junit.h"
 #include "regress/manifest.h"
@@ -62,7 +64,9 @@ const char* const kRegressHelp =
     "                    report, rebuilt from the shards' results.json; every\n"
     "                    shard of one manifest once; exit 1 if a case failed\n"
     "  --only NAMES      only these cases (comma-separated names)\n"
-    "  --update          rewrite the goldens of failing or missing cases, list them\n"
+    "  --update          rewrite the goldens of failing or missing cases (with\n"
+    "                    --only NAMES: of those), list them; passes are kept.\n"
+    "                    CI=true: a missing golden fails and is never written\n"
     "  --vkphong BIN     the binary that renders (default: this one)\n"
     "  --progress, --no-progress\n"
     "                    a progress line on stderr (default: when it is a terminal)\n"
@@ -306,6 +310,7 @@ int regress_command(const std::vector<std::string>& raw_argv) {
   touch_shard_status_file();
 
   RunOptions run = run_options_from(args);
+  run.no_new_goldens = in_ci();  // CI=true: a missing golden fails, never written
   Manifest m;
   try {
     m = load_manifest(args.positionals()[0]);
@@ -365,6 +370,8 @@ int regress_command(const std::vector<std::string>& raw_argv) {
   outputs.commit();
 
   const size_t failures = print_results(results);
+  for (const std::string& g : unused_goldens(m)) std::printf("unused golden: %s (no case names it)\n", terminal_text(g).c_str());
+  report_to_ci("vkphong regress: " + m.path, results, m.path);  // GitHub Actions: annotations, job summary
   std::printf("regress: %zu of %zu cases (shard %d/%d): %s in %.1f s; report %s, JUnit %s\n", results.size(),
               m.cases.size(), shard_index, shard_count, outcome_counts(results).c_str(), seconds, html.c_str(),
               junit.c_str());

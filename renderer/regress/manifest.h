@@ -8,6 +8,8 @@
 
 #include "image/compare.h"
 #include "regress/flip_thresholds.h"
+#include "regress/masks.h"
+#include "regress/percentile_check.h"
 
 namespace vkphong::regress {
 
@@ -29,6 +31,8 @@ struct Case {
   CompareThresholds thresholds;
   std::optional<FlipCheck> flip;      // "flip": FLIP against the golden decides the verdict
   std::vector<std::string> channels;  // empty: all
+  std::optional<PercentileCheck> percentile;  // "percentile": p-th percentile of the error decides
+  MaskSpec mask;                      // "mask": pixels not compared (regress/masks.h)
 };
 
 struct Manifest {

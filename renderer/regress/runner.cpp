@@ -24,6 +24,8 @@
 #include "regress/case_folder.h"
 #include "regress/figures.h"
 #include "regress/flip_figures.h"
+#include "regress/masks.h"
+#include "regress/percentile_check.h"
 #include "util/error.h"
 #include "util/interrupts.h"
 
@@ -200,24 +202,35 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
     r.new_png = rel + "new.png";
 
     if (!fs::exists(c.golden)) {
-      if (o.update) {
+      if (o.update && !o.no_new_goldens) {
         stage_golden(c, fresh, *o.goldens);
         r.outcome = Outcome::Updated;
         r.was = "missing";
         r.message = "golden written: " + c.golden;
       } else {
         r.outcome = Outcome::Missing;
-        r.message = "no golden at " + c.golden + " (vkphong regress --update writes it)";
+        r.message = "no golden at " + c.golden + (o.no_new_goldens ? " (CI=true: never written in CI; run --update locally and commit it)"
+                                                                 : " (vkphong regress --update writes it)");
       }
       r.seconds = seconds_since(start);
       return r;
     }
     Image golden;
+    std::vector<unsigned char> ignored;  // the mask: 1 = not compared
+    Image masked;
+    const Image* judged = &fresh;        // what is compared: the render, masked
     try {
       golden = read_exr(c.golden);
       write_owned((dir / "golden.png").string(), encode_png_preview((dir / "golden.png").string(), golden, 0.0));
       r.golden_png = rel + "golden.png";
-      r.compare = compare_images(golden, fresh, c.thresholds, c.channels);
+      if (!c.mask.empty()) {  // masked pixels: the golden's own values, then left out of every figure
+        ignored = mask_pixels(c.mask, fresh.width, fresh.height);
+        masked = fresh;  // a copy: --update stages the render as it is
+        hide_masked(ignored, golden, masked);
+        judged = &masked;
+      }
+      r.compare = compare_images(golden, *judged, c.thresholds, c.channels);
+      if (!ignored.empty()) discount_masked(ignored, c.thresholds, *r.compare);
     } catch (const Error& e) {
       if (!o.update) throw;
       stage_golden(c, fresh, *o.goldens);
@@ -232,15 +245,23 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
     // The scale reaches at least twice the fail threshold, so that noise below it stays dark.
     heat.scale_max = std::max(heatmap_scale(*r.compare, {}), 2 * c.thresholds.fail);
     r.heatmap_scale = heat.scale_max;
+    if (!ignored.empty()) heat.ignored = &ignored;
     write_owned((dir / "heatmap.png").string(), encode_heatmap((dir / "heatmap.png").string(), *r.compare, heat));
     r.heatmap_png = rel + "heatmap.png";
     r.message = verdict_line(*r.compare, c.thresholds);
     Verdict verdict = r.compare->verdict;
     if (c.flip) {
-      r.flip = compare_flip(golden, fresh, c.flip->settings, c.flip->thresholds);
+      r.flip = compare_flip(golden, *judged, c.flip->settings, c.flip->thresholds);
+      if (!ignored.empty()) discount_masked(ignored, c.flip->thresholds, *r.flip);
       r.flip->error = {};
       r.message = flip_verdict_line(*r.flip, c.flip->thresholds) + " (idiff: " + r.message + ")";
       verdict = r.flip->verdict;
+    }
+    if (c.percentile) {  // beside FLIP the worse decides; alone it replaces idiff's verdict
+      const PercentileResult pr = check_percentile(*r.compare, ignored, *c.percentile);
+      const std::string line = percentile_verdict_line(pr, *c.percentile);
+      verdict = c.flip ? std::max(verdict, pr.verdict) : pr.verdict;
+      r.message = c.flip ? line + "; " + r.message : line + " (idiff: " + r.message + ")";
     }
     switch (verdict) {
       case Verdict::Pass: r.outcome = Outcome::Pass; break;
