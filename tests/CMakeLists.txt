@@ -20,6 +20,8 @@ add_executable(vkphong_unit_tests
   frame_memory_test.cpp
   normal_fallback_test.cpp
   provoking_layout_test.cpp
+  animation_test.cpp
+  animated_scene_test.cpp
 )
 # The encoders the loader tests write their images and compressed geometry with.
 target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main ${VKPHONG_LOADER_LIBRARIES})

@@ -2,6 +2,7 @@
 
 #include "gltf_bytes.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -110,6 +111,30 @@ int GltfWriter::add_node(const nlohmann::json& node) {
   int i = int(doc_["nodes"].size() - 1);
   doc_["scenes"][0]["nodes"].push_back(i);
   return i;
+}
+
+int GltfWriter::add_child_node(const nlohmann::json& node) {
+  doc_["nodes"].push_back(node);
+  return int(doc_["nodes"].size() - 1);
+}
+
+int GltfWriter::add_float_accessor(const std::vector<float>& values, const char* type) {
+  const std::string t = type;
+  const size_t per = t == "SCALAR" ? 1 : t == "VEC2" ? 2 : t == "VEC3" ? 3 : t == "VEC4" ? 4 : t == "MAT4" ? 16 : 0;
+  if (per == 0 || values.size() % per) throw std::invalid_argument("add_float_accessor: values do not fit the type");
+  nlohmann::json min = nullptr, max = nullptr;
+  if (t == "SCALAR" && !values.empty()) {  // animation inputs must have min and max
+    min = {*std::min_element(values.begin(), values.end())};
+    max = {*std::max_element(values.begin(), values.end())};
+  }
+  const int a = add_view_and_accessor(values.data(), values.size() * 4, 5126, type, values.size() / per, 0, min, max);
+  doc_["bufferViews"].back().erase("target");
+  return a;
+}
+
+int GltfWriter::add_joints_accessor(const std::vector<uint16_t>& joints) {
+  const int a = add_view_and_accessor(joints.data(), joints.size() * 2, 5123, "VEC4", joints.size() / 4, 34962);
+  return a;
 }
 
 void GltfWriter::set_scene_extras(const nlohmann::json& extras) { doc_["scenes"][0]["extras"] = extras; }

@@ -4,6 +4,7 @@
 // so render tests cross the same path a user's file does.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,13 @@ class GltfWriter {
   int add_light(const nlohmann::json& light);
   // Nodes at the root of scene 0.
   int add_node(const nlohmann::json& node);
+  // A node that is not a root (another node lists it as a child).
+  int add_child_node(const nlohmann::json& node);
+  // An accessor of FLOAT `type` ("SCALAR", "VEC3", "MAT4", ...) holding `values`
+  // (animation keys, morph target deltas, weights, inverse bind matrices).
+  int add_float_accessor(const std::vector<float>& values, const char* type);
+  // A VEC4 UNSIGNED_SHORT accessor (JOINTS_n).
+  int add_joints_accessor(const std::vector<uint16_t>& joints);
   void set_scene_extras(const nlohmann::json& extras);
   nlohmann::json& json() { return doc_; }
   // Writes the file (buffer embedded as a data: URI) and returns its path.

@@ -132,9 +132,8 @@ TEST_F(SceneRenderTest, EveryAssetRendersUnderEveryShadingModel) {
   for (const std::string& f : files) {
     Scene scene = load_gltf(f);
     // The shipped files use only what vkphong draws: no map is ignored, nothing is dropped
-    // or replaced; the one warning allowed is for animation (vkphong draws the rest pose).
-    for (const std::string& w : scene.warnings)
-      EXPECT_EQ(w, "not supported, ignored: animations (the rest pose is drawn)") << f;
+    // or replaced (animated files are posed: no warning either).
+    for (const std::string& w : scene.warnings) ADD_FAILURE() << f << ": " << w;
     for (ShadingModel m : models_to_test()) {
       RenderSettings s;
       s.width = 64;

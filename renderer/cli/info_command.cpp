@@ -7,6 +7,7 @@
 #include "frame/frame_renderer.h"
 #include "requirements/requirements.h"
 #include "scene/gltf_loader.h"
+#include "scene/gltf_messages.h"
 #include "util/error.h"
 
 namespace vkphong::cli {
@@ -24,8 +25,26 @@ const char* const kInfoHelp =
     "options:\n"
     "  --json                print JSON instead of text\n"
     "  --shading, --specular, --precision, --aov, --uber: as for render\n"
-    "  --scene, --lights, --camera, --size: as for render\n"
+    "  --scene, --lights, --camera, --size, --animation,\n"
+    "  --time: as for render\n"
     "  -h, --help            this text\n";
+
+namespace {
+
+// Each animation: its time span, channel count and what it drives, then the pose drawn.
+void print_animations(const Scene& scene) {
+  if (scene.animations.empty()) return;
+  std::printf("animations: %zu\n", scene.animations.size());
+  for (size_t i = 0; i < scene.animations.size(); ++i) {
+    const AnimationSummary& a = scene.animations[i];
+    std::printf("  [%zu] %s: %s to %s s (duration %s s), %zu channel(s): %s\n", i, quoted(a.name).c_str(),
+                format_seconds(a.start).c_str(), format_seconds(a.end).c_str(), format_seconds(a.end - a.start).c_str(),
+                a.channels, a.targets.empty() ? "nothing" : a.targets.c_str());
+  }
+  std::printf("pose: %s\n", scene.pose.c_str());
+}
+
+}  // namespace
 
 int info_command(const std::vector<std::string>& argv) {
   OptionSpec spec{{}, {"--json", "-h", "--help"}};
@@ -48,6 +67,7 @@ int info_command(const std::vector<std::string>& argv) {
     std::printf("%s: %zu vertices, %zu triangles, %zu materials\n", path.c_str(), scene.vertex_count(),
                 scene.triangle_count(), scene.materials.size());
     std::fputs(describe(r).c_str(), stdout);
+    print_animations(scene);
   }
   return 0;
 }

@@ -1,10 +1,14 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
+#include <set>
 
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/diagnostics.h"
+#include "cli/frame_sequence.h"
 #include "cli/render_options.h"
 #include "frame/frame_renderer.h"
 #include "frame/render_target.h"
@@ -27,7 +31,8 @@ const char* const kRenderHelp =
     "\n"
     "options:\n"
     "  -o, --output FILE     the EXR to write (required); written atomically with\n"
-    "                        --png's (docs/robustness.md, \"Outputs\")\n"
+    "                        --png's (docs/robustness.md, \"Outputs\"); a template\n"
+    "                        such as 'walk.{frame:04}.exr' for --times, --orbit\n"
     "  --size WxH            image size (default: 1024 wide, the height from the\n"
     "                        camera's aspectRatio, else 1024x768)\n"
     "  --shading MODEL       flat | gouraud | phong | hybrid | fast-phong |\n"
@@ -38,6 +43,19 @@ const char* const kRenderHelp =
     "  --camera N            the scene's N-th camera in node-tree order (default:\n"
     "                        the first; none: one that frames the scene)\n"
     "  --scene N             the glTF scene to draw (default: the file's default)\n"
+    "  --animation A         all | none, or an index or a name: the animations\n"
+    "                        that pose the scene (default: the first, as glTF\n"
+    "                        viewers show a still; none: the rest pose), said on\n"
+    "                        stderr when the file has animations\n"
+    "  --time T              the pose at T seconds (default 0; before the first key\n"
+    "                        and after the last, the keys' values hold)\n"
+    "  --times S:E:N         N frames at times S to E, evenly spaced, E included;\n"
+    "                        -o (and --png) then need a frame template, {frame} or\n"
+    "                        {frame:04}; the scene is read and the pipelines built\n"
+    "                        once, each frame is committed as it is done\n"
+    "  --orbit N             N turntable views per time, the camera turned about\n"
+    "                        the vertical (+Y) axis through the scene's centre;\n"
+    "                        frames are numbered time by time, view by view\n"
     "  --precision P         fp16 | fp32 | fp64: the lighting arithmetic's floats\n"
     "                        (default fp32; the CPU reference is always double)\n"
     "  --color-format F      rgba32f | rgba16f: what the GPU renders into (default\n"
@@ -60,8 +78,103 @@ const char* const kRenderHelp =
     "                        ($XDG_CACHE_HOME/vkphong, else ~/.cache/vkphong)\n"
     "  -h, --help            this text\n";
 
+namespace {
+
+// The header attributes of one frame's EXR.
+ExrWriteOptions exr_options(const Args& args, const RenderSettings& settings, const Scene& scene, const std::string& path,
+                            const RenderResult& result, const std::string& device, double render_ms) {
+  ExrWriteOptions exr;
+  exr.half = args.flag("--half");
+  const bool one_model = settings.shading.has_value();
+  exr.attributes = {{"vkphong:scene", path},
+                    {"vkphong:shading", one_model ? to_string(*settings.shading) : "per material"},
+                    {"vkphong:specular", settings.specular ? to_string(*settings.specular) : "per material"},
+                    {"vkphong:precision", to_string(settings.precision)},
+                    {"vkphong:lights", scene.default_lights ? "default" : "scene"},
+                    {"vkphong:size", std::to_string(result.image.width) + "x" + std::to_string(result.image.height)},
+                    {"vkphong:version", VKPHONG_VERSION},
+                    {"vkphong:device", device},
+                    {"vkphong:render_ms", std::to_string(render_ms)},
+                    {"vkphong:gpu_draw_ms", std::to_string(result.gpu_draw_ms)}};
+  // Only when not the default, so default renders' headers stay as they were.
+  if (settings.color_format != ColorFormat::Rgba32f) exr.attributes.push_back({"vkphong:color_format", to_string(settings.color_format)});
+  if (settings.samples != 1) exr.attributes.push_back({"vkphong:samples", std::to_string(settings.samples)});
+  if (!scene.pose.empty()) exr.attributes.push_back({"vkphong:pose", scene.pose});
+  return exr;
+}
+
+// One frame's outputs: its EXR (and --png), declared before any frame is drawn.
+struct FrameOutputs {
+  std::string exr;
+  std::optional<std::string> png;
+  std::unique_ptr<OutputSet> set = std::make_unique<OutputSet>();
+};
+
+std::vector<FrameOutputs> declare_outputs(const std::vector<FrameSpec>& frames, const std::string& output,
+                                          const std::optional<std::string>& png, const std::string& scene_path) {
+  const bool sequence = frames.size() > 1;
+  if (sequence && !has_frame_field(output))
+    fail(ErrorKind::Usage, "-o " + output + ": " + std::to_string(frames.size()) +
+                               " frames need a frame template, e.g. -o 'out.{frame:04}.exr'");
+  if (sequence && png && !has_frame_field(*png))
+    fail(ErrorKind::Usage, "--png " + *png + ": several frames need a frame template, e.g. --png 'out.{frame:04}.png'");
+  InputSet scene_file;
+  scene_file.add(scene_path);
+  std::vector<FrameOutputs> out(frames.size());
+  std::set<std::string> names;  // one OutputSet per frame: a name repeated across frames is refused here
+  for (size_t i = 0; i < frames.size(); ++i) {
+    out[i].exr = sequence ? frame_name(output, frames[i].index) : output;
+    if (png) out[i].png = sequence ? frame_name(*png, frames[i].index) : *png;
+    for (const std::string* name : {&out[i].exr, out[i].png ? &*out[i].png : nullptr})
+      if (name && !names.insert(identify(*name).resolved + "\n" + *name).second)
+        fail(ErrorKind::Usage, *name + ": two frames would write the same file");
+    out[i].set->add(out[i].exr, "-o");
+    if (out[i].png) out[i].set->add(*out[i].png, "--png");
+    out[i].set->refuse_inputs(scene_file);
+  }
+  return out;
+}
+
+// The camera every frame starts from: the file's chosen one, posed with each
+// frame; without one, a framing camera placed once, for the first frame's pose.
+struct FrameCameras {
+  std::optional<Camera> fixed;  // no file camera
+  glm::dvec3 center{0.0};       // the orbit's axis passes through it
+};
+
+FrameCameras frame_cameras(const Scene& first, const RenderSettings& settings, std::vector<std::string>& notes) {
+  FrameCameras c;
+  c.center = 0.5 * (first.bounds_min + first.bounds_max);
+  int width = settings.width, height = settings.height;
+  if (width <= 0 || height <= 0) default_image_size(first, settings.camera, width, height);
+  const Camera chosen = choose_camera(first, settings.camera, double(width) / height, &notes);
+  if (first.cameras.empty()) c.fixed = chosen;
+  return c;
+}
+
+// `scene` (one frame's pose) with the frame's camera as its only camera.
+RenderSettings aim_frame(Scene& scene, const RenderSettings& settings, const FrameCameras& cameras, const FrameSpec& f) {
+  RenderSettings out = settings;
+  if (out.width <= 0 || out.height <= 0) default_image_size(scene, settings.camera, out.width, out.height);
+  const Camera base = cameras.fixed ? *cameras.fixed : choose_camera(scene, settings.camera, 1.0, nullptr);
+  scene.cameras = {orbit_camera(base, cameras.center, f.view, f.views)};
+  out.camera = 0;
+  return out;
+}
+
+void say_pose(const Scene& scene, const std::string& path, size_t frames) {
+  if (scene.animations.empty()) return;
+  note(path + ": " + std::to_string(scene.animations.size()) + " animation(s); " +
+       (frames > 1 ? "the frames draw " + scene.pose.substr(0, scene.pose.find(" at t = ")) + " at their times"
+                   : "drawing " + scene.pose) +
+       " (--animation N|NAME|all|none, --time T; default: the first animation at t = 0)");
+}
+
+}  // namespace
+
 int render_command(const std::vector<std::string>& argv) {
-  OptionSpec spec{{"-o", "--output", "--png", "--exposure"}, {"--half", "--timings", "--gray", "--no-cache", "-h", "--help"}};
+  OptionSpec spec{{"-o", "--output", "--png", "--exposure", "--times", "--orbit"},
+                  {"--half", "--timings", "--gray", "--no-cache", "-h", "--help"}};
   add_render_options(spec);
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
@@ -78,35 +191,46 @@ int render_command(const std::vector<std::string>& argv) {
   const LoadOptions load = load_options_from(args);
   const double exposure = args.real("--exposure").value_or(0.0);
   const auto png = args.value("--png");
-  // Declared before any work: a bad output is refused at once, both are
-  // committed together, and neither may be a file the scene is read from.
-  OutputSet outputs;
-  outputs.add(*output, "-o");
-  if (png) outputs.add(*png, "--png");
-  {
-    InputSet scene_file;
-    scene_file.add(scene_path);
-    outputs.refuse_inputs(scene_file);
-  }
+  const std::vector<FrameSpec> frames = frames_from(args);
+  // Declared before any work: a bad output is refused at once, each frame's
+  // are committed together, and none may be a file the scene is read from.
+  std::vector<FrameOutputs> outputs = declare_outputs(frames, *output, png, scene_path);
 
   auto since_start = [&] {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   };
-  Scene scene = load_gltf(scene_path, load);
+  const GltfSource source(scene_path, load);
+  Scene scene = source.scene_at(load.animation, frames[0].time);
   {
     InputSet read;
     read.add(scene.source_files);  // the buffers and images too
-    outputs.refuse_inputs(read);
+    for (const FrameOutputs& o : outputs) o.set->refuse_inputs(read);
   }
   const double loaded_ms = since_start();
   for (const auto& w : scene.warnings) warning(scene_path + ": " + w);
-  std::vector<std::string> lighting_notes;
-  resolve_lighting(scene, settings, &lighting_notes);
+  say_pose(scene, scene_path, frames.size());
+  std::vector<std::string> first_notes;
+  const FrameCameras cameras = frame_cameras(scene, settings, first_notes);
 
   RenderResult result;
+  RenderSettings frame_settings;
   std::string device;
-  double device_ms = 0.0;
+  double device_ms = 0.0, render_ms = 0.0, exr_ms = 0.0;
   std::shared_ptr<const vk::ValidationLog> validation;
+  // Stages and commits frame i's outputs (the last one's after the device is gone).
+  auto write_frame = [&](size_t i) {
+    const FrameOutputs& out = outputs[i];
+    if (args.flag("--gray")) result.image = to_luminance(result.image);
+    ExrWriteReport report;
+    out.set->stage(out.exr, encode_exr(out.exr, result.image,
+                                       exr_options(args, frame_settings, scene, scene_path, result, device, render_ms), report));
+    if (report.clamped_to_half_max)
+      warning(std::to_string(report.clamped_to_half_max) + " value(s) above the half-float range clamped to 65504 in " +
+              out.exr);
+    exr_ms = since_start();
+    if (out.png) out.set->stage(*out.png, encode_png_preview(*out.png, result.image, exposure));
+    out.set->commit();
+  };
   {  // the device lives only this long: the layer reports leaks as it is destroyed
     vk::Context ctx;
     validation = ctx.validation_log();
@@ -115,45 +239,35 @@ int render_command(const std::vector<std::string>& argv) {
     if (!args.flag("--no-cache")) options.pipeline_cache_path = PipelineCache::default_path(ctx);
     FrameRenderer renderer(ctx, options);
     device_ms = since_start();
-    result = renderer.render(scene, settings);
-    result.notes.insert(result.notes.end(), lighting_notes.begin(), lighting_notes.end());
-    for (const auto& n : result.notes) note(n);
+    for (size_t i = 0; i < frames.size(); ++i) {
+      if (i > 0) {  // frame 0's scene is the one loaded; a previous frame's outputs are committed
+        validation->require_none();
+        write_frame(i - 1);
+        scene = source.scene_at(load.animation, frames[i].time);
+      }
+      frame_settings = aim_frame(scene, settings, cameras, frames[i]);
+      std::vector<std::string> lighting_notes;
+      resolve_lighting(scene, frame_settings, i == 0 ? &lighting_notes : nullptr);
+      result = renderer.render(scene, frame_settings);
+      render_ms = since_start();
+      if (i == 0) {
+        for (const auto& n : first_notes) note(n);
+        for (const auto& n : result.notes) note(n);
+        for (const auto& n : lighting_notes) note(n);
+      }
+    }
     for (const auto& w : renderer.save_pipeline_cache()) warning(w);
   }
   validation->require_none();
-
-  const double render_ms = since_start();
-  ExrWriteOptions exr;
-  exr.half = args.flag("--half");
-  const bool one_model = settings.shading.has_value();
-  exr.attributes = {{"vkphong:scene", scene_path},
-                    {"vkphong:shading", one_model ? to_string(*settings.shading) : "per material"},
-                    {"vkphong:specular", settings.specular ? to_string(*settings.specular) : "per material"},
-                    {"vkphong:precision", to_string(settings.precision)},
-                    {"vkphong:lights", scene.default_lights ? "default" : "scene"},
-                    {"vkphong:size", std::to_string(result.image.width) + "x" + std::to_string(result.image.height)},
-                    {"vkphong:version", VKPHONG_VERSION},
-                    {"vkphong:device", device},
-                    {"vkphong:render_ms", std::to_string(render_ms)},
-                    {"vkphong:gpu_draw_ms", std::to_string(result.gpu_draw_ms)}};
-  // Only when not the default, so default renders' headers stay as they were.
-  if (settings.color_format != ColorFormat::Rgba32f) exr.attributes.push_back({"vkphong:color_format", to_string(settings.color_format)});
-  if (settings.samples != 1) exr.attributes.push_back({"vkphong:samples", std::to_string(settings.samples)});
-  if (args.flag("--gray")) result.image = to_luminance(result.image);
-  ExrWriteReport report;
-  outputs.stage(*output, encode_exr(*output, result.image, exr, report));
-  if (report.clamped_to_half_max)
-    warning(std::to_string(report.clamped_to_half_max) + " value(s) above the half-float range clamped to 65504 in " +
-            *output);
-  const double exr_ms = since_start();
-  if (png) outputs.stage(*png, encode_png_preview(*png, result.image, exposure));
-  outputs.commit();
+  write_frame(frames.size() - 1);
   if (args.flag("--timings")) {
     std::fprintf(stderr, "vkphong: %dx%d, %zu triangles, %zu lights: gpu draw %.3f ms, %d pipeline(s) in %.1f ms\n",
                  result.image.width, result.image.height, scene.triangle_count(), scene.lights.size(),
                  result.gpu_draw_ms, result.pipelines_created, result.pipeline_creation_ms);
     std::fprintf(stderr, "vkphong: ms since start: scene loaded %.1f, device ready %.1f, image read back %.1f, "
-                 "exr written %.1f, png written %.1f\n", loaded_ms, device_ms, render_ms, exr_ms, since_start());
+                 "exr written %.1f, png written %.1f", loaded_ms, device_ms, render_ms, exr_ms, since_start());
+    if (frames.size() > 1) std::fprintf(stderr, " (the last of %zu frames)", frames.size());
+    std::fputc('\n', stderr);
   }
   return 0;
 }

@@ -8,6 +8,7 @@ namespace vkphong::cli {
 void add_render_options(OptionSpec& spec) {
   spec.with_value.insert(
       {"--size", "--shading", "--specular", "--camera", "--scene", "--precision", "--color-format", "--samples", "--lights"});
+  spec.with_value.insert({"--animation", "--time"});  // the pose (load_options_from)
   spec.flags.insert({"--aov", "--uber"});
 }
 
@@ -54,6 +55,8 @@ void read_target_options(const Args& args, ColorFormat& color_format, int& sampl
 LoadOptions load_options_from(const Args& args) {
   LoadOptions load;
   load.scene = args.integer("--scene", 0, 1 << 20).value_or(-1);
+  if (auto a = args.value("--animation")) load.animation = parse_animation_choice(*a);
+  if (auto t = args.real("--time")) load.time = *t;
   return load;
 }
 

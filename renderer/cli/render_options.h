@@ -12,12 +12,13 @@
 namespace vkphong::cli {
 
 // --size --shading --specular --camera --scene --precision --color-format --samples --lights
-// (with a value), --aov --uber (flags).
+// --animation --time (with a value), --aov --uber (flags).
 void add_render_options(OptionSpec& spec);
 RenderSettings render_settings_from(const Args& args);
 // --color-format rgba32f|rgba16f and --samples N (MSAA; a power of two here,
 // what the device supports is checked when the frame is prepared). Also bench's.
 void read_target_options(const Args& args, ColorFormat& color_format, int& samples);
+// --scene N, and the pose: --animation N|NAME|all|none, --time T (seconds).
 LoadOptions load_options_from(const Args& args);
 
 }  // namespace vkphong::cli

@@ -32,7 +32,8 @@ int type_components(int type) {
     case TINYGLTF_TYPE_VEC2: return 2;
     case TINYGLTF_TYPE_VEC3: return 3;
     case TINYGLTF_TYPE_VEC4: return 4;
-    default: return 0;  // matrices are not vertex data vkphong reads
+    case TINYGLTF_TYPE_MAT4: return 16;  // skins' inverseBindMatrices (float: no column padding)
+    default: return 0;  // other matrices are not data vkphong reads
   }
 }
 

@@ -1,6 +1,7 @@
 #include "scene/gltf_loader.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -17,6 +18,8 @@
 #include "scene/gltf_lights.h"
 #include "scene/gltf_materials.h"
 #include "scene/gltf_meshes.h"
+#include "scene/gltf_animations.h"
+#include "scene/gltf_pose.h"
 #include "scene/gltf_messages.h"
 #include "util/error.h"
 
@@ -43,31 +46,11 @@ std::string unsupported_label(const std::string& ext) {
   return ext;
 }
 
-glm::dmat4 local_transform(const tinygltf::Node& node, const std::string& where) {
-  if (node.matrix.size() == 16) {
-    glm::dmat4 m;
-    for (int i = 0; i < 16; ++i) m[i / 4][i % 4] = node.matrix[size_t(i)];  // column-major, as glTF
-    return m;
-  }
-  if (!node.matrix.empty()) fail(ErrorKind::Input, where + ".matrix: expected 16 numbers");
-  glm::dmat4 t(1.0), r(1.0), s(1.0);
-  if (node.translation.size() == 3)
-    t[3] = glm::dvec4(node.translation[0], node.translation[1], node.translation[2], 1.0);
-  if (node.rotation.size() == 4) {
-    glm::dquat q(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);  // glTF: x, y, z, w
-    double len = glm::length(q);
-    if (!(len > 0.0)) fail(ErrorKind::Input, where + ".rotation: zero quaternion");
-    r = glm::mat4_cast(q / len);
-  }
-  if (node.scale.size() == 3) s = glm::scale(glm::dmat4(1.0), glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
-  return t * r * s;
-}
-
 // The node hierarchy: transforms, instancing limits, and what each node carries.
 class SceneBuilder {
  public:
-  SceneBuilder(const tinygltf::Model& model, Scene& scene, const LoadOptions& options)
-      : model_(model), scene_(scene), options_(options), meshes_(model, scene, options, unsupported_),
+  SceneBuilder(const tinygltf::Model& model, Scene& scene, const LoadOptions& options, const Pose& pose)
+      : model_(model), scene_(scene), options_(options), pose_(pose), meshes_(model, scene, options, unsupported_),
         lights_(model, scene) {}
 
   void add_node(int index, const glm::dmat4& parent, std::vector<int>& path) {
@@ -82,10 +65,11 @@ class SceneBuilder {
       fail(ErrorKind::Input, where + ": the node hierarchy expands to more than " +
                                  std::to_string(options_.max_node_instances) + " node instances");
     const tinygltf::Node& node = model_.nodes[size_t(index)];
-    const glm::dmat4 world = parent * local_transform(node, where);
+    const NodePose& posed = pose_.nodes[size_t(index)];
+    const glm::dmat4 world = parent * posed.local();
     path.push_back(index);
 
-    if (node.mesh >= 0) meshes_.add_mesh(node.mesh, world, where);
+    if (node.mesh >= 0) meshes_.add_mesh(node.mesh, world, where, {&posed.weights, joints_of(node.skin, where)});
     else if (node.mesh < -1) fail(ErrorKind::Input, where + ".mesh: invalid index");
     if (node.camera >= 0) {
       if (size_t(node.camera) >= model_.cameras.size()) fail(ErrorKind::Input, where + ".camera: does not exist");
@@ -94,8 +78,6 @@ class SceneBuilder {
       scene_.cameras.push_back(c);
     }
     lights_.add(node, world, where);
-    if (node.skin >= 0) note_unsupported("skins");
-    if (!node.weights.empty()) note_unsupported("morph targets");
     for (int child : node.children) add_node(child, world, path);
     path.pop_back();
   }
@@ -120,6 +102,16 @@ class SceneBuilder {
   const std::set<std::string>& unsupported() const { return unsupported_; }
 
  private:
+  // skins[skin]'s joint matrices under the pose, computed once per skin; none for -1.
+  const std::vector<glm::dmat4>* joints_of(int skin, const std::string& where) {
+    if (skin < 0) return nullptr;
+    if (size_t(skin) >= model_.skins.size()) fail(ErrorKind::Input, where + ".skin: does not exist");
+    if (worlds_.empty()) worlds_ = node_world_transforms(model_, pose_);
+    auto it = joints_.find(skin);
+    if (it == joints_.end()) it = joints_.emplace(skin, joint_matrices(model_, skin, worlds_)).first;
+    return &it->second;
+  }
+
   uint64_t saturated() const { return uint64_t(options_.max_node_instances) + 1; }
 
   uint64_t subtree_instances(int index, std::vector<uint64_t>& count, std::vector<char>& open, size_t depth) {
@@ -139,6 +131,9 @@ class SceneBuilder {
   const tinygltf::Model& model_;
   Scene& scene_;
   const LoadOptions& options_;
+  const Pose& pose_;
+  std::vector<glm::dmat4> worlds_;                  // every node's, for the joints
+  std::map<int, std::vector<glm::dmat4>> joints_;   // by skin
   std::set<std::string> unsupported_;
   MeshReader meshes_;
   NodeLights lights_;
@@ -235,11 +230,11 @@ ParsedModel parse_bytes(const std::vector<unsigned char>& bytes, const std::stri
 
 namespace {
 
-Scene build_scene(ParsedModel parsed, const std::string& path, const LoadOptions& options) {
+Scene build_scene(const ParsedModel& parsed, const std::string& path, const LoadOptions& options, const Pose& pose) {
   const tinygltf::Model& model = parsed.model;
   Scene scene;
   scene.source = path;
-  scene.warnings = std::move(parsed.warnings);
+  scene.warnings = parsed.warnings;
   for (const std::string& ext : model.extensionsRequired)
     if (!supported(ext))
       fail(ErrorKind::Input, "extensionsRequired names " + quoted(ext) + ", which vkphong does not support" +
@@ -250,7 +245,7 @@ Scene build_scene(ParsedModel parsed, const std::string& path, const LoadOptions
     scene.materials.push_back(convert_material(model, int(i), scene.warnings));
   assign_texture_encodings(scene.textures, scene.materials);
 
-  SceneBuilder builder(model, scene, options);
+  SceneBuilder builder(model, scene, options, pose);
   std::vector<int> roots;
   int scene_index = options.scene >= 0 ? options.scene : (model.defaultScene >= 0 ? model.defaultScene : 0);
   if (options.scene >= 0 && size_t(options.scene) >= model.scenes.size())
@@ -272,8 +267,6 @@ Scene build_scene(ParsedModel parsed, const std::string& path, const LoadOptions
   std::vector<int> path_stack;
   builder.check_instance_count(roots);
   for (int root : roots) builder.add_node(root, glm::dmat4(1.0), path_stack);
-  if (!model.animations.empty()) builder.note_unsupported("animations (the rest pose is drawn)");
-  if (!model.skins.empty()) builder.note_unsupported("skins");
   for (const std::string& ext : model.extensionsUsed)
     if (!supported(ext)) builder.note_unsupported(unsupported_label(ext));
   if (!builder.unsupported().empty()) {
@@ -297,7 +290,7 @@ Scene build_scene(ParsedModel parsed, const std::string& path, const LoadOptions
 // Every failure leaves here as one vkphong::Error "path: detail", the detail
 // one line of at most kMaxDetail characters; running out of memory is one too.
 template <typename F>
-Scene guarded(const std::string& path, F&& load) {
+auto guarded(const std::string& path, F&& load) -> decltype(load()) {
   try {
     return load();
   } catch (const Error& e) {
@@ -314,21 +307,69 @@ Scene guarded(const std::string& path, F&& load) {
 
 }  // namespace
 
-Scene load_gltf(const std::string& path, const LoadOptions& options) {
-  return guarded(path, [&] {
+// What a GltfSource keeps between poses: the parsed file and its animations.
+struct GltfSource::Parsed {
+  ParsedModel parsed;
+  std::string path;
+  LoadOptions options;
+  std::vector<Animation> animations;
+  std::vector<std::string> animation_warnings;  // read_animations'
+  Pose rest;
+};
+
+GltfSource::GltfSource(const std::string& path, const LoadOptions& options) : parsed_(std::make_unique<Parsed>()) {
+  guarded(path, [&] {
     const std::vector<unsigned char> bytes = read_scene_file(path, options);
-    ParsedModel parsed = parse_bytes(bytes, path, base_dir_of(path), options);
-    std::vector<fs::path> files = {path};
-    files.insert(files.end(), parsed.files.begin(), parsed.files.end());
-    Scene scene = build_scene(std::move(parsed), path, options);
-    scene.source_files = std::move(files);
+    parsed_->parsed = parse_bytes(bytes, path, base_dir_of(path), options);
+    parsed_->parsed.files.insert(parsed_->parsed.files.begin(), path);
+    init(path, options);
+  });
+}
+
+GltfSource::GltfSource(const std::vector<unsigned char>& bytes, const std::string& name, const std::string& base_dir,
+                       const LoadOptions& options)
+    : parsed_(std::make_unique<Parsed>()) {
+  guarded(name, [&] {
+    parsed_->parsed = parse_bytes(bytes, name, base_dir, options);
+    parsed_->parsed.files.clear();  // from memory: no files were read
+    init(name, options);
+  });
+}
+
+GltfSource::~GltfSource() = default;
+
+void GltfSource::init(const std::string& path, const LoadOptions& options) {
+  parsed_->path = path;
+  parsed_->options = options;
+  parsed_->animations = read_animations(parsed_->parsed.model, parsed_->animation_warnings);
+  parsed_->rest = rest_pose(parsed_->parsed.model);
+}
+
+const std::vector<Animation>& GltfSource::animations() const { return parsed_->animations; }
+
+Scene GltfSource::scene_at(const AnimationChoice& choice, double time) const {
+  const Parsed& p = *parsed_;
+  const std::vector<int> chosen = chosen_animations(choice, p.animations);  // a Usage error, not the file's
+  return guarded(p.path, [&] {
+    Pose pose = p.rest;
+    for (int a : chosen) apply_animation(p.animations[size_t(a)], time, pose);
+    Scene scene = build_scene(p.parsed, p.path, p.options, pose);
+    scene.warnings.insert(scene.warnings.begin() + std::min(scene.warnings.size(), p.parsed.warnings.size()),
+                          p.animation_warnings.begin(), p.animation_warnings.end());
+    scene.source_files = p.parsed.files;
+    scene.animations = summarize(p.parsed.model, p.animations);
+    scene.pose = p.animations.empty() ? std::string() : describe(choice, p.animations) + " at t = " + format_seconds(time) + " s";
     return scene;
   });
 }
 
+Scene load_gltf(const std::string& path, const LoadOptions& options) {
+  return GltfSource(path, options).scene_at(options.animation, options.time);
+}
+
 Scene load_gltf_from_memory(const std::vector<unsigned char>& bytes, const std::string& name,
                             const std::string& base_dir, const LoadOptions& options) {
-  return guarded(name, [&] { return build_scene(parse_bytes(bytes, name, base_dir, options), name, options); });
+  return GltfSource(bytes, name, base_dir, options).scene_at(options.animation, options.time);
 }
 
 }  // namespace vkphong

@@ -5,9 +5,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "scene/animation.h"
+#include "scene/pose.h"
 #include "scene/scene.h"
 
 namespace vkphong {
@@ -25,8 +28,36 @@ struct LoadOptions {
   // lavapipe and most GPUs take), and the encoded bytes of one image file.
   uint64_t max_image_pixels = uint64_t(1) << 28;
   uint64_t max_image_file_bytes = uint64_t(1) << 29;
+  // The pose load_gltf draws (docs/scene-format.md, "Animations"): by default
+  // the file's first animation at t = 0.
+  AnimationChoice animation;
+  double time = 0.0;  // seconds
 };
 
+// A glTF file read, decoded and checked once, then drawn at any pose: a
+// sequence of frames (render --times) builds one Scene per frame from it
+// without reading the file again. Errors are load_gltf's.
+class GltfSource {
+ public:
+  GltfSource(const std::string& path, const LoadOptions& options = {});
+  GltfSource(const std::vector<unsigned char>& bytes, const std::string& name, const std::string& base_dir,
+             const LoadOptions& options = {});
+  ~GltfSource();
+  GltfSource(const GltfSource&) = delete;
+  GltfSource& operator=(const GltfSource&) = delete;
+
+  const std::vector<Animation>& animations() const;
+  // The scene with `choice`'s animations applied at `time` seconds (skins
+  // and morph targets deformed on the host); the rest pose for none.
+  Scene scene_at(const AnimationChoice& choice, double time) const;
+
+ private:
+  struct Parsed;
+  void init(const std::string& path, const LoadOptions& options);
+  std::unique_ptr<Parsed> parsed_;
+};
+
+// GltfSource(path, options).scene_at(options.animation, options.time).
 Scene load_gltf(const std::string& path, const LoadOptions& options = {});
 
 // The same from bytes already in memory (the fuzzer's entry point). `name` is

@@ -32,6 +32,8 @@ std::vector<uint32_t> triangle_list(int mode, std::vector<uint32_t> idx, const s
   return out;
 }
 
+bool mirroring(const glm::dmat4& m) { return glm::determinant(glm::dmat3(m)) < 0.0; }
+
 }  // namespace
 
 // Geometry the Scene will hold, charged before it is read.
@@ -47,12 +49,62 @@ size_t MeshReader::accessor_count(int index) const {
   return index >= 0 && size_t(index) < model_.accessors.size() ? model_.accessors[size_t(index)].count : 0;
 }
 
-void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::string& node_where) {
+// The primitive's object-space positions, normals (when the file has them) and
+// TANGENT (when asked and present), counts checked against POSITION's.
+VertexArrays MeshReader::read_vertices(const tinygltf::Primitive& src, const std::string& at, bool tangents) const {
+  VertexArrays v;
+  const int pos = src.attributes.at("POSITION");
+  const std::vector<float> positions = read_float_accessor(model_, pos, 3);
+  const size_t count = positions.size() / 3;
+  v.positions.resize(count);
+  for (size_t i = 0; i < count; ++i) v.positions[i] = glm::dvec3(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
+  auto nrm = src.attributes.find("NORMAL");
+  if (nrm != src.attributes.end()) {
+    const std::vector<float> normals = read_float_accessor(model_, nrm->second, 3);
+    if (normals.size() != positions.size()) fail(ErrorKind::Input, at + ": NORMAL and POSITION counts differ");
+    v.normals.resize(count);
+    for (size_t i = 0; i < count; ++i) v.normals[i] = glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
+  }
+  auto tan = src.attributes.find("TANGENT");
+  if (tangents && tan != src.attributes.end()) {
+    const std::vector<float> t = read_float_accessor(model_, tan->second, 4);
+    if (t.size() / 4 != count) fail(ErrorKind::Input, at + ": TANGENT and POSITION counts differ");
+    v.tangents.resize(count);
+    for (size_t i = 0; i < count; ++i) v.tangents[i] = glm::dvec4(t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]);
+  }
+  return v;
+}
+
+// Into p, in world space by `placement`: positions (an error names the
+// accessor of one that is not finite), normals by the inverse transpose, and
+// TANGENT's xyz as a surface direction (as positions) with w the handedness,
+// flipped with the winding by a mirroring transform.
+void MeshReader::place_vertices(const VertexArrays& v, const glm::dmat4& placement, int position_accessor, Primitive& p) {
+  const size_t count = v.positions.size();
+  p.positions.resize(count);
+  for (size_t i = 0; i < count; ++i) {
+    p.positions[i] = glm::vec3(placement * glm::dvec4(v.positions[i], 1.0));
+    if (!std::isfinite(p.positions[i].x) || !std::isfinite(p.positions[i].y) || !std::isfinite(p.positions[i].z))
+      fail(ErrorKind::Input, "accessors[" + std::to_string(position_accessor) + "]: position " + std::to_string(i) +
+                                 " is not finite");
+  }
+  const glm::dmat3 linear(placement);
+  const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(linear));
+  p.normals.resize(v.normals.size());
+  for (size_t i = 0; i < v.normals.size(); ++i) p.normals[i] = glm::vec3(normal_matrix * v.normals[i]);
+  p.tangents.resize(v.tangents.size());
+  const bool mirrored = mirroring(placement);
+  for (size_t i = 0; i < v.tangents.size(); ++i) {
+    const glm::vec3 d = glm::vec3(linear * glm::dvec3(v.tangents[i]));
+    const float w = (v.tangents[i].w < 0.0 ? -1.0f : 1.0f) * (mirrored ? -1.0f : 1.0f);
+    p.tangents[i] = glm::vec4(std::isfinite(d.x + d.y + d.z) ? d : glm::vec3(0.0f), w);
+  }
+}
+
+void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::string& node_where, const MeshDeform& deform) {
   const std::string where = "meshes[" + std::to_string(mesh_index) + "]";
   if (size_t(mesh_index) >= model_.meshes.size()) fail(ErrorKind::Input, node_where + ".mesh: " + where + " does not exist");
   const tinygltf::Mesh& mesh = model_.meshes[size_t(mesh_index)];
-  const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(world)));
-  const bool mirrored = glm::determinant(glm::dmat3(world)) < 0.0;
   for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
     const tinygltf::Primitive& src = mesh.primitives[pi];
     const std::string at = where + ".primitives[" + std::to_string(pi) + "]";
@@ -61,7 +113,6 @@ void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::st
       note_unsupported("points and lines");
       continue;
     }
-    if (!src.targets.empty()) note_unsupported("morph targets");
     auto pos = src.attributes.find("POSITION");
     if (pos == src.attributes.end()) fail(ErrorKind::Input, at + ": has no POSITION attribute");
     // Positions and normals (12 bytes each), colours (16), and the temporaries while reading.
@@ -82,24 +133,19 @@ void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::st
 
     Primitive p;
     p.name = at;
-    std::vector<float> positions = read_float_accessor(model_, pos->second, 3);
-    const size_t count = positions.size() / 3;
-    p.positions.resize(count);
-    for (size_t i = 0; i < count; ++i) {
-      glm::dvec4 v(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2], 1.0);
-      p.positions[i] = glm::vec3(world * v);
-      if (!std::isfinite(p.positions[i].x) || !std::isfinite(p.positions[i].y) || !std::isfinite(p.positions[i].z))
-        fail(ErrorKind::Input, "accessors[" + std::to_string(pos->second) + "]: position " + std::to_string(i) +
-                                   " is not finite");
+    const Material* material = src.material >= 0 && size_t(src.material) < scene_.materials.size()
+                                   ? &scene_.materials[size_t(src.material)] : nullptr;
+    const bool wants_tangents = material && material->has_map(MapSlot::Normal);
+    VertexArrays v = read_vertices(src, at, wants_tangents);
+    const size_t count = v.positions.size();
+    glm::dmat4 placement = world;  // skinned: the joint matrices place the vertices, the node does not
+    if (deform.weights && !src.targets.empty()) apply_morph_targets(model_, src, *deform.weights, v, at);
+    if (deform.joints) {
+      if (size_t bad = apply_skin(model_, src, *deform.joints, v, at))
+        scene_.warnings.push_back(at + ": " + std::to_string(bad) + " vertex(es) with no usable skin weights drawn unskinned");
+      placement = glm::dmat4(1.0);
     }
-    auto nrm = src.attributes.find("NORMAL");
-    if (nrm != src.attributes.end()) {
-      std::vector<float> normals = read_float_accessor(model_, nrm->second, 3);
-      if (normals.size() != positions.size()) fail(ErrorKind::Input, at + ": NORMAL and POSITION counts differ");
-      p.normals.resize(count);
-      for (size_t i = 0; i < count; ++i)
-        p.normals[i] = glm::vec3(normal_matrix * glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]));
-    }
+    place_vertices(v, placement, pos->second, p);
     auto col = src.attributes.find("COLOR_0");
     if (col != src.attributes.end()) {
       const int comps = col->second >= 0 && size_t(col->second) < model_.accessors.size() &&
@@ -112,8 +158,6 @@ void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::st
                                 comps == 4 ? colors[comps * i + 3] : 1.0f);
     }
     // The texture coordinate sets the material's maps read (TEXCOORD_0, _1).
-    const Material* material = src.material >= 0 && size_t(src.material) < scene_.materials.size()
-                                   ? &scene_.materials[size_t(src.material)] : nullptr;
     for (int set = 0; set < 2 && material; ++set) {
       bool used = false;
       for (const TextureRef& ref : material->maps) used |= ref.present() && ref.texcoord == set;
@@ -129,21 +173,6 @@ void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::st
         scene_.warnings.push_back(at + ": the material's texture needs " + name + ", which is missing; using (0, 0)");
       }
     }
-    // TANGENT, for a normal map: xyz is a surface direction (transformed as
-    // positions are), w the handedness, flipped with the winding by a mirroring transform.
-    auto tan = src.attributes.find("TANGENT");
-    if (material && material->has_map(MapSlot::Normal) && tan != src.attributes.end()) {
-      std::vector<float> t = read_float_accessor(model_, tan->second, 4);
-      if (t.size() / 4 != count) fail(ErrorKind::Input, at + ": TANGENT and POSITION counts differ");
-      p.tangents.resize(count);
-      const glm::dmat3 linear(world);
-      for (size_t i = 0; i < count; ++i) {
-        const glm::vec3 d = glm::vec3(linear * glm::dvec3(t[4 * i], t[4 * i + 1], t[4 * i + 2]));
-        const float w = (t[4 * i + 3] < 0.0f ? -1.0f : 1.0f) * (mirrored ? -1.0f : 1.0f);
-        p.tangents[i] = glm::vec4(std::isfinite(d.x + d.y + d.z) ? d : glm::vec3(0.0f), w);
-      }
-    }
-
     std::vector<uint32_t> indices;
     if (src.indices >= 0) {
       indices = read_index_accessor(model_, src.indices);
@@ -157,7 +186,7 @@ void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::st
     }
     p.indices = triangle_list(src.mode == -1 ? TINYGLTF_MODE_TRIANGLES : src.mode, std::move(indices), at);
     // A mirroring transform turns counter-clockwise faces clockwise: restore the winding.
-    if (mirrored)
+    if (mirroring(deform.joints && !deform.joints->empty() ? deform.joints->front() : world))
       for (size_t t = 0; t + 2 < p.indices.size(); t += 3) std::swap(p.indices[t + 1], p.indices[t + 2]);
 
     if (p.normals.empty()) {

@@ -17,6 +17,11 @@ set(VKPHONG_LOADER_SOURCES
   ${_loader}/gltf_draco.cpp
   ${_loader}/gltf_meshopt.cpp
   ${_loader}/gltf_accessors.cpp
+  ${_loader}/gltf_animations.cpp
+  ${_loader}/gltf_pose.cpp
+  ${_loader}/gltf_deform.cpp
+  ${_loader}/animation.cpp
+  ${_loader}/pose.cpp
   ${_loader}/gltf_materials.cpp
   ${_loader}/data_uri.cpp
   ${_loader}/image_decode.cpp

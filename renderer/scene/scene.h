@@ -158,6 +158,14 @@ struct Primitive {
   size_t triangle_count() const { return indices.size() / 3; }
 };
 
+// One of the file's animations, as `info` lists it.
+struct AnimationSummary {
+  std::string name;
+  double start = 0.0, end = 0.0;  // seconds: its earliest and latest key
+  size_t channels = 0;            // usable ones
+  std::string targets;            // e.g. "nodes[2] \"arm\" (rotation), nodes[5] (weights)"
+};
+
 struct Scene {
   std::string source;                  // the file it came from
   // Every file the load read: the scene file, then each external buffer and
@@ -171,6 +179,8 @@ struct Scene {
   glm::dvec3 ambient{0.0};             // Ia, scene extras.ambient
   bool default_lights = false;         // lights and ambient are vkphong's rig (scene/default_lights.h)
   std::vector<std::string> warnings;   // one line each, printed by the CLI
+  std::vector<AnimationSummary> animations;  // the file's
+  std::string pose;                    // what was drawn, e.g. "animations[0] \"Walk\" at t = 0.5 s"; "" without animations
 
   glm::dvec3 bounds_min{0.0}, bounds_max{0.0};
   size_t vertex_count() const;
