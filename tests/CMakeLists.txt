@@ -62,6 +62,7 @@ add_executable(vkphong_device_tests
   fast_phong_closed_form_test.cpp
   fast_phong_sphere_test.cpp
   validation_log_test.cpp
+  animated_render_test.cpp
   assets.cpp
 )
 target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main ZLIB::ZLIB)
@@ -89,6 +90,10 @@ add_executable(vkphong_compare_tests compare_test.cpp sharding_test.cpp)
 target_link_libraries(vkphong_compare_tests PRIVATE vkphong_core GTest::gtest_main)
 gtest_discover_tests(vkphong_compare_tests DISCOVERY_MODE PRE_TEST)
 
+# render --time/--times/--orbit/--animation and info's animations, end to end on a generated file.
+add_test(NAME animation_cli
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/animation_cli_test.py $<TARGET_FILE:vkphong>)
+set_tests_properties(animation_cli PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
 # vkphong diff against OpenImageIO's idiff (openimageio-tools) on the same pairs: exit 77 (skip) without idiff.
 add_test(NAME diff_vs_idiff
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/diff_vs_idiff_test.py $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})

@@ -42,6 +42,10 @@ std::string to_json(const BenchReport& report) {
         {"bytes_written", r.bytes_written}, {"flops_estimate", r.flops_estimate},
         {"color_format", r.color_format}, {"msaa_samples", r.msaa_samples},
         {"per_draw_values", r.per_draw_values}};
+    // Static scenes: null. Else the pose and its host cost per vertex drawn.
+    run["pose"] = r.pose.empty() ? nlohmann::json(nullptr)
+                                 : nlohmann::json({{"pose", r.pose}, {"host_ms", r.pose_ms},
+                                                   {"host_ns_per_vertex", r.vertices ? r.pose_ms * 1e6 / double(r.vertices) : 0.0}});
     // What each frame cleared and rendered (frame/render_area.h).
     run["render_area"] = {{"x", r.render_area[0]}, {"y", r.render_area[1]}, {"width", r.render_area[2]},
                           {"height", r.render_area[3]}};

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -41,10 +42,32 @@ constexpr double kFlopsPerQuadraticFragment = 130.0;
 struct Variant {
   std::string label;
   Scene scene;
+  double pose_ms = 0;  // host time to pose a glTF file (pose_of)
   bool exact_sphere = false;
   int width = 0, height = 0;
   std::string sweep_value;
 };
+
+// A file posed as o asks, with the median host time of kPoseSamples poses when
+// it animates, skins or morphs anything (else 0).
+Variant posed_file(const std::string& path, const BenchOptions& o) {
+  LoadOptions load;
+  load.animation = o.animation;
+  load.time = o.time;
+  const GltfSource source(path, load);
+  Variant v;
+  v.label = path;
+  std::vector<double> ms;
+  constexpr int kPoseSamples = 5;
+  for (int i = 0; i < kPoseSamples; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    v.scene = source.scene_at(o.animation, o.time);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    if (v.scene.pose.empty()) break;
+  }
+  if (!v.scene.pose.empty()) v.pose_ms = summarize(ms).median;
+  return v;
+}
 
 void optimise_vertex_cache(Scene& scene) {
 #ifdef VKPHONG_HAVE_MESHOPTIMIZER
@@ -72,8 +95,7 @@ std::vector<Variant> variants_of(const std::string& spec_text, const BenchOption
       v.label = describe(s);
       v.exact_sphere = s.shape == Shape::Sphere;
     } else {
-      v.scene = load_gltf(spec_text);
-      v.label = spec_text;
+      v = posed_file(spec_text, o);
     }
     v.width = w;
     v.height = h;
@@ -201,6 +223,8 @@ RunResult new_run(const Variant& v, ShadingModel model, bool uber, const BenchOp
   r.height = v.height;
   r.vertices = v.scene.vertex_count();
   r.triangles = v.scene.triangle_count();
+  r.pose = v.scene.pose;
+  r.pose_ms = v.pose_ms;
   r.lights = v.scene.lights.size();
   r.frames = o.frames;
   r.vertex_cache = o.vertex_cache;
@@ -255,6 +279,13 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
       std::vector<std::string> lighting;
       resolve_lighting(v.scene, base, &lighting);
       for (const std::string& n : lighting) report.notes.push_back(v.label + ": " + n);
+      if (!v.scene.pose.empty()) {
+        char cost[160];
+        std::snprintf(cost, sizeof cost, "host %.3f ms for %zu vertices, %.1f ns per vertex", v.pose_ms,
+                      v.scene.vertex_count(), v.scene.vertex_count() ? v.pose_ms * 1e6 / double(v.scene.vertex_count()) : 0.0);
+        report.notes.push_back(v.label + ": posed as " + v.scene.pose + " (sampling, morphing, skinning and rebuilding the scene: " +
+                               cost + ")");
+      }
       Camera camera;
       const std::vector<std::pair<std::string, Image>> references =
           o.error ? references_of(renderer, v, base, o.specular, &camera) : std::vector<std::pair<std::string, Image>>{};

@@ -17,6 +17,7 @@
 #include "bench/error_metrics.h"
 #include "frame/frame_counts.h"
 #include "frame/render_settings.h"
+#include "scene/pose.h"
 #include "scene/scene.h"
 
 namespace vkphong { namespace vk { class Context; } }
@@ -47,6 +48,9 @@ struct BenchOptions {
   std::vector<bool> uber_modes{false};
   // Each frame clears and renders the bounds of what is drawn (false: --render-area whole).
   bool bounded_render_area = true;
+  // glTF files: the pose drawn (render's --animation and --time).
+  AnimationChoice animation;
+  double time = 0.0;
 };
 
 struct TimeStats { double median = 0, min = 0, max = 0; };
@@ -66,6 +70,11 @@ struct RunResult : FrameCounts {  // the counts of the run's last frame
   std::vector<ErrorStats> errors;   // [0] is the primary ("error" in the JSON)
   double bytes_written = 0;         // colour + depth attachments, once each
   double flops_estimate = 0;        // lighting arithmetic, see docs/bench.md
+  // A glTF file with animations, skins or morph targets: what was drawn and the
+  // host time to pose it (sample, morph, skin and rebuild the scene), median of
+  // kPoseSamples; pose.empty(): a static scene, not measured.
+  std::string pose;
+  double pose_ms = 0;
   int render_area[4] = {0, 0, 0, 0};  // x, y, width, height: what each frame cleared and rendered
   std::string per_draw_values;        // SceneRequirements::per_draw_values of the run's model
 };

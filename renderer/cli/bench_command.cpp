@@ -39,6 +39,10 @@ const char* const kBenchHelp =
     "  --color-format F      rgba32f | rgba16f: the colour attachment (default rgba32f)\n"
     "  --samples N           MSAA samples per pixel, 1 | 4 on lavapipe (default 1)\n"
     "  --lights N            point lights of procedural scenes (default 4)\n"
+    "  --time T              glTF files: the pose at T seconds (default 0), as render;\n"
+    "                        the host time to pose it is reported per vertex\n"
+    "  --animation A         all | none, or an index or a name, as render (default:\n"
+    "                        the first)\n"
     "  --sweep NAME=V1,V2..  tessellation=20,...,2000000 | lights=1,...,256 |\n"
     "                        size=WxH,... | samples=1,4,16,... (a rect light's samples)\n"
     "  --no-error            skip the references and the error\n"
@@ -70,7 +74,8 @@ std::vector<std::string> split(const std::string& s, char sep) {
 
 int bench_command(const std::vector<std::string>& argv) {
   OptionSpec spec{{"--shading", "--specular", "--size", "--frames", "--warmup", "--precision", "--lights", "--sweep",
-                   "--json", "--csv", "--pipelines", "--color-format", "--samples", "--render-area"},
+                   "--json", "--csv", "--pipelines", "--color-format", "--samples", "--render-area",
+                   "--time", "--animation"},
                   {"--no-error", "--vertex-cache", "--quiet", "-h", "--help"}};
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
@@ -104,6 +109,8 @@ int bench_command(const std::vector<std::string>& argv) {
     o.precision = *precision;
   }
   read_target_options(args, o.color_format, o.msaa_samples);
+  o.time = args.real("--time").value_or(0.0);
+  if (auto a = args.value("--animation")) o.animation = parse_animation_choice(*a);
   if (auto s = args.value("--sweep")) {
     const auto eq = s->find('=');
     if (eq == std::string::npos) fail(ErrorKind::Usage, "--sweep " + *s + ": expected NAME=V1,V2,...");

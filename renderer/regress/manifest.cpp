@@ -1,5 +1,7 @@
 #include "regress/manifest.h"
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -104,6 +106,16 @@ void check_options(const Context& cx, const std::vector<std::string>& options, c
   }
 }
 
+// "time": seconds, a finite number, kept as the text render --time is given.
+std::string get_time(const Context& cx, const json& obj, const std::string& where, const std::string& fallback) {
+  if (!obj.contains("time")) return fallback;
+  const json& v = obj["time"];
+  if (!v.is_number() || !std::isfinite(v.get<double>())) cx.bad(where + ".time", "expected seconds, a finite number");
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", v.get<double>());
+  return text;
+}
+
 double get_timeout(const Context& cx, const json& obj, const std::string& where, double fallback) {
   if (!obj.contains("timeout")) return fallback;
   const json& v = obj["timeout"];
@@ -153,7 +165,8 @@ Manifest load_manifest(const std::string& path) {
   if (root.contains("defaults")) {
     const json& d = root["defaults"];
     check_keys(cx, d, "defaults",
-               {"shading", "specular", "size", "precision", "half", "options", "thresholds", "channels", "timeout"});
+               {"shading", "specular", "size", "precision", "half", "options", "thresholds", "channels", "timeout", "time",
+                "animation"});
     defaults.shading = get_string(cx, d, "shading", "defaults", "");
     defaults.specular = get_string(cx, d, "specular", "defaults", "");
     defaults.size = get_string(cx, d, "size", "defaults", defaults.size);
@@ -162,6 +175,8 @@ Manifest load_manifest(const std::string& path) {
     defaults.options = get_strings(cx, d, "options", "defaults", {});
     check_options(cx, defaults.options, "defaults");
     defaults.timeout_seconds = get_timeout(cx, d, "defaults", defaults.timeout_seconds);
+    defaults.time = get_time(cx, d, "defaults", defaults.time);
+    defaults.animation = get_string(cx, d, "animation", "defaults", defaults.animation);
     defaults.channels = get_strings(cx, d, "channels", "defaults", {});
     if (d.contains("thresholds"))
       defaults.thresholds = read_thresholds(cx, d["thresholds"], "defaults.thresholds", defaults.thresholds);
@@ -174,7 +189,7 @@ Manifest load_manifest(const std::string& path) {
     const std::string where = "cases[" + std::to_string(i) + "]";
     check_keys(cx, c, where,
                {"name", "scene", "shading", "specular", "size", "precision", "half", "options", "golden",
-                "thresholds", "channels", "comment", "timeout"});
+                "thresholds", "channels", "comment", "timeout", "time", "animation"});
     Case k = defaults;
     k.name = get_string(cx, c, "name", where, "");
     if (k.name.empty() || k.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") !=
@@ -207,6 +222,8 @@ Manifest load_manifest(const std::string& path) {
     k.options = get_strings(cx, c, "options", where, k.options);
     check_options(cx, k.options, where + " (\"" + k.name + "\")");
     k.timeout_seconds = get_timeout(cx, c, where, k.timeout_seconds);
+    k.time = get_time(cx, c, where, k.time);
+    k.animation = get_string(cx, c, "animation", where, k.animation);
     k.channels = get_strings(cx, c, "channels", where, k.channels);
     k.golden_as_written = get_string(cx, c, "golden", where, k.name + ".exr");
     k.golden = resolve(m.dir, k.golden_as_written);

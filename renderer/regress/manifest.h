@@ -19,6 +19,8 @@ struct Case {
   std::string size;            // WxH
   std::string precision;       // fp16 | fp32 | fp64 (render --precision) | "" (not passed: the renderer's default)
   bool half = false;           // render --half: 16-bit EXR channels (the golden is stored the same way)
+  std::string time;            // render --time (seconds, as written) | "" (not passed: t = 0)
+  std::string animation;       // render --animation | "" (not passed: the file's first)
   std::vector<std::string> options;  // more `vkphong render` options, passed through as they are
                                      // (never an output option: regress chooses a case's files)
   double timeout_seconds = 300;      // the render is killed and the case an error after this long

@@ -52,6 +52,8 @@ std::vector<std::string> render_arguments(const Case& c, const std::string& outp
   if (!c.specular.empty()) a.insert(a.end(), {"--specular", c.specular});
   if (!c.precision.empty()) a.insert(a.end(), {"--precision", c.precision});
   if (c.half) a.push_back("--half");
+  if (!c.time.empty()) a.insert(a.end(), {"--time", c.time});
+  if (!c.animation.empty()) a.insert(a.end(), {"--animation", c.animation});
   a.insert(a.end(), c.options.begin(), c.options.end());
   return a;
 }

@@ -229,6 +229,12 @@ std::string to_json(const SceneRequirements& r, const Scene& scene) {
     j["pipelines"].push_back({{"shading", to_string(v.model)}, {"name", v.name()}, {"reason", reason},
                               {"specialization", constants}});
   }
+  // The file's animations (docs/scene-format.md, "Animations, skins and morph targets") and the pose drawn.
+  j["animations"] = nlohmann::ordered_json::array();
+  for (const AnimationSummary& a : scene.animations)
+    j["animations"].push_back({{"name", a.name}, {"start", a.start}, {"end", a.end}, {"duration", a.end - a.start},
+                               {"channels", a.channels}, {"targets", a.targets}});
+  j["pose"] = scene.pose.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(scene.pose);
   // Material names are the user's bytes: invalid UTF-8 is replaced, not passed on as invalid JSON.
   return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
 }
