@@ -6,6 +6,8 @@
 // applied, weights normalised); malformed channels warn by name and animate nothing.
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <functional>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -138,7 +140,8 @@ TEST(AnimatedScene, AnimatedMorphWeights) {
 // A strip along +X from 0 to 2 at y = +-0.1: vertices with x < 1 follow joint
 // 0 (at the origin), x > 1 joint 1 (at x = 1, a child of joint 0), x = 1 both
 // (weights 0.3 and 0.3: normalised to 0.5 each). Joint 1 turns 90 degrees about +Z.
-std::string bent_strip() {
+// `edit` changes the JSON before it is written (the hostile variants).
+std::string bent_strip(const std::function<void(json&)>& edit) {
   GltfWriter w;
   test::TestMesh m;
   std::vector<uint16_t> joints;
@@ -170,8 +173,11 @@ std::string bent_strip() {
   skin["joints"] = json::array({j0, j1});
   skin["inverseBindMatrices"] = ibm;
   w.json()["skins"] = json::array({skin});
+  edit(w.json());
   return w.write(test::make_temp_dir("anim") + "/strip.gltf");
 }
+
+std::string bent_strip() { return bent_strip([](json&) {}); }
 
 TEST(AnimatedScene, StripSkinnedToTwoJointsBendsAtTheJoint) {
   const Scene s = load_gltf(bent_strip());
@@ -191,6 +197,66 @@ TEST(AnimatedScene, StripSkinnedToTwoJointsBendsAtTheJoint) {
   // The far end's normal stays +Z (a rotation about Z); the tip points up +Y.
   EXPECT_NEAR(p.normals.back().z, 1.0, kTol);
   EXPECT_NEAR(p.positions.back().y, 1.0, kTol);
+}
+
+// Hostile skins: one clear error naming what is wrong, never a crash or NaN geometry.
+std::string load_error(const std::string& path) {
+  try {
+    const Scene s = load_gltf(path);
+    for (const Primitive& p : s.primitives)
+      for (const glm::vec3& v : p.positions) EXPECT_TRUE(std::isfinite(v.x + v.y + v.z));
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(AnimatedScene, HostileSkinsAreOneErrorLine) {
+  // A joint index past the skin's two joints.
+  EXPECT_NE(load_error(bent_strip([](json& d) { d["skins"][0]["joints"] = json::array({d["skins"][0]["joints"][0]}); }))
+                .find("past the skin's 1"),
+            std::string::npos);
+  // Fewer inverse bind matrices than joints.
+  EXPECT_NE(load_error(bent_strip([](json& d) {
+              d["skins"][0]["joints"].push_back(d["skins"][0]["joints"][0]);
+            })).find("skins[0].inverseBindMatrices: 2 matrices for 3 joints"),
+            std::string::npos);
+  // A joint that is not a node.
+  EXPECT_NE(load_error(bent_strip([](json& d) { d["skins"][0]["joints"][1] = 99; })).find("99"), std::string::npos);
+  // A skin index past the skins.
+  EXPECT_NE(load_error(bent_strip([](json& d) { d["nodes"][2]["skin"] = 5; })).find("skin"), std::string::npos);
+}
+
+TEST(AnimatedScene, SkinnedVerticesWithoutWeightsWarnAndStayFinite) {
+  const std::string f = bent_strip([](json& d) {
+    auto& attributes = d["meshes"][0]["primitives"][0]["attributes"];
+    attributes.erase("WEIGHTS_0");  // JOINTS_0 without WEIGHTS_0: no usable weights at all
+  });
+  const Scene s = load_gltf(f);
+  ASSERT_FALSE(s.warnings.empty());
+  EXPECT_NE(s.warnings[0].find("10 vertex(es) with no usable skin weights"), std::string::npos) << s.warnings[0];
+}
+
+TEST(AnimatedScene, UnreadableOrUnusableChannelsWarn) {
+  const std::string f = translated_square("LINEAR", {0, 1}, {0, 0, 0, 1, 0, 0});
+  auto with = [&](const std::function<void(json&)>& edit) {
+    std::ifstream in(f);
+    json d = json::parse(in);
+    edit(d);
+    return load_gltf(test::write_json(d, test::make_temp_dir("anim") + "/edited.gltf"));
+  };
+  const Scene missing_output = with([](json& d) { d["animations"][0]["samplers"][0]["output"] = 40; });
+  ASSERT_EQ(missing_output.warnings.size(), 1u);
+  EXPECT_NE(missing_output.warnings[0].find("accessors[40] does not exist"), std::string::npos) << missing_output.warnings[0];
+  const Scene pointer = with([](json& d) { d["animations"][0]["channels"][0]["target"]["path"] = "pointer"; });
+  ASSERT_EQ(pointer.warnings.size(), 1u);
+  EXPECT_NE(pointer.warnings[0].find("is not one vkphong animates"), std::string::npos) << pointer.warnings[0];
+  const Scene weights = with([](json& d) { d["animations"][0]["channels"][0]["target"]["path"] = "weights"; });
+  ASSERT_EQ(weights.warnings.size(), 1u);
+  EXPECT_NE(weights.warnings[0].find("no morph targets"), std::string::npos) << weights.warnings[0];
+  const Scene interpolation = with([](json& d) { d["animations"][0]["samplers"][0]["interpolation"] = "BOUNCE"; });
+  ASSERT_EQ(interpolation.warnings.size(), 1u);
+  EXPECT_NE(interpolation.warnings[0].find("unknown interpolation"), std::string::npos) << interpolation.warnings[0];
 }
 
 TEST(AnimatedScene, MalformedChannelsWarnByNameAndAnimateNothing) {

@@ -47,15 +47,15 @@ AnimationSampler read_sampler(const tinygltf::Model& model, const tinygltf::Anim
   auto interpolation = parse_interpolation(src.interpolation);
   if (!interpolation) fail(ErrorKind::Input, at + ": unknown interpolation " + quoted(src.interpolation));
   s.interpolation = *interpolation;
-  const std::vector<float> times = read_float_accessor(model, src.input, 1);
-  const std::vector<float> values = read_float_accessor(model, src.output, components_of(path));
-  s.times.assign(times.begin(), times.end());
-  s.values.assign(values.begin(), values.end());
   s.width = size_t(components_of(path));
   if (path == AnimatedPath::Weights) {
     s.width = morph_target_count(model, node);
     if (s.width == 0) fail(ErrorKind::Input, "animates weights of a node whose mesh has no morph targets");
   }
+  const std::vector<float> times = read_float_accessor(model, src.input, 1);
+  const std::vector<float> values = read_float_accessor(model, src.output, components_of(path));
+  s.times.assign(times.begin(), times.end());
+  s.values.assign(values.begin(), values.end());
   const std::string problem = sampler_problem(s);
   if (!problem.empty()) fail(ErrorKind::Input, at + " " + problem);
   return s;
