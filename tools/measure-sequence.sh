@@ -2,9 +2,13 @@
 # Many frames in one process against one process per frame: whole-process wall
 # times of `render --times 0:END:N` (RUNS runs, median) and of N separate
 # `render --time t` runs (each timed; median and sum). Prints both and the ratio.
-# Usage: tools/measure-sequence.sh VKPHONG SCENE.gltf [N=100] [SIZE=512x512] [RUNS=3] [END=2]
-set -eu
-bin=$1 scene=$2 n=${3:-100} size=${4:-512x512} runs=${5:-3} end=${6:-2}
+# Usage: tools/measure-sequence.sh SCENE.gltf [N=100] [SIZE=512x512] [RUNS=3] [END=2]
+# (docs/scene-format.md, "Many frames"; e.g. CesiumMan, whose one animation lasts 2 s).
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+bin=${VKPHONG:-${VKPHONG_BUILD_DIR:-$root/build}/vkphong}  # the binary: tools/README.md
+[ $# -ge 1 ] || { echo "measure-sequence.sh: error: give a scene file" >&2; exit 2; }
+scene=$1 n=${2:-100} size=${3:-512x512} runs=${4:-3} end=${5:-2}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 now() { date +%s.%N; }
 median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }

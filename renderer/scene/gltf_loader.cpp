@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -230,17 +231,22 @@ ParsedModel parse_bytes(const std::vector<unsigned char>& bytes, const std::stri
 
 namespace {
 
-Scene build_scene(const ParsedModel& parsed, const std::string& path, const LoadOptions& options, const Pose& pose) {
-  const tinygltf::Model& model = parsed.model;
-  Scene scene;
-  scene.source = path;
-  scene.warnings = parsed.warnings;
+void check_required_extensions(const tinygltf::Model& model) {
   for (const std::string& ext : model.extensionsRequired)
     if (!supported(ext))
       fail(ErrorKind::Input, "extensionsRequired names " + quoted(ext) + ", which vkphong does not support" +
                                  (ext == "KHR_texture_basisu" ? " (KTX2 textures: convert them to PNG or JPEG)" : ""));
+}
 
-  scene.textures = convert_textures(model);
+// The Scene for one pose. `textures`: convert_textures' (made once per file,
+// since it takes the model's decoded texels).
+Scene build_scene(const ParsedModel& parsed, std::vector<Texture> textures, const std::string& path,
+                  const LoadOptions& options, const Pose& pose) {
+  const tinygltf::Model& model = parsed.model;
+  Scene scene;
+  scene.source = path;
+  scene.warnings = parsed.warnings;
+  scene.textures = std::move(textures);
   for (size_t i = 0; i < model.materials.size(); ++i)
     scene.materials.push_back(convert_material(model, int(i), scene.warnings));
   assign_texture_encodings(scene.textures, scene.materials);
@@ -315,6 +321,8 @@ struct GltfSource::Parsed {
   std::vector<Animation> animations;
   std::vector<std::string> animation_warnings;  // read_animations'
   Pose rest;
+  std::vector<Texture> textures;  // convert_textures', copied into each pose's Scene
+  bool textures_taken = false;    // by take_scene_at
 };
 
 GltfSource::GltfSource(const std::string& path, const LoadOptions& options) : parsed_(std::make_unique<Parsed>()) {
@@ -341,6 +349,8 @@ GltfSource::~GltfSource() = default;
 void GltfSource::init(const std::string& path, const LoadOptions& options) {
   parsed_->path = path;
   parsed_->options = options;
+  check_required_extensions(parsed_->parsed.model);
+  parsed_->textures = convert_textures(parsed_->parsed.model);  // takes the decoded texels
   parsed_->animations = read_animations(parsed_->parsed.model, parsed_->animation_warnings);
   parsed_->rest = rest_pose(parsed_->parsed.model);
 }
@@ -348,12 +358,23 @@ void GltfSource::init(const std::string& path, const LoadOptions& options) {
 const std::vector<Animation>& GltfSource::animations() const { return parsed_->animations; }
 
 Scene GltfSource::scene_at(const AnimationChoice& choice, double time) const {
+  return pose(choice, time, parsed_->textures);
+}
+
+Scene GltfSource::take_scene_at(const AnimationChoice& choice, double time) {
+  Scene scene = pose(choice, time, std::move(parsed_->textures));
+  parsed_->textures_taken = true;
+  return scene;
+}
+
+Scene GltfSource::pose(const AnimationChoice& choice, double time, std::vector<Texture> textures) const {
   const Parsed& p = *parsed_;
+  if (p.textures_taken) throw std::logic_error("GltfSource: posed again after take_scene_at");
   const std::vector<int> chosen = chosen_animations(choice, p.animations);  // a Usage error, not the file's
   return guarded(p.path, [&] {
     Pose pose = p.rest;
     for (int a : chosen) apply_animation(p.animations[size_t(a)], time, pose);
-    Scene scene = build_scene(p.parsed, p.path, p.options, pose);
+    Scene scene = build_scene(p.parsed, std::move(textures), p.path, p.options, pose);
     scene.warnings.insert(scene.warnings.begin() + std::min(scene.warnings.size(), p.parsed.warnings.size()),
                           p.animation_warnings.begin(), p.animation_warnings.end());
     scene.source_files = p.parsed.files;
@@ -364,12 +385,12 @@ Scene GltfSource::scene_at(const AnimationChoice& choice, double time) const {
 }
 
 Scene load_gltf(const std::string& path, const LoadOptions& options) {
-  return GltfSource(path, options).scene_at(options.animation, options.time);
+  return GltfSource(path, options).take_scene_at(options.animation, options.time);
 }
 
 Scene load_gltf_from_memory(const std::vector<unsigned char>& bytes, const std::string& name,
                             const std::string& base_dir, const LoadOptions& options) {
-  return GltfSource(bytes, name, base_dir, options).scene_at(options.animation, options.time);
+  return GltfSource(bytes, name, base_dir, options).take_scene_at(options.animation, options.time);
 }
 
 }  // namespace vkphong

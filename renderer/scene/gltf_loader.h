@@ -50,10 +50,14 @@ class GltfSource {
   // The scene with `choice`'s animations applied at `time` seconds (skins
   // and morph targets deformed on the host); the rest pose for none.
   Scene scene_at(const AnimationChoice& choice, double time) const;
+  // The same, giving the Scene the source's textures instead of a copy (a
+  // one-shot load holds no texture twice); the source may not pose again.
+  Scene take_scene_at(const AnimationChoice& choice, double time);
 
  private:
   struct Parsed;
   void init(const std::string& path, const LoadOptions& options);
+  Scene pose(const AnimationChoice& choice, double time, std::vector<Texture> textures) const;
   std::unique_ptr<Parsed> parsed_;
 };
 
