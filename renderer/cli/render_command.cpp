@@ -136,18 +136,32 @@ std::vector<FrameOutputs> declare_outputs(const std::vector<FrameSpec>& frames, 
 }
 
 // The camera every frame starts from: the file's chosen one, posed with each
-// frame; without one, a framing camera placed once, for the first frame's pose.
+// frame; without one, a framing camera placed once, for the bounds of every
+// frame's pose together (so the camera holds still and nothing leaves the view).
 struct FrameCameras {
   std::optional<Camera> fixed;  // no file camera
   glm::dvec3 center{0.0};       // the orbit's axis passes through it
 };
 
-FrameCameras frame_cameras(const Scene& first, const RenderSettings& settings, std::vector<std::string>& notes) {
+FrameCameras frame_cameras(const Scene& first, const GltfSource& source, const AnimationChoice& choice,
+                           const std::vector<FrameSpec>& frames, const RenderSettings& settings,
+                           std::vector<std::string>& notes) {
+  Scene all;  // only what choose_camera reads: the cameras and the bounds
+  all.cameras = first.cameras;
+  all.bounds_min = first.bounds_min;
+  all.bounds_max = first.bounds_max;
+  if (!first.pose.empty())  // a static scene has one pose
+    for (const FrameSpec& f : frames) {
+      if (f.view != 0 || f.time == frames[0].time) continue;
+      const Scene posed = source.scene_at(choice, f.time);
+      all.bounds_min = glm::min(all.bounds_min, posed.bounds_min);
+      all.bounds_max = glm::max(all.bounds_max, posed.bounds_max);
+    }
   FrameCameras c;
-  c.center = 0.5 * (first.bounds_min + first.bounds_max);
+  c.center = 0.5 * (all.bounds_min + all.bounds_max);
   int width = settings.width, height = settings.height;
   if (width <= 0 || height <= 0) default_image_size(first, settings.camera, width, height);
-  const Camera chosen = choose_camera(first, settings.camera, double(width) / height, &notes);
+  const Camera chosen = choose_camera(all, settings.camera, double(width) / height, &notes);
   if (first.cameras.empty()) c.fixed = chosen;
   return c;
 }
@@ -210,7 +224,7 @@ int render_command(const std::vector<std::string>& argv) {
   for (const auto& w : scene.warnings) warning(scene_path + ": " + w);
   say_pose(scene, scene_path, frames.size());
   std::vector<std::string> first_notes;
-  const FrameCameras cameras = frame_cameras(scene, settings, first_notes);
+  const FrameCameras cameras = frame_cameras(scene, source, load.animation, frames, settings, first_notes);
 
   RenderResult result;
   RenderSettings frame_settings;
