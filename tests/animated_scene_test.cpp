@@ -199,6 +199,38 @@ TEST(AnimatedScene, StripSkinnedToTwoJointsBendsAtTheJoint) {
   EXPECT_NEAR(p.positions.back().y, 1.0, kTol);
 }
 
+// One triangle in the plane x + y = 0 (normal (1, 1, 0) / sqrt 2), skinned by
+// two joint sets: JOINTS_0 gives joint 0 weight 0.5, JOINTS_1 gives joint 1
+// weight 0.5. Both joints are scaled (2, 1, 1) about the origin, joint 1 also
+// moved by (0, 0, 4): positions are the average, normals the inverse transpose.
+TEST(AnimatedScene, SecondJointSetAndNonUniformScaleSkinNormalsByTheInverseTranspose) {
+  GltfWriter w;
+  test::TestMesh m;
+  m.positions = {{1, -1, 0}, {0, 0, 1}, {-1, 1, 0}};
+  const glm::vec3 n = glm::normalize(glm::vec3(1, 1, 0));
+  m.normals = {n, n, n};
+  m.indices = {0, 1, 2};
+  const int mesh = w.add_mesh(m, -1);
+  auto& prim = w.json()["meshes"][mesh]["primitives"][0];
+  prim["attributes"]["JOINTS_0"] = w.add_joints_accessor({0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+  prim["attributes"]["WEIGHTS_0"] = w.add_float_accessor({0.5f, 0, 0, 0, 0.5f, 0, 0, 0, 0.5f, 0, 0, 0}, "VEC4");
+  prim["attributes"]["JOINTS_1"] = w.add_joints_accessor({1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0});
+  prim["attributes"]["WEIGHTS_1"] = w.add_float_accessor({0.5f, 0, 0, 0, 0.5f, 0, 0, 0, 0.5f, 0, 0, 0}, "VEC4");
+  const int j0 = w.add_node({{"scale", {2, 1, 1}}});
+  const int j1 = w.add_node({{"scale", {2, 1, 1}}, {"translation", {0, 0, 4}}});
+  w.add_node({{"mesh", mesh}, {"skin", 0}});
+  json skin;
+  skin["joints"] = json::array({j0, j1});  // no inverseBindMatrices: identity
+  w.json()["skins"] = json::array({skin});
+  const Scene s = load_gltf(w.write(test::make_temp_dir("anim") + "/scaled.gltf"));
+  const Primitive& p = s.primitives.at(0);
+  EXPECT_NEAR(glm::distance(glm::dvec3(p.positions[0]), glm::dvec3(2, -1, 2)), 0.0, kTol);  // (2x, y, z + 2)
+  EXPECT_NEAR(glm::distance(glm::dvec3(p.positions[1]), glm::dvec3(0, 0, 3)), 0.0, kTol);
+  // The surface x/2 + y = 0 after the scale: its normal is (1/2, 1, 0) normalised, not (2, 1, 0).
+  const glm::dvec3 expected = glm::normalize(glm::dvec3(0.5, 1.0, 0.0));
+  for (const glm::vec3& v : p.normals) EXPECT_NEAR(glm::distance(glm::dvec3(v), expected), 0.0, kTol);
+}
+
 // Hostile skins: one clear error naming what is wrong, never a crash or NaN geometry.
 std::string load_error(const std::string& path) {
   try {
