@@ -104,6 +104,7 @@ add_library(vkphong_core STATIC
   renderer/shading/pipelines.cpp
   renderer/shading/baked_constants.cpp
   renderer/shading/pipeline_cache.cpp
+  renderer/shading/auto_shading.cpp
   renderer/frame/gpu_scene.cpp
   renderer/frame/gpu_textures.cpp
   renderer/frame/mip_chain.cpp
@@ -115,6 +116,8 @@ add_library(vkphong_core STATIC
   renderer/frame/frame_memory.cpp
   renderer/requirements/requirements.cpp
   renderer/regress/figures.cpp
+  renderer/regress/flip_figures.cpp
+  renderer/regress/flip_thresholds.cpp
   renderer/regress/manifest.cpp
   renderer/regress/runner.cpp
   renderer/regress/junit.cpp
@@ -159,6 +162,7 @@ add_executable(vkphong
   renderer/cli/render_command.cpp
   renderer/cli/render_options.cpp
   renderer/cli/frame_sequence.cpp
+  renderer/cli/auto_shading_choice.cpp
   renderer/cli/info_command.cpp
   renderer/cli/diff_command.cpp
   renderer/cli/regress_command.cpp

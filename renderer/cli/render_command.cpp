@@ -6,6 +6,7 @@
 #include <set>
 
 #include "cli/args.h"
+#include "cli/auto_shading_choice.h"
 #include "cli/commands.h"
 #include "cli/diagnostics.h"
 #include "cli/frame_sequence.h"
@@ -17,6 +18,7 @@
 #include "image/luminance.h"
 #include "image/png.h"
 #include "scene/gltf_loader.h"
+#include "shading/auto_shading.h"
 #include "shading/pipeline_cache.h"
 #include "util/error.h"
 #include "vk/context.h"
@@ -37,7 +39,12 @@ const char* const kRenderHelp =
     "                        camera's aspectRatio, else 1024x768)\n"
     "  --shading MODEL       flat | gouraud | phong | hybrid | fast-phong |\n"
     "                        reduced-normals, for every material (default: each\n"
-    "                        material's extras.shading, else phong)\n"
+    "                        material's extras.shading, else phong); auto: per\n"
+    "                        draw the cheapest model predicted to keep the frame's\n"
+    "                        mean FLIP against Phong in fp64 within --error-budget\n"
+    "  --error-budget E      with --shading auto: that budget, e.g. 0.01\n"
+    "  --explain             with --shading auto: each draw's model, predicted\n"
+    "                        FLIP and cost on stderr\n"
     "  --specular MODEL      phong (R.V) | blinn (N.H), for every lit material\n"
     "                        (default: the material's technique; pbr: blinn)\n"
     "  --camera N            the scene's N-th camera in node-tree order (default:\n"
@@ -82,12 +89,13 @@ namespace {
 
 // The header attributes of one frame's EXR.
 ExrWriteOptions exr_options(const Args& args, const RenderSettings& settings, const Scene& scene, const std::string& path,
-                            const RenderResult& result, const std::string& device, double render_ms) {
+                            const RenderResult& result, const std::string& device, double render_ms,
+                            const std::optional<AutoShading>& automatic) {
   ExrWriteOptions exr;
   exr.half = args.flag("--half");
-  const bool one_model = settings.shading.has_value();
+  const bool one_model = settings.shading.has_value() && !automatic;
   exr.attributes = {{"vkphong:scene", path},
-                    {"vkphong:shading", one_model ? to_string(*settings.shading) : "per material"},
+                    {"vkphong:shading", one_model ? to_string(*settings.shading) : automatic ? "auto" : "per material"},
                     {"vkphong:specular", settings.specular ? to_string(*settings.specular) : "per material"},
                     {"vkphong:precision", to_string(settings.precision)},
                     {"vkphong:lights", scene.default_lights ? "default" : "scene"},
@@ -99,6 +107,10 @@ ExrWriteOptions exr_options(const Args& args, const RenderSettings& settings, co
   // Only when not the default, so default renders' headers stay as they were.
   if (settings.color_format != ColorFormat::Rgba32f) exr.attributes.push_back({"vkphong:color_format", to_string(settings.color_format)});
   if (settings.samples != 1) exr.attributes.push_back({"vkphong:samples", std::to_string(settings.samples)});
+  if (automatic) {
+    exr.attributes.push_back({"vkphong:error_budget", std::to_string(automatic->budget)});
+    exr.attributes.push_back({"vkphong:auto_shading", explain(*automatic)});
+  }
   if (!scene.pose.empty()) exr.attributes.push_back({"vkphong:pose", scene.pose});
   return exr;
 }
@@ -188,7 +200,7 @@ void say_pose(const Scene& scene, const std::string& path, size_t frames) {
 
 int render_command(const std::vector<std::string>& argv) {
   OptionSpec spec{{"-o", "--output", "--png", "--exposure", "--times", "--orbit"},
-                  {"--half", "--timings", "--gray", "--no-cache", "-h", "--help"}};
+                  {"--half", "--timings", "--gray", "--no-cache", "--explain", "-h", "--help"}};
   add_render_options(spec);
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
@@ -202,6 +214,8 @@ int render_command(const std::vector<std::string>& argv) {
   if (!output) fail(ErrorKind::Usage, "render needs -o OUT.exr");
 
   const RenderSettings settings = render_settings_from(args);
+  const std::optional<double> auto_budget = auto_budget_from(args);
+  if (args.flag("--explain") && !auto_budget) fail(ErrorKind::Usage, "--explain needs --shading auto");
   const LoadOptions load = load_options_from(args);
   const double exposure = args.real("--exposure").value_or(0.0);
   const auto png = args.value("--png");
@@ -228,6 +242,7 @@ int render_command(const std::vector<std::string>& argv) {
 
   RenderResult result;
   RenderSettings frame_settings;
+  std::optional<AutoShading> automatic;  // the frame's, with --shading auto
   std::string device;
   double device_ms = 0.0, render_ms = 0.0, exr_ms = 0.0;
   std::shared_ptr<const vk::ValidationLog> validation;
@@ -237,7 +252,8 @@ int render_command(const std::vector<std::string>& argv) {
     if (args.flag("--gray")) result.image = to_luminance(result.image);
     ExrWriteReport report;
     out.set->stage(out.exr, encode_exr(out.exr, result.image,
-                                       exr_options(args, frame_settings, scene, scene_path, result, device, render_ms), report));
+                                       exr_options(args, frame_settings, scene, scene_path, result, device, render_ms, automatic),
+                                       report));
     if (report.clamped_to_half_max)
       warning(std::to_string(report.clamped_to_half_max) + " value(s) above the half-float range clamped to 65504 in " +
               out.exr);
@@ -262,6 +278,8 @@ int render_command(const std::vector<std::string>& argv) {
       frame_settings = aim_frame(scene, settings, cameras, frames[i]);
       std::vector<std::string> lighting_notes;
       resolve_lighting(scene, frame_settings, i == 0 ? &lighting_notes : nullptr);
+      automatic = choose_auto_shading(scene, frame_settings, auto_budget);  // per pose: it judges the geometry
+      if (i == 0 && automatic && args.flag("--explain")) std::fputs(explain(*automatic).c_str(), stderr);
       result = renderer.render(scene, frame_settings);
       render_ms = since_start();
       if (i == 0) {
