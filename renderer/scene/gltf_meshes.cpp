@@ -32,7 +32,50 @@ std::vector<uint32_t> triangle_list(int mode, std::vector<uint32_t> idx, const s
   return out;
 }
 
-bool mirroring(const glm::dmat4& m) { return glm::determinant(glm::dmat3(m)) < 0.0; }
+// LINES as they are (an odd last index dropped), LINE_STRIP's consecutive
+// pairs, LINE_LOOP's too and the closing pair (last, first); POINTS as they are.
+std::vector<uint32_t> line_or_point_list(int mode, std::vector<uint32_t> idx) {
+  if (mode == TINYGLTF_MODE_POINTS) return idx;
+  if (mode == TINYGLTF_MODE_LINE) {
+    idx.resize(idx.size() - idx.size() % 2);
+    return idx;
+  }
+  std::vector<uint32_t> out;
+  if (idx.size() < 2) return out;
+  for (size_t i = 1; i < idx.size(); ++i) out.insert(out.end(), {idx[i - 1], idx[i]});
+  if (mode == TINYGLTF_MODE_LINE_LOOP && idx.size() > 2) out.insert(out.end(), {idx.back(), idx.front()});
+  return out;
+}
+
+Topology topology_of(int mode) {
+  if (mode == TINYGLTF_MODE_POINTS) return Topology::Points;
+  if (mode == TINYGLTF_MODE_LINE || mode == TINYGLTF_MODE_LINE_LOOP || mode == TINYGLTF_MODE_LINE_STRIP)
+    return Topology::Lines;
+  return Topology::Triangles;
+}
+
+// The colour of points and lines without (usable) normals: the material's base
+// colour (x COLOR_0, x the base colour texture) as emission, no lights, no
+// ambient: what an unlit viewer shows. The base colour is the pbr factor
+// (baseColorFactor, diffuseFactor), else KHR_materials_common's diffuse (or a
+// CONSTANT material's emission); its texture becomes the emissive map.
+Material unlit_points_and_lines(const Material& m) {
+  Material u = m;
+  u.name = m.name + " (unlit points and lines)";
+  glm::dvec3 colour = m.pbr_colour;
+  if (m.texel_model == TexelModel::Factors)
+    colour = !m.lit ? m.emission : glm::any(glm::greaterThan(m.diffuse, glm::dvec3(0.0))) ? m.diffuse : m.pbr_colour;
+  u.emission = colour;
+  u.ambient = u.diffuse = u.specular = u.transmission = glm::dvec3(0.0);
+  u.specular_model = SpecularModel::None;
+  u.lit = false;
+  u.vertex_colored_emission = true;
+  u.schlick_weight = false;
+  u.texel_model = TexelModel::Factors;
+  for (TextureRef& ref : u.maps) ref = TextureRef{};
+  u.map(MapSlot::Emissive) = m.map(MapSlot::Base);
+  return u;
+}
 
 }  // namespace
 
@@ -79,7 +122,8 @@ VertexArrays MeshReader::read_vertices(const tinygltf::Primitive& src, const std
 // accessor of one that is not finite), normals by the inverse transpose, and
 // TANGENT's xyz as a surface direction (as positions) with w the handedness,
 // flipped with the winding by a mirroring transform.
-void MeshReader::place_vertices(const VertexArrays& v, const glm::dmat4& placement, int position_accessor, Primitive& p) {
+void MeshReader::place_vertices(const VertexArrays& v, const glm::dmat4& placement, bool mirrored, int position_accessor,
+                                Primitive& p) {
   const size_t count = v.positions.size();
   p.positions.resize(count);
   for (size_t i = 0; i < count; ++i) {
@@ -93,7 +137,6 @@ void MeshReader::place_vertices(const VertexArrays& v, const glm::dmat4& placeme
   p.normals.resize(v.normals.size());
   for (size_t i = 0; i < v.normals.size(); ++i) p.normals[i] = glm::vec3(normal_matrix * v.normals[i]);
   p.tangents.resize(v.tangents.size());
-  const bool mirrored = mirroring(placement);
   for (size_t i = 0; i < v.tangents.size(); ++i) {
     const glm::vec3 d = glm::vec3(linear * glm::dvec3(v.tangents[i]));
     const float w = (v.tangents[i].w < 0.0 ? -1.0f : 1.0f) * (mirrored ? -1.0f : 1.0f);
@@ -101,18 +144,41 @@ void MeshReader::place_vertices(const VertexArrays& v, const glm::dmat4& placeme
   }
 }
 
-void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::string& node_where, const MeshDeform& deform) {
+void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::string& node_where,
+                          const std::vector<glm::dmat4>* instances, const MeshDeform& deform) {
+  if (!instances) {
+    add_placed_mesh(mesh_index, Placement{world, glm::determinant(glm::dmat3(world)) < 0.0, {}, deform}, node_where);
+    return;
+  }
+  // EXT_mesh_gpu_instancing: world x instance TRS per instance, the vertices
+  // read in the mesh's own space. Mirroring instances are drawn apart (their
+  // winding restored), so that one draw has one handedness.
+  charge(instances->size(), sizeof(glm::dmat4), node_where + ".extensions.EXT_mesh_gpu_instancing");
+  for (bool mirrored : {false, true}) {
+    Placement place{glm::dmat4(1.0), mirrored, {}, deform};
+    for (const glm::dmat4& instance : *instances) {
+      const glm::dmat4 m = world * instance;
+      if ((glm::determinant(glm::dmat3(m)) < 0.0) == mirrored) place.instances.push_back(m);
+    }
+    if (!place.instances.empty()) add_placed_mesh(mesh_index, place, node_where);
+  }
+}
+
+void MeshReader::add_placed_mesh(int mesh_index, const Placement& place, const std::string& node_where) {
   const std::string where = "meshes[" + std::to_string(mesh_index) + "]";
   if (size_t(mesh_index) >= model_.meshes.size()) fail(ErrorKind::Input, node_where + ".mesh: " + where + " does not exist");
   const tinygltf::Mesh& mesh = model_.meshes[size_t(mesh_index)];
+  const MeshDeform& deform = place.deform;
+  // Skinned: the joint matrices place the vertices; the node's transform is not applied.
+  const bool skinned = deform.joints && !deform.joints->empty();
+  const glm::dmat4 world = skinned ? glm::dmat4(1.0) : place.bake;
+  const bool mirrored = skinned ? glm::determinant(glm::dmat3(deform.joints->front())) < 0.0 : place.mirrored;
   for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
     const tinygltf::Primitive& src = mesh.primitives[pi];
     const std::string at = where + ".primitives[" + std::to_string(pi) + "]";
-    if (src.mode != TINYGLTF_MODE_TRIANGLES && src.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-        src.mode != TINYGLTF_MODE_TRIANGLE_FAN && src.mode != -1) {
-      note_unsupported("points and lines");
-      continue;
-    }
+    const int mode = src.mode == -1 ? TINYGLTF_MODE_TRIANGLES : src.mode;
+    if (mode < TINYGLTF_MODE_POINTS || mode > TINYGLTF_MODE_TRIANGLE_FAN)
+      fail(ErrorKind::Input, at + ".mode: " + std::to_string(src.mode) + " is not a glTF primitive mode (0-6)");
     auto pos = src.attributes.find("POSITION");
     if (pos == src.attributes.end()) fail(ErrorKind::Input, at + ": has no POSITION attribute");
     // Positions and normals (12 bytes each), colours (16), and the temporaries while reading.
@@ -135,17 +201,13 @@ void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::st
     p.name = at;
     const Material* material = src.material >= 0 && size_t(src.material) < scene_.materials.size()
                                    ? &scene_.materials[size_t(src.material)] : nullptr;
-    const bool wants_tangents = material && material->has_map(MapSlot::Normal);
-    VertexArrays v = read_vertices(src, at, wants_tangents);
+    VertexArrays v = read_vertices(src, at, material && material->has_map(MapSlot::Normal));
     const size_t count = v.positions.size();
-    glm::dmat4 placement = world;  // skinned: the joint matrices place the vertices, the node does not
     if (deform.weights && !src.targets.empty()) apply_morph_targets(model_, src, *deform.weights, v, at);
-    if (deform.joints) {
+    if (skinned)
       if (size_t bad = apply_skin(model_, src, *deform.joints, v, at))
         scene_.warnings.push_back(at + ": " + std::to_string(bad) + " vertex(es) with no usable skin weights drawn unskinned");
-      placement = glm::dmat4(1.0);
-    }
-    place_vertices(v, placement, pos->second, p);
+    place_vertices(v, world, mirrored, pos->second, p);
     auto col = src.attributes.find("COLOR_0");
     if (col != src.attributes.end()) {
       const int comps = col->second >= 0 && size_t(col->second) < model_.accessors.size() &&
@@ -184,12 +246,20 @@ void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::st
       indices.resize(count);
       for (size_t i = 0; i < count; ++i) indices[i] = uint32_t(i);
     }
-    p.indices = triangle_list(src.mode == -1 ? TINYGLTF_MODE_TRIANGLES : src.mode, std::move(indices), at);
+    p.topology = topology_of(mode);
+    p.instances = place.instances;
+    if (p.topology != Topology::Triangles) {
+      p.indices = line_or_point_list(mode, std::move(indices));
+    } else {
+      p.indices = triangle_list(mode, std::move(indices), at);
+    }
     // A mirroring transform turns counter-clockwise faces clockwise: restore the winding.
-    if (mirroring(deform.joints && !deform.joints->empty() ? deform.joints->front() : world))
+    if (mirrored && p.topology == Topology::Triangles)
       for (size_t t = 0; t + 2 < p.indices.size(); t += 3) std::swap(p.indices[t + 1], p.indices[t + 2]);
 
-    if (p.normals.empty()) {
+    if (p.topology != Topology::Triangles) {
+      light_or_unlight(p, at);
+    } else if (p.normals.empty()) {
       generate_vertex_normals(p);
     } else if (size_t bad = repair_vertex_normals(p)) {
       scene_.warnings.push_back(at + ": " + std::to_string(bad) + " unusable normal(s) replaced by face normals");
@@ -204,8 +274,36 @@ void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::st
     } else {
       p.material = default_material_index();
     }
+    if (p.topology != Topology::Triangles && p.normals.empty()) {
+      p.normals.assign(p.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));  // read by no lighting
+      p.material = unlit_material_index(p.material);
+    }
     if (!p.indices.empty()) scene_.primitives.push_back(std::move(p));
   }
+}
+
+// Points and lines are lit with their normals when every one is usable;
+// otherwise (none in the file, or one zero or non-finite) they get the
+// material's unlit colour (add_primitive gives them that material).
+void MeshReader::light_or_unlight(Primitive& p, const std::string& at) {
+  for (const glm::vec3& n : p.normals) {
+    const float len = glm::length(n);
+    if (!(len > 1e-20f) || !std::isfinite(len)) {
+      scene_.warnings.push_back(at + ": a point or line normal is unusable; the primitive is drawn unlit");
+      p.normals.clear();
+      return;
+    }
+  }
+  for (glm::vec3& n : p.normals) n = glm::normalize(n);
+}
+
+uint32_t MeshReader::unlit_material_index(uint32_t material) {
+  auto it = unlit_materials_.find(material);
+  if (it != unlit_materials_.end()) return it->second;
+  const uint32_t index = uint32_t(scene_.materials.size());
+  scene_.materials.push_back(unlit_points_and_lines(scene_.materials[material]));
+  unlit_materials_[material] = index;
+  return index;
 }
 
 uint32_t MeshReader::default_material_index() {
