@@ -8,6 +8,7 @@
 #include "frame/frame_renderer.h"
 #include "requirements/requirements.h"
 #include "scene/gltf_loader.h"
+#include "scene/gltf_messages.h"
 #include "util/error.h"
 
 namespace vkphong::cli {
@@ -27,9 +28,27 @@ const char* const kInfoHelp =
     "  --shading, --specular, --precision, --aov, --uber: as for render\n"
     "  --error-budget E      with --shading auto: also each draw's model, its\n"
     "                        predicted FLIP and cost (JSON: \"auto_shading\")\n"
-    "  --scene, --lights, --camera, --size: as for render\n"
+    "  --scene, --lights, --camera, --size, --animation,\n"
+    "  --time: as for render\n"
     "  --environment, --environment-rotation, --environment-intensity: as for render\n"
     "  -h, --help            this text\n";
+
+namespace {
+
+// Each animation: its time span, channel count and what it drives, then the pose drawn.
+void print_animations(const Scene& scene) {
+  if (scene.animations.empty()) return;
+  std::printf("animations: %zu\n", scene.animations.size());
+  for (size_t i = 0; i < scene.animations.size(); ++i) {
+    const AnimationSummary& a = scene.animations[i];
+    std::printf("  [%zu] %s: %s to %s s (duration %s s), %zu channel(s): %s\n", i, quoted(a.name).c_str(),
+                format_seconds(a.start).c_str(), format_seconds(a.end).c_str(), format_seconds(a.end - a.start).c_str(),
+                a.channels, a.targets.empty() ? "nothing" : a.targets.c_str());
+  }
+  std::printf("pose: %s\n", scene.pose.c_str());
+}
+
+}  // namespace
 
 int info_command(const std::vector<std::string>& argv) {
   OptionSpec spec{{}, {"--json", "-h", "--help"}};
@@ -65,6 +84,7 @@ int info_command(const std::vector<std::string>& argv) {
                   scene.instanced_primitive_count(), scene.instance_count());
     std::fputs(describe(r).c_str(), stdout);
     if (automatic) std::fputs(explain(*automatic).c_str(), stdout);
+    print_animations(scene);
   }
   return 0;
 }

@@ -10,6 +10,7 @@ void add_render_options(OptionSpec& spec) {
   spec.with_value.insert(
       {"--size", "--shading", "--specular", "--camera", "--scene", "--precision", "--color-format", "--samples", "--lights",
        "--error-budget", "--environment", "--environment-rotation", "--environment-intensity"});
+  spec.with_value.insert({"--animation", "--time"});  // the pose (load_options_from)
   spec.flags.insert({"--aov", "--uber"});
 }
 
@@ -78,6 +79,8 @@ std::optional<double> auto_budget_from(const Args& args) {
 LoadOptions load_options_from(const Args& args) {
   LoadOptions load;
   load.scene = args.integer("--scene", 0, 1 << 20).value_or(-1);
+  if (auto a = args.value("--animation")) load.animation = parse_animation_choice(*a);
+  if (auto t = args.real("--time")) load.time = *t;
   return load;
 }
 

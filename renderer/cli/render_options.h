@@ -14,7 +14,7 @@
 namespace vkphong::cli {
 
 // --size --shading --specular --camera --scene --precision --color-format --samples --lights
-// (with a value), --aov --uber (flags).
+// --animation --time (with a value), --aov --uber (flags).
 void add_render_options(OptionSpec& spec);
 RenderSettings render_settings_from(const Args& args);
 // --environment, --environment-rotation, --environment-intensity (scene/environment.h).
@@ -22,6 +22,7 @@ EnvironmentSettings environment_settings_from(const Args& args);
 // --color-format rgba32f|rgba16f and --samples N (MSAA; a power of two here,
 // what the device supports is checked when the frame is prepared). Also bench's.
 void read_target_options(const Args& args, ColorFormat& color_format, int& samples);
+// --scene N, and the pose: --animation N|NAME|all|none, --time T (seconds).
 LoadOptions load_options_from(const Args& args);
 // --shading auto --error-budget E: E (> 0, <= 1); nullopt without "auto".
 // --error-budget without --shading auto, or auto without a budget: Error(Usage).

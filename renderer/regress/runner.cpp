@@ -57,6 +57,8 @@ std::vector<std::string> render_arguments(const Case& c, const std::string& outp
   if (!c.specular.empty()) a.insert(a.end(), {"--specular", c.specular});
   if (!c.precision.empty()) a.insert(a.end(), {"--precision", c.precision});
   if (c.half) a.push_back("--half");
+  if (!c.time.empty()) a.insert(a.end(), {"--time", c.time});
+  if (!c.animation.empty()) a.insert(a.end(), {"--animation", c.animation});
   a.insert(a.end(), c.options.begin(), c.options.end());
   // The scene last, after "--": whatever it is spelled like, the child reads
   // it as the scene, never as an option (a scene "--png=/x" would otherwise

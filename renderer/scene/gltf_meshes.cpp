@@ -92,10 +92,62 @@ size_t MeshReader::accessor_count(int index) const {
   return index >= 0 && size_t(index) < model_.accessors.size() ? model_.accessors[size_t(index)].count : 0;
 }
 
+// The primitive's object-space positions, normals (when the file has them) and
+// TANGENT (when asked and present), counts checked against POSITION's.
+VertexArrays MeshReader::read_vertices(const tinygltf::Primitive& src, const std::string& at, bool tangents) const {
+  VertexArrays v;
+  const int pos = src.attributes.at("POSITION");
+  const std::vector<float> positions = read_float_accessor(model_, pos, 3);
+  const size_t count = positions.size() / 3;
+  v.positions.resize(count);
+  for (size_t i = 0; i < count; ++i) v.positions[i] = glm::dvec3(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]);
+  auto nrm = src.attributes.find("NORMAL");
+  if (nrm != src.attributes.end()) {
+    const std::vector<float> normals = read_float_accessor(model_, nrm->second, 3);
+    if (normals.size() != positions.size()) fail(ErrorKind::Input, at + ": NORMAL and POSITION counts differ");
+    v.normals.resize(count);
+    for (size_t i = 0; i < count; ++i) v.normals[i] = glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]);
+  }
+  auto tan = src.attributes.find("TANGENT");
+  if (tangents && tan != src.attributes.end()) {
+    const std::vector<float> t = read_float_accessor(model_, tan->second, 4);
+    if (t.size() / 4 != count) fail(ErrorKind::Input, at + ": TANGENT and POSITION counts differ");
+    v.tangents.resize(count);
+    for (size_t i = 0; i < count; ++i) v.tangents[i] = glm::dvec4(t[4 * i], t[4 * i + 1], t[4 * i + 2], t[4 * i + 3]);
+  }
+  return v;
+}
+
+// Into p, in world space by `placement`: positions (an error names the
+// accessor of one that is not finite), normals by the inverse transpose, and
+// TANGENT's xyz as a surface direction (as positions) with w the handedness,
+// flipped with the winding by a mirroring transform.
+void MeshReader::place_vertices(const VertexArrays& v, const glm::dmat4& placement, bool mirrored, int position_accessor,
+                                Primitive& p) {
+  const size_t count = v.positions.size();
+  p.positions.resize(count);
+  for (size_t i = 0; i < count; ++i) {
+    p.positions[i] = glm::vec3(placement * glm::dvec4(v.positions[i], 1.0));
+    if (!std::isfinite(p.positions[i].x) || !std::isfinite(p.positions[i].y) || !std::isfinite(p.positions[i].z))
+      fail(ErrorKind::Input, "accessors[" + std::to_string(position_accessor) + "]: position " + std::to_string(i) +
+                                 " is not finite");
+  }
+  const glm::dmat3 linear(placement);
+  const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(linear));
+  p.normals.resize(v.normals.size());
+  for (size_t i = 0; i < v.normals.size(); ++i) p.normals[i] = glm::vec3(normal_matrix * v.normals[i]);
+  p.tangents.resize(v.tangents.size());
+  for (size_t i = 0; i < v.tangents.size(); ++i) {
+    const glm::vec3 d = glm::vec3(linear * glm::dvec3(v.tangents[i]));
+    const float w = (v.tangents[i].w < 0.0 ? -1.0f : 1.0f) * (mirrored ? -1.0f : 1.0f);
+    p.tangents[i] = glm::vec4(std::isfinite(d.x + d.y + d.z) ? d : glm::vec3(0.0f), w);
+  }
+}
+
 void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::string& node_where,
-                          const std::vector<glm::dmat4>* instances) {
+                          const std::vector<glm::dmat4>* instances, const MeshDeform& deform) {
   if (!instances) {
-    add_placed_mesh(mesh_index, Placement{world, glm::determinant(glm::dmat3(world)) < 0.0, {}}, node_where);
+    add_placed_mesh(mesh_index, Placement{world, glm::determinant(glm::dmat3(world)) < 0.0, {}, deform}, node_where);
     return;
   }
   // EXT_mesh_gpu_instancing: world x instance TRS per instance, the vertices
@@ -103,7 +155,7 @@ void MeshReader::add_mesh(int mesh_index, const glm::dmat4& world, const std::st
   // winding restored), so that one draw has one handedness.
   charge(instances->size(), sizeof(glm::dmat4), node_where + ".extensions.EXT_mesh_gpu_instancing");
   for (bool mirrored : {false, true}) {
-    Placement place{glm::dmat4(1.0), mirrored, {}};
+    Placement place{glm::dmat4(1.0), mirrored, {}, deform};
     for (const glm::dmat4& instance : *instances) {
       const glm::dmat4 m = world * instance;
       if ((glm::determinant(glm::dmat3(m)) < 0.0) == mirrored) place.instances.push_back(m);
@@ -116,16 +168,17 @@ void MeshReader::add_placed_mesh(int mesh_index, const Placement& place, const s
   const std::string where = "meshes[" + std::to_string(mesh_index) + "]";
   if (size_t(mesh_index) >= model_.meshes.size()) fail(ErrorKind::Input, node_where + ".mesh: " + where + " does not exist");
   const tinygltf::Mesh& mesh = model_.meshes[size_t(mesh_index)];
-  const glm::dmat4& world = place.bake;
-  const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(world)));
-  const bool mirrored = place.mirrored;
+  const MeshDeform& deform = place.deform;
+  // Skinned: the joint matrices place the vertices; the node's transform is not applied.
+  const bool skinned = deform.joints && !deform.joints->empty();
+  const glm::dmat4 world = skinned ? glm::dmat4(1.0) : place.bake;
+  const bool mirrored = skinned ? glm::determinant(glm::dmat3(deform.joints->front())) < 0.0 : place.mirrored;
   for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
     const tinygltf::Primitive& src = mesh.primitives[pi];
     const std::string at = where + ".primitives[" + std::to_string(pi) + "]";
     const int mode = src.mode == -1 ? TINYGLTF_MODE_TRIANGLES : src.mode;
     if (mode < TINYGLTF_MODE_POINTS || mode > TINYGLTF_MODE_TRIANGLE_FAN)
       fail(ErrorKind::Input, at + ".mode: " + std::to_string(src.mode) + " is not a glTF primitive mode (0-6)");
-    if (!src.targets.empty()) note_unsupported("morph targets");
     auto pos = src.attributes.find("POSITION");
     if (pos == src.attributes.end()) fail(ErrorKind::Input, at + ": has no POSITION attribute");
     // Positions and normals (12 bytes each), colours (16), and the temporaries while reading.
@@ -146,24 +199,15 @@ void MeshReader::add_placed_mesh(int mesh_index, const Placement& place, const s
 
     Primitive p;
     p.name = at;
-    std::vector<float> positions = read_float_accessor(model_, pos->second, 3);
-    const size_t count = positions.size() / 3;
-    p.positions.resize(count);
-    for (size_t i = 0; i < count; ++i) {
-      glm::dvec4 v(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2], 1.0);
-      p.positions[i] = glm::vec3(world * v);
-      if (!std::isfinite(p.positions[i].x) || !std::isfinite(p.positions[i].y) || !std::isfinite(p.positions[i].z))
-        fail(ErrorKind::Input, "accessors[" + std::to_string(pos->second) + "]: position " + std::to_string(i) +
-                                   " is not finite");
-    }
-    auto nrm = src.attributes.find("NORMAL");
-    if (nrm != src.attributes.end()) {
-      std::vector<float> normals = read_float_accessor(model_, nrm->second, 3);
-      if (normals.size() != positions.size()) fail(ErrorKind::Input, at + ": NORMAL and POSITION counts differ");
-      p.normals.resize(count);
-      for (size_t i = 0; i < count; ++i)
-        p.normals[i] = glm::vec3(normal_matrix * glm::dvec3(normals[3 * i], normals[3 * i + 1], normals[3 * i + 2]));
-    }
+    const Material* material = src.material >= 0 && size_t(src.material) < scene_.materials.size()
+                                   ? &scene_.materials[size_t(src.material)] : nullptr;
+    VertexArrays v = read_vertices(src, at, material && material->has_map(MapSlot::Normal));
+    const size_t count = v.positions.size();
+    if (deform.weights && !src.targets.empty()) apply_morph_targets(model_, src, *deform.weights, v, at);
+    if (skinned)
+      if (size_t bad = apply_skin(model_, src, *deform.joints, v, at))
+        scene_.warnings.push_back(at + ": " + std::to_string(bad) + " vertex(es) with no usable skin weights drawn unskinned");
+    place_vertices(v, world, mirrored, pos->second, p);
     auto col = src.attributes.find("COLOR_0");
     if (col != src.attributes.end()) {
       const int comps = col->second >= 0 && size_t(col->second) < model_.accessors.size() &&
@@ -176,8 +220,6 @@ void MeshReader::add_placed_mesh(int mesh_index, const Placement& place, const s
                                 comps == 4 ? colors[comps * i + 3] : 1.0f);
     }
     // The texture coordinate sets the material's maps read (TEXCOORD_0, _1).
-    const Material* material = src.material >= 0 && size_t(src.material) < scene_.materials.size()
-                                   ? &scene_.materials[size_t(src.material)] : nullptr;
     for (int set = 0; set < 2 && material; ++set) {
       bool used = false;
       for (const TextureRef& ref : material->maps) used |= ref.present() && ref.texcoord == set;
@@ -193,21 +235,6 @@ void MeshReader::add_placed_mesh(int mesh_index, const Placement& place, const s
         scene_.warnings.push_back(at + ": the material's texture needs " + name + ", which is missing; using (0, 0)");
       }
     }
-    // TANGENT, for a normal map: xyz is a surface direction (transformed as
-    // positions are), w the handedness, flipped with the winding by a mirroring transform.
-    auto tan = src.attributes.find("TANGENT");
-    if (material && material->has_map(MapSlot::Normal) && tan != src.attributes.end()) {
-      std::vector<float> t = read_float_accessor(model_, tan->second, 4);
-      if (t.size() / 4 != count) fail(ErrorKind::Input, at + ": TANGENT and POSITION counts differ");
-      p.tangents.resize(count);
-      const glm::dmat3 linear(world);
-      for (size_t i = 0; i < count; ++i) {
-        const glm::vec3 d = glm::vec3(linear * glm::dvec3(t[4 * i], t[4 * i + 1], t[4 * i + 2]));
-        const float w = (t[4 * i + 3] < 0.0f ? -1.0f : 1.0f) * (mirrored ? -1.0f : 1.0f);
-        p.tangents[i] = glm::vec4(std::isfinite(d.x + d.y + d.z) ? d : glm::vec3(0.0f), w);
-      }
-    }
-
     std::vector<uint32_t> indices;
     if (src.indices >= 0) {
       indices = read_index_accessor(model_, src.indices);

@@ -14,6 +14,7 @@
 #include <glm/glm.hpp>
 #include <tiny_gltf.h>
 
+#include "scene/gltf_deform.h"
 #include "scene/gltf_loader.h"
 #include "scene/scene.h"
 
@@ -25,9 +26,10 @@ class MeshReader {
       : model_(model), scene_(scene), options_(options), unsupported_(unsupported) {}
   // meshes[mesh_index] placed by `world`; `node_where` ("nodes[3]") names a
   // dangling index. With `instances` (EXT_mesh_gpu_instancing's TRS matrices)
-  // each instance is placed by world x instance.
+  // each instance is placed by world x instance. Morphed and skinned by
+  // `deform` first (a skinned mesh is placed by its joints, not by `world`).
   void add_mesh(int mesh_index, const glm::dmat4& world, const std::string& node_where,
-                const std::vector<glm::dmat4>* instances = nullptr);
+                const std::vector<glm::dmat4>* instances = nullptr, const MeshDeform& deform = {});
 
  private:
   // Where a primitive's vertices go: `bake` is applied as they are read;
@@ -36,10 +38,14 @@ class MeshReader {
     glm::dmat4 bake;
     bool mirrored;  // det < 0 (of bake, or of every instance): the winding is reversed back
     std::vector<glm::dmat4> instances;
+    MeshDeform deform;
   };
   void add_placed_mesh(int mesh_index, const Placement& place, const std::string& node_where);
   void light_or_unlight(Primitive& p, const std::string& at);
   uint32_t unlit_material_index(uint32_t material);
+  VertexArrays read_vertices(const tinygltf::Primitive& src, const std::string& at, bool tangents) const;
+  void place_vertices(const VertexArrays& v, const glm::dmat4& placement, bool mirrored, int position_accessor,
+                      Primitive& p);
   void charge(size_t count, size_t bytes_per_element, const std::string& where);
   size_t accessor_count(int index) const;
   uint32_t default_material_index();
