@@ -27,9 +27,9 @@ std::string values(const std::vector<double>& v) {
   return s;
 }
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 }  // namespace
+
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 std::string diff_text_report(const CompareResult& r, const CompareThresholds& t, const std::string& a,
                              const std::string& b) {

@@ -18,6 +18,9 @@ std::string diff_text_report(const CompareResult& r, const CompareThresholds& t,
 std::string verdict_line(const CompareResult& r, const CompareThresholds& t);
 // Every figure and threshold; infinite values (PSNR of identical images, an
 // infinite threshold or error) are written as null.
+// A figure as JSON: null where it is not finite (JSON has no inf or NaN).
+nlohmann::json finite_or_null(double v);
+
 nlohmann::json diff_json(const CompareResult& r, const CompareThresholds& t, const std::string& a,
                          const std::string& b);
 // A number as idiff prints it (%g, 6 significant digits), "inf" for infinity.

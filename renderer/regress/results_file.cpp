@@ -15,8 +15,6 @@ namespace {
 using nlohmann::json;
 constexpr int kFormat = 1;  // "vkphong_regress_results"
 
-json finite_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
 json thresholds_json(const CompareThresholds& t) {
   return {{"fail", finite_or_null(t.fail)},           {"fail_relative", t.fail_relative},
           {"fail_percent", t.fail_percent},           {"hard_fail", finite_or_null(t.hard_fail)},

@@ -193,11 +193,16 @@ bool skip_image(tinygltf::Image*, int, std::string*, std::string*, int, int, con
   return true;
 }
 
+}  // namespace
+
+// Outside the anonymous namespace: GltfSource::Parsed holds one (GCC's -Wsubobject-linkage).
 struct ParsedModel {
   tinygltf::Model model;
   std::vector<std::string> warnings;
   std::vector<fs::path> files;  // external files read (Scene::source_files)
 };
+
+namespace {
 
 ParsedModel parse_bytes(const std::vector<unsigned char>& bytes, const std::string& path, const std::string& base_dir,
                         const LoadOptions& options) {
