@@ -45,5 +45,8 @@ Material material_with_lighting(vec4 fields[6], uvec4 flags) {
   return m;
 }
 
+// Distance from the camera's position along its view axis (the depth AOV).
+float view_depth(vec3 P) { return dot(P, frame.view_axis.xyz) + frame.view_axis.w; }
+
 // The geometric normal of the draw's triangle `primitive` (gl_PrimitiveID).
 vec3 face_normal(uint primitive) { return face_normals[draw.first_triangle + primitive].xyz; }

@@ -59,7 +59,7 @@ void main() {
     vec3 N = side * usable_normal(mix(in_normal[i], in_normal[j], t), face);
     vec3 color = mix(in_color[i].rgb, in_color[j].rgb, t);
     // The params map read at the sample point; the base colour is applied per fragment.
-    LightingTerms s = shade(vertex_material(m, mix(in_uv[i], in_uv[j], t)), P, N, frame.eye.xyz, color);
+    LightingTerms s = shade(vertex_material(m, mix(in_uv[i], in_uv[j], t)), P, N, frame.eye, color);
 #ifdef VKPHONG_AOV
     a[k] = s.ambient;
     b[k] = s.diffuse;
@@ -83,7 +83,7 @@ void main() {
     fp_screen_bary = bary;
     fp_object_bary_uv = vec4(bary, in_uv[i].xy);
     fp_uv1 = in_uv[i].zw;
-    fp_alpha_depth = vec2(in_color[i].a, dot(in_position[i] - frame.eye.xyz, frame.view_axis.xyz));
+    fp_alpha_depth = vec2(in_color[i].a, view_depth(in_position[i]));
 #ifdef VKPHONG_AOV
     fp_normal = in_normal[i];
 #endif

@@ -106,8 +106,8 @@ struct Light {
 
 struct FrameConstants {
   mat4 view_proj;    // world to clip, Vulkan conventions (y down, depth reversed)
-  vec4 eye;          // xyz world position of the camera
-  vec4 view_axis;    // xyz unit direction the camera looks along (for the depth AOV)
+  vec4 eye;          // homogeneous: (position, 1) of a perspective camera, (unit direction towards it, 0) of an orthographic one
+  vec4 view_axis;    // xyz unit direction the camera looks along, w: -dot(position, xyz); depth = dot(P, xyz) + w
   vec4 ambient;      // rgb: the scene's Ia
   uvec4 options;     // x: specular override, y: light count
 };

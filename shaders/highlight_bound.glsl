@@ -50,6 +50,11 @@ Cone cone_of(vec3 a, vec3 b, vec3 c) {
 
 // Directions from the triangle's points to `target`.
 Cone cone_towards(vec3 target, vec3 P[3]) { return cone_of(target - P[0], target - P[1], target - P[2]); }
+// V's directions: towards the homogeneous eye (shade()'s E.xyz - E.w P; one
+// direction, a cone of no width but the slack, for an orthographic camera).
+Cone cone_towards_eye(vec4 E, vec3 P[3]) {
+  return cone_of(E.xyz - E.w * P[0], E.xyz - E.w * P[1], E.xyz - E.w * P[2]);
+}
 
 // Bound on max(c, 0)^n over the triangle, c = R.V (Phong) or N.H (Blinn), for
 // N, L, V in their cones; 0 where N.L <= 0 everywhere (no highlight is drawn).
@@ -110,7 +115,7 @@ bool highlight_possible(Material m, vec3 P[3], vec3 Nv[3], bool back) {
   if (!(kUber || kSpecular) || m.flags.y == 0u || model == kSpecularNone) return false;
   Cone N = cone_of(Nv[0], Nv[1], Nv[2]);
   if (back) N.axis = -N.axis;
-  Cone V = cone_towards(frame.eye.xyz, P);
+  Cone V = cone_towards_eye(frame.eye, P);
   float sum = 0.0;
   if (kUber) {
     for (uint i = 0u; i < frame.options.y; ++i) {

@@ -49,7 +49,7 @@ void main() {
     else N = face_normal(gl_PrimitiveID);
     if (!front) N = -N;  // only double-sided materials draw back faces
     // The material with its maps at this fragment (ks, n per texel), as phong.frag.
-    specular = shade(textured_material(m, c, texel), in_position_alpha.xyz, N, frame.eye.xyz, vec3(1.0)).specular;
+    specular = shade(textured_material(m, c, texel), in_position_alpha.xyz, N, frame.eye, vec3(1.0)).specular;
   }
   // The vertices shaded with the untextured colour; the texel scales the
   // ambient and diffuse part per fragment, as in gouraud.frag.

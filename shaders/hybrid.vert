@@ -52,13 +52,13 @@ void main() {
   // The params map read at the vertex; the base colour is applied per fragment.
   Material m = vertex_material(material, in_uv);
   vec3 N = normalize(in_normal);  // the loader guarantees a usable vertex normal
-  LightingTerms front = shade(m, in_position, N, frame.eye.xyz, in_color.rgb);
+  LightingTerms front = shade(m, in_position, N, frame.eye, in_color.rgb);
   // A back face is only drawn for double-sided materials, lit with the flipped normal.
-  LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, in_position, -N, frame.eye.xyz, in_color.rgb) : front;
+  LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, in_position, -N, frame.eye, in_color.rgb) : front;
 #ifdef VKPHONG_AOV
   write_terms(front, false);
   write_terms(back, true);
-  out_normal_depth = vec4(N, dot(in_position - frame.eye.xyz, frame.view_axis.xyz));
+  out_normal_depth = vec4(N, view_depth(in_position));
 #else
   out_front_rest = all_but_specular(front);
   out_back_rest = all_but_specular(back);

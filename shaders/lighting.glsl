@@ -142,11 +142,14 @@ uint specular_model_of(Material m) {
   return m.flags.x != kSpecularNone && frame.options.x != kSpecularNone ? frame.options.x : m.flags.x;
 }
 
-// The whole model at world point P with unit normal N, seen from E. `color`
+// The whole model at world point P with unit normal N, seen from the
+// homogeneous eye E (gpu_types.h FrameConstants::eye): V = normalize(E.xyz -
+// E.w P), towards a perspective camera's position (w = 1), or an
+// orthographic camera's constant direction (w = 0, the eye at infinity). `color`
 // is the vertex colour; it multiplies the ambient and diffuse terms only.
 // The terms are not guarded here: non-finite values (an fp16 overflow, say)
 // are made finite once, where they leave the shader (finite.glsl).
-LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) {
+LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec4 E_in, vec3 color_in) {
   real3 color = real3(color_in);
   real3 ambient = real3(frame.ambient.rgb) * real3(m.ambient.rgb) * color;
   real3 diffuse = real3(0), specular = real3(0), transmitted = real3(0);
@@ -155,7 +158,7 @@ LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec3 E_in, vec3 color_in) 
     Surface s;
     s.P = real3(P_in);
     s.N = real3(N_in);
-    s.V = normalize(real3(E_in) - s.P);
+    s.V = normalize(real3(E_in.xyz) - real(E_in.w) * s.P);
     s.kd = real3(m.diffuse.rgb) * color;
     s.ks = real3(m.specular.rgb);
     s.kt = real3(m.transmission.rgb);

@@ -39,7 +39,7 @@ void main() {
   else N = normalize(face);
   N = mapped_normal(m, c, N, in_tangent);
   if (!gl_FrontFacing) N = -N;  // only double-sided materials draw back faces
-  LightingTerms t = shade(textured_material(m, c, texel), in_position, N, frame.eye.xyz, color.rgb);
-  float depth = dot(in_position - frame.eye.xyz, frame.view_axis.xyz);
+  LightingTerms t = shade(textured_material(m, c, texel), in_position, N, frame.eye, color.rgb);
+  float depth = view_depth(in_position);
   write_outputs(total(t), t.emission, t.ambient, t.diffuse, t.specular, t.transmitted, N, depth);
 }

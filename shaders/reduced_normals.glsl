@@ -101,7 +101,7 @@ PixelValue zero_value() {
 void light_pixel(ivec2 p, GSample g) {
   PixelValue value = zero_value();
   if (g.surface > 0.0) {
-    LightingTerms t = shade(materials[g.material], g.P, g.N, frame.eye.xyz, g.color);
+    LightingTerms t = shade(materials[g.material], g.P, g.N, frame.eye, g.color);
     value.v[0] = total(t);
     value.v[2] = t.emission;
     value.v[3] = t.ambient;

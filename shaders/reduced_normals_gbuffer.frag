@@ -29,7 +29,7 @@ void main() {
   else N = normalize(face);
   if (!gl_FrontFacing) N = -N;
   g_position = vec4(in_position, float(draw.material));
-  g_normal = vec4(N, dot(in_position - frame.eye.xyz, frame.view_axis.xyz));
+  g_normal = vec4(N, view_depth(in_position));
   // The draw's first face-normal index identifies the primitive instance;
   // exact as a float below 2^24 triangles (beyond, ids may merge: the normal
   // and depth tests still guard the interpolation).

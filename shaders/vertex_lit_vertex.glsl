@@ -44,9 +44,9 @@ void main() {
   const vec3 lit_point = in_position;
   vec3 N = normalize(in_normal);  // the loader guarantees a usable vertex normal
 #endif
-  LightingTerms front = shade(m, lit_point, N, frame.eye.xyz, in_color.rgb);
+  LightingTerms front = shade(m, lit_point, N, frame.eye, in_color.rgb);
   // A back face is only drawn for double-sided materials, lit with the flipped normal.
-  LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, lit_point, -N, frame.eye.xyz, in_color.rgb) : front;
+  LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, lit_point, -N, frame.eye, in_color.rgb) : front;
   vl_front = total(front);
 #ifndef VKPHONG_LEAN_VARYINGS
   vl_back = total(back);
@@ -61,7 +61,7 @@ void main() {
   write_terms(front, false);
   write_terms(back, true);
   vl_normal = N;
-  vl_depth = dot(in_position - frame.eye.xyz, frame.view_axis.xyz);
+  vl_depth = view_depth(in_position);
 #endif
   gl_Position = frame.view_proj * vec4(in_position, 1.0);
 }

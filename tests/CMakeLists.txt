@@ -46,6 +46,7 @@ add_executable(vkphong_device_tests
   specialization_test.cpp
   baked_constants_test.cpp
   normal_fallback_render_test.cpp
+  camera_render_test.cpp
   bench_test.cpp
   texture_alpha_test.cpp
   texture_filtering_test.cpp

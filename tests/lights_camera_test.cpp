@@ -6,6 +6,7 @@
 // anisotropic scale with offset and rotation).
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -29,41 +30,110 @@ glm::dvec4 clip(const Camera& c, double aspect, const glm::dvec3& p) {
   return projection_matrix(c, aspect) * view_matrix(c) * glm::dvec4(p, 1.0);
 }
 
-// The sphere's projection lies inside the frame with the stated 5% margin on
-// its shorter axis and touches that margin (so it is as large as allowed),
-// for tall, square and wide images. Sampled densely: the outline is reached
-// to within the sampling's angular step.
-TEST(FramingCamera, BoundingSphereFitsInsideTheFrameForEveryAspect) {
-  const glm::dvec3 lo(-3.0, 0.5, 2.0), hi(1.0, 4.0, 2.5);  // any box, not centred on the origin
-  const glm::dvec3 centre = 0.5 * (lo + hi);
-  const double radius = 0.5 * glm::length(hi - lo);
-  for (double aspect : {0.25, 0.5, 1.0, 4.0 / 3.0, 16.0 / 9.0, 3.0}) {
-    const Camera c = framing_camera(lo, hi, aspect);
-    EXPECT_EQ(c.aspect_ratio, 0.0) << "the aspect must follow the viewport (--size)";
-    EXPECT_TRUE(c.synthesized);
-    double max_x = 0.0, max_y = 0.0, max_r = 0.0;
-    const int n = 360;
-    for (int i = 0; i <= n / 2; ++i)
-      for (int j = 0; j < n; ++j) {
-        const double th = kPi * i / (n / 2), ph = 2.0 * kPi * j / n;
-        const glm::dvec3 p = centre + radius * glm::dvec3(std::sin(th) * std::cos(ph), std::cos(th), std::sin(th) * std::sin(ph));
-        const glm::dvec4 q = clip(c, aspect, p);
-        ASSERT_GT(q.w, c.znear) << "a point of the sphere is behind the near plane";
-        const double x = q.x / q.w, y = q.y / q.w;
-        max_x = std::max(max_x, std::abs(x));
-        max_y = std::max(max_y, std::abs(y));
-        max_r = std::max(max_r, std::hypot(x * std::max(aspect, 1.0), y * std::max(1.0 / aspect, 1.0)));
-      }
-    const double limit = 1.0 - kFramingMargin;
-    SCOPED_TRACE("aspect " + std::to_string(aspect));
-    // Inside with the margin on both axes...
-    EXPECT_LE(max_x, limit + 1e-9);
-    EXPECT_LE(max_y, limit + 1e-9);
-    // ... and the outline's radius, in units of the shorter half-extent, is the limit.
-    EXPECT_LE(max_r, limit + 1e-9);
-    EXPECT_GT(max_r, limit - 2e-3);
-    EXPECT_GT(aspect >= 1.0 ? max_y : max_x, limit - 2e-3) << "the shorter axis should be filled to the margin";
+// The framing camera's closed form (camera.h): the points' projection is
+// centred and spans exactly (1 - margin) of the image on one axis, and at most
+// that on the other, for tall, square and wide images; a box's 8 corners
+// (framing_camera(lo, hi)) and a cloud of points alike.
+void expect_framed(const Camera& c, const std::vector<glm::dvec3>& points, double aspect) {
+  EXPECT_EQ(c.aspect_ratio, 0.0) << "the aspect must follow the viewport (--size)";
+  EXPECT_TRUE(c.synthesized);
+  glm::dvec2 lo(INFINITY), hi(-INFINITY);
+  for (const glm::dvec3& p : points) {
+    const glm::dvec4 q = clip(c, aspect, p);
+    ASSERT_GT(q.w, c.znear) << "a point is behind the near plane";
+    lo = glm::min(lo, glm::dvec2(q) / q.w);
+    hi = glm::max(hi, glm::dvec2(q) / q.w);
   }
+  const double limit = 1.0 - kFramingMargin;
+  EXPECT_LE(std::max(-lo.x, hi.x), limit + 1e-9);
+  EXPECT_LE(std::max(-lo.y, hi.y), limit + 1e-9);
+  EXPECT_NEAR(lo.x + hi.x, 0.0, 1e-9) << "centred horizontally";
+  EXPECT_NEAR(lo.y + hi.y, 0.0, 1e-9) << "centred vertically";
+  EXPECT_NEAR(std::max(hi.x, hi.y), limit, 1e-9) << "one axis is filled to the margin";
+}
+
+TEST(FramingCamera, ProjectionIsCentredAndFillsTheMarginForEveryAspect) {
+  const glm::dvec3 lo(-3.0, 0.5, 2.0), hi(1.0, 4.0, 2.5);  // any box, not centred on the origin
+  std::vector<glm::dvec3> corners, cloud;
+  for (int k = 0; k < 8; ++k) corners.push_back({k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
+  for (int i = 0; i < 200; ++i)  // a deterministic scatter, the shape of no box
+    cloud.push_back({std::sin(1.3 * i) * 2.0 + 5.0, std::cos(0.7 * i) * std::sin(0.3 * i), std::sin(2.1 * i + 1.0) * 0.5});
+  for (double aspect : {0.25, 0.5, 1.0, 4.0 / 3.0, 16.0 / 9.0, 3.0}) {
+    SCOPED_TRACE("aspect " + std::to_string(aspect));
+    expect_framed(framing_camera(lo, hi, aspect), corners, aspect);
+    expect_framed(framing_camera(cloud, aspect), cloud, aspect);
+  }
+}
+
+// A wide flat box: the width is the axis that fills, to the margin, and the
+// box's edges land where the closed form says: x = +-(1 - margin) in NDC.
+TEST(FramingCamera, WideFlatBoxSpansTheMarginOfTheWidth) {
+  const glm::dvec3 lo(-4.0, -0.25, -1.0), hi(4.0, 0.25, 1.0);
+  const double aspect = 4.0 / 3.0;
+  const Camera c = framing_camera(lo, hi, aspect);
+  double max_x = 0.0, max_y = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    const glm::dvec4 q = clip(c, aspect, {k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z});
+    max_x = std::max(max_x, std::abs(q.x / q.w));
+    max_y = std::max(max_y, std::abs(q.y / q.w));
+  }
+  EXPECT_NEAR(max_x, 1.0 - kFramingMargin, 1e-12);
+  EXPECT_LT(max_y, 0.5) << "flat: far from the margin vertically";
+}
+
+// Square pixels at any image aspect: a point at camera-space (u, u, -d)
+// lands as far right of the centre as above it, in pixels (x_ndc width =
+// y_ndc height), whatever the camera's own aspect (aspectRatio, xmag / ymag);
+// the vertical extent is the camera's (yfov, ymag) at every aspect.
+TEST(CameraProjection, KeepsTheVerticalFieldOfViewAndNeverStretches) {
+  for (bool ortho : {false, true}) {
+    Camera c;
+    c.projection = ortho ? Camera::Projection::Orthographic : Camera::Projection::Perspective;
+    c.yfov = 0.9;
+    c.aspect_ratio = 1.5;
+    c.xmag = 3.0, c.ymag = 2.0;
+    c.zfar = ortho ? 100.0 : 0.0;
+    c.camera_to_world = glm::dmat4(1.0);
+    for (double aspect : {0.5, 1.0, 1.5, 3.0}) {
+      const glm::dvec4 q = clip(c, aspect, {0.3, 0.3, -4.0});
+      const double x = q.x / q.w, y = -q.y / q.w;  // y up
+      EXPECT_NEAR(x * aspect, y, 1e-12) << (ortho ? "orthographic" : "perspective") << ", aspect " << aspect;
+      EXPECT_NEAR(y, ortho ? 0.3 / c.ymag : 0.3 / 4.0 / std::tan(c.yfov / 2.0), 1e-12);
+    }
+  }
+}
+
+// The orthographic eye is at infinity: V is the direction towards the camera
+// at every point (the reference with the homogeneous eye); a perspective eye is
+// its position.
+TEST(CameraProjection, OrthographicEyeIsADirection) {
+  Camera c;
+  c.projection = Camera::Projection::Orthographic;
+  const double a = 0.4;
+  c.camera_to_world = glm::dmat4(glm::dvec4(std::cos(a), 0, -std::sin(a), 0), glm::dvec4(0, 1, 0, 0),
+                                 glm::dvec4(std::sin(a), 0, std::cos(a), 0), glm::dvec4(3, 2, 7, 1));
+  const glm::dvec4 e = homogeneous_eye(c);
+  EXPECT_EQ(e.w, 0.0);
+  EXPECT_NEAR(glm::length(glm::dvec3(e) - glm::dvec3(std::sin(a), 0, std::cos(a))), 0.0, 1e-15);
+  c.projection = Camera::Projection::Perspective;
+  EXPECT_EQ(homogeneous_eye(c), glm::dvec4(3, 2, 7, 1));
+  // Blinn with n = 1, light along N: spec = N.H, H = normalize(N + V); the same at two points for w = 0.
+  Material m;
+  m.diffuse = glm::dvec3(0.0);
+  m.specular = glm::dvec3(1.0);
+  m.shininess = 1.0;
+  m.specular_model = SpecularModel::Blinn;
+  Light light;
+  light.type = LightType::Directional;
+  light.direction = {0, 0, -1};
+  light.intensity = glm::dvec3(1.0);
+  reference::SurfacePoint p0, p1;
+  p0.normal = p1.normal = {0, 0, 1};
+  p1.position = {5, -3, 0};
+  const glm::dvec3 V = glm::dvec3(e);
+  const double want = glm::dot(glm::dvec3(0, 0, 1), glm::normalize(glm::dvec3(0, 0, 1) + V));
+  for (const auto& p : {p0, p1})
+    EXPECT_NEAR(reference::shade(m, {light}, glm::dvec3(0.0), p, e).specular.x, want, 1e-15);
 }
 
 // A ground plane (zero height) is seen from above at the documented
@@ -76,7 +146,7 @@ TEST(FramingCamera, FlatPlaneIsSeenFromAbove) {
   const glm::dvec3 forward = glm::normalize(glm::dvec3(c.camera_to_world * glm::dvec4(0, 0, -1, 0)));
   const glm::dvec3 up = glm::normalize(glm::dvec3(c.camera_to_world * glm::dvec4(0, 1, 0, 0)));
   EXPECT_NEAR(std::asin(-forward.y), kFramingElevation, 1e-12);  // looks down by the elevation
-  EXPECT_NEAR(glm::length(glm::cross(glm::normalize(eye), forward)), 0.0, 1e-12) << "looks at the centre";
+  EXPECT_NEAR(clip(c, 4.0 / 3.0, {0, 0, 0}).x, 0.0, 1e-12) << "the centre is on the image's vertical midline";
   EXPECT_GT(up.y, 0.0) << "image up stays world up";
   EXPECT_NEAR(glm::dot(glm::dvec3(c.camera_to_world * glm::dvec4(1, 0, 0, 0)), glm::dvec3(1, 0, 0)), 1.0, 1e-12)
       << "the image's right is world +X, as for a camera on +Z";

@@ -23,6 +23,7 @@
 #include "reference/lighting.h"
 #include "reference/material_maps.h"
 #include "requirements/requirements.h"
+#include "scene/camera.h"
 #include "scene/gltf_loader.h"
 
 namespace vkphong::test {
@@ -155,7 +156,7 @@ class MaterialMapsTest : public DeviceTest {
                         ? reference::apply_normal_map({0, 0, 1}, tangent, t.normal, m.normal_scale)
                         : glm::dvec3(0, 0, 1);
         const reference::LightingTerms want = reference::shade(reference::apply_maps(m, t), scene.lights, scene.ambient,
-                                                               pt, scene.cameras[0].eye());
+                                                               pt, homogeneous_eye(scene.cameras[0]));
         const glm::dvec3 terms[5] = {want.emission, want.ambient, want.diffuse, want.specular, want.transmitted};
         for (int k = 0; k < 5; ++k)
           for (int c = 0; c < 3; ++c) {

@@ -75,7 +75,7 @@ std::vector<PixelReference> phong_reference(const Scene& scene, const PlaneSetup
       reference::SurfacePoint sp;
       sp.position = p;
       sp.normal = n;
-      out.push_back({x, y, reference::shade(material, scene.lights, scene.ambient, sp, camera.eye(), specular), n,
+      out.push_back({x, y, reference::shade(material, scene.lights, scene.ambient, sp, homogeneous_eye(camera), specular), n,
                      s.camera_distance * s.scale});
     }
   return out;

@@ -19,7 +19,7 @@ Image exact_sphere_image(const Scene& scene, const Camera& camera, int width, in
   im.channels = {"R", "G", "B", "A"};
   im.pixels.assign(size_t(width) * height * 4, 0.0f);
   const Material& m = scene.materials.at(0);
-  const glm::dvec3 eye = camera.eye();
+  const glm::dvec4 eye = homogeneous_eye(camera);
   auto rows = [&](int y0, int step) {
     for (int y = y0; y < height; y += step)
       for (int x = 0; x < width; ++x) {

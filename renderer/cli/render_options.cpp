@@ -22,7 +22,10 @@ RenderSettings render_settings_from(const Args& args) {
     settings.specular = parse_specular_model(*s);
     if (!settings.specular) fail(ErrorKind::Usage, "--specular " + *s + ": expected phong or blinn");
   }
-  settings.camera = args.integer("--camera", 0, 1 << 20).value_or(-1);
+  if (args.value("--camera") == std::optional<std::string>("auto"))
+    settings.camera = RenderSettings::kFramingCamera;
+  else
+    settings.camera = args.integer("--camera", 0, 1 << 20).value_or(RenderSettings::kFirstCamera);
   if (auto p = args.value("--precision")) {
     auto precision = parse_precision(*p);
     if (!precision) fail(ErrorKind::Usage, "--precision " + *p + ": expected fp16, fp32 or fp64");

@@ -1,6 +1,7 @@
 #include "frame/frame_renderer.h"
 
 #include <cmath>
+#include <cstdio>
 
 #include "frame/render_target.h"
 #include "scene/camera.h"
@@ -12,25 +13,50 @@
 
 namespace vkphong {
 
-void default_image_size(const Scene& scene, int camera_index, int& width, int& height) {
-  width = 1024;
-  height = 768;
-  size_t i = camera_index < 0 ? 0 : size_t(camera_index);
-  if (i < scene.cameras.size() && scene.cameras[i].aspect_ratio > 0.0)
-    height = std::max(1, int(std::lround(width / scene.cameras[i].aspect_ratio)));
+namespace {
+
+std::string aspect_text(double a) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.4g", a);
+  return s;
 }
 
-Camera choose_camera(const Scene& scene, int index, double viewport_aspect, std::vector<std::string>* notes) {
+// The file's camera the render uses, or null for a framing one.
+const Camera* file_camera(const Scene& scene, int index) {
+  if (index == RenderSettings::kFramingCamera) return nullptr;
   if (index >= 0) {
     if (size_t(index) >= scene.cameras.size())
       fail(ErrorKind::Usage, "--camera " + std::to_string(index) + ": the scene has " +
                                  std::to_string(scene.cameras.size()) + " camera(s)");
-    return scene.cameras[size_t(index)];
+    return &scene.cameras[size_t(index)];
   }
-  if (!scene.cameras.empty()) return scene.cameras[0];
+  return scene.cameras.empty() ? nullptr : &scene.cameras[0];
+}
+
+}  // namespace
+
+void default_image_size(const Scene& scene, int camera_index, int& width, int& height) {
+  width = 1024;
+  height = 768;
+  const Camera* c = camera_index == RenderSettings::kFramingCamera || (camera_index >= 0 && size_t(camera_index) >= scene.cameras.size())
+                        ? nullptr
+                        : file_camera(scene, camera_index);
+  if (c && native_aspect(*c) > 0.0) height = std::max(1, int(std::lround(width / native_aspect(*c))));
+}
+
+Camera choose_camera(const Scene& scene, int index, int width, int height, std::vector<std::string>* notes) {
+  if (const Camera* c = file_camera(scene, index)) {
+    if (notes && aspect_differs(*c, width, height))
+      notes->push_back(c->name + ": made for an aspect of " + aspect_text(native_aspect(*c)) + ", the image's is " +
+                       aspect_text(double(width) / height) + ": kept its vertical field of view (" +
+                       (c->projection == Camera::Projection::Perspective ? "yfov" : "ymag") +
+                       "), the horizontal one follows the image (nothing is stretched)");
+    return *c;
+  }
   if (notes)
-    notes->push_back("the scene has no camera: placed one in front (+Z), 20 degrees above, framing its bounding sphere");
-  return framing_camera(scene.bounds_min, scene.bounds_max, viewport_aspect);
+    notes->push_back(std::string(index == RenderSettings::kFramingCamera ? "--camera auto" : "the scene has no camera") +
+                     ": placed one in front (+Z), 20 degrees above, framing its vertices");
+  return framing_camera(scene, double(width) / height);
 }
 
 bool resolve_lighting(Scene& scene, const RenderSettings& settings, std::vector<std::string>* notes) {
@@ -38,7 +64,7 @@ bool resolve_lighting(Scene& scene, const RenderSettings& settings, std::vector<
   const bool own = has_own_lighting(scene);
   int width = settings.width, height = settings.height;
   if (width <= 0 || height <= 0) default_image_size(scene, settings.camera, width, height);
-  apply_default_lights(scene, choose_camera(scene, settings.camera, double(width) / height, nullptr));
+  apply_default_lights(scene, choose_camera(scene, settings.camera, width, height, nullptr));
   if (notes)
     notes->push_back(std::string(own ? "--lights default: the scene's lights replaced" : "the scene has no lights: lit") +
                      " by vkphong's default rig (a key and a fill light fixed to the camera, ambient 0.2; "
@@ -86,7 +112,7 @@ std::unique_ptr<PreparedFrame> FrameRenderer::prepare(const Scene& scene, const 
                                                       Camera* camera_out, std::vector<std::string>* notes) {
   int width = settings.width, height = settings.height;
   if (width <= 0 || height <= 0) default_image_size(scene, settings.camera, width, height);
-  Camera camera = choose_camera(scene, settings.camera, double(width) / height, notes);
+  Camera camera = choose_camera(scene, settings.camera, width, height, notes);
   if (notes && scene.lights.empty() && scene.ambient == glm::dvec3(0.0))
     notes->push_back("the scene has no lights and no extras.ambient: only emission will show");
   if (camera_out) *camera_out = camera;

@@ -30,10 +30,13 @@ struct RenderResult {
   std::vector<std::string> notes;  // e.g. "no camera in the scene: ..."
 };
 
-// 1024 wide; the height follows the camera's aspectRatio when it has one, else 768.
+// 1024 wide; the height follows the camera's native aspect (camera.h) when it
+// has one, else 768.
 void default_image_size(const Scene& scene, int camera_index, int& width, int& height);
-// The camera a render uses: `index` (or the first) of the scene's, else one framing the bounds.
-Camera choose_camera(const Scene& scene, int index, double viewport_aspect, std::vector<std::string>* notes);
+// The camera a render uses: `index` (RenderSettings::camera: or the first) of
+// the scene's, else one framing the bounds at the image's aspect. Notes say
+// when a framing camera is placed and when the image's aspect is not the camera's.
+Camera choose_camera(const Scene& scene, int index, int width, int height, std::vector<std::string>* notes);
 
 // settings.lights: gives `scene` the default rig (scene/default_lights.h),
 // placed for the camera a render with `settings` uses, when asked for or

@@ -156,12 +156,11 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   const SceneRequirements requirements = analyse(scene, settings);
   for (ShadingModel m : kAllShadingModels) per_draw_values_[int(m)] = requirements.per_draw_values(m);
   attachments_ = frame_attachments(settings.aov, requirements.beauty);
-  const double aspect = effective_aspect(camera, width, height);
   gpu::FrameConstants constants{};
-  constants.view_proj = glm::mat4(projection_matrix(camera, aspect) * view_matrix(camera));
-  constants.eye = glm::vec4(glm::vec3(camera.eye()), 1.0f);
+  constants.view_proj = glm::mat4(projection_matrix(camera, double(width) / height) * view_matrix(camera));
+  constants.eye = glm::vec4(homogeneous_eye(camera));
   const glm::dvec3 axis = glm::normalize(glm::dvec3(camera.camera_to_world * glm::dvec4(0.0, 0.0, -1.0, 0.0)));
-  constants.view_axis = glm::vec4(glm::vec3(axis), 0.0f);
+  constants.view_axis = glm::vec4(glm::vec3(axis), float(-glm::dot(axis, camera.eye())));
   constants.ambient = glm::vec4(glm::vec3(scene.ambient), 0.0f);
   constants.options = glm::uvec4(settings.specular ? uint32_t(*settings.specular) : gpu::kSpecularNone,
                                  gpu_scene_->light_count(), 0u, 0u);

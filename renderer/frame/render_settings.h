@@ -17,7 +17,9 @@ struct RenderSettings {
   int width = 0, height = 0;                 // 0: default_image_size()
   std::optional<ShadingModel> shading;       // overrides every material's
   std::optional<SpecularModel> specular;     // overrides every lit material's
-  int camera = -1;                           // -1: the scene's first, or a framing one
+  int camera = kFirstCamera;                 // an index into Scene::cameras, or one of these:
+  static constexpr int kFirstCamera = -1;    // the scene's first, or a framing one when it has none
+  static constexpr int kFramingCamera = -2;  // a framing one even when the scene has cameras (--camera auto)
   Precision precision = Precision::Fp32;     // of the lighting arithmetic
   bool aov = false;                          // also the normal, depth and each term as layers
   bool uber = false;                         // every term, runtime switches: to measure specialisation

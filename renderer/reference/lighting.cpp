@@ -179,6 +179,12 @@ glm::dvec3 transmitted_term(const Material& material, const glm::dvec3& weight, 
 LightingTerms shade(const Material& material, const std::vector<Light>& lights, const glm::dvec3& scene_ambient,
                     const SurfacePoint& point, const glm::dvec3& eye,
                     std::optional<SpecularModel> specular_override) {
+  return shade(material, lights, scene_ambient, point, glm::dvec4(eye, 1.0), specular_override);
+}
+
+LightingTerms shade(const Material& material, const std::vector<Light>& lights, const glm::dvec3& scene_ambient,
+                    const SurfacePoint& point, const glm::dvec4& eye,
+                    std::optional<SpecularModel> specular_override) {
   const glm::dvec3 color(point.color);  // alpha is coverage, not shading
   LightingTerms terms;
   terms.emission = material.emission;
@@ -186,7 +192,7 @@ LightingTerms shade(const Material& material, const std::vector<Light>& lights, 
   if (!material.lit) return terms;  // CONSTANT: emission and ambient only
 
   const glm::dvec3& N = point.normal;
-  const glm::dvec3 V = glm::normalize(eye - point.position);
+  const glm::dvec3 V = glm::normalize(glm::dvec3(eye) - eye.w * point.position);
   const SpecularModel model = effective_specular_model(material, specular_override);
   for (const Light& light : lights) {
     const LightSample sample = sample_light(light, point.position, N);

@@ -103,6 +103,13 @@ SpecularModel effective_specular_model(const Material& material, std::optional<S
 //                 ks = material.specular, or Schlick's W(theta) with schlick_weight)
 //     transmitted += w * material.transmission * specular_power(N.H', nt)
 // An unlit (CONSTANT) material gets emission and ambient only.
+// `eye` is homogeneous (camera.h homogeneous_eye): V = normalize(eye.xyz -
+// eye.w P), a point eye with w = 1, an orthographic camera's eye at infinity
+// (w = 0, xyz the direction towards it) with the same V everywhere.
+LightingTerms shade(const Material& material, const std::vector<Light>& lights, const glm::dvec3& scene_ambient,
+                    const SurfacePoint& point, const glm::dvec4& eye,
+                    std::optional<SpecularModel> specular_override = std::nullopt);
+// A point eye (w = 1).
 LightingTerms shade(const Material& material, const std::vector<Light>& lights, const glm::dvec3& scene_ambient,
                     const SurfacePoint& point, const glm::dvec3& eye,
                     std::optional<SpecularModel> specular_override = std::nullopt);

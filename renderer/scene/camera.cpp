@@ -2,11 +2,25 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace vkphong {
 
-double effective_aspect(const Camera& camera, int width, int height) {
-  return camera.aspect_ratio > 0.0 ? camera.aspect_ratio : double(width) / double(height);
+double native_aspect(const Camera& camera) {
+  return camera.projection == Camera::Projection::Perspective ? camera.aspect_ratio : camera.xmag / camera.ymag;
+}
+
+bool aspect_differs(const Camera& camera, int width, int height) {
+  const double native = native_aspect(camera);
+  if (!(native > 0.0)) return false;
+  // The default height, lround(width / native), is off by at most half a row.
+  const double image = double(width) / double(height);
+  return std::abs(image / native - 1.0) > 1.0 / double(height);
+}
+
+glm::dvec4 homogeneous_eye(const Camera& camera) {
+  if (camera.projection == Camera::Projection::Perspective) return glm::dvec4(camera.eye(), 1.0);
+  return glm::dvec4(glm::normalize(glm::dvec3(camera.camera_to_world[2])), 0.0);
 }
 
 glm::dmat4 view_matrix(const Camera& camera) { return glm::inverse(camera.camera_to_world); }
@@ -26,7 +40,7 @@ glm::dmat4 projection_matrix(const Camera& camera, double aspect) {
       p[3][2] = n;
     }
   } else {
-    p[0][0] = 1.0 / camera.xmag;
+    p[0][0] = 1.0 / (camera.ymag * aspect);
     p[1][1] = -1.0 / camera.ymag;
     p[2][2] = 1.0 / (f - n);  // depth = (f + z) / (f - n)
     p[3][2] = f / (f - n);
@@ -38,12 +52,13 @@ glm::dmat4 projection_matrix(const Camera& camera, double aspect) {
 Ray pixel_ray(const Camera& camera, int width, int height, int x, int y) {
   const double ndc_x = 2.0 * (x + 0.5) / width - 1.0;
   const double ndc_y = 2.0 * (y + 0.5) / height - 1.0;  // -1 is the top row
+  const double aspect = double(width) / double(height);
   glm::dvec3 origin_cam(0.0), dir_cam(0.0, 0.0, -1.0);
   if (camera.projection == Camera::Projection::Perspective) {
     const double t = std::tan(camera.yfov / 2.0);
-    dir_cam = glm::dvec3(ndc_x * effective_aspect(camera, width, height) * t, -ndc_y * t, -1.0);
+    dir_cam = glm::dvec3(ndc_x * aspect * t, -ndc_y * t, -1.0);
   } else {
-    origin_cam = glm::dvec3(ndc_x * camera.xmag, -ndc_y * camera.ymag, 0.0);
+    origin_cam = glm::dvec3(ndc_x * camera.ymag * aspect, -ndc_y * camera.ymag, 0.0);
   }
   const glm::dmat4& m = camera.camera_to_world;
   Ray r;
@@ -52,28 +67,112 @@ Ray pixel_ray(const Camera& camera, int width, int height, int x, int y) {
   return r;
 }
 
-Camera framing_camera(const glm::dvec3& bounds_min, const glm::dvec3& bounds_max, double aspect) {
-  const glm::dvec3 centre = 0.5 * (bounds_min + bounds_max);
-  double radius = 0.5 * glm::length(bounds_max - bounds_min);
-  if (!(radius > 0.0) || !std::isfinite(radius)) radius = 1.0;
+namespace {
+
+// The framing camera's placement in its own frame (right, up, back) from the
+// bounds' centre: the eye at centre + shift.x right + shift.y up + distance back.
+struct Placement {
+  glm::dvec2 shift{0.0};
+  double distance = 0.0;
+  double nearest_depth = 0.0;
+};
+
+// A point q (camera-frame coordinates from the centre, z towards the eye) lies
+// at depth d - q.z and projects to (q.x - sx) / depth on the image plane at
+// distance 1, whose half extents with the margin are f = (fx, fy). Every
+// point fits on an axis iff some shift s has |q_i - s| <= f (d - z_i) for all
+// i, i.e. for every pair q_i.a - q_j.a <= f.a (2d - z_i - z_j): the smallest d is
+// the largest such bound over both axes, max_i (q_i.a / f.a + z_i) / 2 +
+// max_j (-q_j.a / f.a + z_j) / 2; s is then the shift that centres the
+// points' projection (on the axis that sets d the only one that fits).
+Placement place(const std::vector<glm::dvec3>& q, const glm::dvec2& f, double min_gap) {
+  Placement p;
+  glm::dvec2 plus(-INFINITY), minus(-INFINITY);
+  double nearest_z = -INFINITY;
+  for (const glm::dvec3& v : q) {
+    for (int a = 0; a < 2; ++a) {
+      plus[a] = std::max(plus[a], 0.5 * (v[a] / f[a] + v.z));
+      minus[a] = std::max(minus[a], 0.5 * (-v[a] / f[a] + v.z));
+    }
+    nearest_z = std::max(nearest_z, v.z);
+  }
+  p.distance = std::max({plus.x + minus.x, plus.y + minus.y, nearest_z + min_gap});  // never on or behind a point
+  for (int a = 0; a < 2; ++a) {
+    double lo = -INFINITY, hi = INFINITY;  // the shifts that keep every point inside
+    for (const glm::dvec3& v : q) {
+      lo = std::max(lo, v[a] - f[a] * (p.distance - v.z));
+      hi = std::min(hi, v[a] + f[a] * (p.distance - v.z));
+    }
+    // Centred: the furthest projection on one side, max (q.a - s) / depth,
+    // falls as s grows and the other side's rises; where they meet lies in
+    // [lo, hi] (it minimises the larger of the two). Bisection: 60 halvings.
+    auto unbalance = [&](double shift) {
+      double plus_side = -INFINITY, minus_side = -INFINITY;
+      for (const glm::dvec3& v : q) {
+        const double x = (v[a] - shift) / (p.distance - v.z);
+        plus_side = std::max(plus_side, x);
+        minus_side = std::max(minus_side, -x);
+      }
+      return plus_side - minus_side;
+    };
+    for (int i = 0; i < 60 && lo < hi; ++i) (unbalance(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
+    p.shift[a] = 0.5 * (lo + hi);
+  }
+  p.nearest_depth = p.distance - nearest_z;
+  return p;
+}
+
+}  // namespace
+
+Camera framing_camera(const std::vector<glm::dvec3>& points, double aspect) {
+  glm::dvec3 lo(INFINITY), hi(-INFINITY);
+  for (const glm::dvec3& v : points) {
+    lo = glm::min(lo, v);
+    hi = glm::max(hi, v);
+  }
+  const glm::dvec3 centre = points.empty() ? glm::dvec3(0.0) : 0.5 * (lo + hi);
+  double size = points.empty() ? 0.0 : 0.5 * glm::length(hi - lo);
   Camera c;
   c.name = "vkphong framing camera";
   c.synthesized = true;
   c.yfov = kFramingYfov;
-  // The sphere is centred on the view axis, so its outline is a circle of
-  // radius tan(asin(radius / distance)) on the image plane at distance 1: make
-  // that (1 - margin) times the shorter half-extent, tan(yfov/2) x min(aspect, 1).
-  const double fit = (1.0 - kFramingMargin) * std::tan(c.yfov / 2.0) * std::min(aspect, 1.0);
-  const double distance = radius * std::sqrt(1.0 + fit * fit) / fit;
-  // Camera frame: back (+Z local) points from the centre to the eye, tilted up
+  // Camera frame: back (+Z local) points from the scene to the eye, tilted up
   // by the elevation about the world X axis, which stays the image's right.
   const double e = kFramingElevation;
   const glm::dvec3 right(1.0, 0.0, 0.0), up(0.0, std::cos(e), -std::sin(e)), back(0.0, std::sin(e), std::cos(e));
+  std::vector<glm::dvec3> q;
+  if (!(size > 0.0) || !std::isfinite(size)) {  // a point (or nothing): frame a unit sphere's box around it
+    size = 1.0;
+    for (int k = 0; k < 8; ++k)
+      q.push_back(glm::dvec3(k & 1 ? 1.0 : -1.0, k & 2 ? 1.0 : -1.0, k & 4 ? 1.0 : -1.0) / std::sqrt(3.0));
+  } else {
+    q.reserve(points.size());
+    for (const glm::dvec3& v : points) q.push_back(glm::dvec3(glm::dot(v - centre, right), glm::dot(v - centre, up),
+                                                              glm::dot(v - centre, back)));
+  }
+  const double fy = (1.0 - kFramingMargin) * std::tan(c.yfov / 2.0);
+  const Placement p = place(q, glm::dvec2(fy * aspect, fy), 1e-3 * size);
   c.camera_to_world = glm::dmat4(glm::dvec4(right, 0.0), glm::dvec4(up, 0.0), glm::dvec4(back, 0.0),
-                                 glm::dvec4(centre + distance * back, 1.0));
-  c.znear = std::max(0.5 * (distance - radius), 1e-6 * distance);
+                                 glm::dvec4(centre + p.shift.x * right + p.shift.y * up + p.distance * back, 1.0));
+  c.znear = std::max(0.5 * p.nearest_depth, 1e-6 * p.distance);
   c.zfar = 0.0;
   return c;
+}
+
+Camera framing_camera(const glm::dvec3& bounds_min, const glm::dvec3& bounds_max, double aspect) {
+  std::vector<glm::dvec3> corners;
+  for (int k = 0; k < 8; ++k)
+    corners.push_back(glm::dvec3(k & 1 ? bounds_max.x : bounds_min.x, k & 2 ? bounds_max.y : bounds_min.y,
+                                 k & 4 ? bounds_max.z : bounds_min.z));
+  return framing_camera(corners, aspect);
+}
+
+Camera framing_camera(const Scene& scene, double aspect) {
+  std::vector<glm::dvec3> points;
+  points.reserve(scene.vertex_count());
+  for (const Primitive& p : scene.primitives)
+    for (const glm::vec3& v : p.positions) points.push_back(glm::dvec3(v));
+  return framing_camera(points, aspect);
 }
 
 }  // namespace vkphong
