@@ -158,6 +158,7 @@ add_executable(vkphong
   renderer/cli/diagnostics.cpp
   renderer/cli/render_command.cpp
   renderer/cli/render_options.cpp
+  renderer/cli/output_format.cpp
   renderer/cli/info_command.cpp
   renderer/cli/diff_command.cpp
   renderer/cli/regress_command.cpp

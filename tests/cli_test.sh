@@ -106,6 +106,37 @@ sig=$(head -c 8 "$OUT/preview.png" | od -An -tx1 | tr -d ' \n')
 [ "$sig" = "89504e470d0a1a0a" ] || die "render --png: $OUT/preview.png lacks the PNG signature (got $sig)"
 pass "render --png writes a PNG"
 
+# The format follows -o's extension: .png is the preview (PNG bytes, not EXR),
+# another image format's extension is refused, --png must not be named .exr.
+run render "$SCENE" -o "$OUT/only.png" --size 64x48
+[ $status -eq 0 ] || die "render -o x.png: exit status $status"
+sig=$(head -c 8 "$OUT/only.png" | od -An -tx1 | tr -d ' \n')
+[ "$sig" = "89504e470d0a1a0a" ] || die "render -o x.png: not PNG bytes (got $sig)"
+cmp -s "$OUT/only.png" "$OUT/preview.png" || die "render -o x.png: not the bytes --png writes for the same render"
+run render "$SCENE" -o "$OUT/upper.PNG" --size 64x48
+sig=$(head -c 8 "$OUT/upper.PNG" | od -An -tx1 | tr -d ' \n')
+[ $status -eq 0 ] && [ "$sig" = "89504e470d0a1a0a" ] || die "render -o x.PNG: not a PNG"
+for bad in "-o $OUT/x.jpg" "-o $OUT/x.tif" "-o $OUT/x.exr --png $OUT/p.exr" "-o $OUT/x.png --aov" "-o $OUT/x.png --half"; do
+  run render "$SCENE" $bad --size 64x48
+  expect_one_error 2 "render $bad"
+done
+for f in x.jpg x.tif p.exr x.png; do [ ! -e "$OUT/$f" ] || die "a refused render left $OUT/$f"; done
+pass "render -o: the format follows the extension (.png preview, .exr), others refused"
+
+# --tonemap: clamp keeps values above 1 white, neutral (the default) does not;
+# the EXR is the same either way.
+run render "$SCENE" -o "$OUT/tm.exr" --size 64x48 --exposure 3 --png "$OUT/neutral.png"
+[ $status -eq 0 ] || die "render --exposure 3: exit status $status"
+cp "$OUT/tm.exr" "$OUT/tm-neutral.exr"
+run render "$SCENE" -o "$OUT/tm.exr" --size 64x48 --exposure 3 --png "$OUT/clamp.png" --tonemap clamp
+[ $status -eq 0 ] || die "render --tonemap clamp: exit status $status"
+run diff "$OUT/tm.exr" "$OUT/tm-neutral.exr"
+[ $status -eq 0 ] || die "--tonemap changed the EXR"
+! cmp -s "$OUT/neutral.png" "$OUT/clamp.png" || die "--tonemap neutral and clamp gave the same preview"
+run render "$SCENE" -o "$OUT/tm.exr" --tonemap aces
+expect_one_error 2 "render --tonemap aces"
+pass "render --tonemap neutral|clamp: the preview only"
+
 for option in "--aov" "--gray" "--precision fp16" "--precision fp64"; do
   run render "$SCENE" -o "$OUT/option.exr" --size 64x48 $option
   [ $status -eq 0 ] || die "render $option: exit status $status"

@@ -21,6 +21,7 @@
 #include "image/atomic_file.h"
 #include "image/exr.h"
 #include "image/png.h"
+#include "image/tonemap.h"
 #include "util/error.h"
 
 #define STB_IMAGE_IMPLEMENTATION
@@ -186,7 +187,7 @@ TEST_F(ImageTest, NonFiniteInputThrowsAndLeavesNoFile) {
   }
   Image image = make_image(1, 1, {"R", "G", "B"});
   image.pixels[1] = NAN;
-  EXPECT_EQ(kind_of([&] { write_png_preview(path("nan.png"), image, 0.0); }), ErrorKind::Input);
+  EXPECT_EQ(kind_of([&] { write_png_preview(path("nan.png"), image, 0.0, ToneCurve::Clamp); }), ErrorKind::Input);
   EXPECT_TRUE(list().empty());
 }
 
@@ -203,7 +204,7 @@ TEST_F(ImageTest, UnwritablePathThrowsIoErrorAndLeavesNothing) {
       EXPECT_EQ(e.kind(), ErrorKind::Io);
       EXPECT_EQ(std::string(e.what()).rfind("cannot write " + target + ": ", 0), 0u) << e.what();
     }
-    EXPECT_EQ(kind_of([&] { write_png_preview(target + ".png", image, 0.0); }), ErrorKind::Io);
+    EXPECT_EQ(kind_of([&] { write_png_preview(target + ".png", image, 0.0, ToneCurve::Clamp); }), ErrorKind::Io);
   }
   EXPECT_EQ(list(), std::vector<std::string>{"plain"});
 
@@ -449,7 +450,7 @@ TEST_F(ImageTest, PngPreviewIsSrgbWithExposure) {
   for (int c = 0; c < 3; ++c) sample(image, 1, 1, c) = -1.0f;
   sample(image, 2, 1, 1) = 0.25f;
 
-  write_png_preview(path("ev0.png"), image, 0.0);
+  write_png_preview(path("ev0.png"), image, 0.0, ToneCurve::Clamp);
   Decoded d = decode_png(path("ev0.png"));
   ASSERT_EQ(d.w, 4);
   ASSERT_EQ(d.h, 2);
@@ -465,16 +466,65 @@ TEST_F(ImageTest, PngPreviewIsSrgbWithExposure) {
   EXPECT_EQ(px(2, 1, 0), 0);
   EXPECT_EQ(px(2, 1, 1), 137);  // 1.055 * 0.25^(1/2.4) - 0.055 = 0.5371
 
-  write_png_preview(path("ev1.png"), image, 1.0);
+  write_png_preview(path("ev1.png"), image, 1.0, ToneCurve::Clamp);
   d = decode_png(path("ev1.png"));
   EXPECT_EQ(px(0, 0, 0), 255);
   EXPECT_EQ(px(2, 1, 1), 188);
 
-  write_png_preview(path("evm1.png"), image, -1.0);
+  write_png_preview(path("evm1.png"), image, -1.0, ToneCurve::Clamp);
   d = decode_png(path("evm1.png"));
   EXPECT_EQ(px(0, 0, 0), 137);
   EXPECT_EQ(px(2, 0, 0), 188);
   EXPECT_EQ(list(), (std::vector<std::string>{"ev0.png", "ev1.png", "evm1.png"}));
+}
+
+// Khronos PBR Neutral against values worked out by hand from its published
+// specification (tonemap.h): F90 = 0.04, Ks = 0.76, Kd = 0.15.
+TEST(ToneCurve, PbrNeutralMatchesThePublishedFormula) {
+  auto near = [](const LinearRgb& got, const LinearRgb& want) {
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(got[c], want[c], 1e-12) << "channel " << c;
+  };
+  // Grey 0.5: x > 2 F90, so f = F90 = 0.04; p = 0.46 <= Ks: out = 0.46.
+  near(pbr_neutral({0.5, 0.5, 0.5}), {0.46, 0.46, 0.46});
+  // Grey 0.05: f = 0.05 - 0.05^2 / 0.16 = 0.034375; out = 0.015625.
+  near(pbr_neutral({0.05, 0.05, 0.05}), {0.015625, 0.015625, 0.015625});
+  // Black stays black (f = 0).
+  near(pbr_neutral({0.0, 0.0, 0.0}), {0.0, 0.0, 0.0});
+  // White 1: f = 0.04, p = 0.96 > Ks: pn = 1 - 0.24^2 / (0.96 + 1 - 1.52) = 1 - 0.0576 / 0.44
+  // = 239/275; a grey stays grey: out = pn (c - f) / p g + pn (1 - g) = pn.
+  near(pbr_neutral({1.0, 1.0, 1.0}), {239.0 / 275.0, 239.0 / 275.0, 239.0 / 275.0});
+  // Pure red 2: f = 0, p = 2, pn = 1 - 0.0576 / 1.48 = 0.9610810810810811,
+  // g = 1 / (0.15 (2 - pn) + 1) = 0.8651732684843100: R = pn, G = B = pn (1 - g) = 0.1295794208837280.
+  near(pbr_neutral({2.0, 0.0, 0.0}), {0.9610810810810811, 0.1295794208837280, 0.1295794208837280});
+  // Compressed, never above 1, monotonic in the peak.
+  double last = 0.0;
+  for (double v = 0.0; v < 1e4; v = v * 1.5 + 0.01) {
+    const double out = pbr_neutral({v, v, v})[0];
+    EXPECT_LE(out, 1.0);
+    EXPECT_GE(out, last);
+    last = out;
+  }
+  // Negative channels count as 0; clamp clamps each channel.
+  near(pbr_neutral({-1.0, 0.5, 0.5}), pbr_neutral({0.0, 0.5, 0.5}));
+  near(apply_tone_curve(ToneCurve::Clamp, {-1.0, 0.5, 3.0}), {0.0, 0.5, 1.0});
+  EXPECT_EQ(parse_tone_curve("neutral"), ToneCurve::Neutral);
+  EXPECT_EQ(parse_tone_curve("clamp"), ToneCurve::Clamp);
+  EXPECT_FALSE(parse_tone_curve("aces").has_value());
+}
+
+// The preview with the neutral curve: exposure first, then the curve, then sRGB.
+TEST_F(ImageTest, PngPreviewNeutralAfterExposure) {
+  Image image = make_image(3, 1, {"R", "G", "B"});
+  for (int c = 0; c < 3; ++c) sample(image, 0, 0, c) = 0.5f;   // -> 0.46 -> sRGB 181
+  for (int c = 0; c < 3; ++c) sample(image, 1, 0, c) = 0.25f;  // x 2 (EV 1) = 0.5 -> 181 too
+  for (int c = 0; c < 3; ++c) sample(image, 2, 0, c) = 0.5f;   // x 2 = 1 -> 239/275 -> sRGB 240, not 255
+  write_png_preview(path("n0.png"), image, 0.0, ToneCurve::Neutral);
+  Decoded d = decode_png(path("n0.png"));
+  EXPECT_EQ(d.data[0], 181);  // 1.055 * 0.46^(1/2.4) - 0.055 = 0.70837 -> x 255 = 180.6
+  write_png_preview(path("n1.png"), image, 1.0, ToneCurve::Neutral);
+  d = decode_png(path("n1.png"));
+  EXPECT_EQ(d.data[3], 181);
+  EXPECT_EQ(d.data[6], 240);  // 1.055 * (239/275)^(1/2.4) - 0.055 = 0.9398 -> 239.7
 }
 
 TEST_F(ImageTest, PngPreviewAlphaAndGrey) {
@@ -482,7 +532,7 @@ TEST_F(ImageTest, PngPreviewAlphaAndGrey) {
   sample(rgba, 0, 0, 0) = 0.5f;
   sample(rgba, 0, 0, 3) = 0.5f;  // alpha is linear and ignores the exposure
   sample(rgba, 1, 0, 3) = 3.0f;
-  write_png_preview(path("a.png"), rgba, 1.0);
+  write_png_preview(path("a.png"), rgba, 1.0, ToneCurve::Clamp);
   Decoded d = decode_png(path("a.png"));
   ASSERT_EQ(d.comp, 4);
   EXPECT_EQ(d.data[0], 255);
@@ -491,13 +541,13 @@ TEST_F(ImageTest, PngPreviewAlphaAndGrey) {
 
   Image grey = make_image(1, 1, {"Y"});
   grey.pixels[0] = 0.5f;
-  write_png_preview(path("y.png"), grey, 0.0);
+  write_png_preview(path("y.png"), grey, 0.0, ToneCurve::Clamp);
   d = decode_png(path("y.png"));
   ASSERT_EQ(d.comp, 3);
   EXPECT_EQ(d.data, (std::vector<unsigned char>{188, 188, 188}));
 
   Image none = make_image(1, 1, {"Z"});
-  EXPECT_EQ(kind_of([&] { write_png_preview(path("z.png"), none, 0.0); }), ErrorKind::Input);
+  EXPECT_EQ(kind_of([&] { write_png_preview(path("z.png"), none, 0.0, ToneCurve::Clamp); }), ErrorKind::Input);
 }
 
 }  // namespace

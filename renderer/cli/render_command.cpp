@@ -5,6 +5,7 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/diagnostics.h"
+#include "cli/output_format.h"
 #include "cli/render_options.h"
 #include "frame/frame_renderer.h"
 #include "frame/render_target.h"
@@ -20,14 +21,17 @@
 namespace vkphong::cli {
 
 const char* const kRenderHelp =
-    "usage: vkphong render SCENE.gltf|SCENE.glb -o OUT.exr [options]\n"
+    "usage: vkphong render SCENE.gltf|SCENE.glb -o OUT.exr|OUT.png [options]\n"
     "\n"
     "Renders the scene headless with Vulkan (lavapipe by default) and writes a\n"
-    "linear OpenEXR image: 32-bit float R, G, B and A (A = coverage).\n"
+    "linear OpenEXR image: 32-bit float R, G, B and A (A = coverage); or, for\n"
+    "-o OUT.png, only the PNG preview (as --png writes it).\n"
     "\n"
     "options:\n"
-    "  -o, --output FILE     the EXR to write (required); written atomically with\n"
-    "                        --png's (docs/robustness.md, \"Outputs\")\n"
+    "  -o, --output FILE     the image to write (required): the PNG preview when\n"
+    "                        FILE ends in .png, else OpenEXR; another image\n"
+    "                        format's extension (.jpg, .tif, ...) is refused.\n"
+    "                        Written atomically with --png's (docs/robustness.md)\n"
     "  --size WxH            image size (default: 1024 wide, the height from the\n"
     "                        camera's aspectRatio, else 1024x768)\n"
     "  --shading MODEL       flat | gouraud | phong | hybrid | fast-phong |\n"
@@ -56,15 +60,18 @@ const char* const kRenderHelp =
     "                        instead of one specialised to the scene (to measure)\n"
     "  --half                16-bit half-float channels; values above 65504 are\n"
     "                        clamped to 65504 with a warning\n"
-    "  --png FILE            also write an sRGB 8-bit preview\n"
+    "  --png FILE            also write an sRGB 8-bit preview (FILE not .exr)\n"
     "  --exposure EV         preview exposure in stops (default 0)\n"
+    "  --tonemap CURVE       neutral | clamp: the preview's tone curve, after the\n"
+    "                        exposure (default neutral: Khronos PBR Neutral; clamp:\n"
+    "                        above 1 is white). The EXR stays linear\n"
     "  --timings             print GPU draw time and pipeline creation to stderr\n"
     "  --no-cache            neither read nor write the pipeline cache\n"
     "                        ($XDG_CACHE_HOME/vkphong, else ~/.cache/vkphong)\n"
     "  -h, --help            this text\n";
 
 int render_command(const std::vector<std::string>& argv) {
-  OptionSpec spec{{"-o", "--output", "--png", "--exposure"}, {"--half", "--timings", "--gray", "--no-cache", "-h", "--help"}};
+  OptionSpec spec{{"-o", "--output", "--png", "--exposure", "--tonemap"}, {"--half", "--timings", "--gray", "--no-cache", "-h", "--help"}};
   add_render_options(spec);
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
@@ -75,12 +82,24 @@ int render_command(const std::vector<std::string>& argv) {
   if (args.positionals().size() != 1) fail(ErrorKind::Usage, "render needs exactly one scene file (see vkphong render --help)");
   const std::string scene_path = args.positionals()[0];
   auto output = args.value("-o", "--output");
-  if (!output) fail(ErrorKind::Usage, "render needs -o OUT.exr");
+  if (!output) fail(ErrorKind::Usage, "render needs -o OUT.exr (or OUT.png)");
+  const OutputFormat format = output_format(*output);
 
   const RenderSettings settings = render_settings_from(args);
   const LoadOptions load = load_options_from(args);
   const double exposure = args.real("--exposure").value_or(0.0);
   const auto png = args.value("--png");
+  if (png) check_png_name(*png);
+  ToneCurve curve = ToneCurve::Neutral;
+  if (auto t = args.value("--tonemap")) {
+    auto parsed = parse_tone_curve(*t);
+    if (!parsed) fail(ErrorKind::Usage, "--tonemap " + *t + ": expected neutral or clamp");
+    curve = *parsed;
+  }
+  if (format == OutputFormat::PngPreview)
+    for (const char* exr_only : {"--aov", "--half"})
+      if (args.flag(exr_only))
+        fail(ErrorKind::Usage, std::string(exr_only) + " needs an OpenEXR output; -o " + *output + " is the PNG preview");
   // Declared before any work: a bad output is refused at once, both are
   // committed together, and neither may be a file the scene is read from.
   OutputSet outputs;
@@ -144,12 +163,15 @@ int render_command(const std::vector<std::string>& argv) {
   if (settings.samples != 1) exr.attributes.push_back({"vkphong:samples", std::to_string(settings.samples)});
   if (args.flag("--gray")) result.image = to_luminance(result.image);
   ExrWriteReport report;
-  outputs.stage(*output, encode_exr(*output, result.image, exr, report));
+  if (format == OutputFormat::Exr)
+    outputs.stage(*output, encode_exr(*output, result.image, exr, report));
+  else
+    outputs.stage(*output, encode_png_preview(*output, result.image, exposure, curve));
   if (report.clamped_to_half_max)
     warning(std::to_string(report.clamped_to_half_max) + " value(s) above the half-float range clamped to 65504 in " +
             *output);
   const double exr_ms = since_start();
-  if (png) outputs.stage(*png, encode_png_preview(*png, result.image, exposure));
+  if (png) outputs.stage(*png, encode_png_preview(*png, result.image, exposure, curve));
   outputs.commit();
   if (args.flag("--timings")) {
     std::fprintf(stderr, "vkphong: %dx%d, %zu triangles, %zu lights: gpu draw %.3f ms, %d pipeline(s) in %.1f ms\n",

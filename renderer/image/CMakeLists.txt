@@ -10,6 +10,7 @@ add_library(vkphong_image STATIC
   exr.cpp
   luminance.cpp
   png.cpp
+  tonemap.cpp
   compare.cpp
   heatmap.cpp
   # The interrupt registries: the lowest library that needs them (atomic_file.cpp).

@@ -95,7 +95,8 @@ class Srgb8Encoder {
 
 }  // namespace
 
-std::vector<unsigned char> encode_png_preview(const std::string& path, const Image& image, double exposure_ev) {
+std::vector<unsigned char> encode_png_preview(const std::string& path, const Image& image, double exposure_ev,
+                                              ToneCurve curve) {
   static const Srgb8Encoder encode;
   if (!std::isfinite(exposure_ev)) fail(ErrorKind::Usage, "exposure must be a finite number of stops");
   const size_t nc = image.channels.size();
@@ -121,10 +122,13 @@ std::vector<unsigned char> encode_png_preview(const std::string& path, const Ima
   size_t non_finite = 0;
   for (size_t i = 0; i < count; ++i) {
     const float* px = &image.pixels[i * nc];
+    LinearRgb linear;
     for (int c = 0; c < 3; ++c) {
       if (!std::isfinite(px[rgb[c]])) ++non_finite;
-      rgba[i * comp + c] = encode(px[rgb[c]] * scale);
+      linear[c] = px[rgb[c]] * scale;
     }
+    if (curve != ToneCurve::Clamp) linear = apply_tone_curve(curve, linear);  // the encoder clamps
+    for (int c = 0; c < 3; ++c) rgba[i * comp + c] = encode(linear[c]);
     if (alpha >= 0) {
       if (!std::isfinite(px[alpha])) ++non_finite;
       rgba[i * comp + 3] = linear_to_8(px[alpha]);
@@ -137,8 +141,8 @@ std::vector<unsigned char> encode_png_preview(const std::string& path, const Ima
   return encode_png(rgba, image.width, image.height, comp, path);
 }
 
-void write_png_preview(const std::string& path, const Image& image, double exposure_ev) {
-  write_bytes_atomically(path, encode_png_preview(path, image, exposure_ev));
+void write_png_preview(const std::string& path, const Image& image, double exposure_ev, ToneCurve curve) {
+  write_bytes_atomically(path, encode_png_preview(path, image, exposure_ev, curve));
 }
 
 std::vector<unsigned char> encode_png_rgb8(const std::string& path, int width, int height,

@@ -176,7 +176,7 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
     }
     r.new_exr = rel + "new.exr";
     const Image fresh = read_exr(new_exr);
-    write_png_preview((dir / "new.png").string(), fresh, 0.0);
+    write_png_preview((dir / "new.png").string(), fresh, 0.0, ToneCurve::Neutral);  // as render --png shows it
     r.new_png = rel + "new.png";
 
     if (!fs::exists(c.golden)) {
@@ -195,7 +195,7 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
     Image golden;
     try {
       golden = read_exr(c.golden);
-      write_png_preview((dir / "golden.png").string(), golden, 0.0);
+      write_png_preview((dir / "golden.png").string(), golden, 0.0, ToneCurve::Neutral);
       r.golden_png = rel + "golden.png";
       r.compare = compare_images(golden, fresh, c.thresholds, c.channels);
     } catch (const Error& e) {
