@@ -4,7 +4,7 @@
 // so every convention below is stated exactly, and speed does not matter.
 //
 // Preconditions (what "valid input" means here): normals and light directions
-// are unit length, the eye is not on the surface point (V = normalize(E - P)
+// are unit length, a point eye is not on the surface point (V = normalize(E - P)
 // needs E != P), and every number is finite. Under them no function returns a
 // non-finite value. The final result is not clamped: HDR values pass through.
 #pragma once
