@@ -77,6 +77,32 @@ struct Placement {
   double nearest_depth = 0.0;
 };
 
+// The root of a decreasing f in [lo, hi] (f(lo) >= 0 >= f(hi)), to `tolerance`:
+// regula falsi with the Illinois rule (the stale end's value halved), which
+// keeps the bracket and converges superlinearly.
+template <typename F>
+double centre_of(F f, double lo, double hi, double tolerance) {
+  if (!(hi - lo > tolerance)) return 0.5 * (lo + hi);
+  double f_lo = f(lo), f_hi = f(hi), x = 0.5 * (lo + hi);
+  int kept = 0;  // which end was kept last: -1 lo, +1 hi
+  for (int i = 0; i < 100 && hi - lo > tolerance; ++i) {
+    x = f_lo > f_hi ? (lo * f_hi - hi * f_lo) / (f_hi - f_lo) : 0.5 * (lo + hi);
+    if (!(x > lo && x < hi)) x = 0.5 * (lo + hi);
+    const double fx = f(x);
+    if (std::abs(fx) < 1e-13) break;
+    if (fx > 0.0) {
+      lo = x, f_lo = fx;
+      if (kept == -1) f_hi *= 0.5;
+      kept = -1;
+    } else {
+      hi = x, f_hi = fx;
+      if (kept == +1) f_lo *= 0.5;
+      kept = +1;
+    }
+  }
+  return x;
+}
+
 // A point q (camera-frame coordinates from the centre, z towards the eye) lies
 // at depth d - q.z and projects to (q.x - sx) / depth on the image plane at
 // distance 1, whose half extents with the margin are f = (fx, fy). Every
@@ -105,7 +131,8 @@ Placement place(const std::vector<glm::dvec3>& q, const glm::dvec2& f, double mi
     }
     // Centred: the furthest projection on one side, max (q.a - s) / depth,
     // falls as s grows and the other side's rises; where they meet lies in
-    // [lo, hi] (it minimises the larger of the two). Bisection: 60 halvings.
+    // [lo, hi] (it minimises the larger of the two): found by regula falsi
+    // (Illinois), a handful of passes over the points where bisection needs ~35.
     auto unbalance = [&](double shift) {
       double plus_side = -INFINITY, minus_side = -INFINITY;
       for (const glm::dvec3& v : q) {
@@ -113,10 +140,9 @@ Placement place(const std::vector<glm::dvec3>& q, const glm::dvec2& f, double mi
         plus_side = std::max(plus_side, x);
         minus_side = std::max(minus_side, -x);
       }
-      return plus_side - minus_side;
+      return plus_side - minus_side;  // decreasing in shift: >= 0 at lo, <= 0 at hi
     };
-    for (int i = 0; i < 60 && lo < hi; ++i) (unbalance(0.5 * (lo + hi)) > 0.0 ? lo : hi) = 0.5 * (lo + hi);
-    p.shift[a] = 0.5 * (lo + hi);
+    p.shift[a] = centre_of(unbalance, lo, hi, 1e-10 * p.distance);
   }
   p.nearest_depth = p.distance - nearest_z;
   return p;
