@@ -102,7 +102,8 @@ SpecularModel effective_specular_model(const Material& material, std::optional<S
 //     specular += w * ks * spec * terminator_fade(N.L)   (spec = 0 unless N.L > 0;
 //                 ks = material.specular, or Schlick's W(theta) with schlick_weight)
 //     transmitted += w * material.transmission * specular_power(N.H', nt)
-// An unlit (CONSTANT) material gets emission and ambient only.
+// An unlit (CONSTANT) material gets emission and ambient only; with
+// vertex_colored_emission the emission is material.emission * color.rgb.
 // `eye` is homogeneous (camera.h homogeneous_eye): V = normalize(eye.xyz -
 // eye.w P), a point eye with w = 1, an orthographic camera's eye at infinity
 // (w = 0, xyz the direction towards it) with the same V everywhere.

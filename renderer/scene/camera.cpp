@@ -196,8 +196,12 @@ Camera framing_camera(const glm::dvec3& bounds_min, const glm::dvec3& bounds_max
 Camera framing_camera(const Scene& scene, double aspect) {
   std::vector<glm::dvec3> points;
   points.reserve(scene.vertex_count());
-  for (const Primitive& p : scene.primitives)
-    for (const glm::vec3& v : p.positions) points.push_back(glm::dvec3(v));
+  for (const Primitive& p : scene.primitives) {
+    if (p.instances.empty())
+      for (const glm::vec3& v : p.positions) points.push_back(glm::dvec3(v));
+    for (size_t i = 0; i < p.instances.size(); ++i)  // instanced: each instance's box corners, as the bounds take
+      for (const glm::dvec3& v : instance_box_corners(p, i)) points.push_back(v);
+  }
   return framing_camera(points, aspect);
 }
 

@@ -54,7 +54,8 @@ inline constexpr double kFramingMargin = 0.05;
 Camera framing_camera(const std::vector<glm::dvec3>& points, double aspect);
 // The 8 corners of a box.
 Camera framing_camera(const glm::dvec3& bounds_min, const glm::dvec3& bounds_max, double aspect);
-// Every vertex of the scene's primitives (world space).
+// Every vertex of the scene's primitives (world space); of an instanced
+// primitive, the corners of each instance's box (scene.h instance_box_corners).
 Camera framing_camera(const Scene& scene, double aspect);
 
 }  // namespace vkphong
