@@ -13,6 +13,7 @@
 #include "device_fixture.h"
 #include "gltf_writer.h"
 #include "reference/lighting.h"
+#include "scene/camera.h"
 #include "scene/gltf_loader.h"
 
 namespace vkphong::test {
@@ -139,7 +140,7 @@ TEST_F(PointsLinesTest, LinesWithNormalsAreLit) {
   sp.position = glm::dvec3(at_pixel(25.5, 12.5));
   sp.normal = {0, 0, 1};
   const glm::dvec3 want = reference::shade(scene.materials[scene.primitives[0].material], scene.lights, scene.ambient, sp,
-                                           glm::dvec3(0, 0, 5)).total();
+                                           homogeneous_eye(scene.cameras.at(0))).total();  // orthographic: V = +Z
   ASSERT_GT(img.at(25, 12, 3), 0.5f);
   EXPECT_GT(want.x, 0.0);
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(img.at(25, 12, c), want[c], 1e-4 * want[c] + 1e-6) << "channel " << c;
