@@ -2,6 +2,8 @@
 // the goldens, write a JUnit XML and an HTML report. Exit 0: no failures
 // (passes, warnings, skips, updates), 1: a case failed, errored or has no
 // golden, 2: usage or manifest error.
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,15 +20,18 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "image/atomic_file.h"
+#include "regress/case_folder.h"
 #include "regress/figures.h"
 #include "regress/html.h"
 #include "regress/junit.h"
 #include "regress/manifest.h"
 #include "regress/merge.h"
+#include "regress/results_file.h"
 #include "regress/runner.h"
 #include "regress/sharding.h"
 #include "util/error.h"
 #include "util/parse.h"
+#include "util/utf8.h"
 
 namespace vkphong::cli {
 
@@ -53,8 +58,9 @@ const char* const kRegressHelp =
     "                    CIRCLE_NODE_INDEX/CIRCLE_NODE_TOTAL; else 0/1\n"
     "  --merge OUT DIR...\n"
     "                    render nothing: merge the output folders of shards (each\n"
-    "                    with junit.xml, report.html, results.json) into OUT: one\n"
-    "                    JUnit file and one report; exit 1 if a case failed\n"
+    "                    with results.json) into OUT: one JUnit file and one\n"
+    "                    report, rebuilt from the shards' results.json; every\n"
+    "                    shard of one manifest once; exit 1 if a case failed\n"
     "  --only NAMES      only these cases (comma-separated names)\n"
     "  --update          rewrite the goldens of failing or missing cases, list them\n"
     "  --vkphong BIN     the binary that renders (default: this one)\n"
@@ -66,9 +72,11 @@ namespace {
 
 using namespace vkphong::regress;
 
-int parse_int(const std::string& s, const std::string& what) {
+int parse_int(const std::string& s, const std::string& what, long long min, long long max) {
   const auto v = parse_integer(s);
-  if (!v || *v < 0 || *v > 1000000) fail(ErrorKind::Usage, what + " " + s + ": expected an integer");
+  if (!v) fail(ErrorKind::Usage, what + " " + s + ": expected an integer");
+  if (*v < min || *v > max)
+    fail(ErrorKind::Usage, what + " " + s + ": expected " + std::to_string(min) + " to " + std::to_string(max));
   return int(*v);
 }
 
@@ -83,8 +91,36 @@ void stage_text(OutputSet& outputs, const std::string& path, const std::string& 
   outputs.stage(path, std::vector<unsigned char>(text.begin(), text.end()));
 }
 
+// The folders a run created before it started any case: removed again
+// (those still empty, deepest first) when the run is refused before that.
+class MadeFolders {
+ public:
+  MadeFolders() = default;
+  MadeFolders(const MadeFolders&) = delete;
+  MadeFolders& operator=(const MadeFolders&) = delete;
+  ~MadeFolders() {
+    if (!kept_)
+      for (auto it = made_.rbegin(); it != made_.rend(); ++it) rmdir(it->c_str());
+  }
+  // Before `dir` is created: notes each level of it that does not exist yet.
+  void note(const std::string& dir) {
+    std::vector<std::string> missing;
+    std::error_code ec;
+    for (std::filesystem::path p = dir; !p.empty() && !std::filesystem::exists(std::filesystem::symlink_status(p, ec));
+         p = p.parent_path())
+      missing.push_back(p.string());
+    made_.insert(made_.end(), missing.rbegin(), missing.rend());
+  }
+  void keep() { kept_ = true; }
+
+ private:
+  std::vector<std::string> made_;
+  bool kept_ = false;
+};
+
 // create_directories, with the reason in one line when it fails.
-void make_folder(const std::string& dir, const std::string& what) {
+void make_folder(const std::string& dir, const std::string& what, MadeFolders& made) {
+  made.note(dir);
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) fail(ErrorKind::Io, "cannot create " + what + " " + dir + ": " + ec.message());
@@ -99,13 +135,14 @@ void make_folder(const std::string& dir, const std::string& what) {
 // --update writes c's golden: it must lie inside the manifest's folder by its
 // resolved path (no absolute path, no "../", no symlink out). Creates the
 // folders it needs (inside).
-void confine_golden(const Manifest& m, const Case& c) {
+void confine_golden(const Manifest& m, const Case& c, MadeFolders& made) {
   namespace fs = std::filesystem;
   const size_t index = size_t(&c - m.cases.data());
   const fs::path written(c.golden_as_written);
   if (written.is_absolute()) refuse_golden(index, c, "an absolute path");
   const fs::path normal = written.lexically_normal();
   if (normal.empty() || *normal.begin() == "..") refuse_golden(index, c, "leaves the folder");
+  if (normal == "." || !written.has_filename()) refuse_golden(index, c, "names a folder, not a file");
   std::error_code ec;
   const fs::path root = fs::canonical(m.dir, ec);
   if (ec) fail(ErrorKind::Io, "cannot resolve the manifest's folder " + m.dir + ": " + ec.message());
@@ -122,13 +159,19 @@ void confine_golden(const Manifest& m, const Case& c) {
   // Regress does not know which buffers and images a scene reads; whatever an
   // existing golden is, it must be an EXR to be replaced (not a buffer, a
   // texture, a README).
-  if (fs::exists(resolved, ec)) {
-    std::ifstream in(resolved, std::ios::binary);
+  struct stat st {};
+  if (lstat(resolved.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) refuse_golden(index, c, "a folder, not a file");
+    // Opened without blocking and judged by fstat: a FIFO there cannot hang the check.
+    const int fd = open(resolved.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
     char magic[4] = {};
-    in.read(magic, 4);
-    if (!in || std::memcmp(magic, "\x76\x2f\x31\x01", 4) != 0) refuse_golden(index, c, "an existing file that is not an EXR image");
+    const bool regular = fd >= 0 && fstat(fd, &st) == 0 && S_ISREG(st.st_mode);
+    const bool exr = regular && read(fd, magic, 4) == 4 && std::memcmp(magic, "\x76\x2f\x31\x01", 4) == 0;
+    if (fd >= 0) close(fd);
+    if (!regular) refuse_golden(index, c, "not a regular file");
+    if (!exr) refuse_golden(index, c, "an existing file that is not an EXR image");
   }
-  make_folder(resolved.parent_path().string(), "the golden's folder");
+  make_folder(resolved.parent_path().string(), "the golden's folder", made);
 }
 
 // The files a case writes in OUT/cases/NAME/ must not be inputs either.
@@ -143,20 +186,96 @@ void refuse_case_files_as_inputs(const Manifest& m, const std::vector<size_t>& s
     }
 }
 
-nlohmann::json results_json(const std::vector<CaseResult>& results) {
-  nlohmann::json arr = nlohmann::json::array();
-  for (const auto& r : results) {
-    nlohmann::json j;
-    j["name"] = r.c->name;
-    j["outcome"] = to_string(r.outcome);
-    j["message"] = r.message;
-    if (!r.was.empty()) j["was"] = r.was;
-    j["golden"] = r.c->golden;
-    j["seconds"] = r.seconds;
-    if (r.compare) j["figures"] = diff_json(*r.compare, r.c->thresholds, r.c->golden, r.new_exr);
-    arr.push_back(j);
+// The cases of `selected` named in --only's comma-separated `list`.
+std::vector<size_t> only_cases(const Manifest& m, const std::vector<size_t>& selected, const std::string& list) {
+  // An empty list (a CI variable that was not set) would run nothing and pass.
+  if (list.find_first_not_of(", ") == std::string::npos)
+    fail(ErrorKind::Usage, "--only '" + list + "': no case names (to run every case, leave --only out)");
+  std::vector<std::string> names;
+  size_t p = 0;
+  while (p <= list.size()) {
+    const size_t q = std::min(list.find(',', p), list.size());
+    if (q > p) names.push_back(list.substr(p, q - p));
+    p = q + 1;
   }
-  return arr;
+  for (const auto& n : names) {
+    bool found = false;
+    for (const auto& c : m.cases) found = found || c.name == n;
+    if (!found) fail(ErrorKind::Usage, "--only: no case named " + n + " in " + m.path);
+  }
+  std::vector<size_t> kept;
+  for (size_t i : selected)
+    if (std::find(names.begin(), names.end(), m.cases[i].name) != names.end()) kept.push_back(i);
+  return kept;
+}
+
+int merge_command(const Args& args, const std::string& out) {
+  for (const char* o : {"-o", "--out", "--junit", "-j", "--jobs", "--shard", "--only", "--vkphong", "--timeout"})
+    if (args.value(o)) fail(ErrorKind::Usage, std::string("--merge renders nothing: ") + o + " does not apply");
+  for (const char* f : {"--update", "--progress", "--no-progress"})
+    if (args.flag(f)) fail(ErrorKind::Usage, std::string("--merge renders nothing: ") + f + " does not apply");
+  return merge_shard_outputs(out, args.positionals()).failures ? 1 : 0;
+}
+
+// Each failing, updated and skipped case as a line on stdout; returns the failures.
+size_t print_results(const std::vector<CaseResult>& results) {
+  size_t failures = 0;
+  for (const auto& r : results) {
+    if (is_failure(r.outcome)) {
+      ++failures;
+      std::printf("%s: %s: %s\n", to_string(r.outcome), r.c->name.c_str(), terminal_text(r.message).c_str());
+    } else if (r.outcome == Outcome::Updated) {
+      std::printf("updated: %s (was %s)\n", terminal_text(r.c->golden).c_str(), terminal_text(r.was).c_str());
+    } else if (r.outcome == Outcome::Skipped) {
+      std::printf("skipped: %s: %s\n", r.c->name.c_str(), terminal_text(r.message).c_str());
+    }
+  }
+  return failures;
+}
+
+// "3 pass, 1 fail", or "none run".
+std::string outcome_counts(const std::vector<CaseResult>& results) {
+  std::map<std::string, int> counts;
+  for (const auto& r : results) counts[to_string(r.outcome)]++;
+  std::string summary;
+  for (const char* k : {"pass", "warn", "updated", "skipped", "fail", "missing", "error"})
+    if (counts.count(k)) summary += (summary.empty() ? "" : ", ") + std::to_string(counts[k]) + " " + k;
+  return summary.empty() ? "none run" : summary;
+}
+
+RunOptions run_options_from(const Args& args) {
+  RunOptions run;
+  run.out_dir = args.value("-o", "--out").value_or("regress-out");
+  if (run.out_dir.empty()) fail(ErrorKind::Usage, "-o: empty folder name");
+  auto jobs = args.value("-j", "--jobs");
+  run.jobs = jobs ? parse_int(*jobs, "--jobs", 1, 1024) : 1;
+  if (auto t = args.value("--timeout")) {
+    char* end = nullptr;
+    run.timeout_seconds = std::strtod(t->c_str(), &end);
+    if (t->empty() || *end != '\0' || !(run.timeout_seconds > 0) || run.timeout_seconds > 86400)
+      fail(ErrorKind::Usage, "--timeout " + *t + ": expected seconds, a number > 0 and at most 86400");
+  }
+  run.update = args.flag("--update");
+  run.progress = args.flag("--progress") || (!args.flag("--no-progress") && isatty(2));
+  run.vkphong = args.value("--vkphong").value_or(self_binary());
+  return run;
+}
+
+struct ReportPaths {
+  std::string junit, html, results;
+};
+
+// The run's three reports, staged in `outputs` (committed with the goldens).
+void stage_reports(OutputSet& outputs, const ReportPaths& paths, RunInfo info, const std::vector<CaseResult>& results) {
+  const bool sharded = info.shard_count > 1;
+  const std::string index = std::to_string(info.shard_index), count = std::to_string(info.shard_count);
+  info.suite = "vkphong.regress." + std::filesystem::path(info.manifest).stem().string() +
+               (sharded ? ".shard" + index + "of" + count : "");
+  stage_text(outputs, paths.junit, junit_xml(info.suite, results, info.seconds));
+  stage_text(outputs, paths.html,
+             html_report("vkphong regress: " + info.manifest + (sharded ? " (shard " + index + "/" + count + ")" : ""),
+                         results, info.seconds));
+  stage_text(outputs, paths.results, results_document(info, results).dump(2) + "\n");
 }
 
 }  // namespace
@@ -178,12 +297,7 @@ int regress_command(const std::vector<std::string>& raw_argv) {
     std::fputs(kRegressHelp, stdout);
     return 0;
   }
-  if (auto out = args.value("--merge")) {
-    for (const char* o : {"-o", "--out", "--junit", "-j", "--jobs", "--shard", "--only", "--vkphong"})
-      if (args.value(o)) fail(ErrorKind::Usage, std::string("--merge renders nothing: ") + o + " does not apply");
-    if (args.flag("--update")) fail(ErrorKind::Usage, "--merge renders nothing: --update does not apply");
-    return merge_shard_outputs(*out, args.positionals()).failures ? 1 : 0;
-  }
+  if (auto out = args.value("--merge")) return merge_command(args, *out);
   if (args.positionals().size() != 1) fail(ErrorKind::Usage, "regress needs one manifest (see vkphong regress --help)");
   const auto start = std::chrono::steady_clock::now();
 
@@ -191,22 +305,7 @@ int regress_command(const std::vector<std::string>& raw_argv) {
   const int shard_index = shard.index, shard_count = shard.count;
   touch_shard_status_file();
 
-  RunOptions run;
-  run.out_dir = args.value("-o", "--out").value_or("regress-out");
-  if (run.out_dir.empty()) fail(ErrorKind::Usage, "-o: empty folder name");
-  auto jobs = args.value("-j", "--jobs");
-  run.jobs = jobs ? parse_int(*jobs, "--jobs") : 1;
-  if (run.jobs < 1) fail(ErrorKind::Usage, "--jobs " + *jobs + ": expected at least 1");
-  if (auto t = args.value("--timeout")) {
-    char* end = nullptr;
-    run.timeout_seconds = std::strtod(t->c_str(), &end);
-    if (t->empty() || *end != '\0' || !(run.timeout_seconds > 0) || run.timeout_seconds > 86400)
-      fail(ErrorKind::Usage, "--timeout " + *t + ": expected seconds, a number > 0 and at most 86400");
-  }
-  run.update = args.flag("--update");
-  run.progress = args.flag("--progress") || (!args.flag("--no-progress") && isatty(2));
-  run.vkphong = args.value("--vkphong").value_or(self_binary());
-
+  RunOptions run = run_options_from(args);
   Manifest m;
   try {
     m = load_manifest(args.positionals()[0]);
@@ -214,36 +313,23 @@ int regress_command(const std::vector<std::string>& raw_argv) {
     throw Error(ErrorKind::Usage, e.what());  // a broken manifest is the caller's mistake: exit 2
   }
   std::vector<size_t> selected = shard_cases(m.cases.size(), shard_index, shard_count);
-  if (auto only = args.value("--only")) {
-    std::vector<std::string> names;
-    size_t p = 0;
-    while (p <= only->size()) {
-      const size_t q = std::min(only->find(',', p), only->size());
-      if (q > p) names.push_back(only->substr(p, q - p));
-      p = q + 1;
-    }
-    for (const auto& n : names) {
-      bool found = false;
-      for (const auto& c : m.cases) found = found || c.name == n;
-      if (!found) fail(ErrorKind::Usage, "--only: no case named " + n + " in " + m.path);
-    }
-    std::vector<size_t> kept;
-    for (size_t i : selected)
-      if (std::find(names.begin(), names.end(), m.cases[i].name) != names.end()) kept.push_back(i);
-    selected = kept;
-  }
-  make_folder(run.out_dir, "the output folder");
-  make_folder(run.out_dir + "/cases", "the cases folder");
+  if (auto only = args.value("--only")) selected = only_cases(m, selected, *only);
+  MadeFolders made;  // removed again if the run is refused before its first case
+  make_folder(run.out_dir, "the output folder", made);
+  made.note(run.out_dir + "/cases");
+  own_folder(run.out_dir + "/cases");  // regress's own: a link there is replaced, never followed
 
   // Every file this run writes at the end, declared now (refused at once when
   // unwritable, colliding or an input) and committed together after the
   // cases: the reports and, with --update, the new goldens.
   OutputSet outputs;
+  // Inside OUT regress owns the tree: a link, FIFO or device at a report's
+  // name is replaced, never followed. A --junit FILE is the user's own.
   const std::string junit = args.value("--junit").value_or(run.out_dir + "/junit.xml");
   const std::string html = run.out_dir + "/report.html", results_path = run.out_dir + "/results.json";
-  outputs.add(junit, "--junit");
-  outputs.add(html, "-o");
-  outputs.add(results_path, "-o");
+  outputs.add(junit, "--junit", args.value("--junit") ? Place::User : Place::Owned);
+  outputs.add(html, "-o", Place::Owned);
+  outputs.add(results_path, "-o", Place::Owned);
   InputSet inputs;
   inputs.add(m.path);
   for (const Case& c : m.cases) {
@@ -252,46 +338,36 @@ int regress_command(const std::vector<std::string>& raw_argv) {
   }
   if (run.update) {
     for (size_t i : selected) {
-      confine_golden(m, m.cases[i]);
+      confine_golden(m, m.cases[i], made);
       outputs.add(m.cases[i].golden, "cases[" + std::to_string(i) + "] (\"" + m.cases[i].name + "\").golden");
     }
     run.goldens = &outputs;
   }
   outputs.refuse_inputs(inputs);
-  refuse_case_files_as_inputs(m, selected, run.out_dir, inputs);
+  // A case's working files are replaced as it runs: none may be an input,
+  // nor a golden (which --update would otherwise lose with its case's new.exr).
+  InputSet read_or_kept = inputs;
+  for (const Case& c : m.cases) read_or_kept.add(c.golden);
+  refuse_case_files_as_inputs(m, selected, run.out_dir, read_or_kept);
 
+  made.keep();
   const std::vector<CaseResult> results = run_cases(m, selected, run);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  const std::string stem = std::filesystem::path(m.path).stem().string();
-  const std::string suite = "vkphong.regress." + stem +
-                            (shard_count > 1 ? ".shard" + std::to_string(shard_index) + "of" + std::to_string(shard_count) : "");
-  stage_text(outputs, junit, junit_xml(suite, results, seconds));
-  stage_text(outputs, html, html_report("vkphong regress: " + m.path +
-                                   (shard_count > 1 ? " (shard " + std::to_string(shard_index) + "/" + std::to_string(shard_count) + ")" : ""),
-                               results, seconds));
-  stage_text(outputs, results_path, results_json(results).dump(2) + "\n");
+  RunInfo info;
+  info.manifest = m.path;
+  info.manifest_cases = m.cases.size();
+  info.shard_index = shard_index;
+  info.shard_count = shard_count;
+  info.filtered = args.value("--only").has_value();
+  info.seconds = seconds;
+  stage_reports(outputs, {junit, html, results_path}, info, results);
   outputs.commit();
 
-  size_t failures = 0;
-  std::map<std::string, int> counts;
-  for (const auto& r : results) {
-    counts[to_string(r.outcome)]++;
-    if (is_failure(r.outcome)) {
-      ++failures;
-      std::printf("%s: %s: %s\n", to_string(r.outcome), r.c->name.c_str(), r.message.c_str());
-    } else if (r.outcome == Outcome::Updated) {
-      std::printf("updated: %s (was %s)\n", r.c->golden.c_str(), r.was.c_str());
-    } else if (r.outcome == Outcome::Skipped) {
-      std::printf("skipped: %s: %s\n", r.c->name.c_str(), r.message.c_str());
-    }
-  }
-  std::string summary;
-  for (const char* k : {"pass", "warn", "updated", "skipped", "fail", "missing", "error"})
-    if (counts.count(k)) summary += (summary.empty() ? "" : ", ") + std::to_string(counts[k]) + " " + k;
+  const size_t failures = print_results(results);
   std::printf("regress: %zu of %zu cases (shard %d/%d): %s in %.1f s; report %s, JUnit %s\n", results.size(),
-              m.cases.size(), shard_index, shard_count, summary.empty() ? "none run" : summary.c_str(), seconds,
-              html.c_str(), junit.c_str());
+              m.cases.size(), shard_index, shard_count, outcome_counts(results).c_str(), seconds, html.c_str(),
+              junit.c_str());
   return failures ? 1 : 0;
 }
 
