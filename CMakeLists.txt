@@ -176,6 +176,7 @@ add_executable(vkphong
   renderer/cli/render_command.cpp
   renderer/cli/render_options.cpp
   renderer/cli/frame_sequence.cpp
+  renderer/cli/output_format.cpp
   renderer/cli/auto_shading_choice.cpp
   renderer/cli/info_command.cpp
   renderer/cli/diff_command.cpp

@@ -56,13 +56,13 @@ void main() {
   Material m = vertex_material(material, in_uv);
   const vec3 position = instance_point(in_position), raw_normal = instance_normal(in_normal);
   vec3 N = normalize(raw_normal);  // the loader guarantees a usable vertex normal
-  LightingTerms front = shade(m, position, N, frame.eye.xyz, in_color.rgb);
+  LightingTerms front = shade(m, position, N, frame.eye, in_color.rgb);
   // A back face is only drawn for double-sided materials, lit with the flipped normal.
-  LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, position, -N, frame.eye.xyz, in_color.rgb) : front;
+  LightingTerms back = (kUber || kDoubleSided) && m.flags.z != 0u ? shade(m, position, -N, frame.eye, in_color.rgb) : front;
 #ifdef VKPHONG_AOV
   write_terms(front, false);
   write_terms(back, true);
-  out_normal_depth = vec4(N, dot(position - frame.eye.xyz, frame.view_axis.xyz));
+  out_normal_depth = vec4(N, view_depth(position));
 #else
   out_front_rest = all_but_specular(front);
   out_back_rest = all_but_specular(back);

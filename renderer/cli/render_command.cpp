@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "cli/diagnostics.h"
 #include "cli/frame_sequence.h"
+#include "cli/output_format.h"
 #include "cli/render_options.h"
 #include "frame/frame_renderer.h"
 #include "frame/render_target.h"
@@ -26,15 +27,18 @@
 namespace vkphong::cli {
 
 const char* const kRenderHelp =
-    "usage: vkphong render SCENE.gltf|SCENE.glb -o OUT.exr [options]\n"
+    "usage: vkphong render SCENE.gltf|SCENE.glb -o OUT.exr|OUT.png [options]\n"
     "\n"
     "Renders the scene headless with Vulkan (lavapipe by default) and writes a\n"
-    "linear OpenEXR image: 32-bit float R, G, B and A (A = coverage).\n"
+    "linear OpenEXR image: 32-bit float R, G, B and A (A = coverage); or, for\n"
+    "-o OUT.png, only the PNG preview (as --png writes it).\n"
     "\n"
     "options:\n"
-    "  -o, --output FILE     the EXR to write (required); written atomically with\n"
-    "                        --png's (docs/robustness.md, \"Outputs\"); a template\n"
-    "                        such as 'walk.{frame:04}.exr' for --times, --orbit\n"
+    "  -o, --output FILE     the image to write (required): the PNG preview when\n"
+    "                        FILE ends in .png, else OpenEXR; another image\n"
+    "                        format's extension (.jpg, .tif, ...) is refused.\n"
+    "                        Written atomically with --png's (docs/robustness.md);\n"
+    "                        a template such as 'walk.{frame:04}.exr' for --times, --orbit\n"
     "  --size WxH            image size (default: 1024 wide, the height from the\n"
     "                        camera's aspectRatio, else 1024x768)\n"
     "  --shading MODEL       flat | gouraud | phong | hybrid | fast-phong |\n"
@@ -47,8 +51,11 @@ const char* const kRenderHelp =
     "                        FLIP and cost on stderr\n"
     "  --specular MODEL      phong (R.V) | blinn (N.H), for every lit material\n"
     "                        (default: the material's technique; pbr: blinn)\n"
-    "  --camera N            the scene's N-th camera in node-tree order (default:\n"
-    "                        the first; none: one that frames the scene)\n"
+    "  --camera N|auto       the scene's N-th camera in node-tree order (default:\n"
+    "                        the first; none: one that frames the scene); auto:\n"
+    "                        one that frames the scene even when it has cameras.\n"
+    "                        Another --size aspect keeps the vertical field of\n"
+    "                        view and widens or narrows the horizontal one\n"
     "  --scene N             the glTF scene to draw (default: the file's default)\n"
     "  --animation A         all | none, or an index or a name: the animations\n"
     "                        that pose the scene (default: the first, as glTF\n"
@@ -83,8 +90,11 @@ const char* const kRenderHelp =
     "                        instead of one specialised to the scene (to measure)\n"
     "  --half                16-bit half-float channels; values above 65504 are\n"
     "                        clamped to 65504 with a warning\n"
-    "  --png FILE            also write an sRGB 8-bit preview\n"
+    "  --png FILE            also write an sRGB 8-bit preview (FILE not .exr)\n"
     "  --exposure EV         preview exposure in stops (default 0)\n"
+    "  --tonemap CURVE       neutral | clamp: the preview's tone curve, after the\n"
+    "                        exposure (default neutral: Khronos PBR Neutral; clamp:\n"
+    "                        above 1 is white). The EXR stays linear\n"
     "  --timings             print GPU draw time and pipeline creation to stderr\n"
     "  --no-cache            neither read nor write the pipeline cache\n"
     "                        ($XDG_CACHE_HOME/vkphong, else ~/.cache/vkphong)\n"
@@ -164,23 +174,27 @@ struct FrameCameras {
 FrameCameras frame_cameras(const Scene& first, const GltfSource& source, const AnimationChoice& choice,
                            const std::vector<FrameSpec>& frames, const RenderSettings& settings,
                            std::vector<std::string>& notes) {
-  Scene all;  // only what choose_camera reads: the cameras and the bounds
-  all.cameras = first.cameras;
-  all.bounds_min = first.bounds_min;
-  all.bounds_max = first.bounds_max;
+  int width = settings.width, height = settings.height;
+  if (width <= 0 || height <= 0) default_image_size(first, settings.camera, width, height);
+  const Camera chosen = choose_camera(first, settings.camera, width, height, &notes);  // and its note
+  glm::dvec3 lo = first.bounds_min, hi = first.bounds_max;
+  std::vector<glm::dvec3> points = framing_points(first);
+  bool other_poses = false;
   if (!first.pose.empty())  // a static scene has one pose
     for (const FrameSpec& f : frames) {
       if (f.view != 0 || f.time == frames[0].time) continue;
       const Scene posed = source.scene_at(choice, f.time);
-      all.bounds_min = glm::min(all.bounds_min, posed.bounds_min);
-      all.bounds_max = glm::max(all.bounds_max, posed.bounds_max);
+      lo = glm::min(lo, posed.bounds_min);
+      hi = glm::max(hi, posed.bounds_max);
+      const std::vector<glm::dvec3> more = framing_points(posed);
+      points.insert(points.end(), more.begin(), more.end());
+      other_poses = true;
     }
   FrameCameras c;
-  c.center = 0.5 * (all.bounds_min + all.bounds_max);
-  int width = settings.width, height = settings.height;
-  if (width <= 0 || height <= 0) default_image_size(first, settings.camera, width, height);
-  const Camera chosen = choose_camera(all, settings.camera, double(width) / height, &notes);
-  if (first.cameras.empty()) c.fixed = chosen;
+  c.center = 0.5 * (lo + hi);
+  const bool framing = first.cameras.empty() || settings.camera == RenderSettings::kFramingCamera;
+  // The framing camera holds still over a sequence: placed once for every frame's vertices.
+  if (framing) c.fixed = other_poses ? framing_camera(points, double(width) / height) : chosen;
   return c;
 }
 
@@ -188,7 +202,7 @@ FrameCameras frame_cameras(const Scene& first, const GltfSource& source, const A
 RenderSettings aim_frame(Scene& scene, const RenderSettings& settings, const FrameCameras& cameras, const FrameSpec& f) {
   RenderSettings out = settings;
   if (out.width <= 0 || out.height <= 0) default_image_size(scene, settings.camera, out.width, out.height);
-  const Camera base = cameras.fixed ? *cameras.fixed : choose_camera(scene, settings.camera, 1.0, nullptr);
+  const Camera base = cameras.fixed ? *cameras.fixed : choose_camera(scene, settings.camera, out.width, out.height, nullptr);
   scene.cameras = {orbit_camera(base, cameras.center, f.view, f.views)};
   out.camera = 0;
   return out;
@@ -205,7 +219,7 @@ void say_pose(const Scene& scene, const std::string& path, size_t frames) {
 }  // namespace
 
 int render_command(const std::vector<std::string>& argv) {
-  OptionSpec spec{{"-o", "--output", "--png", "--exposure", "--times", "--orbit"},
+  OptionSpec spec{{"-o", "--output", "--png", "--exposure", "--tonemap", "--times", "--orbit"},
                   {"--half", "--timings", "--gray", "--no-cache", "--explain", "-h", "--help"}};
   add_render_options(spec);
   Args args(argv, spec);
@@ -217,7 +231,8 @@ int render_command(const std::vector<std::string>& argv) {
   if (args.positionals().size() != 1) fail(ErrorKind::Usage, "render needs exactly one scene file (see vkphong render --help)");
   const std::string scene_path = args.positionals()[0];
   auto output = args.value("-o", "--output");
-  if (!output) fail(ErrorKind::Usage, "render needs -o OUT.exr");
+  if (!output) fail(ErrorKind::Usage, "render needs -o OUT.exr (or OUT.png)");
+  const OutputFormat format = output_format(*output);
 
   const RenderSettings settings = render_settings_from(args);
   const std::optional<double> auto_budget = auto_budget_from(args);
@@ -225,6 +240,17 @@ int render_command(const std::vector<std::string>& argv) {
   const LoadOptions load = load_options_from(args);
   const double exposure = args.real("--exposure").value_or(0.0);
   const auto png = args.value("--png");
+  if (png) check_png_name(*png);
+  ToneCurve curve = ToneCurve::Neutral;
+  if (auto t = args.value("--tonemap")) {
+    auto parsed = parse_tone_curve(*t);
+    if (!parsed) fail(ErrorKind::Usage, "--tonemap " + *t + ": expected neutral or clamp");
+    curve = *parsed;
+  }
+  if (format == OutputFormat::PngPreview)
+    for (const char* exr_only : {"--aov", "--half"})
+      if (args.flag(exr_only))
+        fail(ErrorKind::Usage, std::string(exr_only) + " needs an OpenEXR output; -o " + *output + " is the PNG preview");
   const std::vector<FrameSpec> frames = frames_from(args);
   // Declared before any work: a bad output is refused at once, each frame's
   // are committed together, and none may be a file the scene is read from.
@@ -257,14 +283,17 @@ int render_command(const std::vector<std::string>& argv) {
     const FrameOutputs& out = outputs[i];
     if (args.flag("--gray")) result.image = to_luminance(result.image);
     ExrWriteReport report;
-    out.set->stage(out.exr, encode_exr(out.exr, result.image,
-                                       exr_options(args, frame_settings, scene, scene_path, result, device, render_ms, automatic),
-                                       report));
+    if (format == OutputFormat::Exr)
+      out.set->stage(out.exr, encode_exr(out.exr, result.image,
+                                         exr_options(args, frame_settings, scene, scene_path, result, device, render_ms, automatic),
+                                         report));
+    else
+      out.set->stage(out.exr, encode_png_preview(out.exr, result.image, exposure, curve));
     if (report.clamped_to_half_max)
       warning(std::to_string(report.clamped_to_half_max) + " value(s) above the half-float range clamped to 65504 in " +
               out.exr);
     exr_ms = since_start();
-    if (out.png) out.set->stage(*out.png, encode_png_preview(*out.png, result.image, exposure));
+    if (out.png) out.set->stage(*out.png, encode_png_preview(*out.png, result.image, exposure, curve));
     out.set->commit();
   };
   {  // the device lives only this long: the layer reports leaks as it is destroyed

@@ -10,6 +10,7 @@ add_library(vkphong_image STATIC
   exr.cpp
   luminance.cpp
   png.cpp
+  tonemap.cpp
   compare.cpp
   heatmap.cpp
   flip.cpp

@@ -4,7 +4,7 @@
 // so every convention below is stated exactly, and speed does not matter.
 //
 // Preconditions (what "valid input" means here): normals and light directions
-// are unit length, the eye is not on the surface point (V = normalize(E - P)
+// are unit length, a point eye is not on the surface point (V = normalize(E - P)
 // needs E != P), and every number is finite. Under them no function returns a
 // non-finite value. The final result is not clamped: HDR values pass through.
 #pragma once
@@ -104,6 +104,13 @@ SpecularModel effective_specular_model(const Material& material, std::optional<S
 //     transmitted += w * material.transmission * specular_power(N.H', nt)
 // An unlit (CONSTANT) material gets emission and ambient only; with
 // vertex_colored_emission the emission is material.emission * color.rgb.
+// `eye` is homogeneous (camera.h homogeneous_eye): V = normalize(eye.xyz -
+// eye.w P), a point eye with w = 1, an orthographic camera's eye at infinity
+// (w = 0, xyz the direction towards it) with the same V everywhere.
+LightingTerms shade(const Material& material, const std::vector<Light>& lights, const glm::dvec3& scene_ambient,
+                    const SurfacePoint& point, const glm::dvec4& eye,
+                    std::optional<SpecularModel> specular_override = std::nullopt);
+// A point eye (w = 1).
 LightingTerms shade(const Material& material, const std::vector<Light>& lights, const glm::dvec3& scene_ambient,
                     const SurfacePoint& point, const glm::dvec3& eye,
                     std::optional<SpecularModel> specular_override = std::nullopt);

@@ -200,7 +200,8 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
     }
     r.new_exr = rel + "new.exr";
     const Image fresh = read_exr(new_exr);
-    write_owned((dir / "new.png").string(), encode_png_preview((dir / "new.png").string(), fresh, 0.0));
+    // As render --png shows it: the default tone curve.
+    write_owned((dir / "new.png").string(), encode_png_preview((dir / "new.png").string(), fresh, 0.0, ToneCurve::Neutral));
     r.new_png = rel + "new.png";
 
     if (!fs::exists(c.golden)) {
@@ -223,7 +224,8 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
     const Image* judged = &fresh;        // what is compared: the render, masked
     try {
       golden = read_exr(c.golden);
-      write_owned((dir / "golden.png").string(), encode_png_preview((dir / "golden.png").string(), golden, 0.0));
+      write_owned((dir / "golden.png").string(),
+                  encode_png_preview((dir / "golden.png").string(), golden, 0.0, ToneCurve::Neutral));
       r.golden_png = rel + "golden.png";
       if (!c.mask.empty()) {  // masked pixels: the golden's own values, then left out of every figure
         ignored = mask_pixels(c.mask, fresh.width, fresh.height);

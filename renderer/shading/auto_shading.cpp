@@ -69,7 +69,7 @@ DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera&
   const double kd = max_component(m.diffuse), ks = max_component(m.specular);
   f.specular_share = kd + ks > 0 ? ks / (kd + ks) : 0;
   f.untrusted = untrusted_reason(scene, m);
-  const glm::dmat4 clip = projection_matrix(camera, effective_aspect(camera, width, height)) * view_matrix(camera);
+  const glm::dmat4 clip = projection_matrix(camera, double(width) / height) * view_matrix(camera);
   // Both windings' areas and angles apart: the visible side is the larger
   // (a closed mesh shows half its triangles, a sheet facing the camera all).
   double area[2] = {0, 0}, angle[2] = {0, 0};
