@@ -18,6 +18,7 @@
 #include "image/exr.h"
 #include "image/luminance.h"
 #include "image/png.h"
+#include "scene/camera.h"
 #include "scene/gltf_loader.h"
 #include "shading/auto_shading.h"
 #include "shading/pipeline_cache.h"
