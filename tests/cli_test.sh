@@ -243,6 +243,20 @@ else
   echo "SKIP: malformed assets: $ASSETS/malformed not found (set VKPHONG_ASSETS)"
 fi
 
+# Under an address-space limit the loader cannot map lavapipe: the error says so,
+# instead of sending the user to install a driver that is installed. (Not under
+# ASan, whose shadow memory needs terabytes of address space.)
+if [ -z "${ASAN_OPTIONS:-}" ]; then
+  (ulimit -v 100000 && exec "$BIN" render "$SCENE" -o "$FAIL/x.exr" --size 64x48) >"$TMP/stdout" 2>"$TMP/stderr"
+  status=$?
+  expect_one_error 1 "render under ulimit -v"
+  grep -q 'ulimit -v' "$TMP/stderr" || die "render under ulimit -v: the error does not name the limit"
+  [ -z "$(ls -A "$FAIL")" ] || die "render under ulimit -v: files left in $FAIL"
+  pass "render under ulimit -v names the limit"
+else
+  echo "SKIP: ulimit -v: under ASan"
+fi
+
 expect_failed_render "output in a missing directory" "$FAIL" "$SCENE" -o "$FAIL/no/such/dir/x.exr" --size 64x48
 [ ! -e "$FAIL/no" ] || die "output in a missing directory: the directory was created"
 pass "output in a directory that does not exist exits 1"

@@ -21,6 +21,7 @@
 #include "assets.h"
 #include "gltf_writer.h"
 #include "scene/gltf_loader.h"
+#include "scene/pbr_mapping.h"
 #include "util/error.h"
 
 namespace vkphong {
@@ -231,9 +232,10 @@ TEST(LoaderAssets, BoxHierarchyAppliesTheRootMatrix) {
   EXPECT_FALSE(p.generated_normals);
   EXPECT_VEC3_NEAR(s.bounds_min, -0.5, -0.5, -0.5, kEps);
   EXPECT_VEC3_NEAR(s.bounds_max, 0.5, 0.5, 0.5, kEps);
-  // PBR baseColorFactor (0.8, 0, 0), metallic 1 and roughness 1 by default.
+  // PBR baseColorFactor (0.8, 0, 0), metallic 1 and roughness 1 by default: a metal,
+  // whose ambient is its specular albedo F0 E(1) (docs/scene-format.md, the derived mapping).
   ASSERT_EQ(s.materials.size(), 1u);
-  EXPECT_VEC3_NEAR(s.materials[0].ambient, 0.8, 0, 0, 1e-6);
+  EXPECT_VEC3_NEAR(s.materials[0].ambient, 0.8 * pbr_lobe_albedo(1.0), 0, 0, 1e-6);
   EXPECT_VEC3_NEAR(s.materials[0].diffuse, 0, 0, 0, 1e-12);
   EXPECT_EQ(s.materials[0].specular_model, SpecularModel::Blinn);
 }

@@ -63,6 +63,8 @@ const char* const kDiffHelp =
     "                        preview: LDR-FLIP of the EXRs as render's PNG\n"
     "                        preview shows them (--exposure EV); PNGs: always LDR\n"
     "  --exposure EV         the preview's exposure for --flip-mode preview (default 0)\n"
+    "  --tonemap CURVE       the preview's tone curve for --flip-mode preview:\n"
+    "                        neutral (default, as render's PNG) or clamp\n"
     "  --ppd P               pixels per degree of the viewing setup (default 67.02:\n"
     "                        0.7 m from a 0.7 m wide monitor of 3840 pixels)\n"
     "  --flip-statistic S    mean (default), median, p99 or max: the one thresholded\n"
@@ -127,6 +129,11 @@ FlipSettings flip_settings(const Args& args, bool png_inputs) {
     const auto d = parse_real(*ev);
     if (!d || !std::isfinite(*d)) fail(ErrorKind::Usage, "--exposure " + *ev + ": expected a finite number of stops");
     s.exposure_ev = *d;
+  }
+  if (auto t = args.value("--tonemap")) {
+    const auto curve = parse_tone_curve(*t);
+    if (!curve) fail(ErrorKind::Usage, "--tonemap " + *t + ": expected neutral or clamp");
+    s.tonemap = *curve;
   }
   if (auto ppd = args.value("--ppd")) {
     const auto d = parse_real(*ppd);
@@ -261,7 +268,7 @@ int run_diff(const std::vector<std::string>& argv) {
                    "-failrelative", "--allow-failures", "-allowfailures", "--warn", "-warn", "--warn-percent",
                    "-warnpercent", "--hard-warn", "-hardwarn", "--warn-relative", "-warnrelative", "--relative",
                    "--channels", "--json", "--heatmap", "--heatmap-max", "--metric", "--flip-mode", "--exposure",
-                   "--ppd", "--flip-statistic", "--flip-fail", "--flip-warn"},
+                   "--tonemap", "--ppd", "--flip-statistic", "--flip-fail", "--flip-warn"},
                   {"-q", "--quiet", "-h", "--help"}};
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
@@ -273,7 +280,7 @@ int run_diff(const std::vector<std::string>& argv) {
   const std::string metric = args.value("--metric").value_or("idiff");
   if (metric == "flip") return run_flip_diff(args, path_a, path_b);
   if (metric != "idiff") fail(ErrorKind::Usage, "--metric " + metric + ": expected idiff or flip");
-  for (const char* flip_only : {"--flip-mode", "--exposure", "--ppd", "--flip-statistic", "--flip-fail", "--flip-warn"})
+  for (const char* flip_only : {"--flip-mode", "--exposure", "--tonemap", "--ppd", "--flip-statistic", "--flip-fail", "--flip-warn"})
     if (args.value(flip_only)) fail(ErrorKind::Usage, std::string(flip_only) + " needs --metric flip");
   return run_idiff(args, path_a, path_b);
 }

@@ -35,9 +35,8 @@ FlipStatistic parse_flip_statistic(const std::string& s) {
 
 namespace {
 
-// What the PNG preview shows of a linear value, back in linear: the 8-bit
-// sRGB code the preview writes, decoded. (A tone curve applied by the
-// preview belongs here, before the encoding, once render's PNG has one.)
+// What the PNG preview shows of a linear value (after its tone curve), back in
+// linear: the 8-bit sRGB code the preview writes, decoded.
 struct PreviewCurve {
   float decoded[256];
   PreviewCurve() {
@@ -63,7 +62,13 @@ flip::RgbImage flip_input(const Image& image, const FlipSettings& settings) {
     for (int k = 0; k < 3; ++k) {
       const float v = image.pixels[p * nc + size_t(c[k])];
       if (!std::isfinite(v)) fail(ErrorKind::Input, "FLIP: the image holds a non-finite value");
-      out.rgb[p * 3 + k] = settings.mode == FlipMode::Preview ? preview(v * scale) : v;
+      out.rgb[p * 3 + k] = v;
+    }
+  if (settings.mode == FlipMode::Preview)  // the tone curve sees the whole colour (PBR Neutral mixes channels)
+    for (size_t p = 0; p < n; ++p) {
+      float* rgb = &out.rgb[p * 3];
+      const LinearRgb t = apply_tone_curve(settings.tonemap, {rgb[0] * scale, rgb[1] * scale, rgb[2] * scale});
+      for (int k = 0; k < 3; ++k) rgb[k] = preview(t[size_t(k)]);
     }
   return out;
 }

@@ -4,6 +4,8 @@
 // statistics, and the thresholds on one of them.
 #pragma once
 
+#include "image/tonemap.h"
+
 #include <string>
 #include <vector>
 
@@ -29,6 +31,7 @@ struct FlipSettings {
   FlipMode mode = FlipMode::Hdr;
   float ppd = flip::kDefaultPpd;
   double exposure_ev = 0;  // Preview only: the preview's --exposure
+  ToneCurve tonemap = ToneCurve::Neutral;  // Preview only: the preview's --tonemap (render's default)
 };
 
 struct FlipThresholds {

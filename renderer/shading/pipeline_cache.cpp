@@ -4,6 +4,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include <zlib.h>
 
@@ -86,14 +87,14 @@ PipelineCache::PipelineCache(const vk::Context& ctx, std::optional<std::string> 
   if (path_ && std::filesystem::exists(std::filesystem::symlink_status(*path_))) {
     // Our own file: anything else at its name (a FIFO, a link to /dev/zero,
     // something huge) is a warning, never a hang or an allocation of its size.
-    std::string text;
+    std::optional<std::string> text;
     try {
       text = read_regular_file(*path_, "pipeline cache " + *path_, kMaxCacheBytes);
     } catch (const Error& e) {
       if (warnings) warnings->push_back(std::string("pipeline cache not used: ") + e.what() + "; it will be replaced");
     }
-    if (!text.empty()) {
-      std::vector<unsigned char> file(text.begin(), text.end());
+    if (text) {  // read, even if empty: an empty cache file is a damaged one (unwrap says why)
+      std::vector<unsigned char> file(text->begin(), text->end());
       std::string why;
       auto unwrapped = unwrap(file, &why);
       if (unwrapped && matches_device(*unwrapped, ctx.properties(), &why)) {

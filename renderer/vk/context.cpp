@@ -1,5 +1,7 @@
 #include "vk/context.h"
 
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -9,6 +11,17 @@
 
 namespace vkphong::vk {
 namespace {
+
+// What to do when no driver loads. Under an address-space limit (ulimit -v) the
+// loader cannot map lavapipe (LLVM alone maps hundreds of MiB), which looks to
+// it like no driver at all: say that instead of sending the user to apt.
+std::string driver_hint() {
+  rlimit as{};
+  if (getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY)
+    return "the address-space limit (ulimit -v) of " + std::to_string(as.rlim_cur >> 20) +
+           " MiB is the likely cause: the driver cannot be mapped; raise it, else install mesa-vulkan-drivers";
+  return "install mesa-vulkan-drivers or check VK_DRIVER_FILES";
+}
 
 constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 
@@ -129,8 +142,7 @@ void Context::create_instance(bool validation) {
   if (validation) ici.pNext = &messenger_info;  // also catch instance creation messages
   VkResult r = vkCreateInstance(&ici, nullptr, instance_.put({}));
   if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
-    fail(ErrorKind::Device, std::string("no usable Vulkan driver (") + result_name(r) +
-                                "); install mesa-vulkan-drivers or check VK_DRIVER_FILES");
+    fail(ErrorKind::Device, std::string("no usable Vulkan driver (") + result_name(r) + "); " + driver_hint());
   VK_CHECK(r);
 
   if (validation) {
