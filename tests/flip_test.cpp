@@ -162,11 +162,15 @@ TEST(Flip, MagmaEndsAreBlackAndPaleYellow) {
 }
 
 TEST(Flip, PreviewModeSeesWhatThePngShows) {
-  // Above 1 after the exposure the preview clamps: two different HDR values are the same to it.
+  // Above 1 after the exposure the clamp curve clips: two different HDR values are the same to it.
   Image a{2, 1, {"R", "G", "B"}, {2, 2, 2, 0.25f, 0.25f, 0.25f}}, b{2, 1, {"R", "G", "B"}, {5, 5, 5, 0.25f, 0.25f, 0.25f}};
   FlipSettings preview{FlipMode::Preview};
+  preview.tonemap = ToneCurve::Clamp;
   EXPECT_EQ(compare_flip(a, b, preview, {}).stats.max, 0.0);
   EXPECT_GT(compare_flip(a, b, FlipSettings{}, {}).stats.max, 0.0);
+  // PBR Neutral (the preview's default) compresses instead: 2 and 5 stay apart.
+  preview.tonemap = ToneCurve::Neutral;
+  EXPECT_GT(compare_flip(a, b, preview, {}).stats.max, 0.0);
 }
 
 // --- The reference implementation's own images, from $VKPHONG_FLIP_IMAGES (a
