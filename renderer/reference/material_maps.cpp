@@ -7,19 +7,6 @@
 #include "scene/pbr_mapping.h"
 
 namespace vkphong::reference {
-namespace {
-
-// The derived mapping's result onto the material (scene/pbr_mapping.h).
-void set_phong(const PhongFromPbr& p, Material& m) {
-  m.ambient = p.ambient;
-  m.diffuse = p.diffuse;
-  m.specular = p.specular;
-  m.specular_tinted = p.specular_tinted;
-  m.ambient_per_specular = p.ambient_per_specular;
-  m.shininess = p.shininess;
-}
-
-}  // namespace
 
 Material apply_maps(const Material& material, const MapTexels& texels) {
   Material m = material;
@@ -28,10 +15,10 @@ Material apply_maps(const Material& material, const MapTexels& texels) {
   const glm::dvec4 p = params ? texels.params : glm::dvec4(1.0);
   if (m.texel_model == TexelModel::MetallicRoughness && (base || params)) {
     const double metallic = std::clamp(m.metallic * p.b, 0.0, 1.0);
-    set_phong(phong_from_metallic_roughness(m.pbr_colour * b, metallic, m.roughness * p.g), m);
+    set_phong_parameters(phong_from_metallic_roughness(m.pbr_colour * b, metallic, m.roughness * p.g), m);
   } else if (m.texel_model == TexelModel::SpecularGlossiness && (base || params)) {
     const glm::dvec3 f0 = params ? m.pbr_specular * glm::dvec3(p) : m.pbr_specular;
-    set_phong(phong_from_specular_glossiness(m.pbr_colour * b, f0, m.glossiness * p.a), m);
+    set_phong_parameters(phong_from_specular_glossiness(m.pbr_colour * b, f0, m.glossiness * p.a), m);
   } else if (base) {
     m.ambient *= b;
     m.diffuse *= b;

@@ -155,12 +155,7 @@ void set_map_from_value(const tinygltf::Model& model, Material& m, MapSlot slot,
 
 // The mapped parameters (pbr_mapping.h), Blinn, lit.
 void apply_phong(const PhongFromPbr& p, Material& m) {
-  m.ambient = p.ambient;
-  m.diffuse = p.diffuse;
-  m.specular = p.specular;
-  m.ambient_per_specular = p.ambient_per_specular;
-  m.specular_tinted = p.specular_tinted;
-  m.shininess = p.shininess;
+  set_phong_parameters(p, m);
   m.specular_model = SpecularModel::Blinn;
   m.lit = true;
 }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "scene/scene.h"
+
 namespace vkphong {
 namespace {
 
@@ -56,6 +58,15 @@ PhongFromPbr phong_from_specular_glossiness(const glm::dvec3& diffuse, const glm
   p.ambient_per_specular = E / scale;
   p.shininess = shininess_from_roughness(roughness);
   return p;
+}
+
+void set_phong_parameters(const PhongFromPbr& p, Material& m) {
+  m.ambient = p.ambient;
+  m.diffuse = p.diffuse;
+  m.specular = p.specular;
+  m.specular_tinted = p.specular_tinted;
+  m.ambient_per_specular = p.ambient_per_specular;
+  m.shininess = p.shininess;
 }
 
 }  // namespace vkphong

@@ -42,4 +42,9 @@ PhongFromPbr phong_from_metallic_roughness(const glm::dvec3& base, double metall
 // rest as above; the colour tints kd only (the extension's COLOR_0 is diffuse's).
 PhongFromPbr phong_from_specular_glossiness(const glm::dvec3& diffuse, const glm::dvec3& specular, double glossiness);
 
+// Writes the mapped parameters onto the material (ambient, diffuse, specular and their
+// tints, shininess); the loader's factors and the reference's per-texel path share it.
+struct Material;
+void set_phong_parameters(const PhongFromPbr& p, Material& m);
+
 }  // namespace vkphong
