@@ -15,6 +15,7 @@ add_library(vkphong_image STATIC
   heatmap.cpp
   flip.cpp
   flip_filters.cpp
+  flip_convolve.cpp
   flip_ldr.cpp
   flip_hdr.cpp
   flip_heatmap.cpp

@@ -73,6 +73,13 @@ void validate(const Image& image) {
 
 std::string describe(const std::exception& e) { return e.what(); }
 
+// ZIP (de)compresses independent 16-row blocks: let OpenEXR spread them over
+// the cores (measured: writing 56 -> 33 ms for a 1024x768 RGBA float image on
+// 2 cores; reading is most of `diff --metric flip`'s time after FLIP itself).
+void spread_exr_blocks_over_cores() {
+  if (Imf::globalThreadCount() == 0) Imf::setGlobalThreadCount(int(std::max(1u, std::thread::hardware_concurrency())));
+}
+
 }  // namespace
 
 std::vector<unsigned char> encode_exr(const std::string& path, const Image& image, const ExrWriteOptions& options,
@@ -86,9 +93,7 @@ std::vector<unsigned char> encode_exr(const std::string& path, const Image& imag
     fail(ErrorKind::Input, "image holds " + std::to_string(report.non_finite) +
                                " non-finite values, not writing " + path);
 
-  // ZIP compresses independent 16-row blocks: let OpenEXR spread them over the
-  // cores (measured: 56 -> 33 ms for a 1024x768 RGBA float image on 2 cores).
-  if (Imf::globalThreadCount() == 0) Imf::setGlobalThreadCount(int(std::max(1u, std::thread::hardware_concurrency())));
+  spread_exr_blocks_over_cores();
   Imf::Header header(image.width, image.height, 1.0f, Imath::V2f(0, 0), 1.0f, Imf::INCREASING_Y,
                      Imf::ZIP_COMPRESSION);
   for (const auto& [name, value] : options.attributes) {
@@ -154,6 +159,7 @@ std::unique_ptr<Imf::InputFile> open_input(const std::string& path) {
   // an I/O problem and everything OpenEXR rejects afterwards as bad input.
   // Opened without blocking and judged by fstat: a FIFO is refused, not waited on.
   close(open_regular_file(path, path));
+  spread_exr_blocks_over_cores();  // before the file: InputFile takes its thread count when made
   try {
     return std::make_unique<Imf::InputFile>(path.c_str());
   } catch (const std::exception& e) {

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace vkphong::flip {
 
@@ -46,9 +48,26 @@ inline Colour ycxcz_to_xyz(const Colour& c) {
   return {(y + c.y / 500.0f) * kD65.x, y * kD65.y, (y - c.z / 200.0f) * kD65.z};
 }
 
+// The cube root of t > 0, correctly rounded (measured on every float in
+// [0.008, 4]; std::cbrt's float version is not, and took a third of LDR-FLIP's
+// time, six a pixel): a first guess from the bits (the exponent divided by
+// three; within 4 %), then two of Halley's steps, each cubing the error, the
+// last in double.
+inline float cube_root(float t) {
+  uint32_t bits;
+  std::memcpy(&bits, &t, sizeof bits);
+  bits = bits / 3 + 709921077u;
+  float y;
+  std::memcpy(&y, &bits, sizeof y);
+  const float y3 = y * y * y;
+  y *= (y3 + 2.0f * t) / (2.0f * y3 + t);
+  const double d = y, d3 = d * d * d;
+  return float(d * (d3 + 2.0 * double(t)) / (2.0 * d3 + double(t)));
+}
+
 inline float lab_f(float t) {
   constexpr float delta = 6.0f / 29.0f;
-  return t > delta * delta * delta ? std::cbrt(t) : t / (3.0f * delta * delta) + 4.0f / 29.0f;
+  return t > delta * delta * delta ? cube_root(t) : t / (3.0f * delta * delta) + 4.0f / 29.0f;
 }
 
 inline Colour xyz_to_lab(const Colour& c) {

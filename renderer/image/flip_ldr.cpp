@@ -2,14 +2,17 @@
 // sensitivity functions, then the Hunt-adjusted HyAB distance in CIELAB) and
 // feature pipeline (edges and points of the achromatic channel), combined as
 // colour^(1 - feature). Both convolutions are separable and run on planar rows
-// of floats (the loops over x vectorise), a row per job on every core.
+// of floats (the loops over x vectorise). The image is cut into vertical
+// strips, a strip per job on every core; a strip is walked top to bottom and
+// keeps only the last 2 r + 1 horizontally filtered rows (a ring), so no
+// full-image temporary is made and what the kernels read stays in cache.
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <string>
 
 #include "image/flip.h"
 #include "image/flip_color.h"
+#include "image/flip_convolve.h"
 #include "image/flip_ldr.h"
 #include "util/error.h"
 #include "util/parallel.h"
@@ -20,53 +23,30 @@ namespace {
 // FLIP's constants (the paper's q_c, p_c, p_t, q_f).
 constexpr float kColourExponent = 0.7f, kColourCut = 0.4f, kColourCutMapped = 0.95f, kFeatureExponent = 0.5f;
 
-// The horizontally filtered planes of one image: the four spatial channels
-// (Y, Cx, and blue-yellow's two factors) and the three feature responses
-// (1st and 2nd x-derivative, Gaussian) of the normalised achromatic channel.
-// A plane of floats that is not zeroed when it grows: every value is written before it is read.
-class Plane {
- public:
-  void reserve(size_t n) {
-    if (n > size_) data_.reset(new float[n]), size_ = n;
-  }
-  float* data() { return data_.get(); }
-  const float* data() const { return data_.get(); }
-
- private:
-  std::unique_ptr<float[]> data_;
-  size_t size_ = 0;
-};
-
-struct HorizontalPlanes {
-  Plane y, cx, cz1, cz2, d1, d2, g;
-  // Grows only: HDR-FLIP's exposures and bench's frames reuse the pages
-  // (zeroing and faulting in ~110 MB per 1080p pass cost more than filtering).
-  void reserve_pixels(size_t n) {
-    for (Plane* p : {&y, &cx, &cz1, &cz2, &d1, &d2, &g}) p->reserve(n);
-  }
-};
-
+// FLIP's kernels folded (flip_convolve.h); `pad`: the largest radius, the
+// row buffers' margin on each side and the vertical pass's row window.
 struct Kernels {
-  SpatialFilters spatial;
-  FeatureFilters feature;
-  int pad = 0;  // the larger radius: the row buffers' margin on each side
+  FoldedKernel y, cx, cz1, cz2, gauss, d1, d2;
+  int pad = 0;
 };
+
+Kernels folded_kernels(float ppd) {
+  const SpatialFilters s = spatial_filters(ppd);
+  const FeatureFilters f = feature_filters(ppd);
+  Kernels k{fold_kernel(s.y),     fold_kernel(s.cx), fold_kernel(s.cz1), fold_kernel(s.cz2),
+            fold_kernel(f.gauss), fold_kernel(f.d1), fold_kernel(f.d2),  0};
+  for (const FoldedKernel* c : {&k.y, &k.cx, &k.cz1, &k.cz2, &k.gauss, &k.d1, &k.d2}) k.pad = std::max(k.pad, c->radius);
+  return k;
+}
+
+// A vertical strip of columns [x0, x0 + n), one job: walked top to bottom.
+// 256 columns: the ring of both images (2 x 7 planes x 21 rows) is ~300 KB.
+struct Strip {
+  int x0, n;
+};
+constexpr int kStripWidth = 256;
 
 float clamp01(float v) { return std::min(std::max(v, 0.0f), 1.0f); }
-
-// dst[x] = sum_k w[k] src[x + offset + k], for x in [0, width).
-// The first tap assigns (no zero fill: a memset call per row and plane cost
-// more than the multiply-adds of a tap).
-void convolve_row(const float* src, int offset, const std::vector<float>& w, float* dst, int width) {
-  const float w0 = w[0];
-  const float* s0 = src + offset;
-  for (int x = 0; x < width; ++x) dst[x] = w0 * s0[x];
-  for (size_t k = 1; k < w.size(); ++k) {
-    const float wk = w[k];
-    const float* s = src + offset + int(k);
-    for (int x = 0; x < width; ++x) dst[x] += wk * s[x];
-  }
-}
 
 // One row of an image in YCxCz (and the achromatic channel normalised to
 // [0, 1] for the feature filters), with clamp-to-edge margins of `pad`.
@@ -78,59 +58,46 @@ struct PaddedRow {
 // The value LDR-FLIP sees: clamped, after HDR-FLIP's exposure and tone map if any.
 float displayed(float v, const ToneMapStep& step) { return clamp01(step.enabled ? aces_tone_map(v * step.scale) : v); }
 
-void load_row(const RgbImage& im, int row, int pad, const ToneMapStep& step, PaddedRow& out) {
+// The columns [x0 - pad, x0 + n + pad) of a row (clamped to the image) in YCxCz.
+void load_row(const RgbImage& im, int row, const Strip& s, int pad, const ToneMapStep& step, PaddedRow& out) {
   const int w = im.width;
-  for (int i = 0; i < w + 2 * pad; ++i) {
-    const int x = std::min(std::max(i - pad, 0), w - 1);
-    const float* p = &im.rgb[(size_t(row) * w + x) * 3];
+  const float* pixels = &im.rgb[size_t(row) * size_t(w) * 3];
+  for (int i = 0; i < s.n + 2 * pad; ++i) {
+    const float* p = pixels + size_t(std::min(std::max(s.x0 + i - pad, 0), w - 1)) * 3;
     const Colour c = xyz_to_ycxcz(linear_rgb_to_xyz({displayed(p[0], step), displayed(p[1], step), displayed(p[2], step)}));
-    out.y[i] = c.x;
-    out.cx[i] = c.y;
-    out.cz[i] = c.z;
-    out.yn[i] = (c.x + 16.0f) / 116.0f;
+    out.y[size_t(i)] = c.x;
+    out.cx[size_t(i)] = c.y;
+    out.cz[size_t(i)] = c.z;
+    out.yn[size_t(i)] = (c.x + 16.0f) / 116.0f;
   }
 }
 
-void filter_rows_horizontally(const RgbImage& im, const Kernels& k, const ToneMapStep& step, HorizontalPlanes& h) {
-  const int w = im.width;
-  parallel_for(size_t(im.height), [&](size_t row) {
-    PaddedRow r(size_t(w + 2 * k.pad));
-    load_row(im, int(row), k.pad, step, r);
-    const size_t at = row * size_t(w);
-    const int so = k.pad - k.spatial.radius, fo = k.pad - k.feature.radius;
-    convolve_row(r.y.data(), so, k.spatial.y, h.y.data() + at, w);
-    convolve_row(r.cx.data(), so, k.spatial.cx, h.cx.data() + at, w);
-    convolve_row(r.cz.data(), so, k.spatial.cz1, h.cz1.data() + at, w);
-    convolve_row(r.cz.data(), so, k.spatial.cz2, h.cz2.data() + at, w);
-    convolve_row(r.yn.data(), fo, k.feature.d1, h.d1.data() + at, w);
-    convolve_row(r.yn.data(), fo, k.feature.d2, h.d2.data() + at, w);
-    convolve_row(r.yn.data(), fo, k.feature.gauss, h.g.data() + at, w);
-  });
-}
-
-// A vertical strip of columns [x0, x0 + n): the vertical pass walks it top to
-// bottom, so the rows under the kernels stay in cache from one row to the next.
-struct Strip {
-  int x0, n;
+// A strip's last `slots` = 2 pad + 1 horizontally filtered rows of one image:
+// the four spatial channels (Y, Cx, blue-yellow's two factors) and the three
+// feature responses (1st and 2nd x-derivative, Gaussian) of the normalised
+// achromatic channel, each a plane of slots x n floats.
+enum RingPlane { kRingY, kRingCx, kRingCz1, kRingCz2, kRingD1, kRingD2, kRingG, kRingPlanes };
+struct RowRing {
+  int slots = 0, n = 0;
+  std::vector<float> data;
+  RowRing(int slot_count, int width) : slots(slot_count), n(width), data(size_t(kRingPlanes) * slot_count * width) {}
+  float* plane(int p) { return data.data() + size_t(p) * size_t(slots) * size_t(n); }
+  const float* plane(int p) const { return data.data() + size_t(p) * size_t(slots) * size_t(n); }
+  int slot(int virtual_row) const { return ((virtual_row % slots) + slots) % slots; }
 };
-constexpr int kStripWidth = 128;
 
-// dst[i] = sum_k w[k] plane[clamp(row + k - radius)][x0 + i] (the first tap assigns).
-void convolve_column(const Plane& plane, int width, int height, int row, const Strip& strip,
-                     const std::vector<float>& w, float* dst) {
-  const int radius = int(w.size() / 2);
-  const auto row_of = [&](size_t k) {
-    const int yy = std::min(std::max(row + int(k) - radius, 0), height - 1);
-    return plane.data() + size_t(yy) * size_t(width) + size_t(strip.x0);
-  };
-  const float w0 = w[0];
-  const float* s0 = row_of(0);
-  for (int i = 0; i < strip.n; ++i) dst[i] = w0 * s0[i];
-  for (size_t k = 1; k < w.size(); ++k) {
-    const float wk = w[k];
-    const float* s = row_of(k);
-    for (int i = 0; i < strip.n; ++i) dst[i] += wk * s[i];
-  }
+// Filters image row clamp(virtual_row) of the strip horizontally into its slot.
+void filter_row_horizontally(const RgbImage& im, int virtual_row, const Strip& s, const Kernels& k,
+                             const ToneMapStep& step, PaddedRow& scratch, RowRing& ring) {
+  load_row(im, std::min(std::max(virtual_row, 0), im.height - 1), s, k.pad, step, scratch);
+  const size_t at = size_t(ring.slot(virtual_row)) * size_t(s.n);
+  convolve_row(scratch.y.data() + k.pad, k.y, ring.plane(kRingY) + at, s.n);
+  convolve_row(scratch.cx.data() + k.pad, k.cx, ring.plane(kRingCx) + at, s.n);
+  convolve_row(scratch.cz.data() + k.pad, k.cz1, ring.plane(kRingCz1) + at, s.n);
+  convolve_row(scratch.cz.data() + k.pad, k.cz2, ring.plane(kRingCz2) + at, s.n);
+  convolve_row(scratch.yn.data() + k.pad, k.d1, ring.plane(kRingD1) + at, s.n);
+  convolve_row(scratch.yn.data() + k.pad, k.d2, ring.plane(kRingD2) + at, s.n);
+  convolve_row(scratch.yn.data() + k.pad, k.gauss, ring.plane(kRingG) + at, s.n);
 }
 
 // One row of one image filtered in both directions: spatially filtered YCxCz,
@@ -140,16 +107,17 @@ struct FilteredRow {
   explicit FilteredRow(size_t n) : y(n), cx(n), cz1(n), cz2(n), dx(n), ddx(n), dy(n), ddy(n) {}
 };
 
-void filter_row_vertically(const HorizontalPlanes& h, const Kernels& k, int width, int height, int row,
-                           const Strip& s, FilteredRow& f) {
-  convolve_column(h.y, width, height, row, s, k.spatial.y, f.y.data());
-  convolve_column(h.cx, width, height, row, s, k.spatial.cx, f.cx.data());
-  convolve_column(h.cz1, width, height, row, s, k.spatial.cz1, f.cz1.data());
-  convolve_column(h.cz2, width, height, row, s, k.spatial.cz2, f.cz2.data());
-  convolve_column(h.d1, width, height, row, s, k.feature.gauss, f.dx.data());
-  convolve_column(h.d2, width, height, row, s, k.feature.gauss, f.ddx.data());
-  convolve_column(h.g, width, height, row, s, k.feature.d1, f.dy.data());
-  convolve_column(h.g, width, height, row, s, k.feature.d2, f.ddy.data());
+// `offset` (centre-indexed, |j| <= pad): where the ring holds row + j in a plane.
+void filter_row_vertically(const RowRing& h, const Kernels& k, const std::ptrdiff_t* offset, FilteredRow& f) {
+  const int n = h.n;
+  convolve_column(h.plane(kRingY), offset, k.y, f.y.data(), n);
+  convolve_column(h.plane(kRingCx), offset, k.cx, f.cx.data(), n);
+  convolve_column(h.plane(kRingCz1), offset, k.cz1, f.cz1.data(), n);
+  convolve_column(h.plane(kRingCz2), offset, k.cz2, f.cz2.data(), n);
+  convolve_column(h.plane(kRingD1), offset, k.gauss, f.dx.data(), n);
+  convolve_column(h.plane(kRingD2), offset, k.gauss, f.ddx.data(), n);
+  convolve_column(h.plane(kRingG), offset, k.d1, f.dy.data(), n);
+  convolve_column(h.plane(kRingG), offset, k.d2, f.ddy.data(), n);
 }
 
 // The filtered colour, back to linear RGB, clamped, to Hunt-adjusted CIELAB.
@@ -175,7 +143,8 @@ float feature_error(const FilteredRow& r, const FilteredRow& t, int x) {
   const float point_r = std::sqrt(r.ddx[x] * r.ddx[x] + r.ddy[x] * r.ddy[x]);
   const float point_t = std::sqrt(t.ddx[x] * t.ddx[x] + t.ddy[x] * t.ddy[x]);
   const float largest = std::max(std::fabs(edge_r - edge_t), std::fabs(point_r - point_t));
-  return std::pow(largest / std::sqrt(2.0f), kFeatureExponent);
+  static_assert(kFeatureExponent == 0.5f, "the square root below is q_f's power");
+  return std::sqrt(largest / std::sqrt(2.0f));
 }
 
 void check_pair(const RgbImage& reference, const RgbImage& test, float ppd) {
@@ -189,36 +158,47 @@ void check_pair(const RgbImage& reference, const RgbImage& test, float ppd) {
                                std::to_string(test.height));
 }
 
+// The strip's rows top to bottom: each step filters the row `pad` below into
+// the rings (the first 2 pad rows before), then the row vertically, and
+// max's its error into `worst`.
+void filter_strip(const RgbImage& reference, const RgbImage& test, const Strip& s, const Kernels& k,
+                  const ToneMapStep& step, const ColourScale& scale, std::vector<float>& worst) {
+  const int slots = 2 * k.pad + 1, w = reference.width, h = reference.height;
+  RowRing ring_r(slots, s.n), ring_t(slots, s.n);
+  PaddedRow scratch(size_t(s.n + 2 * k.pad));
+  FilteredRow fr{size_t(s.n)}, ft{size_t(s.n)};
+  std::vector<std::ptrdiff_t> offsets(static_cast<size_t>(slots));
+  const auto filter_ahead = [&](int virtual_row) {
+    filter_row_horizontally(reference, virtual_row, s, k, step, scratch, ring_r);
+    filter_row_horizontally(test, virtual_row, s, k, step, scratch, ring_t);
+  };
+  for (int v = -k.pad; v < k.pad; ++v) filter_ahead(v);
+  for (int row = 0; row < h; ++row) {
+    filter_ahead(row + k.pad);
+    for (int j = -k.pad; j <= k.pad; ++j) offsets[size_t(j + k.pad)] = std::ptrdiff_t(ring_r.slot(row + j)) * s.n;
+    filter_row_vertically(ring_r, k, offsets.data() + k.pad, fr);
+    filter_row_vertically(ring_t, k, offsets.data() + k.pad, ft);
+    float* out = &worst[size_t(row) * size_t(w) + size_t(s.x0)];
+    for (int x = 0; x < s.n; ++x)
+      out[x] = std::max(out[x], std::pow(colour_error(fr, ft, x, scale), 1.0f - feature_error(fr, ft, x)));
+  }
+}
+
 }  // namespace
 
 void ldr_flip_max_into(const RgbImage& reference, const RgbImage& test, float ppd, const ToneMapStep& step,
                        std::vector<float>& worst) {
   check_pair(reference, test, ppd);
-  Kernels k{spatial_filters(ppd), feature_filters(ppd), 0};
-  k.pad = std::max(k.spatial.radius, k.feature.radius);
+  const Kernels k = folded_kernels(ppd);
   const int w = reference.width, h = reference.height;
   const size_t n = size_t(w) * size_t(h);
   if (worst.size() != n) fail(ErrorKind::Input, "FLIP: error map of the wrong size");
-  // This thread's planes, named by reference: the worker threads must not see their own (empty) thread_locals.
-  static thread_local HorizontalPlanes reference_planes, test_planes;
-  HorizontalPlanes &hr = reference_planes, &ht = test_planes;
-  hr.reserve_pixels(n);
-  ht.reserve_pixels(n);
-  filter_rows_horizontally(reference, k, step, hr);
-  filter_rows_horizontally(test, k, step, ht);
   const float cmax = max_colour_distance(kColourExponent);
   const ColourScale scale{cmax, kColourCut * cmax};
   const int strips = (w + kStripWidth - 1) / kStripWidth;
   parallel_for(size_t(strips), [&](size_t i) {
     const Strip s{int(i) * kStripWidth, std::min(kStripWidth, w - int(i) * kStripWidth)};
-    FilteredRow fr{size_t(s.n)}, ft{size_t(s.n)};
-    for (int row = 0; row < h; ++row) {
-      filter_row_vertically(hr, k, w, h, row, s, fr);
-      filter_row_vertically(ht, k, w, h, row, s, ft);
-      float* out = &worst[size_t(row) * size_t(w) + size_t(s.x0)];
-      for (int x = 0; x < s.n; ++x)
-        out[x] = std::max(out[x], std::pow(colour_error(fr, ft, x, scale), 1.0f - feature_error(fr, ft, x)));
-    }
+    filter_strip(reference, test, s, k, step, scale, worst);
   });
 }
 
