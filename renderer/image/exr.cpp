@@ -26,6 +26,7 @@
 #include "image/atomic_file.h"
 #include "util/error.h"
 #include "util/input_file.h"
+#include "util/huge_pages.h"
 
 namespace vkphong {
 namespace {
@@ -208,7 +209,9 @@ Image read_exr(const std::string& path) {
       fail(ErrorKind::Input, "cannot read " + path + ": unsupported image size or no channels");
     image.width = static_cast<int>(width);
     image.height = static_cast<int>(height);
-    image.pixels.assign(static_cast<size_t>(width) * static_cast<size_t>(height) * nc, 0.0f);
+    const size_t samples = static_cast<size_t>(width) * static_cast<size_t>(height) * nc;
+    reserve_huge_pages(image.pixels, samples);
+    image.pixels.assign(samples, 0.0f);
     if (data_empty) return image;
 
     const size_t x_stride = nc * sizeof(float);

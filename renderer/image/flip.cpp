@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "image/flip_color.h"
+#include "util/huge_pages.h"
 
 namespace vkphong::flip {
 
@@ -20,7 +21,9 @@ Statistics statistics(const std::vector<float>& error) {
   double sum = 0;
   for (float e : error) sum += e;
   s.mean = sum / double(error.size());
-  std::vector<float> sorted(error);
+  std::vector<float> sorted;
+  reserve_huge_pages(sorted, error.size());
+  sorted.assign(error.begin(), error.end());
   const auto rank = [&](double q) {
     const size_t r = size_t(std::max(1.0, std::ceil(q * double(sorted.size())))) - 1;
     std::nth_element(sorted.begin(), sorted.begin() + r, sorted.end());

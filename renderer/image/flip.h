@@ -46,8 +46,15 @@ Exposures hdr_exposures(const RgbImage& reference);
 std::vector<float> hdr_flip(const RgbImage& reference, const RgbImage& test, const Exposures& exposures,
                             float ppd = kDefaultPpd);
 
-// The ACES filmic fit HDR-FLIP tone maps with, per channel, before clamping.
-float aces_tone_map(float linear);
+// The ACES fit as a rational function (c0 x^2 + c1 x + c2) / (c3 x^2 + c4 x + c5),
+// with the reference implementation's 0.6 pre-exposure folded in.
+inline constexpr float kAcesFit[6] = {0.6f * 0.6f * 2.51f, 0.6f * 0.03f, 0.0f, 0.6f * 0.6f * 2.43f, 0.6f * 0.59f, 0.14f};
+
+// The ACES filmic fit HDR-FLIP tone maps with, per channel, before clamping
+// (inline: LDR-FLIP calls it three times a pixel and exposure).
+inline float aces_tone_map(float x) {
+  return (x * x * kAcesFit[0] + x * kAcesFit[1] + kAcesFit[2]) / (x * x * kAcesFit[3] + x * kAcesFit[4] + kAcesFit[5]);
+}
 
 struct Statistics {
   double mean = 0, median = 0, max = 0, p99 = 0;  // median and p99: nearest rank

@@ -5,6 +5,7 @@
 #include "image/flip_color.h"
 #include "image/png.h"
 #include "util/error.h"
+#include "util/huge_pages.h"
 
 namespace vkphong {
 
@@ -57,7 +58,7 @@ flip::RgbImage flip_input(const Image& image, const FlipSettings& settings) {
   static const PreviewCurve preview;
   const double scale = std::exp2(settings.exposure_ev);
   const size_t n = size_t(image.width) * size_t(image.height), nc = image.channels.size();
-  flip::RgbImage out{image.width, image.height, std::vector<float>(n * 3)};
+  flip::RgbImage out{image.width, image.height, huge_page_vector<float>(n * 3)};
   for (size_t p = 0; p < n; ++p)
     for (int k = 0; k < 3; ++k) {
       const float v = image.pixels[p * nc + size_t(c[k])];

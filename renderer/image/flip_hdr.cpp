@@ -6,18 +6,15 @@
 #include "image/flip.h"
 #include "image/flip_color.h"
 #include "image/flip_ldr.h"
+#include "util/huge_pages.h"
 
 namespace vkphong::flip {
 namespace {
 
-// The ACES fit as a rational function (c0 x^2 + c1 x + c2) / (c3 x^2 + c4 x + c5),
-// with the reference implementation's 0.6 pre-exposure folded in.
-constexpr float kAces[6] = {0.6f * 0.6f * 2.51f, 0.6f * 0.03f, 0.0f, 0.6f * 0.6f * 2.43f, 0.6f * 0.59f, 0.14f};
-
 // The input the tone mapper maps to `target`: the larger root of
 // (c0 - t c3) x^2 + (c1 - t c4) x + (c2 - t c5) = 0.
 float tone_map_inverse(float target) {
-  const float a = kAces[0] - target * kAces[3], b = kAces[1] - target * kAces[4], c = kAces[2] - target * kAces[5];
+  const float a = kAcesFit[0] - target * kAcesFit[3], b = kAcesFit[1] - target * kAcesFit[4], c = kAcesFit[2] - target * kAcesFit[5];
   if (a == 0.0f) return -c / b;
   const float d1 = -0.5f * (b / a), d2 = std::sqrt(d1 * d1 - c / a);
   return d1 + d2;
@@ -25,12 +22,8 @@ float tone_map_inverse(float target) {
 
 }  // namespace
 
-float aces_tone_map(float x) {
-  return (x * x * kAces[0] + x * kAces[1] + kAces[2]) / (x * x * kAces[3] + x * kAces[4] + kAces[5]);
-}
-
 Exposures hdr_exposures(const RgbImage& reference) {
-  std::vector<float> lum(reference.rgb.size() / 3);
+  std::vector<float> lum = huge_page_vector<float>(reference.rgb.size() / 3);
   float ymax = 0;
   for (size_t p = 0; p < lum.size(); ++p) {
     lum[p] = luminance({reference.rgb[3 * p], reference.rgb[3 * p + 1], reference.rgb[3 * p + 2]});
@@ -55,7 +48,7 @@ Exposures hdr_exposures(const RgbImage& reference) {
 }
 
 std::vector<float> hdr_flip(const RgbImage& reference, const RgbImage& test, const Exposures& exposures, float ppd) {
-  std::vector<float> worst(reference.rgb.size() / 3, 0.0f);
+  std::vector<float> worst = huge_page_vector<float>(reference.rgb.size() / 3, 0.0f);
   const int n = std::max(2, exposures.count);
   const float step = (exposures.stop - exposures.start) / float(n - 1);
   for (int i = 0; i < n; ++i)

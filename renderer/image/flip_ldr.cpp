@@ -16,6 +16,7 @@
 #include "image/flip_ldr.h"
 #include "util/error.h"
 #include "util/parallel.h"
+#include "util/huge_pages.h"
 
 namespace vkphong::flip {
 namespace {
@@ -203,7 +204,8 @@ void ldr_flip_max_into(const RgbImage& reference, const RgbImage& test, float pp
 }
 
 std::vector<float> ldr_flip(const RgbImage& reference, const RgbImage& test, float ppd) {
-  std::vector<float> error(size_t(std::max(0, reference.width)) * size_t(std::max(0, reference.height)), 0.0f);
+  std::vector<float> error =
+      huge_page_vector<float>(size_t(std::max(0, reference.width)) * size_t(std::max(0, reference.height)), 0.0f);
   ldr_flip_max_into(reference, test, ppd, ToneMapStep{}, error);
   return error;
 }
