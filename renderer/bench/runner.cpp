@@ -310,7 +310,9 @@ double flip_vs_phong(const RunResult& r) {
 
 // --shading auto at the budget, timed as the models were, and its verdict:
 // FLIP <= E and GPU time <= 1.1 x that of the fastest single model within E
-// (the variant's runs just before it).
+// (the variant's runs just before it). GPU time here is the fastest of the
+// timed frames: on a shared machine other processes only ever add time, and
+// medians of identical frames (auto = Phong) were measured 1.3x apart.
 void time_auto(FrameRenderer& renderer, const Variant& v, const RenderSettings& base, Camera& camera,
                const std::vector<std::pair<std::string, Image>>& references, const BenchOptions& o,
                BenchReport& report) {
@@ -326,19 +328,19 @@ void time_auto(FrameRenderer& renderer, const Variant& v, const RenderSettings& 
   const double budget = *o.error_budget;
   const RunResult* fastest = nullptr;
   for (size_t i = first; i + 1 < report.runs.size(); ++i)
-    if (flip_vs_phong(report.runs[i]) <= budget && (!fastest || report.runs[i].gpu_ms.median < fastest->gpu_ms.median))
+    if (flip_vs_phong(report.runs[i]) <= budget && (!fastest || report.runs[i].gpu_ms.min < fastest->gpu_ms.min))
       fastest = &report.runs[i];
   const double f = flip_vs_phong(a);
   char why[256];
-  std::snprintf(why, sizeof why, "FLIP %.3g %s %.3g; %.3f ms vs %s", f, f <= budget ? "<=" : ">", budget,
-                a.gpu_ms.median, fastest ? "" : "no single model within the budget");
+  std::snprintf(why, sizeof why, "FLIP %.3g %s %.3g; fastest frame %.3f ms vs %s", f, f <= budget ? "<=" : ">", budget,
+                a.gpu_ms.min, fastest ? "" : "no single model within the budget");
   std::string verdict = why;
   bool holds = f <= budget;
   if (fastest) {
-    std::snprintf(why, sizeof why, "%s's %.3f ms (x%.2f)", fastest->shading.c_str(), fastest->gpu_ms.median,
-                  a.gpu_ms.median / std::max(fastest->gpu_ms.median, 1e-9));
+    std::snprintf(why, sizeof why, "%s's %.3f ms (x%.2f)", fastest->shading.c_str(), fastest->gpu_ms.min,
+                  a.gpu_ms.min / std::max(fastest->gpu_ms.min, 1e-9));
     verdict += why;
-    holds = holds && a.gpu_ms.median <= 1.1 * fastest->gpu_ms.median;
+    holds = holds && a.gpu_ms.min <= 1.1 * fastest->gpu_ms.min;
   }
   std::string picks;
   for (const DrawChoice& c : d.draws)
