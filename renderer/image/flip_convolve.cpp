@@ -3,15 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-// The convolutions are most of FLIP's time and vectorise: built twice on
-// x86-64 GCC, for AVX2 (8 floats a step) and the baseline SSE2 (4), and
-// picked at load time by the CPU (no FMA: the same rounding as SSE2).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
-#define VKPHONG_FLIP_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define VKPHONG_FLIP_VECTOR_CLONES
-#endif
-
 namespace vkphong::flip {
 
 FoldedKernel fold_kernel(const std::vector<float>& taps) {

@@ -7,6 +7,16 @@
 #include <cstddef>
 #include <vector>
 
+// FLIP's inner loops (these convolutions, most of its time, and the per-pixel
+// colour distances) vectorise: built twice on x86-64 GCC, for AVX2 (8 floats
+// a step) and the baseline SSE2 (4), picked at load time by the CPU (no FMA:
+// the same rounding as SSE2).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define VKPHONG_FLIP_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define VKPHONG_FLIP_VECTOR_CLONES
+#endif
+
 namespace vkphong::flip {
 
 // The right half w(0) .. w(radius) of a kernel with w(-j) = w(j), or with

@@ -132,8 +132,8 @@ struct ColourScale {
 };
 
 // HyAB^qc mapped to [0, 1]: [0, pc cmax) linearly onto [0, pt), the rest onto [pt, 1].
-float colour_error(const FilteredRow& r, const FilteredRow& t, int x, const ColourScale& s) {
-  const float d = std::pow(hyab(perceived(r, x), perceived(t, x)), kColourExponent);
+float colour_error(float distance, const ColourScale& s) {
+  const float d = std::pow(distance, kColourExponent);
   if (d < s.pccmax) return d * kColourCutMapped / s.pccmax;
   return kColourCutMapped + (d - s.pccmax) / (s.cmax - s.pccmax) * (1.0f - kColourCutMapped);
 }
@@ -146,6 +146,18 @@ float feature_error(const FilteredRow& r, const FilteredRow& t, int x) {
   const float largest = std::max(std::fabs(edge_r - edge_t), std::fabs(point_r - point_t));
   static_assert(kFeatureExponent == 0.5f, "the square root below is q_f's power");
   return std::sqrt(largest / std::sqrt(2.0f));
+}
+
+// Per pixel of a filtered row pair: the HyAB distance of the perceived colours
+// and the feature error. No powers or calls: the loop vectorises (built for
+// AVX2 too, as the convolutions; no FMA, the same rounding).
+VKPHONG_FLIP_VECTOR_CLONES void row_distances(const FilteredRow& r, const FilteredRow& t, float* distance,
+                                              float* feature) {
+  const int n = int(r.y.size());
+  for (int x = 0; x < n; ++x) {
+    distance[x] = hyab(perceived(r, x), perceived(t, x));
+    feature[x] = feature_error(r, t, x);
+  }
 }
 
 void check_pair(const RgbImage& reference, const RgbImage& test, float ppd) {
@@ -168,6 +180,7 @@ void filter_strip(const RgbImage& reference, const RgbImage& test, const Strip& 
   RowRing ring_r(slots, s.n), ring_t(slots, s.n);
   PaddedRow scratch(size_t(s.n + 2 * k.pad));
   FilteredRow fr{size_t(s.n)}, ft{size_t(s.n)};
+  std::vector<float> distance(size_t(s.n)), feature(size_t(s.n));
   std::vector<std::ptrdiff_t> offsets(static_cast<size_t>(slots));
   const auto filter_ahead = [&](int virtual_row) {
     filter_row_horizontally(reference, virtual_row, s, k, step, scratch, ring_r);
@@ -179,9 +192,10 @@ void filter_strip(const RgbImage& reference, const RgbImage& test, const Strip& 
     for (int j = -k.pad; j <= k.pad; ++j) offsets[size_t(j + k.pad)] = std::ptrdiff_t(ring_r.slot(row + j)) * s.n;
     filter_row_vertically(ring_r, k, offsets.data() + k.pad, fr);
     filter_row_vertically(ring_t, k, offsets.data() + k.pad, ft);
+    row_distances(fr, ft, distance.data(), feature.data());
     float* out = &worst[size_t(row) * size_t(w) + size_t(s.x0)];
     for (int x = 0; x < s.n; ++x)
-      out[x] = std::max(out[x], std::pow(colour_error(fr, ft, x, scale), 1.0f - feature_error(fr, ft, x)));
+      out[x] = std::max(out[x], std::pow(colour_error(distance[size_t(x)], scale), 1.0f - feature[size_t(x)]));
   }
 }
 
