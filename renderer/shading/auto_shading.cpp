@@ -25,7 +25,11 @@ constexpr CostRow kCost[] = {{ShadingModel::Flat, 40, 0.12},      {ShadingModel:
 // power of the angle phi its normals turn across a triangle, fitted (as upper
 // envelopes) on the bench's procedural spheres (80 to 327,680 triangles,
 // 480x360, n = 40, ks / (kd + ks) = 0.42, 4 point lights): docs/bench.md.
-// Hybrid and reduced-normals were not fitted: never chosen.
+// Hybrid and reduced-normals are never chosen. Hybrid is Gouraud where no
+// highlight can fall and Phong where one can, so Gouraud's error bounds its
+// own; at that bound Gouraud, cheaper in both terms of the cost model, always
+// wins (a tighter, diffuse-only error row was not fitted). Reduced-normals is
+// a pass over the whole image, not a per-draw model.
 struct ErrorRow {
   ShadingModel model;
   double k, power;
