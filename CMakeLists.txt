@@ -133,11 +133,14 @@ add_library(vkphong_core STATIC
   renderer/regress/html.cpp
   renderer/regress/ci_annotations.cpp
   renderer/regress/golden_lookup.cpp
+  renderer/regress/device_goldens.cpp
   renderer/regress/masks.cpp
   renderer/regress/percentile_check.cpp
   renderer/regress/report_views.cpp
   renderer/regress/sharding.cpp
   renderer/regress/merge.cpp
+  renderer/regress/golden_confinement.cpp
+  renderer/regress/run_reports.cpp
   renderer/bench/procedural.cpp
   renderer/bench/error_metrics.cpp
   renderer/bench/exact_sphere.cpp
@@ -181,6 +184,8 @@ add_executable(vkphong
   renderer/cli/info_command.cpp
   renderer/cli/diff_command.cpp
   renderer/cli/regress_command.cpp
+  renderer/cli/regress_device.cpp
+  renderer/cli/regress_arguments.cpp
   renderer/cli/bench_command.cpp
   renderer/cli/version.cpp
   renderer/cli/completion.cpp

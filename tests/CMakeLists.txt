@@ -144,8 +144,9 @@ add_test(NAME regress_ci COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_ci_tes
 add_test(NAME report_views_chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_views_chromium_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 add_test(NAME regress_masks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_masks_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 add_test(NAME regress_github COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_github_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
+add_test(NAME regress_devices COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_devices_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})
 add_test(NAME install COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
-set_tests_properties(regress_ci regress_github regress_masks report_views_chromium install PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
+set_tests_properties(regress_ci regress_github regress_devices regress_masks report_views_chromium install PROPERTIES LABELS device ENVIRONMENT VKPHONG_VALIDATION=1 SKIP_RETURN_CODE 77)
 
 # CI=true makes regress keep a missing golden a failure, never written; these
 # tests write their own goldens in temporary folders, as a developer does.

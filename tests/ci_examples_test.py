@@ -3,7 +3,8 @@
 and GitLab files parse as YAML (python3-yaml), the Bazel BUILD file parses as
 Starlark (with Python's ast: Starlark's syntax is a subset of Python's), the
 shard counts agree within each example, each has a job that merges with
-`vkphong regress --merge`, and every option they pass to `vkphong regress`
+`vkphong regress --merge` and one on a GPU runner (per-device goldens: it
+runs the manifest with no simulated device key), and every option they pass to `vkphong regress`
 is one `vkphong regress --help` names (when the binary is given).
 usage: ci_examples_test.py REPO_ROOT [VKPHONG_BINARY]; exit 77 without python3-yaml."""
 import ast
@@ -67,6 +68,9 @@ if n != {len(shards)} or sorted(shards) != list(range(len(shards))):
     fail("GitHub Actions: matrix %s but --shard .../%s" % (shards, n))
 if jobs["report"]["needs"] != "regress":
     fail("GitHub Actions: the report job does not wait for the shards")
+gpu = [j for j in jobs.values() if "gpu" in j.get("runs-on", [])]
+if len(gpu) != 1 or not any("vkphong regress tests/goldens/manifest.json" in s.get("run", "") for s in gpu[0]["steps"]):
+    fail("GitHub Actions: expected one job on a gpu runner running the manifest (per-device goldens)")
 check_commands("GitHub Actions", runs)
 print("ok: GitHub Actions example parses; matrix of %d = --shard I/%d; merged by the report job" % (len(shards), len(shards)))
 
@@ -84,8 +88,15 @@ for name, j in gl.items():  # the JUnit report is what GitLab shows in merge req
     if isinstance(j, dict) and any("vkphong regress" in line for line in j.get("script", [])):
         if not str(j.get("artifacts", {}).get("reports", {}).get("junit", "")).endswith("junit.xml"):
             fail("GitLab: job %s has no artifacts:reports:junit naming its junit.xml" % name)
+gpu = [j for j in gl.values() if isinstance(j, dict) and "gpu" in j.get("tags", [])]
+if len(gpu) != 1 or not any("vkphong regress tests/goldens/manifest.json" in line for line in gpu[0]["script"]):
+    fail("GitLab: expected one job tagged gpu running the manifest (per-device goldens)")
 check_commands("GitLab", script)
 print("ok: GitLab example parses; parallel: %d, a folder per CI_NODE_INDEX, merged" % gl[par[0]]["parallel"])
+
+# VKPHONG_REGRESS_DEVICE simulates a device for tests: no copy-paste example may set it.
+if "VKPHONG_REGRESS_DEVICE" in "".join(b for _, b in fenced):
+    fail("a CI example sets VKPHONG_REGRESS_DEVICE, which is for tests only")
 
 # Bazel: a sh_test with shard_count; the script it runs; the merge over shard_*_of_N.
 tree = ast.parse(block("BUILD.bazel", "starlark"))

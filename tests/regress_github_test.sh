@@ -9,18 +9,8 @@
 # usage: regress_github_test.sh VKPHONG_BINARY REPO_ROOT
 # Exit 0: passed; 1: failed; 77: no Vulkan device (ctest skip).
 set -u
-BIN=$1
-ROOT=$2
-TMP=$(mktemp -d)
-source "$(dirname "$0")/no_device.sh"
-trap '[ -n "${KEEP_TMP:-}" ] || rm -rf "$TMP"' EXIT
-die() { echo "FAIL: $1" >&2; [ -s "$TMP/err" ] && sed 's/^/  /' "$TMP/err" | tail -5 >&2; exit 1; }
-if ! "$BIN" render "$ROOT/scenes/shading_compare.gltf" -o "$TMP/probe.exr" --size 16x8 >"$TMP/err" 2>&1; then
-  skip_if_no_device "$TMP/err"
-  die "cannot render"
-fi
-regress() { env -u GITHUB_ACTIONS -u GITHUB_STEP_SUMMARY -u CI -u CI_NODE_INDEX -u CI_NODE_TOTAL -u TEST_SHARD_INDEX \
-              -u TEST_TOTAL_SHARDS -u CIRCLE_NODE_INDEX -u CIRCLE_NODE_TOTAL "$@" >"$TMP/out" 2>"$TMP/err"; }
+source "$(dirname "$0")/regress_harness.sh"
+require_device
 
 # A scene in a folder whose name needs GitHub's property escaping.
 WEIRD="$TMP/we,ird:dir"

@@ -8,18 +8,9 @@
 # usage: report_chromium_test.sh VKPHONG_BINARY REPO_ROOT
 # Exit 0: passed; 1: failed; 77: no chromium or no Vulkan device (ctest skip).
 set -u
-BIN=$1
-ROOT=$2
-CHROMIUM=$(command -v chromium || command -v chromium-browser || true)
-[ -n "$CHROMIUM" ] || { echo "SKIP: chromium not installed (tools/setup.sh installs Debian's chromium)"; exit 77; }
-TMP=$(mktemp -d)
-trap '[ -n "${KEEP_SHOT:-}" ] && cp "$TMP/shot.png" "$KEEP_SHOT"; rm -rf "$TMP"' EXIT
-die() { echo "FAIL: $1" >&2; exit 1; }
-source "$(dirname "$0")/no_device.sh"
-if ! "$BIN" render "$ROOT/scenes/shading_compare.gltf" -o "$TMP/probe.exr" --size 16x8 >"$TMP/err" 2>&1; then
-  skip_if_no_device "$TMP/err"
-  die "cannot render: $(head -1 "$TMP/err")"
-fi
+source "$(dirname "$0")/regress_harness.sh"
+require_chromium
+require_device
 
 cat >"$TMP/m.json" <<JSON
 {"vkphong_regress": 1, "assets": "no-such-assets",
@@ -40,11 +31,6 @@ env -u VKPHONG_ASSETS "$BIN" regress "$TMP/m.json" -o "$TMP/shard1" --shard 1/2 
 [ $? -eq 1 ] || die "the merged report's run should fail (one failing case): $(tail -1 "$TMP/stdout")"
 rm -rf "$TMP/shard0" "$TMP/shard1"  # the merged report must stand alone
 
-run_chromium() {
-  timeout 90 "$CHROMIUM" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
-    --disable-background-networking --disable-component-update --disable-sync \
-    --user-data-dir="$(mktemp -d -p "$TMP")" --allow-file-access-from-files "$@" 2>>"$TMP/chromium.log"
-}
 run_chromium --dump-dom "file://$TMP/out/report.html" >"$TMP/dom.html" || die "chromium --dump-dom failed: $(tail -3 "$TMP/chromium.log")"
 run_chromium --window-size=1280,2400 --hide-scrollbars --screenshot="$TMP/shot.png" "file://$TMP/out/report.html" >/dev/null ||
   die "chromium --screenshot failed: $(tail -3 "$TMP/chromium.log")"

@@ -75,6 +75,37 @@ std::string verdict_line(const CompareResult& r, const CompareThresholds& t) {
   return "?";
 }
 
+const std::array<ThresholdNumber, 8> kThresholdNumbers = {{{"fail", &CompareThresholds::fail},
+                                                             {"fail_relative", &CompareThresholds::fail_relative},
+                                                             {"fail_percent", &CompareThresholds::fail_percent},
+                                                             {"hard_fail", &CompareThresholds::hard_fail},
+                                                             {"warn", &CompareThresholds::warn},
+                                                             {"warn_relative", &CompareThresholds::warn_relative},
+                                                             {"warn_percent", &CompareThresholds::warn_percent},
+                                                             {"hard_warn", &CompareThresholds::hard_warn}}};
+
+const std::array<FigureNumber, 9> kFigureNumbers = {{{"mean_error", &CompareResult::mean_error},
+                                                     {"rms_error", &CompareResult::rms_error},
+                                                     {"psnr", &CompareResult::psnr},
+                                                     {"peak", &CompareResult::peak},
+                                                     {"max_error", &CompareResult::max_error},
+                                                     {"mean_relative_error", &CompareResult::mean_relative_error},
+                                                     {"max_relative_error", &CompareResult::max_relative_error},
+                                                     {"warn_pixel_percent", &CompareResult::warn_pixel_percent},
+                                                     {"fail_pixel_percent", &CompareResult::fail_pixel_percent}}};
+
+const std::array<FigureCount, 4> kFigureCounts = {{{"nonfinite_mismatches", &CompareResult::nonfinite_mismatches},
+                                                   {"pixels", &CompareResult::pixels},
+                                                   {"warn_pixels", &CompareResult::warn_pixels},
+                                                   {"fail_pixels", &CompareResult::fail_pixels}}};
+
+nlohmann::json thresholds_json(const CompareThresholds& t) {
+  nlohmann::json j;
+  for (const auto& f : kThresholdNumbers) j[f.key] = finite_or_null(t.*f.value);
+  j["allow_failures"] = t.allow_failures;
+  return j;
+}
+
 nlohmann::json diff_json(const CompareResult& r, const CompareThresholds& t, const std::string& a,
                          const std::string& b) {
   nlohmann::json j;
@@ -84,30 +115,11 @@ nlohmann::json diff_json(const CompareResult& r, const CompareThresholds& t, con
   j["height"] = r.height;
   j["channels"] = r.channels;
   j["verdict"] = to_string(r.verdict);
-  j["mean_error"] = r.mean_error;
-  j["rms_error"] = r.rms_error;
-  j["psnr"] = finite_or_null(r.psnr);
-  j["peak"] = r.peak;
-  j["max_error"] = finite_or_null(r.max_error);
+  for (const auto& f : kFigureNumbers) j[f.key] = finite_or_null(r.*f.value);
+  for (const auto& f : kFigureCounts) j[f.key] = r.*f.value;
   j["max_pixel"] = {{"x", r.max_x}, {"y", r.max_y}, {"channel", r.max_channel}};
   j["max_values"] = {{"a", r.max_a}, {"b", r.max_b}};
-  j["mean_relative_error"] = r.mean_relative_error;
-  j["max_relative_error"] = r.max_relative_error;
-  j["nonfinite_mismatches"] = r.nonfinite_mismatches;
-  j["pixels"] = r.pixels;
-  j["warn_pixels"] = r.warn_pixels;
-  j["warn_pixel_percent"] = r.warn_pixel_percent;
-  j["fail_pixels"] = r.fail_pixels;
-  j["fail_pixel_percent"] = r.fail_pixel_percent;
-  j["thresholds"] = {{"fail", finite_or_null(t.fail)},
-                     {"fail_relative", t.fail_relative},
-                     {"fail_percent", t.fail_percent},
-                     {"hard_fail", finite_or_null(t.hard_fail)},
-                     {"allow_failures", t.allow_failures},
-                     {"warn", finite_or_null(t.warn)},
-                     {"warn_relative", t.warn_relative},
-                     {"warn_percent", t.warn_percent},
-                     {"hard_warn", finite_or_null(t.hard_warn)}};
+  j["thresholds"] = thresholds_json(t);
   return j;
 }
 

@@ -92,7 +92,7 @@ std::string html_report(const std::string& title, const std::vector<CaseResult>&
       for (const auto& o : c.options) opts += (opts.empty() ? "" : " ") + o;
       h += row("options", opts);
     }
-    h += row("golden", c.golden_as_written);
+    h += row("golden", c.golden_as_written + (c.golden_choice.why.empty() ? "" : ": " + c.golden_choice.why));
     const auto& t = c.thresholds;
     h += row("thresholds", "fail " + fmt(t.fail) + " (relative " + fmt(t.fail_relative) + "), fail_percent " +
                                fmt(t.fail_percent) + "%, hard_fail " + fmt(t.hard_fail));
@@ -105,7 +105,7 @@ std::string html_report(const std::string& title, const std::vector<CaseResult>&
            row("pixels over fail", std::to_string(k.fail_pixels) + " (" + fmt(k.fail_pixel_percent) + "%)") +
            row("pixels over warn", std::to_string(k.warn_pixels) + " (" + fmt(k.warn_pixel_percent) + "%)");
     }
-    if (r->flip)  // the case's FLIP check (a merged report has it in the message line only)
+    if (r->flip)  // the case's FLIP check
       h += row("FLIP", "mean " + fmt(r->flip->stats.mean) + ", median " + fmt(r->flip->stats.median) + ", p99 " +
                            fmt(r->flip->stats.p99) + ", max " + fmt(r->flip->stats.max));
     if (c.percentile) h += row("percentile", "p" + fmt(c.percentile->p) + " <= " + fmt(c.percentile->max));

@@ -18,7 +18,7 @@ std::string html_escape(const std::string& s);
 std::string html_page(const std::string& title, const std::vector<std::string>& outcomes, const std::string& note,
                       const std::vector<std::string>& sections);
 std::string html_report(const std::string& title, const std::vector<CaseResult>& results, double seconds);
-// The same with `note` in the summary instead of the time taken (a merged report).
+// The same with `note` in the summary instead of the time taken (regress writes the time and the device there).
 std::string html_report(const std::string& title, const std::vector<CaseResult>& results, const std::string& note);
 
 }  // namespace vkphong::regress

@@ -54,9 +54,11 @@ std::string figures(const CaseResult& r) {
          ", fail_percent " + fmt(r.c->thresholds.fail_percent) + ", hard_fail " + fmt(r.c->thresholds.hard_fail);
 }
 
-}  // namespace
-
-namespace {
+// "golden: scenes/x@llvmpipe.exr (this driver's golden (llvmpipe))", when it was chosen for a device.
+std::string golden_line(const Case& c) {
+  if (c.golden_choice.why.empty()) return "";
+  return "golden: " + c.golden_as_written + " (" + c.golden_choice.why + ")\n";
+}
 
 struct Counts {
   size_t tests = 0, failures = 0, errors = 0, skipped = 0;
@@ -85,7 +87,7 @@ std::string testcase(const std::string& suite, const CaseResult& r) {
                   seconds_attr(r.seconds) + "\"";
   const std::string detail = xml_escape(r.c->scene_as_written + " (" + (r.c->shading.empty() ? "per material" : r.c->shading) +
                                         ", " + (r.c->specular.empty() ? "per material" : r.c->specular) + ", " +
-                                        r.c->size + ", precision " + (r.c->precision.empty() ? "default" : r.c->precision) + (r.c->half ? ", half" : ", float") + ")\n" + figures(r));
+                                        r.c->size + ", precision " + (r.c->precision.empty() ? "default" : r.c->precision) + (r.c->half ? ", half" : ", float") + ")\n" + golden_line(*r.c) + figures(r));
   switch (r.outcome) {
     case Outcome::Pass:
     case Outcome::Warn:

@@ -137,7 +137,7 @@ Manifest load_manifest(const std::string& path) {
   // A regular file only (a FIFO or a folder is one line, not a hang or
   // "unexpected end of input"), bounded in size and nesting.
   const json root = read_json_file(path, "manifest " + path, JsonLimits{}, ErrorKind::Input);
-  check_keys(cx, root, "manifest", {"vkphong_regress", "assets", "assets_next", "defaults", "cases", "comment"});
+  check_keys(cx, root, "manifest", {"vkphong_regress", "assets", "assets_next", "golden_device", "defaults", "cases", "comment"});
   if (!root.contains("vkphong_regress") || root["vkphong_regress"] != 1)
     cx.bad("vkphong_regress", "expected 1 (the manifest format version)");
 
@@ -153,6 +153,10 @@ Manifest load_manifest(const std::string& path) {
   };
   m.assets_dir = asset_root("VKPHONG_ASSETS", "assets", "assets");
   m.assets_next_dir = asset_root("VKPHONG_ASSETS_NEXT", "assets_next", "assets-next");
+
+  m.golden_device = get_string(cx, root, "golden_device", "manifest", "");
+  if (!m.golden_device.empty() && device_slug(m.golden_device) != m.golden_device)
+    cx.bad("golden_device", "\"" + m.golden_device + "\": expected a driver name as regress writes it (e.g. llvmpipe)");
 
   Case defaults;
   defaults.size = "160x120";

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "image/compare.h"
+#include "regress/device_goldens.h"
 #include "regress/flip_thresholds.h"
 #include "regress/masks.h"
 #include "regress/percentile_check.h"
@@ -28,8 +29,9 @@ struct Case {
   std::vector<std::string> options;  // more `vkphong render` options, passed through as they are
                                      // (never an output option: regress chooses a case's files)
   double timeout_seconds = 300;      // the render is killed and the case an error after this long
-  std::string golden;          // resolved path of the golden EXR
+  std::string golden;          // resolved path of the golden EXR (after choose_goldens: this device's)
   std::string golden_as_written;
+  GoldenChoice golden_choice;  // which golden, for which device, why (golden_lookup.h choose_goldens)
   CompareThresholds thresholds;
   std::optional<FlipCheck> flip;      // "flip": FLIP against the golden decides the verdict
   std::vector<std::string> channels;  // empty: all
@@ -43,6 +45,7 @@ struct Manifest {
   std::string assets_dir;       // ${assets}: $VKPHONG_ASSETS, else the manifest's "assets" (relative to dir)
   std::string assets_next_dir;  // ${assets_next}: $VKPHONG_ASSETS_NEXT, else "assets_next" (files that
                                 // need newer support, e.g. Draco: kept apart from the assets)
+  std::string golden_device;    // "golden_device": the driver the plain goldens were rendered on; "" undeclared
   std::vector<Case> cases;
 };
 

@@ -11,10 +11,8 @@
 
 #include "image/atomic_file.h"
 #include "regress/case_folder.h"
-#include "regress/html.h"
 #include "regress/ci_annotations.h"
-#include "regress/junit.h"
-#include "regress/results_file.h"
+#include "regress/run_reports.h"
 #include "util/error.h"
 #include "util/input_file.h"
 #include "util/utf8.h"
@@ -133,6 +131,50 @@ void copy_files(const ShardFolder& s, const fs::path& out, const std::string& pr
 
 }  // namespace
 
+namespace {
+
+// Every file a shard's results name exists as a case wrote it: checked before anything is written.
+void check_shard_files(const ShardFolders& shards) {
+  for (const ShardFolder& s : shards)
+    for (const auto& r : s.run.results)
+      for (const std::string* rel : {&r.new_png, &r.golden_png, &r.heatmap_png, &r.render_log})
+        if (!rel->empty()) shard_file(s, *rel, r.c->name);
+}
+
+void make_out_folder(const fs::path& out) {
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out, ec))
+    fail(ErrorKind::Io, "cannot create the output folder " + out.string() + ": " +
+                            (ec ? ec.message() : std::string("not a directory")));
+}
+
+// The merged run: every shard's cases (their files copied under OUT/shard-K/),
+// each in its shard's JUnit suite.
+RunInfo merged_run(ShardFolders& shards, const fs::path& out, std::vector<CaseResult>& all) {
+  RunInfo info = shards[0].run.info;
+  info.shard_index = 0;
+  info.shard_count = 1;
+  info.suite = "vkphong.regress.merged";
+  info.merged_shards = shards.size();
+  info.suites.clear();
+  info.seconds = 0;
+  for (size_t k = 0; k < shards.size(); ++k) {
+    ShardFolder& s = shards[k];
+    for (auto& r : s.run.results) {
+      copy_files(s, out, "shard-" + std::to_string(k + 1), r);
+      r.suite = k;
+    }
+    all.insert(all.end(), s.run.results.begin(), s.run.results.end());
+    info.suites.push_back({s.run.info.suite, s.run.info.seconds});
+    info.seconds = std::max(info.seconds, s.run.info.seconds);  // shards run side by side
+  }
+  info.filtered = info.filtered || all.size() != info.manifest_cases;
+  return info;
+}
+
+}  // namespace
+
 MergeSummary merge_shard_outputs(const std::string& out_arg, const std::vector<std::string>& dirs) {
   if (dirs.empty()) fail(ErrorKind::Usage, "--merge OUT DIR...: no shard folders given");
   const fs::path out = out_arg;
@@ -140,29 +182,14 @@ MergeSummary merge_shard_outputs(const std::string& out_arg, const std::vector<s
   ShardFolders shards = read_shards(dirs);
   check_consistent(shards);
   check_out_apart(out, shards);
-  for (const ShardFolder& s : shards)
-    for (const auto& r : s.run.results)
-      for (const std::string* rel : {&r.new_png, &r.golden_png, &r.heatmap_png, &r.render_log})
-        if (!rel->empty()) shard_file(s, *rel, r.c->name);
-
-  std::error_code ec;
-  fs::create_directories(out, ec);
-  if (ec || !fs::is_directory(out, ec))
-    fail(ErrorKind::Io, "cannot create the output folder " + out.string() + ": " +
-                            (ec ? ec.message() : std::string("not a directory")));
+  check_shard_files(shards);
+  make_out_folder(out);
+  const ReportPaths paths{(out / "junit.xml").string(), (out / "report.html").string(), (out / "results.json").string()};
   OutputSet reports;  // committed together (docs/robustness.md, "Outputs")
-  for (const char* name : {"results.json", "junit.xml", "report.html"}) reports.add((out / name).string(), "-o", Place::Owned);
+  for (const std::string* p : {&paths.results, &paths.junit, &paths.html}) reports.add(*p, "-o", Place::Owned);
 
   std::vector<CaseResult> all;
-  std::vector<JunitSuite> suites;
-  double longest = 0;
-  for (size_t k = 0; k < shards.size(); ++k) {
-    ShardFolder& s = shards[k];
-    for (auto& r : s.run.results) copy_files(s, out, "shard-" + std::to_string(k + 1), r);
-    all.insert(all.end(), s.run.results.begin(), s.run.results.end());
-    suites.push_back({s.run.info.suite, &s.run.results, s.run.info.seconds});
-    longest = std::max(longest, s.run.info.seconds);
-  }
+  const RunInfo info = merged_run(shards, out, all);
   MergeSummary summary;
   for (const auto& r : all) {
     ++summary.cases;
@@ -170,25 +197,11 @@ MergeSummary merge_shard_outputs(const std::string& out_arg, const std::vector<s
     ++summary.failures;
     std::printf("%s: %s: %s\n", to_string(r.outcome), r.c->name.c_str(), terminal_text(r.message).c_str());
   }
-  RunInfo info = shards[0].run.info;
-  info.shard_index = 0;
-  info.shard_count = 1;
-  info.filtered = info.filtered || all.size() != info.manifest_cases;
-  info.suite = "vkphong.regress.merged";
-  info.seconds = longest;
-  char note[96];
-  std::snprintf(note, sizeof note, "%zu shards, the longest %.1f s", shards.size(), longest);
-  auto stage = [&](const char* name, const std::string& text) {
-    reports.stage((out / name).string(), std::vector<unsigned char>(text.begin(), text.end()));
-  };
-  stage("results.json", results_document(info, all).dump(2) + "\n");
-  stage("junit.xml", junit_xml(suites));
-  stage("report.html", html_report("vkphong regress: " + std::to_string(shards.size()) + " shards merged", all, note));
+  stage_reports(reports, paths, info, all);
   reports.commit();
-  report_to_ci("vkphong regress: " + std::to_string(shards.size()) + " shards merged", all, info.manifest);  // GitHub Actions
+  report_to_ci(report_title(info), all, info.manifest);  // GitHub Actions
   std::printf("regress --merge: %zu cases from %zu shards, %zu failing; report %s, JUnit %s\n", summary.cases,
-              shards.size(), summary.failures, (out / "report.html").string().c_str(),
-              (out / "junit.xml").string().c_str());
+              shards.size(), summary.failures, paths.html.c_str(), paths.junit.c_str());
   return summary;
 }
 

@@ -11,9 +11,16 @@
 
 #include <nlohmann/json.hpp>
 
+#include "regress/device_goldens.h"
 #include "regress/runner.h"
 
 namespace vkphong::regress {
+
+// One JUnit testsuite of the run: a run has one, a merge one per shard.
+struct SuiteInfo {
+  std::string name;
+  double seconds = 0;
+};
 
 struct RunInfo {
   std::string manifest;        // as given on the command line
@@ -22,6 +29,9 @@ struct RunInfo {
   bool filtered = false;       // --only: the shard's cases are a subset
   std::string suite;           // the JUnit testsuite name
   double seconds = 0;
+  DeviceKey device;            // what the goldens were chosen for (a merge: the first shard's)
+  size_t merged_shards = 0;    // 0: a run; K: a merge of K shards
+  std::vector<SuiteInfo> suites;  // CaseResult::suite indexes these; empty: one, {suite, seconds}
 };
 
 nlohmann::json results_document(const RunInfo& run, const std::vector<CaseResult>& results);
@@ -37,6 +47,9 @@ struct LoadedRun {
   std::deque<Case> cases;
   std::vector<CaseResult> results;
 };
+
+// The same, from a document already parsed (`label` names it in errors).
+LoadedRun read_results(const nlohmann::json& root, const std::string& label);
 
 // Reads and checks `path` (a regular file, at most 64 MiB, nested at most 64
 // deep, every key of the expected type). Error(Usage) naming the file and the

@@ -212,8 +212,10 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
         r.message = "golden written: " + c.golden;
       } else {
         r.outcome = Outcome::Missing;
-        r.message = "no golden at " + c.golden + (o.no_new_goldens ? " (CI=true: never written in CI; run --update locally and commit it)"
-                                                                 : " (vkphong regress --update writes it)");
+        const bool other_renderer = c.golden_choice.level == GoldenLevel::None;
+        r.message = "no golden at " + c.golden + (other_renderer ? " (" + c.golden_choice.why + ")" : "") +
+                    (o.no_new_goldens ? " (CI=true: never written in CI; run --update locally and commit it)"
+                                      : " (vkphong regress --update writes it)");
       }
       r.seconds = seconds_since(start);
       return r;

@@ -38,6 +38,7 @@ struct CaseResult {
   // Relative to the output folder; empty when not written.
   std::string new_exr, new_png, golden_png, heatmap_png, render_log;
   double heatmap_scale = 0;
+  size_t suite = 0;  // which JUnit testsuite it belongs to (RunInfo::suites; a merge: its shard)
 };
 
 struct RunOptions {
