@@ -104,7 +104,7 @@ target_link_libraries(vkphong_flip_tests PRIVATE vkphong_core GTest::gtest_main)
 gtest_discover_tests(vkphong_flip_tests DISCOVERY_MODE PRE_TEST)
 
 # Image comparison, heatmap, regress manifest and reports: no device.
-add_executable(vkphong_compare_tests compare_test.cpp sharding_test.cpp)
+add_executable(vkphong_compare_tests compare_test.cpp sharding_test.cpp regress_device_goldens_test.cpp)
 target_link_libraries(vkphong_compare_tests PRIVATE vkphong_core GTest::gtest_main)
 gtest_discover_tests(vkphong_compare_tests DISCOVERY_MODE PRE_TEST)
 

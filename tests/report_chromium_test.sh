@@ -36,8 +36,8 @@ run_chromium --window-size=1280,2400 --hide-scrollbars --screenshot="$TMP/shot.p
   die "chromium --screenshot failed: $(tail -3 "$TMP/chromium.log")"
 [ -s "$TMP/shot.png" ] || die "no screenshot"
 
-python3 - "$TMP/dom.html" "$TMP/shot.png" "$TMP/out" <<'PY' || exit 1
-import os, re, struct, sys, zlib
+TESTS_DIR=$(dirname "$0") PYTHONDONTWRITEBYTECODE=1 python3 - "$TMP/dom.html" "$TMP/shot.png" "$TMP/out" <<'PY' || exit 1
+import os, re, sys
 dom, shot, out = sys.argv[1:4]
 html = open(dom).read()
 def fail(msg):
@@ -63,35 +63,10 @@ if not re.search(r'<testsuites name="vkphong regress" tests="3" failures="1" err
     fail("the merged junit.xml's totals")
 print("ok: merged DOM shows the 3 cases, failure first, pass collapsed, with their images and figures")
 
-# Decode the screenshot (8-bit RGB or RGBA PNG).
-data = open(shot, "rb").read()
-assert data[:8] == b"\x89PNG\r\n\x1a\n"
-pos, idat, w = 8, b"", 0
-while pos < len(data):
-    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-    body = data[pos + 8:pos + 8 + n]
-    if kind == b"IHDR":
-        w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
-        assert depth == 8 and ctype in (2, 6), (depth, ctype)
-        bpp = 3 if ctype == 2 else 4
-    elif kind == b"IDAT":
-        idat += body
-    pos += 12 + n
-raw = zlib.decompress(idat)
+sys.path.insert(0, os.environ["TESTS_DIR"])
+import report_screenshot
+w, h, bpp, rows = report_screenshot.rows(shot)
 stride = w * bpp
-rows, prev = [], bytearray(stride)
-for y in range(h):
-    f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-    for i in range(stride):
-        a = line[i - bpp] if i >= bpp else 0
-        b, c = prev[i], prev[i - bpp] if i >= bpp else 0
-        if f == 1: line[i] = (line[i] + a) & 255
-        elif f == 2: line[i] = (line[i] + b) & 255
-        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-        elif f == 4:
-            p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-    rows.append(line); prev = line
 def count(rgb, tol=3):
     n = 0
     for line in rows:

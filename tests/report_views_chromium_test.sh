@@ -53,8 +53,8 @@ HTML
 run_chromium --dump-dom "file://$TMP/out/driven.html" >"$TMP/dom.html" || die "chromium --dump-dom failed: $(tail -3 "$TMP/chromium.log")"
 run_chromium --window-size=900,900 --hide-scrollbars --screenshot="$TMP/shot.png" "file://$TMP/out/report.html" >/dev/null ||
   die "chromium --screenshot failed: $(tail -3 "$TMP/chromium.log")"
-python3 - "$TMP/dom.html" "$TMP/shot.png" <<'PY' || exit 1
-import html, json, re, struct, sys, zlib
+TESTS_DIR=$(dirname "$0") PYTHONDONTWRITEBYTECODE=1 python3 - "$TMP/dom.html" "$TMP/shot.png" <<'PY' || exit 1
+import html, json, os, re, sys
 dom = open(sys.argv[1]).read()
 def fail(msg):
     print("FAIL: " + msg); sys.exit(1)
@@ -79,23 +79,10 @@ for step, want in exp.items():
 if re.search(r'id="case-passing-phong".*?class="views"', dom.split('id="case-failing-gouraud"')[0], re.S):
     fail("the passing case has compare views")
 print("ok: keys 1-4 choose slide/blend/toggle/error map, Left/Right move the divider and the blend, Space flips the toggle, Right on the tabs moves on")
-data = open(sys.argv[2], "rb").read()
-pos, idat, ihdr = 8, b"", None
-while pos < len(data):
-    n, t = struct.unpack(">I4s", data[pos:pos + 8]); body = data[pos + 8:pos + 8 + n]; pos += 12 + n
-    if t == b"IHDR": ihdr = struct.unpack(">IIBBBBB", body)
-    if t == b"IDAT": idat += body
-w, h, depth, ctype = ihdr[:4]
-bpp = {2: 3, 6: 4}[ctype]
-raw, stride, prev, found = zlib.decompress(idat), w * bpp, bytearray(w * bpp), 0
-for y in range(h):
-    f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-    for i in range(stride):
-        a = line[i - bpp] if i >= bpp else 0; b = prev[i]; c = prev[i - bpp] if i >= bpp else 0
-        p = a + b - c; pr = a if abs(p - a) <= abs(p - b) and abs(p - a) <= abs(p - c) else b if abs(p - b) <= abs(p - c) else c
-        line[i] = (line[i] + [0, a, b, (a + b) // 2, pr][f]) & 255
-    found += sum(1 for x in range(w) if tuple(line[x * bpp:x * bpp + 3]) == (0xf9, 0xa8, 0x25))
-    prev = line
+sys.path.insert(0, os.environ["TESTS_DIR"])
+import report_screenshot
+w, h, bpp, rows = report_screenshot.rows(sys.argv[2])
+found = sum(1 for line in rows for x in range(w) if tuple(line[x * bpp:x * bpp + 3]) == (0xf9, 0xa8, 0x25))
 if found < 100: fail("the screenshot shows no slide divider (%d divider-coloured pixels)" % found)
 print("ok: the screenshot shows the slide view's divider (%d pixels)" % found)
 PY

@@ -108,7 +108,7 @@ Manifest load_manifest_for_run(const std::string& path) {
 // Every file the run writes at the end, declared in `outputs` before any case
 // (refused at once when unwritable, colliding or an input) and committed
 // together after the cases: the reports and, with --update, the new goldens.
-void declare_outputs(const Manifest& m, const std::vector<size_t>& selected, const ReportPaths& paths, bool user_junit,
+void declare_regress_outputs(const Manifest& m, const std::vector<size_t>& selected, const ReportPaths& paths, bool user_junit,
                      RunOptions& run, OutputSet& outputs, MadeFolders& made) {
   // Inside OUT regress owns the tree: a link, FIFO or device at a report's
   // name is replaced, never followed. A --junit FILE is the user's own.
@@ -179,7 +179,7 @@ int run_manifest(const Args& args) {
   const ReportPaths paths{args.value("--junit").value_or(run.out_dir + "/junit.xml"), run.out_dir + "/report.html",
                           run.out_dir + "/results.json"};
   OutputSet outputs;
-  declare_outputs(m, selected, paths, args.value("--junit").has_value(), run, outputs, made);
+  declare_regress_outputs(m, selected, paths, args.value("--junit").has_value(), run, outputs, made);
 
   made.keep();
   const std::vector<CaseResult> results = run_cases(m, selected, run);

@@ -93,8 +93,8 @@ ChosenGolden choose_golden(const std::string& golden, const std::string& golden_
 }
 
 bool is_device_golden_of(const std::string& file, const std::string& golden) {
-  const fs::path f(file), g(golden);
-  if (f.parent_path().lexically_normal() != g.parent_path().lexically_normal()) return false;
+  const fs::path f = fs::path(file).lexically_normal(), g = fs::path(golden).lexically_normal();
+  if (f.parent_path() != g.parent_path()) return false;
   const bool exr = g.extension() == ".exr";
   const std::string prefix = (exr ? g.stem().string() : g.filename().string()) + "@";
   const std::string name = f.filename().string();

@@ -41,6 +41,42 @@ std::string row(const std::string& k, const std::string& v) {
   return "<tr><th>" + html_escape(k) + "</th><td>" + html_escape(v) + "</td></tr>";
 }
 
+// The case's settings and figures as a table.
+std::string case_table(const CaseResult& r) {
+  const Case& c = *r.c;
+  std::string h = "<table>" + row("scene", c.scene_as_written) +
+       row("render", (c.shading.empty() ? "per-material shading" : c.shading + " shading") + ", " +
+                         (c.specular.empty() ? "per-material specular" : c.specular + " specular") + ", " + c.size +
+                         ", precision " + (c.precision.empty() ? "default" : c.precision) + (c.half ? ", half EXR" : ", float EXR"));
+  if (!c.options.empty()) {
+    std::string opts;
+    for (const auto& o : c.options) opts += (opts.empty() ? "" : " ") + o;
+    h += row("options", opts);
+  }
+  h += row("golden", c.golden_as_written + (c.golden_choice.why.empty() ? "" : ": " + c.golden_choice.why));
+  const auto& t = c.thresholds;
+  h += row("thresholds", "fail " + fmt(t.fail) + " (relative " + fmt(t.fail_relative) + "), fail_percent " +
+                             fmt(t.fail_percent) + "%, hard_fail " + fmt(t.hard_fail));
+  if (r.compare) {
+    const auto& k = *r.compare;
+    h += row("mean error", fmt(k.mean_error)) + row("RMS error", fmt(k.rms_error)) + row("PSNR", fmt(k.psnr) + " dB") +
+         row("max error", fmt(k.max_error) + " at (" + std::to_string(k.max_x) + ", " + std::to_string(k.max_y) +
+                              ", " + k.max_channel + ")") +
+         row("relative error", "mean " + fmt(k.mean_relative_error) + ", max " + fmt(k.max_relative_error)) +
+         row("pixels over fail", std::to_string(k.fail_pixels) + " (" + fmt(k.fail_pixel_percent) + "%)") +
+         row("pixels over warn", std::to_string(k.warn_pixels) + " (" + fmt(k.warn_pixel_percent) + "%)");
+  }
+  if (r.flip)  // the case's FLIP check
+    h += row("FLIP", "mean " + fmt(r.flip->stats.mean) + ", median " + fmt(r.flip->stats.median) + ", p99 " +
+                         fmt(r.flip->stats.p99) + ", max " + fmt(r.flip->stats.max));
+  if (c.percentile) h += row("percentile", "p" + fmt(c.percentile->p) + " <= " + fmt(c.percentile->max));
+  if (!c.mask.empty()) h += row("mask", std::to_string(c.mask.rects.size()) + " rectangles" +
+                                            (c.mask.image.empty() ? "" : ", image " + c.mask.image_as_written) +
+                                            " (not compared; hatched blue in the heatmap)");
+  h += "</table>\n";
+  return h;
+}
+
 }  // namespace
 
 std::string html_page(const std::string& title, const std::vector<std::string>& outcomes, const std::string& note,
@@ -83,36 +119,7 @@ std::string html_report(const std::string& title, const std::vector<CaseResult>&
     if (r->outcome == Outcome::Pass) h += "<details><summary>figures and images</summary>\n";
     h += "<p class=\"message\">" + html_escape(r->message) + "</p>\n";
     if (!r->was.empty()) h += "<p class=\"message\">was: " + html_escape(r->was) + "</p>\n";
-    h += "<table>" + row("scene", c.scene_as_written) +
-         row("render", (c.shading.empty() ? "per-material shading" : c.shading + " shading") + ", " +
-                           (c.specular.empty() ? "per-material specular" : c.specular + " specular") + ", " + c.size +
-                           ", precision " + (c.precision.empty() ? "default" : c.precision) + (c.half ? ", half EXR" : ", float EXR"));
-    if (!c.options.empty()) {
-      std::string opts;
-      for (const auto& o : c.options) opts += (opts.empty() ? "" : " ") + o;
-      h += row("options", opts);
-    }
-    h += row("golden", c.golden_as_written + (c.golden_choice.why.empty() ? "" : ": " + c.golden_choice.why));
-    const auto& t = c.thresholds;
-    h += row("thresholds", "fail " + fmt(t.fail) + " (relative " + fmt(t.fail_relative) + "), fail_percent " +
-                               fmt(t.fail_percent) + "%, hard_fail " + fmt(t.hard_fail));
-    if (r->compare) {
-      const auto& k = *r->compare;
-      h += row("mean error", fmt(k.mean_error)) + row("RMS error", fmt(k.rms_error)) + row("PSNR", fmt(k.psnr) + " dB") +
-           row("max error", fmt(k.max_error) + " at (" + std::to_string(k.max_x) + ", " + std::to_string(k.max_y) +
-                                ", " + k.max_channel + ")") +
-           row("relative error", "mean " + fmt(k.mean_relative_error) + ", max " + fmt(k.max_relative_error)) +
-           row("pixels over fail", std::to_string(k.fail_pixels) + " (" + fmt(k.fail_pixel_percent) + "%)") +
-           row("pixels over warn", std::to_string(k.warn_pixels) + " (" + fmt(k.warn_pixel_percent) + "%)");
-    }
-    if (r->flip)  // the case's FLIP check
-      h += row("FLIP", "mean " + fmt(r->flip->stats.mean) + ", median " + fmt(r->flip->stats.median) + ", p99 " +
-                           fmt(r->flip->stats.p99) + ", max " + fmt(r->flip->stats.max));
-    if (c.percentile) h += row("percentile", "p" + fmt(c.percentile->p) + " <= " + fmt(c.percentile->max));
-    if (!c.mask.empty()) h += row("mask", std::to_string(c.mask.rects.size()) + " rectangles" +
-                                              (c.mask.image.empty() ? "" : ", image " + c.mask.image_as_written) +
-                                              " (not compared; hatched blue in the heatmap)");
-    h += "</table>\n";
+    h += case_table(*r);
     if (is_failure(r->outcome) && !r->golden_png.empty() && !r->new_png.empty())  // slide, blend, toggle, error map
       h += report_views(c.name, r->golden_png, r->new_png, r->heatmap_png);
     if (r->outcome != Outcome::Skipped) {

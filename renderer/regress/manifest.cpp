@@ -130,6 +130,88 @@ std::string resolve(const std::string& dir, const std::string& p) {
   return (fs::path(dir) / p).lexically_normal().string();
 }
 
+// "defaults": any case key but name, scene and golden.
+Case read_manifest_defaults(const Context& cx, const json& root, const Manifest& m) {
+  Case defaults;
+  defaults.size = "160x120";
+  if (!root.contains("defaults")) return defaults;
+  const json& d = root["defaults"];
+  check_keys(cx, d, "defaults",
+             {"shading", "specular", "size", "precision", "half", "options", "thresholds", "flip", "channels", "timeout", "mask", "percentile",
+              "time", "animation"});
+  defaults.shading = get_string(cx, d, "shading", "defaults", "");
+  defaults.specular = get_string(cx, d, "specular", "defaults", "");
+  defaults.size = get_string(cx, d, "size", "defaults", defaults.size);
+  defaults.precision = get_string(cx, d, "precision", "defaults", defaults.precision);
+  defaults.half = get_bool(cx, d, "half", "defaults", defaults.half);
+  defaults.options = get_strings(cx, d, "options", "defaults", {});
+  check_options(cx, defaults.options, "defaults");
+  defaults.timeout_seconds = get_timeout(cx, d, "defaults", defaults.timeout_seconds);
+  defaults.time = get_time(cx, d, "defaults", defaults.time);
+  defaults.animation = get_string(cx, d, "animation", "defaults", defaults.animation);
+  defaults.channels = get_strings(cx, d, "channels", "defaults", {});
+  if (d.contains("thresholds"))
+    defaults.thresholds = read_thresholds(cx, d["thresholds"], "defaults.thresholds", defaults.thresholds);
+  if (d.contains("flip")) defaults.flip = read_flip_check(d["flip"], cx.file, "defaults.flip", FlipCheck{});
+  if (d.contains("mask")) defaults.mask = read_mask(d["mask"], cx.file, "defaults.mask", m.dir);
+  if (d.contains("percentile")) defaults.percentile = read_percentile_check(d["percentile"], cx.file, "defaults.percentile");
+  return defaults;
+}
+
+// cases[i] over the defaults: every key checked, paths resolved; its name not one of `names` (then added).
+Case read_manifest_case(const Context& cx, const json& c, const std::string& where, const Case& defaults,
+                        const Manifest& m, std::set<std::string>& names) {
+  check_keys(cx, c, where,
+             {"name", "scene", "shading", "specular", "size", "precision", "half", "options", "golden",
+              "thresholds", "flip", "channels", "comment", "timeout", "mask", "percentile",
+              "time", "animation"});
+  Case k = defaults;
+  k.name = get_string(cx, c, "name", where, "");
+  if (k.name.empty() || k.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") !=
+                            std::string::npos || k.name[0] == '.')
+    cx.bad(where + ".name", "expected a name of letters, digits, '.', '_' and '-' (not starting with '.')");
+  if (!names.insert(k.name).second) cx.bad(where + ".name", "\"" + k.name + "\" is used twice");
+  k.scene_as_written = get_string(cx, c, "scene", where, "");
+  if (k.scene_as_written.empty()) cx.bad(where + ".scene", "missing");
+  if (k.scene_as_written[0] == '-')
+    cx.bad(where + ".scene", "\"" + k.scene_as_written + "\" starts with '-' (it would read as an option); write ./" +
+                                 k.scene_as_written);
+  k.scene = resolve(m.dir, k.scene_as_written);
+  for (const auto& [var, dir] : {std::pair{"${assets}/", &m.assets_dir}, std::pair{"${assets_next}/", &m.assets_next_dir}}) {
+    const std::string prefix = var;
+    if (k.scene_as_written.rfind(prefix, 0) != 0) continue;
+    k.uses_assets = true;
+    std::string rest = k.scene_as_written.substr(prefix.size());
+    while (!rest.empty() && rest[0] == '/') rest.erase(0, 1);
+    k.scene = (fs::path(*dir) / rest).lexically_normal().string();
+  }
+  k.shading = get_string(cx, c, "shading", where, k.shading);
+  if (!k.shading.empty() && !parse_shading_model(k.shading))
+    cx.bad(where + ".shading", "\"" + k.shading + "\": expected one of " + std::string(shading_model_names()));
+  k.specular = get_string(cx, c, "specular", where, k.specular);
+  if (!k.specular.empty() && k.specular != "phong" && k.specular != "blinn")
+    cx.bad(where + ".specular", "\"" + k.specular + "\": expected phong or blinn");
+  k.size = get_string(cx, c, "size", where, k.size);
+  check_size(cx, k.size, where + ".size");
+  k.precision = get_string(cx, c, "precision", where, k.precision);
+  if (!k.precision.empty() && k.precision != "fp16" && k.precision != "fp32" && k.precision != "fp64")
+    cx.bad(where + ".precision", "\"" + k.precision + "\": expected fp16, fp32 or fp64");
+  k.half = get_bool(cx, c, "half", where, k.half);
+  k.options = get_strings(cx, c, "options", where, k.options);
+  check_options(cx, k.options, where + " (\"" + k.name + "\")");
+  k.timeout_seconds = get_timeout(cx, c, where, k.timeout_seconds);
+  k.time = get_time(cx, c, where, k.time);
+  k.animation = get_string(cx, c, "animation", where, k.animation);
+  k.channels = get_strings(cx, c, "channels", where, k.channels);
+  k.golden_as_written = get_string(cx, c, "golden", where, k.name + ".exr");
+  k.golden = resolve(m.dir, k.golden_as_written);
+  if (c.contains("thresholds")) k.thresholds = read_thresholds(cx, c["thresholds"], where + ".thresholds", k.thresholds);
+  if (c.contains("flip")) k.flip = read_flip_check(c["flip"], cx.file, where + ".flip", k.flip.value_or(FlipCheck{}));
+  if (c.contains("percentile")) k.percentile = read_percentile_check(c["percentile"], cx.file, where + ".percentile");
+  if (c.contains("mask")) k.mask = read_mask(c["mask"], cx.file, where + ".mask", m.dir);  // replaces the default
+  return k;
+}
+
 }  // namespace
 
 Manifest load_manifest(const std::string& path) {
@@ -158,85 +240,12 @@ Manifest load_manifest(const std::string& path) {
   if (!m.golden_device.empty() && device_slug(m.golden_device) != m.golden_device)
     cx.bad("golden_device", "\"" + m.golden_device + "\": expected a driver name as regress writes it (e.g. llvmpipe)");
 
-  Case defaults;
-  defaults.size = "160x120";
-  if (root.contains("defaults")) {
-    const json& d = root["defaults"];
-    check_keys(cx, d, "defaults",
-               {"shading", "specular", "size", "precision", "half", "options", "thresholds", "flip", "channels", "timeout", "mask", "percentile",
-                "time", "animation"});
-    defaults.shading = get_string(cx, d, "shading", "defaults", "");
-    defaults.specular = get_string(cx, d, "specular", "defaults", "");
-    defaults.size = get_string(cx, d, "size", "defaults", defaults.size);
-    defaults.precision = get_string(cx, d, "precision", "defaults", defaults.precision);
-    defaults.half = get_bool(cx, d, "half", "defaults", defaults.half);
-    defaults.options = get_strings(cx, d, "options", "defaults", {});
-    check_options(cx, defaults.options, "defaults");
-    defaults.timeout_seconds = get_timeout(cx, d, "defaults", defaults.timeout_seconds);
-    defaults.time = get_time(cx, d, "defaults", defaults.time);
-    defaults.animation = get_string(cx, d, "animation", "defaults", defaults.animation);
-    defaults.channels = get_strings(cx, d, "channels", "defaults", {});
-    if (d.contains("thresholds"))
-      defaults.thresholds = read_thresholds(cx, d["thresholds"], "defaults.thresholds", defaults.thresholds);
-    if (d.contains("flip")) defaults.flip = read_flip_check(d["flip"], cx.file, "defaults.flip", FlipCheck{});
-    if (d.contains("mask")) defaults.mask = read_mask(d["mask"], cx.file, "defaults.mask", m.dir);
-    if (d.contains("percentile")) defaults.percentile = read_percentile_check(d["percentile"], cx.file, "defaults.percentile");
-  }
-
+  const Case defaults = read_manifest_defaults(cx, root, m);
   if (!root.contains("cases") || !root["cases"].is_array()) cx.bad("cases", "expected an array of cases");
   std::set<std::string> names;
   for (size_t i = 0; i < root["cases"].size(); ++i) {
-    const json& c = root["cases"][i];
     const std::string where = "cases[" + std::to_string(i) + "]";
-    check_keys(cx, c, where,
-               {"name", "scene", "shading", "specular", "size", "precision", "half", "options", "golden",
-                "thresholds", "flip", "channels", "comment", "timeout", "mask", "percentile",
-                "time", "animation"});
-    Case k = defaults;
-    k.name = get_string(cx, c, "name", where, "");
-    if (k.name.empty() || k.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") !=
-                              std::string::npos || k.name[0] == '.')
-      cx.bad(where + ".name", "expected a name of letters, digits, '.', '_' and '-' (not starting with '.')");
-    if (!names.insert(k.name).second) cx.bad(where + ".name", "\"" + k.name + "\" is used twice");
-    k.scene_as_written = get_string(cx, c, "scene", where, "");
-    if (k.scene_as_written.empty()) cx.bad(where + ".scene", "missing");
-    if (k.scene_as_written[0] == '-')
-      cx.bad(where + ".scene", "\"" + k.scene_as_written + "\" starts with '-' (it would read as an option); write ./" +
-                                   k.scene_as_written);
-    k.scene = resolve(m.dir, k.scene_as_written);
-    for (const auto& [var, dir] : {std::pair{"${assets}/", &m.assets_dir}, std::pair{"${assets_next}/", &m.assets_next_dir}}) {
-      const std::string prefix = var;
-      if (k.scene_as_written.rfind(prefix, 0) != 0) continue;
-      k.uses_assets = true;
-      std::string rest = k.scene_as_written.substr(prefix.size());
-      while (!rest.empty() && rest[0] == '/') rest.erase(0, 1);
-      k.scene = (fs::path(*dir) / rest).lexically_normal().string();
-    }
-    k.shading = get_string(cx, c, "shading", where, k.shading);
-    if (!k.shading.empty() && !parse_shading_model(k.shading))
-      cx.bad(where + ".shading", "\"" + k.shading + "\": expected one of " + std::string(shading_model_names()));
-    k.specular = get_string(cx, c, "specular", where, k.specular);
-    if (!k.specular.empty() && k.specular != "phong" && k.specular != "blinn")
-      cx.bad(where + ".specular", "\"" + k.specular + "\": expected phong or blinn");
-    k.size = get_string(cx, c, "size", where, k.size);
-    check_size(cx, k.size, where + ".size");
-    k.precision = get_string(cx, c, "precision", where, k.precision);
-    if (!k.precision.empty() && k.precision != "fp16" && k.precision != "fp32" && k.precision != "fp64")
-      cx.bad(where + ".precision", "\"" + k.precision + "\": expected fp16, fp32 or fp64");
-    k.half = get_bool(cx, c, "half", where, k.half);
-    k.options = get_strings(cx, c, "options", where, k.options);
-    check_options(cx, k.options, where + " (\"" + k.name + "\")");
-    k.timeout_seconds = get_timeout(cx, c, where, k.timeout_seconds);
-    k.time = get_time(cx, c, where, k.time);
-    k.animation = get_string(cx, c, "animation", where, k.animation);
-    k.channels = get_strings(cx, c, "channels", where, k.channels);
-    k.golden_as_written = get_string(cx, c, "golden", where, k.name + ".exr");
-    k.golden = resolve(m.dir, k.golden_as_written);
-    if (c.contains("thresholds")) k.thresholds = read_thresholds(cx, c["thresholds"], where + ".thresholds", k.thresholds);
-    if (c.contains("flip")) k.flip = read_flip_check(c["flip"], cx.file, where + ".flip", k.flip.value_or(FlipCheck{}));
-    if (c.contains("percentile")) k.percentile = read_percentile_check(c["percentile"], cx.file, where + ".percentile");
-    if (c.contains("mask")) k.mask = read_mask(c["mask"], cx.file, where + ".mask", m.dir);  // replaces the default
-    m.cases.push_back(k);
+    m.cases.push_back(read_manifest_case(cx, root["cases"][i], where, defaults, m, names));
   }
   return m;
 }

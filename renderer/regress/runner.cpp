@@ -166,6 +166,143 @@ void stage_golden(const Case& c, const Image& image, OutputSet& goldens) {
   goldens.stage(c.golden, encode_exr(c.golden, image, o, report));
 }
 
+// A case's working files: OUT/cases/NAME/ and its paths relative to OUT.
+struct CaseFiles {
+  fs::path dir;
+  std::string rel;  // "cases/NAME/"
+  std::string path(const char* name) const { return (dir / name).string(); }
+};
+
+void mark_updated(const Case& c, const Image& fresh, OutputSet& goldens, const std::string& was, const std::string& verb,
+                  CaseResult& r) {
+  stage_golden(c, fresh, goldens);
+  r.outcome = Outcome::Updated;
+  r.was = was;
+  r.message = verb + ": " + c.golden;
+}
+
+// Renders the case into new.exr; false (r an error, with the render's line) when the render failed.
+bool render_new(const Case& c, const RunOptions& o, const CaseFiles& f, std::chrono::steady_clock::time_point start,
+                CaseResult& r) {
+  own_folder(f.dir.string());  // OUT/cases/NAME: a link there is replaced, never followed
+  clear_case_files(f.dir.string());
+  const double timeout = o.timeout_seconds > 0 ? o.timeout_seconds : c.timeout_seconds;
+  CaseLog log(f.dir.string());
+  const ChildExit child = run_child(o.vkphong, render_arguments(c, f.path("new.exr")), log.fd(), timeout);
+  log.finish();
+  r.render_log = f.rel + "render.log";
+  r.render_seconds = seconds_since(start);
+  if (!child.timed_out && child.status == 0) return true;
+  r.outcome = Outcome::Error;
+  char limit[32];
+  std::snprintf(limit, sizeof limit, "%g", timeout);
+  r.message = child.timed_out ? "render timed out after " + std::string(limit) + " s (killed)"
+                              : "render failed (exit " + std::to_string(child.status) + "): " +
+                                    log_summary(f.path("render.log"));
+  return false;
+}
+
+// No golden: written with --update (never with CI=true), else missing.
+void no_golden(const Case& c, const RunOptions& o, const Image& fresh, CaseResult& r) {
+  if (o.update && !o.no_new_goldens) {
+    mark_updated(c, fresh, *o.goldens, "missing", "golden written", r);
+    return;
+  }
+  r.outcome = Outcome::Missing;
+  const bool other_renderer = c.golden_choice.level == GoldenLevel::None;
+  r.message = "no golden at " + c.golden + (other_renderer ? " (" + c.golden_choice.why + ")" : "") +
+              (o.no_new_goldens ? " (CI=true: never written in CI; run --update locally and commit it)"
+                                : " (vkphong regress --update writes it)");
+}
+
+// What the comparison judged: the golden, the render as compared (masked
+// pixels given the golden's values) and the mask (1 = not compared).
+struct Judged {
+  Image golden, masked;
+  const Image* render = nullptr;
+  std::vector<unsigned char> ignored;
+};
+
+// Reads the golden, writes its preview, compares; an unreadable or
+// incomparable golden is an error (with --update: rewritten, false returned).
+bool compare_with_golden(const Case& c, const RunOptions& o, const CaseFiles& f, const Image& fresh, Judged& j,
+                         CaseResult& r) {
+  j.render = &fresh;
+  try {
+    j.golden = read_exr(c.golden);
+    write_owned(f.path("golden.png"), encode_png_preview(f.path("golden.png"), j.golden, 0.0, ToneCurve::Neutral));
+    r.golden_png = f.rel + "golden.png";
+    if (!c.mask.empty()) {  // masked pixels: the golden's own values, then left out of every figure
+      j.ignored = mask_pixels(c.mask, fresh.width, fresh.height);
+      j.masked = fresh;  // a copy: --update stages the render as it is
+      hide_masked(j.ignored, j.golden, j.masked);
+      j.render = &j.masked;
+    }
+    r.compare = compare_images(j.golden, *j.render, c.thresholds, c.channels);
+    if (!j.ignored.empty()) discount_masked(j.ignored, c.thresholds, *r.compare);
+  } catch (const Error& e) {
+    if (!o.update) throw;
+    mark_updated(c, fresh, *o.goldens, std::string("cannot compare: ") + e.what(), "golden rewritten", r);
+    return false;
+  }
+  return true;
+}
+
+void write_case_heatmap(const Case& c, const CaseFiles& f, const Judged& j, CaseResult& r) {
+  HeatmapOptions heat;
+  heat.mark = c.thresholds.fail;
+  // The scale reaches at least twice the fail threshold, so that noise below it stays dark.
+  heat.scale_max = std::max(heatmap_scale(*r.compare, {}), 2 * c.thresholds.fail);
+  r.heatmap_scale = heat.scale_max;
+  if (!j.ignored.empty()) heat.ignored = &j.ignored;
+  write_owned(f.path("heatmap.png"), encode_heatmap(f.path("heatmap.png"), *r.compare, heat));
+  r.heatmap_png = f.rel + "heatmap.png";
+}
+
+// idiff's verdict, or FLIP's, or the percentile's (beside FLIP the worse
+// decides; alone it replaces idiff's); r.message says which.
+Verdict decide(const Case& c, const Judged& j, CaseResult& r) {
+  r.message = verdict_line(*r.compare, c.thresholds);
+  Verdict verdict = r.compare->verdict;
+  if (c.flip) {
+    r.flip = compare_flip(j.golden, *j.render, c.flip->settings, c.flip->thresholds);
+    if (!j.ignored.empty()) discount_masked(j.ignored, c.flip->thresholds, *r.flip);
+    r.flip->error = {};
+    r.message = flip_verdict_line(*r.flip, c.flip->thresholds) + " (idiff: " + r.message + ")";
+    verdict = r.flip->verdict;
+  }
+  if (c.percentile) {
+    const PercentileResult pr = check_percentile(*r.compare, j.ignored, *c.percentile);
+    const std::string line = percentile_verdict_line(pr, *c.percentile);
+    verdict = c.flip ? std::max(verdict, pr.verdict) : pr.verdict;
+    r.message = c.flip ? line + "; " + r.message : line + " (idiff: " + r.message + ")";
+  }
+  return verdict;
+}
+
+// Renders, compares and judges one case (its files in OUT/cases/NAME/).
+void judge_case(const Case& c, const RunOptions& o, const CaseFiles& f, std::chrono::steady_clock::time_point start,
+                CaseResult& r) {
+  if (!render_new(c, o, f, start, r)) return;
+  r.new_exr = f.rel + "new.exr";
+  const Image fresh = read_exr(f.path("new.exr"));
+  // As render --png shows it: the default tone curve.
+  write_owned(f.path("new.png"), encode_png_preview(f.path("new.png"), fresh, 0.0, ToneCurve::Neutral));
+  r.new_png = f.rel + "new.png";
+  if (!fs::exists(c.golden)) return no_golden(c, o, fresh, r);
+  Judged j;
+  if (!compare_with_golden(c, o, f, fresh, j, r)) return;
+  write_case_heatmap(c, f, j, r);
+  switch (decide(c, j, r)) {
+    case Verdict::Pass: r.outcome = Outcome::Pass; break;
+    case Verdict::Warn: r.outcome = Outcome::Warn; break;
+    case Verdict::Fail:
+      if (o.update) mark_updated(c, fresh, *o.goldens, r.message, "golden rewritten", r);
+      else r.outcome = Outcome::Fail;
+      break;
+  }
+}
+
 CaseResult run_case(const Case& c, const RunOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   CaseResult r;
@@ -176,113 +313,9 @@ CaseResult run_case(const Case& c, const RunOptions& o) {
     r.message = "asset not found: " + c.scene + " (set VKPHONG_ASSETS to the assets folder)";
     return r;
   }
-  const fs::path dir = fs::path(o.out_dir) / "cases" / c.name;
-  const std::string rel = "cases/" + c.name + "/";
-  const std::string new_exr = (dir / "new.exr").string();
+  const CaseFiles files{fs::path(o.out_dir) / "cases" / c.name, "cases/" + c.name + "/"};
   try {
-    own_folder(dir.string());  // OUT/cases/NAME: a link there is replaced, never followed
-    clear_case_files(dir.string());
-    const double timeout = o.timeout_seconds > 0 ? o.timeout_seconds : c.timeout_seconds;
-    CaseLog log(dir.string());
-    const ChildExit child = run_child(o.vkphong, render_arguments(c, new_exr), log.fd(), timeout);
-    log.finish();
-    r.render_log = rel + "render.log";
-    r.render_seconds = seconds_since(start);
-    if (child.timed_out || child.status != 0) {
-      r.outcome = Outcome::Error;
-      char limit[32];
-      std::snprintf(limit, sizeof limit, "%g", timeout);
-      r.message = child.timed_out ? "render timed out after " + std::string(limit) + " s (killed)"
-                                  : "render failed (exit " + std::to_string(child.status) + "): " +
-                                        log_summary((dir / "render.log").string());
-      r.seconds = seconds_since(start);
-      return r;
-    }
-    r.new_exr = rel + "new.exr";
-    const Image fresh = read_exr(new_exr);
-    // As render --png shows it: the default tone curve.
-    write_owned((dir / "new.png").string(), encode_png_preview((dir / "new.png").string(), fresh, 0.0, ToneCurve::Neutral));
-    r.new_png = rel + "new.png";
-
-    if (!fs::exists(c.golden)) {
-      if (o.update && !o.no_new_goldens) {
-        stage_golden(c, fresh, *o.goldens);
-        r.outcome = Outcome::Updated;
-        r.was = "missing";
-        r.message = "golden written: " + c.golden;
-      } else {
-        r.outcome = Outcome::Missing;
-        const bool other_renderer = c.golden_choice.level == GoldenLevel::None;
-        r.message = "no golden at " + c.golden + (other_renderer ? " (" + c.golden_choice.why + ")" : "") +
-                    (o.no_new_goldens ? " (CI=true: never written in CI; run --update locally and commit it)"
-                                      : " (vkphong regress --update writes it)");
-      }
-      r.seconds = seconds_since(start);
-      return r;
-    }
-    Image golden;
-    std::vector<unsigned char> ignored;  // the mask: 1 = not compared
-    Image masked;
-    const Image* judged = &fresh;        // what is compared: the render, masked
-    try {
-      golden = read_exr(c.golden);
-      write_owned((dir / "golden.png").string(),
-                  encode_png_preview((dir / "golden.png").string(), golden, 0.0, ToneCurve::Neutral));
-      r.golden_png = rel + "golden.png";
-      if (!c.mask.empty()) {  // masked pixels: the golden's own values, then left out of every figure
-        ignored = mask_pixels(c.mask, fresh.width, fresh.height);
-        masked = fresh;  // a copy: --update stages the render as it is
-        hide_masked(ignored, golden, masked);
-        judged = &masked;
-      }
-      r.compare = compare_images(golden, *judged, c.thresholds, c.channels);
-      if (!ignored.empty()) discount_masked(ignored, c.thresholds, *r.compare);
-    } catch (const Error& e) {
-      if (!o.update) throw;
-      stage_golden(c, fresh, *o.goldens);
-      r.outcome = Outcome::Updated;
-      r.was = std::string("cannot compare: ") + e.what();
-      r.message = "golden rewritten: " + c.golden;
-      r.seconds = seconds_since(start);
-      return r;
-    }
-    HeatmapOptions heat;
-    heat.mark = c.thresholds.fail;
-    // The scale reaches at least twice the fail threshold, so that noise below it stays dark.
-    heat.scale_max = std::max(heatmap_scale(*r.compare, {}), 2 * c.thresholds.fail);
-    r.heatmap_scale = heat.scale_max;
-    if (!ignored.empty()) heat.ignored = &ignored;
-    write_owned((dir / "heatmap.png").string(), encode_heatmap((dir / "heatmap.png").string(), *r.compare, heat));
-    r.heatmap_png = rel + "heatmap.png";
-    r.message = verdict_line(*r.compare, c.thresholds);
-    Verdict verdict = r.compare->verdict;
-    if (c.flip) {
-      r.flip = compare_flip(golden, *judged, c.flip->settings, c.flip->thresholds);
-      if (!ignored.empty()) discount_masked(ignored, c.flip->thresholds, *r.flip);
-      r.flip->error = {};
-      r.message = flip_verdict_line(*r.flip, c.flip->thresholds) + " (idiff: " + r.message + ")";
-      verdict = r.flip->verdict;
-    }
-    if (c.percentile) {  // beside FLIP the worse decides; alone it replaces idiff's verdict
-      const PercentileResult pr = check_percentile(*r.compare, ignored, *c.percentile);
-      const std::string line = percentile_verdict_line(pr, *c.percentile);
-      verdict = c.flip ? std::max(verdict, pr.verdict) : pr.verdict;
-      r.message = c.flip ? line + "; " + r.message : line + " (idiff: " + r.message + ")";
-    }
-    switch (verdict) {
-      case Verdict::Pass: r.outcome = Outcome::Pass; break;
-      case Verdict::Warn: r.outcome = Outcome::Warn; break;
-      case Verdict::Fail:
-        if (o.update) {
-          stage_golden(c, fresh, *o.goldens);
-          r.outcome = Outcome::Updated;
-          r.was = r.message;
-          r.message = "golden rewritten: " + c.golden;
-        } else {
-          r.outcome = Outcome::Fail;
-        }
-        break;
-    }
+    judge_case(c, o, files, start, r);
   } catch (const std::exception& e) {
     r.outcome = Outcome::Error;
     r.message = e.what();
