@@ -116,3 +116,12 @@ assert re.search(r"<th>FLIP</th><td>mean [0-9e.-]+, median", html), "no FLIP row
 assert "phong@beta@2.0.exr: this driver version" in html, "no golden choice in the merged report"
 PY
 echo "ok: --merge carries the golden choice and the FLIP figures (results.json and the report rebuilt from it)"
+regress VKPHONG_REGRESS_DEVICE=alpha "$BIN" regress "$TMP/m.json" -o "$TMP/s1-alpha" --shard 1/2
+regress "$BIN" regress --merge "$TMP/mixed" "$TMP/s0" "$TMP/s1-alpha" || die "--merge of shards on two devices"
+python3 - "$TMP/mixed/results.json" <<'PY' || die "the merged device of two devices"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["device"]["key"] == "" and r["device"]["source"] == "merge" and r["device"]["note"] == "shards on alpha, beta@2.0", r["device"]
+assert {c["name"]: c["golden_choice"]["device"] for c in r["cases"]} == {"flat": "beta@2.0", "phong": "alpha"}, r["cases"]
+PY
+echo "ok: shards on two devices merge with no device of their own; each case keeps its own"

@@ -170,6 +170,13 @@ RunInfo merged_run(ShardFolders& shards, const fs::path& out, std::vector<CaseRe
     info.seconds = std::max(info.seconds, s.run.info.seconds);  // shards run side by side
   }
   info.filtered = info.filtered || all.size() != info.manifest_cases;
+  std::set<std::string> devices;  // each case's golden_choice says its own
+  for (const ShardFolder& s : shards) devices.insert(s.run.info.device.text());
+  if (devices.size() > 1) {
+    info.device = {};
+    info.device.source = "merge";
+    for (const std::string& d : devices) info.device.note += (info.device.note.empty() ? "shards on " : ", ") + d;
+  }
   return info;
 }
 
