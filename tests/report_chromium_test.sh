@@ -8,18 +8,9 @@
 # usage: report_chromium_test.sh VKPHONG_BINARY REPO_ROOT
 # Exit 0: passed; 1: failed; 77: no chromium or no Vulkan device (ctest skip).
 set -u
-BIN=$1
-ROOT=$2
-CHROMIUM=$(command -v chromium || command -v chromium-browser || true)
-[ -n "$CHROMIUM" ] || { echo "SKIP: chromium not installed (tools/setup.sh installs Debian's chromium)"; exit 77; }
-TMP=$(mktemp -d)
-trap '[ -n "${KEEP_SHOT:-}" ] && cp "$TMP/shot.png" "$KEEP_SHOT"; rm -rf "$TMP"' EXIT
-die() { echo "FAIL: $1" >&2; exit 1; }
-source "$(dirname "$0")/no_device.sh"
-if ! "$BIN" render "$ROOT/scenes/shading_compare.gltf" -o "$TMP/probe.exr" --size 16x8 >"$TMP/err" 2>&1; then
-  skip_if_no_device "$TMP/err"
-  die "cannot render: $(head -1 "$TMP/err")"
-fi
+source "$(dirname "$0")/regress_harness.sh"
+require_chromium
+require_device
 
 cat >"$TMP/m.json" <<JSON
 {"vkphong_regress": 1, "assets": "no-such-assets",
@@ -40,18 +31,13 @@ env -u VKPHONG_ASSETS "$BIN" regress "$TMP/m.json" -o "$TMP/shard1" --shard 1/2 
 [ $? -eq 1 ] || die "the merged report's run should fail (one failing case): $(tail -1 "$TMP/stdout")"
 rm -rf "$TMP/shard0" "$TMP/shard1"  # the merged report must stand alone
 
-run_chromium() {
-  timeout 90 "$CHROMIUM" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
-    --disable-background-networking --disable-component-update --disable-sync \
-    --user-data-dir="$(mktemp -d -p "$TMP")" --allow-file-access-from-files "$@" 2>>"$TMP/chromium.log"
-}
 run_chromium --dump-dom "file://$TMP/out/report.html" >"$TMP/dom.html" || die "chromium --dump-dom failed: $(tail -3 "$TMP/chromium.log")"
 run_chromium --window-size=1280,2400 --hide-scrollbars --screenshot="$TMP/shot.png" "file://$TMP/out/report.html" >/dev/null ||
   die "chromium --screenshot failed: $(tail -3 "$TMP/chromium.log")"
 [ -s "$TMP/shot.png" ] || die "no screenshot"
 
-python3 - "$TMP/dom.html" "$TMP/shot.png" "$TMP/out" <<'PY' || exit 1
-import os, re, struct, sys, zlib
+TESTS_DIR=$(dirname "$0") PYTHONDONTWRITEBYTECODE=1 python3 - "$TMP/dom.html" "$TMP/shot.png" "$TMP/out" <<'PY' || exit 1
+import os, re, sys
 dom, shot, out = sys.argv[1:4]
 html = open(dom).read()
 def fail(msg):
@@ -77,35 +63,10 @@ if not re.search(r'<testsuites name="vkphong regress" tests="3" failures="1" err
     fail("the merged junit.xml's totals")
 print("ok: merged DOM shows the 3 cases, failure first, pass collapsed, with their images and figures")
 
-# Decode the screenshot (8-bit RGB or RGBA PNG).
-data = open(shot, "rb").read()
-assert data[:8] == b"\x89PNG\r\n\x1a\n"
-pos, idat, w = 8, b"", 0
-while pos < len(data):
-    n, kind = struct.unpack(">I4s", data[pos:pos + 8])
-    body = data[pos + 8:pos + 8 + n]
-    if kind == b"IHDR":
-        w, h, depth, ctype = struct.unpack(">IIBB", body[:10])
-        assert depth == 8 and ctype in (2, 6), (depth, ctype)
-        bpp = 3 if ctype == 2 else 4
-    elif kind == b"IDAT":
-        idat += body
-    pos += 12 + n
-raw = zlib.decompress(idat)
+sys.path.insert(0, os.environ["TESTS_DIR"])
+import report_screenshot
+w, h, bpp, rows = report_screenshot.rows(shot)
 stride = w * bpp
-rows, prev = [], bytearray(stride)
-for y in range(h):
-    f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-    for i in range(stride):
-        a = line[i - bpp] if i >= bpp else 0
-        b, c = prev[i], prev[i - bpp] if i >= bpp else 0
-        if f == 1: line[i] = (line[i] + a) & 255
-        elif f == 2: line[i] = (line[i] + b) & 255
-        elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-        elif f == 4:
-            p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-            line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-    rows.append(line); prev = line
 def count(rgb, tol=3):
     n = 0
     for line in rows:
