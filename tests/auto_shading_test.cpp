@@ -39,6 +39,19 @@ TEST(AutoShading, SubPixelTrianglesGetFlat) {
   EXPECT_LT(d.predicted_ms, d.phong_ms);
 }
 
+TEST(AutoShading, VertexColoursKeepFlatOutEvenOnSubPixelTriangles) {
+  // The scene above with a colour per vertex: flat would take one a triangle,
+  // an error the model does not predict, so flat is not offered.
+  Scene s = sphere(24000, 32, 40);
+  std::vector<glm::vec4>& colours = s.primitives[0].colors;
+  for (size_t v = 0; v < s.primitives[0].positions.size(); ++v) colours.push_back({v % 2 ? 1.0f : 0.2f, 0.5f, 0.5f, 1.0f});
+  EXPECT_TRUE(draw_features(s, s.primitives[0], s.cameras[0], 128, 128).colour_varies);
+  const AutoShading d = decide(s, 128, 128, 0.01);
+  ASSERT_EQ(d.draws.size(), 1u);
+  EXPECT_NE(d.draws[0].model, ShadingModel::Flat) << explain(d);
+  EXPECT_LE(d.predicted_flip, 0.01);
+}
+
 TEST(AutoShading, CoarseSphereWithASharpHighlightGetsPhongAtASmallBudget) {
   const Scene s = sphere(200, 4, 150);
   const AutoShading d = decide(s, 256, 256, 0.001);

@@ -73,6 +73,8 @@ DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera&
   const double kd = max_component(m.diffuse), ks = max_component(m.specular);
   f.specular_share = kd + ks > 0 ? ks / (kd + ks) : 0;
   f.untrusted = untrusted_reason(scene, m);
+  f.colour_varies = !p.colors.empty() || m.has_map(MapSlot::Base) || m.has_map(MapSlot::Emissive) ||
+                    m.has_map(MapSlot::Occlusion);
   const glm::dmat4 clip = projection_matrix(camera, double(width) / height) * view_matrix(camera);
   // Both windings' areas and angles apart: the visible side is the larger
   // (a closed mesh shows half its triangles, a sheet facing the camera all).
@@ -149,8 +151,9 @@ AutoShading decide_auto_shading(const Scene& scene, const Camera& camera, int wi
       c.note = "Phong: no trusted prediction (" + f.untrusted + ")";
     } else {
       for (const ErrorRow& e : kError)
-        options[i].push_back({e.model, predicted_draw_flip(f, e.model) * f.pixels / frame_pixels,
-                              predicted_draw_ms(f, e.model, scene.lights.size())});
+        if (!(e.model == ShadingModel::Flat && f.colour_varies))
+          options[i].push_back({e.model, predicted_draw_flip(f, e.model) * f.pixels / frame_pixels,
+                                predicted_draw_ms(f, e.model, scene.lights.size())});
     }
     d.draws.push_back(c);
   }

@@ -24,6 +24,12 @@ struct DrawFeatures {
   double normal_angle = 0;  // mean over triangles of the largest angle between their vertex normals, radians
   double shininess = 1, specular_share = 0;  // n; max(ks) / (max(kd) + max(ks))
   std::string untrusted;    // why no prediction holds for this draw ("" when one does)
+  // Vertex colours or a base, emissive or occlusion map: they vary within a
+  // triangle, and flat takes one value a triangle (its centroid's texel, its
+  // provoking vertex's colour), an error the model does not predict: flat is
+  // not offered for the draw (measured FLIP 0.37 on BoxTextured and
+  // BoxVertexColors, whose flat faces predict 0).
+  bool colour_varies = false;
 };
 
 struct DrawChoice {
