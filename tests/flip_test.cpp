@@ -145,6 +145,38 @@ TEST(Flip, MostlyBlackReferenceTakesTheStopFromItsLitPixels) {
   EXPECT_GE(x.count, 2);
 }
 
+TEST(Flip, RowsTheSameInBothImagesAreSkippedExactly) {
+  // A 4x4 patch on a uniform grey: rows whose whole footprint is the same in
+  // both images are skipped (error 0). A crop of the 24x24 around the patch,
+  // with a column that differs in every row 12 pixels to its right (beyond the
+  // filters' reach of 10) so that no row of the crop is skipped, must give the
+  // same errors: on a uniform background the crop's clamped edges read what
+  // the full image has there.
+  const auto pair = [](int w, int h, int patch, int stripe) {
+    flip::RgbImage r = uniform(w, h, 0.3f, 0.3f, 0.3f), t = r;
+    for (int y = patch; y < patch + 4; ++y)
+      for (int x = patch; x < patch + 4; ++x) t.rgb[(size_t(y) * w + x) * 3] = 0.9f;
+    for (int y = 0; stripe >= 0 && y < h; ++y) t.rgb[(size_t(y) * w + stripe) * 3 + 2] = 0.9f;
+    return std::make_pair(r, t);
+  };
+  const auto [fr, ft] = pair(128, 128, 60, -1);
+  const auto [cr, ct] = pair(36, 24, 10, 35);
+  const std::vector<float> full = flip::ldr_flip(fr, ft), crop = flip::ldr_flip(cr, ct);
+  double inside = 0, outside = 0;
+  for (int y = 0; y < 128; ++y)
+    for (int x = 0; x < 128; ++x) {
+      const float e = full[size_t(y) * 128 + x];
+      if (y >= 50 && y < 74 && x >= 50 && x < 74) {
+        inside += e;
+        ASSERT_NEAR(e, crop[size_t(y - 50) * 36 + (x - 50)], 1e-6) << "at " << x << ", " << y;
+      } else {
+        outside += e;
+      }
+    }
+  EXPECT_GT(inside, 1.0);   // the patch is seen
+  EXPECT_EQ(outside, 0.0);  // beyond the filters' reach nothing is
+}
+
 TEST(Flip, StatisticsAreNearestRank) {
   std::vector<float> e(100);
   for (int i = 0; i < 100; ++i) e[size_t(i)] = float(99 - i) / 100.0f;

@@ -8,6 +8,7 @@
 // full-image temporary is made and what the kernels read stays in cache.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 #include "image/flip.h"
@@ -171,6 +172,39 @@ void check_pair(const RgbImage& reference, const RgbImage& test, float ppd) {
                                std::to_string(test.height));
 }
 
+// Where the pair is bitwise the same over an output row's whole footprint,
+// every filtered value of both is too and the row's error is exactly 0: such
+// rows (a render's background, unchanged regions) are skipped, and so are the
+// horizontal rows only they read. Per strip, as indices of rows.
+struct StripSkips {
+  std::vector<char> output;      // by row
+  std::vector<char> horizontal;  // by virtual row + pad (rows -pad .. h - 1 + pad, clamped)
+};
+
+StripSkips strip_skips(const RgbImage& r, const RgbImage& t, const Strip& s, int pad) {
+  const int w = r.width, h = r.height;
+  const size_t first = size_t(std::max(0, s.x0 - pad)) * 3;
+  const size_t count = size_t(std::min(w, s.x0 + s.n + pad)) * 3 - first;
+  std::vector<int> differing_before(size_t(h + 2 * pad) + 1, 0);  // over virtual rows
+  for (int v = -pad; v < h + pad; ++v) {
+    const size_t at = size_t(std::min(std::max(v, 0), h - 1)) * size_t(w) * 3 + first;
+    const bool same = std::memcmp(&r.rgb[at], &t.rgb[at], count * sizeof(float)) == 0;
+    differing_before[size_t(v + pad) + 1] = differing_before[size_t(v + pad)] + (same ? 0 : 1);
+  }
+  StripSkips k;
+  std::vector<int> computed_before(size_t(h) + 1, 0);
+  for (int row = 0; row < h; ++row) {
+    // The row reads virtual rows row - pad .. row + pad: indices row .. row + 2 pad.
+    k.output.push_back(differing_before[size_t(row + 2 * pad) + 1] == differing_before[size_t(row)]);
+    computed_before[size_t(row) + 1] = computed_before[size_t(row)] + (k.output.back() ? 0 : 1);
+  }
+  for (int v = -pad; v < h + pad; ++v) {
+    const int lo = std::max(0, v - pad), hi = std::min(h - 1, v + pad);
+    k.horizontal.push_back(lo > hi || computed_before[size_t(hi) + 1] == computed_before[size_t(lo)]);
+  }
+  return k;
+}
+
 // The strip's rows top to bottom: each step filters the row `pad` below into
 // the rings (the first 2 pad rows before), then the row vertically, and
 // max's its error into `worst`.
@@ -182,13 +216,16 @@ void filter_strip(const RgbImage& reference, const RgbImage& test, const Strip& 
   FilteredRow fr{size_t(s.n)}, ft{size_t(s.n)};
   std::vector<float> distance(size_t(s.n)), feature(size_t(s.n));
   std::vector<std::ptrdiff_t> offsets(static_cast<size_t>(slots));
+  const StripSkips skip = strip_skips(reference, test, s, k.pad);
   const auto filter_ahead = [&](int virtual_row) {
+    if (skip.horizontal[size_t(virtual_row + k.pad)]) return;
     filter_row_horizontally(reference, virtual_row, s, k, step, scratch, ring_r);
     filter_row_horizontally(test, virtual_row, s, k, step, scratch, ring_t);
   };
   for (int v = -k.pad; v < k.pad; ++v) filter_ahead(v);
   for (int row = 0; row < h; ++row) {
     filter_ahead(row + k.pad);
+    if (skip.output[size_t(row)]) continue;
     for (int j = -k.pad; j <= k.pad; ++j) offsets[size_t(j + k.pad)] = std::ptrdiff_t(ring_r.slot(row + j)) * s.n;
     filter_row_vertically(ring_r, k, offsets.data() + k.pad, fr);
     filter_row_vertically(ring_t, k, offsets.data() + k.pad, ft);
