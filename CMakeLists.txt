@@ -9,9 +9,7 @@ endif()
 # -Wno-missing-field-initializers: Vulkan structs are initialised as {sType} and zero the rest.
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -Werror=switch)  # enum switches have no default
 
-find_package(Vulkan REQUIRED)
-find_package(glm CONFIG REQUIRED)
-find_package(OpenEXR CONFIG REQUIRED)
+include(cmake/dependencies.cmake)
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 # --- Shaders: GLSL -> SPIR-V at build time, one custom command per shader and
@@ -81,111 +79,73 @@ file(WRITE ${SHADER_OUT}/spirv_table.h.in
 configure_file(${SHADER_OUT}/spirv_table.h.in ${SHADER_OUT}/spirv_table.h COPYONLY)
 add_custom_target(vkphong_shaders DEPENDS ${SHADER_HEADERS})
 
-add_subdirectory(renderer/image)
-
-# --- The glTF loader's sources, also built alone by tests/fuzz/CMakeLists.txt.
-include(renderer/scene/loader_sources.cmake)
-
-# --- The renderer library: everything but the command line.
-add_library(vkphong_core STATIC
-  renderer/scene/scene.cpp
-  renderer/scene/camera.cpp
-  renderer/scene/default_lights.cpp
-  renderer/scene/normals.cpp
-  renderer/scene/provoking_layout.cpp
-  ${VKPHONG_LOADER_SOURCES}
-  renderer/reference/lighting.cpp
-  renderer/reference/material_maps.cpp
-  renderer/reference/gltf_brdf.cpp
-  renderer/reference/environment.cpp
-  renderer/image/environment_map.cpp
-  renderer/scene/environment.cpp
-  renderer/vk/check.cpp
-  renderer/vk/context.cpp
-  renderer/vk/validation_log.cpp
-  renderer/vk/buffer.cpp
-  renderer/vk/image.cpp
-  renderer/shading/embedded_spirv.cpp
-  renderer/shading/pipelines.cpp
-  renderer/shading/baked_constants.cpp
-  renderer/shading/pipeline_cache.cpp
-  renderer/shading/auto_shading.cpp
-  renderer/frame/gpu_scene.cpp
-  renderer/frame/gpu_textures.cpp
-  renderer/frame/mip_chain.cpp
-  renderer/frame/frame_renderer.cpp
-  renderer/frame/prepared_frame.cpp
-  renderer/frame/reduced_normals_pass.cpp
-  renderer/frame/environment_pass.cpp
-  renderer/frame/render_target.cpp
-  renderer/frame/render_area.cpp
-  renderer/frame/frame_memory.cpp
-  renderer/requirements/requirements.cpp
-  renderer/regress/figures.cpp
-  renderer/regress/flip_figures.cpp
-  renderer/regress/flip_thresholds.cpp
-  renderer/regress/manifest.cpp
-  renderer/regress/runner.cpp
-  renderer/regress/case_folder.cpp
-  renderer/regress/results_file.cpp
-  renderer/util/json_input.cpp
-  renderer/regress/junit.cpp
-  renderer/regress/html.cpp
-  renderer/regress/ci_annotations.cpp
-  renderer/regress/golden_lookup.cpp
-  renderer/regress/masks.cpp
-  renderer/regress/percentile_check.cpp
-  renderer/regress/report_views.cpp
-  renderer/regress/sharding.cpp
-  renderer/regress/merge.cpp
-  renderer/bench/procedural.cpp
-  renderer/bench/error_metrics.cpp
-  renderer/bench/exact_sphere.cpp
-  renderer/bench/cost_model.cpp
-  renderer/bench/runner.cpp
-  renderer/bench/report.cpp
-)
-add_dependencies(vkphong_core vkphong_shaders)
-target_include_directories(vkphong_core PUBLIC renderer ${CMAKE_SOURCE_DIR} ${SHADER_OUT})
-target_include_directories(vkphong_core SYSTEM PUBLIC /usr/include/stb)
-target_compile_definitions(vkphong_core PUBLIC VKPHONG_VERSION="${PROJECT_VERSION}" ${VKPHONG_LOADER_DEFINITIONS})
-find_package(ZLIB REQUIRED)
-target_link_libraries(vkphong_core PUBLIC Vulkan::Vulkan glm::glm vkphong_image PRIVATE ZLIB::ZLIB ${VKPHONG_LOADER_LIBRARIES})
-# The bench's --vertex-cache (Debian libmeshoptimizer-dev); optional.
-find_package(meshoptimizer CONFIG QUIET)
-if(meshoptimizer_FOUND)
-  target_link_libraries(vkphong_core PUBLIC meshoptimizer::meshoptimizer)
-  target_compile_definitions(vkphong_core PRIVATE VKPHONG_HAVE_MESHOPTIMIZER)
-endif()
+# --- The libraries, one per layer of renderer/ (renderer/sources.cmake: the
+# sources and the layer order). Each links only the layers below it, and
+# vkphong_layers fails the build on an #include of a higher layer.
+include(renderer/sources.cmake)
+add_custom_command(
+  OUTPUT ${CMAKE_BINARY_DIR}/layers.stamp
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_SOURCE_DIR} -DSTAMP=${CMAKE_BINARY_DIR}/layers.stamp
+          -P ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake
+  DEPENDS ${CMAKE_SOURCE_DIR}/cmake/check_layers.cmake ${CMAKE_SOURCE_DIR}/renderer/sources.cmake
+          ${VKPHONG_UTIL_SOURCES} ${VKPHONG_VK_SOURCES} ${VKPHONG_IMAGE_SOURCES} ${VKPHONG_SCENE_SOURCES}
+          ${VKPHONG_REFERENCE_SOURCES} ${VKPHONG_SHADING_SOURCES} ${VKPHONG_REQUIREMENTS_SOURCES}
+          ${VKPHONG_FRAME_SOURCES} ${VKPHONG_BENCH_SOURCES} ${VKPHONG_REGRESS_SOURCES} ${VKPHONG_CLI_SOURCES}
+  COMMENT "vkphong: no #include of a higher layer (renderer/sources.cmake)"
+  VERBATIM)
+add_custom_target(vkphong_layers DEPENDS ${CMAKE_BINARY_DIR}/layers.stamp)
 
 # The core and the command line compiled as unity batches (CMake's UNITY_BUILD: each
 # batch of sources one translation unit, so the heavy headers, tinygltf's and
-# nlohmann's JSON among them, are parsed once a batch). A fresh Release build of the
-# core: 69 s instead of 114 s on 2 cores (107 s user instead of 191 s). On for the
-# scripts' builds (tools/build.sh, tools/sanitize.sh: what CI and a new user build);
-# off by default, so a developer's edit recompiles one file, not its batch.
-option(VKPHONG_UNITY_BUILD "compile vkphong_core and vkphong as unity batches" OFF)
-if(VKPHONG_UNITY_BUILD)
-  set_target_properties(vkphong_core PROPERTIES UNITY_BUILD ON)
-endif()
+# nlohmann's JSON among them, are parsed once a batch). On for the scripts'
+# builds (tools/build.sh, tools/sanitize.sh: what CI and a new user build); off
+# by default, so a developer's edit recompiles one file, not its batch.
+option(VKPHONG_UNITY_BUILD "compile the libraries and vkphong as unity batches" OFF)
 
-add_executable(vkphong
-  renderer/cli/main.cpp
-  renderer/cli/args.cpp
-  renderer/cli/diagnostics.cpp
-  renderer/cli/render_command.cpp
-  renderer/cli/render_options.cpp
-  renderer/cli/frame_sequence.cpp
-  renderer/cli/output_format.cpp
-  renderer/cli/auto_shading_choice.cpp
-  renderer/cli/info_command.cpp
-  renderer/cli/diff_command.cpp
-  renderer/cli/regress_command.cpp
-  renderer/cli/bench_command.cpp
-  renderer/cli/version.cpp
-  renderer/cli/completion.cpp
-)
+# vkphong_layer(NAME SOURCES... LINKS targets...): the static library of one layer.
+function(vkphong_layer name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;LINKS")
+  add_library(vkphong_${name} STATIC ${arg_SOURCES})
+  target_link_libraries(vkphong_${name} PUBLIC ${arg_LINKS})
+  add_dependencies(vkphong_${name} vkphong_layers)
+  if(VKPHONG_UNITY_BUILD)
+    set_target_properties(vkphong_${name} PROPERTIES UNITY_BUILD ON)
+  endif()
+endfunction()
+
+vkphong_layer(util SOURCES ${VKPHONG_UTIL_SOURCES} LINKS glm::glm)
+# Users include "image/exr.h", "util/error.h": the include root is renderer/
+# (and the source root, for shaders/gpu_types.h).
+target_include_directories(vkphong_util PUBLIC renderer ${CMAKE_SOURCE_DIR})
+target_compile_features(vkphong_util PUBLIC cxx_std_17)
+target_compile_definitions(vkphong_util PUBLIC VKPHONG_VERSION="${PROJECT_VERSION}")
+vkphong_layer(vk SOURCES ${VKPHONG_VK_SOURCES} LINKS vkphong_util Vulkan::Vulkan)
+vkphong_layer(image SOURCES ${VKPHONG_IMAGE_SOURCES} LINKS vkphong_util OpenEXR::OpenEXR Imath::Imath)
+target_link_libraries(vkphong_image PRIVATE ZLIB::ZLIB)
+target_include_directories(vkphong_image SYSTEM PUBLIC /usr/include/stb)
+vkphong_layer(scene SOURCES ${VKPHONG_SCENE_SOURCES} LINKS vkphong_image)
+target_compile_definitions(vkphong_scene PUBLIC ${VKPHONG_LOADER_DEFINITIONS})
+target_link_libraries(vkphong_scene PRIVATE ${VKPHONG_LOADER_LIBRARIES})
+vkphong_layer(reference SOURCES ${VKPHONG_REFERENCE_SOURCES} LINKS vkphong_scene)
+vkphong_layer(shading SOURCES ${VKPHONG_SHADING_SOURCES} LINKS vkphong_scene vkphong_vk)
+add_dependencies(vkphong_shading vkphong_shaders)
+target_include_directories(vkphong_shading PUBLIC ${SHADER_OUT})
+target_link_libraries(vkphong_shading PRIVATE ZLIB::ZLIB)
+vkphong_layer(requirements SOURCES ${VKPHONG_REQUIREMENTS_SOURCES} LINKS vkphong_shading)
+vkphong_layer(frame SOURCES ${VKPHONG_FRAME_SOURCES} LINKS vkphong_requirements)
+vkphong_layer(bench SOURCES ${VKPHONG_BENCH_SOURCES} LINKS vkphong_frame vkphong_reference)
+if(meshoptimizer_FOUND)  # the bench's --vertex-cache
+  target_link_libraries(vkphong_bench PRIVATE meshoptimizer::meshoptimizer)
+  target_compile_definitions(vkphong_bench PRIVATE VKPHONG_HAVE_MESHOPTIMIZER)
+endif()
+vkphong_layer(regress SOURCES ${VKPHONG_REGRESS_SOURCES} LINKS vkphong_scene)
+# Everything but the command line: what the tests link.
+add_library(vkphong_core INTERFACE)
+target_link_libraries(vkphong_core INTERFACE vkphong_bench vkphong_regress)
+
+add_executable(vkphong ${VKPHONG_CLI_SOURCES})
 target_link_libraries(vkphong PRIVATE vkphong_core)
+add_dependencies(vkphong vkphong_layers)
 if(VKPHONG_UNITY_BUILD)
   set_target_properties(vkphong PROPERTIES UNITY_BUILD ON)
 endif()

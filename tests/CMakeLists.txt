@@ -137,7 +137,8 @@ add_test(NAME peer_bench
 # every --help; the CI examples in docs/regression.md parse; CI sharding variables and --merge end to end;
 # cmake --install and cpack -G DEB, then a render from the installed copy.
 add_test(NAME build_info COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_info_test.sh ${CMAKE_SOURCE_DIR})
-add_test(NAME completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh $<TARGET_FILE:vkphong>)
+add_test(NAME completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh $<TARGET_FILE:vkphong>
+                                  ${CMAKE_SOURCE_DIR}/README.md)
 add_test(NAME ci_examples COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ci_examples_test.py ${CMAKE_SOURCE_DIR} $<TARGET_FILE:vkphong>)
 set_tests_properties(ci_examples PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME regress_ci COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_ci_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})

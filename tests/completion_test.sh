@@ -1,12 +1,16 @@
 #!/usr/bin/env bash
 # The bash completion (`vkphong --completion bash`, installed as
-# share/bash-completion/completions/vkphong) against the --help texts: every
-# subcommand and every option that a --help names must be offered, by running
-# the completion function as bash would; and every option it offers must be
-# one the parser accepts (no "unknown option"). No device needed.
-# usage: completion_test.sh VKPHONG_BINARY
+# share/bash-completion/completions/vkphong) against the --help texts, both
+# made from the commands' option tables (renderer/cli/option_table.h) by
+# different code: every subcommand and every option that a --help names must
+# be offered, by running the completion function as bash would; and every
+# option it offers must be one the parser accepts (no "unknown option").
+# The README's render option table and synopsis against render's table: the
+# same options. No device needed.
+# usage: completion_test.sh VKPHONG_BINARY [README.md]
 set -u
 BIN=$1
+README=${2:-}
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 die() { echo "FAIL: $1" >&2; exit 1; }
@@ -49,3 +53,20 @@ echo "ok: $checked options of $(wc -w <<<"$commands") commands' --help offered b
 [ "$(complete_words vkphong render --shading f | tr '\n' ' ')" = "flat fast-phong " ] || die "render --shading f<TAB>: $(complete_words vkphong render --shading f)"
 [ "$(complete_words vkphong info --precision fp6 | tr '\n' ' ')" = "fp64 " ] || die "info --precision fp6<TAB> (as for render)"
 echo "ok: option values (--shading f -> flat fast-phong; info borrows render's --precision)"
+
+# The README's "Rendering" section: its table rows (| `--name ...` |) and its
+# synopsis name exactly render's options, but -o/--output (the synopsis names
+# -o) and -h/--help.
+if [ -n "$README" ]; then
+  render_options=$(complete_words vkphong render - | grep -vxE -- '-o|--output|-h|--help' | sort -u)
+  section=$(sed -n '/^## Rendering/,/^## /p' "$README")
+  table=$(grep -oE '^\| `--?[a-z][a-z0-9-]*' <<<"$section" | sed 's/^| `//' | sort -u)
+  synopsis=$(sed -n '/^vkphong render/,/^```/p' <<<"$section" | grep -oE '\[--?[a-z][a-z0-9-]*|[| ]--[a-z][a-z0-9-]*' |
+             sed 's/^[[| ]//' | grep -vx -- '-o' | sort -u)
+  [ -n "$table" ] || die "no option table in $README's Rendering section"
+  diff <(echo "$render_options") <(echo "$table") >"$TMP/d" ||
+    die "README option table (>) against render's option rows (<): $(tr '\n' ' ' <"$TMP/d")"
+  diff <(echo "$render_options") <(echo "$synopsis") >"$TMP/d" ||
+    die "README synopsis (>) against render's option rows (<): $(tr '\n' ' ' <"$TMP/d")"
+  echo "ok: README's render table and synopsis name render's $(wc -l <<<"$render_options") options"
+fi

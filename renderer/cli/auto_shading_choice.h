@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "frame/render_settings.h"
+#include "shading/render_settings.h"
 #include "shading/auto_shading.h"
 
 namespace vkphong::cli {

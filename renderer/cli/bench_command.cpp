@@ -17,50 +17,67 @@
 
 namespace vkphong::cli {
 
-const char* const kBenchHelp =
-    "usage: vkphong bench SCENE... [options]\n"
-    "\n"
-    "Draws each scene with each shading model: one prepared frame, --warmup\n"
-    "frames discarded, then --frames frames timed (GPU timestamps around the\n"
-    "draws; CPU submit to fence), with the exact pipeline-statistics counts and\n"
-    "the error against references (per-fragment Phong in fp64 on the same mesh;\n"
-    "for sphere scenes also the exact sphere, ray-traced per pixel on the CPU).\n"
-    "\n"
-    "SCENE: a .gltf/.glb file, or procedural: sphere[:TRIANGLES] | torus[:TRIANGLES]\n"
-    "\n"
-    "options:\n"
-    "  --shading LIST        of flat, gouraud, phong, hybrid, fast-phong,\n"
-    "                        reduced-normals (default: all six)\n"
-    "  --error-budget E      also --shading auto at that mean FLIP per scene, and\n"
-    "                        whether it held: its FLIP against Phong in fp64 <= E\n"
-    "                        and its GPU time <= 1.1 x the fastest model within E\n"
-    "  --specular MODEL      phong | blinn (default: each material's)\n"
-    "  --size WxH            image size (default 1920x1080)\n"
-    "  --frames N            timed frames (default 10)\n"
-    "  --warmup N            untimed frames first (default 2)\n"
-    "  --precision P         fp16 | fp32 | fp64 (default fp32)\n"
-    "  --color-format F      rgba32f | rgba16f: the colour attachment (default rgba32f)\n"
-    "  --samples N           MSAA samples per pixel, 1 | 4 on lavapipe (default 1)\n"
-    "  --lights N            point lights of procedural scenes (default 4)\n"
-    "  --time T              glTF files: the pose at T seconds (default 0), as render;\n"
-    "                        the host time to pose it is reported per vertex\n"
-    "  --animation A         all | none, or an index or a name, as render (default:\n"
-    "                        the first)\n"
-    "  --sweep NAME=V1,V2..  tessellation=20,...,2000000 | lights=1,...,256 |\n"
-    "                        size=WxH,... | samples=1,4,16,... (a rect light's samples)\n"
-    "  --no-error            skip the references and the error\n"
-    "  --vertex-cache        reorder indices with meshoptimizer's vertex-cache optimiser\n"
-    "                        (not those of BLEND materials: their order is their blending order)\n"
-    "  --render-area A       bounded | whole: each frame clears and renders the\n"
-    "                        screen-space bounds of the scene (default) or the\n"
-    "                        whole image (to measure a full clear)\n"
-    "  --pipelines LIST      specialised,uber: time the scene-specialised pipelines\n"
-    "                        and/or the --uber ones (all terms, runtime switches),\n"
-    "                        frames interleaved (default specialised)\n"
-    "  --json FILE           the report as JSON (schema: docs/bench.md)\n"
-    "  --csv FILE            one row per run\n"
-    "  --quiet               no progress line on stderr\n"
-    "  -h, --help            this text\n";
+const CommandLine& bench_command_line() {
+  static const CommandLine command{
+      "bench",
+      "usage: vkphong bench SCENE... [options]\n"
+      "\n"
+      "Draws each scene with each shading model: one prepared frame, --warmup\n"
+      "frames discarded, then --frames frames timed (GPU timestamps around the\n"
+      "draws; CPU submit to fence), with the exact pipeline-statistics counts and\n"
+      "the error against references (per-fragment Phong in fp64 on the same mesh;\n"
+      "for sphere scenes also the exact sphere, ray-traced per pixel on the CPU).\n"
+      "\n"
+      "SCENE: a .gltf/.glb file, or procedural: sphere[:TRIANGLES] | torus[:TRIANGLES]\n"
+      "\n"
+      "options:\n",
+      24,
+      {
+          valued({"--shading"}, "LIST", Completes::Text,
+                 "of flat, gouraud, phong, hybrid, fast-phong,\n"
+                 "reduced-normals (default: all six)"),
+          valued({"--error-budget"}, "E", Completes::Text,
+                 "also --shading auto at that mean FLIP per scene, and\n"
+                 "whether it held: its FLIP against Phong in fp64 <= E\n"
+                 "and its GPU time <= 1.1 x the fastest model within E"),
+          choice({"--specular"}, "MODEL", {"phong", "blinn"}, "phong | blinn (default: each material's)"),
+          valued({"--size"}, "WxH", Completes::Text, "image size (default 1920x1080)"),
+          valued({"--frames"}, "N", Completes::Text, "timed frames (default 10)"),
+          valued({"--warmup"}, "N", Completes::Text, "untimed frames first (default 2)"),
+          choice({"--precision"}, "P", {"fp16", "fp32", "fp64"}, "fp16 | fp32 | fp64 (default fp32)"),
+          choice({"--color-format"}, "F", {"rgba32f", "rgba16f"},
+                 "rgba32f | rgba16f: the colour attachment (default rgba32f)"),
+          valued({"--samples"}, "N", Completes::Text, "MSAA samples per pixel, 1 | 4 on lavapipe (default 1)"),
+          valued({"--lights"}, "N", Completes::Text, "point lights of procedural scenes (default 4)"),
+          valued({"--time"}, "T", Completes::Text,
+                 "glTF files: the pose at T seconds (default 0), as render;\n"
+                 "the host time to pose it is reported per vertex"),
+          choice({"--animation"}, "A", {"all", "none"},
+                 "all | none, or an index or a name, as render (default:\n"
+                 "the first)"),
+          valued({"--sweep"}, "NAME=V1,V2..", Completes::Text,
+                 "tessellation=20,...,2000000 | lights=1,...,256 |\n"
+                 "size=WxH,... | samples=1,4,16,... (a rect light's samples)"),
+          flag({"--no-error"}, "skip the references and the error"),
+          flag({"--vertex-cache"},
+               "reorder indices with meshoptimizer's vertex-cache optimiser\n"
+               "(not those of BLEND materials: their order is their blending order)"),
+          choice({"--render-area"}, "A", {"bounded", "whole"},
+                 "bounded | whole: each frame clears and renders the\n"
+                 "screen-space bounds of the scene (default) or the\n"
+                 "whole image (to measure a full clear)"),
+          valued({"--pipelines"}, "LIST", Completes::Text,
+                 "specialised,uber: time the scene-specialised pipelines\n"
+                 "and/or the --uber ones (all terms, runtime switches),\n"
+                 "frames interleaved (default specialised)"),
+          valued({"--json"}, "FILE", Completes::Files, "the report as JSON (schema: docs/bench.md)"),
+          valued({"--csv"}, "FILE", Completes::Files, "one row per run"),
+          flag({"--quiet"}, "no progress line on stderr"),
+          flag({"-h", "--help"}, "this text"),
+      },
+      "gltf|glb"};
+  return command;
+}
 
 namespace {
 
@@ -76,13 +93,9 @@ std::vector<std::string> split(const std::string& s, char sep) {
 }  // namespace
 
 int bench_command(const std::vector<std::string>& argv) {
-  OptionSpec spec{{"--shading", "--specular", "--size", "--frames", "--warmup", "--precision", "--lights", "--sweep",
-                   "--json", "--csv", "--pipelines", "--color-format", "--samples", "--render-area", "--error-budget",
-                   "--time", "--animation"},
-                  {"--no-error", "--vertex-cache", "--quiet", "-h", "--help"}};
-  Args args(argv, spec);
+  Args args(argv, option_spec(bench_command_line()));
   if (args.flag("-h") || args.flag("--help")) {
-    std::fputs(kBenchHelp, stdout);
+    std::fputs(help_text(bench_command_line()).c_str(), stdout);
     return 0;
   }
   bench::BenchOptions o;

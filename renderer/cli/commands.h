@@ -5,17 +5,19 @@
 #include <string>
 #include <vector>
 
+#include "cli/option_table.h"
+
 namespace vkphong::cli {
 
 int render_command(const std::vector<std::string>& args);
-extern const char* const kRenderHelp;
+const CommandLine& render_command_line();  // its options and --help
 int diff_command(const std::vector<std::string>& args);
-extern const char* const kDiffHelp;
+const CommandLine& diff_command_line();  // its options and --help
 int regress_command(const std::vector<std::string>& args);
-extern const char* const kRegressHelp;
+const CommandLine& regress_command_line();  // its options and --help
 int info_command(const std::vector<std::string>& args);
-extern const char* const kInfoHelp;
+const CommandLine& info_command_line();  // its options and --help
 int bench_command(const std::vector<std::string>& args);
-extern const char* const kBenchHelp;
+const CommandLine& bench_command_line();  // its options and --help
 
 }  // namespace vkphong::cli

@@ -1,30 +1,17 @@
-// Bash completion generated from the --help texts themselves, so the two
-// cannot drift: `vkphong --completion bash` prints the script the build
-// installs as share/bash-completion/completions/vkphong.
+// Bash completion generated from the commands' option tables (cli/option_table.h),
+// the same rows the parser and --help are made from, so the three cannot drift:
+// `vkphong --completion bash` prints the script the build installs as
+// share/bash-completion/completions/vkphong.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "cli/option_table.h"
+
 namespace vkphong::cli {
 
-struct CommandHelp {
-  std::string name;  // "render"
-  const char* help;  // its --help text
-};
-
-// One option of a --help text's option lines ("  -o, --output FILE   ...").
-struct HelpOption {
-  std::string name;                  // "-o", "--output"
-  std::string placeholder;           // "FILE"; empty for a flag
-  std::vector<std::string> choices;  // "flat | gouraud | ..." at the start of the description
-};
-
-// The options of every line that starts with "  -" in `help`; "--a, --b: as for
-// COMMAND" takes those options' specs from `others`.
-std::vector<HelpOption> help_options(const std::string& help, const std::vector<CommandHelp>& others = {});
-
 // The bash completion script for `vkphong COMMAND ...`.
-std::string bash_completion(const std::vector<CommandHelp>& commands);
+std::string bash_completion(const std::vector<const CommandLine*>& commands);
 
 }  // namespace vkphong::cli

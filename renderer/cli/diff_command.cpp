@@ -30,50 +30,79 @@
 namespace vkphong::cli {
 using namespace vkphong::regress;
 
-const char* const kDiffHelp =
-    "usage: vkphong diff A.exr B.exr [options]\n"
-    "       vkphong diff A B --metric flip [options]   (A, B: EXR or PNG)\n"
-    "\n"
-    "Compares two EXR images as OpenImageIO's idiff does and prints the mean,\n"
-    "RMS, PSNR, max (with its pixel), relative error and the share of pixels\n"
-    "over the thresholds. Exit 0: within tolerance (PASS or WARNING), 1: not\n"
-    "(FAILURE), 2: cannot compare (unreadable file, different size or channels,\n"
-    "bad option). A value fails when |a-b| > fail and |a-b| > relative*(|a|+|b|)/2.\n"
-    "\n"
-    "options (idiff's spelling, e.g. -failpercent, is accepted too):\n"
-    "  --fail T              failure threshold on |a-b| (default 1e-6)\n"
-    "  --fail-percent P      allowed percentage of failing pixels (default 0)\n"
-    "  --hard-fail T         fail if any value differs by more (default inf)\n"
-    "  --fail-relative R     relative failure threshold (default 0)\n"
-    "  --allow-failures N    failing pixels allowed by count (default 0)\n"
-    "  --warn T, --warn-percent P, --hard-warn T, --warn-relative R\n"
-    "                        the same for warnings (default 1e-6, 0, inf, 0)\n"
-    "  --relative R          --fail-relative R and --warn-relative R\n"
-    "  --channels LIST       compare only these, e.g. R,G,B (default: all, which\n"
-    "                        must be the same names in both files)\n"
-    "  --json FILE           the figures as JSON (FILE '-': stdout, no text report)\n"
-    "  --heatmap OUT.png     the per-pixel max error as a colour map with a legend\n"
-    "  --heatmap-max E       the error at the top of the heatmap's scale\n"
-    "                        (default: the largest error)\n"
-    "  --metric M            idiff (default) or flip: FLIP of B against A as the\n"
-    "                        reference (Andersson et al. 2020, 2021), whose\n"
-    "                        verdict decides the exit code; the JSON gains\n"
-    "                        \"flip\": {mean, median, max, p99, verdict, ...}\n"
-    "  --flip-mode MODE      hdr: HDR-FLIP of linear EXRs (default for EXRs);\n"
-    "                        preview: LDR-FLIP of the EXRs as render's PNG\n"
-    "                        preview shows them (--exposure EV); PNGs: always LDR\n"
-    "  --exposure EV         the preview's exposure for --flip-mode preview (default 0)\n"
-    "  --tonemap CURVE       the preview's tone curve for --flip-mode preview:\n"
-    "                        neutral (default, as render's PNG) or clamp\n"
-    "  --ppd P               pixels per degree of the viewing setup (default 67.02:\n"
-    "                        0.7 m from a 0.7 m wide monitor of 3840 pixels)\n"
-    "  --flip-statistic S    mean (default), median, p99 or max: the one thresholded\n"
-    "  --flip-fail T, --flip-warn T\n"
-    "                        fail / warn when it exceeds T (default 0.05, 0.02)\n"
-    "                        (with --metric flip, --heatmap writes the FLIP map in\n"
-    "                        magma, 0 black to 1 pale yellow)\n"
-    "  -q, --quiet           print only the verdict line\n"
-    "  -h, --help            this text\n";
+namespace {
+
+// A value option also spelt idiff's way ("--fail-percent" and "-failpercent").
+Option idiff_valued(const char* name, const char* idiff_name, const char* value, const char* help) {
+  Option o = valued({name}, value, Completes::Text, help);
+  o.hidden_names = {idiff_name};
+  return o;
+}
+
+}  // namespace
+
+const CommandLine& diff_command_line() {
+  static const CommandLine command{
+      "diff",
+      "usage: vkphong diff A.exr B.exr [options]\n"
+      "       vkphong diff A B --metric flip [options]   (A, B: EXR or PNG)\n"
+      "\n"
+      "Compares two EXR images as OpenImageIO's idiff does and prints the mean,\n"
+      "RMS, PSNR, max (with its pixel), relative error and the share of pixels\n"
+      "over the thresholds. Exit 0: within tolerance (PASS or WARNING), 1: not\n"
+      "(FAILURE), 2: cannot compare (unreadable file, different size or channels,\n"
+      "bad option). A value fails when |a-b| > fail and |a-b| > relative*(|a|+|b|)/2.\n"
+      "\n"
+      "options (idiff's spelling, e.g. -failpercent, is accepted too):\n",
+      24,
+      {
+          idiff_valued("--fail", "-fail", "T", "failure threshold on |a-b| (default 1e-6)"),
+          idiff_valued("--fail-percent", "-failpercent", "P", "allowed percentage of failing pixels (default 0)"),
+          idiff_valued("--hard-fail", "-hardfail", "T", "fail if any value differs by more (default inf)"),
+          idiff_valued("--fail-relative", "-failrelative", "R", "relative failure threshold (default 0)"),
+          idiff_valued("--allow-failures", "-allowfailures", "N", "failing pixels allowed by count (default 0)"),
+          idiff_valued("--warn", "-warn", "T", ""),
+          idiff_valued("--warn-percent", "-warnpercent", "P", ""),
+          idiff_valued("--hard-warn", "-hardwarn", "T", ""),
+          idiff_valued("--warn-relative", "-warnrelative", "R", "the same for warnings (default 1e-6, 0, inf, 0)"),
+          valued({"--relative"}, "R", Completes::Text, "--fail-relative R and --warn-relative R"),
+          valued({"--channels"}, "LIST", Completes::Text,
+                 "compare only these, e.g. R,G,B (default: all, which\n"
+                 "must be the same names in both files)"),
+          valued({"--json"}, "FILE", Completes::Files, "the figures as JSON (FILE '-': stdout, no text report)"),
+          valued({"--heatmap"}, "OUT.png", Completes::Files, "the per-pixel max error as a colour map with a legend"),
+          valued({"--heatmap-max"}, "E", Completes::Text,
+                 "the error at the top of the heatmap's scale\n"
+                 "(default: the largest error)"),
+          choice({"--metric"}, "M", {"idiff", "flip"},
+                 "idiff (default) or flip: FLIP of B against A as the\n"
+                 "reference (Andersson et al. 2020, 2021), whose\n"
+                 "verdict decides the exit code; the JSON gains\n"
+                 "\"flip\": {mean, median, max, p99, verdict, ...}"),
+          choice({"--flip-mode"}, "MODE", {"hdr", "preview"},
+                 "hdr: HDR-FLIP of linear EXRs (default for EXRs);\n"
+                 "preview: LDR-FLIP of the EXRs as render's PNG\n"
+                 "preview shows them (--exposure EV); PNGs: always LDR"),
+          valued({"--exposure"}, "EV", Completes::Text, "the preview's exposure for --flip-mode preview (default 0)"),
+          choice({"--tonemap"}, "CURVE", {"neutral", "clamp"},
+                 "the preview's tone curve for --flip-mode preview:\n"
+                 "neutral (default, as render's PNG) or clamp"),
+          valued({"--ppd"}, "P", Completes::Text,
+                 "pixels per degree of the viewing setup (default 67.02:\n"
+                 "0.7 m from a 0.7 m wide monitor of 3840 pixels)"),
+          choice({"--flip-statistic"}, "S", {"mean", "median", "p99", "max"},
+                 "mean (default), median, p99 or max: the one thresholded"),
+          valued({"--flip-fail"}, "T", Completes::Text, ""),
+          valued({"--flip-warn"}, "T", Completes::Text,
+                 "fail / warn when it exceeds T (default 0.05, 0.02)\n"
+                 "(with --metric flip, --heatmap writes the FLIP map in\n"
+                 "magma, 0 black to 1 pale yellow)"),
+          flag({"-q", "--quiet"}, "print only the verdict line"),
+          flag({"-h", "--help"}, "this text"),
+      },
+      "exr|png"};
+  return command;
+}
 
 namespace {
 
@@ -264,15 +293,9 @@ int run_idiff(const Args& args, const std::string& path_a, const std::string& pa
 }
 
 int run_diff(const std::vector<std::string>& argv) {
-  OptionSpec spec{{"--fail", "-fail", "--fail-percent", "-failpercent", "--hard-fail", "-hardfail", "--fail-relative",
-                   "-failrelative", "--allow-failures", "-allowfailures", "--warn", "-warn", "--warn-percent",
-                   "-warnpercent", "--hard-warn", "-hardwarn", "--warn-relative", "-warnrelative", "--relative",
-                   "--channels", "--json", "--heatmap", "--heatmap-max", "--metric", "--flip-mode", "--exposure",
-                   "--tonemap", "--ppd", "--flip-statistic", "--flip-fail", "--flip-warn"},
-                  {"-q", "--quiet", "-h", "--help"}};
-  Args args(argv, spec);
+  Args args(argv, option_spec(diff_command_line()));
   if (args.flag("-h") || args.flag("--help")) {
-    std::fputs(kDiffHelp, stdout);
+    std::fputs(help_text(diff_command_line()).c_str(), stdout);
     return 0;
   }
   if (args.positionals().size() != 2) fail(ErrorKind::Usage, "diff needs two images (see vkphong diff --help)");

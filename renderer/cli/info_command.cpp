@@ -13,25 +13,48 @@
 
 namespace vkphong::cli {
 
-const char* const kInfoHelp =
-    "usage: vkphong info SCENE.gltf|SCENE.glb [--json] [render options]\n"
-    "\n"
-    "Prints what the scene requires of the shaders: light types and counts,\n"
-    "attenuation and spot models, the terms in use (specular models, Schlick,\n"
-    "transmission, emission, ambient), vertex colours, double-sided materials,\n"
-    "and the pipeline variants a render would build, with why; whether the\n"
-    "scene's lights or vkphong's default rig apply (--lights). No Vulkan device\n"
-    "is created.\n"
-    "\n"
-    "options:\n"
-    "  --json                print JSON instead of text\n"
-    "  --shading, --specular, --precision, --aov, --uber: as for render\n"
-    "  --error-budget E      with --shading auto: also each draw's model, its\n"
-    "                        predicted FLIP and cost (JSON: \"auto_shading\")\n"
-    "  --scene, --lights, --camera, --size, --animation,\n"
-    "  --time: as for render\n"
-    "  --environment, --environment-rotation, --environment-intensity: as for render\n"
-    "  -h, --help            this text\n";
+const CommandLine& info_command_line() {
+  const auto& shared = render_option_rows();
+  auto as_render = [&](const char* name) { return as_for_command(row_named(shared, name), "render"); };
+  static const CommandLine command{
+      "info",
+      "usage: vkphong info SCENE.gltf|SCENE.glb [--json] [render options]\n"
+      "\n"
+      "Prints what the scene requires of the shaders: light types and counts,\n"
+      "attenuation and spot models, the terms in use (specular models, Schlick,\n"
+      "transmission, emission, ambient), vertex colours, double-sided materials,\n"
+      "and the pipeline variants a render would build, with why; whether the\n"
+      "scene's lights or vkphong's default rig apply (--lights). No Vulkan device\n"
+      "is created.\n"
+      "\n"
+      "options:\n",
+      24,
+      {
+          flag({"--json"}, "print JSON instead of text"),
+          as_render("--shading"),
+          as_render("--specular"),
+          as_render("--precision"),
+          as_render("--aov"),
+          as_render("--uber"),
+          valued({"--error-budget"}, "E", Completes::Text,
+                 "with --shading auto: also each draw's model, its\n"
+                 "predicted FLIP and cost (JSON: \"auto_shading\")"),
+          as_render("--scene"),
+          as_render("--lights"),
+          as_render("--camera"),
+          as_render("--size"),
+          as_render("--animation"),
+          as_render("--time"),
+          as_render("--color-format"),
+          as_render("--samples"),
+          as_render("--environment"),
+          as_render("--environment-rotation"),
+          as_render("--environment-intensity"),
+          flag({"-h", "--help"}, "this text"),
+      },
+      "gltf|glb"};
+  return command;
+}
 
 namespace {
 
@@ -51,11 +74,9 @@ void print_animations(const Scene& scene) {
 }  // namespace
 
 int info_command(const std::vector<std::string>& argv) {
-  OptionSpec spec{{}, {"--json", "-h", "--help"}};
-  add_render_options(spec);
-  Args args(argv, spec);
+  Args args(argv, option_spec(info_command_line()));
   if (args.flag("-h") || args.flag("--help")) {
-    std::fputs(kInfoHelp, stdout);
+    std::fputs(help_text(info_command_line()).c_str(), stdout);
     return 0;
   }
   if (args.positionals().size() != 1) fail(ErrorKind::Usage, "info needs exactly one scene file (see vkphong info --help)");

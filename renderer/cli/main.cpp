@@ -69,24 +69,24 @@ void reexec_with_malloc_tunables(char** argv) {
 }
 
 // The subcommands: the dispatch below and the bash completion
-// (`vkphong --completion bash`, generated from these help texts) both read it.
+// (`vkphong --completion bash`, generated from their option tables) both read it.
 struct Command {
   const char* name;
   int (*run)(const std::vector<std::string>&);
-  const char* const* help;
+  const vkphong::cli::CommandLine& (*command_line)();
   bool renders;  // re-executes itself with the malloc tunables first
 };
 const Command kCommands[] = {
-    {"render", vkphong::cli::render_command, &vkphong::cli::kRenderHelp, true},
-    {"diff", vkphong::cli::diff_command, &vkphong::cli::kDiffHelp, false},
-    {"regress", vkphong::cli::regress_command, &vkphong::cli::kRegressHelp, false},
-    {"info", vkphong::cli::info_command, &vkphong::cli::kInfoHelp, false},
-    {"bench", vkphong::cli::bench_command, &vkphong::cli::kBenchHelp, true},
+    {"render", vkphong::cli::render_command, vkphong::cli::render_command_line, true},
+    {"diff", vkphong::cli::diff_command, vkphong::cli::diff_command_line, false},
+    {"regress", vkphong::cli::regress_command, vkphong::cli::regress_command_line, false},
+    {"info", vkphong::cli::info_command, vkphong::cli::info_command_line, false},
+    {"bench", vkphong::cli::bench_command, vkphong::cli::bench_command_line, true},
 };
 
-std::vector<vkphong::cli::CommandHelp> command_helps() {
-  std::vector<vkphong::cli::CommandHelp> out;
-  for (const Command& c : kCommands) out.push_back({c.name, *c.help});
+std::vector<const vkphong::cli::CommandLine*> command_lines() {
+  std::vector<const vkphong::cli::CommandLine*> out;
+  for (const Command& c : kCommands) out.push_back(&c.command_line());
   return out;
 }
 
@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
     // Hidden (not in --help): the build writes the installed completion with it.
     if (command == "--completion") {
       if (rest.size() != 1 || rest[0] != "bash") throw vkphong::Error(vkphong::ErrorKind::Usage, "--completion: expected bash");
-      std::fputs(vkphong::cli::bash_completion(command_helps()).c_str(), stdout);
+      std::fputs(vkphong::cli::bash_completion(command_lines()).c_str(), stdout);
       return 0;
     }
     const int status = run_command(command, rest, argv);

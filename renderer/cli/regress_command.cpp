@@ -37,40 +37,51 @@
 
 namespace vkphong::cli {
 
-const char* const kRegressHelp =
-    "usage: vkphong regress MANIFEST.json [options]\n"
-    "\n"
-    "Renders each case of the manifest with `vkphong render` (one child process\n"
-    "per case), compares it with its golden EXR as `vkphong diff` does, and writes\n"
-    "OUT/junit.xml, OUT/report.html (failures first: golden, new image, heatmap)\n"
-    "and OUT/results.json. Format: docs/regression.md.\n"
-    "Exit 0: no failures; 1: a case failed, errored or has no golden; 2: usage or\n"
-    "manifest error.\n"
-    "\n"
-    "options:\n"
-    "  -o, --out DIR     output folder (default regress-out)\n"
-    "  --junit FILE      the JUnit XML report (default OUT/junit.xml)\n"
-    "  -j, --jobs N      cases rendered in parallel (default 1)\n"
-    "  --timeout S       kill a case's render after S seconds and report it as an\n"
-    "                    error (default: the manifest's \"timeout\", else 300)\n"
-    "  --shard I/N       run only shard I of N (0 <= I < N): the cases whose\n"
-    "                    manifest index mod N is I. Default: the CI's variables,\n"
-    "                    Bazel's TEST_SHARD_INDEX/TEST_TOTAL_SHARDS, GitLab's\n"
-    "                    CI_NODE_INDEX/CI_NODE_TOTAL (1-based), CircleCI's\n"
-    "                    CIRCLE_NODE_INDEX/CIRCLE_NODE_TOTAL; else 0/1\n"
-    "  --merge OUT DIR...\n"
-    "                    render nothing: merge the output folders of shards (each\n"
-    "                    with results.json) into OUT: one JUnit file and one\n"
-    "                    report, rebuilt from the shards' results.json; every\n"
-    "                    shard of one manifest once; exit 1 if a case failed\n"
-    "  --only NAMES      only these cases (comma-separated names)\n"
-    "  --update          rewrite the goldens of failing or missing cases (with\n"
-    "                    --only NAMES: of those), list them; passes are kept.\n"
-    "                    CI=true: a missing golden fails and is never written\n"
-    "  --vkphong BIN     the binary that renders (default: this one)\n"
-    "  --progress, --no-progress\n"
-    "                    a progress line on stderr (default: when it is a terminal)\n"
-    "  -h, --help        this text\n";
+const CommandLine& regress_command_line() {
+  static const CommandLine command{
+      "regress",
+      "usage: vkphong regress MANIFEST.json [options]\n"
+      "\n"
+      "Renders each case of the manifest with `vkphong render` (one child process\n"
+      "per case), compares it with its golden EXR as `vkphong diff` does, and writes\n"
+      "OUT/junit.xml, OUT/report.html (failures first: golden, new image, heatmap)\n"
+      "and OUT/results.json. Format: docs/regression.md.\n"
+      "Exit 0: no failures; 1: a case failed, errored or has no golden; 2: usage or\n"
+      "manifest error.\n"
+      "\n"
+      "options:\n",
+      20,
+      {
+          valued({"-o", "--out"}, "DIR", Completes::Dirs, "output folder (default regress-out)"),
+          valued({"--junit"}, "FILE", Completes::Files, "the JUnit XML report (default OUT/junit.xml)"),
+          valued({"-j", "--jobs"}, "N", Completes::Text, "cases rendered in parallel (default 1)"),
+          valued({"--timeout"}, "S", Completes::Text,
+                 "kill a case's render after S seconds and report it as an\n"
+                 "error (default: the manifest's \"timeout\", else 300)"),
+          valued({"--shard"}, "I/N", Completes::Text,
+                 "run only shard I of N (0 <= I < N): the cases whose\n"
+                 "manifest index mod N is I. Default: the CI's variables,\n"
+                 "Bazel's TEST_SHARD_INDEX/TEST_TOTAL_SHARDS, GitLab's\n"
+                 "CI_NODE_INDEX/CI_NODE_TOTAL (1-based), CircleCI's\n"
+                 "CIRCLE_NODE_INDEX/CIRCLE_NODE_TOTAL; else 0/1"),
+          valued({"--merge"}, "OUT DIR...", Completes::Dirs,
+                 "render nothing: merge the output folders of shards (each\n"
+                 "with results.json) into OUT: one JUnit file and one\n"
+                 "report, rebuilt from the shards' results.json; every\n"
+                 "shard of one manifest once; exit 1 if a case failed"),
+          valued({"--only"}, "NAMES", Completes::Text, "only these cases (comma-separated names)"),
+          flag({"--update"},
+               "rewrite the goldens of failing or missing cases (with\n"
+               "--only NAMES: of those), list them; passes are kept.\n"
+               "CI=true: a missing golden fails and is never written"),
+          valued({"--vkphong"}, "BIN", Completes::Files, "the binary that renders (default: this one)"),
+          flag({"--progress"}, ""),
+          flag({"--no-progress"}, "a progress line on stderr (default: when it is a terminal)"),
+          flag({"-h", "--help"}, "this text"),
+      },
+      "json"};
+  return command;
+}
 
 namespace {
 
@@ -294,11 +305,9 @@ int regress_command(const std::vector<std::string>& raw_argv) {
       argv.push_back(a);
     }
   }
-  OptionSpec spec{{"-o", "--out", "--junit", "-j", "--jobs", "--shard", "--only", "--vkphong", "--timeout", "--merge"},
-                  {"--update", "--progress", "--no-progress", "-h", "--help"}};
-  Args args(argv, spec);
+  Args args(argv, option_spec(regress_command_line()));
   if (args.flag("-h") || args.flag("--help")) {
-    std::fputs(kRegressHelp, stdout);
+    std::fputs(help_text(regress_command_line()).c_str(), stdout);
     return 0;
   }
   if (auto out = args.value("--merge")) return merge_command(args, *out);

@@ -27,79 +27,74 @@
 
 namespace vkphong::cli {
 
-const char* const kRenderHelp =
-    "usage: vkphong render SCENE.gltf|SCENE.glb -o OUT.exr|OUT.png [options]\n"
-    "\n"
-    "Renders the scene headless with Vulkan (lavapipe by default) and writes a\n"
-    "linear OpenEXR image: 32-bit float R, G, B and A (A = coverage); or, for\n"
-    "-o OUT.png, only the PNG preview (as --png writes it).\n"
-    "\n"
-    "options:\n"
-    "  -o, --output FILE     the image to write (required): the PNG preview when\n"
-    "                        FILE ends in .png, else OpenEXR; another image\n"
-    "                        format's extension (.jpg, .tif, ...) is refused.\n"
-    "                        Written atomically with --png's (docs/robustness.md);\n"
-    "                        a template such as 'walk.{frame:04}.exr' for --times, --orbit\n"
-    "  --size WxH            image size (default: 1024 wide, the height from the\n"
-    "                        camera's aspectRatio, else 1024x768)\n"
-    "  --shading MODEL       flat | gouraud | phong | hybrid | fast-phong |\n"
-    "                        reduced-normals, for every material (default: each\n"
-    "                        material's extras.shading, else phong); auto: per\n"
-    "                        draw the cheapest model predicted to keep the frame's\n"
-    "                        mean FLIP against Phong in fp64 within --error-budget\n"
-    "  --error-budget E      with --shading auto: that budget, e.g. 0.01\n"
-    "  --explain             with --shading auto: each draw's model, predicted\n"
-    "                        FLIP and cost on stderr\n"
-    "  --specular MODEL      phong (R.V) | blinn (N.H), for every lit material\n"
-    "                        (default: the material's technique; pbr: blinn)\n"
-    "  --camera N|auto       the scene's N-th camera in node-tree order (default:\n"
-    "                        the first; none: one that frames the scene); auto:\n"
-    "                        one that frames the scene even when it has cameras.\n"
-    "                        Another --size aspect keeps the vertical field of\n"
-    "                        view and widens or narrows the horizontal one\n"
-    "  --scene N             the glTF scene to draw (default: the file's default)\n"
-    "  --animation A         all | none, or an index or a name: the animations\n"
-    "                        that pose the scene (default: the first, as glTF\n"
-    "                        viewers show a still; none: the rest pose), said on\n"
-    "                        stderr when the file has animations\n"
-    "  --time T              the pose at T seconds (default 0; before the first key\n"
-    "                        and after the last, the keys' values hold)\n"
-    "  --times S:E:N         N frames at times S to E, evenly spaced, E included;\n"
-    "                        -o (and --png) then need a frame template, {frame} or\n"
-    "                        {frame:04}; the scene is read and the pipelines built\n"
-    "                        once, each frame is committed as it is done\n"
-    "  --orbit N             N turntable views per time, the camera turned about\n"
-    "                        the vertical (+Y) axis through the scene's centre;\n"
-    "                        frames are numbered time by time, view by view\n"
-    "  --precision P         fp16 | fp32 | fp64: the lighting arithmetic's floats\n"
-    "                        (default fp32; the CPU reference is always double)\n"
-    "  --color-format F      rgba32f | rgba16f: what the GPU renders into (default\n"
-    "                        rgba32f; rgba16f: ~3 decimal digits, a value above\n"
-    "                        65504 is an error). The EXR stays float unless --half\n"
-    "  --samples N           MSAA samples per pixel, averaged: 1 | 4 on lavapipe\n"
-    "                        (default 1); A becomes fractional coverage at edges\n"
-    "  --environment E       neutral | none (default), or an equirectangular .exr or\n"
-    "                        .hdr FILE: light from every direction (neutral: a\n"
-    "                        built-in studio)\n"
-    "  --environment-rotation DEG  turn the environment about +Y (default 0)\n"
-    "  --environment-intensity S   multiply the environment (default 1)\n"
-    "  --aov                 also write layers normal.X/Y/Z, depth.Z (distance along\n"
-    "                        the view axis) and each term: emission.*, ambient.*,\n"
-    "                        diffuse.*, specular.*, transmitted.* (they sum to R,G,B)\n"
-    "  --gray                one channel Y (Rec. 709 luminance) instead of R,G,B,A\n"
-    "  --uber                one pipeline with every term and runtime switches,\n"
-    "                        instead of one specialised to the scene (to measure)\n"
-    "  --half                16-bit half-float channels; values above 65504 are\n"
-    "                        clamped to 65504 with a warning\n"
-    "  --png FILE            also write an sRGB 8-bit preview (FILE not .exr)\n"
-    "  --exposure EV         preview exposure in stops (default 0)\n"
-    "  --tonemap CURVE       neutral | clamp: the preview's tone curve, after the\n"
-    "                        exposure (default neutral: Khronos PBR Neutral; clamp:\n"
-    "                        above 1 is white). The EXR stays linear\n"
-    "  --timings             print GPU draw time and pipeline creation to stderr\n"
-    "  --no-cache            neither read nor write the pipeline cache\n"
-    "                        ($XDG_CACHE_HOME/vkphong, else ~/.cache/vkphong)\n"
-    "  -h, --help            this text\n";
+const CommandLine& render_command_line() {
+  const auto& shared = render_option_rows();
+  auto use = [&](const char* name) { return row_named(shared, name); };
+  static const CommandLine command{
+      "render",
+      "usage: vkphong render SCENE.gltf|SCENE.glb -o OUT.exr|OUT.png [options]\n"
+      "\n"
+      "Renders the scene headless with Vulkan (lavapipe by default) and writes a\n"
+      "linear OpenEXR image: 32-bit float R, G, B and A (A = coverage); or, for\n"
+      "-o OUT.png, only the PNG preview (as --png writes it).\n"
+      "\n"
+      "options:\n",
+      24,
+      {
+          valued({"-o", "--output"}, "FILE", Completes::Files,
+                 "the image to write (required): the PNG preview when\n"
+                 "FILE ends in .png, else OpenEXR; another image\n"
+                 "format's extension (.jpg, .tif, ...) is refused.\n"
+                 "Written atomically with --png's (docs/robustness.md);\n"
+                 "a template such as 'walk.{frame:04}.exr' for --times, --orbit"),
+          use("--size"),
+          use("--shading"),
+          use("--error-budget"),
+          flag({"--explain"},
+               "with --shading auto: each draw's model, predicted\n"
+               "FLIP and cost on stderr"),
+          use("--specular"),
+          use("--camera"),
+          use("--scene"),
+          use("--lights"),
+          use("--animation"),
+          use("--time"),
+          valued({"--times"}, "S:E:N", Completes::Text,
+                 "N frames at times S to E, evenly spaced, E included;\n"
+                 "-o (and --png) then need a frame template, {frame} or\n"
+                 "{frame:04}; the scene is read and the pipelines built\n"
+                 "once, each frame is committed as it is done"),
+          valued({"--orbit"}, "N", Completes::Text,
+                 "N turntable views per time, the camera turned about\n"
+                 "the vertical (+Y) axis through the scene's centre;\n"
+                 "frames are numbered time by time, view by view"),
+          use("--precision"),
+          use("--color-format"),
+          use("--samples"),
+          use("--environment"),
+          use("--environment-rotation"),
+          use("--environment-intensity"),
+          use("--aov"),
+          flag({"--gray"}, "one channel Y (Rec. 709 luminance) instead of R,G,B,A"),
+          use("--uber"),
+          flag({"--half"},
+               "16-bit half-float channels; values above 65504 are\n"
+               "clamped to 65504 with a warning"),
+          valued({"--png"}, "FILE", Completes::Files, "also write an sRGB 8-bit preview (FILE not .exr)"),
+          valued({"--exposure"}, "EV", Completes::Text, "preview exposure in stops (default 0)"),
+          choice({"--tonemap"}, "CURVE", {"neutral", "clamp"},
+                 "neutral | clamp: the preview's tone curve, after the\n"
+                 "exposure (default neutral: Khronos PBR Neutral; clamp:\n"
+                 "above 1 is white). The EXR stays linear"),
+          flag({"--timings"}, "print GPU draw time and pipeline creation to stderr"),
+          flag({"--no-cache"},
+               "neither read nor write the pipeline cache\n"
+               "($XDG_CACHE_HOME/vkphong, else ~/.cache/vkphong)"),
+          flag({"-h", "--help"}, "this text"),
+      },
+      "gltf|glb"};
+  return command;
+}
 
 namespace {
 
@@ -220,12 +215,9 @@ void say_pose(const Scene& scene, const std::string& path, size_t frames) {
 }  // namespace
 
 int render_command(const std::vector<std::string>& argv) {
-  OptionSpec spec{{"-o", "--output", "--png", "--exposure", "--tonemap", "--times", "--orbit"},
-                  {"--half", "--timings", "--gray", "--no-cache", "--explain", "-h", "--help"}};
-  add_render_options(spec);
-  Args args(argv, spec);
+  Args args(argv, option_spec(render_command_line()));
   if (args.flag("-h") || args.flag("--help")) {
-    std::fputs(kRenderHelp, stdout);
+    std::fputs(help_text(render_command_line()).c_str(), stdout);
     return 0;
   }
   const auto start = std::chrono::steady_clock::now();

@@ -2,16 +2,81 @@
 
 #include "frame/render_target.h"
 #include "scene/environment.h"
+#include "scene/shading_models.h"
 #include "util/error.h"
 
 namespace vkphong::cli {
 
-void add_render_options(OptionSpec& spec) {
-  spec.with_value.insert(
-      {"--size", "--shading", "--specular", "--camera", "--scene", "--precision", "--color-format", "--samples", "--lights",
-       "--error-budget", "--environment", "--environment-rotation", "--environment-intensity"});
-  spec.with_value.insert({"--animation", "--time"});  // the pose (load_options_from)
-  spec.flags.insert({"--aov", "--uber"});
+namespace {
+
+std::vector<std::string> shading_words() {
+  std::vector<std::string> words;
+  for (const ShadingModelInfo& m : kShadingModels) words.push_back(m.name);
+  words.push_back("auto");
+  return words;
+}
+
+}  // namespace
+
+const std::vector<Option>& render_option_rows() {
+  static const std::vector<Option> rows = {
+      valued({"--size"}, "WxH", Completes::Text,
+             "image size (default: 1024 wide, the height from the\n"
+             "camera's aspectRatio, else 1024x768)"),
+      choice({"--shading"}, "MODEL", shading_words(),
+             "flat | gouraud | phong | hybrid | fast-phong |\n"
+             "reduced-normals, for every material (default: each\n"
+             "material's extras.shading, else phong); auto: per\n"
+             "draw the cheapest model predicted to keep the frame's\n"
+             "mean FLIP against Phong in fp64 within --error-budget"),
+      valued({"--error-budget"}, "E", Completes::Text, "with --shading auto: that budget, e.g. 0.01"),
+      choice({"--specular"}, "MODEL", {"phong", "blinn"},
+             "phong (R.V) | blinn (N.H), for every lit material\n"
+             "(default: the material's technique; pbr: blinn)"),
+      valued({"--camera"}, "N|auto", Completes::Text,
+             "the scene's N-th camera in node-tree order (default:\n"
+             "the first; none: one that frames the scene); auto:\n"
+             "one that frames the scene even when it has cameras.\n"
+             "Another --size aspect keeps the vertical field of\n"
+             "view and widens or narrows the horizontal one"),
+      valued({"--scene"}, "N", Completes::Text, "the glTF scene to draw (default: the file's default)"),
+      choice({"--animation"}, "A", {"all", "none"},
+             "all | none, or an index or a name: the animations\n"
+             "that pose the scene (default: the first, as glTF\n"
+             "viewers show a still; none: the rest pose), said on\n"
+             "stderr when the file has animations"),
+      valued({"--time"}, "T", Completes::Text,
+             "the pose at T seconds (default 0; before the first key\n"
+             "and after the last, the keys' values hold)"),
+      choice({"--lights"}, "L", {"auto", "scene", "default"},
+             "auto | scene | default: the file's lights, or without\n"
+             "lights and extras.ambient vkphong's default rig (default\n"
+             "auto); scene: the file's only; default: the rig instead"),
+      choice({"--precision"}, "P", {"fp16", "fp32", "fp64"},
+             "fp16 | fp32 | fp64: the lighting arithmetic's floats\n"
+             "(default fp32; the CPU reference is always double)"),
+      choice({"--color-format"}, "F", {"rgba32f", "rgba16f"},
+             "rgba32f | rgba16f: what the GPU renders into (default\n"
+             "rgba32f; rgba16f: ~3 decimal digits, a value above\n"
+             "65504 is an error). The EXR stays float unless --half"),
+      valued({"--samples"}, "N", Completes::Text,
+             "MSAA samples per pixel, averaged: 1 | 4 on lavapipe\n"
+             "(default 1); A becomes fractional coverage at edges"),
+      valued({"--environment"}, "E", Completes::Files,
+             "neutral | none (default), or an equirectangular .exr or\n"
+             ".hdr FILE: light from every direction (neutral: a\n"
+             "built-in studio)"),
+      valued({"--environment-rotation"}, "DEG", Completes::Text, "turn the environment about +Y (default 0)"),
+      valued({"--environment-intensity"}, "S", Completes::Text, "multiply the environment (default 1)"),
+      flag({"--aov"},
+           "also write layers normal.X/Y/Z, depth.Z (distance along\n"
+           "the view axis) and each term: emission.*, ambient.*,\n"
+           "diffuse.*, specular.*, transmitted.* (they sum to R,G,B)"),
+      flag({"--uber"},
+           "one pipeline with every term and runtime switches,\n"
+           "instead of one specialised to the scene (to measure)"),
+  };
+  return rows;
 }
 
 RenderSettings render_settings_from(const Args& args) {

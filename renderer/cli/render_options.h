@@ -7,15 +7,18 @@
 #include <string>
 
 #include "cli/args.h"
-#include "frame/render_settings.h"
+#include "cli/option_table.h"
+#include "shading/render_settings.h"
 #include "scene/environment.h"
 #include "scene/gltf_loader.h"
 
 namespace vkphong::cli {
 
-// --size --shading --specular --camera --scene --precision --color-format --samples --lights
-// --animation --time (with a value), --aov --uber (flags).
-void add_render_options(OptionSpec& spec);
+// The rows of the options render and info share (--size --shading --specular
+// --camera --scene --precision --color-format --samples --lights --error-budget
+// --environment* --animation --time --aov --uber), read by the functions below;
+// each command lists the ones it takes (row_named) in its own table.
+const std::vector<Option>& render_option_rows();
 RenderSettings render_settings_from(const Args& args);
 // --environment, --environment-rotation, --environment-intensity (scene/environment.h).
 EnvironmentSettings environment_settings_from(const Args& args);

@@ -8,6 +8,7 @@
 
 #include "frame/gpu_textures.h"
 #include "shaders/gpu_types.h"
+#include "scene/primitive_shading.h"  // shading_of, which picks each draw's model
 #include "scene/scene.h"
 #include "vk/buffer.h"
 
@@ -27,13 +28,6 @@ struct DrawItem {
   uint32_t first_instance = 0;  // into the instance buffer (firstInstance: gl_InstanceIndex counts from it)
   uint32_t instance_count = 1;
 };
-
-// Which model shades a primitive: the command line's choice, else the
-// material's extras.shading, else Phong; reduced-normals becomes Phong for a
-// material with per-texel maps its G-buffer cannot hold, and points and lines
-// are Gouraud's or else Phong's (the other models work on whole triangles:
-// docs/scene-format.md).
-ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model);
 
 class GpuScene {
  public:

@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "frame/gpu_scene.h"
 #include "scene/normals.h"
+#include "scene/primitive_shading.h"
 
 namespace vkphong {
 

@@ -10,7 +10,7 @@
 #include <vector>
 #include <utility>
 
-#include "frame/render_settings.h"
+#include "shading/render_settings.h"
 #include "scene/scene.h"
 #include "shading/pipeline_variant.h"
 

@@ -3,11 +3,120 @@
 #include <algorithm>
 #include <cmath>
 
-#include "scene/gltf_materials.h"
 #include "scene/gltf_messages.h"
+#include "scene/gltf_values.h"
 #include "util/error.h"
 
 namespace vkphong {
+namespace {
+
+int sample_count(const tinygltf::Value& v, const std::string& where) {
+  const double n = json_number(v, where);
+  if (n < 1.0 || n > 4096.0 || n != std::floor(n)) fail(ErrorKind::Input, where + ": must be an integer from 1 to 4096");
+  return int(n);
+}
+
+LightShape parse_shape(const tinygltf::Value& shape, LightType type, const std::string& where) {
+  LightShape out;
+  if (!shape.IsObject() || !shape.Has("type") || !shape.Get("type").IsString())
+    fail(ErrorKind::Input, where + ": expected an object with a \"type\" (rect, tube)");
+  if (type == LightType::Directional) fail(ErrorKind::Input, where + ": a directional light has no shape");
+  const std::string kind = shape.Get("type").Get<std::string>();
+  if (kind == "rect") {
+    out.type = LightShape::Type::Rect;
+    auto size = json_numbers(shape.Get("size"), 2, where + ".size");
+    if (size[0] < 0.0 || size[1] < 0.0) fail(ErrorKind::Input, where + ".size: must be non-negative");
+    out.size = {size[0], size[1]};
+    if (shape.Has("samples")) {
+      const tinygltf::Value& s = shape.Get("samples");
+      if (!s.IsArray() || s.ArrayLen() != 2) fail(ErrorKind::Input, where + ".samples: expected [u, v]");
+      out.samples = {sample_count(s.Get(0), where + ".samples[0]"), sample_count(s.Get(1), where + ".samples[1]")};
+    }
+  } else if (kind == "tube") {
+    out.type = LightShape::Type::Tube;
+    out.size = {json_number(shape.Get("length"), where + ".length"), 0.0};
+    if (out.size.x < 0.0) fail(ErrorKind::Input, where + ".length: must be non-negative");
+    if (shape.Has("samples")) out.samples = {sample_count(shape.Get("samples"), where + ".samples"), 1};
+  } else {
+    fail(ErrorKind::Input, where + ".type: unknown value \"" + kind + "\" (rect, tube)");
+  }
+  if (out.samples.x * out.samples.y > 4096) fail(ErrorKind::Input, where + ".samples: more than 4096 in all");
+  return out;
+}
+
+}  // namespace
+
+std::vector<Light> place_light(const FileLight& file, const glm::dmat4& world, const std::string& where) {
+  Light l = file.light;
+  glm::dvec3 dir = glm::dvec3(world * glm::dvec4(0.0, 0.0, -1.0, 0.0));
+  const double len = glm::length(dir);
+  if (!(len > 0.0) && l.type != LightType::Point) fail(ErrorKind::Input, where + ": transform collapses the light's direction");
+  l.direction = len > 0.0 ? dir / len : glm::dvec3(0, 0, -1);
+
+  // Sample k of n along an axis of extent e: cell centres, symmetric about 0.
+  auto offset = [](int k, int n, double e) { return ((k + 0.5) / n - 0.5) * e; };
+  const glm::ivec2 n = file.shape.samples;
+  const double count = double(n.x) * n.y;
+  std::vector<Light> out;
+  for (int j = 0; j < n.y; ++j)
+    for (int i = 0; i < n.x; ++i) {
+      Light sample = l;
+      const glm::dvec3 local(offset(i, n.x, file.shape.size.x), offset(j, n.y, file.shape.size.y), 0.0);
+      sample.position = glm::dvec3(world * glm::dvec4(local, 1.0));
+      sample.intensity = l.intensity / count;
+      out.push_back(sample);
+    }
+  return out;
+}
+
+FileLight convert_light(const tinygltf::Light& src, int index) {
+  const std::string where = "KHR_lights_punctual.lights[" + std::to_string(index) + "]";
+  FileLight file;
+  Light& l = file.light;
+  l.name = src.name.empty() ? where : src.name;
+  if (src.type == "directional") l.type = LightType::Directional;
+  else if (src.type == "point") l.type = LightType::Point;
+  else if (src.type == "spot") l.type = LightType::Spot;
+  else fail(ErrorKind::Input, where + ".type: unknown value \"" + src.type + "\" (directional, point, spot)");
+  glm::dvec3 colour(1.0);
+  if (src.color.size() == 3) colour = json_rgb(src.color);
+  else if (!src.color.empty()) fail(ErrorKind::Input, where + ".color: expected 3 numbers");
+  if (!std::isfinite(src.intensity) || src.intensity < 0.0)
+    fail(ErrorKind::Input, where + ".intensity: must be finite and non-negative");
+  l.intensity = colour * src.intensity;
+  if (src.range < 0.0 || !std::isfinite(src.range)) fail(ErrorKind::Input, where + ".range: must be positive");
+  l.range = src.range;
+  l.inner_cone_angle = src.spot.innerConeAngle;
+  l.outer_cone_angle = src.spot.outerConeAngle;
+  if (l.type == LightType::Spot &&
+      !(l.inner_cone_angle >= 0.0 && l.inner_cone_angle < l.outer_cone_angle && l.outer_cone_angle <= M_PI / 2 + 1e-12))
+    fail(ErrorKind::Input, where + ".spot: need 0 <= innerConeAngle < outerConeAngle <= pi/2");
+
+  const tinygltf::Value& extras = src.extras;
+  if (extras.IsObject() && extras.Has("attenuation")) {
+    auto a = json_numbers(extras.Get("attenuation"), 3, where + ".extras.attenuation");
+    if (a[0] < 0.0 || a[1] < 0.0 || a[2] < 0.0)
+      fail(ErrorKind::Input, where + ".extras.attenuation: coefficients must be non-negative");
+    if (a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0)
+      fail(ErrorKind::Input, where + ".extras.attenuation: a0 = a1 = a2 = 0 divides by zero");
+    l.custom_attenuation = true;
+    l.attenuation = {a[0], a[1], a[2]};
+  }
+  if (extras.IsObject() && extras.Has("spotExponent")) {
+    double s = json_number(extras.Get("spotExponent"), where + ".extras.spotExponent");
+    if (s < 0.0) fail(ErrorKind::Input, where + ".extras.spotExponent: must be non-negative");
+    l.spot_exponent = s;
+  }
+  if (extras.IsObject() && extras.Has("shape")) file.shape = parse_shape(extras.Get("shape"), l.type, where + ".extras.shape");
+  return file;
+}
+
+glm::dvec3 scene_ambient(const tinygltf::Value& extras, const std::string& where) {
+  if (!extras.IsObject() || !extras.Has("ambient")) return glm::dvec3(0.0);
+  auto a = json_numbers(extras.Get("ambient"), 3, where + ".extras.ambient");
+  if (a[0] < 0.0 || a[1] < 0.0 || a[2] < 0.0) fail(ErrorKind::Input, where + ".extras.ambient: must be non-negative");
+  return json_rgb(a);
+}
 
 NodeLights::NodeLights(const tinygltf::Model& model, Scene& scene) : model_(model), scene_(scene) {
   find_common_lights();

@@ -4,33 +4,11 @@
 #include <cstdint>
 #include <cmath>
 
+#include "scene/gltf_values.h"
 #include "util/error.h"
 
 namespace vkphong {
 namespace {
-
-// Reads a number array of exactly `n` finite entries, or fails naming `where`.
-std::vector<double> numbers(const tinygltf::Value& v, size_t n, const std::string& where) {
-  if (!v.IsArray() || v.ArrayLen() != n)
-    fail(ErrorKind::Input, where + ": expected an array of " + std::to_string(n) + " numbers");
-  std::vector<double> out(n);
-  for (size_t i = 0; i < n; ++i) {
-    const tinygltf::Value& e = v.Get(int(i));
-    if (!e.IsNumber()) fail(ErrorKind::Input, where + "[" + std::to_string(i) + "]: not a number");
-    out[i] = e.GetNumberAsDouble();
-    if (!std::isfinite(out[i])) fail(ErrorKind::Input, where + "[" + std::to_string(i) + "]: not finite");
-  }
-  return out;
-}
-
-double number(const tinygltf::Value& v, const std::string& where) {
-  if (!v.IsNumber()) fail(ErrorKind::Input, where + ": expected a number");
-  double d = v.GetNumberAsDouble();
-  if (!std::isfinite(d)) fail(ErrorKind::Input, where + ": not finite");
-  return d;
-}
-
-glm::dvec3 rgb(const std::vector<double>& c) { return {c[0], c[1], c[2]}; }
 
 int texture_index(const tinygltf::Model& model, double index, const std::string& where) {
   if (index < 0 || index != std::floor(index) || size_t(index) >= model.textures.size())
@@ -47,13 +25,13 @@ glm::dvec3 common_colour(const tinygltf::Model& model, const tinygltf::Value& va
   const tinygltf::Value& v = values.Get(key);
   const std::string at = where + ".values." + key;
   if (v.IsNumber() || (v.IsArray() && v.ArrayLen() == 1)) {
-    const double index = v.IsNumber() ? number(v, at) : numbers(v, 1, at)[0];
+    const double index = v.IsNumber() ? json_number(v, at) : json_numbers(v, 1, at)[0];
     if (texture) *texture = texture_index(model, index, at);
     else warnings.push_back(at + ": only values.diffuse reads a texture; using white");
     return glm::dvec3(1.0);
   }
-  if (v.IsArray() && v.ArrayLen() == 3) return rgb(numbers(v, 3, at));
-  return rgb(numbers(v, 4, at));
+  if (v.IsArray() && v.ArrayLen() == 3) return json_rgb(json_numbers(v, 3, at));
+  return json_rgb(json_numbers(v, 4, at));
 }
 
 void apply_materials_common(const tinygltf::Model& model, const tinygltf::Value& ext, Material& m,
@@ -81,12 +59,12 @@ void apply_materials_common(const tinygltf::Model& model, const tinygltf::Value&
   m.shininess = 0.0;
   if (values.Has("shininess")) {
     const tinygltf::Value& s = values.Get("shininess");
-    m.shininess = s.IsArray() ? numbers(s, 1, at + ".values.shininess")[0] : number(s, at + ".values.shininess");
+    m.shininess = s.IsArray() ? json_numbers(s, 1, at + ".values.shininess")[0] : json_number(s, at + ".values.shininess");
   }
   if (m.shininess < 0.0) fail(ErrorKind::Input, at + ".values.shininess: negative");
   if (values.Has("transparency")) {
     const tinygltf::Value& t = values.Get("transparency");
-    m.opacity = t.IsArray() ? numbers(t, 1, at + ".values.transparency")[0] : number(t, at + ".values.transparency");
+    m.opacity = t.IsArray() ? json_numbers(t, 1, at + ".values.transparency")[0] : json_number(t, at + ".values.transparency");
   }
   if (m.specular_model == SpecularModel::None) m.specular = glm::dvec3(0.0);
 }
@@ -105,11 +83,11 @@ void apply_texture_transform(const tinygltf::ExtensionMap& extensions, TextureRe
   const std::string at = where + ".extensions.KHR_texture_transform";
   glm::dvec2 offset(0.0), scale(1.0);
   double rotation = 0.0;
-  if (t.Has("offset")) { auto o = numbers(t.Get("offset"), 2, at + ".offset"); offset = {o[0], o[1]}; }
-  if (t.Has("scale")) { auto s = numbers(t.Get("scale"), 2, at + ".scale"); scale = {s[0], s[1]}; }
-  if (t.Has("rotation")) rotation = number(t.Get("rotation"), at + ".rotation");
+  if (t.Has("offset")) { auto o = json_numbers(t.Get("offset"), 2, at + ".offset"); offset = {o[0], o[1]}; }
+  if (t.Has("scale")) { auto s = json_numbers(t.Get("scale"), 2, at + ".scale"); scale = {s[0], s[1]}; }
+  if (t.Has("rotation")) rotation = json_number(t.Get("rotation"), at + ".rotation");
   if (t.Has("texCoord")) {
-    const double set = number(t.Get("texCoord"), at + ".texCoord");
+    const double set = json_number(t.Get("texCoord"), at + ".texCoord");
     if (set < 0 || set != std::floor(set) || set > 7) fail(ErrorKind::Input, at + ".texCoord: expected 0 to 7");
     ref.texcoord = int(set);
   }
@@ -144,8 +122,8 @@ void set_map(const tinygltf::Model& model, Material& m, MapSlot slot, int index,
 void set_map_from_value(const tinygltf::Model& model, Material& m, MapSlot slot, const tinygltf::Value& info,
                         const std::string& at, std::vector<std::string>& warnings) {
   if (!info.IsObject() || !info.Has("index")) fail(ErrorKind::Input, at + ": expected a textureInfo with an index");
-  const double index = number(info.Get("index"), at + ".index");
-  const double set = info.Has("texCoord") ? number(info.Get("texCoord"), at + ".texCoord") : 0.0;
+  const double index = json_number(info.Get("index"), at + ".index");
+  const double set = info.Has("texCoord") ? json_number(info.Get("texCoord"), at + ".texCoord") : 0.0;
   if (set != std::floor(set) || set < 0 || set > 7) fail(ErrorKind::Input, at + ".texCoord: expected 0 to 7");
   tinygltf::ExtensionMap extensions;
   if (info.Has("extensions") && info.Get("extensions").IsObject())
@@ -188,12 +166,12 @@ void apply_specular_glossiness(const tinygltf::Model& model, const tinygltf::Val
   glm::dvec3 diffuse(1.0), specular(1.0);
   double glossiness = 1.0;
   if (ext.Has("diffuseFactor")) {
-    auto d = numbers(ext.Get("diffuseFactor"), 4, at + ".diffuseFactor");
-    diffuse = rgb(d);
+    auto d = json_numbers(ext.Get("diffuseFactor"), 4, at + ".diffuseFactor");
+    diffuse = json_rgb(d);
     m.opacity = d[3];
   }
-  if (ext.Has("specularFactor")) specular = rgb(numbers(ext.Get("specularFactor"), 3, at + ".specularFactor"));
-  if (ext.Has("glossinessFactor")) glossiness = number(ext.Get("glossinessFactor"), at + ".glossinessFactor");
+  if (ext.Has("specularFactor")) specular = json_rgb(json_numbers(ext.Get("specularFactor"), 3, at + ".specularFactor"));
+  if (ext.Has("glossinessFactor")) glossiness = json_number(ext.Get("glossinessFactor"), at + ".glossinessFactor");
   glossiness = std::clamp(glossiness, 0.0, 1.0);
   if (ext.Has("diffuseTexture"))
     set_map_from_value(model, m, MapSlot::Base, ext.Get("diffuseTexture"), at + ".diffuseTexture", warnings);
@@ -253,16 +231,16 @@ void apply_lighting_extras(const tinygltf::Value& extras, Material& m, const std
   const std::string at = where + ".extras";
   if (extras.Has("kt")) {
     const tinygltf::Value& kt = extras.Get("kt");
-    m.transmission = kt.IsArray() ? rgb(numbers(kt, 3, at + ".kt")) : glm::dvec3(number(kt, at + ".kt"));
+    m.transmission = kt.IsArray() ? json_rgb(json_numbers(kt, 3, at + ".kt")) : glm::dvec3(json_number(kt, at + ".kt"));
     if (m.transmission.x < 0.0 || m.transmission.y < 0.0 || m.transmission.z < 0.0)
       fail(ErrorKind::Input, at + ".kt: must be non-negative");
   }
   if (extras.Has("nt")) {
-    m.transmission_exponent = number(extras.Get("nt"), at + ".nt");
+    m.transmission_exponent = json_number(extras.Get("nt"), at + ".nt");
     if (m.transmission_exponent < 0.0) fail(ErrorKind::Input, at + ".nt: must be non-negative");
   }
   if (extras.Has("eta")) {
-    auto eta = numbers(extras.Get("eta"), 2, at + ".eta");
+    auto eta = json_numbers(extras.Get("eta"), 2, at + ".eta");
     if (!(eta[0] > 0.0) || !(eta[1] > 0.0)) fail(ErrorKind::Input, at + ".eta: refraction indices must be positive");
     m.eta1 = eta[0];
     m.eta2 = eta[1];
@@ -303,9 +281,9 @@ Material convert_material(const tinygltf::Model& model, int index, std::vector<s
     double strength = 1.0;
     auto es = src.extensions.find("KHR_materials_emissive_strength");
     if (es != src.extensions.end() && es->second.Has("emissiveStrength"))
-      strength = number(es->second.Get("emissiveStrength"),
+      strength = json_number(es->second.Get("emissiveStrength"),
                         where + ".extensions.KHR_materials_emissive_strength.emissiveStrength");
-    m.emission = rgb(src.emissiveFactor) * strength;
+    m.emission = json_rgb(src.emissiveFactor) * strength;
   }
   if (src.extensions.count("KHR_materials_unlit") && common == src.extensions.end()) make_unlit(m);
   m.double_sided = src.doubleSided;
@@ -402,116 +380,6 @@ void assign_texture_encodings(std::vector<Texture>& textures, std::vector<Materi
   for (Material& m : materials)
     for (int s = 0; s < kMapSlotCount; ++s)
       if (m.maps[s].present() && data_slot(m, s)) m.maps[s].texture = linear_copy[size_t(m.maps[s].texture)];
-}
-
-namespace {
-
-int sample_count(const tinygltf::Value& v, const std::string& where) {
-  const double n = number(v, where);
-  if (n < 1.0 || n > 4096.0 || n != std::floor(n)) fail(ErrorKind::Input, where + ": must be an integer from 1 to 4096");
-  return int(n);
-}
-
-LightShape parse_shape(const tinygltf::Value& shape, LightType type, const std::string& where) {
-  LightShape out;
-  if (!shape.IsObject() || !shape.Has("type") || !shape.Get("type").IsString())
-    fail(ErrorKind::Input, where + ": expected an object with a \"type\" (rect, tube)");
-  if (type == LightType::Directional) fail(ErrorKind::Input, where + ": a directional light has no shape");
-  const std::string kind = shape.Get("type").Get<std::string>();
-  if (kind == "rect") {
-    out.type = LightShape::Type::Rect;
-    auto size = numbers(shape.Get("size"), 2, where + ".size");
-    if (size[0] < 0.0 || size[1] < 0.0) fail(ErrorKind::Input, where + ".size: must be non-negative");
-    out.size = {size[0], size[1]};
-    if (shape.Has("samples")) {
-      const tinygltf::Value& s = shape.Get("samples");
-      if (!s.IsArray() || s.ArrayLen() != 2) fail(ErrorKind::Input, where + ".samples: expected [u, v]");
-      out.samples = {sample_count(s.Get(0), where + ".samples[0]"), sample_count(s.Get(1), where + ".samples[1]")};
-    }
-  } else if (kind == "tube") {
-    out.type = LightShape::Type::Tube;
-    out.size = {number(shape.Get("length"), where + ".length"), 0.0};
-    if (out.size.x < 0.0) fail(ErrorKind::Input, where + ".length: must be non-negative");
-    if (shape.Has("samples")) out.samples = {sample_count(shape.Get("samples"), where + ".samples"), 1};
-  } else {
-    fail(ErrorKind::Input, where + ".type: unknown value \"" + kind + "\" (rect, tube)");
-  }
-  if (out.samples.x * out.samples.y > 4096) fail(ErrorKind::Input, where + ".samples: more than 4096 in all");
-  return out;
-}
-
-}  // namespace
-
-std::vector<Light> place_light(const FileLight& file, const glm::dmat4& world, const std::string& where) {
-  Light l = file.light;
-  glm::dvec3 dir = glm::dvec3(world * glm::dvec4(0.0, 0.0, -1.0, 0.0));
-  const double len = glm::length(dir);
-  if (!(len > 0.0) && l.type != LightType::Point) fail(ErrorKind::Input, where + ": transform collapses the light's direction");
-  l.direction = len > 0.0 ? dir / len : glm::dvec3(0, 0, -1);
-
-  // Sample k of n along an axis of extent e: cell centres, symmetric about 0.
-  auto offset = [](int k, int n, double e) { return ((k + 0.5) / n - 0.5) * e; };
-  const glm::ivec2 n = file.shape.samples;
-  const double count = double(n.x) * n.y;
-  std::vector<Light> out;
-  for (int j = 0; j < n.y; ++j)
-    for (int i = 0; i < n.x; ++i) {
-      Light sample = l;
-      const glm::dvec3 local(offset(i, n.x, file.shape.size.x), offset(j, n.y, file.shape.size.y), 0.0);
-      sample.position = glm::dvec3(world * glm::dvec4(local, 1.0));
-      sample.intensity = l.intensity / count;
-      out.push_back(sample);
-    }
-  return out;
-}
-
-FileLight convert_light(const tinygltf::Light& src, int index) {
-  const std::string where = "KHR_lights_punctual.lights[" + std::to_string(index) + "]";
-  FileLight file;
-  Light& l = file.light;
-  l.name = src.name.empty() ? where : src.name;
-  if (src.type == "directional") l.type = LightType::Directional;
-  else if (src.type == "point") l.type = LightType::Point;
-  else if (src.type == "spot") l.type = LightType::Spot;
-  else fail(ErrorKind::Input, where + ".type: unknown value \"" + src.type + "\" (directional, point, spot)");
-  glm::dvec3 colour(1.0);
-  if (src.color.size() == 3) colour = rgb(src.color);
-  else if (!src.color.empty()) fail(ErrorKind::Input, where + ".color: expected 3 numbers");
-  if (!std::isfinite(src.intensity) || src.intensity < 0.0)
-    fail(ErrorKind::Input, where + ".intensity: must be finite and non-negative");
-  l.intensity = colour * src.intensity;
-  if (src.range < 0.0 || !std::isfinite(src.range)) fail(ErrorKind::Input, where + ".range: must be positive");
-  l.range = src.range;
-  l.inner_cone_angle = src.spot.innerConeAngle;
-  l.outer_cone_angle = src.spot.outerConeAngle;
-  if (l.type == LightType::Spot &&
-      !(l.inner_cone_angle >= 0.0 && l.inner_cone_angle < l.outer_cone_angle && l.outer_cone_angle <= M_PI / 2 + 1e-12))
-    fail(ErrorKind::Input, where + ".spot: need 0 <= innerConeAngle < outerConeAngle <= pi/2");
-
-  const tinygltf::Value& extras = src.extras;
-  if (extras.IsObject() && extras.Has("attenuation")) {
-    auto a = numbers(extras.Get("attenuation"), 3, where + ".extras.attenuation");
-    if (a[0] < 0.0 || a[1] < 0.0 || a[2] < 0.0)
-      fail(ErrorKind::Input, where + ".extras.attenuation: coefficients must be non-negative");
-    if (a[0] == 0.0 && a[1] == 0.0 && a[2] == 0.0)
-      fail(ErrorKind::Input, where + ".extras.attenuation: a0 = a1 = a2 = 0 divides by zero");
-    l.custom_attenuation = true;
-    l.attenuation = {a[0], a[1], a[2]};
-  }
-  if (extras.IsObject() && extras.Has("spotExponent")) {
-    double s = number(extras.Get("spotExponent"), where + ".extras.spotExponent");
-    if (s < 0.0) fail(ErrorKind::Input, where + ".extras.spotExponent: must be non-negative");
-    l.spot_exponent = s;
-  }
-  if (extras.IsObject() && extras.Has("shape")) file.shape = parse_shape(extras.Get("shape"), l.type, where + ".extras.shape");
-  return file;
-}
-
-glm::dvec3 scene_ambient(const tinygltf::Value& extras, const std::string& where) {
-  if (!extras.IsObject() || !extras.Has("ambient")) return glm::dvec3(0.0);
-  auto a = numbers(extras.Get("ambient"), 3, where + ".extras.ambient");
-  if (a[0] < 0.0 || a[1] < 0.0 || a[2] < 0.0) fail(ErrorKind::Input, where + ".extras.ambient: must be non-negative");
-  return rgb(a);
 }
 
 }  // namespace vkphong

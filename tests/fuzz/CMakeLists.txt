@@ -19,12 +19,9 @@ find_package(glm CONFIG REQUIRED)
 set(SANITIZE -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 # The loader alone (no Vulkan): scene, glTF and tinygltf.
-include(${ROOT}/renderer/scene/loader_sources.cmake)
-add_library(loader_fuzz_core STATIC
-  ${ROOT}/renderer/scene/scene.cpp
-  ${ROOT}/renderer/scene/camera.cpp
-  ${ROOT}/renderer/scene/normals.cpp
-  ${VKPHONG_LOADER_SOURCES})
+include(${ROOT}/cmake/loader_dependencies.cmake)
+include(${ROOT}/renderer/sources.cmake)
+add_library(loader_fuzz_core STATIC ${VKPHONG_LOADER_SOURCES})
 target_include_directories(loader_fuzz_core PUBLIC ${ROOT}/renderer ${ROOT})
 target_include_directories(loader_fuzz_core SYSTEM PUBLIC /usr/include/stb)
 target_compile_definitions(loader_fuzz_core PUBLIC VKPHONG_VERSION="fuzz" ${VKPHONG_LOADER_DEFINITIONS})

@@ -1,0 +1,42 @@
+# cmake -P script, run by the build before the libraries compile (target
+# vkphong_layers): every #include "FOLDER/..." in renderer/ must name the
+# file's own folder or a folder of a lower layer (renderer/sources.cmake's
+# VKPHONG_LAYERS), so an upward include, or one across a layer (frame and
+# requirements including each other), fails the build with the file and line.
+#   cmake -DROOT=<source dir> [-DSTAMP=<file to touch>] -P cmake/check_layers.cmake
+include(${ROOT}/renderer/sources.cmake)
+string(REPLACE ";" " < " order "${VKPHONG_LAYERS}")
+set(rank 0)
+foreach(layer IN LISTS VKPHONG_LAYERS)
+  string(REPLACE " " ";" folders "${layer}")
+  foreach(folder IN LISTS folders)
+    set(rank_of_${folder} ${rank})
+  endforeach()
+  math(EXPR rank "${rank} + 1")
+endforeach()
+
+file(GLOB_RECURSE files RELATIVE ${ROOT}/renderer ${ROOT}/renderer/*.h ${ROOT}/renderer/*.cpp)
+set(problems "")
+foreach(file IN LISTS files)
+  string(REGEX MATCH "^[^/]+" folder "${file}")
+  if(NOT DEFINED rank_of_${folder})
+    string(APPEND problems "\n  renderer/${file}: folder ${folder} is in no layer (renderer/sources.cmake, VKPHONG_LAYERS)")
+    continue()
+  endif()
+  file(STRINGS ${ROOT}/renderer/${file} includes REGEX "^#include \"[a-z_]+/")
+  foreach(line IN LISTS includes)
+    string(REGEX REPLACE "^#include \"([a-z_]+)/.*" "\\1" used "${line}")
+    if(used STREQUAL folder OR NOT DEFINED rank_of_${used})
+      continue()
+    endif()
+    if(NOT rank_of_${used} LESS rank_of_${folder})
+      string(APPEND problems "\n  renderer/${file}: ${line} (${folder} may include only lower layers: ${order})")
+    endif()
+  endforeach()
+endforeach()
+if(problems)
+  message(FATAL_ERROR "upward includes:${problems}")
+endif()
+if(STAMP)
+  file(TOUCH ${STAMP})
+endif()
