@@ -90,17 +90,8 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-}  // namespace
-
-int bench_command(const std::vector<std::string>& argv) {
-  Args args(argv, option_spec(bench_command_line()));
-  if (args.flag("-h") || args.flag("--help")) {
-    std::fputs(help_text(bench_command_line()).c_str(), stdout);
-    return 0;
-  }
-  bench::BenchOptions o;
-  o.scenes = args.positionals();
-  if (o.scenes.empty()) fail(ErrorKind::Usage, "bench needs at least one scene (see vkphong bench --help)");
+// --shading LIST: the models to measure (default: all).
+void read_model_list(const Args& args, bench::BenchOptions& o) {
   if (auto s = args.value("--shading")) {
     o.models.clear();
     for (const auto& name : split(*s, ',')) {
@@ -110,6 +101,39 @@ int bench_command(const std::vector<std::string>& argv) {
     }
     if (o.models.empty()) fail(ErrorKind::Usage, "--shading: empty list");
   }
+}
+
+// --sweep NAME=V1,V2,...
+void read_sweep(const Args& args, bench::BenchOptions& o) {
+  if (auto s = args.value("--sweep")) {
+    const auto eq = s->find('=');
+    if (eq == std::string::npos) fail(ErrorKind::Usage, "--sweep " + *s + ": expected NAME=V1,V2,...");
+    o.sweep.name = s->substr(0, eq);
+    o.sweep.values = split(s->substr(eq + 1), ',');
+    if (o.sweep.name != "tessellation" && o.sweep.name != "lights" && o.sweep.name != "size" &&
+        o.sweep.name != "samples")
+      fail(ErrorKind::Usage, "--sweep " + o.sweep.name + ": expected tessellation, lights, size or samples");
+    if (o.sweep.values.empty()) fail(ErrorKind::Usage, "--sweep " + o.sweep.name + ": no values");
+  }
+}
+
+// --pipelines specialised,uber
+void read_pipeline_list(const Args& args, bench::BenchOptions& o) {
+  if (auto s = args.value("--pipelines")) {
+    o.uber_modes.clear();
+    for (const auto& name : split(*s, ',')) {
+      if (name != "specialised" && name != "uber") fail(ErrorKind::Usage, "--pipelines " + name + ": expected specialised or uber");
+      o.uber_modes.push_back(name == "uber");
+    }
+  }
+}
+
+// Every option but the output files, checked before the device is created.
+bench::BenchOptions bench_options_from(const Args& args) {
+  bench::BenchOptions o;
+  o.scenes = args.positionals();
+  if (o.scenes.empty()) fail(ErrorKind::Usage, "bench needs at least one scene (see vkphong bench --help)");
+  read_model_list(args, o);
   if (auto s = args.value("--specular")) {
     o.specular = parse_specular_model(*s);
     if (!o.specular || *o.specular == SpecularModel::None)
@@ -132,23 +156,8 @@ int bench_command(const std::vector<std::string>& argv) {
   read_target_options(args, o.color_format, o.msaa_samples);
   o.time = args.real("--time").value_or(0.0);
   if (auto a = args.value("--animation")) o.animation = parse_animation_choice(*a);
-  if (auto s = args.value("--sweep")) {
-    const auto eq = s->find('=');
-    if (eq == std::string::npos) fail(ErrorKind::Usage, "--sweep " + *s + ": expected NAME=V1,V2,...");
-    o.sweep.name = s->substr(0, eq);
-    o.sweep.values = split(s->substr(eq + 1), ',');
-    if (o.sweep.name != "tessellation" && o.sweep.name != "lights" && o.sweep.name != "size" &&
-        o.sweep.name != "samples")
-      fail(ErrorKind::Usage, "--sweep " + o.sweep.name + ": expected tessellation, lights, size or samples");
-    if (o.sweep.values.empty()) fail(ErrorKind::Usage, "--sweep " + o.sweep.name + ": no values");
-  }
-  if (auto s = args.value("--pipelines")) {
-    o.uber_modes.clear();
-    for (const auto& name : split(*s, ',')) {
-      if (name != "specialised" && name != "uber") fail(ErrorKind::Usage, "--pipelines " + name + ": expected specialised or uber");
-      o.uber_modes.push_back(name == "uber");
-    }
-  }
+  read_sweep(args, o);
+  read_pipeline_list(args, o);
   o.error = !args.flag("--no-error");
   o.vertex_cache = args.flag("--vertex-cache");
   if (auto area = args.value("--render-area")) {
@@ -163,6 +172,18 @@ int bench_command(const std::vector<std::string>& argv) {
     o.models.erase(std::remove(o.models.begin(), o.models.end(), ShadingModel::ReducedNormals), o.models.end());
     if (o.progress) note("reduced-normals left out: it draws rgba32f at 1 sample per pixel");
   }
+  return o;
+}
+
+}  // namespace
+
+int bench_command(const std::vector<std::string>& argv) {
+  Args args(argv, option_spec(bench_command_line()));
+  if (args.flag("-h") || args.flag("--help")) {
+    std::fputs(help_text(bench_command_line()).c_str(), stdout);
+    return 0;
+  }
+  const bench::BenchOptions o = bench_options_from(args);
   const auto json = args.value("--json"), csv = args.value("--csv");
   // Declared before the (long) run: refused at once if unwritable, colliding or
   // a scene file; committed together at the end.

@@ -212,8 +212,69 @@ void say_pose(const Scene& scene, const std::string& path, size_t frames) {
        " (--animation N|NAME|all|none, --time T; default: the first animation at t = 0)");
 }
 
+// Everything the command line asks of a render, each option checked before any work.
+struct RenderRequest {
+  std::string scene_path, output;
+  OutputFormat format;
+  RenderSettings settings;
+  std::optional<double> auto_budget;
+  LoadOptions load;
+  double exposure;
+  std::optional<std::string> png;
+  ToneCurve curve = ToneCurve::Neutral;
+  std::vector<FrameSpec> frames;
+};
+
+RenderRequest render_request_from(const Args& args) {
+  RenderRequest r;
+  if (args.positionals().size() != 1) fail(ErrorKind::Usage, "render needs exactly one scene file (see vkphong render --help)");
+  r.scene_path = args.positionals()[0];
+  auto output = args.value("-o", "--output");
+  if (!output) fail(ErrorKind::Usage, "render needs -o OUT.exr (or OUT.png)");
+  r.output = *output;
+  r.format = output_format(r.output);
+
+  r.settings = render_settings_from(args);
+  r.auto_budget = auto_budget_from(args);
+  if (args.flag("--explain") && !r.auto_budget) fail(ErrorKind::Usage, "--explain needs --shading auto");
+  r.load = load_options_from(args);
+  r.exposure = args.real("--exposure").value_or(0.0);
+  r.png = args.value("--png");
+  if (r.png) check_png_name(*r.png);
+  if (auto t = args.value("--tonemap")) {
+    auto parsed = parse_tone_curve(*t);
+    if (!parsed) fail(ErrorKind::Usage, "--tonemap " + *t + ": expected neutral or clamp");
+    r.curve = *parsed;
+  }
+  if (r.format == OutputFormat::PngPreview)
+    for (const char* exr_only : {"--aov", "--half"})
+      if (args.flag(exr_only))
+        fail(ErrorKind::Usage, std::string(exr_only) + " needs an OpenEXR output; -o " + r.output + " is the PNG preview");
+  r.frames = frames_from(args);
+  return r;
+}
+
+// --timings: the last frame's GPU figures, and the process's stages in ms since start.
+struct StageTimes {
+  double loaded, device, render, exr, png;
+};
+
+void print_timings(const RenderResult& result, const Scene& scene, const StageTimes& t, size_t frames) {
+  std::fprintf(stderr, "vkphong: %dx%d, %zu triangles, %zu lights: gpu draw %.3f ms, %d pipeline(s) in %.1f ms\n",
+               result.image.width, result.image.height, scene.triangle_count(), scene.lights.size(),
+               result.gpu_draw_ms, result.pipelines_created, result.pipeline_creation_ms);
+  std::fprintf(stderr, "vkphong: ms since start: scene loaded %.1f, device ready %.1f, image read back %.1f, "
+               "exr written %.1f, png written %.1f", t.loaded, t.device, t.render, t.exr, t.png);
+  if (frames > 1) std::fprintf(stderr, " (the last of %zu frames)", frames);
+  std::fputc('\n', stderr);
+}
+
 }  // namespace
 
+// Over 60 lines on purpose: one sequence whose order is the contract (outputs
+// declared, the scene read, the device's scope, frame i-1 committed only after
+// frame i's validation check, the last frame committed after the device is
+// gone); its locals are shared by write_frame and the loop.
 int render_command(const std::vector<std::string>& argv) {
   Args args(argv, option_spec(render_command_line()));
   if (args.flag("-h") || args.flag("--help")) {
@@ -221,33 +282,17 @@ int render_command(const std::vector<std::string>& argv) {
     return 0;
   }
   const auto start = std::chrono::steady_clock::now();
-  if (args.positionals().size() != 1) fail(ErrorKind::Usage, "render needs exactly one scene file (see vkphong render --help)");
-  const std::string scene_path = args.positionals()[0];
-  auto output = args.value("-o", "--output");
-  if (!output) fail(ErrorKind::Usage, "render needs -o OUT.exr (or OUT.png)");
-  const OutputFormat format = output_format(*output);
-
-  const RenderSettings settings = render_settings_from(args);
-  const std::optional<double> auto_budget = auto_budget_from(args);
-  if (args.flag("--explain") && !auto_budget) fail(ErrorKind::Usage, "--explain needs --shading auto");
-  const LoadOptions load = load_options_from(args);
-  const double exposure = args.real("--exposure").value_or(0.0);
-  const auto png = args.value("--png");
-  if (png) check_png_name(*png);
-  ToneCurve curve = ToneCurve::Neutral;
-  if (auto t = args.value("--tonemap")) {
-    auto parsed = parse_tone_curve(*t);
-    if (!parsed) fail(ErrorKind::Usage, "--tonemap " + *t + ": expected neutral or clamp");
-    curve = *parsed;
-  }
-  if (format == OutputFormat::PngPreview)
-    for (const char* exr_only : {"--aov", "--half"})
-      if (args.flag(exr_only))
-        fail(ErrorKind::Usage, std::string(exr_only) + " needs an OpenEXR output; -o " + *output + " is the PNG preview");
-  const std::vector<FrameSpec> frames = frames_from(args);
+  const RenderRequest request = render_request_from(args);
+  const std::string& scene_path = request.scene_path;
+  const RenderSettings& settings = request.settings;
+  const LoadOptions& load = request.load;
+  const std::vector<FrameSpec>& frames = request.frames;
+  const OutputFormat format = request.format;
+  const double exposure = request.exposure;
+  const ToneCurve curve = request.curve;
   // Declared before any work: a bad output is refused at once, each frame's
   // are committed together, and none may be a file the scene is read from.
-  std::vector<FrameOutputs> outputs = declare_outputs(frames, *output, png, scene_path);
+  std::vector<FrameOutputs> outputs = declare_outputs(frames, request.output, request.png, scene_path);
 
   auto since_start = [&] {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -306,7 +351,7 @@ int render_command(const std::vector<std::string>& argv) {
       frame_settings = aim_frame(scene, settings, cameras, frames[i]);
       std::vector<std::string> lighting_notes;
       resolve_lighting(scene, frame_settings, i == 0 ? &lighting_notes : nullptr);
-      automatic = choose_auto_shading(scene, frame_settings, auto_budget);  // per pose: it judges the geometry
+      automatic = choose_auto_shading(scene, frame_settings, request.auto_budget);  // per pose: it judges the geometry
       if (i == 0 && automatic && args.flag("--explain")) std::fputs(explain(*automatic).c_str(), stderr);
       result = renderer.render(scene, frame_settings);
       render_ms = since_start();
@@ -320,15 +365,8 @@ int render_command(const std::vector<std::string>& argv) {
   }
   validation->require_none();
   write_frame(frames.size() - 1);
-  if (args.flag("--timings")) {
-    std::fprintf(stderr, "vkphong: %dx%d, %zu triangles, %zu lights: gpu draw %.3f ms, %d pipeline(s) in %.1f ms\n",
-                 result.image.width, result.image.height, scene.triangle_count(), scene.lights.size(),
-                 result.gpu_draw_ms, result.pipelines_created, result.pipeline_creation_ms);
-    std::fprintf(stderr, "vkphong: ms since start: scene loaded %.1f, device ready %.1f, image read back %.1f, "
-                 "exr written %.1f, png written %.1f", loaded_ms, device_ms, render_ms, exr_ms, since_start());
-    if (frames.size() > 1) std::fprintf(stderr, " (the last of %zu frames)", frames.size());
-    std::fputc('\n', stderr);
-  }
+  if (args.flag("--timings"))
+    print_timings(result, scene, StageTimes{loaded_ms, device_ms, render_ms, exr_ms, since_start()}, frames.size());
   return 0;
 }
 

@@ -151,6 +151,36 @@ void check_members(json& object, const std::string& where, std::initializer_list
     fail(ErrorKind::Input, prefix + "name: expected a string, found " + type_name(*name));
 }
 
+// accessors[i], with its sparse storage.
+void check_schema_accessor(json& a, const std::string& w) {
+  check_members(a, w, {{"bufferView", Kind::Index}, {"byteOffset", Kind::Uint}, {"componentType", Kind::Uint, true},
+                       {"normalized", Kind::Bool}, {"count", Kind::Uint, true}, {"type", Kind::String, true},
+                       {"min", Kind::NumberArray}, {"max", Kind::NumberArray}, {"sparse", Kind::Object}});
+  if (a.contains("sparse")) {
+    json& s = a["sparse"];
+    check_members(s, w + ".sparse", {{"count", Kind::Uint, true}, {"indices", Kind::Object, true}, {"values", Kind::Object, true}});
+    check_members(s["indices"], w + ".sparse.indices",
+                  {{"bufferView", Kind::Index, true}, {"byteOffset", Kind::Uint}, {"componentType", Kind::Uint, true}});
+    check_members(s["values"], w + ".sparse.values", {{"bufferView", Kind::Index, true}, {"byteOffset", Kind::Uint}});
+  }
+}
+
+// meshes[i], with its primitives' attribute indices made integers.
+void check_schema_mesh(json& m, const std::string& w) {
+  check_members(m, w, {{"primitives", Kind::ObjectArray, true}, {"weights", Kind::NumberArray}});
+  json& prims = m["primitives"];
+  for (size_t p = 0; p < prims.size(); ++p) {
+    const std::string pw = w + ".primitives[" + std::to_string(p) + "]";
+    check_members(prims[p], pw, {{"attributes", Kind::Object, true}, {"indices", Kind::Index}, {"material", Kind::Index},
+                                 {"mode", Kind::Uint}, {"targets", Kind::ObjectArray}});
+    for (auto it = prims[p]["attributes"].begin(); it != prims[p]["attributes"].end(); ++it) {
+      if (!whole(*it, true))
+        fail(ErrorKind::Input, pw + ".attributes." + printable(it.key()) + ": expected an accessor index, found " + type_name(*it));
+      *it = it->get<uint64_t>();
+    }
+  }
+}
+
 // The root's arrays whose elements are objects, with their members.
 void check_schema(json& doc) {
   check_members(doc, "", {{"asset", Kind::Object, true}, {"scene", Kind::Index}, {"extensionsUsed", Kind::StringArray},
@@ -169,18 +199,7 @@ void check_schema(json& doc) {
     if (it == doc.end()) return;
     for (size_t i = 0; i < it->size(); ++i) check((*it)[i], std::string(list) + "[" + std::to_string(i) + "]");
   };
-  each("accessors", [](json& a, const std::string& w) {
-    check_members(a, w, {{"bufferView", Kind::Index}, {"byteOffset", Kind::Uint}, {"componentType", Kind::Uint, true},
-                         {"normalized", Kind::Bool}, {"count", Kind::Uint, true}, {"type", Kind::String, true},
-                         {"min", Kind::NumberArray}, {"max", Kind::NumberArray}, {"sparse", Kind::Object}});
-    if (a.contains("sparse")) {
-      json& s = a["sparse"];
-      check_members(s, w + ".sparse", {{"count", Kind::Uint, true}, {"indices", Kind::Object, true}, {"values", Kind::Object, true}});
-      check_members(s["indices"], w + ".sparse.indices",
-                    {{"bufferView", Kind::Index, true}, {"byteOffset", Kind::Uint}, {"componentType", Kind::Uint, true}});
-      check_members(s["values"], w + ".sparse.values", {{"bufferView", Kind::Index, true}, {"byteOffset", Kind::Uint}});
-    }
-  });
+  each("accessors", check_schema_accessor);
   each("buffers", [](json& b, const std::string& w) {
     check_members(b, w, {{"uri", Kind::String}, {"byteLength", Kind::Uint, true}});
     if (b["byteLength"].get<uint64_t>() == 0) fail(ErrorKind::Input, w + ".byteLength: must be at least 1");
@@ -206,20 +225,7 @@ void check_schema(json& doc) {
                          {"emissiveFactor", Kind::NumberArray}, {"alphaMode", Kind::String}, {"alphaCutoff", Kind::Number},
                          {"doubleSided", Kind::Bool}});
   });
-  each("meshes", [](json& m, const std::string& w) {
-    check_members(m, w, {{"primitives", Kind::ObjectArray, true}, {"weights", Kind::NumberArray}});
-    json& prims = m["primitives"];
-    for (size_t p = 0; p < prims.size(); ++p) {
-      const std::string pw = w + ".primitives[" + std::to_string(p) + "]";
-      check_members(prims[p], pw, {{"attributes", Kind::Object, true}, {"indices", Kind::Index}, {"material", Kind::Index},
-                                   {"mode", Kind::Uint}, {"targets", Kind::ObjectArray}});
-      for (auto it = prims[p]["attributes"].begin(); it != prims[p]["attributes"].end(); ++it) {
-        if (!whole(*it, true))
-          fail(ErrorKind::Input, pw + ".attributes." + printable(it.key()) + ": expected an accessor index, found " + type_name(*it));
-        *it = it->get<uint64_t>();
-      }
-    }
-  });
+  each("meshes", check_schema_mesh);
   each("nodes", [](json& n, const std::string& w) {
     check_members(n, w, {{"camera", Kind::Index}, {"children", Kind::IndexArray}, {"skin", Kind::Index},
                          {"matrix", Kind::NumberArray}, {"mesh", Kind::Index}, {"rotation", Kind::NumberArray},
@@ -360,6 +366,66 @@ void check_uris(const json& doc) {
   }
 }
 
+// The buffers' uris and lengths, each replaced by a 1-byte stand-in (the loader reads them itself).
+void set_aside_buffers(json& doc, DocumentSide& side) {
+  if (!doc.contains("buffers")) return;
+  for (json& b : doc["buffers"]) {
+    DocumentSide::BufferSource s;
+    s.byte_length = b["byteLength"].get<uint64_t>();
+    if (b.contains("uri")) {
+      s.has_uri = true;
+      s.uri = b["uri"].get<std::string>();
+    }
+    side.buffers.push_back(std::move(s));
+    b["uri"] = kStandInBuffer;
+    b["byteLength"] = 1;
+  }
+}
+
+// The images' sources, each replaced by a stand-in uri (decoded by the loader, not tinygltf).
+void set_aside_images(json& doc, DocumentSide& side) {
+  if (!doc.contains("images")) return;
+  for (json& i : doc["images"]) {
+    DocumentSide::ImageSource s;
+    if (i.contains("uri")) s.uri = i["uri"].get<std::string>();
+    if (i.contains("bufferView")) s.buffer_view = i["bufferView"].get<int>();
+    if (i.contains("mimeType")) s.mime_type = i["mimeType"].get<std::string>();
+    side.images.push_back(std::move(s));
+    i.erase("bufferView");
+    i.erase("mimeType");
+    i["uri"] = kStandInImage;
+  }
+}
+
+// Accessors of a type or componentType glTF has not: noted, and made valid for tinygltf.
+void set_aside_accessor_types(json& doc, DocumentSide& side) {
+  if (!doc.contains("accessors")) return;
+  for (size_t k = 0; k < doc["accessors"].size(); ++k) {
+    json& a = doc["accessors"][k];
+    const std::string type = a["type"].get<std::string>();
+    const uint64_t component = a["componentType"].get<uint64_t>();
+    if (!valid_accessor_type(type)) {
+      side.unusable_accessors[k] = "type " + quoted(type) + " is not a glTF accessor type";
+      a["type"] = "SCALAR";
+    } else if (!valid_component_type(component)) {
+      side.unusable_accessors[k] = "componentType " + std::to_string(component) + " is not a glTF component type";
+      a["componentType"] = 5126;
+    }
+  }
+}
+
+// The primitives' index accessors, taken out (restored onto the model afterwards).
+void set_aside_indices(json& doc, DocumentSide& side) {
+  if (!doc.contains("meshes")) return;
+  for (json& m : doc["meshes"]) {
+    side.primitive_indices.emplace_back();
+    for (json& p : m["primitives"]) {
+      side.primitive_indices.back().push_back(p.contains("indices") ? p["indices"].get<int>() : -1);
+      p.erase("indices");  // tinygltf refuses an index accessor without a bufferView; read as zeros here
+    }
+  }
+}
+
 }  // namespace
 
 std::string unusable_reason(const tinygltf::ExtensionMap& extensions) {
@@ -382,50 +448,10 @@ NormalizedDocument normalize_document(const char* text, size_t size) {
     auto common = ext->find("KHR_materials_common");
     if (common != ext->end() && common->is_array()) side.common_lights = to_value(*common);
   }
-  if (doc.contains("buffers"))
-    for (json& b : doc["buffers"]) {
-      DocumentSide::BufferSource s;
-      s.byte_length = b["byteLength"].get<uint64_t>();
-      if (b.contains("uri")) {
-        s.has_uri = true;
-        s.uri = b["uri"].get<std::string>();
-      }
-      side.buffers.push_back(std::move(s));
-      b["uri"] = kStandInBuffer;
-      b["byteLength"] = 1;
-    }
-  if (doc.contains("images"))
-    for (json& i : doc["images"]) {
-      DocumentSide::ImageSource s;
-      if (i.contains("uri")) s.uri = i["uri"].get<std::string>();
-      if (i.contains("bufferView")) s.buffer_view = i["bufferView"].get<int>();
-      if (i.contains("mimeType")) s.mime_type = i["mimeType"].get<std::string>();
-      side.images.push_back(std::move(s));
-      i.erase("bufferView");
-      i.erase("mimeType");
-      i["uri"] = kStandInImage;
-    }
-  if (doc.contains("accessors"))
-    for (size_t k = 0; k < doc["accessors"].size(); ++k) {
-      json& a = doc["accessors"][k];
-      const std::string type = a["type"].get<std::string>();
-      const uint64_t component = a["componentType"].get<uint64_t>();
-      if (!valid_accessor_type(type)) {
-        side.unusable_accessors[k] = "type " + quoted(type) + " is not a glTF accessor type";
-        a["type"] = "SCALAR";
-      } else if (!valid_component_type(component)) {
-        side.unusable_accessors[k] = "componentType " + std::to_string(component) + " is not a glTF component type";
-        a["componentType"] = 5126;
-      }
-    }
-  if (doc.contains("meshes"))
-    for (json& m : doc["meshes"]) {
-      side.primitive_indices.emplace_back();
-      for (json& p : m["primitives"]) {
-        side.primitive_indices.back().push_back(p.contains("indices") ? p["indices"].get<int>() : -1);
-        p.erase("indices");  // tinygltf refuses an index accessor without a bufferView; read as zeros here
-      }
-    }
+  set_aside_buffers(doc, side);
+  set_aside_images(doc, side);
+  set_aside_accessor_types(doc, side);
+  set_aside_indices(doc, side);
   out.json = doc.dump();
   return out;
 }

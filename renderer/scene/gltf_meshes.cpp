@@ -168,118 +168,141 @@ void MeshReader::add_placed_mesh(int mesh_index, const Placement& place, const s
   const std::string where = "meshes[" + std::to_string(mesh_index) + "]";
   if (size_t(mesh_index) >= model_.meshes.size()) fail(ErrorKind::Input, node_where + ".mesh: " + where + " does not exist");
   const tinygltf::Mesh& mesh = model_.meshes[size_t(mesh_index)];
+  for (size_t pi = 0; pi < mesh.primitives.size(); ++pi)
+    add_primitive(mesh.primitives[pi], place, where + ".primitives[" + std::to_string(pi) + "]");
+}
+
+void MeshReader::charge_primitive(const tinygltf::Primitive& src, int position_accessor, const std::string& at) {
+  // Positions and normals (12 bytes each), colours (16), and the temporaries while reading.
+  const size_t vertices = accessor_count(position_accessor);
+  charge(vertices, src.attributes.count("COLOR_0") ? 56 : 40, "accessors[" + std::to_string(position_accessor) + "]");
+  // Indices: a strip or fan of n becomes up to 3n, plus the index array read.
+  const size_t index_count = src.indices >= 0 ? accessor_count(src.indices) : vertices;
+  charge(index_count, 16, src.indices >= 0 ? "accessors[" + std::to_string(src.indices) + "]" : at);
+  // Texture coordinate sets (8 bytes each) and tangents (16) for the material's maps.
+  if (src.material >= 0 && size_t(src.material) < scene_.materials.size()) {
+    const Material& mm = scene_.materials[size_t(src.material)];
+    size_t extra = mm.has_map(MapSlot::Normal) ? 16 : 0;
+    for (int set = 0; set < 2; ++set)
+      for (const TextureRef& ref : mm.maps)
+        if (ref.present() && ref.texcoord == set) { extra += 8; break; }
+    charge(vertices, extra, at);
+  }
+}
+
+void MeshReader::add_primitive(const tinygltf::Primitive& src, const Placement& place, const std::string& at) {
   const MeshDeform& deform = place.deform;
   // Skinned: the joint matrices place the vertices; the node's transform is not applied.
   const bool skinned = deform.joints && !deform.joints->empty();
   const glm::dmat4 world = skinned ? glm::dmat4(1.0) : place.bake;
   const bool mirrored = skinned ? glm::determinant(glm::dmat3(deform.joints->front())) < 0.0 : place.mirrored;
-  for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
-    const tinygltf::Primitive& src = mesh.primitives[pi];
-    const std::string at = where + ".primitives[" + std::to_string(pi) + "]";
-    const int mode = src.mode == -1 ? TINYGLTF_MODE_TRIANGLES : src.mode;
-    if (mode < TINYGLTF_MODE_POINTS || mode > TINYGLTF_MODE_TRIANGLE_FAN)
-      fail(ErrorKind::Input, at + ".mode: " + std::to_string(src.mode) + " is not a glTF primitive mode (0-6)");
-    auto pos = src.attributes.find("POSITION");
-    if (pos == src.attributes.end()) fail(ErrorKind::Input, at + ": has no POSITION attribute");
-    // Positions and normals (12 bytes each), colours (16), and the temporaries while reading.
-    const size_t vertices = accessor_count(pos->second);
-    charge(vertices, src.attributes.count("COLOR_0") ? 56 : 40, "accessors[" + std::to_string(pos->second) + "]");
-    // Indices: a strip or fan of n becomes up to 3n, plus the index array read.
-    const size_t index_count = src.indices >= 0 ? accessor_count(src.indices) : vertices;
-    charge(index_count, 16, src.indices >= 0 ? "accessors[" + std::to_string(src.indices) + "]" : at);
-    // Texture coordinate sets (8 bytes each) and tangents (16) for the material's maps.
-    if (src.material >= 0 && size_t(src.material) < scene_.materials.size()) {
-      const Material& mm = scene_.materials[size_t(src.material)];
-      size_t extra = mm.has_map(MapSlot::Normal) ? 16 : 0;
-      for (int set = 0; set < 2; ++set)
-        for (const TextureRef& ref : mm.maps)
-          if (ref.present() && ref.texcoord == set) { extra += 8; break; }
-      charge(vertices, extra, at);
-    }
+  const int mode = src.mode == -1 ? TINYGLTF_MODE_TRIANGLES : src.mode;
+  if (mode < TINYGLTF_MODE_POINTS || mode > TINYGLTF_MODE_TRIANGLE_FAN)
+    fail(ErrorKind::Input, at + ".mode: " + std::to_string(src.mode) + " is not a glTF primitive mode (0-6)");
+  auto pos = src.attributes.find("POSITION");
+  if (pos == src.attributes.end()) fail(ErrorKind::Input, at + ": has no POSITION attribute");
+  charge_primitive(src, pos->second, at);
 
-    Primitive p;
-    p.name = at;
-    const Material* material = src.material >= 0 && size_t(src.material) < scene_.materials.size()
-                                   ? &scene_.materials[size_t(src.material)] : nullptr;
-    VertexArrays v = read_vertices(src, at, material && material->has_map(MapSlot::Normal));
-    const size_t count = v.positions.size();
-    if (deform.weights && !src.targets.empty()) apply_morph_targets(model_, src, *deform.weights, v, at);
-    if (skinned)
-      if (size_t bad = apply_skin(model_, src, *deform.joints, v, at))
-        scene_.warnings.push_back(at + ": " + std::to_string(bad) + " vertex(es) with no usable skin weights drawn unskinned");
-    place_vertices(v, world, mirrored, pos->second, p);
-    auto col = src.attributes.find("COLOR_0");
-    if (col != src.attributes.end()) {
-      const int comps = col->second >= 0 && size_t(col->second) < model_.accessors.size() &&
-                                model_.accessors[size_t(col->second)].type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
-      std::vector<float> colors = read_float_accessor(model_, col->second, comps);
-      if (colors.size() / size_t(comps) != count) fail(ErrorKind::Input, at + ": COLOR_0 and POSITION counts differ");
-      p.colors.resize(count);
-      for (size_t i = 0; i < count; ++i)
-        p.colors[i] = glm::vec4(colors[comps * i], colors[comps * i + 1], colors[comps * i + 2],
-                                comps == 4 ? colors[comps * i + 3] : 1.0f);
-    }
-    // The texture coordinate sets the material's maps read (TEXCOORD_0, _1).
-    for (int set = 0; set < 2 && material; ++set) {
-      bool used = false;
-      for (const TextureRef& ref : material->maps) used |= ref.present() && ref.texcoord == set;
-      if (!used) continue;
-      const std::string name = "TEXCOORD_" + std::to_string(set);
-      auto uv = src.attributes.find(name);
-      if (uv != src.attributes.end()) {
-        std::vector<float> uvs = read_float_accessor(model_, uv->second, 2);
-        if (uvs.size() / 2 != count) fail(ErrorKind::Input, at + ": " + name + " and POSITION counts differ");
-        p.texcoords[set].resize(count);
-        for (size_t i = 0; i < count; ++i) p.texcoords[set][i] = glm::vec2(uvs[2 * i], uvs[2 * i + 1]);
-      } else {
-        scene_.warnings.push_back(at + ": the material's texture needs " + name + ", which is missing; using (0, 0)");
-      }
-    }
-    std::vector<uint32_t> indices;
-    if (src.indices >= 0) {
-      indices = read_index_accessor(model_, src.indices);
-      for (size_t i = 0; i < indices.size(); ++i)
-        if (indices[i] >= count)
-          fail(ErrorKind::Input, "accessors[" + std::to_string(src.indices) + "]: index " + std::to_string(i) + " = " +
-                                     std::to_string(indices[i]) + " is past the vertex count " + std::to_string(count));
-    } else {
-      indices.resize(count);
-      for (size_t i = 0; i < count; ++i) indices[i] = uint32_t(i);
-    }
-    p.topology = topology_of(mode);
-    p.instances = place.instances;
-    if (p.topology != Topology::Triangles) {
-      p.indices = line_or_point_list(mode, std::move(indices));
-    } else {
-      p.indices = triangle_list(mode, std::move(indices), at);
-    }
-    // A mirroring transform turns counter-clockwise faces clockwise: restore the winding.
-    if (mirrored && p.topology == Topology::Triangles)
-      for (size_t t = 0; t + 2 < p.indices.size(); t += 3) std::swap(p.indices[t + 1], p.indices[t + 2]);
-
-    if (p.topology != Topology::Triangles) {
-      light_or_unlight(p, at);
-    } else if (p.normals.empty()) {
-      generate_vertex_normals(p);
-    } else if (size_t bad = repair_vertex_normals(p)) {
-      scene_.warnings.push_back(at + ": " + std::to_string(bad) + " unusable normal(s) replaced by face normals");
-    }
-    // No TANGENT: generated per vertex from the normal map's coordinates.
-    if (material && material->has_map(MapSlot::Normal) && p.tangents.empty())
-      generate_vertex_tangents(p, material->map(MapSlot::Normal).texcoord);
-
-    if (src.material >= 0) {
-      if (size_t(src.material) >= model_.materials.size()) fail(ErrorKind::Input, at + ".material: does not exist");
-      p.material = uint32_t(src.material);
-    } else {
-      p.material = default_material_index();
-    }
-    if (p.topology != Topology::Triangles && p.normals.empty()) {
-      p.normals.assign(p.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));  // read by no lighting
-      p.material = unlit_material_index(p.material);
-    }
-    if (!p.indices.empty()) scene_.primitives.push_back(std::move(p));
+  Primitive p;
+  p.name = at;
+  const Material* material = src.material >= 0 && size_t(src.material) < scene_.materials.size()
+                                 ? &scene_.materials[size_t(src.material)] : nullptr;
+  VertexArrays v = read_vertices(src, at, material && material->has_map(MapSlot::Normal));
+  const size_t count = v.positions.size();
+  if (deform.weights && !src.targets.empty()) apply_morph_targets(model_, src, *deform.weights, v, at);
+  if (skinned)
+    if (size_t bad = apply_skin(model_, src, *deform.joints, v, at))
+      scene_.warnings.push_back(at + ": " + std::to_string(bad) + " vertex(es) with no usable skin weights drawn unskinned");
+  place_vertices(v, world, mirrored, pos->second, p);
+  read_colors(src, count, at, p);
+  read_texcoords(src, material, count, at, p);
+  p.topology = topology_of(mode);
+  p.instances = place.instances;
+  std::vector<uint32_t> indices = read_indices(src, count);
+  if (p.topology != Topology::Triangles) {
+    p.indices = line_or_point_list(mode, std::move(indices));
+  } else {
+    p.indices = triangle_list(mode, std::move(indices), at);
   }
+  // A mirroring transform turns counter-clockwise faces clockwise: restore the winding.
+  if (mirrored && p.topology == Topology::Triangles)
+    for (size_t t = 0; t + 2 < p.indices.size(); t += 3) std::swap(p.indices[t + 1], p.indices[t + 2]);
+  finish_normals(p, material, at);
+
+  if (src.material >= 0) {
+    if (size_t(src.material) >= model_.materials.size()) fail(ErrorKind::Input, at + ".material: does not exist");
+    p.material = uint32_t(src.material);
+  } else {
+    p.material = default_material_index();
+  }
+  if (p.topology != Topology::Triangles && p.normals.empty()) {
+    p.normals.assign(p.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));  // read by no lighting
+    p.material = unlit_material_index(p.material);
+  }
+  if (!p.indices.empty()) scene_.primitives.push_back(std::move(p));
+}
+
+void MeshReader::read_colors(const tinygltf::Primitive& src, size_t count, const std::string& at, Primitive& p) const {
+  auto col = src.attributes.find("COLOR_0");
+  if (col == src.attributes.end()) return;
+  const int comps = col->second >= 0 && size_t(col->second) < model_.accessors.size() &&
+                            model_.accessors[size_t(col->second)].type == TINYGLTF_TYPE_VEC3 ? 3 : 4;
+  std::vector<float> colors = read_float_accessor(model_, col->second, comps);
+  if (colors.size() / size_t(comps) != count) fail(ErrorKind::Input, at + ": COLOR_0 and POSITION counts differ");
+  p.colors.resize(count);
+  for (size_t i = 0; i < count; ++i)
+    p.colors[i] = glm::vec4(colors[comps * i], colors[comps * i + 1], colors[comps * i + 2],
+                            comps == 4 ? colors[comps * i + 3] : 1.0f);
+}
+
+// The texture coordinate sets the material's maps read (TEXCOORD_0, _1).
+void MeshReader::read_texcoords(const tinygltf::Primitive& src, const Material* material, size_t count,
+                                const std::string& at, Primitive& p) {
+  for (int set = 0; set < 2 && material; ++set) {
+    bool used = false;
+    for (const TextureRef& ref : material->maps) used |= ref.present() && ref.texcoord == set;
+    if (!used) continue;
+    const std::string name = "TEXCOORD_" + std::to_string(set);
+    auto uv = src.attributes.find(name);
+    if (uv != src.attributes.end()) {
+      std::vector<float> uvs = read_float_accessor(model_, uv->second, 2);
+      if (uvs.size() / 2 != count) fail(ErrorKind::Input, at + ": " + name + " and POSITION counts differ");
+      p.texcoords[set].resize(count);
+      for (size_t i = 0; i < count; ++i) p.texcoords[set][i] = glm::vec2(uvs[2 * i], uvs[2 * i + 1]);
+    } else {
+      scene_.warnings.push_back(at + ": the material's texture needs " + name + ", which is missing; using (0, 0)");
+    }
+  }
+}
+
+// The index accessor's indices, each checked against the vertex count; none: 0..count-1.
+std::vector<uint32_t> MeshReader::read_indices(const tinygltf::Primitive& src, size_t count) const {
+  std::vector<uint32_t> indices;
+  if (src.indices >= 0) {
+    indices = read_index_accessor(model_, src.indices);
+    for (size_t i = 0; i < indices.size(); ++i)
+      if (indices[i] >= count)
+        fail(ErrorKind::Input, "accessors[" + std::to_string(src.indices) + "]: index " + std::to_string(i) + " = " +
+                                   std::to_string(indices[i]) + " is past the vertex count " + std::to_string(count));
+  } else {
+    indices.resize(count);
+    for (size_t i = 0; i < count; ++i) indices[i] = uint32_t(i);
+  }
+  return indices;
+}
+
+// Normals generated, repaired or judged (points and lines), then tangents for a normal map.
+void MeshReader::finish_normals(Primitive& p, const Material* material, const std::string& at) {
+  if (p.topology != Topology::Triangles) {
+    light_or_unlight(p, at);
+  } else if (p.normals.empty()) {
+    generate_vertex_normals(p);
+  } else if (size_t bad = repair_vertex_normals(p)) {
+    scene_.warnings.push_back(at + ": " + std::to_string(bad) + " unusable normal(s) replaced by face normals");
+  }
+  // No TANGENT: generated per vertex from the normal map's coordinates.
+  if (material && material->has_map(MapSlot::Normal) && p.tangents.empty())
+    generate_vertex_tangents(p, material->map(MapSlot::Normal).texcoord);
 }
 
 // Points and lines are lit with their normals when every one is usable;

@@ -41,6 +41,14 @@ class MeshReader {
     MeshDeform deform;
   };
   void add_placed_mesh(int mesh_index, const Placement& place, const std::string& node_where);
+  // One primitive `at` ("meshes[2].primitives[0]"), in the steps below.
+  void add_primitive(const tinygltf::Primitive& src, const Placement& place, const std::string& at);
+  void charge_primitive(const tinygltf::Primitive& src, int position_accessor, const std::string& at);
+  void read_colors(const tinygltf::Primitive& src, size_t count, const std::string& at, Primitive& p) const;
+  void read_texcoords(const tinygltf::Primitive& src, const Material* material, size_t count, const std::string& at,
+                      Primitive& p);
+  std::vector<uint32_t> read_indices(const tinygltf::Primitive& src, size_t count) const;
+  void finish_normals(Primitive& p, const Material* material, const std::string& at);
   void light_or_unlight(Primitive& p, const std::string& at);
   uint32_t unlit_material_index(uint32_t material);
   VertexArrays read_vertices(const tinygltf::Primitive& src, const std::string& at, bool tangents) const;

@@ -40,6 +40,25 @@ std::string text(const tinygltf::Value& e, const char* key, const char* fallback
   return e.Has(key) && e.Get(key).IsString() ? e.Get(key).Get<std::string>() : fallback;
 }
 
+#ifdef VKPHONG_HAVE_MESHOPTIMIZER
+// The view's filter, undone in place on the decoded bytes.
+void apply_meshopt_filter(const std::string& filter, std::vector<unsigned char>& out, uint64_t count, uint64_t stride,
+                          const std::string& at) {
+  if (filter == "OCTAHEDRAL") {
+    if (stride != 4 && stride != 8) fail(ErrorKind::Input, at + ": the OCTAHEDRAL filter needs byteStride 4 or 8");
+    meshopt_decodeFilterOct(out.data(), size_t(count), size_t(stride));
+  } else if (filter == "QUATERNION") {
+    if (stride != 8) fail(ErrorKind::Input, at + ": the QUATERNION filter needs byteStride 8");
+    meshopt_decodeFilterQuat(out.data(), size_t(count), size_t(stride));
+  } else if (filter == "EXPONENTIAL") {
+    if (stride % 4) fail(ErrorKind::Input, at + ": the EXPONENTIAL filter needs a byteStride that is a multiple of 4");
+    meshopt_decodeFilterExp(out.data(), size_t(count), size_t(stride));
+  } else if (filter != "NONE") {
+    fail(ErrorKind::Input, at + ".filter: " + quoted(filter) + " is not one this build's meshoptimizer decodes");
+  }
+}
+#endif
+
 }  // namespace
 
 bool have_meshopt() {
@@ -96,18 +115,7 @@ void decode_meshopt_views(tinygltf::Model& model) {
       fail(ErrorKind::Input, at + ": the compressed data cannot be decoded (corrupt, or an encoding newer than "
                                   "this build's meshoptimizer " + std::to_string(MESHOPTIMIZER_VERSION / 100) + "." +
                                   std::to_string(MESHOPTIMIZER_VERSION % 100) + " reads)");
-    if (filter == "OCTAHEDRAL") {
-      if (stride != 4 && stride != 8) fail(ErrorKind::Input, at + ": the OCTAHEDRAL filter needs byteStride 4 or 8");
-      meshopt_decodeFilterOct(out.data(), size_t(count), size_t(stride));
-    } else if (filter == "QUATERNION") {
-      if (stride != 8) fail(ErrorKind::Input, at + ": the QUATERNION filter needs byteStride 8");
-      meshopt_decodeFilterQuat(out.data(), size_t(count), size_t(stride));
-    } else if (filter == "EXPONENTIAL") {
-      if (stride % 4) fail(ErrorKind::Input, at + ": the EXPONENTIAL filter needs a byteStride that is a multiple of 4");
-      meshopt_decodeFilterExp(out.data(), size_t(count), size_t(stride));
-    } else if (filter != "NONE") {
-      fail(ErrorKind::Input, at + ".filter: " + quoted(filter) + " is not one this build's meshoptimizer decodes");
-    }
+    apply_meshopt_filter(filter, out, count, stride, at);
     tinygltf::Buffer decoded;
     decoded.name = "vkphong: decoded " + at;
     decoded.data = std::move(out);

@@ -5,6 +5,9 @@
 
 namespace vkphong {
 
+// Over 60 lines on purpose: its three passes (choose each triangle's provoking
+// vertex, place the vertices, write the rotated indices) share the per-vertex
+// and per-triangle arrays they fill in turn; split, each would take them all.
 ProvokingLayout provoking_layout(const std::vector<uint32_t>& indices, uint32_t vertex_count) {
   constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
   const size_t triangles = indices.size() / 3;
