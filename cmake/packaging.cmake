@@ -1,9 +1,10 @@
 # cmake --install and cpack -G DEB: the executable (its SPIR-V is embedded, so
 # it reads nothing from the source or build tree), the shipped scenes, the docs,
 # a man page and the bash completion, in Debian's places under the prefix.
-# The man page and the completion are made from the built binary's own --help
-# texts (targets vkphong_man, vkphong_completion; part of `all`), so they
-# describe exactly what it accepts.
+# The man page and the completion are made by the built binary from its option
+# tables, the rows its parser reads (--help, --completion bash; targets
+# vkphong_man, vkphong_completion; part of `all`), so they describe exactly what
+# it accepts.
 include(GNUInstallDirs)
 # cmake --install and cpack install what was built and build nothing first:
 # a package or install run (tests/install_test.sh among the other tests) must
@@ -23,7 +24,7 @@ set(VKPHONG_COMPLETION ${CMAKE_BINARY_DIR}/vkphong.bash-completion)
 add_custom_command(OUTPUT ${VKPHONG_COMPLETION}
   COMMAND $<TARGET_FILE:vkphong> --completion bash > ${VKPHONG_COMPLETION}
   DEPENDS vkphong
-  COMMENT "vkphong: bash completion from the --help texts")
+  COMMENT "vkphong: bash completion from the option tables")
 add_custom_target(vkphong_completion ALL DEPENDS ${VKPHONG_COMPLETION})
 install(FILES ${VKPHONG_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
         RENAME vkphong)
