@@ -16,9 +16,9 @@
 #include "bench/cost_model.h"
 #include "bench/error_metrics.h"
 #include "frame/frame_counts.h"
-#include "frame/render_settings.h"
 #include "scene/pose.h"
 #include "scene/scene.h"
+#include "shading/render_settings.h"
 
 namespace vkphong { namespace vk { class Context; } }
 

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "shading/render_settings.h"
 #include "shading/auto_shading.h"
+#include "shading/render_settings.h"
 
 namespace vkphong::cli {
 

@@ -17,6 +17,7 @@
 
 namespace vkphong::cli {
 
+// The command's option table: data, a row per option, as long as its --help.
 const CommandLine& bench_command_line() {
   static const CommandLine command{
       "bench",

@@ -41,6 +41,7 @@ Option idiff_valued(const char* name, const char* idiff_name, const char* value,
 
 }  // namespace
 
+// The command's option table: data, a row per option, as long as its --help.
 const CommandLine& diff_command_line() {
   static const CommandLine command{
       "diff",

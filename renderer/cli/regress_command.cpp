@@ -37,6 +37,7 @@
 
 namespace vkphong::cli {
 
+// The command's option table: data, a row per option, as long as its --help.
 const CommandLine& regress_command_line() {
   static const CommandLine command{
       "regress",

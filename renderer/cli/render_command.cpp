@@ -27,6 +27,7 @@
 
 namespace vkphong::cli {
 
+// The command's option table: data, a row per option, as long as its --help.
 const CommandLine& render_command_line() {
   const auto& shared = render_option_rows();
   auto use = [&](const char* name) { return row_named(shared, name); };

@@ -8,9 +8,9 @@
 
 #include "cli/args.h"
 #include "cli/option_table.h"
-#include "shading/render_settings.h"
 #include "scene/environment.h"
 #include "scene/gltf_loader.h"
+#include "shading/render_settings.h"
 
 namespace vkphong::cli {
 

@@ -12,9 +12,9 @@
 #include <vulkan/vulkan.h>
 
 #include "frame/prepared_frame.h"
-#include "frame/render_settings.h"
 #include "image/image.h"
 #include "scene/scene.h"
+#include "shading/render_settings.h"
 
 namespace vkphong {
 namespace vk { class Context; }

@@ -12,11 +12,11 @@
 #include <vulkan/vulkan.h>
 
 #include "frame/frame_counts.h"
-#include "frame/render_settings.h"
 #include "frame/render_target.h"
 #include "image/image.h"
 #include "scene/scene.h"
 #include "shading/attachments.h"
+#include "shading/render_settings.h"
 #include "vk/buffer.h"
 #include "vk/handle.h"
 #include "vk/image.h"

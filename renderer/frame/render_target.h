@@ -8,7 +8,7 @@
 
 #include <vulkan/vulkan.h>
 
-#include "frame/render_settings.h"
+#include "shading/render_settings.h"
 
 namespace vkphong {
 namespace vk { class Context; }

@@ -10,9 +10,9 @@
 #include <vector>
 #include <utility>
 
-#include "shading/render_settings.h"
 #include "scene/scene.h"
 #include "shading/pipeline_variant.h"
+#include "shading/render_settings.h"
 
 namespace vkphong {
 
