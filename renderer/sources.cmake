@@ -117,11 +117,14 @@ set(VKPHONG_REGRESS_SOURCES
   ${_r}/regress/html.cpp
   ${_r}/regress/ci_annotations.cpp
   ${_r}/regress/golden_lookup.cpp
+  ${_r}/regress/device_goldens.cpp
   ${_r}/regress/masks.cpp
   ${_r}/regress/percentile_check.cpp
   ${_r}/regress/report_views.cpp
   ${_r}/regress/sharding.cpp
-  ${_r}/regress/merge.cpp)
+  ${_r}/regress/merge.cpp
+  ${_r}/regress/golden_confinement.cpp
+  ${_r}/regress/run_reports.cpp)
 set(VKPHONG_CLI_SOURCES
   ${_r}/cli/main.cpp
   ${_r}/cli/args.cpp
@@ -135,6 +138,8 @@ set(VKPHONG_CLI_SOURCES
   ${_r}/cli/info_command.cpp
   ${_r}/cli/diff_command.cpp
   ${_r}/cli/regress_command.cpp
+  ${_r}/cli/regress_device.cpp
+  ${_r}/cli/regress_arguments.cpp
   ${_r}/cli/bench_command.cpp
   ${_r}/cli/version.cpp
   ${_r}/cli/completion.cpp)
