@@ -27,79 +27,75 @@
 
 namespace vkphong::cli {
 
-const char* const kRenderHelp =
-    "usage: vkphong render SCENE.gltf|SCENE.glb -o OUT.exr|OUT.png [options]\n"
-    "\n"
-    "Renders the scene headless with Vulkan (lavapipe by default) and writes a\n"
-    "linear OpenEXR image: 32-bit float R, G, B and A (A = coverage); or, for\n"
-    "-o OUT.png, only the PNG preview (as --png writes it).\n"
-    "\n"
-    "options:\n"
-    "  -o, --output FILE     the image to write (required): the PNG preview when\n"
-    "                        FILE ends in .png, else OpenEXR; another image\n"
-    "                        format's extension (.jpg, .tif, ...) is refused.\n"
-    "                        Written atomically with --png's (docs/robustness.md);\n"
-    "                        a template such as 'walk.{frame:04}.exr' for --times, --orbit\n"
-    "  --size WxH            image size (default: 1024 wide, the height from the\n"
-    "                        camera's aspectRatio, else 1024x768)\n"
-    "  --shading MODEL       flat | gouraud | phong | hybrid | fast-phong |\n"
-    "                        reduced-normals, for every material (default: each\n"
-    "                        material's extras.shading, else phong); auto: per\n"
-    "                        draw the cheapest model predicted to keep the frame's\n"
-    "                        mean FLIP against Phong in fp64 within --error-budget\n"
-    "  --error-budget E      with --shading auto: that budget, e.g. 0.01\n"
-    "  --explain             with --shading auto: each draw's model, predicted\n"
-    "                        FLIP and cost on stderr\n"
-    "  --specular MODEL      phong (R.V) | blinn (N.H), for every lit material\n"
-    "                        (default: the material's technique; pbr: blinn)\n"
-    "  --camera N|auto       the scene's N-th camera in node-tree order (default:\n"
-    "                        the first; none: one that frames the scene); auto:\n"
-    "                        one that frames the scene even when it has cameras.\n"
-    "                        Another --size aspect keeps the vertical field of\n"
-    "                        view and widens or narrows the horizontal one\n"
-    "  --scene N             the glTF scene to draw (default: the file's default)\n"
-    "  --animation A         all | none, or an index or a name: the animations\n"
-    "                        that pose the scene (default: the first, as glTF\n"
-    "                        viewers show a still; none: the rest pose), said on\n"
-    "                        stderr when the file has animations\n"
-    "  --time T              the pose at T seconds (default 0; before the first key\n"
-    "                        and after the last, the keys' values hold)\n"
-    "  --times S:E:N         N frames at times S to E, evenly spaced, E included;\n"
-    "                        -o (and --png) then need a frame template, {frame} or\n"
-    "                        {frame:04}; the scene is read and the pipelines built\n"
-    "                        once, each frame is committed as it is done\n"
-    "  --orbit N             N turntable views per time, the camera turned about\n"
-    "                        the vertical (+Y) axis through the scene's centre;\n"
-    "                        frames are numbered time by time, view by view\n"
-    "  --precision P         fp16 | fp32 | fp64: the lighting arithmetic's floats\n"
-    "                        (default fp32; the CPU reference is always double)\n"
-    "  --color-format F      rgba32f | rgba16f: what the GPU renders into (default\n"
-    "                        rgba32f; rgba16f: ~3 decimal digits, a value above\n"
-    "                        65504 is an error). The EXR stays float unless --half\n"
-    "  --samples N           MSAA samples per pixel, averaged: 1 | 4 on lavapipe\n"
-    "                        (default 1); A becomes fractional coverage at edges\n"
-    "  --environment E       neutral | none (default), or an equirectangular .exr or\n"
-    "                        .hdr FILE: light from every direction (neutral: a\n"
-    "                        built-in studio)\n"
-    "  --environment-rotation DEG  turn the environment about +Y (default 0)\n"
-    "  --environment-intensity S   multiply the environment (default 1)\n"
-    "  --aov                 also write layers normal.X/Y/Z, depth.Z (distance along\n"
-    "                        the view axis) and each term: emission.*, ambient.*,\n"
-    "                        diffuse.*, specular.*, transmitted.* (they sum to R,G,B)\n"
-    "  --gray                one channel Y (Rec. 709 luminance) instead of R,G,B,A\n"
-    "  --uber                one pipeline with every term and runtime switches,\n"
-    "                        instead of one specialised to the scene (to measure)\n"
-    "  --half                16-bit half-float channels; values above 65504 are\n"
-    "                        clamped to 65504 with a warning\n"
-    "  --png FILE            also write an sRGB 8-bit preview (FILE not .exr)\n"
-    "  --exposure EV         preview exposure in stops (default 0)\n"
-    "  --tonemap CURVE       neutral | clamp: the preview's tone curve, after the\n"
-    "                        exposure (default neutral: Khronos PBR Neutral; clamp:\n"
-    "                        above 1 is white). The EXR stays linear\n"
-    "  --timings             print GPU draw time and pipeline creation to stderr\n"
-    "  --no-cache            neither read nor write the pipeline cache\n"
-    "                        ($XDG_CACHE_HOME/vkphong, else ~/.cache/vkphong)\n"
-    "  -h, --help            this text\n";
+// The command's option table: data, a row per option, as long as its --help.
+const CommandLine& render_command_line() {
+  const auto& shared = render_option_rows();
+  auto use = [&](const char* name) { return row_named(shared, name); };
+  static const CommandLine command{
+      "render",
+      "usage: vkphong render SCENE.gltf|SCENE.glb -o OUT.exr|OUT.png [options]\n"
+      "\n"
+      "Renders the scene headless with Vulkan (lavapipe by default) and writes a\n"
+      "linear OpenEXR image: 32-bit float R, G, B and A (A = coverage); or, for\n"
+      "-o OUT.png, only the PNG preview (as --png writes it).\n"
+      "\n"
+      "options:\n",
+      24,
+      {
+          valued({"-o", "--output"}, "FILE", Completes::Files,
+                 "the image to write (required): the PNG preview when\n"
+                 "FILE ends in .png, else OpenEXR; another image\n"
+                 "format's extension (.jpg, .tif, ...) is refused.\n"
+                 "Written atomically with --png's (docs/robustness.md);\n"
+                 "a template such as 'walk.{frame:04}.exr' for --times, --orbit"),
+          use("--size"),
+          use("--shading"),
+          use("--error-budget"),
+          flag({"--explain"},
+               "with --shading auto: each draw's model, predicted\n"
+               "FLIP and cost on stderr"),
+          use("--specular"),
+          use("--camera"),
+          use("--scene"),
+          use("--lights"),
+          use("--animation"),
+          use("--time"),
+          valued({"--times"}, "S:E:N", Completes::Text,
+                 "N frames at times S to E, evenly spaced, E included;\n"
+                 "-o (and --png) then need a frame template, {frame} or\n"
+                 "{frame:04}; the scene is read and the pipelines built\n"
+                 "once, each frame is committed as it is done"),
+          valued({"--orbit"}, "N", Completes::Text,
+                 "N turntable views per time, the camera turned about\n"
+                 "the vertical (+Y) axis through the scene's centre;\n"
+                 "frames are numbered time by time, view by view"),
+          use("--precision"),
+          use("--color-format"),
+          use("--samples"),
+          use("--environment"),
+          use("--environment-rotation"),
+          use("--environment-intensity"),
+          use("--aov"),
+          flag({"--gray"}, "one channel Y (Rec. 709 luminance) instead of R,G,B,A"),
+          use("--uber"),
+          flag({"--half"},
+               "16-bit half-float channels; values above 65504 are\n"
+               "clamped to 65504 with a warning"),
+          valued({"--png"}, "FILE", Completes::Files, "also write an sRGB 8-bit preview (FILE not .exr)"),
+          valued({"--exposure"}, "EV", Completes::Text, "preview exposure in stops (default 0)"),
+          choice({"--tonemap"}, "CURVE", {"neutral", "clamp"},
+                 "neutral | clamp: the preview's tone curve, after the\n"
+                 "exposure (default neutral: Khronos PBR Neutral; clamp:\n"
+                 "above 1 is white). The EXR stays linear"),
+          flag({"--timings"}, "print GPU draw time and pipeline creation to stderr"),
+          flag({"--no-cache"},
+               "neither read nor write the pipeline cache\n"
+               "($XDG_CACHE_HOME/vkphong, else ~/.cache/vkphong)"),
+          flag({"-h", "--help"}, "this text"),
+      },
+      "gltf|glb"};
+  return command;
+}
 
 namespace {
 
@@ -217,45 +213,87 @@ void say_pose(const Scene& scene, const std::string& path, size_t frames) {
        " (--animation N|NAME|all|none, --time T; default: the first animation at t = 0)");
 }
 
-}  // namespace
+// Everything the command line asks of a render, each option checked before any work.
+struct RenderRequest {
+  std::string scene_path, output;
+  OutputFormat format;
+  RenderSettings settings;
+  std::optional<double> auto_budget;
+  LoadOptions load;
+  double exposure;
+  std::optional<std::string> png;
+  ToneCurve curve = ToneCurve::Neutral;
+  std::vector<FrameSpec> frames;
+};
 
-int render_command(const std::vector<std::string>& argv) {
-  OptionSpec spec{{"-o", "--output", "--png", "--exposure", "--tonemap", "--times", "--orbit"},
-                  {"--half", "--timings", "--gray", "--no-cache", "--explain", "-h", "--help"}};
-  add_render_options(spec);
-  Args args(argv, spec);
-  if (args.flag("-h") || args.flag("--help")) {
-    std::fputs(kRenderHelp, stdout);
-    return 0;
-  }
-  const auto start = std::chrono::steady_clock::now();
+RenderRequest render_request_from(const Args& args) {
+  RenderRequest r;
   if (args.positionals().size() != 1) fail(ErrorKind::Usage, "render needs exactly one scene file (see vkphong render --help)");
-  const std::string scene_path = args.positionals()[0];
+  r.scene_path = args.positionals()[0];
   auto output = args.value("-o", "--output");
   if (!output) fail(ErrorKind::Usage, "render needs -o OUT.exr (or OUT.png)");
-  const OutputFormat format = output_format(*output);
+  r.output = *output;
+  r.format = output_format(r.output);
 
-  const RenderSettings settings = render_settings_from(args);
-  const std::optional<double> auto_budget = auto_budget_from(args);
-  if (args.flag("--explain") && !auto_budget) fail(ErrorKind::Usage, "--explain needs --shading auto");
-  const LoadOptions load = load_options_from(args);
-  const double exposure = args.real("--exposure").value_or(0.0);
-  const auto png = args.value("--png");
-  if (png) check_png_name(*png);
-  ToneCurve curve = ToneCurve::Neutral;
+  r.settings = render_settings_from(args);
+  r.auto_budget = auto_budget_from(args);
+  if (args.flag("--explain") && !r.auto_budget) fail(ErrorKind::Usage, "--explain needs --shading auto");
+  r.load = load_options_from(args);
+  r.exposure = args.real("--exposure").value_or(0.0);
+  r.png = args.value("--png");
+  if (r.png) check_png_name(*r.png);
   if (auto t = args.value("--tonemap")) {
     auto parsed = parse_tone_curve(*t);
     if (!parsed) fail(ErrorKind::Usage, "--tonemap " + *t + ": expected neutral or clamp");
-    curve = *parsed;
+    r.curve = *parsed;
   }
-  if (format == OutputFormat::PngPreview)
+  if (r.format == OutputFormat::PngPreview)
     for (const char* exr_only : {"--aov", "--half"})
       if (args.flag(exr_only))
-        fail(ErrorKind::Usage, std::string(exr_only) + " needs an OpenEXR output; -o " + *output + " is the PNG preview");
-  const std::vector<FrameSpec> frames = frames_from(args);
+        fail(ErrorKind::Usage, std::string(exr_only) + " needs an OpenEXR output; -o " + r.output + " is the PNG preview");
+  r.frames = frames_from(args);
+  return r;
+}
+
+// --timings: the last frame's GPU figures, and the process's stages in ms since start.
+struct StageTimes {
+  double loaded, device, render, exr, png;
+};
+
+void print_timings(const RenderResult& result, const Scene& scene, const StageTimes& t, size_t frames) {
+  std::fprintf(stderr, "vkphong: %dx%d, %zu triangles, %zu lights: gpu draw %.3f ms, %d pipeline(s) in %.1f ms\n",
+               result.image.width, result.image.height, scene.triangle_count(), scene.lights.size(),
+               result.gpu_draw_ms, result.pipelines_created, result.pipeline_creation_ms);
+  std::fprintf(stderr, "vkphong: ms since start: scene loaded %.1f, device ready %.1f, image read back %.1f, "
+               "exr written %.1f, png written %.1f", t.loaded, t.device, t.render, t.exr, t.png);
+  if (frames > 1) std::fprintf(stderr, " (the last of %zu frames)", frames);
+  std::fputc('\n', stderr);
+}
+
+}  // namespace
+
+// Over 60 lines on purpose: one sequence whose order is the contract (outputs
+// declared, the scene read, the device's scope, frame i-1 committed only after
+// frame i's validation check, the last frame committed after the device is
+// gone); its locals are shared by write_frame and the loop.
+int render_command(const std::vector<std::string>& argv) {
+  Args args(argv, option_spec(render_command_line()));
+  if (args.flag("-h") || args.flag("--help")) {
+    std::fputs(help_text(render_command_line()).c_str(), stdout);
+    return 0;
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const RenderRequest request = render_request_from(args);
+  const std::string& scene_path = request.scene_path;
+  const RenderSettings& settings = request.settings;
+  const LoadOptions& load = request.load;
+  const std::vector<FrameSpec>& frames = request.frames;
+  const OutputFormat format = request.format;
+  const double exposure = request.exposure;
+  const ToneCurve curve = request.curve;
   // Declared before any work: a bad output is refused at once, each frame's
   // are committed together, and none may be a file the scene is read from.
-  std::vector<FrameOutputs> outputs = declare_outputs(frames, *output, png, scene_path);
+  std::vector<FrameOutputs> outputs = declare_outputs(frames, request.output, request.png, scene_path);
 
   auto since_start = [&] {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -314,7 +352,7 @@ int render_command(const std::vector<std::string>& argv) {
       frame_settings = aim_frame(scene, settings, cameras, frames[i]);
       std::vector<std::string> lighting_notes;
       resolve_lighting(scene, frame_settings, i == 0 ? &lighting_notes : nullptr);
-      automatic = choose_auto_shading(scene, frame_settings, auto_budget);  // per pose: it judges the geometry
+      automatic = choose_auto_shading(scene, frame_settings, request.auto_budget);  // per pose: it judges the geometry
       if (i == 0 && automatic && args.flag("--explain")) std::fputs(explain(*automatic).c_str(), stderr);
       result = renderer.render(scene, frame_settings);
       render_ms = since_start();
@@ -328,15 +366,8 @@ int render_command(const std::vector<std::string>& argv) {
   }
   validation->require_none();
   write_frame(frames.size() - 1);
-  if (args.flag("--timings")) {
-    std::fprintf(stderr, "vkphong: %dx%d, %zu triangles, %zu lights: gpu draw %.3f ms, %d pipeline(s) in %.1f ms\n",
-                 result.image.width, result.image.height, scene.triangle_count(), scene.lights.size(),
-                 result.gpu_draw_ms, result.pipelines_created, result.pipeline_creation_ms);
-    std::fprintf(stderr, "vkphong: ms since start: scene loaded %.1f, device ready %.1f, image read back %.1f, "
-                 "exr written %.1f, png written %.1f", loaded_ms, device_ms, render_ms, exr_ms, since_start());
-    if (frames.size() > 1) std::fprintf(stderr, " (the last of %zu frames)", frames.size());
-    std::fputc('\n', stderr);
-  }
+  if (args.flag("--timings"))
+    print_timings(result, scene, StageTimes{loaded_ms, device_ms, render_ms, exr_ms, since_start()}, frames.size());
   return 0;
 }
 

@@ -1,4 +1,5 @@
-// What a render is asked for, independent of the scene.
+// What a render is asked for, independent of the scene (read by requirements/
+// and frame/, so it sits below both).
 #pragma once
 
 #include <cstdint>
