@@ -52,6 +52,21 @@ TEST(AutoShading, VertexColoursKeepFlatOutEvenOnSubPixelTriangles) {
   EXPECT_LE(d.predicted_flip, 0.01);
 }
 
+TEST(AutoShading, TheViewTurningAcrossATriangleCountsWhereTheNormalDoesNot) {
+  // The coarse sphere with one normal everywhere: no normal turns, but each
+  // large triangle is seen under a different angle at its corners, and the
+  // highlight moves with the view. Half the view's turn counts: not 0, so
+  // flat (one colour a face) is not predicted exact.
+  Scene s = sphere(80, 4, 40);
+  for (glm::vec3& n : s.primitives[0].normals) n = glm::vec3(0, 0, 1);
+  const DrawFeatures f = draw_features(s, s.primitives[0], s.cameras[0], 256, 256);
+  EXPECT_GT(f.normal_angle, 0.02);
+  EXPECT_GT(predicted_draw_flip(f, ShadingModel::Flat), 0.0);
+  const AutoShading d = decide(s, 256, 256, 1e-4);
+  ASSERT_EQ(d.draws.size(), 1u);
+  EXPECT_EQ(d.draws[0].model, ShadingModel::Phong) << explain(d);
+}
+
 TEST(AutoShading, CoarseSphereWithASharpHighlightGetsPhongAtASmallBudget) {
   const Scene s = sphere(200, 4, 150);
   const AutoShading d = decide(s, 256, 256, 0.001);

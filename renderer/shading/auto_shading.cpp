@@ -62,6 +62,18 @@ std::string untrusted_reason(const Scene& scene, const Material& m) {
   return "";
 }
 
+// The largest angle between the directions to the eye from a triangle's
+// vertices. A highlight moves across a face as the view does even where the
+// normal does not turn (a flat face seen from close by): the reflection angle
+// changes by the view's turn, as by twice the normal's, so half of it counts
+// as normal turn. 0 for an orthographic camera (one view direction).
+double view_turn(const glm::dvec4& eye, const Primitive& p, size_t t) {
+  if (eye.w == 0) return 0;
+  glm::vec3 v[3];
+  for (int k = 0; k < 3; ++k) v[k] = glm::vec3(glm::dvec3(eye) - glm::dvec3(p.positions[p.indices[3 * t + k]]));
+  return std::max({angle_between(v[0], v[1]), angle_between(v[1], v[2]), angle_between(v[0], v[2])});
+}
+
 }  // namespace
 
 DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera& camera, int width, int height) {
@@ -76,6 +88,7 @@ DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera&
   f.colour_varies = !p.colors.empty() || m.has_map(MapSlot::Base) || m.has_map(MapSlot::Emissive) ||
                     m.has_map(MapSlot::Occlusion);
   const glm::dmat4 clip = projection_matrix(camera, double(width) / height) * view_matrix(camera);
+  const glm::dvec4 eye = homogeneous_eye(camera);
   // Both windings' areas and angles apart: the visible side is the larger
   // (a closed mesh shows half its triangles, a sheet facing the camera all).
   double area[2] = {0, 0}, angle[2] = {0, 0};
@@ -96,7 +109,8 @@ DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera&
     const glm::vec3 &n0 = p.normals[p.indices[3 * t]], &n1 = p.normals[p.indices[3 * t + 1]],
                     &n2 = p.normals[p.indices[3 * t + 2]];
     area[side] += std::fabs(signed_area);
-    angle[side] += std::max({angle_between(n0, n1), angle_between(n1, n2), angle_between(n0, n2)});
+    angle[side] += std::max({angle_between(n0, n1), angle_between(n1, n2), angle_between(n0, n2)}) +
+                   0.5 * view_turn(eye, p, t);
     ++count[side];
   }
   const int v = area[0] >= area[1] ? 0 : 1;

@@ -21,7 +21,9 @@ struct DrawFeatures {
   size_t triangles = 0, vertices = 0;
   double pixels = 0;        // projected area of the draw's visible side, pixels (its fragments)
   double triangle_px = 0;   // mean projected area of one of those triangles, pixels
-  double normal_angle = 0;  // mean over triangles of the largest angle between their vertex normals, radians
+  // Mean over triangles of the largest angle between their vertex normals, plus
+  // half the largest between the directions to the eye from their vertices, radians.
+  double normal_angle = 0;
   double shininess = 1, specular_share = 0;  // n; max(ks) / (max(kd) + max(ks))
   std::string untrusted;    // why no prediction holds for this draw ("" when one does)
   // Vertex colours or a base, emissive or occlusion map: they vary within a
