@@ -44,6 +44,16 @@ VKPHONG_CONST kMaxUniformLights = 128;
 VKPHONG_CONST kBindingInstances = 6;
 // The environment light's SH coefficients and prefiltered lobe levels (shaders/environment.glsl).
 VKPHONG_CONST kBindingEnvironment = 7;
+// Phong's per-tile light lists past the baked light count (specialization
+// constant kTiledLights, shaders/tiled_lights.glsl, renderer/frame/light_tiles.h):
+// every light as a uniform array of kMaxTiledLights (48 KiB: lavapipe's
+// maxUniformBufferRange is 64 KiB), and per kLightTilePixels-square screen tile
+// one bit per point and spot light (a storage buffer), set where the light's
+// contribution to the tile can exceed the frame's error bound.
+VKPHONG_CONST kBindingTiledLights = 10;
+VKPHONG_CONST kBindingLightTiles = 11;
+VKPHONG_CONST kMaxTiledLights = 512;
+VKPHONG_CONST kLightTilePixels = 16;
 // Descriptor set 1 (kSetTexture), one per material, bound per draw: binding
 // kBindingMaps + slot is the material's map in that slot (kMap*), or a 1x1
 // white texture. (Not an array indexed by material: lavapipe lacks
@@ -130,7 +140,7 @@ struct FrameConstants {
   vec4 eye;          // homogeneous: (position, 1) of a perspective camera, (unit direction towards it, 0) of an orthographic one
   vec4 view_axis;    // xyz unit direction the camera looks along, w: -dot(position, xyz); depth = dot(P, xyz) + w
   vec4 ambient;      // rgb: the scene's Ia
-  uvec4 options;     // x: specular override, y: light count
+  uvec4 options;     // x: specular override, y: light count, z: light tile columns, w: the tile list of every light (kTiledLights)
 };
 
 // Per draw.

@@ -145,6 +145,10 @@ void accumulate(Light light, uint type, Surface s, inout real3 diffuse, inout re
   }
 }
 
+#ifdef VKPHONG_TILED_LIGHTS
+#include "tiled_lights.glsl"  // accumulate_tiled(): the lights of the fragment's screen tile
+#endif
+
 // The environment's two terms at s: occlusion x kd x E(N)/pi, and ks x the
 // lobe's weight x the lobe average about R = reflect(-V, N). Evaluated in
 // fp32 (the prefiltered buffer's precision), then taken to `real`.
@@ -201,9 +205,14 @@ LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec4 E_in, vec3 color_in) 
         accumulate(light, light.kind.x, s, diffuse, specular, transmitted);
       }
     } else {  // each type's lights with a constant count, in the light buffer's order (light_types.glsl)
+#ifdef VKPHONG_TILED_LIGHTS
+      if (kTiledLights) accumulate_tiled(s, diffuse, specular, transmitted); else
+#endif
+      {
 #define VKPHONG_ACCUMULATE(light, type) accumulate(light, type, s, diffuse, specular, transmitted)
       VKPHONG_FOR_EACH_LIGHT(VKPHONG_ACCUMULATE)
 #undef VKPHONG_ACCUMULATE
+      }
     }
     // --- environment light (environment.glsl): its diffuse joins the ambient
     // term it generalises, its reflection the specular term.

@@ -57,4 +57,9 @@ layout(constant_id = 25) const bool kPoints = false;
 // Appended: whether the render has an environment light (environment.glsl);
 // without one its terms fold away.
 layout(constant_id = 26) const bool kEnvironment = true;
+// Appended: Phong's point and spot lights come from per-screen-tile lists
+// (shaders/tiled_lights.glsl), and whether those lights are read one dword per
+// lane and broadcast (lavapipe, where every lane of a subgroup runs).
+layout(constant_id = 27) const bool kTiledLights = false;
+layout(constant_id = 28) const bool kLaneLoads = false;
 #endif

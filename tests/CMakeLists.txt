@@ -26,6 +26,7 @@ add_executable(vkphong_unit_tests
   regress_thresholds_test.cpp
   animation_test.cpp
   animated_scene_test.cpp
+  light_tiles_test.cpp
 )
 # The encoders the loader tests write their images and compressed geometry with.
 target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main ${VKPHONG_LOADER_LIBRARIES})
@@ -51,6 +52,7 @@ add_executable(vkphong_device_tests
   render_scenes_test.cpp
   plane_scene.cpp
   lighting_model_test.cpp
+  light_tiles_render_test.cpp
   pbr_tint_unlit_test.cpp
   extremes_test.cpp
   specialization_test.cpp

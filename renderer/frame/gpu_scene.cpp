@@ -104,6 +104,9 @@ bool needs_per_fragment_material(const Material& m) {
 
 }  // namespace
 
+gpu::Light gpu_light(const Light& l) { return to_gpu(l); }
+gpu::Material gpu_material(const Material& m) { return to_gpu(m); }
+
 ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model) {
   const Material& m = scene.materials[p.material];
   const ShadingModel model = override_model ? *override_model : m.shading.value_or(ShadingModel::Phong);

@@ -35,6 +35,10 @@ struct DrawItem {
 // docs/scene-format.md).
 ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model);
 
+// The GPU layouts of one light and one material (gpu_types.h), as the buffers hold them.
+gpu::Light gpu_light(const Light& l);
+gpu::Material gpu_material(const Material& m);
+
 class GpuScene {
  public:
   GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model);

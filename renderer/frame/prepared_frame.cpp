@@ -15,6 +15,7 @@
 #include "frame/frame_memory.h"
 #include "frame/gpu_scene.h"
 #include "frame/render_area.h"
+#include "frame/tiled_lighting.h"
 #include "frame/reduced_normals_pass.h"
 #include "requirements/requirements.h"
 #include "scene/camera.h"
@@ -165,6 +166,11 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   constants.ambient = glm::vec4(glm::vec3(scene.ambient), 0.0f);
   constants.options = glm::uvec4(settings.specular ? uint32_t(*settings.specular) : gpu::kSpecularNone,
                                  gpu_scene_->light_count(), 0u, 0u);
+  // Phong's per-tile light lists, where they apply (options.zw name them).
+  tiled_ = std::make_unique<TiledLighting>(ctx, scene, *gpu_scene_, requirements, settings, constants,
+                                           camera.projection == Camera::Projection::Perspective ? camera.znear : -INFINITY,
+                                           width, height);
+  tiled_->set_options(constants);
   frame_constants_ = vk::Buffer(ctx, sizeof(constants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
   // The environment's prefiltered buffer, computed once here (a zero header without one).
   environment_ = std::make_unique<EnvironmentPass>(ctx, settings.environment.get());
@@ -172,6 +178,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
 
   DrawPipelines draw_pipelines;
   for (PipelineVariant v : requirements.pipeline_variants()) {
+    tiled_->specialise(v);
     if (v.baked_material)  // the uniform buffers' values, compiled in
       v.specialization.baked_values =
           baked_values(constants, gpu_scene_->gpu_materials().at(*v.baked_material), gpu_scene_->gpu_lights());
@@ -241,9 +248,9 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
   const auto& textures = gpu_scene_->textures().descriptors();
   const uint32_t texture_count = uint32_t(textures.size());
   const uint32_t material_sets = uint32_t(std::max<size_t>(materials_maps_.size(), 1));  // at most one per material
-  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
+  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 3},
                                   {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
-                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5},  // lights, materials, face normals, instances, environment
+                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6},  // lights, materials, face normals, instances, environment, light tiles
                                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, material_sets * gpu::kMapCount}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.maxSets = 1 + material_sets;
@@ -274,7 +281,9 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
       // The first kMaxUniformLights lights (the buffer holds at least that many).
       {gpu::kBindingUniformLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
        {gpu_scene_->lights().handle(), 0, gpu::kMaxUniformLights * sizeof(gpu::Light)}},
-      {gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {environment_->buffer(), 0, VK_WHOLE_SIZE}}};
+      {gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {environment_->buffer(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingTiledLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, {tiled_->lights(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingLightTiles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {tiled_->bits(), 0, VK_WHOLE_SIZE}}};
   std::vector<VkWriteDescriptorSet> writes;
   for (const Binding& b : bindings) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};

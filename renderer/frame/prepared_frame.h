@@ -28,6 +28,7 @@ class EnvironmentPass;
 class GpuScene;
 class PipelineSet;
 class ReducedNormalsPass;
+class TiledLighting;
 
 // One submitted frame: timestamps around everything the frame does (its clears
 // and draws), the CPU time from submit to fence, and the exact
@@ -87,7 +88,8 @@ class PreparedFrame {
   VkSampleCountFlagBits samples_;
   std::unique_ptr<GpuScene> gpu_scene_;
   std::unique_ptr<EnvironmentPass> environment_;  // the environment light's buffer (binding kBindingEnvironment)
-  std::unique_ptr<ReducedNormalsPass> reduced_;  // when a draw is opaque/MASK reduced-normals
+  std::unique_ptr<ReducedNormalsPass> reduced_;
+  std::unique_ptr<TiledLighting> tiled_;  // Phong's per-tile light lists (bindings kBindingTiledLights, kBindingLightTiles)  // when a draw is opaque/MASK reduced-normals
   std::optional<ShadingModel> deferred_model_;    // the model (LightingStage::Deferred) reduced_ lights
   std::array<const char*, kShadingModelCount> per_draw_values_{};
   std::vector<VkDescriptorSet> texture_sets_;  // set 1 per distinct combination of material maps

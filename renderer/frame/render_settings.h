@@ -40,6 +40,11 @@ struct RenderSettings {
   // SceneRequirements::kMaxBakedMaterials; 0: never (tests that need the
   // uniform-buffer arithmetic bit for bit).
   uint32_t max_baked_materials = 1;
+  // Phong past the baked light count: a screen tile drops the point and spot
+  // lights whose contribution to it is bounded by this / (their number), so
+  // what it drops adds up to at most this per pixel and channel
+  // (frame/light_tiles.h). Negative: every tile keeps every light.
+  double light_cull_error = 1.0 / 4096.0;
   // The environment light, rotated and scaled (scene/environment.h's
   // resolve_environment); none: no environment term, no cost.
   std::shared_ptr<const EnvironmentMap> environment;

@@ -1,0 +1,106 @@
+// Phong with per-tile light lists (frame/light_tiles.h, shaders/tiled_lights.glsl)
+// against the fp64 reference, on scenes of 1 to 256 lights of every type
+// (directional, point with 1/d^2, a range or a custom law, smooth and Warn
+// spots): with an error bound E, every pixel and channel is within E of the
+// reference plus fp32's 1e-4 relative (render_closed_form_test.cpp's
+// tolerance, floor 1e-3); with culling off, within fp32's tolerance alone; at
+// or below the baked light count the lists do not apply and the image is the
+// same bit for bit whatever E.
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "device_fixture.h"
+#include "plane_scene.h"
+#include "scene/gltf_loader.h"
+
+namespace vkphong::test {
+namespace {
+
+using nlohmann::json;
+
+PlaneSetup many_lights(int n) {
+  PlaneSetup s;
+  s.width = 96;
+  s.height = 64;
+  s.material = common_material("PHONG", {0.1f, 0.1f, 0.1f}, {0.6f, 0.5f, 0.4f}, {0.4f, 0.4f, 0.4f}, 30.0,
+                               {{"specularWeight", "schlick"}});
+  s.ambient = {0.05, 0.05, 0.05};
+  std::mt19937 rng(uint32_t(n));
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < n; ++i) {
+    const json node = {{"translation", {1.1 * u(rng), 1.1 * u(rng), 0.15 + 0.3 * (u(rng) + 1.0)}}};
+    const double k = 4.0 / std::max(n, 4);
+    json spot = {{"type", "spot"}, {"color", {1.0, 0.8, 0.6}}, {"intensity", 2.0 * k},
+                 {"spot", {{"innerConeAngle", 0.1}, {"outerConeAngle", 0.4}}}};
+    switch (i % 5) {
+      case 0: s.lights.push_back({{{"type", "point"}, {"intensity", k}, {"range", 0.5}}, node}); break;
+      case 1: s.lights.push_back({{{"type", "point"}, {"intensity", k}, {"extras", {{"attenuation", {1.0, 2.0, 8.0}}}}}, node}); break;
+      case 2: s.lights.push_back({spot, node}); break;
+      case 3:
+        spot["extras"] = {{"spotExponent", 4.0}};
+        s.lights.push_back({spot, node});
+        break;
+      default: s.lights.push_back({{{"type", "directional"}, {"intensity", 0.1 * k}}, {}}); break;
+    }
+  }
+  return s;
+}
+
+class LightTilesRenderTest : public DeviceTest {
+ protected:
+  Image render_with(const PlaneSetup& s, double error, Scene* loaded) {
+    Scene scene = load_gltf(write_plane_scene(s, make_temp_dir("light_tiles") + "/plane.gltf"));
+    RenderSettings settings;
+    settings.width = s.width;
+    settings.height = s.height;
+    settings.shading = ShadingModel::Phong;
+    settings.light_cull_error = error;
+    Image image = render(scene, settings).image;
+    *loaded = std::move(scene);
+    return image;
+  }
+  // The largest excess of |image - reference| over allowed + 1e-4 max(|reference|, 1e-3), over pixels and channels.
+  static double excess(const Image& img, const std::vector<PixelReference>& refs, double allowed) {
+    double worst = -INFINITY;
+    for (const PixelReference& r : refs)
+      for (int c = 0; c < 3; ++c) {
+        const double want = r.terms.total()[c];
+        worst = std::max(worst, std::abs(img.at(r.x, r.y, c) - want) - allowed - 1e-4 * std::max(std::abs(want), 1e-3));
+      }
+    return worst;
+  }
+};
+
+TEST_F(LightTilesRenderTest, WithinTheBoundOfTheReference) {
+  for (int n : {5, 16, 64, 256}) {
+    const PlaneSetup s = many_lights(n);
+    Scene scene;
+    const double bound = 1e-3;
+    const Image culled = render_with(s, bound, &scene);
+    ASSERT_EQ(scene.lights.size(), size_t(n));
+    const std::vector<PixelReference> refs = phong_reference(scene, s);
+    ASSERT_GT(refs.size(), size_t(s.width * s.height / 4));
+    EXPECT_LE(excess(culled, refs, bound), 0.0) << n << " lights, culled to within " << bound;
+    const Image exact = render_with(s, -1.0, &scene);
+    EXPECT_LE(excess(exact, refs, 0.0), 0.0) << n << " lights, every light kept";
+    double differ = 0.0;
+    for (const PixelReference& r : refs) differ = std::max(differ, double(std::abs(culled.at(r.x, r.y, 0) - exact.at(r.x, r.y, 0))));
+    std::printf("%d lights: culled vs kept, largest difference %.3g (bound %.3g)\n", n, differ, bound);
+  }
+}
+
+TEST_F(LightTilesRenderTest, AtTheBakedCountNothingChanges) {
+  for (int n : {1, 4}) {
+    const PlaneSetup s = many_lights(n);
+    Scene scene;
+    const Image a = render_with(s, 1.0, &scene), b = render_with(s, -1.0, &scene);
+    ASSERT_EQ(a.pixels.size(), b.pixels.size());
+    EXPECT_TRUE(std::equal(a.pixels.begin(), a.pixels.end(), b.pixels.begin())) << n << " lights";
+  }
+}
+
+}  // namespace
+}  // namespace vkphong::test
