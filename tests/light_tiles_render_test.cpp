@@ -28,7 +28,7 @@ PlaneSetup many_lights(int n) {
   s.material = common_material("PHONG", {0.1f, 0.1f, 0.1f}, {0.6f, 0.5f, 0.4f}, {0.4f, 0.4f, 0.4f}, 30.0,
                                {{"specularWeight", "schlick"}});
   s.ambient = {0.05, 0.05, 0.05};
-  std::mt19937 rng(uint32_t(n));
+  std::mt19937 rng{uint32_t(n)};
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int i = 0; i < n; ++i) {
     const json node = {{"translation", {1.1 * u(rng), 1.1 * u(rng), 0.15 + 0.3 * (u(rng) + 1.0)}}};
@@ -74,22 +74,39 @@ class LightTilesRenderTest : public DeviceTest {
   }
 };
 
+// The largest |a - b| of the beauty's R, G, B over the reference's pixels.
+double largest_difference(const Image& a, const Image& b, const std::vector<PixelReference>& refs) {
+  double d = 0.0;
+  for (const PixelReference& r : refs)
+    for (int c = 0; c < 3; ++c) d = std::max(d, double(std::abs(a.at(r.x, r.y, c) - b.at(r.x, r.y, c))));
+  return d;
+}
+
 TEST_F(LightTilesRenderTest, WithinTheBoundOfTheReference) {
+  double lossy = 0.0;
   for (int n : {5, 16, 64, 256}) {
     const PlaneSetup s = many_lights(n);
     Scene scene;
-    const double bound = 1e-3;
-    const Image culled = render_with(s, bound, &scene);
+    const Image exact = render_with(s, -1.0, &scene);
     ASSERT_EQ(scene.lights.size(), size_t(n));
     const std::vector<PixelReference> refs = phong_reference(scene, s);
     ASSERT_GT(refs.size(), size_t(s.width * s.height / 4));
-    EXPECT_LE(excess(culled, refs, bound), 0.0) << n << " lights, culled to within " << bound;
-    const Image exact = render_with(s, -1.0, &scene);
     EXPECT_LE(excess(exact, refs, 0.0), 0.0) << n << " lights, every light kept";
-    double differ = 0.0;
-    for (const PixelReference& r : refs) differ = std::max(differ, double(std::abs(culled.at(r.x, r.y, 0) - exact.at(r.x, r.y, 0))));
-    std::printf("%d lights: culled vs kept, largest difference %.3g (bound %.3g)\n", n, differ, bound);
+    // 2^-12 drops only lights that cannot reach a tile (range, cone): the same image;
+    // 0.05 also lights that can, each bounded by 0.05 / (point + spot lights).
+    for (double bound : {1.0 / 4096.0, 0.05}) {
+      const Image culled = render_with(s, bound, &scene);
+      EXPECT_LE(excess(culled, refs, bound), 0.0) << n << " lights, culled to within " << bound;
+      const double differ = largest_difference(culled, exact, refs);
+      EXPECT_LE(differ, bound * (1.0 + 1e-3)) << n << " lights";
+      if (bound > 0.01) lossy = std::max(lossy, differ);
+      std::printf("%d lights, bound %.3g: largest difference to every light kept %.3g\n", n, bound, differ);
+    }
+    // Dropping every positional light (a bound no light exceeds) shows the lists are in use.
+    const Image none = render_with(s, 1e30, &scene);
+    EXPECT_GT(largest_difference(none, exact, refs), 0.01) << n << " lights: the tiles' lists were not used";
   }
+  EXPECT_GT(lossy, 0.0) << "no scene dropped a light that reaches its tile: the bound was not exercised";
 }
 
 TEST_F(LightTilesRenderTest, AtTheBakedCountNothingChanges) {
