@@ -21,7 +21,7 @@ namespace {
 
 using nlohmann::json;
 
-PlaneSetup many_lights(int n) {
+PlaneSetup tiled_light_scene(int n) {
   PlaneSetup s;
   s.width = 96;
   s.height = 64;
@@ -75,7 +75,7 @@ class LightTilesRenderTest : public DeviceTest {
 };
 
 // The largest |a - b| of the beauty's R, G, B over the reference's pixels.
-double largest_difference(const Image& a, const Image& b, const std::vector<PixelReference>& refs) {
+double largest_tile_difference(const Image& a, const Image& b, const std::vector<PixelReference>& refs) {
   double d = 0.0;
   for (const PixelReference& r : refs)
     for (int c = 0; c < 3; ++c) d = std::max(d, double(std::abs(a.at(r.x, r.y, c) - b.at(r.x, r.y, c))));
@@ -85,7 +85,7 @@ double largest_difference(const Image& a, const Image& b, const std::vector<Pixe
 TEST_F(LightTilesRenderTest, WithinTheBoundOfTheReference) {
   double lossy = 0.0;
   for (int n : {5, 16, 64, 256}) {
-    const PlaneSetup s = many_lights(n);
+    const PlaneSetup s = tiled_light_scene(n);
     Scene scene;
     const Image exact = render_with(s, -1.0, &scene);
     ASSERT_EQ(scene.lights.size(), size_t(n));
@@ -97,21 +97,21 @@ TEST_F(LightTilesRenderTest, WithinTheBoundOfTheReference) {
     for (double bound : {1.0 / 4096.0, 0.05}) {
       const Image culled = render_with(s, bound, &scene);
       EXPECT_LE(excess(culled, refs, bound), 0.0) << n << " lights, culled to within " << bound;
-      const double differ = largest_difference(culled, exact, refs);
+      const double differ = largest_tile_difference(culled, exact, refs);
       EXPECT_LE(differ, bound * (1.0 + 1e-3)) << n << " lights";
       if (bound > 0.01) lossy = std::max(lossy, differ);
       std::printf("%d lights, bound %.3g: largest difference to every light kept %.3g\n", n, bound, differ);
     }
     // Dropping every positional light (a bound no light exceeds) shows the lists are in use.
     const Image none = render_with(s, 1e30, &scene);
-    EXPECT_GT(largest_difference(none, exact, refs), 0.01) << n << " lights: the tiles' lists were not used";
+    EXPECT_GT(largest_tile_difference(none, exact, refs), 0.01) << n << " lights: the tiles' lists were not used";
   }
   EXPECT_GT(lossy, 0.0) << "no scene dropped a light that reaches its tile: the bound was not exercised";
 }
 
 TEST_F(LightTilesRenderTest, AtTheBakedCountNothingChanges) {
   for (int n : {1, 4}) {
-    const PlaneSetup s = many_lights(n);
+    const PlaneSetup s = tiled_light_scene(n);
     Scene scene;
     const Image a = render_with(s, 1.0, &scene), b = render_with(s, -1.0, &scene);
     ASSERT_EQ(a.pixels.size(), b.pixels.size());

@@ -18,7 +18,7 @@
 namespace vkphong {
 namespace {
 
-glm::dvec3 unit(std::mt19937& rng) {
+glm::dvec3 random_unit(std::mt19937& rng) {
   std::normal_distribution<double> n(0.0, 1.0);
   glm::dvec3 v(n(rng), n(rng), n(rng));
   return glm::normalize(v);
@@ -26,7 +26,7 @@ glm::dvec3 unit(std::mt19937& rng) {
 
 // Every kind of positional light the shaders attenuate: 1/d^2, with a range,
 // custom 1/(a0 + a1 d + a2 d^2), smooth and Warn spots (one with a custom law).
-std::vector<Light> test_lights(std::mt19937& rng) {
+std::vector<Light> tile_test_lights(std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-3.0, 3.0), cone(0.05, 1.2);
   std::vector<Light> lights;
   for (int i = 0; i < 60; ++i) {
@@ -46,7 +46,7 @@ std::vector<Light> test_lights(std::mt19937& rng) {
         l.attenuation = {1.0, 0.0, 0.5};
     }
     if (l.type == LightType::Spot) {
-      l.direction = unit(rng);
+      l.direction = random_unit(rng);
       l.outer_cone_angle = cone(rng);
       l.inner_cone_angle = 0.5 * l.outer_cone_angle;
     }
@@ -55,7 +55,7 @@ std::vector<Light> test_lights(std::mt19937& rng) {
   return lights;
 }
 
-std::vector<Material> test_materials() {
+std::vector<Material> tile_test_materials() {
   Material phong;
   phong.diffuse = {0.7, 0.5, 0.3};
   phong.specular = {0.5, 0.5, 0.5};
@@ -74,13 +74,13 @@ std::vector<Material> test_materials() {
 TEST(LightTiles, BoundHoldsAgainstTheReference) {
   std::mt19937 rng(31);
   std::uniform_real_distribution<double> u(0.0, 1.0), c(-2.0, 2.0);
-  const std::vector<Material> materials = test_materials();
+  const std::vector<Material> materials = tile_test_materials();
   std::vector<gpu::Material> gpu_materials;
   for (const Material& m : materials) gpu_materials.push_back(gpu_material(m));
   const std::optional<glm::dvec3> weight = material_bound(gpu_materials, ShaderFeatures{});
   ASSERT_TRUE(weight.has_value());
   int zero = 0, finite = 0, tight = 0;
-  for (const Light& light : test_lights(rng)) {
+  for (const Light& light : tile_test_lights(rng)) {
     for (int b = 0; b < 20; ++b) {
       const glm::dvec3 centre(c(rng), c(rng), c(rng)), half(0.05 + 0.5 * u(rng), 0.05 + 0.5 * u(rng), 0.05 + 0.5 * u(rng));
       const LightBox box{centre - half, centre + half};
@@ -92,8 +92,8 @@ TEST(LightTiles, BoundHoldsAgainstTheReference) {
       for (int p = 0; p < 200; ++p) {
         reference::SurfacePoint point;
         point.position = box.lo + glm::dvec3(u(rng), u(rng), u(rng)) * (box.hi - box.lo);
-        point.normal = unit(rng);
-        const glm::dvec3 eye = point.position + (0.5 + 3.0 * u(rng)) * unit(rng);
+        point.normal = random_unit(rng);
+        const glm::dvec3 eye = point.position + (0.5 + 3.0 * u(rng)) * random_unit(rng);
         for (const Material& m : materials) {
           const reference::LightingTerms t = reference::shade(m, {light}, glm::dvec3(0.0), point, eye);
           const glm::dvec3 sum = t.diffuse + t.specular + t.transmitted;
@@ -113,12 +113,12 @@ TEST(LightTiles, BoundHoldsAgainstTheReference) {
 }
 
 TEST(LightTiles, MaterialsWithoutABoundAreRefused) {
-  Material m = test_materials()[0];
+  Material m = tile_test_materials()[0];
   m.shininess = -1.0;
   EXPECT_FALSE(material_bound({gpu_material(m)}, ShaderFeatures{}).has_value());
   ShaderFeatures colours;
   colours.vertex_colors = true;
-  EXPECT_FALSE(material_bound({gpu_material(test_materials()[0])}, colours).has_value());
+  EXPECT_FALSE(material_bound({gpu_material(tile_test_materials()[0])}, colours).has_value());
   Light negative;
   negative.custom_attenuation = true;
   negative.attenuation = {1.0, -0.5, 0.1};
