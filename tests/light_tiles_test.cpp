@@ -112,6 +112,42 @@ TEST(LightTiles, BoundHoldsAgainstTheReference) {
   EXPECT_GT(tight, 100);
 }
 
+// The bound is attained: for a point light and a material without Schlick's
+// weight or transmission, at the box's point nearest the light, lit head-on
+// (N = L) and seen along the reflection (V = R = N), one light's terms are
+// f(d_min) I (kd + ks), the bound itself. So a bound too large fails here, one
+// too small fails above and here.
+TEST(LightTiles, BoundIsAttainedAtTheNearestPoint) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0), c(-2.0, 2.0);
+  const Material phong = tile_test_materials()[0];
+  const std::optional<glm::dvec3> weight = material_bound({gpu_material(phong)}, ShaderFeatures{});
+  ASSERT_TRUE(weight.has_value());
+  int checked = 0;
+  for (const Light& light : tile_test_lights(rng)) {
+    if (light.type != LightType::Point) continue;
+    for (int b = 0; b < 20; ++b) {
+      const glm::dvec3 centre(c(rng), c(rng), c(rng)), half(0.05 + 0.5 * u(rng), 0.05 + 0.5 * u(rng), 0.05 + 0.5 * u(rng));
+      const LightBox box{centre - half, centre + half};
+      const glm::dvec3 nearest = glm::clamp(light.position, box.lo, box.hi);
+      if (glm::distance(nearest, light.position) < 1e-3) continue;  // the light inside the box: bound 1e12
+      const double bound = light_contribution_bound(gpu_light(light), box, *weight);
+      if (bound < 1e-9) continue;  // out of range
+      reference::SurfacePoint point;
+      point.position = nearest;
+      point.normal = glm::normalize(light.position - nearest);
+      const reference::LightingTerms t =
+          reference::shade(phong, {light}, glm::dvec3(0.0), point, nearest + 2.0 * point.normal);
+      const glm::dvec3 sum = t.diffuse + t.specular + t.transmitted;
+      // 1e-3: the GPU light's fp32 position, intensity and range against the reference's doubles
+      // (the range window amplifies them near its edge); a factor of 2 either way fails.
+      EXPECT_NEAR(std::max({sum.x, sum.y, sum.z}) / bound, 1.0, 1e-3) << light.name;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
+}
+
 TEST(LightTiles, MaterialsWithoutABoundAreRefused) {
   Material m = tile_test_materials()[0];
   m.shininess = -1.0;
