@@ -6,11 +6,13 @@
 //
 // Why this shape: lavapipe compiles every memory load in a fragment shader into
 // an 8-lane gather (~18 instructions a dword), so a loop over lights read by
-// index pays ~6 gathers a light. Here a subgroup (on lavapipe the 8 lanes of a
-// 4x2 pixel half of a 4x4 block, always inside one 16-pixel tile) walks one
-// list: each lane loads one dword of the light and subgroupBroadcast hands it
-// to all, 3 gathers a light at most (kLaneLoads); the tile's bits are read
-// once per fragment.
+// index pays ~6 gathers a point light. Here a subgroup (on lavapipe the 8 lanes
+// of a 4x2 pixel half of a 4x4 block, always inside one 16-pixel tile) walks
+// one list: each lane loads one dword of the light and a constant-index
+// shuffle hands it to all, 2 gathers a point light, 3 a spot (kLaneLoads); the
+// tile's bits are read once per fragment. Measured: the arithmetic, ~250
+// instructions a light per 8 fragments, not the gathers, is what a light costs
+// (docs/performance.md, "Many lights").
 #ifndef VKPHONG_TILED_LIGHTS_GLSL
 #define VKPHONG_TILED_LIGHTS_GLSL
 #extension GL_KHR_shader_subgroup_basic : require

@@ -10,7 +10,7 @@
 #include <vulkan/vulkan.h>
 
 #include "frame/light_tiles.h"
-#include "frame/render_settings.h"
+#include "shading/render_settings.h"
 #include "shading/pipeline_variant.h"
 #include "vk/buffer.h"
 
