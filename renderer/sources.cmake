@@ -97,6 +97,8 @@ set(VKPHONG_FRAME_SOURCES
   ${_r}/frame/environment_pass.cpp
   ${_r}/frame/render_target.cpp
   ${_r}/frame/render_area.cpp
+  ${_r}/frame/light_tiles.cpp
+  ${_r}/frame/tiled_lighting.cpp
   ${_r}/frame/frame_memory.cpp)
 set(VKPHONG_BENCH_SOURCES
   ${_r}/bench/procedural.cpp

@@ -94,6 +94,9 @@ glm::vec4 tangent_at(const Primitive& p, uint32_t i) { return p.tangents.empty()
 
 }  // namespace
 
+gpu::Light gpu_light(const Light& l) { return to_gpu(l); }
+gpu::Material gpu_material(const Material& m) { return to_gpu(m); }
+
 const vk::Buffer& GpuScene::vertices_of(const DrawItem& d) const {
   return shading_model_info(d.model).per_triangle_inputs ? flat_vertices_ : smooth_vertices_;
 }

@@ -29,6 +29,10 @@ struct DrawItem {
   uint32_t instance_count = 1;
 };
 
+// The GPU layouts of one light and one material (gpu_types.h), as the buffers hold them.
+gpu::Light gpu_light(const Light& l);
+gpu::Material gpu_material(const Material& m);
+
 class GpuScene {
  public:
   GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model);
