@@ -19,7 +19,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # as C arrays in headers in the build tree; spirv_table.h indexes them all.
 set(SHADER_INCLUDES shaders/gpu_types.h shaders/bindings.glsl shaders/precision.glsl shaders/specialization.glsl shaders/lighting.glsl shaders/texturing.glsl
                     shaders/outputs.glsl shaders/highlight_bound.glsl shaders/reduced_normals.glsl
-                    shaders/fast_phong_interface.glsl shaders/flat_constants.glsl shaders/baked_constants.glsl shaders/phong_vertex.glsl shaders/phong_fragment.glsl shaders/vertex_lit_vertex.glsl shaders/vertex_lit_interface.glsl shaders/face_normal.glsl shaders/vertex_lit_fragment.glsl shaders/finite.glsl shaders/maps.glsl shaders/instancing.glsl shaders/environment.glsl shaders/environment_common.glsl)
+                    shaders/fast_phong_interface.glsl shaders/flat_constants.glsl shaders/baked_constants.glsl shaders/phong_vertex.glsl shaders/phong_fragment.glsl shaders/vertex_lit_vertex.glsl shaders/vertex_lit_interface.glsl shaders/face_normal.glsl shaders/vertex_lit_fragment.glsl shaders/finite.glsl shaders/maps.glsl shaders/instancing.glsl shaders/skinning.glsl shaders/environment.glsl shaders/environment_common.glsl)
 set(SHADER_SOURCES shaders/flat.vert shaders/flat.frag shaders/flat_lean.vert shaders/flat_lean.frag shaders/gouraud.vert shaders/gouraud.frag
                    shaders/gouraud_lean.vert shaders/gouraud_lean.frag shaders/phong_lean.vert shaders/phong_lean.frag
                    shaders/phong.vert shaders/phong.frag shaders/phong_flat.vert shaders/phong_flat.frag shaders/hybrid.vert shaders/hybrid.geom shaders/hybrid.frag
@@ -98,6 +98,7 @@ add_library(vkphong_core STATIC
   renderer/reference/material_maps.cpp
   renderer/reference/gltf_brdf.cpp
   renderer/reference/environment.cpp
+  renderer/reference/skinning.cpp
   renderer/image/environment_map.cpp
   renderer/scene/environment.cpp
   renderer/vk/check.cpp
@@ -111,6 +112,7 @@ add_library(vkphong_core STATIC
   renderer/shading/pipeline_cache.cpp
   renderer/shading/auto_shading.cpp
   renderer/frame/gpu_scene.cpp
+  renderer/frame/gpu_skin.cpp
   renderer/frame/gpu_textures.cpp
   renderer/frame/mip_chain.cpp
   renderer/frame/frame_renderer.cpp
@@ -143,6 +145,7 @@ add_library(vkphong_core STATIC
   renderer/bench/exact_sphere.cpp
   renderer/bench/cost_model.cpp
   renderer/bench/runner.cpp
+  renderer/bench/skinning_cost.cpp
   renderer/bench/report.cpp
 )
 add_dependencies(vkphong_core vkphong_shaders)

@@ -22,11 +22,12 @@ layout(location = 3) in vec4 in_uv[];  // TEXCOORD_0, TEXCOORD_1
 
 void main() {
   Material m = material;
-  // The buffer's face normals are in the mesh's own space; an instance's are
-  // its placed triangle's (counter-clockwise side, as triangle_normal()).
-  vec3 face = kInstancing ? cross(in_position[1] - in_position[0], in_position[2] - in_position[0])
-                          : face_normal(gl_PrimitiveIDIn);
-  if (kInstancing) face = normalisable(face) ? normalize(face) : normalize(in_normal[0] + in_normal[1] + in_normal[2]);
+  // The buffer's face normals are in the mesh's own space; an instance's or a
+  // skinned triangle's are the placed triangle's (counter-clockwise side, as
+  // triangle_normal()).
+  vec3 face = kInstancing || kSkinning ? cross(in_position[1] - in_position[0], in_position[2] - in_position[0])
+                                      : face_normal(gl_PrimitiveIDIn);
+  if (kInstancing || kSkinning) face = normalisable(face) ? normalize(face) : normalize(in_normal[0] + in_normal[1] + in_normal[2]);
   vec4 c0 = gl_in[0].gl_Position, c1 = gl_in[1].gl_Position, c2 = gl_in[2].gl_Position;
   // A vertex at or behind the eye has no screen position: interpolate in
   // object space (perspective-correct barycentrics, 3D edge midpoints) instead.

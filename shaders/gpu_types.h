@@ -44,6 +44,14 @@ VKPHONG_CONST kMaxUniformLights = 128;
 VKPHONG_CONST kBindingInstances = 6;
 // The environment light's SH coefficients and prefiltered lobe levels (shaders/environment.glsl).
 VKPHONG_CONST kBindingEnvironment = 7;
+// Skinning on the GPU (shaders/skinning.glsl), read by the vertex stages when
+// specialization constant kSkinning is set: the joint matrices (mat4, [0] the
+// identity; updated per frame), and a SkinVertex per vertex of the smooth
+// stream and of the flat stream (their vertex buffers hold the bind pose).
+// Numbered apart from the bindings above so that others can be added there.
+VKPHONG_CONST kBindingJoints = 12;
+VKPHONG_CONST kBindingSkinVertices = 13;
+VKPHONG_CONST kBindingFlatSkinVertices = 14;
 // Descriptor set 1 (kSetTexture), one per material, bound per draw: binding
 // kBindingMaps + slot is the material's map in that slot (kMap*), or a 1x1
 // white texture. (Not an array indexed by material: lavapipe lacks
@@ -114,6 +122,15 @@ struct Material {
 struct Instance {
   mat4 model;
   mat4 normal;
+};
+
+// One vertex's skin: up to 8 joints (indices into the joint matrices) and
+// their weights, normalised by the loader to sum to 1.
+struct SkinVertex {
+  vec4 position;    // xyz: the bind position (flat's corners read it)
+  uvec4 joints[2];  // influences 0-3, 4-7
+  vec4 weights[2];
+  uvec4 corners;    // flat stream: the indices of the triangle's three vertices it lights (w unused)
 };
 
 struct Light {

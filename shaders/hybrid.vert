@@ -54,6 +54,7 @@ vec3 all_but_specular(LightingTerms t) {
 void main() {
   // The params map read at the vertex; the base colour is applied per fragment.
   Material m = vertex_material(material, in_uv);
+  begin_skinning();
   const vec3 position = instance_point(in_position), raw_normal = instance_normal(in_normal);
   vec3 N = normalize(raw_normal);  // the loader guarantees a usable vertex normal
   LightingTerms front = shade(m, position, N, frame.eye, in_color.rgb);

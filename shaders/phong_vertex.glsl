@@ -27,6 +27,7 @@ layout(location = 4) out vec4 out_tangent;
 #endif
 
 void main() {
+  begin_skinning();
   const vec3 position = instance_point(in_position);
   out_position = position;
   out_normal = instance_normal(in_normal);

@@ -57,4 +57,8 @@ layout(constant_id = 25) const bool kPoints = false;
 // Appended: whether the render has an environment light (environment.glsl);
 // without one its terms fold away.
 layout(constant_id = 26) const bool kEnvironment = true;
+// Appended: whether any drawn primitive is skinned (the vertex stages then
+// skin every vertex by the joint buffer: skinning.glsl); without it nothing of
+// skinning is left in the pipeline.
+layout(constant_id = 27) const bool kSkinning = false;
 #endif

@@ -39,10 +39,14 @@ void main() {
   read_draw_constants();
   // The params map read at the vertex; the base colour is applied per fragment.
   Material m = vertex_material(draw_material(), in_uv);
+  begin_skinning();
   const vec3 position = instance_point(in_position);
 #ifdef VKPHONG_FLAT_SHADING
-  // A unit face normal already, unless an instance scales it.
-  const vec3 lit_point = instance_point(in_centroid), N = kInstancing ? normalize(instance_normal(in_normal)) : in_normal;
+  // A unit face normal already, unless an instance scales it; skinned: the skinned triangle's.
+  vec3 center = in_centroid, face = in_normal;
+  if (kSkinning) skinned_face(uint(gl_VertexIndex), in_normal, center, face);
+  const vec3 lit_point = instance_placed_point(center);
+  const vec3 N = kInstancing ? normalize(instance_placed_normal(face)) : face;
 #else
   const vec3 lit_point = position;
   vec3 N = normalize(instance_normal(in_normal));  // the loader guarantees a usable vertex normal

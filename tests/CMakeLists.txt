@@ -72,6 +72,7 @@ add_executable(vkphong_device_tests
   fast_phong_sphere_test.cpp
   validation_log_test.cpp
   animated_render_test.cpp
+  skinning_render_test.cpp
   assets.cpp
 )
 target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main ZLIB::ZLIB)

@@ -2,7 +2,8 @@
 // 4 pixels per world unit, so a pixel is 0.25): a square translating LINEARly
 // covers pixels whose centroid is where the interpolation puts it at t; a bar
 // rotating from 0 to 90 degrees is drawn at 45 halfway. Also: the frames of a
-// sequence drawn by one FrameRenderer build no pipeline after the first.
+// sequence drawn by one FrameRenderer build no pipeline after the first and
+// keep the first frame's textures.
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -108,6 +109,24 @@ TEST_F(AnimatedRenderTest, LaterFramesOfASequenceBuildNoPipeline) {
     EXPECT_EQ(r.pipelines_created, after_first) << "frame " << i;
     EXPECT_NEAR(coverage_centroid(r.image).x, -4.0 + 2.0 * i, 0.05) << "frame " << i;
   }
+}
+
+// A sequence's frames (one GltfSource) share the textures the first uploaded;
+// another file's scene uploads its own.
+TEST_F(AnimatedRenderTest, LaterFramesOfASequenceKeepTheTexturesOnTheDevice) {
+  const std::string f = animated_file(test::grid_plane(1.0f, 1), "translation", {-4, 0, 0, 4, 2, 0}, "VEC3", "keep.gltf");
+  const GltfSource source(f);
+  RenderSettings s;
+  s.width = s.height = kSize;
+  Scene first = source.scene_at({}, 0.0), second = source.scene_at({}, 1.0);
+  resolve_lighting(first, s, nullptr);
+  resolve_lighting(second, s, nullptr);
+  const auto a = renderer_->prepare(first, s);
+  const auto b = renderer_->prepare(second, s);
+  EXPECT_EQ(a->textures(), b->textures());
+  Scene other = load_gltf(f);
+  resolve_lighting(other, s, nullptr);
+  EXPECT_NE(renderer_->prepare(other, s)->textures(), b->textures());
 }
 
 }  // namespace

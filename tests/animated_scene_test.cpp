@@ -13,6 +13,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gltf_writer.h"
+#include "reference/skinning.h"
 #include "scene/gltf_loader.h"
 #include "util/error.h"
 
@@ -199,6 +200,46 @@ TEST(AnimatedScene, StripSkinnedToTwoJointsBendsAtTheJoint) {
   EXPECT_NEAR(p.positions.back().y, 1.0, kTol);
 }
 
+// What the GPU skins (Primitive::skin): the bind pose, the weights normalised
+// by the loader (0.3 and 0.3 become 0.5 each), joint indices into the scene's
+// joint matrices ([0] the identity, then the skin's); the CPU reference
+// skinning of that binding bends the strip as the closed form says.
+TEST(AnimatedScene, SkinBindingAndReferenceSkinningBendTheStrip) {
+  const Scene s = load_gltf(bent_strip());
+  const Primitive& p = s.primitives.at(0);
+  ASSERT_TRUE(p.skin);
+  ASSERT_EQ(s.joint_matrices.size(), 3u);
+  EXPECT_EQ(s.joint_matrices[0], glm::dmat4(1.0));
+  EXPECT_NEAR(glm::distance(glm::dvec3(p.skin->positions[9]), glm::dvec3(2.0, 0.1, 0.0)), 0.0, kTol);  // unmoved
+  EXPECT_EQ(p.skin->joints[0][4], glm::uvec4(1, 2, 0, 0));  // the skin's joints 0 and 1
+  EXPECT_NEAR(p.skin->weights[0][4].x, 0.5, 1e-7);
+  EXPECT_NEAR(p.skin->weights[0][4].y, 0.5, 1e-7);
+  EXPECT_EQ(p.skin->weights[1][4], glm::vec4(0.0f));
+  const reference::SkinnedVertices v = reference::skin_vertices(s, p);
+  for (size_t k = 0; k < v.positions.size(); ++k) {
+    const int i = int(k / 2);
+    const double x = 0.5 * i, y = k % 2 ? 0.1 : -0.1;
+    const glm::dvec3 straight(x, y, 0.0), turned(1.0 - y, x - 1.0, 0.0);
+    const glm::dvec3 expected = i < 2 ? straight : i == 2 ? 0.5 * (straight + turned) : turned;
+    // Double arithmetic on the file's float inputs (0.1f is 0.1 to 1.5e-9).
+    EXPECT_NEAR(glm::distance(v.positions[k], expected), 0.0, 1e-8) << "vertex " << k;
+    EXPECT_NEAR(glm::distance(v.normals[k], glm::dvec3(0, 0, 1)), 0.0, 1e-12) << "vertex " << k;
+  }
+}
+
+TEST(AnimatedScene, VerticesWithoutWeightsAreBoundToTheIdentity) {
+  const Scene s = load_gltf(bent_strip([](json& d) { d["meshes"][0]["primitives"][0]["attributes"].erase("WEIGHTS_0"); }));
+  const Primitive& p = s.primitives.at(0);
+  ASSERT_TRUE(p.skin);
+  for (size_t i = 0; i < p.skin->positions.size(); ++i) {
+    EXPECT_EQ(p.skin->joints[0][i], glm::uvec4(0u));
+    EXPECT_EQ(p.skin->weights[0][i], glm::vec4(1, 0, 0, 0));
+  }
+  const reference::SkinnedVertices v = reference::skin_vertices(s, p);
+  for (size_t i = 0; i < v.positions.size(); ++i)  // where the host leaves them: the bind pose
+    EXPECT_NEAR(glm::distance(v.positions[i], glm::dvec3(p.positions[i])), 0.0, kTol);
+}
+
 // One triangle in the plane x + y = 0 (normal (1, 1, 0) / sqrt 2), skinned by
 // two joint sets: JOINTS_0 gives joint 0 weight 0.5, JOINTS_1 gives joint 1
 // weight 0.5. Both joints are scaled (2, 1, 1) about the origin, joint 1 also
@@ -229,6 +270,10 @@ TEST(AnimatedScene, SecondJointSetAndNonUniformScaleSkinNormalsByTheInverseTrans
   // The surface x/2 + y = 0 after the scale: its normal is (1/2, 1, 0) normalised, not (2, 1, 0).
   const glm::dvec3 expected = glm::normalize(glm::dvec3(0.5, 1.0, 0.0));
   for (const glm::vec3& v : p.normals) EXPECT_NEAR(glm::distance(glm::dvec3(v), expected), 0.0, kTol);
+  // The reference, from the binding's two sets, by inverse(transpose(M)): the same.
+  const reference::SkinnedVertices r = reference::skin_vertices(s, p);
+  EXPECT_NEAR(glm::distance(r.positions[0], glm::dvec3(2, -1, 2)), 0.0, 1e-12);
+  for (const glm::dvec3& v : r.normals) EXPECT_NEAR(glm::distance(v, expected), 0.0, 1e-7);  // from the float normal
 }
 
 // Hostile skins: one clear error naming what is wrong, never a crash or NaN geometry.

@@ -10,6 +10,7 @@
 
 #include "bench/exact_sphere.h"
 #include "bench/procedural.h"
+#include "bench/skinning_cost.h"
 #include "frame/frame_renderer.h"
 #include "frame/render_target.h"
 #include "requirements/requirements.h"
@@ -395,6 +396,12 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
         time_model(renderer, v, base, model, camera, references, o, report);
       }
       if (o.error_budget) time_auto(renderer, v, base, camera, references, o, report);
+      RenderSettings skinning = base;
+      skinning.shading = o.models.front();
+      if (auto cost = measure_skinning_cost(renderer, v.scene, skinning, v.label, o.frames, o.warmup)) {
+        report.notes.push_back(describe(*cost));
+        report.skinning.push_back(*cost);
+      }
     }
   if (o.progress && tty) std::fputs("\n", stderr);
   report.fits = fit_runs(report.runs);

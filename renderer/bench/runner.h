@@ -85,6 +85,17 @@ struct RunResult : FrameCounts {  // the counts of the run's last frame
   std::string per_draw_values;        // SceneRequirements::per_draw_values of the run's model
 };
 
+// A skinned file's per-vertex GPU cost of skinning (bench/skinning_cost.h):
+// the same mesh in the same pose drawn skinned on the GPU and with the host's
+// skinned vertices (no skinning in the pipeline), frames interleaved.
+struct SkinningCost {
+  std::string scene, shading;
+  size_t skinned_vertices = 0;   // of the scene's vertices, those a skin moves
+  uint64_t vs_invocations = 0;   // per frame, the skinned frame's (the same mesh: the other's are equal)
+  TimeStats skinned_ms, unskinned_ms;  // GPU time per frame (timestamps)
+  double ns_per_vertex = 0;      // (skinned - unskinned median) / vs_invocations
+};
+
 struct BenchReport {
   std::string device, driver, version;
   std::string lp_num_threads;       // the LP_NUM_THREADS environment variable, "" when unset
@@ -96,6 +107,7 @@ struct BenchReport {
   std::vector<Fit> fits;            // per shading model, both forms, when enough runs
   std::vector<std::filesystem::path> source_files;  // every file the scenes were read from (outputs must not be one)
   std::vector<std::string> notes;   // e.g. a file drawn with the default lights; the CLI prints them
+  std::vector<SkinningCost> skinning;  // per skinned variant
 };
 
 // Throws vkphong::Error (Usage for bad sweeps or scenes).

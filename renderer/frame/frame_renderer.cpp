@@ -119,7 +119,12 @@ std::unique_ptr<PreparedFrame> FrameRenderer::prepare(const Scene& scene, const 
   const bool in_place =
       in_place_readback_ && vk::Image::host_readable_attachment_supported(ctx_, vk_color_format(settings.color_format, 4)) &&
       vk::Image::host_readable_attachment_supported(ctx_, vk_color_format(settings.color_format, 1));
-  return std::make_unique<PreparedFrame>(ctx_, pipelines, scene, settings, camera, width, height, in_place);
+  const bool same_textures = scene.textures_id != 0 && scene.textures_id == kept_textures_id_;
+  auto frame = std::make_unique<PreparedFrame>(ctx_, pipelines, scene, settings, camera, width, height, in_place,
+                                               same_textures ? kept_textures_ : nullptr);
+  kept_textures_ = frame->textures();
+  kept_textures_id_ = scene.textures_id;
+  return frame;
 }
 
 RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& settings) {

@@ -20,6 +20,7 @@ namespace vkphong {
 namespace vk { class Context; }
 class PipelineSet;
 class PipelineCache;
+class GpuTextures;
 
 struct RenderResult {
   Image image;                  // R, G, B, A (coverage) [+ AOV layers], row 0 at the top
@@ -83,6 +84,10 @@ class FrameRenderer {
   std::vector<std::string> cache_warnings_;
   std::unique_ptr<PipelineCache> cache_;
   std::map<std::pair<ColorFormat, int>, std::unique_ptr<PipelineSet>> pipelines_;
+  // The last frame's textures on the device, by Scene::textures_id: a
+  // sequence's frames (one GltfSource) upload them and make their mip chains once.
+  std::shared_ptr<const GpuTextures> kept_textures_;
+  uint64_t kept_textures_id_ = 0;
 };
 
 }  // namespace vkphong

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "frame/gpu_skin.h"
 #include "scene/normals.h"
 #include "scene/provoking_layout.h"
 #include "shaders/gpu_types.h"
@@ -122,12 +123,16 @@ const vk::Buffer& GpuScene::vertices_of(const DrawItem& d) const {
   return shading_model_info(d.model).per_triangle_inputs ? flat_vertices_ : smooth_vertices_;
 }
 
-GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model) {
+GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model,
+                   std::shared_ptr<const GpuTextures> textures)
+    : textures_(std::move(textures)) {
   std::vector<SmoothVertex> smooth;
   std::vector<FlatVertex> flat;
   std::vector<uint32_t> indices;
   std::vector<glm::vec4> face_normals;
   std::vector<gpu::Instance> instances = {to_gpu_instance(glm::dmat4(1.0))};
+  const bool skinning = has_skinned_primitive(scene);
+  std::vector<gpu::SkinVertex> smooth_skin, flat_skin;  // parallel to smooth and flat when skinning
 
   for (const Primitive& p : scene.primitives) {
     DrawItem d{};
@@ -163,16 +168,27 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
         const glm::vec3 centroid = (p.positions[tri[0]] + p.positions[tri[1]] + p.positions[tri[2]]) / 3.0f;
         const glm::vec4 color = (color_at(p, tri[0]) + color_at(p, tri[1]) + color_at(p, tri[2])) / 3.0f;
         const glm::vec4 uv = (uv_at(p, tri[0]) + uv_at(p, tri[1]) + uv_at(p, tri[2])) / 3.0f;
-        flat.push_back({p.positions[layout.source_vertex[i]], glm::vec3(face_normals[d.first_triangle + layout.triangle[i]]),
-                        color, uv, centroid});
+        const uint32_t source = layout.source_vertex[i];
+        flat.push_back({p.skin ? p.skin->positions[source] : p.positions[source],
+                        glm::vec3(face_normals[d.first_triangle + layout.triangle[i]]), color, uv, centroid});
+        if (!skinning) continue;
+        const uint32_t* corner = &layout.indices[3 * size_t(layout.triangle[i])];
+        const glm::uvec4 corners = glm::uvec4(corner[0], corner[1], corner[2], 0u) + uint32_t(d.vertex_offset);
+        flat_skin.push_back(p.skin ? skin_vertex(*p.skin, source, corners) : unskinned_vertex(p.positions[source], corners));
       }
       indices.insert(indices.end(), layout.indices.begin(), layout.indices.end());
     } else {
       // Every other model draws the shared, indexed vertices.
       d.vertex_offset = int32_t(smooth.size());
-      for (size_t i = 0; i < p.positions.size(); ++i)
-        smooth.push_back({p.positions[i], p.normals[i], color_at(p, uint32_t(i)), uv_at(p, uint32_t(i)),
-                          tangent_at(p, uint32_t(i))});
+      for (size_t i = 0; i < p.positions.size(); ++i) {
+        const uint32_t v = uint32_t(i);
+        if (p.skin)  // the bind pose, skinned by the vertex stage
+          smooth.push_back({p.skin->positions[i], p.skin->normals[i], color_at(p, v), uv_at(p, v),
+                            p.skin->tangents.empty() ? glm::vec4(0.0f) : p.skin->tangents[i]});
+        else
+          smooth.push_back({p.positions[i], p.normals[i], color_at(p, v), uv_at(p, v), tangent_at(p, v)});
+        if (skinning) smooth_skin.push_back(p.skin ? skin_vertex(*p.skin, v) : unskinned_vertex(p.positions[i]));
+      }
       indices.insert(indices.end(), p.indices.begin(), p.indices.end());
     }
     if (d.index_count) draws_.push_back(d);
@@ -201,6 +217,11 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
   if (!read || face_normals.empty()) face_normals.assign(1, glm::vec4(0.0f));
   face_normals_ = vk::Buffer::with_data(ctx, face_normals, storage);
   instances_ = vk::Buffer::with_data(ctx, instances, storage);
+  for (auto* skin : {&smooth_skin, &flat_skin})
+    if (skin->empty()) skin->push_back(unskinned_vertex(glm::vec3(0.0f)));  // unread
+  joints_ = vk::Buffer::with_data(ctx, gpu_joint_matrices(scene), storage);
+  skin_vertices_ = vk::Buffer::with_data(ctx, smooth_skin, storage);
+  flat_skin_vertices_ = vk::Buffer::with_data(ctx, flat_skin, storage);
   materials_ = vk::Buffer::with_data(ctx, materials, storage);
   const VkDeviceSize align = std::max<VkDeviceSize>(ctx.properties().limits.minUniformBufferOffsetAlignment, 1);
   uniform_material_stride_ = uint32_t((sizeof(gpu::Material) + align - 1) / align * align);
@@ -212,7 +233,7 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
   // Also bound as the uniform array of kMaxUniformLights (bindings.glsl), so at least that long.
   lights.resize(std::max<size_t>(lights.size(), gpu::kMaxUniformLights));
   lights_ = vk::Buffer::with_data(ctx, lights, storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-  textures_ = std::make_unique<GpuTextures>(ctx, scene.textures);
+  if (!textures_) textures_ = std::make_shared<const GpuTextures>(ctx, scene.textures);
 }
 
 }  // namespace vkphong

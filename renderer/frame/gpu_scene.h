@@ -37,7 +37,10 @@ ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<Sh
 
 class GpuScene {
  public:
-  GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model);
+  // `textures`: the scene's textures already on the device (an earlier frame
+  // of the same source, Scene::textures_id), else uploaded here.
+  GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model,
+           std::shared_ptr<const GpuTextures> textures = nullptr);
 
   const std::vector<DrawItem>& draws() const { return draws_; }
   const vk::Buffer& smooth_vertices() const { return smooth_vertices_; }  // SmoothVertex
@@ -58,15 +61,23 @@ class GpuScene {
   const std::vector<gpu::Material>& gpu_materials() const { return gpu_materials_; }
   const std::vector<gpu::Light>& gpu_lights() const { return gpu_lights_; }  // light_count() of them
   const GpuTextures& textures() const { return *textures_; }
+  const std::shared_ptr<const GpuTextures>& shared_textures() const { return textures_; }
+  // Skinning (frame/gpu_skin.h): the joint matrices, and a SkinVertex per
+  // vertex of the smooth and the flat stream (one unread entry each when no
+  // primitive is skinned). Skinned primitives' vertices in the streams are their bind pose.
+  const vk::Buffer& joints() const { return joints_; }
+  const vk::Buffer& skin_vertices() const { return skin_vertices_; }
+  const vk::Buffer& flat_skin_vertices() const { return flat_skin_vertices_; }
 
  private:
   std::vector<DrawItem> draws_;
   vk::Buffer smooth_vertices_, flat_vertices_, indices_, face_normals_, materials_, uniform_materials_, lights_, instances_;
+  vk::Buffer joints_, skin_vertices_, flat_skin_vertices_;
   uint32_t uniform_material_stride_ = 0;
   uint32_t light_count_ = 0;
   std::vector<gpu::Material> gpu_materials_;
   std::vector<gpu::Light> gpu_lights_;
-  std::unique_ptr<GpuTextures> textures_;
+  std::shared_ptr<const GpuTextures> textures_;
 };
 
 }  // namespace vkphong

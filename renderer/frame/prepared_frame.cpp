@@ -133,7 +133,7 @@ void check_half_range(const Image& image) {
 
 PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, const Scene& scene,
                              const RenderSettings& settings, const Camera& camera, int width, int height,
-                             bool in_place_readback)
+                             bool in_place_readback, std::shared_ptr<const GpuTextures> textures)
     : ctx_(ctx), width_(width), height_(height), in_place_readback_(in_place_readback),
       color_format_(settings.color_format),
       attachments_(frame_attachments(settings.aov, BeautyLayout::Planes)),  // final once the requirements are known
@@ -144,7 +144,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
     fail(ErrorKind::Device, "--precision fp64 needs shaderFloat64, which " + ctx.device_name() + " lacks");
   // refused before anything is allocated when the attachments cannot fit the device
   check_frame_memory(ctx, width, height, color_format_, int(samples_), settings.aov, !in_place_readback);
-  gpu_scene_ = std::make_unique<GpuScene>(ctx, scene, settings.shading);
+  gpu_scene_ = std::make_unique<GpuScene>(ctx, scene, settings.shading, std::move(textures));
   for (const Material& m : scene.materials) {
     std::array<int, gpu::kMapCount> maps;
     for (int s = 0; s < kMapSlotCount; ++s) maps[size_t(s)] = m.maps[s].texture;
@@ -237,13 +237,16 @@ PreparedFrame::~PreparedFrame() = default;
 
 double PreparedFrame::environment_prefilter_ms() const { return environment_->prefilter_ms(); }
 
+std::shared_ptr<const GpuTextures> PreparedFrame::textures() const { return gpu_scene_->shared_textures(); }
+
 void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout) {
   const auto& textures = gpu_scene_->textures().descriptors();
   const uint32_t texture_count = uint32_t(textures.size());
   const uint32_t material_sets = uint32_t(std::max<size_t>(materials_maps_.size(), 1));  // at most one per material
   VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
                                   {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
-                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5},  // lights, materials, face normals, instances, environment
+                                  // lights, materials, face normals, instances, environment, the three of skinning
+                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 8},
                                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, material_sets * gpu::kMapCount}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.maxSets = 1 + material_sets;
@@ -274,7 +277,12 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
       // The first kMaxUniformLights lights (the buffer holds at least that many).
       {gpu::kBindingUniformLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
        {gpu_scene_->lights().handle(), 0, gpu::kMaxUniformLights * sizeof(gpu::Light)}},
-      {gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {environment_->buffer(), 0, VK_WHOLE_SIZE}}};
+      {gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {environment_->buffer(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingJoints, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {gpu_scene_->joints().handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingSkinVertices, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+       {gpu_scene_->skin_vertices().handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingFlatSkinVertices, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+       {gpu_scene_->flat_skin_vertices().handle(), 0, VK_WHOLE_SIZE}}};
   std::vector<VkWriteDescriptorSet> writes;
   for (const Binding& b : bindings) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};

@@ -26,6 +26,7 @@ namespace vk { class Context; }
 class DrawPipelines;
 class EnvironmentPass;
 class GpuScene;
+class GpuTextures;
 class PipelineSet;
 class ReducedNormalsPass;
 
@@ -40,8 +41,10 @@ struct FrameStats : FrameCounts {
 class PreparedFrame {
  public:
   // `pipelines` render settings.color_format with settings.samples (FrameRenderer::pipelines_for).
+  // `textures`: the scene's, kept from an earlier frame of the same source (GpuScene).
   PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, const Scene& scene, const RenderSettings& settings,
-                const Camera& camera, int width, int height, bool in_place_readback);
+                const Camera& camera, int width, int height, bool in_place_readback,
+                std::shared_ptr<const GpuTextures> textures = nullptr);
   ~PreparedFrame();  // out of line: GpuScene and ReducedNormalsPass are incomplete here
   PreparedFrame(const PreparedFrame&) = delete;
   PreparedFrame& operator=(const PreparedFrame&) = delete;
@@ -63,6 +66,8 @@ class PreparedFrame {
   const char* per_draw_values(ShadingModel model) const { return per_draw_values_[int(model)]; }
   // Device time of the environment's prefilter passes (ms, timestamps; 0 without an environment).
   double environment_prefilter_ms() const;
+  // The scene's textures on the device, for a later frame of the same source to keep.
+  std::shared_ptr<const GpuTextures> textures() const;
 
  private:
   void create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout);

@@ -51,6 +51,7 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     models.insert(model);
     draws[{model, m.alpha_mode == AlphaMode::Blend, p.topology}].insert(p.material);
     if (!p.instances.empty()) r.instancing = true;
+    if (p.skin) r.skinning = true;
     if (shading_model_info(model).baked_constants) bakeable.insert(p.material);
     if (!r.normal_fallback && can_interpolate_to_zero(p)) r.normal_fallback = true;  // one primitive decides
     const ShadingModel asked = settings.shading ? *settings.shading : m.shading.value_or(ShadingModel::Phong);
@@ -112,6 +113,7 @@ Specialization SceneRequirements::specialization() const {
   if (uber) {  // every term; the instances are geometry, not a term: as the scene has them
     Specialization s;
     s.instancing = instancing;
+    s.skinning = skinning;  // geometry too
     return s;
   }
   Specialization s(*this);  // the features as found; the rest from the finer findings

@@ -25,6 +25,7 @@ struct VertexArrays {
 struct MeshDeform {
   const std::vector<double>* weights = nullptr;        // none or empty: zero
   const std::vector<glm::dmat4>* joints = nullptr;     // none: not skinned
+  uint32_t joint_base = 0;                             // joints[0]'s index in Scene::joint_matrices
 };
 
 // Adds sum_k weights[k] * targets[k]'s deltas. Targets beyond weights.size() weigh 0.

@@ -1,6 +1,7 @@
 #include "scene/gltf_loader.h"
 
 #include <algorithm>
+#include <atomic>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -75,7 +76,7 @@ class SceneBuilder {
     const auto instances = read_gpu_instances(model_, node, where);
     if (node.mesh >= 0)
       meshes_.add_mesh(node.mesh, world, where, instances ? &*instances : nullptr,
-                       {&posed.weights, joints_of(node.skin, where)});
+                       deform_of(node, posed, where));
     else if (node.mesh < -1) fail(ErrorKind::Input, where + ".mesh: invalid index");
     else if (instances) scene_.warnings.push_back(where + ": EXT_mesh_gpu_instancing on a node without a mesh; ignored");
     if (node.camera >= 0) {
@@ -109,14 +110,24 @@ class SceneBuilder {
   const std::set<std::string>& unsupported() const { return unsupported_; }
 
  private:
-  // skins[skin]'s joint matrices under the pose, computed once per skin; none for -1.
-  const std::vector<glm::dmat4>* joints_of(int skin, const std::string& where) {
-    if (skin < 0) return nullptr;
+  // The node's weights and its skin's joint matrices under the pose, computed
+  // once per skin and appended to the scene's (the GPU's joint palette) then.
+  MeshDeform deform_of(const tinygltf::Node& node, const NodePose& posed, const std::string& where) {
+    MeshDeform d{&posed.weights, nullptr};
+    const int skin = node.skin;
+    if (skin < 0) return d;
     if (size_t(skin) >= model_.skins.size()) fail(ErrorKind::Input, where + ".skin: does not exist");
     if (worlds_.empty()) worlds_ = node_world_transforms(model_, pose_);
     auto it = joints_.find(skin);
-    if (it == joints_.end()) it = joints_.emplace(skin, joint_matrices(model_, skin, worlds_)).first;
-    return &it->second;
+    if (it == joints_.end()) {
+      it = joints_.emplace(skin, joint_matrices(model_, skin, worlds_)).first;
+      if (scene_.joint_matrices.empty()) scene_.joint_matrices.push_back(glm::dmat4(1.0));  // [0]: the unskinned
+      joint_base_[skin] = uint32_t(scene_.joint_matrices.size());
+      scene_.joint_matrices.insert(scene_.joint_matrices.end(), it->second.begin(), it->second.end());
+    }
+    d.joints = &it->second;
+    d.joint_base = joint_base_[skin];
+    return d;
   }
 
   uint64_t saturated() const { return uint64_t(options_.max_node_instances) + 1; }
@@ -141,6 +152,7 @@ class SceneBuilder {
   const Pose& pose_;
   std::vector<glm::dmat4> worlds_;                  // every node's, for the joints
   std::map<int, std::vector<glm::dmat4>> joints_;   // by skin
+  std::map<int, uint32_t> joint_base_;              // by skin: where its joints start in scene_.joint_matrices
   std::set<std::string> unsupported_;
   MeshReader meshes_;
   NodeLights lights_;
@@ -341,6 +353,7 @@ struct GltfSource::Parsed {
   Pose rest;
   std::vector<Texture> textures;  // convert_textures', copied into each pose's Scene
   bool textures_taken = false;    // by take_scene_at
+  uint64_t textures_id = 0;       // Scene::textures_id of every pose
 };
 
 GltfSource::GltfSource(const std::string& path, const LoadOptions& options) : parsed_(std::make_unique<Parsed>()) {
@@ -369,6 +382,8 @@ void GltfSource::init(const std::string& path, const LoadOptions& options) {
   parsed_->options = options;
   check_required_extensions(parsed_->parsed.model);
   parsed_->textures = convert_textures(parsed_->parsed.model);  // takes the decoded texels
+  static std::atomic<uint64_t> next_textures_id{1};
+  parsed_->textures_id = next_textures_id++;
   parsed_->animations = read_animations(parsed_->parsed.model, parsed_->animation_warnings);
   parsed_->rest = rest_pose(parsed_->parsed.model);
 }
@@ -396,6 +411,7 @@ Scene GltfSource::pose(const AnimationChoice& choice, double time, std::vector<T
     scene.warnings.insert(scene.warnings.begin() + std::min(scene.warnings.size(), p.parsed.warnings.size()),
                           p.animation_warnings.begin(), p.animation_warnings.end());
     scene.source_files = p.parsed.files;
+    scene.textures_id = p.textures_id;
     scene.animations = summarize(p.parsed.model, p.animations);
     scene.pose = p.animations.empty() ? std::string() : describe(choice, p.animations) + " at t = " + format_seconds(time) + " s";
     return scene;

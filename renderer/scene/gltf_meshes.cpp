@@ -5,6 +5,7 @@
 
 #include "scene/gltf_accessors.h"
 #include "scene/gltf_materials.h"
+#include "scene/gltf_skin_binding.h"
 #include "scene/normals.h"
 #include "util/error.h"
 
@@ -204,6 +205,8 @@ void MeshReader::add_placed_mesh(int mesh_index, const Placement& place, const s
     VertexArrays v = read_vertices(src, at, material && material->has_map(MapSlot::Normal));
     const size_t count = v.positions.size();
     if (deform.weights && !src.targets.empty()) apply_morph_targets(model_, src, *deform.weights, v, at);
+    VertexArrays bind;  // skinned: the GPU skins these (Primitive::skin)
+    if (skinned) bind = v;
     if (skinned)
       if (size_t bad = apply_skin(model_, src, *deform.joints, v, at))
         scene_.warnings.push_back(at + ": " + std::to_string(bad) + " vertex(es) with no usable skin weights drawn unskinned");
@@ -278,6 +281,10 @@ void MeshReader::add_placed_mesh(int mesh_index, const Placement& place, const s
       p.normals.assign(p.positions.size(), glm::vec3(0.0f, 0.0f, 1.0f));  // read by no lighting
       p.material = unlit_material_index(p.material);
     }
+    if (skinned)
+      p.skin = skin_binding(model_, src, bind, deform, mirrored,
+                            material && material->has_map(MapSlot::Normal) ? material->map(MapSlot::Normal).texcoord : 0, p,
+                            at, scene_.warnings);
     if (!p.indices.empty()) scene_.primitives.push_back(std::move(p));
   }
 }

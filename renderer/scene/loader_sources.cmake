@@ -21,6 +21,7 @@ set(VKPHONG_LOADER_SOURCES
   ${_loader}/gltf_animations.cpp
   ${_loader}/gltf_pose.cpp
   ${_loader}/gltf_deform.cpp
+  ${_loader}/gltf_skin_binding.cpp
   ${_loader}/animation.cpp
   ${_loader}/pose.cpp
   ${_loader}/gltf_materials.cpp

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -163,6 +164,19 @@ const char* to_string(Topology t);
 // Indices per primitive of the topology: 3, 2 or 1.
 inline size_t indices_per_primitive(Topology t) { return t == Topology::Triangles ? 3 : t == Topology::Lines ? 2 : 1; }
 
+// A skinned primitive's vertices as the GPU skins them (glTF 2.0 "Skins"):
+// the bind pose (after morph targets, in the mesh's own space) and up to
+// kMaxSkinInfluences joints per vertex, indices into Scene::joint_matrices,
+// weights normalised by the loader to sum to 1 (a vertex without usable
+// weights: joint 0, the identity, weight 1, so it stays at its bind position).
+inline constexpr int kMaxSkinInfluences = 8;
+struct SkinBinding {
+  std::vector<glm::vec3> positions, normals;
+  std::vector<glm::vec4> tangents;  // as Primitive::tangents (w already the drawn handedness)
+  std::vector<glm::uvec4> joints[2];  // influences 0-3 and 4-7
+  std::vector<glm::vec4> weights[2];
+};
+
 // One glTF primitive instance, flattened into world space (counter-clockwise
 // front faces); with `instances` (EXT_mesh_gpu_instancing) its vertices are in
 // the mesh's own space and each instance places them. Normals are unit length
@@ -186,6 +200,9 @@ struct Primitive {
   // their winding restored as for a mirrored node).
   std::vector<glm::dmat4> instances;
   size_t instance_count() const { return instances.empty() ? 1 : instances.size(); }
+  // Skinned: what the GPU skins (the vertices above are the same pose skinned
+  // on the host, for bounds, framing and the CPU reference's lighting).
+  std::shared_ptr<const SkinBinding> skin;
   glm::dmat4 instance(size_t i) const { return instances.empty() ? glm::dmat4(1.0) : instances[i]; }
   size_t triangle_count() const { return topology == Topology::Triangles ? indices.size() / 3 : 0; }
   size_t element_count() const { return indices.size() / indices_per_primitive(topology); }
@@ -212,12 +229,18 @@ struct Scene {
   std::vector<Primitive> primitives;
   std::vector<Material> materials;     // never empty: [0] may be the default
   std::vector<Texture> textures;       // glTF textures, by index
+  // Equal and non-zero in every Scene one GltfSource poses: the textures are
+  // the same, so a renderer drawing a sequence keeps them uploaded (0: unknown).
+  uint64_t textures_id = 0;
   std::vector<Light> lights;
   std::vector<Camera> cameras;         // in scene-tree order
   glm::dvec3 ambient{0.0};             // Ia, scene extras.ambient
   bool default_lights = false;         // lights and ambient are vkphong's rig (scene/default_lights.h)
   std::vector<std::string> warnings;   // one line each, printed by the CLI
   std::vector<AnimationSummary> animations;  // the file's
+  // The skins' joint matrices under the pose, every skin's after the other's;
+  // [0] is the identity. Empty: no primitive is skinned.
+  std::vector<glm::dmat4> joint_matrices;
   std::string pose;                    // what was drawn, e.g. "animations[0] \"Walk\" at t = 0.5 s"; "" without animations
 
   glm::dvec3 bounds_min{0.0}, bounds_max{0.0};  // of every instance

@@ -29,6 +29,7 @@ struct ShaderFeatures {
   bool param_maps = false, emissive_maps = false, occlusion_maps = false, normal_maps = false;
   bool vertex_colors = false;  // any drawn primitive has COLOR_0
   bool instancing = false;     // any drawn primitive has EXT_mesh_gpu_instancing instances
+  bool skinning = false;       // any drawn primitive is skinned (id 27: shaders/skinning.glsl)
   // Some triangle's vertex normals can interpolate to a normal that cannot be
   // normalised (can_interpolate_to_zero, scene/normals.h): the face-normal fallback is kept.
   bool normal_fallback = false;
@@ -99,7 +100,8 @@ struct Specialization : ShaderFeatures {
                                {23, "vertex_colors", vertex_colors},
                                {24, "instancing", instancing},
                                {25, "points", points},
-                               {26, "environment", environment}};
+                               {26, "environment", environment},
+                               {27, "skinning", skinning}};
     for (const LightTypeInfo& t : kLightTypes)
       c.push_back({t.count_constant_id, std::string(t.name) + "_lights", lights[size_t(t.type)]});
     std::sort(c.begin(), c.end(), [](const Constant& a, const Constant& b) { return a.id < b.id; });
