@@ -15,7 +15,8 @@
 //   turned: so flat's skinned triangle, Gouraud's skinned vertex and the
 //   per-fragment models' interpolated normal all give exactly that.
 // The host's posed vertices are put back to the bind pose before drawing, so
-// only the GPU's skinning can bend the strip.
+// only the GPU's skinning can bend the strip (and the render area, which the
+// host's vertices bound, is the whole image).
 #include <cmath>
 #include <functional>
 
@@ -108,6 +109,8 @@ class SkinningRenderTest : public test::DeviceTest {
     RenderSettings s;
     s.width = s.height = kSize;
     s.shading = model;
+    // The render area is the host's vertices' bounds (here the bind pose's): the whole image instead.
+    s.bounded_render_area = false;
     resolve_lighting(scene, s, nullptr);
     return render(scene, s).image;
   }
@@ -158,18 +161,19 @@ TEST_F(SkinningRenderTest, TiltedHalfIsLitByItsSkinnedNormalInEveryModel) {
                                    ShadingModel::FastPhong, ShadingModel::ReducedNormals}) {
     const Image image = render_bind_posed(scene, model);
     const int r = image.channel_index("R");
-    // Pixels well inside the first segment (x in [0, 0.5]) and the last, whose
-    // projection is x in [1.25, 1.5] (1 + (x - 1) cos 60), |y| < 0.25.
+    // Pixels inside the first segment (x in [0, 0.5]) and the last, whose
+    // projection is x in [1.25, 1.5] (1 + (x - 1) cos 60), |y| < 0.25, more than
+    // a pixel from their ends: reduced-normals' off-lattice pixels are the mean of
+    // neighbours a pixel away, which must lie in the same segment.
     for (int y = 0; y < kSize; ++y)
       for (int x = 0; x < kSize; ++x) {
         const glm::dvec2 c = pixel_center(x, y);
         if (std::abs(c.y) > 0.2) continue;
-        const bool near = c.x > 0.05 && c.x < 0.45, far = c.x > 1.28 && c.x < 1.47;
+        const bool near = c.x > 0.07 && c.x < 0.43, far = c.x > 1.32 && c.x < 1.43;
         if (!near && !far) continue;
-        // fp32 lighting of one directional term: 1e-4; reduced-normals' lattice
-        // holds these two normals exactly? Not assumed: its documented bound.
-        const double tol = model == ShadingModel::ReducedNormals ? 0.02 : 1e-4;
-        EXPECT_NEAR(image.at(x, y, r), near ? 0.8 : 0.4, tol) << to_string(model) << " at (" << c.x << ", " << c.y << ")";
+        // One directional term in fp32 (the normal skinned, normalised): 1e-6
+        // (measured 7e-8); a normal 7 degrees off changes it by 0.08.
+        EXPECT_NEAR(image.at(x, y, r), near ? 0.8 : 0.4, 1e-6) << to_string(model) << " at (" << c.x << ", " << c.y << ")";
       }
   }
 }

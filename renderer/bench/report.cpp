@@ -62,7 +62,8 @@ std::string to_json(const BenchReport& report) {
   // Per skinned scene: skinning's GPU cost per vertex (bench/skinning_cost.h).
   j["skinning"] = nlohmann::json::array();
   for (const auto& c : report.skinning)
-    j["skinning"].push_back({{"scene", c.scene}, {"shading", c.shading}, {"skinned_vertices", c.skinned_vertices},
+    j["skinning"].push_back({{"scene", c.scene}, {"shading", c.shading}, {"width", c.width}, {"height", c.height},
+                             {"skinned_vertices", c.skinned_vertices},
                              {"vs_invocations", c.vs_invocations}, {"skinned_gpu_ms", stats_json(c.skinned_ms)},
                              {"unskinned_gpu_ms", stats_json(c.unskinned_ms)}, {"ns_per_vertex", c.ns_per_vertex}});
   j["fits"] = nlohmann::json::array();

@@ -398,6 +398,9 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
       if (o.error_budget) time_auto(renderer, v, base, camera, references, o, report);
       RenderSettings skinning = base;
       skinning.shading = o.models.front();
+      // Small, so that the vertex stage, not the fragments, is most of the frame.
+      skinning.height = std::max(1, kSkinningBenchWidth * v.height / std::max(v.width, 1));
+      skinning.width = kSkinningBenchWidth;
       if (auto cost = measure_skinning_cost(renderer, v.scene, skinning, v.label, o.frames, o.warmup)) {
         report.notes.push_back(describe(*cost));
         report.skinning.push_back(*cost);

@@ -90,6 +90,7 @@ struct RunResult : FrameCounts {  // the counts of the run's last frame
 // skinned vertices (no skinning in the pipeline), frames interleaved.
 struct SkinningCost {
   std::string scene, shading;
+  int width = 0, height = 0;     // drawn at (kSkinningBenchWidth wide)
   size_t skinned_vertices = 0;   // of the scene's vertices, those a skin moves
   uint64_t vs_invocations = 0;   // per frame, the skinned frame's (the same mesh: the other's are equal)
   TimeStats skinned_ms, unskinned_ms;  // GPU time per frame (timestamps)

@@ -13,6 +13,8 @@ std::optional<SkinningCost> measure_skinning_cost(FrameRenderer& renderer, const
   SkinningCost c;
   c.scene = label;
   c.shading = settings.shading ? to_string(*settings.shading) : "per material";
+  c.width = settings.width;
+  c.height = settings.height;
   Scene host_skinned = scene;  // the same vertices, already posed on the host
   for (Primitive& p : host_skinned.primitives) {
     if (p.skin) c.skinned_vertices += p.positions.size();
@@ -41,9 +43,9 @@ std::optional<SkinningCost> measure_skinning_cost(FrameRenderer& renderer, const
 std::string describe(const SkinningCost& c) {
   char line[320];
   std::snprintf(line, sizeof line,
-                "%s %s: skinning on the GPU %.3f ms against %.3f ms with the host's skinned vertices (median GPU "
-                "times), %llu vertex invocations: %.1f ns per vertex (%zu skinned vertices)",
-                c.scene.c_str(), c.shading.c_str(), c.skinned_ms.median, c.unskinned_ms.median,
+                "%s %s %dx%d: skinning on the GPU %.3f ms against %.3f ms with the host's skinned vertices "
+                "(median GPU times), %llu vertex invocations: %.1f ns per vertex (%zu skinned vertices)",
+                c.scene.c_str(), c.shading.c_str(), c.width, c.height, c.skinned_ms.median, c.unskinned_ms.median,
                 static_cast<unsigned long long>(c.vs_invocations), c.ns_per_vertex, c.skinned_vertices);
   return line;
 }

@@ -13,6 +13,10 @@
 
 namespace vkphong::bench {
 
+// The width (pixels; the height keeps the variant's aspect) the bench draws
+// skinned and unskinned frames at: small, so that the fragments cost little.
+inline constexpr int kSkinningBenchWidth = 64;
+
 // None for a scene without skinned primitives. `settings.shading` is the model drawn.
 std::optional<SkinningCost> measure_skinning_cost(FrameRenderer& renderer, const Scene& scene, const RenderSettings& settings,
                                                   const std::string& label, int frames, int warmup);
