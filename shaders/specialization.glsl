@@ -62,4 +62,8 @@ layout(constant_id = 26) const bool kEnvironment = true;
 // lane and broadcast (lavapipe, where every lane of a subgroup runs).
 layout(constant_id = 27) const bool kTiledLights = false;
 layout(constant_id = 28) const bool kLaneLoads = false;
+// Appended: whether any drawn primitive is skinned (the vertex stages then
+// skin every vertex by the joint buffer: skinning.glsl); without it nothing of
+// skinning is left in the pipeline.
+layout(constant_id = 29) const bool kSkinning = false;
 #endif
