@@ -61,6 +61,7 @@ set(VKPHONG_LOADER_SOURCES
   ${_r}/scene/gltf_animations.cpp
   ${_r}/scene/gltf_pose.cpp
   ${_r}/scene/gltf_deform.cpp
+  ${_r}/scene/gltf_skin_binding.cpp
   ${_r}/scene/animation.cpp
   ${_r}/scene/pose.cpp
   ${_r}/scene/gltf_materials.cpp
@@ -79,7 +80,8 @@ set(VKPHONG_REFERENCE_SOURCES
   ${_r}/reference/lighting.cpp
   ${_r}/reference/material_maps.cpp
   ${_r}/reference/gltf_brdf.cpp
-  ${_r}/reference/environment.cpp)
+  ${_r}/reference/environment.cpp
+  ${_r}/reference/skinning.cpp)
 set(VKPHONG_SHADING_SOURCES
   ${_r}/shading/embedded_spirv.cpp
   ${_r}/shading/pipelines.cpp
@@ -90,6 +92,7 @@ set(VKPHONG_REQUIREMENTS_SOURCES
   ${_r}/requirements/requirements.cpp)
 set(VKPHONG_FRAME_SOURCES
   ${_r}/frame/gpu_scene.cpp
+  ${_r}/frame/gpu_skin.cpp
   ${_r}/frame/gpu_textures.cpp
   ${_r}/frame/mip_chain.cpp
   ${_r}/frame/frame_renderer.cpp
@@ -98,6 +101,8 @@ set(VKPHONG_FRAME_SOURCES
   ${_r}/frame/environment_pass.cpp
   ${_r}/frame/render_target.cpp
   ${_r}/frame/render_area.cpp
+  ${_r}/frame/light_tiles.cpp
+  ${_r}/frame/tiled_lighting.cpp
   ${_r}/frame/frame_memory.cpp)
 set(VKPHONG_BENCH_SOURCES
   ${_r}/bench/procedural.cpp
@@ -105,6 +110,7 @@ set(VKPHONG_BENCH_SOURCES
   ${_r}/bench/exact_sphere.cpp
   ${_r}/bench/cost_model.cpp
   ${_r}/bench/runner.cpp
+  ${_r}/bench/skinning_cost.cpp
   ${_r}/bench/report.cpp)
 set(VKPHONG_REGRESS_SOURCES
   ${_r}/regress/figures.cpp

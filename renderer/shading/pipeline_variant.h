@@ -29,6 +29,7 @@ struct ShaderFeatures {
   bool param_maps = false, emissive_maps = false, occlusion_maps = false, normal_maps = false;
   bool vertex_colors = false;  // any drawn primitive has COLOR_0
   bool instancing = false;     // any drawn primitive has EXT_mesh_gpu_instancing instances
+  bool skinning = false;       // any drawn primitive is skinned (id 29: shaders/skinning.glsl)
   // Some triangle's vertex normals can interpolate to a normal that cannot be
   // normalised (can_interpolate_to_zero, scene/normals.h): the face-normal fallback is kept.
   bool normal_fallback = false;
@@ -58,6 +59,9 @@ struct Specialization : ShaderFeatures {
   bool flat_constants = false;                 // id 20 (shaders/flat_constants.glsl)
   bool baked_constants = false;                // id 21 (shaders/baked_constants.glsl)
   bool points = false;                         // id 25: set from PipelineVariant::topology
+  // ids 27, 28: Phong's per-tile light lists and their lane loads, set per
+  // frame where they apply (frame/tiled_lighting.h).
+  bool tiled_lights = false, lane_loads = false;
   // With baked_constants: the per-draw lighting values, one dword each at ids
   // gpu::kBakedFirstId on (baked_values(), shading/baked_constants.h). Data, not
   // switches: not among constants().
@@ -99,7 +103,10 @@ struct Specialization : ShaderFeatures {
                                {23, "vertex_colors", vertex_colors},
                                {24, "instancing", instancing},
                                {25, "points", points},
-                               {26, "environment", environment}};
+                               {26, "environment", environment},
+                               {27, "tiled_lights", tiled_lights},
+                               {28, "lane_loads", lane_loads},
+                               {29, "skinning", skinning}};
     for (const LightTypeInfo& t : kLightTypes)
       c.push_back({t.count_constant_id, std::string(t.name) + "_lights", lights[size_t(t.type)]});
     std::sort(c.begin(), c.end(), [](const Constant& a, const Constant& b) { return a.id < b.id; });
