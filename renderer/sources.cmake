@@ -33,6 +33,7 @@ set(VKPHONG_IMAGE_SOURCES
   ${_r}/image/heatmap.cpp
   ${_r}/image/flip.cpp
   ${_r}/image/flip_filters.cpp
+  ${_r}/image/flip_convolve.cpp
   ${_r}/image/flip_ldr.cpp
   ${_r}/image/flip_hdr.cpp
   ${_r}/image/flip_heatmap.cpp

@@ -26,6 +26,7 @@
 #include "image/atomic_file.h"
 #include "util/error.h"
 #include "util/input_file.h"
+#include "util/huge_pages.h"
 
 namespace vkphong {
 namespace {
@@ -73,6 +74,13 @@ void validate(const Image& image) {
 
 std::string describe(const std::exception& e) { return e.what(); }
 
+// ZIP (de)compresses independent 16-row blocks: let OpenEXR spread them over
+// the cores (measured: writing 56 -> 33 ms for a 1024x768 RGBA float image on
+// 2 cores; reading is most of `diff --metric flip`'s time after FLIP itself).
+void spread_exr_blocks_over_cores() {
+  if (Imf::globalThreadCount() == 0) Imf::setGlobalThreadCount(int(std::max(1u, std::thread::hardware_concurrency())));
+}
+
 }  // namespace
 
 std::vector<unsigned char> encode_exr(const std::string& path, const Image& image, const ExrWriteOptions& options,
@@ -86,9 +94,7 @@ std::vector<unsigned char> encode_exr(const std::string& path, const Image& imag
     fail(ErrorKind::Input, "image holds " + std::to_string(report.non_finite) +
                                " non-finite values, not writing " + path);
 
-  // ZIP compresses independent 16-row blocks: let OpenEXR spread them over the
-  // cores (measured: 56 -> 33 ms for a 1024x768 RGBA float image on 2 cores).
-  if (Imf::globalThreadCount() == 0) Imf::setGlobalThreadCount(int(std::max(1u, std::thread::hardware_concurrency())));
+  spread_exr_blocks_over_cores();
   Imf::Header header(image.width, image.height, 1.0f, Imath::V2f(0, 0), 1.0f, Imf::INCREASING_Y,
                      Imf::ZIP_COMPRESSION);
   for (const auto& [name, value] : options.attributes) {
@@ -154,6 +160,7 @@ std::unique_ptr<Imf::InputFile> open_input(const std::string& path) {
   // an I/O problem and everything OpenEXR rejects afterwards as bad input.
   // Opened without blocking and judged by fstat: a FIFO is refused, not waited on.
   close(open_regular_file(path, path));
+  spread_exr_blocks_over_cores();  // before the file: InputFile takes its thread count when made
   try {
     return std::make_unique<Imf::InputFile>(path.c_str());
   } catch (const std::exception& e) {
@@ -202,7 +209,9 @@ Image read_exr(const std::string& path) {
       fail(ErrorKind::Input, "cannot read " + path + ": unsupported image size or no channels");
     image.width = static_cast<int>(width);
     image.height = static_cast<int>(height);
-    image.pixels.assign(static_cast<size_t>(width) * static_cast<size_t>(height) * nc, 0.0f);
+    const size_t samples = static_cast<size_t>(width) * static_cast<size_t>(height) * nc;
+    reserve_huge_pages(image.pixels, samples);
+    image.pixels.assign(samples, 0.0f);
     if (data_empty) return image;
 
     const size_t x_stride = nc * sizeof(float);
