@@ -116,6 +116,7 @@ add_library(vkphong_core STATIC
   renderer/frame/frame_renderer.cpp
   renderer/frame/prepared_frame.cpp
   renderer/frame/reduced_normals_pass.cpp
+  renderer/frame/environment_layers.cpp
   renderer/frame/environment_pass.cpp
   renderer/frame/render_target.cpp
   renderer/frame/render_area.cpp

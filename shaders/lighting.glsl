@@ -178,6 +178,7 @@ LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec4 E_in, vec3 color_in) 
   real3 Ia = real3(frame.ambient.rgb);
   real3 ambient = Ia * (ka_fixed + ka_tinted * color);
   real3 diffuse = real3(0), specular = real3(0), transmitted = real3(0);
+  real3 environment_diffuse = real3(0), environment_specular = real3(0);
   real3 ks = ks_fixed + ks_tinted;
 
   if (m.flags.y == kShadeLit) {  // lit: not CONSTANT (emission and ambient only) nor unlit
@@ -207,7 +208,11 @@ LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec4 E_in, vec3 color_in) 
     }
     // --- environment light (environment.glsl): its diffuse joins the ambient
     // term it generalises, its reflection the specular term.
-    if (kEnvironment) accumulate_environment(s, real(1.0 - m.map_params.w), ambient, specular);
+    if (kEnvironment) {
+      accumulate_environment(s, real(1.0 - m.map_params.w), environment_diffuse, environment_specular);
+      ambient += environment_diffuse;
+      specular += environment_specular;
+    }
     // --- end environment light
   }
   LightingTerms t;
@@ -221,6 +226,15 @@ LightingTerms shade(Material m, vec3 P_in, vec3 N_in, vec4 E_in, vec3 color_in) 
   // The highlight's tinted share: ks_tinted / ks of it, per channel.
   vec3 share = vec3(ks_tinted / max(ks, real3(kTiny)));
   t.tinted = unlit ? t.emission : vec3(Ia * ka_tinted * color) + t.diffuse + t.specular * share;
+  // The AOV frame of the environment's layers (specialization.glsl): its
+  // ambient and specular outputs carry the environment's two terms alone, so
+  // every model's interpolation and per-fragment texel scaling treat them as
+  // they treat the whole terms in the main frame; the rest is not read.
+  if (kEnvironmentLayers) {
+    t.emission = t.diffuse = t.transmitted = vec3(0.0);
+    t.ambient = vec3(environment_diffuse);  // 0 unless lit
+    t.specular = vec3(environment_specular);
+  }
   return t;
 }
 

@@ -57,4 +57,8 @@ layout(constant_id = 25) const bool kPoints = false;
 // Appended: whether the render has an environment light (environment.glsl);
 // without one its terms fold away.
 layout(constant_id = 26) const bool kEnvironment = true;
+// Appended: the second frame of an --aov render with an environment
+// (renderer/frame/environment_layers.h): shade() hands on the environment's
+// diffuse and reflection alone as the ambient and specular terms.
+layout(constant_id = 27) const bool kEnvironmentLayers = false;
 #endif

@@ -116,7 +116,7 @@ TEST_F(EnvironmentRenderTest, NoEnvironmentNoTerm) {
 
 // The neutral studio on the flat square, Phong per fragment and Blinn: GPU
 // against the quadrature at every 4th pixel, each term from its AOV layer
-// (the environment's diffuse is in ambient.*, its reflection in specular.*).
+// (environment_diffuse.*, environment_specular.*).
 // Diffuse: SH9 is within 2.7% of the largest E/pi on this map
 // (tests/environment_test.cpp), so |error| <= 0.027 max(E/pi) kd. Specular:
 // the level of exponent (W/8)^2 = 16 (W = 32; n = 16 Phong and n = 64 Blinn
@@ -129,7 +129,7 @@ TEST_F(EnvironmentRenderTest, NeutralStudioAgainstTheQuadrature) {
   for (auto [technique, n, blinn] : {std::tuple{"PHONG", 16.0, false}, std::tuple{"BLINN", 64.0, true}}) {
     PlaneSetup s = square(n, technique);
     RenderResult r = render_plane(s, ShadingModel::Phong, Precision::Fp32, env, nullptr, true);
-    const int amb = r.image.channel_index("ambient.R"), spec = r.image.channel_index("specular.R");
+    const int amb = r.image.channel_index("environment_diffuse.R"), spec = r.image.channel_index("environment_specular.R");
     ASSERT_GE(amb, 0);
     ASSERT_GE(spec, 0);
     const glm::dvec3 eye(0.0, 0.0, s.camera_distance);
@@ -179,7 +179,7 @@ TEST_F(EnvironmentRenderTest, RotationTurnsTheReflection) {
     auto env = std::make_shared<const EnvironmentMap>(transform_environment(map, degrees, 1.0));
     PlaneSetup s = square(4.0);
     RenderResult r = render_plane(s, ShadingModel::Phong, Precision::Fp32, env, nullptr, true);
-    const int amb = r.image.channel_index("ambient.R"), spec = r.image.channel_index("specular.R");
+    const int amb = r.image.channel_index("environment_diffuse.R"), spec = r.image.channel_index("environment_specular.R");
     const glm::dvec3 eye(0.0, 0.0, s.camera_distance);
     const double t = std::tan(s.yfov / 2.0), aspect = double(s.width) / s.height;
     const int x = 20, y = 15;
@@ -196,6 +196,60 @@ TEST_F(EnvironmentRenderTest, RotationTurnsTheReflection) {
     }
     previous_red = r.image.at(x, y, 0);
   }
+}
+
+// The environment's two layers with a light and a constant ambient beside
+// them, in every model and precision: the seven term layers sum to the beauty
+// (fp32 sums of seven terms and one subtraction, environment_layers.h: ulps,
+// bounded by 1e-5 as LightingModelTest's five), and they are the right terms:
+// without the light and the ambient, the ambient, diffuse and specular layers
+// are 0 and the environment's layers are the whole image (same bound).
+TEST_F(EnvironmentRenderTest, EnvironmentLayersSumToTheBeautyInEveryModelAndPrecision) {
+  auto env = std::make_shared<const EnvironmentMap>(neutral_environment(64));
+  const char* layers[] = {"emission",    "ambient",  "diffuse", "specular", "transmitted", "environment_diffuse",
+                          "environment_specular"};
+  for (bool lit : {true, false})
+    for (ShadingModel model : kAllShadingModels)
+      for (Precision p : {Precision::Fp16, Precision::Fp32, Precision::Fp64}) {
+        if (!supported(p) || (!lit && p != Precision::Fp32)) continue;  // CI's budget: one precision suffices there
+        PlaneSetup s = square(15.0, "PHONG", true);
+        if (lit) {
+          s.ambient = {0.2, 0.25, 0.3};
+          s.lights.push_back({{{"type", "point"}, {"intensity", 2.0}}, {{"translation", {0.4, 0.6, 1.2}}}});
+        }
+        const Image img = render_plane(s, model, p, env, nullptr, true).image;
+        double worst = 0.0, largest_lit_term = 0.0;
+        int covered = 0;
+        for (int y = 0; y < img.height; ++y)
+          for (int x = 0; x < img.width; ++x) {
+            if (img.at(x, y, 3) == 0.0f) continue;
+            ++covered;
+            for (int c = 0; c < 3; ++c) {
+              double sum = 0.0;
+              for (const char* l : layers) {
+                const int i = img.channel_index(std::string(l) + "." + "RGB"[c]);
+                ASSERT_GE(i, 0) << l;
+                sum += img.at(x, y, i);
+              }
+              const double beauty = img.at(x, y, c);
+              worst = std::max(worst, std::abs(sum - beauty) / std::max(beauty, 1e-6));
+              for (const char* l : {"ambient", "diffuse", "specular"})
+                largest_lit_term = std::max(largest_lit_term, double(img.at(x, y, img.channel_index(std::string(l) + "." + "RGB"[c]))));
+            }
+          }
+        EXPECT_GT(covered, 100);
+        EXPECT_LT(worst, 1e-5) << to_string(model) << " " << to_string(p) << (lit ? " lit" : " environment only");
+        if (lit) EXPECT_GT(largest_lit_term, 0.05) << to_string(model);
+        else EXPECT_LT(largest_lit_term, 1e-6) << to_string(model) << " " << to_string(p);
+      }
+}
+
+// Without an environment an --aov image has no environment layers.
+TEST_F(EnvironmentRenderTest, NoEnvironmentNoEnvironmentLayers) {
+  const Image img = render_plane(square(15.0), ShadingModel::Phong, Precision::Fp32, nullptr, nullptr, true).image;
+  EXPECT_GE(img.channel_index("ambient.R"), 0);
+  EXPECT_LT(img.channel_index("environment_diffuse.R"), 0);
+  EXPECT_LT(img.channel_index("environment_specular.R"), 0);
 }
 
 }  // namespace

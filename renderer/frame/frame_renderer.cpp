@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "frame/environment_layers.h"
 #include "frame/render_target.h"
 #include "scene/camera.h"
 #include "shading/pipeline_cache.h"
@@ -133,6 +134,14 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
     result.notes.push_back(note);
   }
   result.image = frame->read_image();
+  if (settings.aov && settings.environment) {  // its two layers from a second frame (environment_layers.h)
+    frame.reset();
+    RenderSettings second = settings;
+    second.environment_layers = true;
+    std::unique_ptr<PreparedFrame> layers = prepare(scene, second);
+    layers->draw();
+    merge_environment_layers(result.image, layers->read_image());
+  }
   result.pipelines_created = pipelines_created();
   result.pipeline_creation_ms = pipeline_creation_ms();
   return result;

@@ -43,6 +43,10 @@ struct RenderSettings {
   // The environment light, rotated and scaled (scene/environment.h's
   // resolve_environment); none: no environment term, no cost.
   std::shared_ptr<const EnvironmentMap> environment;
+  // With aov and an environment: the frame whose ambient and specular layers
+  // are the environment's two terms alone (frame/environment_layers.h; the
+  // renderer sets it for its second frame).
+  bool environment_layers = false;
 };
 
 }  // namespace vkphong

@@ -80,6 +80,7 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     if (m.transmission != glm::dvec3(0.0)) r.transmission = true;
   }
   r.environment = settings.environment != nullptr;
+  r.environment_layers = settings.environment_layers && settings.aov && r.environment;
   r.shading_models.assign(models.begin(), models.end());
   const bool deferred = std::any_of(models.begin(), models.end(), [](ShadingModel m) {
     return shading_model_info(m).stage == LightingStage::Deferred;
@@ -112,6 +113,7 @@ Specialization SceneRequirements::specialization() const {
   if (uber) {  // every term; the instances are geometry, not a term: as the scene has them
     Specialization s;
     s.instancing = instancing;
+    s.environment_layers = environment_layers;
     return s;
   }
   Specialization s(*this);  // the features as found; the rest from the finer findings
@@ -128,6 +130,7 @@ Specialization SceneRequirements::specialization() const {
   // Constants instead of either, at the price of a pipeline per material
   // (RenderSettings::max_baked_materials says how many are worth it).
   s.baked_constants = bakeable_materials > 0 && bakeable_materials <= max_baked_materials;
+  s.environment_layers = environment_layers;
   return s;
 }
 

@@ -34,6 +34,7 @@ struct SceneRequirements : ShaderFeatures {
   uint32_t bakeable_materials = 0, max_baked_materials = 0;
   // Requested by the render.
   bool aov = false;
+  bool environment_layers = false;  // RenderSettings::environment_layers, with aov and an environment
   // How the beauty is held without AOVs (shading/attachments.h): one RGBA
   // attachment for a deferred model's compute passes; else planes, with an A
   // plane where some draw's alpha can be other than its coverage (BLEND,

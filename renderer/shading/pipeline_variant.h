@@ -58,6 +58,7 @@ struct Specialization : ShaderFeatures {
   bool flat_constants = false;                 // id 20 (shaders/flat_constants.glsl)
   bool baked_constants = false;                // id 21 (shaders/baked_constants.glsl)
   bool points = false;                         // id 25: set from PipelineVariant::topology
+  bool environment_layers = false;             // id 27: the --aov environment frame (shade()'s outputs)
   // With baked_constants: the per-draw lighting values, one dword each at ids
   // gpu::kBakedFirstId on (baked_values(), shading/baked_constants.h). Data, not
   // switches: not among constants().
@@ -99,7 +100,8 @@ struct Specialization : ShaderFeatures {
                                {23, "vertex_colors", vertex_colors},
                                {24, "instancing", instancing},
                                {25, "points", points},
-                               {26, "environment", environment}};
+                               {26, "environment", environment},
+                               {27, "environment_layers", environment_layers}};
     for (const LightTypeInfo& t : kLightTypes)
       c.push_back({t.count_constant_id, std::string(t.name) + "_lights", lights[size_t(t.type)]});
     std::sort(c.begin(), c.end(), [](const Constant& a, const Constant& b) { return a.id < b.id; });
