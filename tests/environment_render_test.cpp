@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "device_fixture.h"
+#include "bench/procedural.h"
 #include "frame/environment_pass.h"
 #include "gltf_writer.h"
 #include "plane_scene.h"
@@ -242,6 +243,132 @@ TEST_F(EnvironmentRenderTest, EnvironmentLayersSumToTheBeautyInEveryModelAndPrec
         if (lit) EXPECT_GT(largest_lit_term, 0.05) << to_string(model);
         else EXPECT_LT(largest_lit_term, 1e-6) << to_string(model) << " " << to_string(p);
       }
+}
+
+// The neutral studio on the flat square against the quadrature in every model
+// and precision (the test above: Phong, fp32, both lobes). The normal is
+// constant, so E(N) is one value for every vertex and fragment: the diffuse
+// bound is SH9's 2.7% of the largest E/pi, plus fp16's rounding of the terms
+// (3e-3 relative, tolerance()). The reflection varies with V across the
+// square; the models that evaluate it per vertex or per triangle interpolate
+// it over the 3x3 grid's cells (0.67 units at 2.5: V turns by ~15 degrees a
+// cell): measured (printed) 13.9% of the largest specular for flat (one
+// value per triangle, at its centroid), 3.4% for gouraud and hybrid (per
+// vertex), bounded by 16% and 6%; per-fragment models (phong,
+// reduced-normals: 1.9%; fast-phong's quadratic: 1.4%) keep the 4% of the
+// test above.
+TEST_F(EnvironmentRenderTest, NeutralStudioAgainstTheQuadratureInEveryModelAndPrecision) {
+  auto env = std::make_shared<const EnvironmentMap>(neutral_environment(256));
+  const double max_irradiance = reference::environment_irradiance(*env, {0, 1, 0}).x;
+  const double n = 16.0;
+  PlaneSetup s = square(n);
+  const glm::dvec3 eye(0.0, 0.0, s.camera_distance);
+  const double t = std::tan(s.yfov / 2.0), aspect = double(s.width) / s.height;
+  for (ShadingModel model : kAllShadingModels)
+    for (Precision p : {Precision::Fp16, Precision::Fp32, Precision::Fp64}) {
+      if (!supported(p)) continue;
+      const Image img = render_plane(s, model, p, env, nullptr, true).image;
+      const int amb = img.channel_index("environment_diffuse.R"), spec = img.channel_index("environment_specular.R");
+      ASSERT_GE(amb, 0);
+      ASSERT_GE(spec, 0);
+      double worst_diffuse = 0.0, worst_specular = 0.0, largest_specular = 0.0;
+      int checked = 0;
+      for (int y = 1; y < s.height; y += 4)
+        for (int x = 1; x < s.width; x += 4) {
+          if (img.at(x, y, 3) < 1.0f) continue;
+          glm::dvec3 dir(t * aspect * (2.0 * (x + 0.5) / s.width - 1.0), t * (1.0 - 2.0 * (y + 0.5) / s.height), -1.0);
+          glm::dvec3 V = glm::normalize(-dir);
+          reference::EnvironmentTerms e =
+              reference::environment_terms(*env, {0, 0, 1}, V, {0.5, 0.4, 0.3}, {0.3, 0.4, 0.5}, n, false, 1.0);
+          for (int c = 0; c < 3; ++c) {
+            worst_diffuse = std::max(worst_diffuse, std::abs(img.at(x, y, amb + c) - e.diffuse[c]));
+            worst_specular = std::max(worst_specular, std::abs(img.at(x, y, spec + c) - e.specular[c]));
+            largest_specular = std::max(largest_specular, e.specular[c]);
+          }
+          ++checked;
+        }
+      const ShadingModelInfo& info = shading_model_info(model);
+      const double share = model == ShadingModel::Flat                                      ? 0.16
+                           : model == ShadingModel::Gouraud || model == ShadingModel::Hybrid ? 0.06
+                                                                                             : 0.04;
+      const double diffuse_bound = (0.027 + tolerance(p)) * max_irradiance * 0.5;
+      const double specular_bound = share * largest_specular;
+      EXPECT_GT(checked, 20);
+      EXPECT_LT(worst_diffuse, diffuse_bound) << info.name << " " << to_string(p);
+      EXPECT_LT(worst_specular, specular_bound) << info.name << " " << to_string(p);
+      std::printf("%-15s %s: diffuse %.4f (bound %.4f), specular %.2f%% of the largest (bound %.0f%%)\n",
+                  to_string(model), to_string(p), worst_diffuse, diffuse_bound,
+                  100.0 * worst_specular / largest_specular, 100.0 * specular_bound / largest_specular);
+    }
+}
+
+// A mirror sphere seen from above (+Y, looking down the rotation axis):
+// turning the environment by 90 degrees about +Y turns the image by 90
+// degrees about its centre, exactly, since the UV sphere (64 slices), the
+// square image and the equirectangular grid (a quarter turn is a shift by
+// W/4 texels, at every prefilter level) are all symmetric under it. With
+// +90 (-Z to -X, docs/scene-format.md) and the image's right +X and up -Z,
+// pixel (c, r) of the turned render is pixel (N-1-r, c) of the first.
+// What remains is fp32 rounding of the vertices, the interpolation and the
+// summation order, which a mirror (Phong, n = 1000: the top level) turns
+// into direction errors of ~1e-6 rad, against texels of 0.025 rad and
+// patches 40x the studio: measured 6e-6 of the largest pixel (printed),
+// bound 1e-4. The same images compared without the turn differ by ~the
+// largest pixel (checked: the test can fail).
+TEST_F(EnvironmentRenderTest, RotatingTheEnvironmentRotatesTheMirrorSphere) {
+  EnvironmentMap map = neutral_environment(256);
+  auto patch = [&](int x0, int y0, int channel) {
+    for (int y = y0; y < y0 + 10; ++y)
+      for (int x = x0; x < x0 + 10; ++x) map.rgb[(size_t(y) * 256 + x) * 3 + channel] = 40.0f;
+  };
+  patch(60, 50, 0);   // red, near -X, below the horizon
+  patch(120, 30, 1);  // green, near -Z, above it
+  bench::ProceduralSpec spec;
+  spec.triangles = 3968;  // 32 stacks, 64 slices
+  spec.lights = 0;
+  Scene scene = bench::make_procedural_scene(spec);
+  scene.lights.clear();
+  scene.ambient = glm::dvec3(0.0);
+  Material& m = scene.materials[0];
+  m.ambient = m.diffuse = glm::dvec3(0.0);
+  m.shininess = 1000.0;
+  m.specular = glm::dvec3((m.shininess + 1.0) / 2.0);  // the lobe's 2/(n+1) undone: a mirror reflects L
+  Camera& c = scene.cameras[0];
+  c.camera_to_world = glm::dmat4(glm::dvec4(1, 0, 0, 0), glm::dvec4(0, 0, -1, 0), glm::dvec4(0, 1, 0, 0),
+                                 glm::dvec4(0, 4, 0, 1));  // at +Y, looking down -Y, up -Z
+  const int N = 64;
+  RenderSettings settings;
+  settings.width = settings.height = N;
+  settings.lights = LightsMode::Scene;
+  for (ShadingModel model : {ShadingModel::Phong, ShadingModel::Gouraud}) {
+    settings.shading = model;
+    settings.environment = std::make_shared<const EnvironmentMap>(map);
+    const Image a = render(scene, settings).image;
+    settings.environment = std::make_shared<const EnvironmentMap>(transform_environment(map, 90.0, 1.0));
+    const Image b = render(scene, settings).image;
+    double largest = 0.0, turned = 0.0, unturned = 0.0;
+    int compared = 0;
+    for (int r = 1; r + 1 < N; ++r)
+      for (int col = 1; col + 1 < N; ++col) {
+        bool inside = true;  // away from the silhouette, whose edge pixels rasterise asymmetrically
+        for (int dr = -1; dr <= 1; ++dr)
+          for (int dc = -1; dc <= 1; ++dc)
+            inside = inside && a.at(col + dc, r + dr, 3) == 1.0f && a.at(N - 1 - (r + dr), col + dc, 3) == 1.0f;
+        if (!inside) continue;
+        ++compared;
+        for (int k = 0; k < 3; ++k) {
+          largest = std::max(largest, double(a.at(col, r, k)));
+          turned = std::max(turned, double(std::abs(b.at(col, r, k) - a.at(N - 1 - r, col, k))));
+          unturned = std::max(unturned, double(std::abs(b.at(col, r, k) - a.at(col, r, k))));
+        }
+      }
+    std::printf("%s: largest %.3f, |turned render - turned image| %.2e, without the turn %.3f, %d pixels\n",
+                to_string(model), largest, turned, unturned, compared);
+    EXPECT_GT(compared, 1000);
+    EXPECT_GT(largest, 20.0);  // the patches (40) are in view; the studio is at most 6
+    EXPECT_LT(turned, 1e-4 * largest) << to_string(model);
+    EXPECT_GT(unturned, 0.1 * largest) << to_string(model);
+  }
 }
 
 // Without an environment an --aov image has no environment layers.
