@@ -193,6 +193,31 @@ TEST_F(BenchTest, FragmentCountIsSixteenPerTouchedBlockPerTriangle) {
 // rounding of the same equation), larger for Gouraud (another model). A
 // reference drawn at the benched precision, or an error that ignores the
 // images, would give fp32 zero.
+// --environment: the prefilter is timed once, the runs and the fp64 Phong
+// reference are lit by it (Phong fp64 against it: 0 exactly; Gouraud's error
+// includes the reflection it interpolates: > 0), and the exact sphere, which
+// knows no environment, is not a reference.
+TEST_F(BenchTest, EnvironmentIsInEveryRunAndItsReferenceAndTimedOnce) {
+  BenchOptions o = small({"sphere:2000"});
+  o.models = {ShadingModel::Phong, ShadingModel::Gouraud};
+  o.precision = Precision::Fp64;
+  o.environment = std::make_shared<const EnvironmentMap>(neutral_environment(64));
+  const BenchReport report = run_bench(*ctx_, o);
+  EXPECT_GT(report.environment_prefilter_ms, 0.0);
+  auto j = nlohmann::json::parse(to_json(report));
+  EXPECT_GT(j["environment_prefilter_ms"].get<double>(), 0.0);
+  ASSERT_EQ(report.runs.size(), 2u);
+  for (const RunResult& r : report.runs) {
+    ASSERT_EQ(r.errors.size(), 1u) << r.shading;
+    EXPECT_EQ(r.errors[0].reference, "phong-fp64-mesh");
+  }
+  EXPECT_EQ(find(report, "sphere:2000", "phong").errors[0].rmse, 0);
+  EXPECT_GT(find(report, "sphere:2000", "gouraud").errors[0].rmse, 0);
+  o.environment = nullptr;
+  o.models = {ShadingModel::Phong};
+  EXPECT_LT(run_bench(*ctx_, o).environment_prefilter_ms, 0.0);  // none without one
+}
+
 TEST_F(BenchTest, MeshReferenceErrorIsZeroOnlyForPhongFp64) {
   BenchOptions o = small({"sphere:2000"});
   o.models = {ShadingModel::Phong, ShadingModel::Gouraud};

@@ -26,6 +26,8 @@ std::string to_json(const BenchReport& report) {
   j["driver"] = report.driver;
   j["vkphong_version"] = report.version;
   j["lp_num_threads"] = report.lp_num_threads.empty() ? nlohmann::json(nullptr) : nlohmann::json(report.lp_num_threads);
+  j["environment_prefilter_ms"] =
+      report.environment_prefilter_ms < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(report.environment_prefilter_ms);
   j["runs"] = nlohmann::json::array();
   for (const auto& r : report.runs) {
     nlohmann::json run = {

@@ -181,6 +181,7 @@ RenderSettings base_settings(const Variant& v, const BenchOptions& o) {
   base.color_format = o.color_format;
   base.samples = o.msaa_samples;
   base.bounded_render_area = o.bounded_render_area;
+  base.environment = o.environment;
   // The bench draws each frame many times: a pipeline per material pays for
   // itself (RenderSettings::max_baked_materials); the JSON says what each run used.
   base.max_baked_materials = SceneRequirements::kMaxBakedMaterials;
@@ -189,7 +190,8 @@ RenderSettings base_settings(const Variant& v, const BenchOptions& o) {
 
 // The references a variant's images are compared with, once per variant: the
 // mesh reference (fp64 Phong into RGBA32F, one sample, whatever is benched),
-// and before it the exact sphere where the scene is one. Sets *camera.
+// and before it the exact sphere where the scene is one (without an
+// environment, which it does not model). Sets *camera.
 std::vector<std::pair<std::string, Image>> references_of(FrameRenderer& renderer, const Variant& v,
                                                          const RenderSettings& base,
                                                          std::optional<SpecularModel> specular, Camera* camera) {
@@ -202,7 +204,7 @@ std::vector<std::pair<std::string, Image>> references_of(FrameRenderer& renderer
   auto frame = renderer.prepare(v.scene, ref, camera);
   frame->draw();
   references.emplace_back("phong-fp64-mesh", frame->read_image());
-  if (v.exact_sphere)
+  if (v.exact_sphere && !base.environment)  // the exact sphere knows no environment
     references.insert(references.begin(),
                       {"exact-sphere", exact_sphere_image(v.scene, *camera, v.width, v.height, specular)});
   return references;
@@ -273,6 +275,15 @@ void time_frames(FrameRenderer& renderer, const Variant& v, const Scene& scene, 
     s.uber = uber;
     std::vector<std::string> notes;
     frames.push_back(renderer.prepare(scene, s, &camera, &notes));
+    if (s.environment && report.environment_prefilter_ms < 0.0) {
+      report.environment_prefilter_ms = frames.back()->environment_prefilter_ms();
+      char note[200];
+      std::snprintf(note, sizeof note,
+                    "environment %dx%d prefiltered on the device in %.1f ms (timestamps), once per prepared frame: "
+                    "in no frame time",
+                    s.environment->width, s.environment->height, report.environment_prefilter_ms);
+      report.notes.push_back(note);
+    }
     for (const std::string& n : notes) add_note_once(report.notes, v.label + " " + label + ": " + n);
     results.push_back(new_run(v, model, uber, o));
     results.back().shading = label;

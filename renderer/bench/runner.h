@@ -54,6 +54,8 @@ struct BenchOptions {
   // glTF files: the pose drawn (render's --animation and --time).
   AnimationChoice animation;
   double time = 0.0;
+  // --environment: every run (and the fp64 Phong reference) lit by it too.
+  std::shared_ptr<const EnvironmentMap> environment;
 };
 
 struct TimeStats { double median = 0, min = 0, max = 0; };
@@ -96,6 +98,9 @@ struct BenchReport {
   std::vector<Fit> fits;            // per shading model, both forms, when enough runs
   std::vector<std::filesystem::path> source_files;  // every file the scenes were read from (outputs must not be one)
   std::vector<std::string> notes;   // e.g. a file drawn with the default lights; the CLI prints them
+  // With an environment: the device prefilter's GPU time (timestamps) of the
+  // first prepared frame; once per prepared frame, not in any frame's time. < 0: none.
+  double environment_prefilter_ms = -1.0;
 };
 
 // Throws vkphong::Error (Usage for bad sweeps or scenes).

@@ -12,6 +12,7 @@
 #include "cli/diagnostics.h"
 #include "cli/render_options.h"
 #include "image/atomic_file.h"
+#include "scene/environment.h"
 #include "util/error.h"
 #include "vk/context.h"
 
@@ -57,6 +58,9 @@ const char* const kBenchHelp =
     "  --pipelines LIST      specialised,uber: time the scene-specialised pipelines\n"
     "                        and/or the --uber ones (all terms, runtime switches),\n"
     "                        frames interleaved (default specialised)\n"
+    "  --environment, --environment-rotation, --environment-intensity: as for\n"
+    "                        render; every run and the fp64 Phong reference are\n"
+    "                        lit by it, its prefilter timed once (not in frame times)\n"
     "  --json FILE           the report as JSON (schema: docs/bench.md)\n"
     "  --csv FILE            one row per run\n"
     "  --quiet               no progress line on stderr\n"
@@ -78,7 +82,7 @@ std::vector<std::string> split(const std::string& s, char sep) {
 int bench_command(const std::vector<std::string>& argv) {
   OptionSpec spec{{"--shading", "--specular", "--size", "--frames", "--warmup", "--precision", "--lights", "--sweep",
                    "--json", "--csv", "--pipelines", "--color-format", "--samples", "--render-area", "--error-budget",
-                   "--time", "--animation"},
+                   "--time", "--animation", "--environment", "--environment-rotation", "--environment-intensity"},
                   {"--no-error", "--vertex-cache", "--quiet", "-h", "--help"}};
   Args args(argv, spec);
   if (args.flag("-h") || args.flag("--help")) {
@@ -118,6 +122,8 @@ int bench_command(const std::vector<std::string>& argv) {
   }
   read_target_options(args, o.color_format, o.msaa_samples);
   o.time = args.real("--time").value_or(0.0);
+  if (auto map = resolve_environment(environment_settings_from(args)))
+    o.environment = std::make_shared<const EnvironmentMap>(std::move(*map));
   if (auto a = args.value("--animation")) o.animation = parse_animation_choice(*a);
   if (auto s = args.value("--sweep")) {
     const auto eq = s->find('=');
