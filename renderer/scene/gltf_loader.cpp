@@ -46,6 +46,8 @@ std::string unsupported_label(const std::string& ext) {
   if (ext == "KHR_draco_mesh_compression") return "Draco compression (KHR_draco_mesh_compression)";
   if (ext == "KHR_texture_basisu") return "KTX2 textures (KHR_texture_basisu; the PNG/JPEG fallback is drawn where there is one)";
   if (ext == "EXT_meshopt_compression") return "meshopt compression (EXT_meshopt_compression)";
+  if (ext == "EXT_lights_image_based")
+    return "the file's environment light (EXT_lights_image_based; --environment FILE|neutral lights it instead)";
   return ext;
 }
 
