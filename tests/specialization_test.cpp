@@ -197,6 +197,24 @@ TEST_F(SpecializationTest, RenderBuildsExactlyThePipelinesInfoLists) {
   }
 }
 
+// --aov with an environment draws a second frame (frame/environment_layers.h):
+// info lists its pipelines too, each the first frame's with environment_layers on.
+TEST_F(SpecializationTest, AovWithAnEnvironmentBuildsTheListedSecondFrame) {
+  Scene scene = load_gltf(std::string(VKPHONG_SOURCE_DIR) + "/scenes/default.gltf");
+  RenderSettings settings;
+  settings.width = 32;
+  settings.height = 24;
+  settings.aov = true;
+  settings.environment = std::make_shared<const EnvironmentMap>(neutral_environment(16));
+  const SceneRequirements r = analyse(scene, settings);
+  const std::vector<PipelineVariant> listed = r.render_pipeline_variants();
+  ASSERT_EQ(listed.size(), 2 * r.pipeline_variants().size());
+  for (size_t i = 0; i < listed.size(); ++i)
+    EXPECT_EQ(listed[i].specialization.environment_layers, i >= r.pipeline_variants().size()) << i;
+  FrameRenderer fresh(*ctx_);
+  EXPECT_EQ(size_t(fresh.render(scene, settings).pipelines_created), listed.size());
+}
+
 TEST_F(SpecializationTest, PipelineCacheFileIsValidatedAndRebuilt) {
   const std::string dir = make_temp_dir("cache");
   const std::string path = dir + "/pipelines.bin";

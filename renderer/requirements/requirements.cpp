@@ -153,6 +153,16 @@ std::vector<PipelineVariant> SceneRequirements::pipeline_variants() const {
   return v;
 }
 
+std::vector<PipelineVariant> SceneRequirements::render_pipeline_variants() const {
+  std::vector<PipelineVariant> v = pipeline_variants();
+  if (aov && environment && !environment_layers) {
+    SceneRequirements second = *this;
+    second.environment_layers = true;
+    for (PipelineVariant& p : second.pipeline_variants()) v.push_back(std::move(p));
+  }
+  return v;
+}
+
 const char* SceneRequirements::per_draw_values(ShadingModel model) const {
   const Specialization s = specialization();
   const ShadingModelInfo& m = shading_model_info(model);
@@ -202,7 +212,7 @@ std::string describe(const SceneRequirements& r) {
   out += "shading models in use:\n";
   for (const std::string& reason : r.reasons) out += "  " + reason + "\n";
   out += "pipelines a render builds:\n";
-  for (const PipelineVariant& v : r.pipeline_variants()) {
+  for (const PipelineVariant& v : r.render_pipeline_variants()) {
     out += "  " + v.name() + ":";
     for (const Specialization::Constant& c : v.specialization.constants())
       if (c.name != "uber") out += " " + c.name + "=" + std::to_string(c.value);
@@ -236,7 +246,7 @@ std::string to_json(const SceneRequirements& r, const Scene& scene) {
   j["precision"] = to_string(r.precision);
   j["aov"] = r.aov;
   j["pipelines"] = nlohmann::ordered_json::array();
-  for (const PipelineVariant& v : r.pipeline_variants()) {
+  for (const PipelineVariant& v : r.render_pipeline_variants()) {
     std::string reason;  // the text after "model: " of its line in r.reasons
     for (const std::string& line : r.reasons)
       if (line.rfind(std::string(to_string(v.model)) + ":", 0) == 0) {

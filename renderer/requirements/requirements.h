@@ -59,6 +59,9 @@ struct SceneRequirements : ShaderFeatures {
   static constexpr uint32_t kMaxBakedMaterials = 4;
   Specialization specialization() const;  // the constants every pipeline of this render gets
   std::vector<PipelineVariant> pipeline_variants() const;
+  // Every pipeline a render builds: pipeline_variants(), and with --aov and an
+  // environment also those of its second frame (frame/environment_layers.h). What info lists.
+  std::vector<PipelineVariant> render_pipeline_variants() const;
   // How `model`'s lighting stage gets the per-draw lighting values in this
   // render: "baked constants", "flat varyings" or "uniform loads" (the bench JSON's per_draw_values).
   const char* per_draw_values(ShadingModel model) const;
