@@ -139,7 +139,10 @@ RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& set
     RenderSettings second = settings;
     second.environment_layers = true;
     std::unique_ptr<PreparedFrame> layers = prepare(scene, second);
-    layers->draw();
+    char note[160];
+    std::snprintf(note, sizeof note, "--aov: the environment's two layers drawn in a second frame (%.1f ms of GPU time)",
+                  layers->draw().gpu_ms);
+    result.notes.push_back(note);
     merge_environment_layers(result.image, layers->read_image());
   }
   result.pipelines_created = pipelines_created();
