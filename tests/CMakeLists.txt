@@ -23,6 +23,8 @@ add_executable(vkphong_unit_tests
   normal_fallback_test.cpp
   provoking_layout_test.cpp
   environment_test.cpp
+  image_based_light_test.cpp
+  png_data.cpp
   regress_thresholds_test.cpp
   animation_test.cpp
   animated_scene_test.cpp

@@ -62,6 +62,7 @@ int info_command(const std::vector<std::string>& argv) {
   const std::string path = args.positionals()[0];
   RenderSettings settings = render_settings_from(args);
   Scene scene = load_gltf(path, load_options_from(args));
+  use_scene_environment(settings, scene, args);
   for (const auto& w : scene.warnings) warning(path + ": " + w);
   resolve_lighting(scene, settings, nullptr);  // the lights a render would draw
   const std::optional<AutoShading> automatic = choose_auto_shading(scene, settings, auto_budget_from(args));

@@ -78,9 +78,10 @@ const char* const kRenderHelp =
     "                        65504 is an error). The EXR stays float unless --half\n"
     "  --samples N           MSAA samples per pixel, averaged: 1 | 4 on lavapipe\n"
     "                        (default 1); A becomes fractional coverage at edges\n"
-    "  --environment E       neutral | none (default), or an equirectangular .exr or\n"
-    "                        .hdr FILE: light from every direction (neutral: a\n"
-    "                        built-in studio)\n"
+    "  --environment E       neutral | none, or an equirectangular .exr or .hdr\n"
+    "                        FILE: light from every direction (neutral: a built-in\n"
+    "                        studio); default: the file's EXT_lights_image_based\n"
+    "                        light if it has one, else none\n"
     "  --environment-rotation DEG  turn the environment about +Y (default 0)\n"
     "  --environment-intensity S   multiply the environment (default 1)\n"
     "  --aov                 also write layers normal.X/Y/Z, depth.Z (distance along\n"
@@ -118,7 +119,7 @@ ExrWriteOptions exr_options(const Args& args, const RenderSettings& settings, co
                     {"vkphong:specular", settings.specular ? to_string(*settings.specular) : "per material"},
                     {"vkphong:precision", to_string(settings.precision)},
                     {"vkphong:lights", scene.default_lights ? "default" : "scene"},
-                    {"vkphong:environment", describe_environment(environment_settings_from(args))},
+                    {"vkphong:environment", environment_description(args, scene)},
                     {"vkphong:size", std::to_string(result.image.width) + "x" + std::to_string(result.image.height)},
                     {"vkphong:version", VKPHONG_VERSION},
                     {"vkphong:device", device},
@@ -315,6 +316,7 @@ int render_command(const std::vector<std::string>& argv) {
         scene = source.scene_at(load.animation, frames[i].time);
       }
       frame_settings = aim_frame(scene, settings, cameras, frames[i]);
+      use_scene_environment(frame_settings, scene, args);
       std::vector<std::string> lighting_notes;
       resolve_lighting(scene, frame_settings, i == 0 ? &lighting_notes : nullptr);
       automatic = choose_auto_shading(scene, frame_settings, auto_budget);  // per pose: it judges the geometry

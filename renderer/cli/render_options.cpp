@@ -47,6 +47,20 @@ RenderSettings render_settings_from(const Args& args) {
   return settings;
 }
 
+void use_scene_environment(RenderSettings& settings, const Scene& scene, const Args& args) {
+  if (args.value("--environment") || !scene.environment) return;  // the option wins, none included
+  const EnvironmentSettings e = environment_settings_from(args);
+  if (e.intensity == 0.0) return;
+  settings.environment = e.rotation == 0.0 && e.intensity == 1.0
+                             ? scene.environment
+                             : std::make_shared<const EnvironmentMap>(transform_environment(*scene.environment, e.rotation, e.intensity));
+}
+
+std::string environment_description(const Args& args, const Scene& scene) {
+  if (args.value("--environment") || !scene.environment) return describe_environment(environment_settings_from(args));
+  return "EXT_lights_image_based lights[" + std::to_string(scene.environment_light) + "]";
+}
+
 EnvironmentSettings environment_settings_from(const Args& args) {
   EnvironmentSettings e;
   if (auto v = args.value("--environment")) e.source = parse_environment_source(*v, e.path);

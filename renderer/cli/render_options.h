@@ -19,6 +19,12 @@ void add_render_options(OptionSpec& spec);
 RenderSettings render_settings_from(const Args& args);
 // --environment, --environment-rotation, --environment-intensity (scene/environment.h).
 EnvironmentSettings environment_settings_from(const Args& args);
+// Without --environment, the file's own EXT_lights_image_based light (with
+// --environment-rotation and --environment-intensity applied): the option,
+// `none` included, wins over the file's.
+void use_scene_environment(RenderSettings& settings, const Scene& scene, const Args& args);
+// The EXR header's vkphong:environment: the option's, else the file's light.
+std::string environment_description(const Args& args, const Scene& scene);
 // --color-format rgba32f|rgba16f and --samples N (MSAA; a power of two here,
 // what the device supports is checked when the frame is prepared). Also bench's.
 void read_target_options(const Args& args, ColorFormat& color_format, int& samples);

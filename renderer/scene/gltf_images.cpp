@@ -185,4 +185,9 @@ void decode_texture_images(tinygltf::Model& model, const SceneFolder& folder, co
     warnings.push_back(one_line("drawn untextured (no PNG, JPEG or WebP image): " + untextured));
 }
 
+std::vector<unsigned char> gltf_image_bytes(const tinygltf::Model& model, int index, const SceneFolder& folder,
+                                            const ImageLimits& limits) {
+  return encoded_bytes(model, index, folder, limits);
+}
+
 }  // namespace vkphong

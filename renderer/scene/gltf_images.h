@@ -28,4 +28,9 @@ struct ImageLimits {
 void decode_texture_images(tinygltf::Model& model, const SceneFolder& folder, const ImageLimits& limits,
                            std::vector<std::string>& warnings);
 
+// images[index]'s encoded bytes (bufferView, data: URI or file; sizes
+// checked), for images no texture uses (gltf_image_based_light.h).
+std::vector<unsigned char> gltf_image_bytes(const tinygltf::Model& model, int index, const SceneFolder& folder,
+                                            const ImageLimits& limits);
+
 }  // namespace vkphong

@@ -22,6 +22,7 @@
 #include "scene/gltf_meshes.h"
 #include "scene/gltf_animations.h"
 #include "scene/gltf_pose.h"
+#include "scene/gltf_image_based_light.h"
 #include "scene/gltf_messages.h"
 #include "util/error.h"
 
@@ -34,7 +35,7 @@ bool supported(const std::string& ext) {
                                                 "KHR_materials_emissive_strength", "KHR_mesh_quantization",
                                                 "KHR_texture_transform", "EXT_texture_webp",
                                                 "KHR_materials_pbrSpecularGlossiness", "KHR_materials_unlit",
-                                                "EXT_mesh_gpu_instancing"};
+                                                "EXT_mesh_gpu_instancing", "EXT_lights_image_based"};
   if (always.count(ext)) return true;
   if (ext == "KHR_draco_mesh_compression") return have_draco();
   if (ext == "EXT_meshopt_compression" || ext == "KHR_meshopt_compression") return have_meshopt();
@@ -46,8 +47,6 @@ std::string unsupported_label(const std::string& ext) {
   if (ext == "KHR_draco_mesh_compression") return "Draco compression (KHR_draco_mesh_compression)";
   if (ext == "KHR_texture_basisu") return "KTX2 textures (KHR_texture_basisu; the PNG/JPEG fallback is drawn where there is one)";
   if (ext == "EXT_meshopt_compression") return "meshopt compression (EXT_meshopt_compression)";
-  if (ext == "EXT_lights_image_based")
-    return "the file's environment light (EXT_lights_image_based; --environment FILE|neutral lights it instead)";
   return ext;
 }
 
@@ -202,6 +201,7 @@ struct ParsedModel {
   tinygltf::Model model;
   std::vector<std::string> warnings;
   std::vector<fs::path> files;  // external files read (Scene::source_files)
+  std::vector<std::shared_ptr<const EnvironmentMap>> image_based_lights;  // EXT_lights_image_based's, in order
 };
 
 namespace {
@@ -238,6 +238,7 @@ ParsedModel parse_bytes(const std::vector<unsigned char>& bytes, const std::stri
   decode_meshopt_views(out.model);
   decode_draco_primitives(out.model);
   decode_texture_images(out.model, folder, {options.max_image_pixels, options.max_image_file_bytes}, out.warnings);
+  out.image_based_lights = read_image_based_lights(out.model, folder, {options.max_image_pixels, options.max_image_file_bytes});
   out.files = folder.resolved();
   return out;
 }
@@ -276,6 +277,8 @@ Scene build_scene(const ParsedModel& parsed, std::vector<Texture> textures, cons
     roots = model.scenes[size_t(scene_index)].nodes;
     scene.ambient = scene_ambient(model.scenes[size_t(scene_index)].extras,
                                   "scenes[" + std::to_string(scene_index) + "]");
+    scene.environment_light = scene_image_based_light(model, scene_index, parsed.image_based_lights.size());
+    if (scene.environment_light >= 0) scene.environment = parsed.image_based_lights[size_t(scene.environment_light)];
   } else {
     // No scenes: glTF leaves it to the application; draw every root node.
     std::vector<bool> is_child(model.nodes.size(), false);

@@ -14,6 +14,7 @@ set(VKPHONG_LOADER_SOURCES
   ${_loader}/gltf_instancing.cpp
   ${_loader}/gltf_cameras.cpp
   ${_loader}/gltf_lights.cpp
+  ${_loader}/gltf_image_based_light.cpp
   ${_loader}/gltf_messages.cpp
   ${_loader}/gltf_draco.cpp
   ${_loader}/gltf_meshopt.cpp

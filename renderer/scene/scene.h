@@ -5,12 +5,14 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "image/environment_map.h"
 #include "scene/light_types.h"
 #include "scene/shading_models.h"
 
@@ -215,6 +217,10 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Camera> cameras;         // in scene-tree order
   glm::dvec3 ambient{0.0};             // Ia, scene extras.ambient
+  // EXT_lights_image_based: the scene's environment light (index into the
+  // file's lights, -1: none) as a map (scene/gltf_image_based_light.h).
+  int environment_light = -1;
+  std::shared_ptr<const EnvironmentMap> environment;
   bool default_lights = false;         // lights and ambient are vkphong's rig (scene/default_lights.h)
   std::vector<std::string> warnings;   // one line each, printed by the CLI
   std::vector<AnimationSummary> animations;  // the file's
