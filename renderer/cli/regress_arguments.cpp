@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "cli/commands.h"
 #include "regress/golden_lookup.h"
 #include "util/error.h"
 #include "util/parse.h"
@@ -30,9 +31,6 @@ std::string self_binary() {
   return p.string();
 }
 
-const char* const kRegressValueOptions[] = {"-o",      "--out",   "--junit",    "-j",       "--jobs",
-                                            "--shard", "--only",  "--vkphong",  "--timeout"};
-const char* const kRegressFlags[] = {"--update", "--progress", "--no-progress"};
 
 }  // namespace
 
@@ -46,11 +44,7 @@ Args parse_regress_arguments(const std::vector<std::string>& raw_argv) {
       argv.push_back(a);
     }
   }
-  OptionSpec spec{{std::begin(kRegressValueOptions), std::end(kRegressValueOptions)},
-                  {std::begin(kRegressFlags), std::end(kRegressFlags)}};
-  spec.with_value.insert("--merge");
-  spec.flags.insert({"-h", "--help"});
-  return Args(argv, spec);
+  return Args(argv, option_spec(regress_command_line()));
 }
 
 RunOptions run_options_from(const Args& args) {
@@ -92,10 +86,13 @@ std::vector<size_t> only_cases(const Manifest& m, const std::vector<size_t>& sel
 }
 
 void refuse_run_options_in_merge(const Args& args) {
-  for (const char* o : kRegressValueOptions)
-    if (args.value(o)) fail(ErrorKind::Usage, std::string("--merge renders nothing: ") + o + " does not apply");
-  for (const char* f : kRegressFlags)
-    if (args.flag(f)) fail(ErrorKind::Usage, std::string("--merge renders nothing: ") + f + " does not apply");
+  // Every option of the table but --merge itself and --help runs cases.
+  for (const Option& o : regress_command_line().options)
+    for (const std::string& name : o.names) {
+      if (name == "--merge" || name == "-h" || name == "--help") continue;
+      if (o.value.empty() ? args.flag(name) : bool(args.value(name)))
+        fail(ErrorKind::Usage, "--merge renders nothing: " + name + " does not apply");
+    }
 }
 
 }  // namespace vkphong::cli
