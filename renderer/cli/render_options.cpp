@@ -63,15 +63,19 @@ const std::vector<Option>& render_option_rows() {
              "MSAA samples per pixel, averaged: 1 | 4 on lavapipe\n"
              "(default 1); A becomes fractional coverage at edges"),
       valued({"--environment"}, "E", Completes::Files,
-             "neutral | none (default), or an equirectangular .exr or\n"
-             ".hdr FILE: light from every direction (neutral: a\n"
-             "built-in studio)"),
+             "neutral | none, or an equirectangular .exr or .hdr\n"
+             "FILE: light from every direction (neutral: a built-in\n"
+             "studio); default: the file's EXT_lights_image_based\n"
+             "light if it has one, else none"),
       valued({"--environment-rotation"}, "DEG", Completes::Text, "turn the environment about +Y (default 0)"),
       valued({"--environment-intensity"}, "S", Completes::Text, "multiply the environment (default 1)"),
       flag({"--aov"},
            "also write layers normal.X/Y/Z, depth.Z (distance along\n"
            "the view axis) and each term: emission.*, ambient.*,\n"
-           "diffuse.*, specular.*, transmitted.* (they sum to R,G,B)"),
+           "diffuse.*, specular.*, transmitted.*, and with an\n"
+           "environment environment_diffuse.*,\n"
+           "environment_specular.* (a second frame). They sum\n"
+           "to R,G,B"),
       flag({"--uber"},
            "one pipeline with every term and runtime switches,\n"
            "instead of one specialised to the scene (to measure)"),
