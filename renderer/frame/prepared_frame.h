@@ -26,8 +26,10 @@ namespace vk { class Context; }
 class DrawPipelines;
 class EnvironmentPass;
 class GpuScene;
+class GpuTextures;
 class PipelineSet;
 class ReducedNormalsPass;
+class TiledLighting;
 
 // One submitted frame: timestamps around everything the frame does (its clears
 // and draws), the CPU time from submit to fence, and the exact
@@ -40,8 +42,10 @@ struct FrameStats : FrameCounts {
 class PreparedFrame {
  public:
   // `pipelines` render settings.color_format with settings.samples (FrameRenderer::pipelines_for).
+  // `textures`: the scene's, kept from an earlier frame of the same source (GpuScene).
   PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, const Scene& scene, const RenderSettings& settings,
-                const Camera& camera, int width, int height, bool in_place_readback);
+                const Camera& camera, int width, int height, bool in_place_readback,
+                std::shared_ptr<const GpuTextures> textures = nullptr);
   ~PreparedFrame();  // out of line: GpuScene and ReducedNormalsPass are incomplete here
   PreparedFrame(const PreparedFrame&) = delete;
   PreparedFrame& operator=(const PreparedFrame&) = delete;
@@ -63,6 +67,8 @@ class PreparedFrame {
   const char* per_draw_values(ShadingModel model) const { return per_draw_values_[int(model)]; }
   // Device time of the environment's prefilter passes (ms, timestamps; 0 without an environment).
   double environment_prefilter_ms() const;
+  // The scene's textures on the device, for a later frame of the same source to keep.
+  std::shared_ptr<const GpuTextures> textures() const;
 
  private:
   void create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout);
@@ -87,7 +93,8 @@ class PreparedFrame {
   VkSampleCountFlagBits samples_;
   std::unique_ptr<GpuScene> gpu_scene_;
   std::unique_ptr<EnvironmentPass> environment_;  // the environment light's buffer (binding kBindingEnvironment)
-  std::unique_ptr<ReducedNormalsPass> reduced_;  // when a draw is opaque/MASK reduced-normals
+  std::unique_ptr<ReducedNormalsPass> reduced_;
+  std::unique_ptr<TiledLighting> tiled_;  // Phong's per-tile light lists (bindings kBindingTiledLights, kBindingLightTiles)  // when a draw is opaque/MASK reduced-normals
   std::optional<ShadingModel> deferred_model_;    // the model (LightingStage::Deferred) reduced_ lights
   std::array<const char*, kShadingModelCount> per_draw_values_{};
   std::vector<VkDescriptorSet> texture_sets_;  // set 1 per distinct combination of material maps
