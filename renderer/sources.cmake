@@ -54,6 +54,7 @@ set(VKPHONG_LOADER_SOURCES
   ${_r}/scene/gltf_instancing.cpp
   ${_r}/scene/gltf_cameras.cpp
   ${_r}/scene/gltf_lights.cpp
+  ${_r}/scene/gltf_image_based_light.cpp
   ${_r}/scene/gltf_messages.cpp
   ${_r}/scene/gltf_draco.cpp
   ${_r}/scene/gltf_meshopt.cpp
@@ -98,6 +99,7 @@ set(VKPHONG_FRAME_SOURCES
   ${_r}/frame/frame_renderer.cpp
   ${_r}/frame/prepared_frame.cpp
   ${_r}/frame/reduced_normals_pass.cpp
+  ${_r}/frame/environment_layers.cpp
   ${_r}/frame/environment_pass.cpp
   ${_r}/frame/render_target.cpp
   ${_r}/frame/render_area.cpp

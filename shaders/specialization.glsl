@@ -66,4 +66,8 @@ layout(constant_id = 28) const bool kLaneLoads = false;
 // skin every vertex by the joint buffer: skinning.glsl); without it nothing of
 // skinning is left in the pipeline.
 layout(constant_id = 29) const bool kSkinning = false;
+// Appended: the second frame of an --aov render with an environment
+// (renderer/frame/environment_layers.h): shade() hands on the environment's
+// diffuse and reflection alone as the ambient and specular terms.
+layout(constant_id = 30) const bool kEnvironmentLayers = false;
 #endif

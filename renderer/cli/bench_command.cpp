@@ -19,6 +19,8 @@ namespace vkphong::cli {
 
 // The command's option table: data, a row per option, as long as its --help.
 const CommandLine& bench_command_line() {
+  const auto& shared = render_option_rows();
+  auto as_render = [&](const char* name) { return as_for_command(row_named(shared, name), "render"); };
   static const CommandLine command{
       "bench",
       "usage: vkphong bench SCENE... [options]\n"
@@ -71,6 +73,9 @@ const CommandLine& bench_command_line() {
                  "specialised,uber: time the scene-specialised pipelines\n"
                  "and/or the --uber ones (all terms, runtime switches),\n"
                  "frames interleaved (default specialised)"),
+          as_render("--environment"),
+          as_render("--environment-rotation"),
+          as_render("--environment-intensity"),
           valued({"--json"}, "FILE", Completes::Files, "the report as JSON (schema: docs/bench.md)"),
           valued({"--csv"}, "FILE", Completes::Files, "one row per run"),
           flag({"--quiet"}, "no progress line on stderr"),
@@ -156,6 +161,9 @@ bench::BenchOptions bench_options_from(const Args& args) {
   }
   read_target_options(args, o.color_format, o.msaa_samples);
   o.time = args.real("--time").value_or(0.0);
+  // Every run and the fp64 Phong reference lit by it; its prefilter timed once (not in frame times).
+  if (auto map = resolve_environment(environment_settings_from(args)))
+    o.environment = std::make_shared<const EnvironmentMap>(std::move(*map));
   if (auto a = args.value("--animation")) o.animation = parse_animation_choice(*a);
   read_sweep(args, o);
   read_pipeline_list(args, o);

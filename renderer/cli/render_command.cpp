@@ -111,7 +111,7 @@ ExrWriteOptions exr_options(const Args& args, const RenderSettings& settings, co
                     {"vkphong:specular", settings.specular ? to_string(*settings.specular) : "per material"},
                     {"vkphong:precision", to_string(settings.precision)},
                     {"vkphong:lights", scene.default_lights ? "default" : "scene"},
-                    {"vkphong:environment", describe_environment(environment_settings_from(args))},
+                    {"vkphong:environment", environment_description(args, scene)},
                     {"vkphong:size", std::to_string(result.image.width) + "x" + std::to_string(result.image.height)},
                     {"vkphong:version", VKPHONG_VERSION},
                     {"vkphong:device", device},
@@ -350,6 +350,7 @@ int render_command(const std::vector<std::string>& argv) {
         scene = source.scene_at(load.animation, frames[i].time);
       }
       frame_settings = aim_frame(scene, settings, cameras, frames[i]);
+      use_scene_environment(frame_settings, scene, args);
       std::vector<std::string> lighting_notes;
       resolve_lighting(scene, frame_settings, i == 0 ? &lighting_notes : nullptr);
       automatic = choose_auto_shading(scene, frame_settings, request.auto_budget);  // per pose: it judges the geometry

@@ -63,15 +63,19 @@ const std::vector<Option>& render_option_rows() {
              "MSAA samples per pixel, averaged: 1 | 4 on lavapipe\n"
              "(default 1); A becomes fractional coverage at edges"),
       valued({"--environment"}, "E", Completes::Files,
-             "neutral | none (default), or an equirectangular .exr or\n"
-             ".hdr FILE: light from every direction (neutral: a\n"
-             "built-in studio)"),
+             "neutral | none, or an equirectangular .exr or .hdr\n"
+             "FILE: light from every direction (neutral: a built-in\n"
+             "studio); default: the file's EXT_lights_image_based\n"
+             "light if it has one, else none"),
       valued({"--environment-rotation"}, "DEG", Completes::Text, "turn the environment about +Y (default 0)"),
       valued({"--environment-intensity"}, "S", Completes::Text, "multiply the environment (default 1)"),
       flag({"--aov"},
            "also write layers normal.X/Y/Z, depth.Z (distance along\n"
            "the view axis) and each term: emission.*, ambient.*,\n"
-           "diffuse.*, specular.*, transmitted.* (they sum to R,G,B)"),
+           "diffuse.*, specular.*, transmitted.*, and with an\n"
+           "environment environment_diffuse.*,\n"
+           "environment_specular.* (a second frame). They sum\n"
+           "to R,G,B"),
       flag({"--uber"},
            "one pipeline with every term and runtime switches,\n"
            "instead of one specialised to the scene (to measure)"),
@@ -110,6 +114,20 @@ RenderSettings render_settings_from(const Args& args) {
   settings.uber = args.flag("--uber");
   read_target_options(args, settings.color_format, settings.samples);
   return settings;
+}
+
+void use_scene_environment(RenderSettings& settings, const Scene& scene, const Args& args) {
+  if (args.value("--environment") || !scene.environment) return;  // the option wins, none included
+  const EnvironmentSettings e = environment_settings_from(args);
+  if (e.intensity == 0.0) return;
+  settings.environment = e.rotation == 0.0 && e.intensity == 1.0
+                             ? scene.environment
+                             : std::make_shared<const EnvironmentMap>(transform_environment(*scene.environment, e.rotation, e.intensity));
+}
+
+std::string environment_description(const Args& args, const Scene& scene) {
+  if (args.value("--environment") || !scene.environment) return describe_environment(environment_settings_from(args));
+  return "EXT_lights_image_based lights[" + std::to_string(scene.environment_light) + "]";
 }
 
 EnvironmentSettings environment_settings_from(const Args& args) {

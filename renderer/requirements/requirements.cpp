@@ -81,6 +81,7 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     if (m.transmission != glm::dvec3(0.0)) r.transmission = true;
   }
   r.environment = settings.environment != nullptr;
+  r.environment_layers = settings.environment_layers && settings.aov && r.environment;
   r.shading_models.assign(models.begin(), models.end());
   const bool deferred = std::any_of(models.begin(), models.end(), [](ShadingModel m) {
     return shading_model_info(m).stage == LightingStage::Deferred;
@@ -114,6 +115,7 @@ Specialization SceneRequirements::specialization() const {
     Specialization s;
     s.instancing = instancing;
     s.skinning = skinning;  // geometry too
+    s.environment_layers = environment_layers;
     return s;
   }
   Specialization s(*this);  // the features as found; the rest from the finer findings
@@ -130,6 +132,7 @@ Specialization SceneRequirements::specialization() const {
   // Constants instead of either, at the price of a pipeline per material
   // (RenderSettings::max_baked_materials says how many are worth it).
   s.baked_constants = bakeable_materials > 0 && bakeable_materials <= max_baked_materials;
+  s.environment_layers = environment_layers;
   return s;
 }
 
@@ -148,6 +151,16 @@ std::vector<PipelineVariant> SceneRequirements::pipeline_variants() const {
     baked.flat_constants = false;
     baked.points = g.topology == Topology::Points;
     for (uint32_t m : g.materials) v.push_back({g.model, precision, aov, baked, g.blend, m, beauty, g.topology});
+  }
+  return v;
+}
+
+std::vector<PipelineVariant> SceneRequirements::render_pipeline_variants() const {
+  std::vector<PipelineVariant> v = pipeline_variants();
+  if (aov && environment && !environment_layers) {
+    SceneRequirements second = *this;
+    second.environment_layers = true;
+    for (PipelineVariant& p : second.pipeline_variants()) v.push_back(std::move(p));
   }
   return v;
 }
@@ -201,7 +214,7 @@ std::string describe(const SceneRequirements& r) {
   out += "shading models in use:\n";
   for (const std::string& reason : r.reasons) out += "  " + reason + "\n";
   out += "pipelines a render builds:\n";
-  for (const PipelineVariant& v : r.pipeline_variants()) {
+  for (const PipelineVariant& v : r.render_pipeline_variants()) {
     out += "  " + v.name() + ":";
     for (const Specialization::Constant& c : v.specialization.constants())
       if (c.name != "uber") out += " " + c.name + "=" + std::to_string(c.value);
@@ -235,7 +248,7 @@ std::string to_json(const SceneRequirements& r, const Scene& scene) {
   j["precision"] = to_string(r.precision);
   j["aov"] = r.aov;
   j["pipelines"] = nlohmann::ordered_json::array();
-  for (const PipelineVariant& v : r.pipeline_variants()) {
+  for (const PipelineVariant& v : r.render_pipeline_variants()) {
     std::string reason;  // the text after "model: " of its line in r.reasons
     for (const std::string& line : r.reasons)
       if (line.rfind(std::string(to_string(v.model)) + ":", 0) == 0) {

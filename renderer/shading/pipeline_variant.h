@@ -62,6 +62,7 @@ struct Specialization : ShaderFeatures {
   // ids 27, 28: Phong's per-tile light lists and their lane loads, set per
   // frame where they apply (frame/tiled_lighting.h).
   bool tiled_lights = false, lane_loads = false;
+  bool environment_layers = false;             // id 30: the --aov environment frame (shade()'s outputs)
   // With baked_constants: the per-draw lighting values, one dword each at ids
   // gpu::kBakedFirstId on (baked_values(), shading/baked_constants.h). Data, not
   // switches: not among constants().
@@ -106,7 +107,8 @@ struct Specialization : ShaderFeatures {
                                {26, "environment", environment},
                                {27, "tiled_lights", tiled_lights},
                                {28, "lane_loads", lane_loads},
-                               {29, "skinning", skinning}};
+                               {29, "skinning", skinning},
+                               {30, "environment_layers", environment_layers}};
     for (const LightTypeInfo& t : kLightTypes)
       c.push_back({t.count_constant_id, std::string(t.name) + "_lights", lights[size_t(t.type)]});
     std::sort(c.begin(), c.end(), [](const Constant& a, const Constant& b) { return a.id < b.id; });
