@@ -19,6 +19,7 @@ add_executable(vkphong_unit_tests
   info_json_test.cpp
   lights_camera_test.cpp
   mip_chain_test.cpp
+  sampled_levels_test.cpp
   frame_memory_test.cpp
   normal_fallback_test.cpp
   provoking_layout_test.cpp
@@ -60,6 +61,7 @@ add_executable(vkphong_device_tests
   bench_test.cpp
   texture_alpha_test.cpp
   texture_filtering_test.cpp
+  sampled_levels_render_test.cpp
   textured_quads.cpp
   material_maps_test.cpp
   png_data.cpp
@@ -137,6 +139,8 @@ add_test(NAME peer_bench
 # every --help; the CI examples in docs/regression.md parse; CI sharding variables and --merge end to end;
 # cmake --install and cpack -G DEB, then a render from the installed copy.
 add_test(NAME build_info COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_info_test.sh ${CMAKE_SOURCE_DIR})
+add_test(NAME shader_permutations
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shader_permutations_test.sh ${CMAKE_SOURCE_DIR} ${SHADER_OUT})
 add_test(NAME completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh $<TARGET_FILE:vkphong>)
 add_test(NAME ci_examples COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ci_examples_test.py ${CMAKE_SOURCE_DIR} $<TARGET_FILE:vkphong>)
 set_tests_properties(ci_examples PROPERTIES SKIP_RETURN_CODE 77)

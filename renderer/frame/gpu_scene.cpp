@@ -122,7 +122,8 @@ const vk::Buffer& GpuScene::vertices_of(const DrawItem& d) const {
   return shading_model_info(d.model).per_triangle_inputs ? flat_vertices_ : smooth_vertices_;
 }
 
-GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model) {
+GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model,
+                   const std::vector<uint32_t>& finest_texture_levels) {
   std::vector<SmoothVertex> smooth;
   std::vector<FlatVertex> flat;
   std::vector<uint32_t> indices;
@@ -212,7 +213,7 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
   // Also bound as the uniform array of kMaxUniformLights (bindings.glsl), so at least that long.
   lights.resize(std::max<size_t>(lights.size(), gpu::kMaxUniformLights));
   lights_ = vk::Buffer::with_data(ctx, lights, storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-  textures_ = std::make_unique<GpuTextures>(ctx, scene.textures);
+  textures_ = std::make_unique<GpuTextures>(ctx, scene.textures, finest_texture_levels);
 }
 
 }  // namespace vkphong

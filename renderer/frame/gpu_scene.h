@@ -37,7 +37,9 @@ ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<Sh
 
 class GpuScene {
  public:
-  GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model);
+  // `finest_texture_levels`: GpuTextures' levels to keep per texture (empty: all).
+  GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model,
+           const std::vector<uint32_t>& finest_texture_levels = {});
 
   const std::vector<DrawItem>& draws() const { return draws_; }
   const vk::Buffer& smooth_vertices() const { return smooth_vertices_; }  // SmoothVertex

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "frame/mip_chain.h"
+#include "frame/sampled_levels.h"
 #include "util/parallel.h"
 #include "shaders/gpu_types.h"
 #include "util/error.h"
@@ -31,7 +32,9 @@ bool uses_mipmaps(int min_filter) { return min_filter != kNearest && min_filter 
 
 }  // namespace
 
-GpuTextures::GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures) : device_(ctx.device()) {
+GpuTextures::GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures,
+                         const std::vector<uint32_t>& finest)
+    : device_(ctx.device()) {
   // The mip chains are the CPU's work: made on every hardware thread, a batch of as many
   // textures as there are threads at a time, each batch uploaded (in order) and its chains
   // freed before the next is made. All chains at once would hold a third of every texture's
@@ -47,7 +50,11 @@ GpuTextures::GpuTextures(const vk::Context& ctx, const std::vector<Texture>& tex
     for (const std::exception_ptr& e : errors)
       if (e) std::rethrow_exception(e);
     for (size_t i = 0; i < count; ++i) {
-      entries_.push_back(upload(ctx, textures[first + i], chains[i]));
+      const Texture& t = textures[first + i];
+      const uint32_t levels = 1 + uint32_t(chains[i].size());
+      const uint32_t dropped =
+          first + i < finest.size() ? droppable_levels(t.width, t.height, levels, finest[first + i]) : 0;
+      entries_.push_back(upload(ctx, t, chains[i], dropped));
       chains[i] = {};
     }
   }
@@ -55,11 +62,12 @@ GpuTextures::GpuTextures(const vk::Context& ctx, const std::vector<Texture>& tex
   white.rgba = {255, 255, 255, 255};
   white.min_filter = kNearest;
   white.mag_filter = kNearest;
-  entries_.push_back(upload(ctx, white, {}));
+  entries_.push_back(upload(ctx, white, {}, 0));
   for (const Entry& e : entries_) descriptors_.push_back({e.sampler, e.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
 }
 
-GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t, const std::vector<MipLevel>& chain) {
+GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t, const std::vector<MipLevel>& chain,
+                                       uint32_t dropped) {
   // Colour textures are sRGB-encoded: the SRGB format makes the sampler
   // decode before it filters. Data textures (srgb false) are linear UNORM.
   const VkFormat format = t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
@@ -67,13 +75,16 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t,
   // averages, exact weights for odd sizes), not with vkCmdBlitImage: a 2:1
   // linear blit drops texels of odd-sized levels, and lavapipe's sRGB blit
   // rounds the average a code off (measured: 0.4962 for 0.5029).
-  const uint32_t levels = 1 + uint32_t(chain.size());
+  const uint32_t levels = 1 + uint32_t(chain.size()) - dropped;
+  // The kept base: the texture itself, or the finest level sampled.
+  const int base_width = dropped ? chain[dropped - 1].width : t.width;
+  const int base_height = dropped ? chain[dropped - 1].height : t.height;
 
   Entry e;
   VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   ici.imageType = VK_IMAGE_TYPE_2D;
   ici.format = format;
-  ici.extent = {uint32_t(t.width), uint32_t(t.height), 1};
+  ici.extent = {uint32_t(base_width), uint32_t(base_height), 1};
   ici.mipLevels = levels;
   ici.arrayLayers = 1;
   ici.samples = VK_SAMPLE_COUNT_1_BIT;
@@ -91,8 +102,8 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t,
 
   // Every level in one staging buffer, one copy region each (RGBA8 levels
   // keep the 4-byte offset alignment a copy needs).
-  size_t bytes = t.rgba.size();
-  for (const MipLevel& m : chain) bytes += m.rgba.size();
+  size_t bytes = dropped ? 0 : t.rgba.size();
+  for (size_t j = std::max<size_t>(dropped, 1); j <= chain.size(); ++j) bytes += chain[j - 1].rgba.size();
   vk::Buffer staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   std::vector<VkBufferImageCopy> regions;
   size_t offset = 0;
@@ -105,8 +116,9 @@ GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t,
     regions.push_back(region);
     offset += rgba.size();
   };
-  add(0, t.width, t.height, t.rgba);
-  for (size_t k = 0; k < chain.size(); ++k) add(uint32_t(k + 1), chain[k].width, chain[k].height, chain[k].rgba);
+  if (!dropped) add(0, t.width, t.height, t.rgba);
+  for (size_t j = std::max<size_t>(dropped, 1); j <= chain.size(); ++j)  // full level j is chain[j - 1]
+    add(uint32_t(j - dropped), chain[j - 1].width, chain[j - 1].height, chain[j - 1].rgba);
   ctx.submit_and_wait([&](VkCommandBuffer cmd) {
     vk::image_barrier(cmd, e.image, {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1}, VK_IMAGE_LAYOUT_UNDEFINED,
                       VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,

@@ -3,6 +3,9 @@
 // linear data; with a *_MIPMAP_* minFilter a full mip chain made on the CPU,
 // frame/mip_chain.h) with its glTF sampler, plus a 1x1 white texture that
 // untextured draws bind (set kSetTexture), so every descriptor is valid.
+// Levels finer than the frame can sample (frame/sampled_levels.h) are made on
+// the host but neither uploaded nor kept: the image starts at the finest level
+// sampled.
 #pragma once
 
 #include <vector>
@@ -18,7 +21,9 @@ namespace vk { class Context; }
 
 class GpuTextures {
  public:
-  GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures);
+  // `finest`: per texture, the finest level a frame samples (finest_sampled_levels);
+  // empty: every level of every texture.
+  GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures, const std::vector<uint32_t>& finest = {});
   GpuTextures(const GpuTextures&) = delete;
   GpuTextures& operator=(const GpuTextures&) = delete;
 
@@ -32,8 +37,9 @@ class GpuTextures {
     vk::UniqueImageView view;
     vk::UniqueSampler sampler;
   };
-  // `chain`: levels 1.. of t (empty without mipmaps), made beforehand for every texture at once.
-  Entry upload(const vk::Context& ctx, const Texture& t, const std::vector<MipLevel>& chain);
+  // `chain`: levels 1.. of t (empty without mipmaps), made beforehand for every texture at once;
+  // `dropped` of its finest levels (0: the base too) are not uploaded.
+  Entry upload(const vk::Context& ctx, const Texture& t, const std::vector<MipLevel>& chain, uint32_t dropped);
 
   VkDevice device_;
   std::vector<Entry> entries_;  // the scene's, then the white texture

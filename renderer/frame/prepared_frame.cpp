@@ -15,6 +15,7 @@
 #include "frame/frame_memory.h"
 #include "frame/gpu_scene.h"
 #include "frame/render_area.h"
+#include "frame/sampled_levels.h"
 #include "frame/reduced_normals_pass.h"
 #include "requirements/requirements.h"
 #include "scene/camera.h"
@@ -144,7 +145,11 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
     fail(ErrorKind::Device, "--precision fp64 needs shaderFloat64, which " + ctx.device_name() + " lacks");
   // refused before anything is allocated when the attachments cannot fit the device
   check_frame_memory(ctx, width, height, color_format_, int(samples_), settings.aov, !in_place_readback);
-  gpu_scene_ = std::make_unique<GpuScene>(ctx, scene, settings.shading);
+  const glm::dmat4 view_proj = projection_matrix(camera, double(width) / height) * view_matrix(camera);
+  const std::vector<uint32_t> finest_levels =
+      settings.drop_unsampled_mip_levels ? finest_sampled_levels(scene, settings.shading, view_proj, width, height)
+                                         : std::vector<uint32_t>{};
+  gpu_scene_ = std::make_unique<GpuScene>(ctx, scene, settings.shading, finest_levels);
   for (const Material& m : scene.materials) {
     std::array<int, gpu::kMapCount> maps;
     for (int s = 0; s < kMapSlotCount; ++s) maps[size_t(s)] = m.maps[s].texture;
@@ -158,7 +163,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   for (ShadingModel m : kAllShadingModels) per_draw_values_[int(m)] = requirements.per_draw_values(m);
   attachments_ = frame_attachments(settings.aov, requirements.beauty);
   gpu::FrameConstants constants{};
-  constants.view_proj = glm::mat4(projection_matrix(camera, double(width) / height) * view_matrix(camera));
+  constants.view_proj = glm::mat4(view_proj);
   constants.eye = glm::vec4(homogeneous_eye(camera));
   const glm::dvec3 axis = glm::normalize(glm::dvec3(camera.camera_to_world * glm::dvec4(0.0, 0.0, -1.0, 0.0)));
   constants.view_axis = glm::vec4(glm::vec3(axis), float(-glm::dot(axis, camera.eye())));

@@ -40,6 +40,9 @@ struct RenderSettings {
   // SceneRequirements::kMaxBakedMaterials; 0: never (tests that need the
   // uniform-buffer arithmetic bit for bit).
   uint32_t max_baked_materials = 1;
+  // Textures keep only the mip levels this frame can sample (frame/sampled_levels.h;
+  // the image is the same); false: every level (tests compare the two).
+  bool drop_unsampled_mip_levels = true;
   // The environment light, rotated and scaled (scene/environment.h's
   // resolve_environment); none: no environment term, no cost.
   std::shared_ptr<const EnvironmentMap> environment;
