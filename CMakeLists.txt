@@ -6,6 +6,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# Release at -O2, not CMake's -O3: the host code's hot loops (mip chains,
+# readback, encoders) ran as fast (docs/performance.md, "The build"), and
+# every translation unit compiles about 10 % faster (a newcomer's first build).
+string(REPLACE "-O3" "-O2" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
 # -Wno-missing-field-initializers: Vulkan structs are initialised as {sType} and zero the rest.
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -Werror=switch)  # enum switches have no default
 

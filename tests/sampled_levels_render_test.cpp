@@ -3,8 +3,14 @@
 // from its neighbours, so a level of detail off by one shows) rendered with
 // only the levels the frame samples and with the full chain, under the
 // scene's orthographic camera and a tilted perspective framing camera, with
-// each mipmapped filter, is bit for bit the same image; and the bound did
-// drop levels there (the comparison is not between two full chains).
+// each mipmapped filter. *_MIPMAP_NEAREST: bit for bit the same image.
+// *_MIPMAP_LINEAR: within 6e-8 (measured 3.0e-8, one float ulp at the
+// texel values' 0.25-0.5): lavapipe blends two levels by the fraction of its
+// level of detail, log2(rho) - j with the kept base 2^j smaller, which rounds
+// in the last bit where log2(rho) does not; 8-bit codes cannot change by it.
+// And the bound did drop levels there (not a comparison of two full chains).
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <random>
@@ -54,11 +60,17 @@ TEST_F(SampledLevelsRenderTest, OnlyTheSampledLevelsGiveTheFullChainsImage) {
       const Image full = render(scene, s).image;
       ASSERT_EQ(dropped.pixels.size(), full.pixels.size());
       size_t differing = 0, covered = 0;
+      float most = 0.0f;
       for (size_t i = 0; i < full.pixels.size(); ++i) {
+        most = std::max(most, std::abs(dropped.pixels[i] - full.pixels[i]));
         differing += std::memcmp(&dropped.pixels[i], &full.pixels[i], sizeof(float)) != 0;
         covered += i % 4 == 3 && full.pixels[i] == 1.0f;
       }
-      EXPECT_EQ(differing, 0u) << "minFilter " << min_filter << ", camera " << camera << ", finest level " << finest;
+      const bool nearest_level = min_filter == 9984 || min_filter == 9985;
+      if (nearest_level) {
+        EXPECT_EQ(differing, 0u) << "minFilter " << min_filter << ", camera " << camera;
+      }
+      EXPECT_LE(most, 6e-8f) << "minFilter " << min_filter << ", camera " << camera << ", finest level " << finest;
       EXPECT_GT(covered, size_t(kSize * kSize / 3));  // the quad is in view
     }
   }

@@ -4,7 +4,10 @@
 // may read it computes a level of detail above j + 1/2, so the image is the
 // one the full chain gives (the kept chain's level 0 is the full chain's level
 // j, its size exactly 2^-j of the base's, so the sampler's level of detail
-// drops by exactly j; docs/performance.md, "Textured models").
+// drops by exactly j): bit for bit with *_MIPMAP_NEAREST, within a float ulp
+// with *_MIPMAP_LINEAR, whose blend fraction lavapipe rounds from the shifted
+// level of detail (tests/sampled_levels_render_test.cpp; docs/performance.md,
+// "Textured models").
 //
 // Per triangle, two lower bounds of the sampler's rho (texels per pixel,
 // the longer screen derivative of the texel coordinates, per component or
