@@ -44,6 +44,24 @@ VKPHONG_CONST kMaxUniformLights = 128;
 VKPHONG_CONST kBindingInstances = 6;
 // The environment light's SH coefficients and prefiltered lobe levels (shaders/environment.glsl).
 VKPHONG_CONST kBindingEnvironment = 7;
+// Phong's per-tile light lists past the baked light count (specialization
+// constant kTiledLights, shaders/tiled_lights.glsl, renderer/frame/light_tiles.h):
+// every light as a uniform array of kMaxTiledLights (48 KiB: lavapipe's
+// maxUniformBufferRange is 64 KiB), and per kLightTilePixels-square screen tile
+// one bit per point and spot light (a storage buffer), set where the light's
+// contribution to the tile can exceed the frame's error bound.
+VKPHONG_CONST kBindingTiledLights = 10;
+VKPHONG_CONST kBindingLightTiles = 11;
+VKPHONG_CONST kMaxTiledLights = 512;
+VKPHONG_CONST kLightTilePixels = 16;
+// Skinning on the GPU (shaders/skinning.glsl), read by the vertex stages when
+// specialization constant kSkinning is set: the joint matrices (mat4, [0] the
+// identity; updated per frame), and a SkinVertex per vertex of the smooth
+// stream and of the flat stream (their vertex buffers hold the bind pose).
+// Numbered apart from the bindings above so that others can be added there.
+VKPHONG_CONST kBindingJoints = 12;
+VKPHONG_CONST kBindingSkinVertices = 13;
+VKPHONG_CONST kBindingFlatSkinVertices = 14;
 // Descriptor set 1 (kSetTexture), one per material, bound per draw: binding
 // kBindingMaps + slot is the material's map in that slot (kMap*), or a 1x1
 // white texture. (Not an array indexed by material: lavapipe lacks
@@ -116,6 +134,15 @@ struct Instance {
   mat4 normal;
 };
 
+// One vertex's skin: up to 8 joints (indices into the joint matrices) and
+// their weights, normalised by the loader to sum to 1.
+struct SkinVertex {
+  vec4 position;    // xyz: the bind position (flat's corners read it)
+  uvec4 joints[2];  // influences 0-3, 4-7
+  vec4 weights[2];
+  uvec4 corners;    // flat stream: the indices of the triangle's three vertices it lights (w unused)
+};
+
 struct Light {
   vec4 position;     // xyz world position (point, spot)
   vec4 direction;    // xyz unit direction the light travels, w: range (0 = none)
@@ -130,7 +157,7 @@ struct FrameConstants {
   vec4 eye;          // homogeneous: (position, 1) of a perspective camera, (unit direction towards it, 0) of an orthographic one
   vec4 view_axis;    // xyz unit direction the camera looks along, w: -dot(position, xyz); depth = dot(P, xyz) + w
   vec4 ambient;      // rgb: the scene's Ia
-  uvec4 options;     // x: specular override, y: light count
+  uvec4 options;     // x: specular override, y: light count, z: light tile columns, w: the tile list of every light (kTiledLights)
 };
 
 // Per draw.

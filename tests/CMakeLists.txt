@@ -27,6 +27,7 @@ add_executable(vkphong_unit_tests
   regress_thresholds_test.cpp
   animation_test.cpp
   animated_scene_test.cpp
+  light_tiles_test.cpp
 )
 # The encoders the loader tests write their images and compressed geometry with.
 target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main ${VKPHONG_LOADER_LIBRARIES})
@@ -52,6 +53,7 @@ add_executable(vkphong_device_tests
   render_scenes_test.cpp
   plane_scene.cpp
   lighting_model_test.cpp
+  light_tiles_render_test.cpp
   pbr_tint_unlit_test.cpp
   extremes_test.cpp
   specialization_test.cpp
@@ -74,6 +76,7 @@ add_executable(vkphong_device_tests
   fast_phong_sphere_test.cpp
   validation_log_test.cpp
   animated_render_test.cpp
+  skinning_render_test.cpp
   assets.cpp
 )
 target_link_libraries(vkphong_device_tests PRIVATE vkphong_core GTest::gtest_main ZLIB::ZLIB)
@@ -141,7 +144,8 @@ add_test(NAME peer_bench
 add_test(NAME build_info COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/build_info_test.sh ${CMAKE_SOURCE_DIR})
 add_test(NAME shader_permutations
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shader_permutations_test.sh ${CMAKE_SOURCE_DIR} ${SHADER_OUT})
-add_test(NAME completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh $<TARGET_FILE:vkphong>)
+add_test(NAME completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh $<TARGET_FILE:vkphong>
+                                  ${CMAKE_SOURCE_DIR}/README.md)
 add_test(NAME ci_examples COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/ci_examples_test.py ${CMAKE_SOURCE_DIR} $<TARGET_FILE:vkphong>)
 set_tests_properties(ci_examples PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME regress_ci COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/regress_ci_test.sh $<TARGET_FILE:vkphong> ${CMAKE_SOURCE_DIR})

@@ -55,6 +55,7 @@ TEST_F(SampledLevelsRenderTest, OnlyTheSampledLevelsGiveTheFullChainsImage) {
       s.width = s.height = kSize;
       s.shading = ShadingModel::Phong;
       s.camera = camera;
+      s.drop_unsampled_mip_levels = true;  // off by default (RenderSettings says why)
       const Image dropped = render(scene, s).image;
       s.drop_unsampled_mip_levels = false;
       const Image full = render(scene, s).image;

@@ -8,6 +8,7 @@
 
 #include "frame/gpu_textures.h"
 #include "shaders/gpu_types.h"
+#include "scene/primitive_shading.h"  // shading_of, which picks each draw's model
 #include "scene/scene.h"
 #include "vk/buffer.h"
 
@@ -28,17 +29,17 @@ struct DrawItem {
   uint32_t instance_count = 1;
 };
 
-// Which model shades a primitive: the command line's choice, else the
-// material's extras.shading, else Phong; reduced-normals becomes Phong for a
-// material with per-texel maps its G-buffer cannot hold, and points and lines
-// are Gouraud's or else Phong's (the other models work on whole triangles:
-// docs/scene-format.md).
-ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model);
+// The GPU layouts of one light and one material (gpu_types.h), as the buffers hold them.
+gpu::Light gpu_light(const Light& l);
+gpu::Material gpu_material(const Material& m);
 
 class GpuScene {
  public:
-  // `finest_texture_levels`: GpuTextures' levels to keep per texture (empty: all).
+  // `textures`: the scene's textures already on the device (an earlier frame
+  // of the same source, Scene::textures_id), else uploaded here, keeping
+  // `finest_texture_levels` per texture (GpuTextures; empty: all).
   GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model,
+           std::shared_ptr<const GpuTextures> textures = nullptr,
            const std::vector<uint32_t>& finest_texture_levels = {});
 
   const std::vector<DrawItem>& draws() const { return draws_; }
@@ -60,15 +61,23 @@ class GpuScene {
   const std::vector<gpu::Material>& gpu_materials() const { return gpu_materials_; }
   const std::vector<gpu::Light>& gpu_lights() const { return gpu_lights_; }  // light_count() of them
   const GpuTextures& textures() const { return *textures_; }
+  const std::shared_ptr<const GpuTextures>& shared_textures() const { return textures_; }
+  // Skinning (frame/gpu_skin.h): the joint matrices, and a SkinVertex per
+  // vertex of the smooth and the flat stream (one unread entry each when no
+  // primitive is skinned). Skinned primitives' vertices in the streams are their bind pose.
+  const vk::Buffer& joints() const { return joints_; }
+  const vk::Buffer& skin_vertices() const { return skin_vertices_; }
+  const vk::Buffer& flat_skin_vertices() const { return flat_skin_vertices_; }
 
  private:
   std::vector<DrawItem> draws_;
   vk::Buffer smooth_vertices_, flat_vertices_, indices_, face_normals_, materials_, uniform_materials_, lights_, instances_;
+  vk::Buffer joints_, skin_vertices_, flat_skin_vertices_;
   uint32_t uniform_material_stride_ = 0;
   uint32_t light_count_ = 0;
   std::vector<gpu::Material> gpu_materials_;
   std::vector<gpu::Light> gpu_lights_;
-  std::unique_ptr<GpuTextures> textures_;
+  std::shared_ptr<const GpuTextures> textures_;
 };
 
 }  // namespace vkphong

@@ -16,6 +16,7 @@
 #include "frame/gpu_scene.h"
 #include "frame/render_area.h"
 #include "frame/sampled_levels.h"
+#include "frame/tiled_lighting.h"
 #include "frame/reduced_normals_pass.h"
 #include "requirements/requirements.h"
 #include "scene/camera.h"
@@ -134,7 +135,7 @@ void check_half_range(const Image& image) {
 
 PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, const Scene& scene,
                              const RenderSettings& settings, const Camera& camera, int width, int height,
-                             bool in_place_readback)
+                             bool in_place_readback, std::shared_ptr<const GpuTextures> textures)
     : ctx_(ctx), width_(width), height_(height), in_place_readback_(in_place_readback),
       color_format_(settings.color_format),
       attachments_(frame_attachments(settings.aov, BeautyLayout::Planes)),  // final once the requirements are known
@@ -145,11 +146,14 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
     fail(ErrorKind::Device, "--precision fp64 needs shaderFloat64, which " + ctx.device_name() + " lacks");
   // refused before anything is allocated when the attachments cannot fit the device
   check_frame_memory(ctx, width, height, color_format_, int(samples_), settings.aov, !in_place_readback);
+  // Levels are dropped only for textures uploaded for this frame alone (a
+  // sequence's later frames reuse them, seen from elsewhere: RenderSettings).
   const glm::dmat4 view_proj = projection_matrix(camera, double(width) / height) * view_matrix(camera);
   const std::vector<uint32_t> finest_levels =
-      settings.drop_unsampled_mip_levels ? finest_sampled_levels(scene, settings.shading, view_proj, width, height)
-                                         : std::vector<uint32_t>{};
-  gpu_scene_ = std::make_unique<GpuScene>(ctx, scene, settings.shading, finest_levels);
+      settings.drop_unsampled_mip_levels && !textures
+          ? finest_sampled_levels(scene, settings.shading, view_proj, width, height)
+          : std::vector<uint32_t>{};
+  gpu_scene_ = std::make_unique<GpuScene>(ctx, scene, settings.shading, std::move(textures), finest_levels);
   for (const Material& m : scene.materials) {
     std::array<int, gpu::kMapCount> maps;
     for (int s = 0; s < kMapSlotCount; ++s) maps[size_t(s)] = m.maps[s].texture;
@@ -170,6 +174,11 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   constants.ambient = glm::vec4(glm::vec3(scene.ambient), 0.0f);
   constants.options = glm::uvec4(settings.specular ? uint32_t(*settings.specular) : gpu::kSpecularNone,
                                  gpu_scene_->light_count(), 0u, 0u);
+  // Phong's per-tile light lists, where they apply (options.zw name them).
+  tiled_ = std::make_unique<TiledLighting>(ctx, scene, *gpu_scene_, requirements, settings, constants,
+                                           camera.projection == Camera::Projection::Perspective ? camera.znear : -INFINITY,
+                                           width, height);
+  tiled_->set_options(constants);
   frame_constants_ = vk::Buffer(ctx, sizeof(constants), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
   // The environment's prefiltered buffer, computed once here (a zero header without one).
   environment_ = std::make_unique<EnvironmentPass>(ctx, settings.environment.get());
@@ -177,6 +186,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
 
   DrawPipelines draw_pipelines;
   for (PipelineVariant v : requirements.pipeline_variants()) {
+    tiled_->specialise(v);
     if (v.baked_material)  // the uniform buffers' values, compiled in
       v.specialization.baked_values =
           baked_values(constants, gpu_scene_->gpu_materials().at(*v.baked_material), gpu_scene_->gpu_lights());
@@ -242,13 +252,16 @@ PreparedFrame::~PreparedFrame() = default;
 
 double PreparedFrame::environment_prefilter_ms() const { return environment_->prefilter_ms(); }
 
+std::shared_ptr<const GpuTextures> PreparedFrame::textures() const { return gpu_scene_->shared_textures(); }
+
 void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout) {
   const auto& textures = gpu_scene_->textures().descriptors();
   const uint32_t texture_count = uint32_t(textures.size());
   const uint32_t material_sets = uint32_t(std::max<size_t>(materials_maps_.size(), 1));  // at most one per material
-  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
+  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 3},
                                   {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
-                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5},  // lights, materials, face normals, instances, environment
+                                  // lights, materials, face normals, instances, environment, light tiles, the three of skinning
+                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 9},
                                   {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, material_sets * gpu::kMapCount}};
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.maxSets = 1 + material_sets;
@@ -279,7 +292,14 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
       // The first kMaxUniformLights lights (the buffer holds at least that many).
       {gpu::kBindingUniformLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
        {gpu_scene_->lights().handle(), 0, gpu::kMaxUniformLights * sizeof(gpu::Light)}},
-      {gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {environment_->buffer(), 0, VK_WHOLE_SIZE}}};
+      {gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {environment_->buffer(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingTiledLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, {tiled_->lights(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingLightTiles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {tiled_->bits(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingJoints, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {gpu_scene_->joints().handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingSkinVertices, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+       {gpu_scene_->skin_vertices().handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingFlatSkinVertices, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+       {gpu_scene_->flat_skin_vertices().handle(), 0, VK_WHOLE_SIZE}}};
   std::vector<VkWriteDescriptorSet> writes;
   for (const Binding& b : bindings) {
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};

@@ -1,4 +1,5 @@
-// What a render is asked for, independent of the scene.
+// What a render is asked for, independent of the scene (read by requirements/
+// and frame/, so it sits below both).
 #pragma once
 
 #include <cstdint>
@@ -41,8 +42,15 @@ struct RenderSettings {
   // uniform-buffer arithmetic bit for bit).
   uint32_t max_baked_materials = 1;
   // Textures keep only the mip levels this frame can sample (frame/sampled_levels.h;
-  // the image is the same); false: every level (tests compare the two).
-  bool drop_unsampled_mip_levels = true;
+  // the image within a float ulp). Off by default: the textures a frame uploads
+  // are kept for a sequence's later frames, whose views may sample finer levels,
+  // and on the real files measured it drops nothing (docs/performance.md).
+  bool drop_unsampled_mip_levels = false;
+  // Phong past the baked light count: a screen tile drops the point and spot
+  // lights whose contribution to it is bounded by this / (their number), so
+  // what it drops adds up to at most this per pixel and channel
+  // (frame/light_tiles.h). Negative: every tile keeps every light.
+  double light_cull_error = 1.0 / 4096.0;
   // The environment light, rotated and scaled (scene/environment.h's
   // resolve_environment); none: no environment term, no cost.
   std::shared_ptr<const EnvironmentMap> environment;
