@@ -103,7 +103,7 @@ const vk::Buffer& GpuScene::vertices_of(const DrawItem& d) const {
 }
 
 GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model,
-                   std::shared_ptr<const GpuTextures> textures)
+                   std::shared_ptr<const GpuTextures> textures, const std::vector<uint32_t>& finest_texture_levels)
     : textures_(std::move(textures)) {
   std::vector<SmoothVertex> smooth;
   std::vector<FlatVertex> flat;
@@ -212,7 +212,7 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
   // Also bound as the uniform array of kMaxUniformLights (bindings.glsl), so at least that long.
   lights.resize(std::max<size_t>(lights.size(), gpu::kMaxUniformLights));
   lights_ = vk::Buffer::with_data(ctx, lights, storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-  if (!textures_) textures_ = std::make_shared<const GpuTextures>(ctx, scene.textures);
+  if (!textures_) textures_ = std::make_shared<const GpuTextures>(ctx, scene.textures, finest_texture_levels);
 }
 
 }  // namespace vkphong
