@@ -30,6 +30,7 @@ add_executable(vkphong_unit_tests
   animation_test.cpp
   animated_scene_test.cpp
   light_tiles_test.cpp
+  descriptor_bindings_test.cpp
 )
 # The encoders the loader tests write their images and compressed geometry with.
 target_link_libraries(vkphong_unit_tests PRIVATE vkphong_core GTest::gtest_main ${VKPHONG_LOADER_LIBRARIES})

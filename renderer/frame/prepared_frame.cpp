@@ -23,6 +23,7 @@
 #include "shaders/gpu_types.h"
 #include "shading/attachments.h"
 #include "shading/baked_constants.h"
+#include "shading/descriptor_bindings.h"
 #include "shading/pipelines.h"
 #include "util/error.h"
 #include "vk/barrier.h"
@@ -258,58 +259,57 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
   const auto& textures = gpu_scene_->textures().descriptors();
   const uint32_t texture_count = uint32_t(textures.size());
   const uint32_t material_sets = uint32_t(std::max<size_t>(materials_maps_.size(), 1));  // at most one per material
-  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 3},
-                                  {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1},
-                                  // lights, materials, face normals, instances, environment, light tiles, the three of skinning
-                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 9},
-                                  {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, material_sets * gpu::kMapCount}};
+  // Set 0's sizes counted from its rows (shading/descriptor_bindings.h), then set 1's maps.
+  const std::vector<VkDescriptorSetLayoutBinding> set0 = set0_layout_bindings(kGraphicsStages);
+  std::vector<VkDescriptorPoolSize> sizes = pool_sizes_of(set0);
+  sizes.push_back({VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, material_sets * gpu::kMapCount});
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.maxSets = 1 + material_sets;
-  dpi.poolSizeCount = 4;
-  dpi.pPoolSizes = sizes;
+  dpi.poolSizeCount = uint32_t(sizes.size());
+  dpi.pPoolSizes = sizes.data();
   VK_CHECK(vkCreateDescriptorPool(ctx_.device(), &dpi, nullptr, descriptor_pool_.put({ctx_.device()})));
   VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   dsai.descriptorPool = descriptor_pool_;
   dsai.descriptorSetCount = 1;
   dsai.pSetLayouts = &set_layout;
   VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &dsai, &set_));
-  struct Binding {
+  // The buffer behind each of set 0's bindings (the row's type comes from the table).
+  struct Set0Buffer {
     uint32_t binding;
-    VkDescriptorType type;
     VkDescriptorBufferInfo buffer;
   };
-  const Binding bindings[] = {
-      {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, {frame_constants_.handle(), 0, VK_WHOLE_SIZE}},
-      {gpu::kBindingLights, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {gpu_scene_->lights().handle(), 0, VK_WHOLE_SIZE}},
-      {gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-       {gpu_scene_->materials().handle(), 0, VK_WHOLE_SIZE}},
-      {gpu::kBindingFaceNormals, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-       {gpu_scene_->face_normals().handle(), 0, VK_WHOLE_SIZE}},
-      {gpu::kBindingInstances, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {gpu_scene_->instances().handle(), 0, VK_WHOLE_SIZE}},
+  const Set0Buffer buffers[] = {
+      {gpu::kBindingFrame, {frame_constants_.handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingLights, {gpu_scene_->lights().handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingMaterials, {gpu_scene_->materials().handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingFaceNormals, {gpu_scene_->face_normals().handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingInstances, {gpu_scene_->instances().handle(), 0, VK_WHOLE_SIZE}},
       // One material, at the draw's dynamic offset.
-      {gpu::kBindingMaterial, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
-       {gpu_scene_->uniform_materials().handle(), 0, sizeof(gpu::Material)}},
+      {gpu::kBindingMaterial, {gpu_scene_->uniform_materials().handle(), 0, sizeof(gpu::Material)}},
       // The first kMaxUniformLights lights (the buffer holds at least that many).
-      {gpu::kBindingUniformLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
-       {gpu_scene_->lights().handle(), 0, gpu::kMaxUniformLights * sizeof(gpu::Light)}},
-      {gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {environment_->buffer(), 0, VK_WHOLE_SIZE}},
-      {gpu::kBindingTiledLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, {tiled_->lights(), 0, VK_WHOLE_SIZE}},
-      {gpu::kBindingLightTiles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {tiled_->bits(), 0, VK_WHOLE_SIZE}},
-      {gpu::kBindingJoints, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, {gpu_scene_->joints().handle(), 0, VK_WHOLE_SIZE}},
-      {gpu::kBindingSkinVertices, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-       {gpu_scene_->skin_vertices().handle(), 0, VK_WHOLE_SIZE}},
-      {gpu::kBindingFlatSkinVertices, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
-       {gpu_scene_->flat_skin_vertices().handle(), 0, VK_WHOLE_SIZE}}};
+      {gpu::kBindingUniformLights, {gpu_scene_->lights().handle(), 0, gpu::kMaxUniformLights * sizeof(gpu::Light)}},
+      {gpu::kBindingEnvironment, {environment_->buffer(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingTiledLights, {tiled_->lights(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingLightTiles, {tiled_->bits(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingJoints, {gpu_scene_->joints().handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingSkinVertices, {gpu_scene_->skin_vertices().handle(), 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingFlatSkinVertices, {gpu_scene_->flat_skin_vertices().handle(), 0, VK_WHOLE_SIZE}}};
   std::vector<VkWriteDescriptorSet> writes;
-  for (const Binding& b : bindings) {
+  std::vector<uint32_t> written;
+  for (const Set0Buffer& b : buffers) {
+    const DescriptorBindingRow* row = set0_row(b.binding);
+    if (!row) throw std::logic_error("set 0 has no binding " + std::to_string(b.binding));
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = set_;
     w.dstBinding = b.binding;
     w.descriptorCount = 1;
-    w.descriptorType = b.type;
+    w.descriptorType = row->type;
     w.pBufferInfo = &b.buffer;
     writes.push_back(w);
+    written.push_back(b.binding);
   }
+  // Every row written exactly once: an unwritten binding is a validation error only when a shader reads it.
+  if (const std::string e = write_coverage_error(set0, written); !e.empty()) throw std::logic_error("set 0: " + e);
   vkUpdateDescriptorSets(ctx_.device(), uint32_t(writes.size()), writes.data(), 0, nullptr);
   // Set 1: one per distinct combination of maps (materials sharing their
   // textures share a set), each slot its texture or the white one (last).

@@ -1,11 +1,13 @@
 #include "frame/reduced_normals_pass.h"
 
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "shaders/gpu_types.h"
 #include "shading/attachments.h"
+#include "shading/descriptor_bindings.h"
 #include "shading/embedded_spirv.h"
 #include "shading/specialization_info.h"
 #include "util/error.h"
@@ -61,20 +63,27 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   std::memcpy(params_.mapped(), &params, sizeof(params));
   counters_ = vk::Buffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
-  // Set 0: the lighting buffers (bindings.glsl's numbers, compute stage).
+  // Set 0: the lighting buffers, a subset of the graphics pipelines' set 0
+  // (shading/descriptor_bindings.h's rows, compute stage).
   constexpr VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
-  VkDescriptorSetLayoutBinding set0[] = {{gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, cs, nullptr},
-                                         {gpu::kBindingLights, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                         {gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                         {gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}};
+  const std::pair<uint32_t, VkDescriptorBufferInfo> set0_buffers[] = {
+      {gpu::kBindingFrame, {buffers.frame, 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingLights, {buffers.lights, 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingMaterials, {buffers.materials, 0, VK_WHOLE_SIZE}},
+      {gpu::kBindingEnvironment, {buffers.environment, 0, VK_WHOLE_SIZE}}};
+  std::vector<uint32_t> set0_numbers;
+  for (const auto& b : set0_buffers) set0_numbers.push_back(b.first);
+  const std::vector<VkDescriptorSetLayoutBinding> set0 = set0_layout_bindings(cs, set0_numbers);
+  if (const std::string e = write_coverage_error(set0, set0_numbers); !e.empty())
+    throw std::logic_error("reduced-normals set 0: " + e);
   // Set 1: params, counters, the G-buffer, the outputs.
   std::vector<VkDescriptorSetLayoutBinding> set1 = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, cs, nullptr},
                                                     {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}};
   const uint32_t images = uint32_t(gbuffer_.size() + outputs.size());
   for (uint32_t i = 0; i < images; ++i) set1.push_back({2 + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, cs, nullptr});
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  dci.bindingCount = 4;
-  dci.pBindings = set0;
+  dci.bindingCount = uint32_t(set0.size());
+  dci.pBindings = set0.data();
   VK_CHECK(vkCreateDescriptorSetLayout(device, &dci, nullptr, set_layouts_[0].put({device})));
   dci.bindingCount = uint32_t(set1.size());
   dci.pBindings = set1.data();
@@ -85,13 +94,13 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   lci.pSetLayouts = set_layouts;
   VK_CHECK(vkCreatePipelineLayout(device, &lci, nullptr, layout_.put({device})));
 
-  VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
-                                  {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4},
-                                  {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, images}};
+  std::vector<VkDescriptorSetLayoutBinding> both = set0;  // the pool: both sets' descriptors, counted
+  both.insert(both.end(), set1.begin(), set1.end());
+  const std::vector<VkDescriptorPoolSize> sizes = pool_sizes_of(both);
   VkDescriptorPoolCreateInfo dpi{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dpi.maxSets = 2;
-  dpi.poolSizeCount = 3;
-  dpi.pPoolSizes = sizes;
+  dpi.poolSizeCount = uint32_t(sizes.size());
+  dpi.pPoolSizes = sizes.data();
   VK_CHECK(vkCreateDescriptorPool(device, &dpi, nullptr, pool_.put({device})));
   VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
   dsai.descriptorPool = pool_;
@@ -99,12 +108,7 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   dsai.pSetLayouts = set_layouts;
   VK_CHECK(vkAllocateDescriptorSets(device, &dsai, sets_));
 
-  VkDescriptorBufferInfo infos[] = {{buffers.frame, 0, VK_WHOLE_SIZE},
-                                    {buffers.lights, 0, VK_WHOLE_SIZE},
-                                    {buffers.materials, 0, VK_WHOLE_SIZE},
-                                    {params_.handle(), 0, VK_WHOLE_SIZE},
-                                    {counters_.handle(), 0, VK_WHOLE_SIZE},
-                                    {buffers.environment, 0, VK_WHOLE_SIZE}};
+  const VkDescriptorBufferInfo infos[] = {{params_.handle(), 0, VK_WHOLE_SIZE}, {counters_.handle(), 0, VK_WHOLE_SIZE}};
   std::vector<VkDescriptorImageInfo> image_infos;
   for (const vk::Image& g : gbuffer_) image_infos.push_back({VK_NULL_HANDLE, g.view(), VK_IMAGE_LAYOUT_GENERAL});
   for (const vk::Image& o : outputs) image_infos.push_back({VK_NULL_HANDLE, o.view(), VK_IMAGE_LAYOUT_GENERAL});
@@ -118,12 +122,9 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
     w.pBufferInfo = info;
     writes.push_back(w);
   };
-  buffer_write(sets_[0], gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &infos[0]);
-  buffer_write(sets_[0], gpu::kBindingLights, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &infos[1]);
-  buffer_write(sets_[0], gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &infos[2]);
-  buffer_write(sets_[0], gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &infos[5]);
-  buffer_write(sets_[1], 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &infos[3]);
-  buffer_write(sets_[1], 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &infos[4]);
+  for (const auto& b : set0_buffers) buffer_write(sets_[0], b.first, set0_row(b.first)->type, &b.second);
+  buffer_write(sets_[1], 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &infos[0]);
+  buffer_write(sets_[1], 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &infos[1]);
   VkWriteDescriptorSet iw{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   iw.dstSet = sets_[1];
   iw.dstBinding = 2;  // consecutive bindings of one type: one write covers them all

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "shaders/gpu_types.h"
+#include "shading/descriptor_bindings.h"
 #include "shading/embedded_spirv.h"
 #include "shading/specialization_info.h"
 #include "shading/vertex_formats.h"
@@ -97,23 +98,10 @@ PipelineSet::PipelineSet(const vk::Context& ctx, VkFormat color_format, VkFormat
       samples_(samples), cache_(cache),
       independent_blend_(ctx.has_independent_blend()) {
   constexpr VkShaderStageFlags stages = kGraphicsStages;
-  VkDescriptorSetLayoutBinding bindings[] = {
-      {gpu::kBindingFrame, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
-      {gpu::kBindingLights, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
-      {gpu::kBindingMaterials, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
-      {gpu::kBindingFaceNormals, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
-      {gpu::kBindingInstances, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
-      {gpu::kBindingMaterial, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, stages, nullptr},
-      {gpu::kBindingUniformLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
-      {gpu::kBindingEnvironment, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
-      {gpu::kBindingTiledLights, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
-      {gpu::kBindingLightTiles, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
-      {gpu::kBindingJoints, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
-      {gpu::kBindingSkinVertices, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
-      {gpu::kBindingFlatSkinVertices, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr}};
+  const std::vector<VkDescriptorSetLayoutBinding> bindings = set0_layout_bindings(stages);  // descriptor_bindings.h
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  dci.bindingCount = uint32_t(std::size(bindings));
-  dci.pBindings = bindings;
+  dci.bindingCount = uint32_t(bindings.size());
+  dci.pBindings = bindings.data();
   VK_CHECK(vkCreateDescriptorSetLayout(device_, &dci, nullptr, set_layout_.put({device_})));
   VkDescriptorSetLayoutBinding maps[gpu::kMapCount];
   for (uint32_t i = 0; i < gpu::kMapCount; ++i)
