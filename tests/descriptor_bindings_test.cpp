@@ -4,9 +4,11 @@
 // shaders/ names a row whose descriptor type matches the declaration (uniform
 // block: a uniform buffer, dynamic or not; buffer block: a storage buffer), and
 // every row is declared by some shader. Also the pool sizes counted from the
-// rows, and the write-coverage check PreparedFrame runs on its writes.
+// rows, and the write-coverage check PreparedFrame runs on its writes; and
+// reduced-normals' set 1 numbers against shaders/reduced_normals.glsl's literals.
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <regex>
 #include <sstream>
@@ -14,6 +16,8 @@
 
 #include <gtest/gtest.h>
 
+#include "frame/reduced_normals_pass.h"
+#include "shading/attachments.h"
 #include "shading/descriptor_bindings.h"
 
 namespace vkphong {
@@ -115,6 +119,24 @@ TEST(DescriptorBindings, WriteCoverageNamesWhatIsWrong) {
   std::vector<uint32_t> extra = written;
   extra.push_back(999);
   EXPECT_NE(write_coverage_error(layout, extra), "");
+}
+
+TEST(DescriptorBindings, ReducedNormalsSet1MatchesItsShader) {
+  const std::string text = read_text(kShaderDir / "reduced_normals.glsl");
+  const std::regex declaration(R"(layout\(set = 1, binding = (\d+)[^)]*\)\s*(uniform|buffer) (\w+ )*(\w+))");
+  std::map<std::string, uint32_t> binding_of;  // by block or image name
+  for (std::sregex_iterator it(text.begin(), text.end(), declaration), e; it != e; ++it)
+    binding_of[(*it)[4]] = uint32_t(std::stoul((*it)[1]));
+  ASSERT_TRUE(binding_of.count("ParamsBlock") && binding_of.count("CounterBlock"));
+  EXPECT_EQ(binding_of["ParamsBlock"], kReducedNormalsParamsBinding);
+  EXPECT_EQ(binding_of["CounterBlock"], kReducedNormalsCountersBinding);
+  // The G-buffer's images, then the outputs, each consecutive (one write covers them).
+  const char* gbuffer[] = {"g_position", "g_normal", "g_color"};
+  ASSERT_EQ(std::size(gbuffer), size_t(kReducedNormalsGBufferAttachments));
+  for (uint32_t i = 0; i < std::size(gbuffer); ++i)
+    EXPECT_EQ(binding_of[gbuffer[i]], kReducedNormalsGBufferBinding + i) << gbuffer[i];
+  EXPECT_EQ(binding_of["out_color"], kReducedNormalsOutputBinding);
+  EXPECT_EQ(binding_of["out_normal_depth"], kReducedNormalsOutputBinding + 1);
 }
 
 }  // namespace

@@ -20,7 +20,6 @@ namespace {
 
 constexpr VkFormat kGBufferFormat = VK_FORMAT_R32G32B32A32_SFLOAT;  // the frame's colour format, as PipelineSet's
 constexpr uint32_t kLocalSize = 8;                                   // local_size_x/y of both compute shaders
-constexpr uint32_t kOutputBinding = 5;                               // shaders/reduced_normals.glsl, set 1
 
 struct Params {  // shaders/reduced_normals.glsl ParamsBlock
   uint32_t size_step[4];
@@ -77,10 +76,12 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   if (const std::string e = write_coverage_error(set0, set0_numbers); !e.empty())
     throw std::logic_error("reduced-normals set 0: " + e);
   // Set 1: params, counters, the G-buffer, the outputs.
-  std::vector<VkDescriptorSetLayoutBinding> set1 = {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, cs, nullptr},
-                                                    {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}};
+  std::vector<VkDescriptorSetLayoutBinding> set1 = {
+      {kReducedNormalsParamsBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, cs, nullptr},
+      {kReducedNormalsCountersBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}};
   const uint32_t images = uint32_t(gbuffer_.size() + outputs.size());
-  for (uint32_t i = 0; i < images; ++i) set1.push_back({2 + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, cs, nullptr});
+  for (uint32_t i = 0; i < images; ++i)
+    set1.push_back({kReducedNormalsGBufferBinding + i, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, cs, nullptr});
   VkDescriptorSetLayoutCreateInfo dci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   dci.bindingCount = uint32_t(set0.size());
   dci.pBindings = set0.data();
@@ -123,16 +124,17 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
     writes.push_back(w);
   };
   for (const auto& b : set0_buffers) buffer_write(sets_[0], b.first, set0_row(b.first)->type, &b.second);
-  buffer_write(sets_[1], 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &infos[0]);
-  buffer_write(sets_[1], 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &infos[1]);
+  buffer_write(sets_[1], kReducedNormalsParamsBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, &infos[0]);
+  buffer_write(sets_[1], kReducedNormalsCountersBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, &infos[1]);
   VkWriteDescriptorSet iw{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   iw.dstSet = sets_[1];
-  iw.dstBinding = 2;  // consecutive bindings of one type: one write covers them all
+  iw.dstBinding = kReducedNormalsGBufferBinding;  // consecutive bindings of one type: one write covers them all
   iw.descriptorCount = images;
   iw.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
   iw.pImageInfo = image_infos.data();
   writes.push_back(iw);
-  static_assert(kOutputBinding == 2 + kReducedNormalsGBufferAttachments, "outputs follow the G-buffer");
+  static_assert(kReducedNormalsOutputBinding == kReducedNormalsGBufferBinding + kReducedNormalsGBufferAttachments,
+                "outputs follow the G-buffer");
   vkUpdateDescriptorSets(device, uint32_t(writes.size()), writes.data(), 0, nullptr);
 
   const SpecializationInfo si(specialization);  // the lighting's constants, as the graphics pipelines get them

@@ -28,6 +28,13 @@ inline constexpr float kReducedNormalsMaxDepthGap = 0.01f;  // interpolated dept
 // is lit per pixel like a material edge.
 inline constexpr float kReducedNormalsMaxColourGap = 0.01f;
 
+// Set 1 of the compute passes, the pass's own (shaders/reduced_normals.glsl
+// numbers it as literals; tests/descriptor_bindings_test.cpp compares).
+inline constexpr uint32_t kReducedNormalsParamsBinding = 0;    // ParamsBlock: a uniform buffer
+inline constexpr uint32_t kReducedNormalsCountersBinding = 1;  // CounterBlock: a storage buffer
+inline constexpr uint32_t kReducedNormalsGBufferBinding = 2;   // g_position, then the G-buffer's others: storage images
+inline constexpr uint32_t kReducedNormalsOutputBinding = 5;    // out_color, then the AOVs: storage images
+
 // Counts of the last frame's off-lattice covered pixels.
 struct ReducedNormalsCounts {
   uint64_t interpolated = 0;  // filled from lit neighbours
