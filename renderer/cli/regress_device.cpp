@@ -1,6 +1,7 @@
 #include "cli/regress_device.h"
 
 #include <array>
+#include <csignal>
 #include <cstdlib>
 #include <exception>
 #include <optional>
@@ -33,9 +34,34 @@ class KeptEnvironment {
   std::array<std::optional<std::string>, 2> saved_;
 };
 
+// Holds SIGINT, SIGTERM and SIGHUP on this thread while the probe's Vulkan
+// context lives. The threads the driver starts inherit the mask, so a signal
+// is never handled on one of them while this thread goes on to start renders
+// (util/interrupts.h: the handler must run where regress's own bookkeeping is);
+// one that arrives meanwhile stays pending and is handled here when the mask is
+// restored, before any render exists.
+class HeldSignals {
+ public:
+  HeldSignals() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    sigaddset(&set, SIGHUP);
+    pthread_sigmask(SIG_BLOCK, &set, &saved_);
+  }
+  ~HeldSignals() { pthread_sigmask(SIG_SETMASK, &saved_, nullptr); }
+  HeldSignals(const HeldSignals&) = delete;
+  HeldSignals& operator=(const HeldSignals&) = delete;
+
+ private:
+  sigset_t saved_;
+};
+
 regress::DeviceKey probed_key() {
   regress::DeviceKey key;
   const KeptEnvironment kept;
+  const HeldSignals held;
   try {
     vk::ContextOptions options;
     options.validation = false;
