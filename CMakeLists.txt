@@ -122,12 +122,26 @@ add_custom_command(
   VERBATIM)
 add_custom_target(vkphong_layers DEPENDS ${CMAKE_BINARY_DIR}/layers.stamp)
 
-# The core and the command line compiled as unity batches (CMake's UNITY_BUILD: each
-# batch of sources one translation unit, so the heavy headers, tinygltf's and
-# nlohmann's JSON among them, are parsed once a batch). On for the scripts'
-# builds (tools/build.sh, tools/sanitize.sh: what CI and a new user build); off
-# by default, so a developer's edit recompiles one file, not its batch.
+# The core and the command line compiled as unity batches (CMake's UNITY_BUILD),
+# one batch per layer (UNITY_BUILD_BATCH_SIZE 0: all of a layer's sources in one
+# translation unit), so the heavy headers, tinygltf's and nlohmann's JSON among
+# them, are parsed, and their templates instantiated and compiled, once a layer:
+# a third less CPU than batches of 8 (docs/performance.md, "The first build").
+# On for the scripts' builds (tools/build.sh, tools/sanitize.sh: what CI and a
+# new user build); off by default, so a developer's edit recompiles one file,
+# not its layer. A name in an anonymous namespace is shared by the whole layer.
 option(VKPHONG_UNITY_BUILD "compile the libraries and vkphong as unity batches" OFF)
+function(vkphong_unity target)
+  if(VKPHONG_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
+endfunction()
+# Cold layers (the command line's parsing and reports, regress's files and
+# reports) at -O1 in Release: 15-30 % less compile time, and no loop of a render
+# runs in them (the pixels go through image/, frame/, scene/ at -O2).
+function(vkphong_cold target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+endfunction()
 
 # vkphong_layer(NAME SOURCES... LINKS targets...): the static library of one layer.
 function(vkphong_layer name)
@@ -135,9 +149,7 @@ function(vkphong_layer name)
   add_library(vkphong_${name} STATIC ${arg_SOURCES})
   target_link_libraries(vkphong_${name} PUBLIC ${arg_LINKS})
   add_dependencies(vkphong_${name} vkphong_layers)
-  if(VKPHONG_UNITY_BUILD)
-    set_target_properties(vkphong_${name} PROPERTIES UNITY_BUILD ON)
-  endif()
+  vkphong_unity(vkphong_${name})
 endfunction()
 
 vkphong_layer(util SOURCES ${VKPHONG_UTIL_SOURCES} LINKS glm::glm)
@@ -166,6 +178,7 @@ if(meshoptimizer_FOUND)  # the bench's --vertex-cache
   target_compile_definitions(vkphong_bench PRIVATE VKPHONG_HAVE_MESHOPTIMIZER)
 endif()
 vkphong_layer(regress SOURCES ${VKPHONG_REGRESS_SOURCES} LINKS vkphong_scene)
+vkphong_cold(vkphong_regress)
 # Everything but the command line: what the tests link.
 add_library(vkphong_core INTERFACE)
 target_link_libraries(vkphong_core INTERFACE vkphong_bench vkphong_regress)
@@ -173,9 +186,8 @@ target_link_libraries(vkphong_core INTERFACE vkphong_bench vkphong_regress)
 add_executable(vkphong ${VKPHONG_CLI_SOURCES})
 target_link_libraries(vkphong PRIVATE vkphong_core)
 add_dependencies(vkphong vkphong_layers)
-if(VKPHONG_UNITY_BUILD)
-  set_target_properties(vkphong PROPERTIES UNITY_BUILD ON)
-endif()
+vkphong_unity(vkphong)
+vkphong_cold(vkphong)
 
 # The git commit vkphong --version names (cmake/build_info.cmake).
 include(cmake/build_info.cmake)

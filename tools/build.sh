@@ -19,6 +19,12 @@ config=(-DCMAKE_BUILD_TYPE=Release -DVKPHONG_UNITY_BUILD=ON)  # unity batches: C
 if command -v ccache >/dev/null; then
   config+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 fi
+# Ninja for a new build folder (setup.sh's render job installs it): it starts each
+# compile as soon as its inputs exist, and spends less CPU than make on its own
+# bookkeeping. An existing folder keeps the generator it was configured with.
+if [ ! -f "$build/CMakeCache.txt" ] && command -v ninja >/dev/null; then
+  config+=(-G Ninja)
+fi
 cmake -S "$root" -B "$build" "${config[@]}" >/dev/null
 targets=()
 for t in "$@"; do targets+=(--target "$t"); done

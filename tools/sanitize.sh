@@ -23,8 +23,11 @@ bash "$root/tools/setup.sh" sanitize
 # -g1 (line tables): all ASan/UBSan reports need for file:line, at about half the
 # compile time of -g (tinygltf_impl.cpp: 55 s user against 102 s).
 flags="-O1 -g1 -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
+# Ninja for a new build folder, as tools/build.sh.
+generator=()
+[ ! -f "$build/CMakeCache.txt" ] && command -v ninja >/dev/null && generator=(-G Ninja)
 # Build type "Sanitize" has no flags of its own: CMAKE_CXX_FLAGS is the whole story.
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS="$flags" -DVKPHONG_UNITY_BUILD=ON \
+cmake -S "$root" -B "$build" "${generator[@]}" -DCMAKE_BUILD_TYPE=Sanitize -DCMAKE_CXX_FLAGS="$flags" -DVKPHONG_UNITY_BUILD=ON \
       -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
 cmake --build "$build" -j"$(nproc)" >/dev/null
 

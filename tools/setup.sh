@@ -10,7 +10,7 @@
 set -euo pipefail
 
 render=(
-  g++ make cmake pkg-config  # not build-essential: its dpkg-dev (2 MB with its deps) is needed only to package
+  g++ make cmake ninja-build pkg-config  # not build-essential: its dpkg-dev (2 MB with its deps) is needed only to package
   mesa-vulkan-drivers libvulkan-dev  # lavapipe, the Vulkan loader and headers
   glslang-tools  # glslangValidator: GLSL -> SPIR-V at build time
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
