@@ -21,6 +21,7 @@
 #include "image/flip_compare.h"
 #include "image/flip_heatmap.h"
 #include "scene/image_decode.h"
+#include "util/error.h"
 
 namespace vkphong {
 namespace {
@@ -175,6 +176,44 @@ TEST(Flip, RowsTheSameInBothImagesAreSkippedExactly) {
     }
   EXPECT_GT(inside, 1.0);   // the patch is seen
   EXPECT_EQ(outside, 0.0);  // beyond the filters' reach nothing is
+}
+
+// A decoded RGBA image is read in place (flip_view, stride 4), not copied:
+// the errors must be those of its R, G, B copied out, to the bit, over
+// several strips (300 columns) and with alpha differing where RGB does not
+// (the skip of same rows then compares alpha too: fewer rows skipped, none wrongly).
+TEST(Flip, RgbaImageReadInPlaceGivesTheCopysErrors) {
+  const int w = 300, h = 40;
+  Image r, t;
+  for (Image* im : {&r, &t}) {
+    im->width = w;
+    im->height = h;
+    im->channels = {"R", "G", "B", "A"};
+    im->pixels.assign(size_t(w) * h * 4, 1.0f);
+  }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < 3; ++c) {
+        const size_t at = (size_t(y) * w + x) * 4 + c;
+        r.pixels[at] = hdr_ref(x % 64, y, c);
+        t.pixels[at] = y < 12 ? r.pixels[at] : hdr_test(x % 64, y, c);  // the top rows the same: skipped
+      }
+  t.pixels[(size_t(5) * w + 7) * 4 + 3] = 0.5f;  // alpha only
+  FlipSettings settings;
+  flip::RgbImage owned_r, owned_t;
+  const flip::RgbView vr = flip_view(r, settings, owned_r), vt = flip_view(t, settings, owned_t);
+  ASSERT_EQ(vr.stride, 4u);
+  ASSERT_TRUE(owned_r.rgb.empty());  // no copy made
+  const flip::RgbImage cr = flip_input(r, settings), ct = flip_input(t, settings);
+  const flip::Exposures x = flip::hdr_exposures(vr), xc = flip::hdr_exposures(cr);
+  ASSERT_EQ(x.start, xc.start);
+  ASSERT_EQ(x.stop, xc.stop);
+  const std::vector<float> in_place = flip::hdr_flip(vr, vt, x), copied = flip::hdr_flip(cr, ct, xc);
+  ASSERT_EQ(in_place, copied);
+  EXPECT_GT(mean_of(in_place), 0.01);
+  t.pixels[(size_t(20) * w + 9) * 4 + 1] = std::nanf("");
+  flip::RgbImage owned;
+  EXPECT_THROW(flip_view(t, settings, owned), Error);
 }
 
 TEST(Flip, StatisticsAreNearestRank) {

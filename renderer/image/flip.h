@@ -8,6 +8,7 @@
 // docs/regression.md says how vkphong uses it.
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
 #include "image/flip_filters.h"
@@ -20,10 +21,23 @@ struct RgbImage {
   std::vector<float> rgb;
 };
 
+// Linear RGB read in place: pixel p's R, G, B are data[p * stride + 0, 1, 2]
+// (a decoded RGBA image is read with stride 4, not copied: 25 MB of fresh
+// memory less per 1080p image, whose first touch costs more than reading it).
+// The caller keeps the pixels alive and sized width * height * stride.
+struct RgbView {
+  int width = 0, height = 0;
+  const float* data = nullptr;
+  std::size_t stride = 3;
+};
+// The image as a view; Error(Input) when it is empty or not width * height * 3 floats.
+RgbView view_of(const RgbImage& image);
+
 // LDR-FLIP: the per-pixel error in [0, 1] (row 0 at the top) of `test` against
 // `reference`, both linear RGB, clamped to [0, 1] first. Same sizes, ppd > 0
 // (checked: Error(Usage) / Error(Input)).
 std::vector<float> ldr_flip(const RgbImage& reference, const RgbImage& test, float ppd = kDefaultPpd);
+std::vector<float> ldr_flip(const RgbView& reference, const RgbView& test, float ppd = kDefaultPpd);
 
 // HDR-FLIP's exposures (in stops): `count` evenly spaced from `start` to `stop`.
 struct Exposures {
@@ -40,10 +54,13 @@ struct Exposures {
 // maps x85 to 0.85; count = max(2, ceil(stop - start)). An all-black
 // reference gives start = stop = 0.
 Exposures hdr_exposures(const RgbImage& reference);
+Exposures hdr_exposures(const RgbView& reference);
 
 // HDR-FLIP: the maximum over `exposures` of LDR-FLIP between the two images
 // scaled by 2^exposure and tone mapped (ACES fit, as the reference implementation).
 std::vector<float> hdr_flip(const RgbImage& reference, const RgbImage& test, const Exposures& exposures,
+                            float ppd = kDefaultPpd);
+std::vector<float> hdr_flip(const RgbView& reference, const RgbView& test, const Exposures& exposures,
                             float ppd = kDefaultPpd);
 
 // The ACES fit as a rational function (c0 x^2 + c1 x + c2) / (c3 x^2 + c4 x + c5),

@@ -74,6 +74,21 @@ flip::RgbImage flip_input(const Image& image, const FlipSettings& settings) {
   return out;
 }
 
+flip::RgbView flip_view(const Image& image, const FlipSettings& settings, flip::RgbImage& owned) {
+  const int r = image.channel_index("R");
+  const bool side_by_side = r >= 0 && image.channel_index("G") == r + 1 && image.channel_index("B") == r + 2;
+  if (settings.mode == FlipMode::Preview || !side_by_side) {
+    owned = flip_input(image, settings);
+    return flip::view_of(owned);
+  }
+  const size_t n = size_t(image.width) * size_t(image.height), nc = image.channels.size();
+  const float* rgb = image.pixels.data() + r;
+  for (size_t p = 0; p < n; ++p)
+    if (!std::isfinite(rgb[p * nc]) || !std::isfinite(rgb[p * nc + 1]) || !std::isfinite(rgb[p * nc + 2]))
+      fail(ErrorKind::Input, "FLIP: the image holds a non-finite value");
+  return {image.width, image.height, rgb, nc};
+}
+
 double statistic_value(const flip::Statistics& s, FlipStatistic which) {
   switch (which) {
     case FlipStatistic::Mean: return s.mean;
@@ -100,7 +115,8 @@ FlipComparison compare_flip(const Image& reference, const Image& test, const Fli
   r.width = reference.width;
   r.height = reference.height;
   r.settings = settings;
-  const flip::RgbImage ref = flip_input(reference, settings), tst = flip_input(test, settings);
+  flip::RgbImage owned_ref, owned_tst;
+  const flip::RgbView ref = flip_view(reference, settings, owned_ref), tst = flip_view(test, settings, owned_tst);
   if (settings.mode == FlipMode::Hdr) {
     r.exposures = flip::hdr_exposures(ref);
     r.error = flip::hdr_flip(ref, tst, r.exposures, settings.ppd);

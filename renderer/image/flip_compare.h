@@ -53,6 +53,11 @@ struct FlipComparison {
 // Error(Input) for missing channels or non-finite values.
 flip::RgbImage flip_input(const Image& image, const FlipSettings& settings);
 
+// The same input without a copy where the image holds R, G, B side by side
+// and `mode` shows them as they are (Hdr, Display): a view of its pixels;
+// else flip_input's copy, kept in `owned`. Checked as flip_input.
+flip::RgbView flip_view(const Image& image, const FlipSettings& settings, flip::RgbImage& owned);
+
 // FLIP of `test` against `reference` (sizes must match: Error(Input)).
 FlipComparison compare_flip(const Image& reference, const Image& test, const FlipSettings& settings,
                             const FlipThresholds& thresholds);

@@ -22,11 +22,12 @@ float tone_map_inverse(float target) {
 
 }  // namespace
 
-Exposures hdr_exposures(const RgbImage& reference) {
-  std::vector<float> lum = huge_page_vector<float>(reference.rgb.size() / 3);
+Exposures hdr_exposures(const RgbView& reference) {
+  std::vector<float> lum = huge_page_vector<float>(size_t(reference.width) * size_t(reference.height));
   float ymax = 0;
   for (size_t p = 0; p < lum.size(); ++p) {
-    lum[p] = luminance({reference.rgb[3 * p], reference.rgb[3 * p + 1], reference.rgb[3 * p + 2]});
+    const float* rgb = reference.data + p * reference.stride;
+    lum[p] = luminance({rgb[0], rgb[1], rgb[2]});
     ymax = std::max(ymax, lum[p]);
   }
   Exposures e;
@@ -47,8 +48,14 @@ Exposures hdr_exposures(const RgbImage& reference) {
   return e;
 }
 
+Exposures hdr_exposures(const RgbImage& reference) { return hdr_exposures(view_of(reference)); }
+
 std::vector<float> hdr_flip(const RgbImage& reference, const RgbImage& test, const Exposures& exposures, float ppd) {
-  std::vector<float> worst = huge_page_vector<float>(reference.rgb.size() / 3, 0.0f);
+  return hdr_flip(view_of(reference), view_of(test), exposures, ppd);
+}
+
+std::vector<float> hdr_flip(const RgbView& reference, const RgbView& test, const Exposures& exposures, float ppd) {
+  std::vector<float> worst = huge_page_vector<float>(size_t(reference.width) * size_t(reference.height), 0.0f);
   const int n = std::max(2, exposures.count);
   const float step = (exposures.stop - exposures.start) / float(n - 1);
   for (int i = 0; i < n; ++i)

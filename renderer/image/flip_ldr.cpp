@@ -42,11 +42,12 @@ Kernels folded_kernels(float ppd) {
 }
 
 // A vertical strip of columns [x0, x0 + n), one job: walked top to bottom.
-// 256 columns: the ring of both images (2 x 7 planes x 21 rows) is ~300 KB.
+// 128 columns: the ring of both images (2 x 7 planes x 21 rows) is ~150 KB, and
+// a strip narrower than the image skips more of a render's unchanged background.
 struct Strip {
   int x0, n;
 };
-constexpr int kStripWidth = 256;
+constexpr int kStripWidth = 128;
 
 float clamp01(float v) { return std::min(std::max(v, 0.0f), 1.0f); }
 
@@ -61,11 +62,11 @@ struct PaddedRow {
 float displayed(float v, const ToneMapStep& step) { return clamp01(step.enabled ? aces_tone_map(v * step.scale) : v); }
 
 // The columns [x0 - pad, x0 + n + pad) of a row (clamped to the image) in YCxCz.
-void load_row(const RgbImage& im, int row, const Strip& s, int pad, const ToneMapStep& step, PaddedRow& out) {
+void load_row(const RgbView& im, int row, const Strip& s, int pad, const ToneMapStep& step, PaddedRow& out) {
   const int w = im.width;
-  const float* pixels = &im.rgb[size_t(row) * size_t(w) * 3];
+  const float* pixels = im.data + size_t(row) * size_t(w) * im.stride;
   for (int i = 0; i < s.n + 2 * pad; ++i) {
-    const float* p = pixels + size_t(std::min(std::max(s.x0 + i - pad, 0), w - 1)) * 3;
+    const float* p = pixels + size_t(std::min(std::max(s.x0 + i - pad, 0), w - 1)) * im.stride;
     const Colour c = xyz_to_ycxcz(linear_rgb_to_xyz({displayed(p[0], step), displayed(p[1], step), displayed(p[2], step)}));
     out.y[size_t(i)] = c.x;
     out.cx[size_t(i)] = c.y;
@@ -89,7 +90,7 @@ struct RowRing {
 };
 
 // Filters image row clamp(virtual_row) of the strip horizontally into its slot.
-void filter_row_horizontally(const RgbImage& im, int virtual_row, const Strip& s, const Kernels& k,
+void filter_row_horizontally(const RgbView& im, int virtual_row, const Strip& s, const Kernels& k,
                              const ToneMapStep& step, PaddedRow& scratch, RowRing& ring) {
   load_row(im, std::min(std::max(virtual_row, 0), im.height - 1), s, k.pad, step, scratch);
   const size_t at = size_t(ring.slot(virtual_row)) * size_t(s.n);
@@ -161,11 +162,12 @@ VKPHONG_FLIP_VECTOR_CLONES void row_distances(const FilteredRow& r, const Filter
   }
 }
 
-void check_pair(const RgbImage& reference, const RgbImage& test, float ppd) {
+void check_pair(const RgbView& reference, const RgbView& test, float ppd) {
   if (!(ppd > 0) || !std::isfinite(ppd)) fail(ErrorKind::Usage, "FLIP: pixels per degree must be a number > 0");
-  for (const RgbImage* im : {&reference, &test})
-    if (im->width <= 0 || im->height <= 0 || im->rgb.size() != size_t(im->width) * size_t(im->height) * 3)
+  for (const RgbView* im : {&reference, &test})
+    if (im->width <= 0 || im->height <= 0 || im->data == nullptr || im->stride < 3)
       fail(ErrorKind::Input, "FLIP: an image is empty or malformed");
+  if (reference.stride != test.stride) fail(ErrorKind::Input, "FLIP: the images' pixels are laid out differently");
   if (reference.width != test.width || reference.height != test.height)
     fail(ErrorKind::Input, "FLIP: different sizes: " + std::to_string(reference.width) + "x" +
                                std::to_string(reference.height) + " vs " + std::to_string(test.width) + "x" +
@@ -181,14 +183,16 @@ struct StripSkips {
   std::vector<char> horizontal;  // by virtual row + pad (rows -pad .. h - 1 + pad, clamped)
 };
 
-StripSkips strip_skips(const RgbImage& r, const RgbImage& t, const Strip& s, int pad) {
+// With a stride over 3 the samples between pixels (alpha) are compared too:
+// a row is then skipped less often, never wrongly.
+StripSkips strip_skips(const RgbView& r, const RgbView& t, const Strip& s, int pad) {
   const int w = r.width, h = r.height;
-  const size_t first = size_t(std::max(0, s.x0 - pad)) * 3;
-  const size_t count = size_t(std::min(w, s.x0 + s.n + pad)) * 3 - first;
+  const size_t first = size_t(std::max(0, s.x0 - pad)) * r.stride;
+  const size_t count = size_t(std::min(w, s.x0 + s.n + pad)) * r.stride - first;
   std::vector<int> differing_before(size_t(h + 2 * pad) + 1, 0);  // over virtual rows
   for (int v = -pad; v < h + pad; ++v) {
-    const size_t at = size_t(std::min(std::max(v, 0), h - 1)) * size_t(w) * 3 + first;
-    const bool same = std::memcmp(&r.rgb[at], &t.rgb[at], count * sizeof(float)) == 0;
+    const size_t at = size_t(std::min(std::max(v, 0), h - 1)) * size_t(w) * r.stride + first;
+    const bool same = std::memcmp(r.data + at, t.data + at, count * sizeof(float)) == 0;
     differing_before[size_t(v + pad) + 1] = differing_before[size_t(v + pad)] + (same ? 0 : 1);
   }
   StripSkips k;
@@ -208,7 +212,7 @@ StripSkips strip_skips(const RgbImage& r, const RgbImage& t, const Strip& s, int
 // The strip's rows top to bottom: each step filters the row `pad` below into
 // the rings (the first 2 pad rows before), then the row vertically, and
 // max's its error into `worst`.
-void filter_strip(const RgbImage& reference, const RgbImage& test, const Strip& s, const Kernels& k,
+void filter_strip(const RgbView& reference, const RgbView& test, const Strip& s, const Kernels& k,
                   const ToneMapStep& step, const ColourScale& scale, std::vector<float>& worst) {
   const int slots = 2 * k.pad + 1, w = reference.width, h = reference.height;
   RowRing ring_r(slots, s.n), ring_t(slots, s.n);
@@ -238,7 +242,7 @@ void filter_strip(const RgbImage& reference, const RgbImage& test, const Strip& 
 
 }  // namespace
 
-void ldr_flip_max_into(const RgbImage& reference, const RgbImage& test, float ppd, const ToneMapStep& step,
+void ldr_flip_max_into(const RgbView& reference, const RgbView& test, float ppd, const ToneMapStep& step,
                        std::vector<float>& worst) {
   check_pair(reference, test, ppd);
   const Kernels k = folded_kernels(ppd);
@@ -254,11 +258,21 @@ void ldr_flip_max_into(const RgbImage& reference, const RgbImage& test, float pp
   });
 }
 
-std::vector<float> ldr_flip(const RgbImage& reference, const RgbImage& test, float ppd) {
+RgbView view_of(const RgbImage& image) {
+  if (image.width <= 0 || image.height <= 0 || image.rgb.size() != size_t(image.width) * size_t(image.height) * 3)
+    fail(ErrorKind::Input, "FLIP: an image is empty or malformed");
+  return {image.width, image.height, image.rgb.data(), 3};
+}
+
+std::vector<float> ldr_flip(const RgbView& reference, const RgbView& test, float ppd) {
   std::vector<float> error =
       huge_page_vector<float>(size_t(std::max(0, reference.width)) * size_t(std::max(0, reference.height)), 0.0f);
   ldr_flip_max_into(reference, test, ppd, ToneMapStep{}, error);
   return error;
+}
+
+std::vector<float> ldr_flip(const RgbImage& reference, const RgbImage& test, float ppd) {
+  return ldr_flip(view_of(reference), view_of(test), ppd);
 }
 
 }  // namespace vkphong::flip

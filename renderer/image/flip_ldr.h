@@ -17,7 +17,7 @@ struct ToneMapStep {
 };
 
 // worst[p] = max(worst[p], LDR-FLIP error at p); worst has width * height values.
-void ldr_flip_max_into(const RgbImage& reference, const RgbImage& test, float ppd, const ToneMapStep& step,
+void ldr_flip_max_into(const RgbView& reference, const RgbView& test, float ppd, const ToneMapStep& step,
                        std::vector<float>& worst);
 
 }  // namespace vkphong::flip
