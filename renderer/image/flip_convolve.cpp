@@ -23,14 +23,15 @@ namespace {
 // Outputs are made kConvolveChunk at a time, their sums held in registers
 // over all the taps and stored once: a tap costs two loads, not the three
 // loads and a store of a pass over dst per tap (measured: the convolutions,
-// most of FLIP's time, 1.6-1.9x faster). Per output the taps are summed in
-// the same order as one pass per tap would: the same floats.
+// most of FLIP's time, about 2.5x faster with AVX2). Per output the taps are summed in
+// the same order as one pass per tap would: the same floats. Inlined (always):
+// a call would run the baseline build inside the AVX2 clone.
 constexpr int kConvolveChunk = 16;
 
 // One output: the folded sum, the first tap (pair) assigned, as the chunks do.
 // plus(j) / minus(j): the inputs at +j and -j.
 template <typename Plus, typename Minus>
-inline float folded_sum(const FoldedKernel& k, const Plus& plus, const Minus& minus) {
+[[gnu::always_inline]] inline float folded_sum(const FoldedKernel& k, const Plus& plus, const Minus& minus) {
   const float* w = k.half.data();
   if (k.odd) {
     float s = w[1] * (plus(1) - minus(1));
@@ -44,7 +45,7 @@ inline float folded_sum(const FoldedKernel& k, const Plus& plus, const Minus& mi
 
 // kConvolveChunk outputs at once: p(j) and m(j) point at the chunk's inputs at +j and -j.
 template <typename Plus, typename Minus>
-inline void folded_chunk(const FoldedKernel& k, const Plus& p, const Minus& m, float* dst) {
+[[gnu::always_inline]] inline void folded_chunk(const FoldedKernel& k, const Plus& p, const Minus& m, float* dst) {
   const float* w = k.half.data();
   float acc[kConvolveChunk];
   if (k.odd) {
