@@ -22,10 +22,11 @@ namespace {
 
 // Outputs are made kConvolveChunk at a time, their sums held in registers
 // over all the taps and stored once: a tap costs two loads, not the three
-// loads and a store of a pass over dst per tap (measured: the convolutions,
-// most of FLIP's time, about 2.5x faster with AVX2). Per output the taps are summed in
-// the same order as one pass per tap would: the same floats. Inlined (always):
-// a call would run the baseline build inside the AVX2 clone.
+// loads and a store of a pass over dst per tap (measured: HDR-FLIP of a 1080p
+// render pair 0.59 -> 0.25 s of CPU with the in-place input of flip.h's
+// RgbView). Per output the taps are summed in the same order as one pass per
+// tap would: the same floats. Inlined (always): a call would run the baseline
+// build inside the AVX2 clone.
 constexpr int kConvolveChunk = 16;
 
 // One output: the folded sum, the first tap (pair) assigned, as the chunks do.
