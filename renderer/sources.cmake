@@ -99,6 +99,12 @@ set(VKPHONG_FRAME_SOURCES
   ${_r}/frame/sampled_levels.cpp
   ${_r}/frame/frame_renderer.cpp
   ${_r}/frame/prepared_frame.cpp
+  ${_r}/frame/frame_descriptors.cpp   # PreparedFrame's sets 0 and 1
+  ${_r}/frame/frame_clears.cpp        # PreparedFrame's clear strategy
+  ${_r}/frame/frame_queries.cpp       # PreparedFrame's timestamps and statistics
+  ${_r}/frame/frame_recording.cpp     # PreparedFrame's command buffer
+  ${_r}/frame/draw_recorder.cpp
+  ${_r}/frame/attachment_readback.cpp
   ${_r}/frame/reduced_normals_pass.cpp
   ${_r}/frame/environment_layers.cpp
   ${_r}/frame/environment_pass.cpp

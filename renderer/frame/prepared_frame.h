@@ -73,6 +73,7 @@ class PreparedFrame {
  private:
   void create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout);
   void create_queries();
+  void read_queries(FrameStats& stats) const;  // of the frame draw() waited for
   // Once, before the first frame: every colour image into the layout it keeps
   // between frames, and cleared where the frames' render area does not reach.
   void prepare_attachments();
