@@ -26,6 +26,7 @@ set(VKPHONG_VK_SOURCES
 set(VKPHONG_IMAGE_SOURCES
   ${_r}/image/atomic_file.cpp
   ${_r}/image/exr.cpp
+  ${_r}/image/exr_core_read.cpp
   ${_r}/image/luminance.cpp
   ${_r}/image/png.cpp
   ${_r}/image/tonemap.cpp

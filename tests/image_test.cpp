@@ -16,10 +16,12 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 
 #include "image/atomic_file.h"
 #include "image/exr.h"
+#include "image/exr_core_read.h"
 #include "image/png.h"
 #include "image/tonemap.h"
 #include "util/error.h"
@@ -135,6 +137,44 @@ TEST_F(ImageTest, FloatRoundTripIsBitExactWithAttributes) {
   EXPECT_EQ(file.header().displayWindow(), Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(4, 2)));
   EXPECT_EQ(file.header().channels().findChannel("R")->type, Imf::FLOAT);
   EXPECT_EQ(list(), std::vector<std::string>{"f.exr"});
+}
+
+// A render's layout (one part, float scanlines, data window = display
+// window) is decoded by OpenEXRCore (image/exr_core_read.h), block by block
+// on every core: several ZIP blocks of 16 rows (the last one short), extra
+// channels, read_exr's channel order, every bit. Half channels and a data
+// window inside the display window are left to the C++ path (nullopt).
+TEST_F(ImageTest, RenderLayoutIsDecodedByOpenExrCoreBitExact) {
+  const std::vector<std::string> names = {"A", "B", "G", "R", "depth"};
+  Image image = make_image(37, 70, names);
+  for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = std::sin(float(i) * 0.37f) * float(i % 97);
+  write_exr(path("r.exr"), image, {});
+  const std::optional<Image> fast = read_exr_float_scanlines(path("r.exr"));
+  ASSERT_TRUE(fast.has_value());
+  ASSERT_EQ(fast->width, 37);
+  ASSERT_EQ(fast->height, 70);
+  EXPECT_EQ(fast->channels, (std::vector<std::string>{"R", "G", "B", "A", "depth"}));
+  for (size_t c = 0; c < names.size(); ++c)
+    for (int y = 0; y < 70; ++y)
+      for (int x = 0; x < 37; ++x)
+        ASSERT_EQ(bits(fast->at(x, y, fast->channel_index(names[c]))), bits(image.at(x, y, int(c))))
+            << names[c] << " " << x << "," << y;
+  ExrWriteOptions half;
+  half.half = true;
+  write_exr(path("h.exr"), image, half);
+  EXPECT_FALSE(read_exr_float_scanlines(path("h.exr")).has_value());
+  Imf::Header header(Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(3, 2)), Imath::Box2i(Imath::V2i(1, 1), Imath::V2i(2, 1)));
+  header.channels().insert("G", Imf::Channel(Imf::FLOAT));
+  float values[2] = {5.0f, 6.0f};
+  {
+    Imf::OutputFile out(path("dw.exr").c_str(), header);
+    Imf::FrameBuffer frame;
+    frame.insert("G", Imf::Slice::Make(Imf::FLOAT, values, header.dataWindow(), sizeof(float), 0));
+    out.setFrameBuffer(frame);
+    out.writePixels(1);
+  }
+  EXPECT_FALSE(read_exr_float_scanlines(path("dw.exr")).has_value());
+  EXPECT_FALSE(read_exr_float_scanlines(path("missing.exr")).has_value());
 }
 
 TEST_F(ImageTest, HalfRoundTripWithinPrecisionAndClampCount) {

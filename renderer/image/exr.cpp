@@ -20,10 +20,12 @@
 #include <cstring>
 #include <exception>
 #include <memory>
+#include <optional>
 #include <set>
 #include <thread>
 
 #include "image/atomic_file.h"
+#include "image/exr_core_read.h"
 #include "util/error.h"
 #include "util/input_file.h"
 #include "util/huge_pages.h"
@@ -178,6 +180,10 @@ int channel_rank(const std::string& name) {
 }  // namespace
 
 Image read_exr(const std::string& path) {
+  // A render's layout decoded with OpenEXRCore (exr_core_read.h); anything
+  // else, or anything wrong, the C++ way below, which says what is wrong.
+  close(open_regular_file(path, path));  // as open_input: a FIFO is refused, not waited on
+  if (std::optional<Image> plain = read_exr_float_scanlines(path)) return std::move(*plain);
   const std::unique_ptr<Imf::InputFile> file = open_input(path);
   try {
     const Imf::Header& header = file->header();
