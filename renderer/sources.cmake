@@ -26,6 +26,7 @@ set(VKPHONG_VK_SOURCES
 set(VKPHONG_IMAGE_SOURCES
   ${_r}/image/atomic_file.cpp
   ${_r}/image/exr.cpp
+  ${_r}/image/exr_core_read.cpp
   ${_r}/image/luminance.cpp
   ${_r}/image/png.cpp
   ${_r}/image/tonemap.cpp
@@ -99,6 +100,12 @@ set(VKPHONG_FRAME_SOURCES
   ${_r}/frame/sampled_levels.cpp
   ${_r}/frame/frame_renderer.cpp
   ${_r}/frame/prepared_frame.cpp
+  ${_r}/frame/frame_descriptors.cpp   # PreparedFrame's sets 0 and 1
+  ${_r}/frame/frame_clears.cpp        # PreparedFrame's clear strategy
+  ${_r}/frame/frame_queries.cpp       # PreparedFrame's timestamps and statistics
+  ${_r}/frame/frame_recording.cpp     # PreparedFrame's command buffer
+  ${_r}/frame/draw_recorder.cpp
+  ${_r}/frame/attachment_readback.cpp
   ${_r}/frame/reduced_normals_pass.cpp
   ${_r}/frame/environment_layers.cpp
   ${_r}/frame/environment_pass.cpp
