@@ -12,14 +12,27 @@ namespace vkphong {
 namespace {
 
 // The cost model of docs/bench.md (1080p fits, t0 + a V + b F L): a in ns per
-// vertex, b in ns per fragment and light. t0 is the frame's, not a draw's.
+// vertex, b in ns per fragment and light, and the fixed ms a model adds to the
+// frame, paid once when any draw uses it. Flat, Gouraud and Phong draw the same
+// frame (the same attachments and passes, no geometry stage): none adds a fixed
+// cost (their fitted t0, 4.3, 3.9 and 1.7 ms, differ by less than the fit's
+// residuals, 1.6 ms rms, and at 320x240 flat's and Gouraud's frames of a few
+// triangles are faster than Phong's, not slower). Hybrid and fast-phong add a
+// geometry stage, reduced-normals a G-buffer and two compute passes: their t0
+// minus Phong's. The geometry stage's fixed cost hardly shrinks with the render
+// area (fast-phong on one triangle: ~2.8 ms at 64x60, ~4.5 at 246x230, by the
+// fastest frames), so the 1080p value is kept at every size (an over-estimate
+// on small frames, which keeps the cheaper forward frame).
 struct CostRow {
   ShadingModel model;
-  double a_ns, b_ns;
+  double a_ns, b_ns, fixed_ms;
 };
-constexpr CostRow kCost[] = {{ShadingModel::Flat, 40, 0.12},      {ShadingModel::Gouraud, 42, 0.12},
-                             {ShadingModel::Phong, 22, 2.17},     {ShadingModel::Hybrid, 492, 1.82},
-                             {ShadingModel::FastPhong, 384, 0.36}, {ShadingModel::ReducedNormals, 25, 1.48}};
+constexpr CostRow kCost[] = {{ShadingModel::Flat, 40, 0.12, 0},
+                             {ShadingModel::Gouraud, 42, 0.12, 0},
+                             {ShadingModel::Phong, 22, 2.17, 0},
+                             {ShadingModel::Hybrid, 492, 1.82, 8.4 - 1.7},
+                             {ShadingModel::FastPhong, 384, 0.36, 10.0 - 1.7},
+                             {ShadingModel::ReducedNormals, 25, 1.48, 92.4 - 1.7}};
 
 // The error model: mean FLIP over a draw's pixels against Phong in fp64, as a
 // power of the angle phi its normals turn across a triangle, fitted (as upper
@@ -139,59 +152,102 @@ double predicted_draw_ms(const DrawFeatures& f, ShadingModel model, size_t light
   return 0;
 }
 
+double model_fixed_ms(ShadingModel model) {
+  for (const CostRow& c : kCost)
+    if (c.model == model) return c.fixed_ms;
+  return 0;
+}
+
 namespace {
 
-struct Candidate {
-  ShadingModel model;
-  double flip, ms;  // flip: contribution to the frame mean
-};
+// The model of each draw and the frame's totals, for the models `allowed`
+// (a bit per ShadingModel; Phong always). Greedy: from Phong everywhere
+// (predicted error 0), the switch that saves the most time per unit of added
+// error, while the frame's predicted mean stays within the budget.
+AutoModels greedy_within(const std::vector<std::vector<AutoOption>>& options, unsigned allowed, double budget) {
+  AutoModels r;
+  r.draws.resize(options.size());
+  for (size_t i = 0; i < options.size(); ++i)
+    for (const AutoOption& o : options[i])
+      if (o.model == ShadingModel::Phong) r.draws[i] = o;
+  for (;;) {
+    double best_ratio = 0;
+    size_t best_draw = 0;
+    const AutoOption* best = nullptr;
+    for (size_t i = 0; i < options.size(); ++i)
+      for (const AutoOption& o : options[i]) {
+        if (!(allowed & (1u << unsigned(o.model)))) continue;
+        const double saving = r.draws[i].ms - o.ms, extra = o.flip - r.draws[i].flip;
+        if (saving <= 0 || r.flip + extra > budget) continue;
+        const double ratio = saving / std::max(extra, 1e-12);
+        if (ratio > best_ratio) best_ratio = ratio, best_draw = i, best = &o;
+      }
+    if (!best) break;
+    r.flip += best->flip - r.draws[best_draw].flip;
+    r.draws[best_draw] = *best;
+  }
+  unsigned used = 0;
+  for (const AutoOption& o : r.draws) used |= 1u << unsigned(o.model), r.draws_ms += o.ms;
+  for (const CostRow& c : kCost)
+    if (used & (1u << unsigned(c.model))) r.fixed_ms += c.fixed_ms;
+  return r;
+}
 
 }  // namespace
+
+AutoModels choose_auto_models(const std::vector<std::vector<AutoOption>>& options, double budget) {
+  // Every set of models with Phong (the fallback) in it: the greedy within the
+  // set, the set's fixed costs added once; the cheapest frame wins (ties: the
+  // first, fewer models). 2^5 sets at most, each greedy over the draws.
+  std::vector<ShadingModel> offered;
+  for (const auto& draw : options)
+    for (const AutoOption& o : draw)
+      if (o.model != ShadingModel::Phong && std::find(offered.begin(), offered.end(), o.model) == offered.end())
+        offered.push_back(o.model);
+  std::optional<AutoModels> best;
+  for (unsigned set = 0; set < (1u << offered.size()); ++set) {
+    unsigned allowed = 1u << unsigned(ShadingModel::Phong);
+    for (size_t k = 0; k < offered.size(); ++k)
+      if (set & (1u << k)) allowed |= 1u << unsigned(offered[k]);
+    AutoModels r = greedy_within(options, allowed, budget);
+    if (!best || r.draws_ms + r.fixed_ms < best->draws_ms + best->fixed_ms - 1e-12) best = std::move(r);
+  }
+  return *best;
+}
 
 AutoShading decide_auto_shading(const Scene& scene, const Camera& camera, int width, int height, double budget) {
   const auto start = std::chrono::steady_clock::now();
   AutoShading d;
   d.budget = budget;
   const double frame_pixels = double(width) * double(height);
-  std::vector<std::vector<Candidate>> options(scene.primitives.size());
+  const size_t lights = scene.lights.size();
+  std::vector<std::vector<AutoOption>> options(scene.primitives.size());
   for (size_t i = 0; i < scene.primitives.size(); ++i) {
     const Primitive& p = scene.primitives[i];
     const DrawFeatures f = draw_features(scene, p, camera, width, height);
     DrawChoice c;
     c.draw = p.name;
-    c.predicted_ms = predicted_draw_ms(f, ShadingModel::Phong, scene.lights.size());
-    d.phong_ms += c.predicted_ms;
+    d.phong_ms += predicted_draw_ms(f, ShadingModel::Phong, lights);
     if (!f.untrusted.empty()) {
       c.note = "Phong: no trusted prediction (" + f.untrusted + ")";
+      options[i].push_back({ShadingModel::Phong, 0, predicted_draw_ms(f, ShadingModel::Phong, lights)});
     } else {
       for (const ErrorRow& e : kError)
         if (!(e.model == ShadingModel::Flat && f.colour_varies))
           options[i].push_back({e.model, predicted_draw_flip(f, e.model) * f.pixels / frame_pixels,
-                                predicted_draw_ms(f, e.model, scene.lights.size())});
+                                predicted_draw_ms(f, e.model, lights)});
     }
     d.draws.push_back(c);
   }
-  // Greedy: from Phong everywhere (predicted error 0), take the switch that
-  // saves the most time per unit of added error, while the frame stays within E.
-  double spent = 0;
-  for (;;) {
-    double best_ratio = 0;
-    size_t best_draw = 0;
-    const Candidate* best = nullptr;
-    for (size_t i = 0; i < options.size(); ++i)
-      for (const Candidate& o : options[i]) {
-        const double saving = d.draws[i].predicted_ms - o.ms, extra = o.flip - d.draws[i].predicted_flip;
-        if (saving <= 0 || spent + extra > budget) continue;
-        const double ratio = saving / std::max(extra, 1e-12);
-        if (ratio > best_ratio) best_ratio = ratio, best_draw = i, best = &o;
-      }
-    if (!best) break;
-    spent += best->flip - d.draws[best_draw].predicted_flip;
-    d.draws[best_draw].model = best->model;
-    d.draws[best_draw].predicted_flip = best->flip;
-    d.draws[best_draw].predicted_ms = best->ms;
+  const AutoModels chosen = choose_auto_models(options, budget);
+  for (size_t i = 0; i < d.draws.size(); ++i) {
+    d.draws[i].model = chosen.draws[i].model;
+    d.draws[i].predicted_flip = chosen.draws[i].flip;
+    d.draws[i].predicted_ms = chosen.draws[i].ms;
   }
-  for (const DrawChoice& c : d.draws) d.predicted_flip += c.predicted_flip, d.predicted_ms += c.predicted_ms;
+  d.predicted_flip = chosen.flip;
+  d.fixed_ms = chosen.fixed_ms;
+  d.predicted_ms = chosen.draws_ms + chosen.fixed_ms;
   d.decide_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return d;
 }
@@ -235,8 +291,9 @@ std::string explain(const AutoShading& d) {
     s += line;
   }
   std::snprintf(line, sizeof line,
-                "auto (budget %.3g): predicted frame FLIP %.3g, draws %.3g ms (all Phong: %.3g ms); decided in %.3g ms\n",
-                d.budget, d.predicted_flip, d.predicted_ms, d.phong_ms, d.decide_ms);
+                "auto (budget %.3g): predicted frame FLIP %.3g, %.3g ms with %.3g ms of the models' fixed costs (all "
+                "Phong: %.3g ms); decided in %.3g ms\n",
+                d.budget, d.predicted_flip, d.predicted_ms, d.fixed_ms, d.phong_ms, d.decide_ms);
   return s + line;
 }
 

@@ -45,7 +45,8 @@ struct DrawChoice {
 struct AutoShading {
   double budget = 0;
   std::vector<DrawChoice> draws;  // by primitive index
-  double predicted_flip = 0, predicted_ms = 0;
+  // predicted_ms: the draws' ms plus fixed_ms, the fixed costs of the models used (each once).
+  double predicted_flip = 0, predicted_ms = 0, fixed_ms = 0;
   double phong_ms = 0;             // the cost model's frame for all-Phong, for comparison
   double decide_ms = 0;            // the time the decision took
 };
@@ -55,6 +56,26 @@ DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera&
 // The predicted mean FLIP over the draw's own pixels, and its GPU ms, for `model`.
 double predicted_draw_flip(const DrawFeatures& f, ShadingModel model);
 double predicted_draw_ms(const DrawFeatures& f, ShadingModel model, size_t lights);
+
+// The fixed GPU ms a model adds to the frame, paid once when any draw uses it
+// (0 for flat, Gouraud and Phong: the same frame; docs/bench.md).
+double model_fixed_ms(ShadingModel model);
+
+// One model a draw may take: its contribution to the frame's mean FLIP, its GPU ms.
+struct AutoOption {
+  ShadingModel model = ShadingModel::Phong;
+  double flip = 0, ms = 0;
+};
+struct AutoModels {
+  std::vector<AutoOption> draws;  // the option each draw got
+  double flip = 0, draws_ms = 0, fixed_ms = 0;
+};
+
+// Per draw, one of its options (each draw's list holds Phong, at error 0),
+// keeping the sum of the flips within the budget and minimising the draws' ms
+// plus the fixed ms of each model used: the greedy of decide_auto_shading over
+// every set of models that holds Phong, the cheapest frame taken.
+AutoModels choose_auto_models(const std::vector<std::vector<AutoOption>>& options, double budget);
 
 AutoShading decide_auto_shading(const Scene& scene, const Camera& camera, int width, int height, double budget);
 
