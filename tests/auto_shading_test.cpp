@@ -105,6 +105,76 @@ TEST(AutoShading, NoTrustedPredictionFallsBackToPhongAndSaysWhy) {
   EXPECT_NE(d.draws[0].note.find("exponent"), std::string::npos) << d.draws[0].note;
 }
 
+TEST(AutoShading, AModelsFixedCostIsPaidOnceAndOnlyWhenItPays) {
+  // Per draw: Phong 2 ms at error 0, fast-phong 1 ms at 0.001 of the frame's
+  // mean FLIP. Fast-phong saves 1 ms a draw and costs the frame its fixed
+  // model_fixed_ms (8.3 ms) once: one draw keeps Phong, twenty take fast-phong
+  // (20 - 8.3 ms saved), and twenty within a budget that lets only five switch
+  // keep Phong (5 < 8.3 ms).
+  const double fixed = model_fixed_ms(ShadingModel::FastPhong);
+  ASSERT_GT(fixed, 5.0);
+  ASSERT_LT(fixed, 20.0);
+  EXPECT_EQ(model_fixed_ms(ShadingModel::Phong), 0.0);
+  const std::vector<AutoOption> draw = {{ShadingModel::Phong, 0, 2.0}, {ShadingModel::FastPhong, 0.001, 1.0}};
+  AutoModels one = choose_auto_models({draw}, 0.01);
+  ASSERT_EQ(one.draws.size(), 1u);
+  EXPECT_EQ(one.draws[0].model, ShadingModel::Phong);
+  EXPECT_DOUBLE_EQ(one.draws_ms + one.fixed_ms, 2.0);
+
+  const std::vector<std::vector<AutoOption>> twenty(20, draw);
+  AutoModels many = choose_auto_models(twenty, 0.05);
+  for (const AutoOption& o : many.draws) EXPECT_EQ(o.model, ShadingModel::FastPhong);
+  EXPECT_DOUBLE_EQ(many.fixed_ms, fixed);  // once, not per draw
+  EXPECT_NEAR(many.draws_ms + many.fixed_ms, 20.0 + fixed, 1e-9);
+  EXPECT_NEAR(many.flip, 0.02, 1e-12);
+
+  AutoModels tight = choose_auto_models(twenty, 0.005);
+  for (const AutoOption& o : tight.draws) EXPECT_EQ(o.model, ShadingModel::Phong);
+  EXPECT_EQ(tight.flip, 0.0);
+
+  // A model with no fixed cost is taken where it saves anything, beside Phong.
+  std::vector<std::vector<AutoOption>> mixed = {draw, {{ShadingModel::Phong, 0, 2.0}, {ShadingModel::Gouraud, 0.004, 1.9}}};
+  AutoModels m = choose_auto_models(mixed, 0.01);
+  EXPECT_EQ(m.draws[0].model, ShadingModel::Phong);
+  EXPECT_EQ(m.draws[1].model, ShadingModel::Gouraud);
+  EXPECT_EQ(m.fixed_ms, 0.0);
+}
+
+// The decision on `s` at w x w and budget e, with what makes it: fast-phong's
+// draw within the budget and cheaper than Phong's, flat's and Gouraud's over it.
+AutoShading decide_where_only_fast_phong_fits(const Scene& s, int w, double e, double& saving) {
+  const DrawFeatures f = draw_features(s, s.primitives[0], s.cameras[0], w, w);
+  const double share = f.pixels / (double(w) * w), lights = double(s.lights.size());
+  saving = predicted_draw_ms(f, ShadingModel::Phong, lights) - predicted_draw_ms(f, ShadingModel::FastPhong, lights);
+  EXPECT_GT(saving, 0.0);
+  EXPECT_LE(predicted_draw_flip(f, ShadingModel::FastPhong) * share, e);
+  EXPECT_GT(predicted_draw_flip(f, ShadingModel::Gouraud) * share, e);
+  EXPECT_GT(predicted_draw_flip(f, ShadingModel::Flat) * share, e);
+  return decide(s, w, w, e);
+}
+
+TEST(AutoShading, FastPhongOnlyWhereItsDrawsSaveMoreThanItsFixedCost) {
+  // 1,280 triangles at E = 0.005: only fast-phong's predicted error fits (0.0046
+  // of the frame against Gouraud's 0.011). At 256x256 and 16 lights its draw
+  // saves ~0.5 ms against Phong's, less than the geometry stage's fixed cost:
+  // Phong. At 1024x1024 and 64 lights it saves ~50 ms: fast-phong.
+  double saving = 0;
+  const AutoShading small = decide_where_only_fast_phong_fits(sphere(1280, 16, 40), 256, 0.005, saving);
+  EXPECT_LT(saving, model_fixed_ms(ShadingModel::FastPhong));
+  ASSERT_EQ(small.draws.size(), 1u);
+  EXPECT_EQ(small.draws[0].model, ShadingModel::Phong) << explain(small);
+  EXPECT_DOUBLE_EQ(small.predicted_ms, small.phong_ms);
+  EXPECT_EQ(small.fixed_ms, 0.0);
+
+  const AutoShading large = decide_where_only_fast_phong_fits(sphere(1280, 64, 40), 1024, 0.005, saving);
+  EXPECT_GT(saving, model_fixed_ms(ShadingModel::FastPhong));
+  ASSERT_EQ(large.draws.size(), 1u);
+  EXPECT_EQ(large.draws[0].model, ShadingModel::FastPhong) << explain(large);
+  EXPECT_DOUBLE_EQ(large.fixed_ms, model_fixed_ms(ShadingModel::FastPhong));
+  EXPECT_NEAR(large.predicted_ms, large.phong_ms - saving + large.fixed_ms, 1e-9);
+  EXPECT_LE(large.predicted_flip, 0.005);
+}
+
 TEST(AutoShading, ApplyGivesEachDrawItsModelSplittingSharedMaterials) {
   Scene s = sphere(200, 4, 40);
   s.primitives.push_back(s.primitives[0]);
