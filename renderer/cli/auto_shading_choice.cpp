@@ -24,7 +24,7 @@ nlohmann::json auto_shading_json(const AutoShading& d) {
                      {"predicted_ms", c.predicted_ms},
                      {"fallback", c.note.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.note)}});
   return {{"error_budget", d.budget},     {"predicted_flip", d.predicted_flip}, {"predicted_ms", d.predicted_ms},
-          {"all_phong_ms", d.phong_ms},   {"decide_ms", d.decide_ms},           {"draws", draws}};
+          {"fixed_ms", d.fixed_ms},       {"all_phong_ms", d.phong_ms},   {"decide_ms", d.decide_ms},           {"draws", draws}};
 }
 
 }  // namespace vkphong::cli
