@@ -95,8 +95,8 @@ set(VKPHONG_FRAME_SOURCES
   ${_r}/frame/gpu_scene.cpp
   ${_r}/frame/gpu_skin.cpp
   ${_r}/frame/gpu_textures.cpp
+  ${_r}/frame/texel_uses.cpp
   ${_r}/frame/mip_chain.cpp
-  ${_r}/frame/sampled_levels.cpp
   ${_r}/frame/frame_renderer.cpp
   ${_r}/frame/prepared_frame.cpp
   ${_r}/frame/reduced_normals_pass.cpp

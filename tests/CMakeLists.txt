@@ -19,7 +19,6 @@ add_executable(vkphong_unit_tests
   info_json_test.cpp
   lights_camera_test.cpp
   mip_chain_test.cpp
-  sampled_levels_test.cpp
   frame_memory_test.cpp
   normal_fallback_test.cpp
   provoking_layout_test.cpp
@@ -66,7 +65,7 @@ add_executable(vkphong_device_tests
   bench_test.cpp
   texture_alpha_test.cpp
   texture_filtering_test.cpp
-  sampled_levels_render_test.cpp
+  texture_upload_test.cpp
   textured_quads.cpp
   material_maps_test.cpp
   png_data.cpp

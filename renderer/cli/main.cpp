@@ -47,17 +47,28 @@ const char* const kHelp =
 //     freed blocks stay in the heap for the next frame instead of being unmapped
 //     and faulted in again (bench, glmark2's cat: ~800 -> ~0 faults per frame,
 //     21.7 -> 9.8 ms per frame).
+// mmap_threshold and top_pad only for a command that draws frames in a loop
+// (`frame_loop`: bench): beside hugetlb, top_pad alone cost `render` of
+// DamagedHelmet at 512x512 48 MB of peak memory (245 against 197 MB) and
+// mmap_threshold 12 MB, with no measured gain in CPU time for one frame
+// (docs/performance.md, "Textured models").
 // VKPHONG_NO_REEXEC=1 turns it off (to compare).
-void reexec_with_malloc_tunables(char** argv) {
+void reexec_with_malloc_tunables(char** argv, bool frame_loop) {
   if (std::getenv("VKPHONG_NO_REEXEC")) return;
-  static const char* const kTunables[][2] = {{"glibc.malloc.hugetlb", "1"},
-                                             {"glibc.malloc.mmap_threshold", "33554432"},
-                                             {"glibc.malloc.trim_threshold", "1073741824"},
-                                             {"glibc.malloc.top_pad", "67108864"}};
+  struct Tunable {
+    const char* name;
+    const char* value;
+    bool frame_loop_only;
+  };
+  static const Tunable kTunables[] = {{"glibc.malloc.hugetlb", "1", false},
+                                      {"glibc.malloc.mmap_threshold", "33554432", true},
+                                      {"glibc.malloc.trim_threshold", "1073741824", false},
+                                      {"glibc.malloc.top_pad", "67108864", true}};
   const char* current = std::getenv("GLIBC_TUNABLES");
   std::string tunables = current ? current : "";
   bool added = false;
-  for (const auto& [name, value] : kTunables) {
+  for (const auto& [name, value, frame_loop_only] : kTunables) {
+    if (frame_loop_only && !frame_loop) continue;
     if (tunables.find(name) != std::string::npos) continue;  // the user's own setting wins
     tunables += (tunables.empty() ? "" : ":") + std::string(name) + "=" + value;
     added = true;
@@ -74,14 +85,15 @@ struct Command {
   const char* name;
   int (*run)(const std::vector<std::string>&);
   const vkphong::cli::CommandLine& (*command_line)();
-  bool renders;  // re-executes itself with the malloc tunables first
+  bool renders;     // re-executes itself with the malloc tunables first
+  bool frame_loop;  // and those for drawing frames in a loop
 };
 const Command kCommands[] = {
-    {"render", vkphong::cli::render_command, vkphong::cli::render_command_line, true},
-    {"diff", vkphong::cli::diff_command, vkphong::cli::diff_command_line, false},
-    {"regress", vkphong::cli::regress_command, vkphong::cli::regress_command_line, false},
-    {"info", vkphong::cli::info_command, vkphong::cli::info_command_line, false},
-    {"bench", vkphong::cli::bench_command, vkphong::cli::bench_command_line, true},
+    {"render", vkphong::cli::render_command, vkphong::cli::render_command_line, true, false},
+    {"diff", vkphong::cli::diff_command, vkphong::cli::diff_command_line, false, false},
+    {"regress", vkphong::cli::regress_command, vkphong::cli::regress_command_line, false, false},
+    {"info", vkphong::cli::info_command, vkphong::cli::info_command_line, false, false},
+    {"bench", vkphong::cli::bench_command, vkphong::cli::bench_command_line, true, true},
 };
 
 std::vector<const vkphong::cli::CommandLine*> command_lines() {
@@ -100,7 +112,7 @@ std::string one_line(std::string s) {
 int run_command(const std::string& command, const std::vector<std::string>& rest, char** argv) {
   for (const Command& c : kCommands) {
     if (command != c.name) continue;
-    if (c.renders) reexec_with_malloc_tunables(argv);
+    if (c.renders) reexec_with_malloc_tunables(argv, c.frame_loop);
     return c.run(rest);
   }
   throw vkphong::Error(vkphong::ErrorKind::Usage, "unknown command \"" + command + "\" (see vkphong --help)");

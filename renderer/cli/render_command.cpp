@@ -298,8 +298,10 @@ int render_command(const std::vector<std::string>& argv) {
   auto since_start = [&] {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   };
-  const GltfSource source(scene_path, load);
-  Scene scene = source.scene_at(load.animation, frames[0].time);
+  GltfSource source(scene_path, load);
+  // Frame 0 takes the texels (no copy); the renderer frees them as it uploads
+  // them, and later poses, without texels, draw the textures it keeps.
+  Scene scene = source.take_scene_at(load.animation, frames[0].time);
   {
     InputSet read;
     read.add(scene.source_files);  // the buffers and images too
@@ -342,6 +344,7 @@ int render_command(const std::vector<std::string>& argv) {
     FrameRendererOptions options;
     if (!args.flag("--no-cache")) options.pipeline_cache_path = PipelineCache::default_path(ctx);
     FrameRenderer renderer(ctx, options);
+    renderer.take_textures(scene);
     device_ms = since_start();
     for (size_t i = 0; i < frames.size(); ++i) {
       if (i > 0) {  // frame 0's scene is the one loaded; a previous frame's outputs are committed

@@ -4,6 +4,8 @@
 #include <cstdio>
 
 #include "frame/environment_layers.h"
+#include "frame/gpu_textures.h"
+#include "frame/texel_uses.h"
 #include "frame/render_target.h"
 #include "scene/camera.h"
 #include "shading/pipeline_cache.h"
@@ -126,6 +128,17 @@ std::unique_ptr<PreparedFrame> FrameRenderer::prepare(const Scene& scene, const 
   kept_textures_ = frame->textures();
   kept_textures_id_ = scene.textures_id;
   return frame;
+}
+
+void FrameRenderer::take_textures(Scene& scene) {
+  if (scene.textures_id == 0 || scene.textures_id == kept_textures_id_) return;
+  keep_textures(std::make_shared<const GpuTextures>(ctx_, scene.textures, texel_uses(scene), GpuTextures::TakeTexels{}),
+                scene.textures_id);
+}
+
+void FrameRenderer::keep_textures(std::shared_ptr<const GpuTextures> textures, uint64_t textures_id) {
+  kept_textures_ = std::move(textures);
+  kept_textures_id_ = textures_id;
 }
 
 RenderResult FrameRenderer::render(const Scene& scene, const RenderSettings& settings) {

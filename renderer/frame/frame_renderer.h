@@ -65,6 +65,14 @@ class FrameRenderer {
 
   RenderResult render(const Scene& scene, const RenderSettings& settings);
 
+  // Uploads `scene`'s textures now, taking their texels (each Texture::rgba
+  // is freed as soon as it is on the device: GpuTextures::TakeTexels), and
+  // keeps them for every frame of the same Scene::textures_id, which then
+  // needs no texels. A scene without an id (0) is left as it is.
+  void take_textures(Scene& scene);
+  // The same with textures uploaded elsewhere: frames of `textures_id` draw `textures`.
+  void keep_textures(std::shared_ptr<const GpuTextures> textures, uint64_t textures_id);
+
   // The frame ready to be drawn repeatedly; `camera`, `width` and `height` are
   // resolved as render() does, and `notes` receives what render() would say.
   std::unique_ptr<PreparedFrame> prepare(const Scene& scene, const RenderSettings& settings, Camera* camera = nullptr,

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "frame/gpu_skin.h"
+#include "frame/texel_uses.h"
 #include "scene/normals.h"
 #include "scene/provoking_layout.h"
 #include "shaders/gpu_types.h"
@@ -103,7 +104,7 @@ const vk::Buffer& GpuScene::vertices_of(const DrawItem& d) const {
 }
 
 GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model,
-                   std::shared_ptr<const GpuTextures> textures, const std::vector<uint32_t>& finest_texture_levels)
+                   std::shared_ptr<const GpuTextures> textures)
     : textures_(std::move(textures)) {
   std::vector<SmoothVertex> smooth;
   std::vector<FlatVertex> flat;
@@ -212,7 +213,7 @@ GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<Sha
   // Also bound as the uniform array of kMaxUniformLights (bindings.glsl), so at least that long.
   lights.resize(std::max<size_t>(lights.size(), gpu::kMaxUniformLights));
   lights_ = vk::Buffer::with_data(ctx, lights, storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-  if (!textures_) textures_ = std::make_shared<const GpuTextures>(ctx, scene.textures, finest_texture_levels);
+  if (!textures_) textures_ = std::make_shared<const GpuTextures>(ctx, scene.textures, texel_uses(scene));
 }
 
 }  // namespace vkphong

@@ -36,11 +36,10 @@ gpu::Material gpu_material(const Material& m);
 class GpuScene {
  public:
   // `textures`: the scene's textures already on the device (an earlier frame
-  // of the same source, Scene::textures_id), else uploaded here, keeping
-  // `finest_texture_levels` per texture (GpuTextures; empty: all).
+  // of the same source, Scene::textures_id, or FrameRenderer::take_textures),
+  // else uploaded here.
   GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model,
-           std::shared_ptr<const GpuTextures> textures = nullptr,
-           const std::vector<uint32_t>& finest_texture_levels = {});
+           std::shared_ptr<const GpuTextures> textures = nullptr);
 
   const std::vector<DrawItem>& draws() const { return draws_; }
   const vk::Buffer& smooth_vertices() const { return smooth_vertices_; }  // SmoothVertex

@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cstring>
+#include <optional>
+#include <stdexcept>
 #include <thread>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include "frame/mip_chain.h"
-#include "frame/sampled_levels.h"
 #include "util/parallel.h"
-#include "shaders/gpu_types.h"
 #include "util/error.h"
 #include "vk/buffer.h"
 #include "vk/barrier.h"
@@ -18,141 +22,283 @@ namespace vkphong {
 namespace {
 
 // glTF sampler enums (OpenGL's values).
-constexpr int kNearest = 9728, kLinear = 9729, kNearestMipmapNearest = 9984, kLinearMipmapNearest = 9985,
-              kNearestMipmapLinear = 9986;
-constexpr int kClampToEdge = 33071, kMirroredRepeat = 33648;
+constexpr int kTexNearest = 9728, kTexNearestMipmapNearest = 9984, kTexLinearMipmapNearest = 9985,
+              kTexNearestMipmapLinear = 9986, kTexLinear = 9729;
+constexpr int kTexClampToEdge = 33071, kTexMirroredRepeat = 33648;
 
 VkSamplerAddressMode address_mode(int wrap) {
-  if (wrap == kClampToEdge) return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  if (wrap == kMirroredRepeat) return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+  if (wrap == kTexClampToEdge) return VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  if (wrap == kTexMirroredRepeat) return VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
   return VK_SAMPLER_ADDRESS_MODE_REPEAT;
 }
 
-bool uses_mipmaps(int min_filter) { return min_filter != kNearest && min_filter != kLinear; }
+bool uses_mipmaps(int min_filter) { return min_filter != kTexNearest && min_filter != kTexLinear; }
+
+// Colour textures are sRGB-encoded: the SRGB format makes the sampler decode
+// before it filters. Data textures (srgb false) are linear UNORM, in one or
+// two channels where the draws read no more (texel_uses.h).
+VkFormat texture_format(const Texture& t, TexelUse use) {
+  if (use == TexelUse::Red) return VK_FORMAT_R8_UNORM;
+  if (use == TexelUse::GreenBlue) return VK_FORMAT_R8G8_UNORM;
+  return t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+}
+
+// The RGBA channels an image of `use` stores, in its channel order.
+std::vector<int> stored_channels(TexelUse use) {
+  if (use == TexelUse::Red) return {0};
+  if (use == TexelUse::GreenBlue) return {1, 2};
+  return {0, 1, 2, 3};
+}
+
+// GreenBlue's image holds G and B in R and G: the view puts them back where the shader reads them.
+VkComponentMapping texel_swizzle(TexelUse use) {
+  if (use == TexelUse::GreenBlue)
+    return {VK_COMPONENT_SWIZZLE_ZERO, VK_COMPONENT_SWIZZLE_R, VK_COMPONENT_SWIZZLE_G, VK_COMPONENT_SWIZZLE_ONE};
+  return {};  // identity
+}
+
+// Level 0: the RGBA8 texels' `stored` channels, row by row into `out`.
+void write_base_level(const Texture& t, const std::vector<int>& stored, const MipLevelView& out) {
+  const size_t row_bytes = size_t(t.width) * 4;
+  for (int y = 0; y < t.height; ++y) {
+    const uint8_t* src = &t.rgba[size_t(y) * row_bytes];
+    uint8_t* dst = out.data + size_t(y) * out.row_pitch;
+    if (stored.size() == 4) {
+      std::memcpy(dst, src, row_bytes);
+      continue;
+    }
+    for (size_t i = 0; i < row_bytes; i += 4)
+      for (int c : stored) *dst++ = src[i + size_t(c)];
+  }
+}
+
+uint32_t texture_levels(const Texture& t) { return uses_mipmaps(t.min_filter) ? full_mip_levels(t.width, t.height) : 1; }
+
+// Whether a linear-tiled image of t's format, size and levels can be sampled here.
+bool linear_sampling_supported(const vk::Context& ctx, const Texture& t, TexelUse use) {
+  VkFormatProperties fp;
+  vkGetPhysicalDeviceFormatProperties(ctx.physical_device(), texture_format(t, use), &fp);
+  const VkFormatFeatureFlags need = VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+  if ((fp.linearTilingFeatures & need) != need) return false;
+  VkImageFormatProperties ip;
+  if (vkGetPhysicalDeviceImageFormatProperties(ctx.physical_device(), texture_format(t, use), VK_IMAGE_TYPE_2D,
+                                               VK_IMAGE_TILING_LINEAR, VK_IMAGE_USAGE_SAMPLED_BIT, 0, &ip) != VK_SUCCESS)
+    return false;
+  return ip.maxMipLevels >= texture_levels(t) && ip.maxExtent.width >= uint32_t(t.width) &&
+         ip.maxExtent.height >= uint32_t(t.height);
+}
+
+// A host-visible, coherent memory type among `bits` (device-local preferred), if any.
+std::optional<uint32_t> host_coherent_type(const vk::Context& ctx, uint32_t bits) {
+  VkPhysicalDeviceMemoryProperties mp;
+  vkGetPhysicalDeviceMemoryProperties(ctx.physical_device(), &mp);
+  const VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  std::optional<uint32_t> found;
+  for (uint32_t i = 0; i < mp.memoryTypeCount; ++i) {
+    const VkMemoryPropertyFlags f = mp.memoryTypes[i].propertyFlags;
+    if (!(bits & (1u << i)) || (f & host) != host) continue;
+    if (f & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT) return i;
+    if (!found) found = i;
+  }
+  return found;
+}
+
+// Gives freed texels back to the system: vkphong's malloc tunables
+// (cli/main.cpp) keep freed memory in the heap for the next frame, and a
+// decoder thread's arena is never reused by the uploads on this thread.
+void return_freed_memory() {
+#if defined(__GLIBC__)
+  malloc_trim(0);
+#endif
+}
 
 }  // namespace
 
-GpuTextures::GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures,
-                         const std::vector<uint32_t>& finest)
+struct GpuTextures::Upload {
+  Entry entry;
+  TexelUse use = TexelUse::All;
+  uint32_t levels = 1;
+  bool linear = false;
+  void* mapped = nullptr;                  // linear: the image's memory
+  vk::Buffer staging;                      // otherwise: every level, one copy region each
+  std::vector<MipLevelView> views;         // level 0 .. levels - 1, in that memory
+  std::vector<VkBufferImageCopy> regions;  // staging's
+};
+
+GpuTextures::GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures, const std::vector<TexelUse>& uses,
+                         bool in_place)
     : device_(ctx.device()) {
-  // The mip chains are the CPU's work: made on every hardware thread, a batch of as many
-  // textures as there are threads at a time, each batch uploaded (in order) and its chains
-  // freed before the next is made. All chains at once would hold a third of every texture's
-  // bytes on the host beside the device's copy (lavapipe's device memory is host memory too).
-  const size_t batch = std::max(1u, std::thread::hardware_concurrency());
-  for (size_t first = 0; first < textures.size(); first += batch) {
-    const size_t count = std::min(batch, textures.size() - first);
-    std::vector<std::vector<MipLevel>> chains(count);
-    const auto errors = parallel_for(count, [&](size_t i) {
-      const Texture& t = textures[first + i];
-      if (uses_mipmaps(t.min_filter)) chains[i] = mip_chain(t.width, t.height, t.rgba, t.srgb);
-    });
-    for (const std::exception_ptr& e : errors)
-      if (e) std::rethrow_exception(e);
-    for (size_t i = 0; i < count; ++i) {
-      const Texture& t = textures[first + i];
-      const uint32_t levels = 1 + uint32_t(chains[i].size());
-      const uint32_t dropped =
-          first + i < finest.size() ? droppable_levels(t.width, t.height, levels, finest[first + i]) : 0;
-      entries_.push_back(upload(ctx, t, chains[i], dropped));
-      chains[i] = {};
-    }
-  }
-  Texture white;
-  white.rgba = {255, 255, 255, 255};
-  white.min_filter = kNearest;
-  white.mag_filter = kNearest;
-  entries_.push_back(upload(ctx, white, {}, 0));
-  for (const Entry& e : entries_) descriptors_.push_back({e.sampler, e.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+  upload_all(ctx, textures, uses, nullptr, in_place);
 }
 
-GpuTextures::Entry GpuTextures::upload(const vk::Context& ctx, const Texture& t, const std::vector<MipLevel>& chain,
-                                       uint32_t dropped) {
-  // Colour textures are sRGB-encoded: the SRGB format makes the sampler
-  // decode before it filters. Data textures (srgb false) are linear UNORM.
-  const VkFormat format = t.srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM;
+GpuTextures::GpuTextures(const vk::Context& ctx, std::vector<Texture>& textures, const std::vector<TexelUse>& uses,
+                         TakeTexels)
+    : device_(ctx.device()) {
+  upload_all(ctx, textures, uses, &textures, true);
+}
+
+void GpuTextures::upload_all(const vk::Context& ctx, const std::vector<Texture>& textures,
+                             const std::vector<TexelUse>& uses, std::vector<Texture>* take, bool in_place) {
   // The mip chain is made on the CPU (frame/mip_chain.h: linear-space
   // averages, exact weights for odd sizes), not with vkCmdBlitImage: a 2:1
   // linear blit drops texels of odd-sized levels, and lavapipe's sRGB blit
   // rounds the average a code off (measured: 0.4962 for 0.5029).
-  const uint32_t levels = 1 + uint32_t(chain.size()) - dropped;
-  // The kept base: the texture itself, or the finest level sampled.
-  const int base_width = dropped ? chain[dropped - 1].width : t.width;
-  const int base_height = dropped ? chain[dropped - 1].height : t.height;
+  // The levels are the CPU's work: a batch of as many textures as there are
+  // hardware threads is written at a time, each into its own upload memory,
+  // and submitted (in order) before the next batch begins.
+  Texture white;
+  white.rgba = {255, 255, 255, 255};
+  white.min_filter = kTexNearest;
+  white.mag_filter = kTexNearest;
+  const size_t count = textures.size() + 1;
+  auto texture = [&](size_t i) -> const Texture& { return i < textures.size() ? textures[i] : white; };
+  auto use_of = [&](size_t i) { return i < uses.size() && i < textures.size() ? uses[i] : TexelUse::All; };
+  const size_t batch = std::max(1u, std::thread::hardware_concurrency());
+  for (size_t first = 0; first < count; first += batch) {
+    const size_t n = std::min(batch, count - first);
+    std::vector<Upload> uploads;
+    for (size_t i = 0; i < n; ++i) {
+      const Texture& t = texture(first + i);
+      const TexelUse use = use_of(first + i);
+      if (use != TexelUse::None &&
+          (t.width <= 0 || t.height <= 0 || t.rgba.size() != size_t(t.width) * size_t(t.height) * 4))
+        throw std::logic_error("GpuTextures: " + t.name + " has no texels (taken by an earlier upload?)");
+      uploads.push_back(use == TexelUse::None ? Upload{}
+                                              : begin_upload(ctx, t, use, in_place && linear_sampling_supported(ctx, t, use)));
+      uploads.back().use = use;
+    }
+    const auto errors = parallel_for(n, [&](size_t i) {
+      const Texture& t = texture(first + i);
+      Upload& u = uploads[i];
+      if (u.use != TexelUse::None) {
+        const std::vector<int> stored = stored_channels(u.use);
+        write_base_level(t, stored, u.views[0]);
+        if (u.levels > 1)
+          mip_chain_into(t.width, t.height, t.rgba.data(), t.srgb,
+                         std::vector<MipLevelView>(u.views.begin() + 1, u.views.end()), stored);
+      }
+      if (take && first + i < textures.size()) std::vector<uint8_t>().swap((*take)[first + i].rgba);
+    });
+    for (const std::exception_ptr& e : errors)
+      if (e) std::rethrow_exception(e);
+    ctx.submit_and_wait([&](VkCommandBuffer cmd) {
+      for (const Upload& u : uploads) {
+        if (u.use == TexelUse::None) continue;
+        const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, u.levels, 0, 1};
+        if (u.linear) {  // written by the host before the submit: visible to it
+          vk::image_barrier(cmd, u.entry.image, all, VK_IMAGE_LAYOUT_PREINITIALIZED, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                            VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT,
+                            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+          continue;
+        }
+        vk::image_barrier(cmd, u.entry.image, all, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                          VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                          VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        vkCmdCopyBufferToImage(cmd, u.staging.handle(), u.entry.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                               uint32_t(u.regions.size()), u.regions.data());
+        vk::image_barrier(cmd, u.entry.image, all, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                          VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+      }
+    });
+    for (size_t i = 0; i < n; ++i) {
+      const bool uploaded = uploads[i].use != TexelUse::None;
+      if (uploaded) finish(texture(first + i), uploads[i]);
+      in_place_.push_back(uploads[i].linear);
+      formats_.push_back(uploaded ? texture_format(texture(first + i), uploads[i].use) : VK_FORMAT_UNDEFINED);
+      entries_.push_back(std::move(uploads[i].entry));
+    }
+    uploads.clear();  // the staging buffers
+    if (take) return_freed_memory();
+  }
+  const Entry& blank = entries_.back();  // the white texture: also what a texture no draw reads binds
+  for (const Entry& e : entries_) {
+    const Entry& bound = e.view ? e : blank;
+    descriptors_.push_back({bound.sampler, bound.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+  }
+}
 
-  Entry e;
+GpuTextures::Upload GpuTextures::begin_upload(const vk::Context& ctx, const Texture& t, TexelUse use, bool linear) {
+  Upload u;
+  u.use = use;
+  u.levels = texture_levels(t);
+  const size_t texel_bytes = stored_channels(use).size();
   VkImageCreateInfo ici{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   ici.imageType = VK_IMAGE_TYPE_2D;
-  ici.format = format;
-  ici.extent = {uint32_t(base_width), uint32_t(base_height), 1};
-  ici.mipLevels = levels;
+  ici.format = texture_format(t, use);
+  ici.extent = {uint32_t(t.width), uint32_t(t.height), 1};
+  ici.mipLevels = u.levels;
   ici.arrayLayers = 1;
   ici.samples = VK_SAMPLE_COUNT_1_BIT;
-  ici.tiling = VK_IMAGE_TILING_OPTIMAL;
-  ici.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-  ici.initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-  VK_CHECK(vkCreateImage(device_, &ici, nullptr, e.image.put({device_})));
+  ici.tiling = linear ? VK_IMAGE_TILING_LINEAR : VK_IMAGE_TILING_OPTIMAL;
+  ici.usage = VK_IMAGE_USAGE_SAMPLED_BIT | (linear ? 0 : VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+  ici.initialLayout = linear ? VK_IMAGE_LAYOUT_PREINITIALIZED : VK_IMAGE_LAYOUT_UNDEFINED;
+  VK_CHECK(vkCreateImage(device_, &ici, nullptr, u.entry.image.put({device_})));
   VkMemoryRequirements req;
-  vkGetImageMemoryRequirements(device_, e.image, &req);
+  vkGetImageMemoryRequirements(device_, u.entry.image, &req);
+  const std::optional<uint32_t> host_type = linear ? host_coherent_type(ctx, req.memoryTypeBits) : std::nullopt;
+  if (linear && !host_type) return begin_upload(ctx, t, use, false);  // not mappable here: through a staging buffer
   VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   mai.allocationSize = req.size;
-  mai.memoryTypeIndex = ctx.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VK_CHECK(vkAllocateMemory(device_, &mai, nullptr, e.memory.put({device_})));
-  VK_CHECK(vkBindImageMemory(device_, e.image, e.memory, 0));
-
-  // Every level in one staging buffer, one copy region each (RGBA8 levels
-  // keep the 4-byte offset alignment a copy needs).
-  size_t bytes = dropped ? 0 : t.rgba.size();
-  for (size_t j = std::max<size_t>(dropped, 1); j <= chain.size(); ++j) bytes += chain[j - 1].rgba.size();
-  vk::Buffer staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-  std::vector<VkBufferImageCopy> regions;
-  size_t offset = 0;
-  auto add = [&](uint32_t level, int w, int h, const std::vector<uint8_t>& rgba) {
-    std::memcpy(static_cast<uint8_t*>(staging.mapped()) + offset, rgba.data(), rgba.size());
+  mai.memoryTypeIndex = host_type ? *host_type : ctx.find_memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+  VK_CHECK(vkAllocateMemory(device_, &mai, nullptr, u.entry.memory.put({device_})));
+  VK_CHECK(vkBindImageMemory(device_, u.entry.image, u.entry.memory, 0));
+  u.linear = linear;
+  int w = t.width, h = t.height;
+  if (linear) {
+    VK_CHECK(vkMapMemory(device_, u.entry.memory, 0, VK_WHOLE_SIZE, 0, &u.mapped));
+    for (uint32_t level = 0; level < u.levels; ++level, w = std::max(1, w / 2), h = std::max(1, h / 2)) {
+      const VkImageSubresource sub{VK_IMAGE_ASPECT_COLOR_BIT, level, 0};
+      VkSubresourceLayout layout;
+      vkGetImageSubresourceLayout(device_, u.entry.image, &sub, &layout);
+      u.views.push_back({w, h, static_cast<uint8_t*>(u.mapped) + layout.offset, size_t(layout.rowPitch)});
+    }
+    return u;
+  }
+  // Every level in one staging buffer, one copy region each, each at a
+  // multiple of 4 bytes (the alignment a copy may need).
+  size_t bytes = 0;
+  for (uint32_t level = 0; level < u.levels; ++level, w = std::max(1, w / 2), h = std::max(1, h / 2)) {
     VkBufferImageCopy region{};
-    region.bufferOffset = offset;
+    region.bufferOffset = bytes;
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
     region.imageExtent = {uint32_t(w), uint32_t(h), 1};
-    regions.push_back(region);
-    offset += rgba.size();
-  };
-  if (!dropped) add(0, t.width, t.height, t.rgba);
-  for (size_t j = std::max<size_t>(dropped, 1); j <= chain.size(); ++j)  // full level j is chain[j - 1]
-    add(uint32_t(j - dropped), chain[j - 1].width, chain[j - 1].height, chain[j - 1].rgba);
-  ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-    vk::image_barrier(cmd, e.image, {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1}, VK_IMAGE_LAYOUT_UNDEFINED,
-                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
-                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    vkCmdCopyBufferToImage(cmd, staging.handle(), e.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                           uint32_t(regions.size()), regions.data());
-    vk::image_barrier(cmd, e.image, {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1},
-                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                      VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-  });
+    u.regions.push_back(region);
+    bytes += (size_t(w) * size_t(h) * texel_bytes + 3) / 4 * 4;
+  }
+  u.staging = vk::Buffer(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+  for (const VkBufferImageCopy& r : u.regions)
+    u.views.push_back({int(r.imageExtent.width), int(r.imageExtent.height),
+                       static_cast<uint8_t*>(u.staging.mapped()) + r.bufferOffset, r.imageExtent.width * texel_bytes});
+  return u;
+}
 
+void GpuTextures::finish(const Texture& t, Upload& u) {
+  if (u.mapped) vkUnmapMemory(device_, u.entry.memory);
+  u.mapped = nullptr;
   VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
-  vci.image = e.image;
+  vci.image = u.entry.image;
   vci.viewType = VK_IMAGE_VIEW_TYPE_2D;
-  vci.format = format;
-  vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, levels, 0, 1};
-  VK_CHECK(vkCreateImageView(device_, &vci, nullptr, e.view.put({device_})));
+  vci.format = texture_format(t, u.use);
+  vci.components = texel_swizzle(u.use);
+  vci.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, u.levels, 0, 1};
+  VK_CHECK(vkCreateImageView(device_, &vci, nullptr, u.entry.view.put({device_})));
 
   VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  sci.magFilter = t.mag_filter == kNearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
-  const bool min_nearest = t.min_filter == kNearest || t.min_filter == kNearestMipmapNearest ||
-                           t.min_filter == kNearestMipmapLinear;
+  sci.magFilter = t.mag_filter == kTexNearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
+  const bool min_nearest = t.min_filter == kTexNearest || t.min_filter == kTexNearestMipmapNearest ||
+                           t.min_filter == kTexNearestMipmapLinear;
   sci.minFilter = min_nearest ? VK_FILTER_NEAREST : VK_FILTER_LINEAR;
-  sci.mipmapMode = (t.min_filter == kNearestMipmapNearest || t.min_filter == kLinearMipmapNearest)
+  sci.mipmapMode = (t.min_filter == kTexNearestMipmapNearest || t.min_filter == kTexLinearMipmapNearest)
                        ? VK_SAMPLER_MIPMAP_MODE_NEAREST
                        : VK_SAMPLER_MIPMAP_MODE_LINEAR;
   sci.addressModeU = address_mode(t.wrap_s);
   sci.addressModeV = address_mode(t.wrap_t);
   sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_REPEAT;
   sci.minLod = 0.0f;
-  sci.maxLod = float(levels - 1);  // NEAREST and LINEAR min filters: the base level only
-  VK_CHECK(vkCreateSampler(device_, &sci, nullptr, e.sampler.put({device_})));
-  return e;
+  sci.maxLod = float(u.levels - 1);  // NEAREST and LINEAR min filters: the base level only
+  VK_CHECK(vkCreateSampler(device_, &sci, nullptr, u.entry.sampler.put({device_})));
 }
 
 }  // namespace vkphong

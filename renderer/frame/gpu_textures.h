@@ -3,9 +3,14 @@
 // linear data; with a *_MIPMAP_* minFilter a full mip chain made on the CPU,
 // frame/mip_chain.h) with its glTF sampler, plus a 1x1 white texture that
 // untextured draws bind (set kSetTexture), so every descriptor is valid.
-// Levels finer than the frame can sample (frame/sampled_levels.h) are made on
-// the host but neither uploaded nor kept: the image starts at the finest level
-// sampled.
+//
+// Where the device can sample a linear-tiled, host-visible image (lavapipe:
+// its device memory is host memory), each level is written straight into the
+// image's memory: no staging buffer, no copy of a level on the host, and the
+// image is the same (tests/texture_upload_test.cpp). Elsewhere the levels go
+// through one staging buffer per texture. Either way the chain of every level
+// is made into that memory, and a few textures at a time (one per hardware
+// thread), so the host holds at most that many textures' upload memory.
 #pragma once
 
 #include <vector>
@@ -13,6 +18,7 @@
 #include <vulkan/vulkan.h>
 
 #include "frame/mip_chain.h"
+#include "frame/texel_uses.h"
 #include "scene/scene.h"
 #include "vk/handle.h"
 
@@ -21,14 +27,28 @@ namespace vk { class Context; }
 
 class GpuTextures {
  public:
-  // `finest`: per texture, the finest level a frame samples (finest_sampled_levels);
-  // empty: every level of every texture.
-  GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures, const std::vector<uint32_t>& finest = {});
+  // `uses`: per texture, what the draws read of it (frame/texel_uses.h), which
+  // picks its format (R8 or R8G8 for one or two channels of linear data) and
+  // leaves out the textures nothing reads; empty: every texture, in RGBA8.
+  // `in_place` false: through staging buffers even where the device could
+  // sample linear images (tests compare the two).
+  GpuTextures(const vk::Context& ctx, const std::vector<Texture>& textures, const std::vector<TexelUse>& uses = {},
+              bool in_place = true);
+  // The same, taking the texels: each texture's `rgba` is freed (left empty)
+  // as soon as its levels are on the device, and the freed memory is given
+  // back to the system, so a texture-heavy file never holds its decoded
+  // images beside their device copies (docs/performance.md, "Textured models").
+  struct TakeTexels {};
+  GpuTextures(const vk::Context& ctx, std::vector<Texture>& textures, const std::vector<TexelUse>& uses, TakeTexels);
   GpuTextures(const GpuTextures&) = delete;
   GpuTextures& operator=(const GpuTextures&) = delete;
 
   // The scene's textures by index, then the white one (last).
   const std::vector<VkDescriptorImageInfo>& descriptors() const { return descriptors_; }
+  // Whether texture i's levels were written in place (linear tiling), and its
+  // image's format (VK_FORMAT_UNDEFINED: not uploaded), for tests.
+  bool written_in_place(size_t i) const { return in_place_[i]; }
+  VkFormat format(size_t i) const { return formats_[i]; }
 
  private:
   struct Entry {  // destroyed in reverse: sampler, view, image, then its memory
@@ -37,12 +57,17 @@ class GpuTextures {
     vk::UniqueImageView view;
     vk::UniqueSampler sampler;
   };
-  // `chain`: levels 1.. of t (empty without mipmaps), made beforehand for every texture at once;
-  // `dropped` of its finest levels (0: the base too) are not uploaded.
-  Entry upload(const vk::Context& ctx, const Texture& t, const std::vector<MipLevel>& chain, uint32_t dropped);
+  struct Upload;  // one texture on its way: gpu_textures.cpp
+  // `take`: the same vector as `textures`, whose texels are freed once uploaded; null: kept.
+  void upload_all(const vk::Context& ctx, const std::vector<Texture>& textures, const std::vector<TexelUse>& uses,
+                  std::vector<Texture>* take, bool in_place);
+  Upload begin_upload(const vk::Context& ctx, const Texture& t, TexelUse use, bool linear);
+  void finish(const Texture& t, Upload& u);
 
   VkDevice device_;
   std::vector<Entry> entries_;  // the scene's, then the white texture
+  std::vector<bool> in_place_;
+  std::vector<VkFormat> formats_;
   std::vector<VkDescriptorImageInfo> descriptors_;
 };
 

@@ -69,7 +69,7 @@ std::vector<Taps> box_taps(int n, int m) {
 // level 1 in float would be 1 GB).
 class LevelBuilder {
  public:
-  LevelBuilder(int w, int h, MipLevel& out)
+  LevelBuilder(int w, int h, const MipLevelView& out)
       : tx_(box_taps(w, out.width)), ty_(box_taps(h, out.height)), out_(out),
         acc_{std::vector<float>(size_t(out.width) * 4, 0.0f), std::vector<float>(size_t(out.width) * 4, 0.0f)},
         filtered_(size_t(out.width) * 4) {}
@@ -104,7 +104,7 @@ class LevelBuilder {
 
  private:
   std::vector<Taps> tx_, ty_;
-  MipLevel& out_;
+  MipLevelView out_;
   std::vector<float> acc_[2];  // output rows next_ and next_ + 1
   std::vector<float> filtered_;
   int next_ = 0;               // the first output row not yet complete
@@ -119,39 +119,56 @@ uint32_t full_mip_levels(int width, int height) {
 }
 
 std::vector<MipLevel> mip_chain(int width, int height, const std::vector<uint8_t>& rgba, bool srgb) {
+  std::vector<MipLevel> levels(full_mip_levels(width, height) - 1);
+  std::vector<MipLevelView> views;
+  int w = width, h = height;
+  for (MipLevel& m : levels) {
+    m.width = w = std::max(1, w / 2);
+    m.height = h = std::max(1, h / 2);
+    m.rgba.resize(size_t(m.width) * size_t(m.height) * 4);
+    views.push_back({m.width, m.height, m.rgba.data(), size_t(m.width) * 4});
+  }
+  mip_chain_into(width, height, rgba.data(), srgb, views);
+  return levels;
+}
+
+void mip_chain_into(int width, int height, const uint8_t* rgba, bool srgb, const std::vector<MipLevelView>& levels,
+                    const std::vector<int>& stored) {
   const SrgbTables& tables = srgb_tables();
   std::array<float, 256> unorm;
   for (int c = 0; c < 256; ++c) unorm[size_t(c)] = c / 255.0f;
   const std::array<float, 256>& colour = srgb ? tables.linear : unorm;  // alpha is always linear
   auto encode_unorm = [](float v) { return uint8_t(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); };
 
-  std::vector<MipLevel> levels(full_mip_levels(width, height) - 1);
+  if (levels.empty()) return;
   std::vector<LevelBuilder> builders;
-  builders.reserve(levels.size());  // they refer to `levels`; neither moves from here on
+  builders.reserve(levels.size());
   int w = width, h = height;
-  for (MipLevel& m : levels) {
-    m.width = std::max(1, w / 2);
-    m.height = std::max(1, h / 2);
-    m.rgba.resize(size_t(m.width) * size_t(m.height) * 4);
+  for (const MipLevelView& m : levels) {
     builders.emplace_back(w, h, m);
     w = m.width;
     h = m.height;
   }
+  const bool all_four = stored == std::vector<int>{0, 1, 2, 3};
   // A completed row of level k + 1 (index k): stored as bytes, passed on to the next level as floats.
   std::function<void(size_t, int, const float*)> emit = [&](size_t k, int row, const float* v) {
-    MipLevel& m = levels[k];
-    uint8_t* out = &m.rgba[size_t(row) * size_t(m.width) * 4];
-    for (int i = 0; i < m.width * 4; i += 4) {
-      for (int c = 0; c < 3; ++c) out[i + c] = srgb ? tables.encode(v[i + c]) : encode_unorm(v[i + c]);
-      out[i + 3] = encode_unorm(v[i + 3]);
+    const MipLevelView& m = levels[k];
+    uint8_t* out = m.data + size_t(row) * m.row_pitch;
+    auto encode = [&](int i, int c) { return c < 3 && srgb ? tables.encode(v[i + c]) : encode_unorm(v[i + c]); };
+    if (all_four) {
+      for (int i = 0; i < m.width * 4; i += 4)
+        for (int c = 0; c < 4; ++c) out[i + c] = encode(i, c);
+    } else {
+      uint8_t* o = out;
+      for (int i = 0; i < m.width * 4; i += 4)
+        for (int c : stored) *o++ = encode(i, c);
     }
     if (k + 1 < levels.size())
       builders[k + 1].add_row(row, v, [&](int r, const float* next) { emit(k + 1, r, next); });
   };
-  if (levels.empty()) return levels;
   std::vector<float> src(size_t(width) * 4);
   for (int y = 0; y < height; ++y) {
-    const uint8_t* s = &rgba[size_t(y) * size_t(width) * 4];
+    const uint8_t* s = rgba + size_t(y) * size_t(width) * 4;
     for (int i = 0; i < width * 4; i += 4) {
       src[size_t(i)] = colour[s[i]];
       src[size_t(i) + 1] = colour[s[i + 1]];
@@ -160,7 +177,6 @@ std::vector<MipLevel> mip_chain(int width, int height, const std::vector<uint8_t
     }
     builders[0].add_row(y, src.data(), [&](int r, const float* v) { emit(0, r, v); });
   }
-  return levels;
 }
 
 }  // namespace vkphong

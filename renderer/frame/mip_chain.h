@@ -9,6 +9,7 @@
 // Sizes follow Vulkan: level k is max(1, floor(w / 2^k)) x max(1, floor(h / 2^k)).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -24,5 +25,21 @@ uint32_t full_mip_levels(int width, int height);
 
 // Levels 1 .. full_mip_levels - 1 of the RGBA8 image (level 0 is the image itself).
 std::vector<MipLevel> mip_chain(int width, int height, const std::vector<uint8_t>& rgba, bool srgb);
+
+// Where one level's RGBA8 texels go: `row_pitch` bytes from a row to the next
+// (an image's mapped memory, frame/gpu_textures.cpp, or a MipLevel's vector).
+struct MipLevelView {
+  int width = 1, height = 1;
+  uint8_t* data = nullptr;
+  size_t row_pitch = 0;
+};
+
+// The same chain written into `levels` (levels 1 .. levels.size(), each of the
+// size above), read from `rgba` (row_pitch width x 4): no copy of any level.
+// Each texel written holds `stored`'s channels of the RGBA texel, in that
+// order ({1, 2}: G then B, one byte each); every channel is filtered on its
+// own, so a stored channel's bytes are those of the RGBA chain.
+void mip_chain_into(int width, int height, const uint8_t* rgba, bool srgb, const std::vector<MipLevelView>& levels,
+                    const std::vector<int>& stored = {0, 1, 2, 3});
 
 }  // namespace vkphong

@@ -15,7 +15,6 @@
 #include "frame/frame_memory.h"
 #include "frame/gpu_scene.h"
 #include "frame/render_area.h"
-#include "frame/sampled_levels.h"
 #include "frame/tiled_lighting.h"
 #include "frame/reduced_normals_pass.h"
 #include "requirements/requirements.h"
@@ -147,14 +146,8 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
     fail(ErrorKind::Device, "--precision fp64 needs shaderFloat64, which " + ctx.device_name() + " lacks");
   // refused before anything is allocated when the attachments cannot fit the device
   check_frame_memory(ctx, width, height, color_format_, int(samples_), settings.aov, !in_place_readback);
-  // Levels are dropped only for textures uploaded for this frame alone (a
-  // sequence's later frames reuse them, seen from elsewhere: RenderSettings).
+  gpu_scene_ = std::make_unique<GpuScene>(ctx, scene, settings.shading, std::move(textures));
   const glm::dmat4 view_proj = projection_matrix(camera, double(width) / height) * view_matrix(camera);
-  const std::vector<uint32_t> finest_levels =
-      settings.drop_unsampled_mip_levels && !textures
-          ? finest_sampled_levels(scene, settings.shading, view_proj, width, height)
-          : std::vector<uint32_t>{};
-  gpu_scene_ = std::make_unique<GpuScene>(ctx, scene, settings.shading, std::move(textures), finest_levels);
   for (const Material& m : scene.materials) {
     std::array<int, gpu::kMapCount> maps;
     for (int s = 0; s < kMapSlotCount; ++s) maps[size_t(s)] = m.maps[s].texture;

@@ -356,8 +356,7 @@ struct GltfSource::Parsed {
   std::vector<Animation> animations;
   std::vector<std::string> animation_warnings;  // read_animations'
   Pose rest;
-  std::vector<Texture> textures;  // convert_textures', copied into each pose's Scene
-  bool textures_taken = false;    // by take_scene_at
+  std::vector<Texture> textures;  // convert_textures', copied into each pose's Scene (no texels once taken)
   uint64_t textures_id = 0;       // Scene::textures_id of every pose
 };
 
@@ -400,14 +399,18 @@ Scene GltfSource::scene_at(const AnimationChoice& choice, double time) const {
 }
 
 Scene GltfSource::take_scene_at(const AnimationChoice& choice, double time) {
-  Scene scene = pose(choice, time, std::move(parsed_->textures));
-  parsed_->textures_taken = true;
-  return scene;
+  std::vector<Texture> taken;
+  for (Texture& kept : parsed_->textures) {  // what later poses keep: the texture without its texels
+    std::vector<uint8_t> rgba = std::move(kept.rgba);
+    kept.rgba = {};
+    taken.push_back(kept);
+    taken.back().rgba = std::move(rgba);
+  }
+  return pose(choice, time, std::move(taken));
 }
 
 Scene GltfSource::pose(const AnimationChoice& choice, double time, std::vector<Texture> textures) const {
   const Parsed& p = *parsed_;
-  if (p.textures_taken) throw std::logic_error("GltfSource: posed again after take_scene_at");
   const std::vector<int> chosen = chosen_animations(choice, p.animations);  // a Usage error, not the file's
   return guarded(p.path, [&] {
     Pose pose = p.rest;

@@ -50,8 +50,10 @@ class GltfSource {
   // The scene with `choice`'s animations applied at `time` seconds (skins
   // and morph targets deformed on the host); the rest pose for none.
   Scene scene_at(const AnimationChoice& choice, double time) const;
-  // The same, giving the Scene the source's textures instead of a copy (a
-  // one-shot load holds no texture twice); the source may not pose again.
+  // The same, giving the Scene the source's texels instead of a copy (a load
+  // holds no texture twice). Later poses have the same textures (sizes,
+  // samplers, Scene::textures_id) without texels (Texture::rgba empty): for a
+  // renderer that keeps the first upload (FrameRenderer::take_textures).
   Scene take_scene_at(const AnimationChoice& choice, double time);
 
  private:

@@ -41,11 +41,6 @@ struct RenderSettings {
   // SceneRequirements::kMaxBakedMaterials; 0: never (tests that need the
   // uniform-buffer arithmetic bit for bit).
   uint32_t max_baked_materials = 1;
-  // Textures keep only the mip levels this frame can sample (frame/sampled_levels.h;
-  // the image within a float ulp). Off by default: the textures a frame uploads
-  // are kept for a sequence's later frames, whose views may sample finer levels,
-  // and on the real files measured it drops nothing (docs/performance.md).
-  bool drop_unsampled_mip_levels = false;
   // Phong past the baked light count: a screen tile drops the point and spot
   // lights whose contribution to it is bounded by this / (their number), so
   // what it drops adds up to at most this per pixel and channel
