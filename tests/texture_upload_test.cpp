@@ -105,8 +105,9 @@ TEST_F(TextureUploadTest, EveryUploadPathAndFormatRendersTheSameImage) {
   expect_same_pixels(reference, render_with(scene, rgba_in_place), "RGBA8 in place");
   const auto narrow_in_place = std::make_shared<const GpuTextures>(*ctx_, scene.textures, uses);
   expect_same_pixels(reference, render_with(scene, narrow_in_place), "R8 / R8G8 in place");
-  if (ctx_->device_name().find("llvmpipe") != std::string::npos)
+  if (ctx_->device_name().find("llvmpipe") != std::string::npos) {
     for (size_t i = 0; i < 3; ++i) EXPECT_TRUE(narrow_in_place->written_in_place(i)) << i << ": lavapipe samples linear images";
+  }
 }
 
 TEST_F(TextureUploadTest, TakenTexelsAreFreedAndLaterPosesDrawTheKeptUpload) {

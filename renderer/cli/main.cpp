@@ -49,8 +49,8 @@ const char* const kHelp =
 //     21.7 -> 9.8 ms per frame).
 // mmap_threshold and top_pad only for a command that draws frames in a loop
 // (`frame_loop`: bench): beside hugetlb, top_pad alone cost `render` of
-// DamagedHelmet at 512x512 48 MB of peak memory (245 against 197 MB) and
-// mmap_threshold 12 MB, with no measured gain in CPU time for one frame
+// DamagedHelmet at 512x512 46 MiB of peak memory (239 against 193 MiB) and
+// mmap_threshold 11 MiB, with no measured gain in CPU time for one frame
 // (docs/performance.md, "Textured models").
 // VKPHONG_NO_REEXEC=1 turns it off (to compare).
 void reexec_with_malloc_tunables(char** argv, bool frame_loop) {

@@ -182,25 +182,7 @@ void GpuTextures::upload_all(const vk::Context& ctx, const std::vector<Texture>&
     for (const std::exception_ptr& e : errors)
       if (e) std::rethrow_exception(e);
     ctx.submit_and_wait([&](VkCommandBuffer cmd) {
-      for (const Upload& u : uploads) {
-        if (u.use == TexelUse::None) continue;
-        const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, u.levels, 0, 1};
-        if (u.linear) {  // written by the host before the submit: visible to it
-          vk::image_barrier(cmd, u.entry.image, all, VK_IMAGE_LAYOUT_PREINITIALIZED, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                            VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT,
-                            VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-          continue;
-        }
-        vk::image_barrier(cmd, u.entry.image, all, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                          VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                          VK_ACCESS_2_TRANSFER_WRITE_BIT);
-        vkCmdCopyBufferToImage(cmd, u.staging.handle(), u.entry.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                               uint32_t(u.regions.size()), u.regions.data());
-        vk::image_barrier(cmd, u.entry.image, all, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                          VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-      }
+      for (const Upload& u : uploads) record_upload(cmd, u);
     });
     for (size_t i = 0; i < n; ++i) {
       const bool uploaded = uploads[i].use != TexelUse::None;
@@ -217,6 +199,26 @@ void GpuTextures::upload_all(const vk::Context& ctx, const std::vector<Texture>&
     const Entry& bound = e.view ? e : blank;
     descriptors_.push_back({bound.sampler, bound.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
   }
+}
+
+void GpuTextures::record_upload(VkCommandBuffer cmd, const Upload& u) {
+  if (u.use == TexelUse::None) return;
+  const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, u.levels, 0, 1};
+  if (u.linear) {  // written by the host before the submit: visible to it
+    vk::image_barrier(cmd, u.entry.image, all, VK_IMAGE_LAYOUT_PREINITIALIZED, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                      VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    return;
+  }
+  vk::image_barrier(cmd, u.entry.image, all, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                    VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                    VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  vkCmdCopyBufferToImage(cmd, u.staging.handle(), u.entry.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         uint32_t(u.regions.size()), u.regions.data());
+  vk::image_barrier(cmd, u.entry.image, all, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                    VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                    VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                    VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 }
 
 GpuTextures::Upload GpuTextures::begin_upload(const vk::Context& ctx, const Texture& t, TexelUse use, bool linear) {

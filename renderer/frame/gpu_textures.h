@@ -62,6 +62,7 @@ class GpuTextures {
   void upload_all(const vk::Context& ctx, const std::vector<Texture>& textures, const std::vector<TexelUse>& uses,
                   std::vector<Texture>* take, bool in_place);
   Upload begin_upload(const vk::Context& ctx, const Texture& t, TexelUse use, bool linear);
+  static void record_upload(VkCommandBuffer cmd, const Upload& u);  // layouts (and the staged copy)
   void finish(const Texture& t, Upload& u);
 
   VkDevice device_;
