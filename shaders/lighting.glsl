@@ -117,32 +117,51 @@ struct Surface {
   bool schlick, transmits;
 };
 
-// One light's contribution. `type` is a constant in specialised builds (one
-// loop per light type), so the branches on it fold away.
-void accumulate(Light light, uint type, Surface s, inout real3 diffuse, inout real3 specular,
-                inout real3 transmitted) {
-  real3 L;
+// One light at s: the direction L towards it, its weight w (intensity x
+// attenuation x spot factor) and N.L. `type` is a constant in specialised
+// builds (one loop per light type), so the branches on it fold away.
+struct LightSample {
+  real3 L, w;
+  real n_dot_l;
+};
+LightSample light_sample(Light light, uint type, Surface s) {
+  LightSample ls;
   real d;
   if (type == kLightDirectional) {
-    L = -real3(light.direction.xyz);
+    ls.L = -real3(light.direction.xyz);
     d = real(0);
   } else {
     real3 to_light = real3(light.position.xyz) - s.P;
     d = length(to_light);
-    L = d > kLightOnSurface ? to_light / d : s.N;
+    ls.L = d > kLightOnSurface ? to_light / d : s.N;
   }
-  real3 w = attenuation(light, type, d) * spot_factor(light, type, L) * real3(light.intensity.rgb);
-  real NdotL = dot(s.N, L);
-  diffuse += w * s.kd * max(NdotL, real(0));
-  if ((kUber || kSpecular) && NdotL > real(0) && s.specular_model != kSpecularNone) {
-    real spec = specular_power(highlight_cosine(s.specular_model, s.N, L, s.V), s.n);
-    real3 weight = (kUber || kSchlick) && s.schlick ? schlick_weight(s.ks, NdotL) : s.ks;
-    specular += w * weight * (spec * terminator_fade(NdotL));
-  }
-  if ((kUber || kTransmission) && s.transmits) {
-    real3 H = transmitted_half_vector(L, s.V, s.eta);
-    transmitted += w * s.kt * specular_power(dot(s.N, H), s.nt);
-  }
+  ls.w = attenuation(light, type, d) * spot_factor(light, type, ls.L) * real3(light.intensity.rgb);
+  ls.n_dot_l = dot(s.N, ls.L);
+  return ls;
+}
+
+bool has_highlight(Surface s, LightSample ls) {
+  return (kUber || kSpecular) && ls.n_dot_l > real(0) && s.specular_model != kSpecularNone;
+}
+// The highlight's and the transmission's terms of one light (read where
+// has_highlight() and s.transmits say they exist).
+real3 highlight_term(Surface s, LightSample ls) {
+  real spec = specular_power(highlight_cosine(s.specular_model, s.N, ls.L, s.V), s.n);
+  real3 weight = (kUber || kSchlick) && s.schlick ? schlick_weight(s.ks, ls.n_dot_l) : s.ks;
+  return ls.w * weight * (spec * terminator_fade(ls.n_dot_l));
+}
+real3 transmission_term(Surface s, LightSample ls) {
+  real3 H = transmitted_half_vector(ls.L, s.V, s.eta);
+  return ls.w * s.kt * specular_power(dot(s.N, H), s.nt);
+}
+
+// One light's contribution.
+void accumulate(Light light, uint type, Surface s, inout real3 diffuse, inout real3 specular,
+                inout real3 transmitted) {
+  LightSample ls = light_sample(light, type, s);
+  diffuse += ls.w * s.kd * max(ls.n_dot_l, real(0));
+  if (has_highlight(s, ls)) specular += highlight_term(s, ls);
+  if ((kUber || kTransmission) && s.transmits) transmitted += transmission_term(s, ls);
 }
 
 #ifdef VKPHONG_TILED_LIGHTS

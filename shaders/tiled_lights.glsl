@@ -42,7 +42,7 @@ uint lane_dword(uint vec4_index) {
 #define VKPHONG_LANE_FLOAT4(w, k) \
   vec4(uintBitsToFloat(subgroupShuffle(w, k)), uintBitsToFloat(subgroupShuffle(w, k + 1u)), \
        uintBitsToFloat(subgroupShuffle(w, k + 2u)), uintBitsToFloat(subgroupShuffle(w, k + 3u)))
-Light tiled_light(uint i) {
+Light tiled_light_words_of(uint i) {
   if (!kLaneLoads)
     return Light(uintBitsToFloat(tiled_light_words[6u * i]), uintBitsToFloat(tiled_light_words[6u * i + 1u]),
                  uintBitsToFloat(tiled_light_words[6u * i + 2u]), uintBitsToFloat(tiled_light_words[6u * i + 3u]),
@@ -55,6 +55,15 @@ Light tiled_light(uint i) {
   l.attenuation = VKPHONG_LANE_FLOAT4(b, 4u);
   l.cone = VKPHONG_LANE_FLOAT4(c, 0u);
   l.kind = uvec4(subgroupShuffle(c, 4u), subgroupShuffle(c, 5u), subgroupShuffle(c, 6u), subgroupShuffle(c, 7u));
+  return l;
+}
+// Light i of type `type`: a point light's intensity sits in its direction's
+// xyz in this buffer (tiled_lighting.cpp; a point light has no direction), so
+// its terms read dwords 0-7 alone, one lane load, unless its attenuation is
+// custom.
+Light tiled_light(uint i, uint type) {
+  Light l = tiled_light_words_of(i);
+  if (type == kLightPoint) l.intensity.rgb = l.direction.xyz;
   return l;
 }
 #undef VKPHONG_LANE_FLOAT4
@@ -74,27 +83,60 @@ uint tile_list() {
 // (and so every lane's lane loads) in step.
 uint tile_word(uint list, uint w) { return subgroupBroadcastFirst(light_tile_bits[list * words_per_tile() + w]); }
 
+// `v` ORed over the 8 lanes of the subgroup, in every lane: constant-index
+// shuffles (one broadcast each on lavapipe, every lane running).
+uint lanes_or(uint v) {
+  uint r = 0u;
+  for (uint k = 0u; k < 8u; ++k) r |= subgroupShuffle(v, k);
+  return r;
+}
+
 // The list's lights of one type (its words [first_word, first_word + words)),
 // light index `first` + bit; the bit count is the same on every lane, so each
-// loop ends for all lanes at once.
-#define VKPHONG_TILED_LOOP(type, first_word, words, first)                                \
-  for (uint w = 0u; w < (words); ++w) {                                                    \
-    uint bits = tile_word(list, (first_word) + w);                                        \
-    while (bits != 0u) {                                                                   \
-      uint i = (first) + 32u * w + uint(findLSB(bits));                                    \
-      bits &= bits - 1u;                                                                   \
-      accumulate(tiled_light(i), type, s, diffuse, specular, transmitted);                 \
-    }                                                                                      \
+// loop ends for all lanes at once. A word's lights are walked twice: first
+// every term but the highlight, noting where a lane's highlight cosine is
+// above the light's skip cosine (Light.position.w of this buffer: below it the
+// highlight is bounded by the frame's error share, docs/lighting.md, "Many
+// lights"); then the highlights of the lights some lane noted. With lane loads
+// the noted bits are shared by the subgroup's lanes; elsewhere every light's
+// highlight is evaluated.
+#define VKPHONG_TILED_LOOP(type, first_word, words, first)                                      \
+  for (uint w = 0u; w < (words); ++w) {                                                          \
+    uint bits = tile_word(list, (first_word) + w), rest = bits, noted = 0u;                      \
+    while (rest != 0u) {                                                                         \
+      uint bit = uint(findLSB(rest));                                                            \
+      rest &= rest - 1u;                                                                         \
+      Light l = tiled_light((first) + 32u * w + bit, type);                                       \
+      LightSample ls = light_sample(l, type, s);                                                 \
+      diffuse += ls.w * s.kd * max(ls.n_dot_l, real(0));                                         \
+      if ((kUber || kTransmission) && s.transmits) transmitted += transmission_term(s, ls);      \
+      bool seen = has_highlight(s, ls) &&                                                        \
+                  highlight_cosine(s.specular_model, s.N, ls.L, s.V) > real(l.position.w);       \
+      noted |= seen ? 1u << bit : 0u;                                                            \
+    }                                                                                            \
+    rest = kLaneLoads ? lanes_or(noted) & bits : bits;                                           \
+    while ((kUber || kSpecular) && rest != 0u) {                                                 \
+      uint bit = uint(findLSB(rest));                                                            \
+      rest &= rest - 1u;                                                                         \
+      LightSample ls = light_sample(tiled_light((first) + 32u * w + bit, type), type, s);          \
+      if (has_highlight(s, ls)) specular += highlight_term(s, ls);                               \
+    }                                                                                            \
   }
 
 // Every light of the list, type by type in the buffer's order (the order the
 // untiled loops add them in); directional lights are never culled.
 void accumulate_tiled(Surface s, inout real3 diffuse, inout real3 specular, inout real3 transmitted) {
   for (uint i = 0u; i < kDirectionalLights; ++i)
-    accumulate(tiled_light(i), kLightDirectional, s, diffuse, specular, transmitted);
+    accumulate(tiled_light(i, kLightDirectional), kLightDirectional, s, diffuse, specular, transmitted);
   uint list = tile_list();
-  VKPHONG_TILED_LOOP(kLightPoint, 0u, point_words(), kDirectionalLights)
-  VKPHONG_TILED_LOOP(kLightSpot, point_words(), words_per_tile() - point_words(), kDirectionalLights + kPointLights)
+  // A loop runs its body at least once on lavapipe (its exit is a mask), so
+  // a type without lights has no loop at all (the condition is a constant).
+  if (kPointLights > 0u) {
+    VKPHONG_TILED_LOOP(kLightPoint, 0u, point_words(), kDirectionalLights)
+  }
+  if (kSpotLights > 0u) {
+    VKPHONG_TILED_LOOP(kLightSpot, point_words(), words_per_tile() - point_words(), kDirectionalLights + kPointLights)
+  }
 }
 #undef VKPHONG_TILED_LOOP
 #endif

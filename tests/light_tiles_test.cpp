@@ -112,6 +112,82 @@ TEST(LightTiles, BoundHoldsAgainstTheReference) {
   EXPECT_GT(tight, 100);
 }
 
+// The highlight's skip cosine (tiled_lights.glsl skips a light's highlight
+// where every lane's R.V or N.H is at most it): against the fp64 reference, at
+// points of a box with any normal and eye, one light's highlight wherever its
+// cosine is at most the skip cosine is within the error, for Phong (n = 40)
+// and Blinn with Schlick's weight (n = 3, W = max(ks, 1)); and attained, within
+// float rounding, by a point light lit head-on at the box's nearest point and
+// seen at exactly the skip cosine, so a cosine too large or too small fails.
+TEST(LightTiles, HighlightSkipCosineBoundsTheSkippedHighlight) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(0.0, 1.0), c(-2.0, 2.0);
+  const std::vector<Material> materials = tile_test_materials();
+  std::vector<gpu::Material> gpu_materials;
+  for (const Material& m : materials) gpu_materials.push_back(gpu_material(m));
+  const HighlightBound all = highlight_bound(gpu_materials), phong_only = highlight_bound({gpu_materials[0]});
+  EXPECT_EQ(all.exponent, 3.0);
+  EXPECT_EQ(all.weight, glm::dvec3(1.0));  // Schlick's max(ks, 1)
+  const double error = 1e-3;
+  int skipped = 0, attained = 0;
+  for (const Light& light : tile_test_lights(rng)) {
+    for (int b = 0; b < 10; ++b) {
+      const glm::dvec3 centre(c(rng), c(rng), c(rng)), half(0.05 + 0.5 * u(rng), 0.05 + 0.5 * u(rng), 0.05 + 0.5 * u(rng));
+      const LightBox box{centre - half, centre + half};
+      const double skip = highlight_skip_cosine(gpu_light(light), box, all, error);
+      ASSERT_TRUE(skip >= 0.0 && skip <= 2.0) << skip;
+      for (int p = 0; p < 200; ++p) {
+        reference::SurfacePoint point;
+        point.position = box.lo + glm::dvec3(u(rng), u(rng), u(rng)) * (box.hi - box.lo);
+        point.normal = random_unit(rng);
+        const glm::dvec3 eye = point.position + (0.5 + 3.0 * u(rng)) * random_unit(rng);
+        const glm::dvec3 L = glm::normalize(light.position - point.position), V = glm::normalize(eye - point.position);
+        for (const Material& m : materials) {
+          const double cosine = m.specular_model == SpecularModel::Phong
+                                    ? glm::dot(2.0 * glm::dot(point.normal, L) * point.normal - L, V)
+                                    : glm::dot(point.normal, glm::normalize(L + V));
+          if (cosine > skip) continue;
+          const glm::dvec3 h = reference::shade(m, {light}, glm::dvec3(0.0), point, eye).specular;
+          ASSERT_LE(std::max({h.x, h.y, h.z}), error * (1.0 + 1e-6)) << light.name << " cosine " << cosine;
+          skipped += cosine > 0.0;
+        }
+      }
+      // Attained: a point light with Phong's highlight (no Schlick), at the nearest point, N = L = R.
+      const double tight = highlight_skip_cosine(gpu_light(light), box, phong_only, error);
+      const glm::dvec3 nearest = glm::clamp(light.position, box.lo, box.hi);
+      if (light.type != LightType::Point || tight <= 0.0 || tight >= 1.0 || glm::distance(nearest, light.position) < 1e-3)
+        continue;
+      reference::SurfacePoint point;
+      point.position = nearest;
+      point.normal = glm::normalize(light.position - nearest);
+      const glm::dvec3 side = glm::normalize(glm::cross(point.normal, random_unit(rng)));
+      const glm::dvec3 V = tight * point.normal + std::sqrt(1.0 - tight * tight) * side;
+      const glm::dvec3 h = reference::shade(materials[0], {light}, glm::dvec3(0.0), point, nearest + V).specular;
+      // Above by at most 1e-3: the GPU light's fp32 fields against the reference's doubles (as
+      // above); below by at most 1e-2: the region's fp32 slack (1e-4 of the box's size) brings
+      // the light nearer by that, the bound up by twice that over d.
+      const double ratio = std::max({h.x, h.y, h.z}) / error;
+      EXPECT_LE(ratio, 1.0 + 1e-3) << light.name;
+      EXPECT_GE(ratio, 0.99) << light.name;
+      ++attained;
+    }
+  }
+  EXPECT_GT(skipped, 1000);
+  EXPECT_GT(attained, 20);
+  // No error allowed, or an exponent of 0: only cosines <= 0 (where the highlight is exactly 0).
+  const gpu::Light near = gpu_light(tile_test_lights(rng)[0]);
+  const LightBox unit{glm::dvec3(-1.0), glm::dvec3(1.0)};
+  EXPECT_EQ(highlight_skip_cosine(near, unit, all, 0.0), 0.0f);
+  HighlightBound flat = all;
+  flat.exponent = 0.0;
+  EXPECT_EQ(highlight_skip_cosine(near, unit, flat, error), 0.0f);
+  // A light whose range misses the box: its highlight is 0 there, always skipped.
+  Light ranged;
+  ranged.position = {10.0, 0.0, 0.0};
+  ranged.range = 1.0;
+  EXPECT_EQ(highlight_skip_cosine(gpu_light(ranged), unit, all, error), 2.0f);
+}
+
 // The bound is attained: for a point light and a material without Schlick's
 // weight or transmission, at the box's point nearest the light, lit head-on
 // (N = L) and seen along the reflection (V = R = N), one light's terms are

@@ -118,6 +118,34 @@ std::optional<glm::dvec3> material_bound(const std::vector<gpu::Material>& mater
   return bound;
 }
 
+HighlightBound highlight_bound(const std::vector<gpu::Material>& materials) {
+  HighlightBound h;
+  for (const gpu::Material& m : materials) {
+    if (m.flags.y != gpu::kShadeLit || m.flags.x == gpu::kSpecularNone) continue;  // --specular keeps "none"
+    glm::dvec3 ks = glm::max(glm::dvec3(m.specular), glm::dvec3(m.refraction.y, m.refraction.z, m.refraction.w));
+    if (m.flags.w != 0u) ks = glm::max(ks, glm::dvec3(1.0));
+    h.weight = glm::max(h.weight, glm::max(ks, 0.0));
+    h.exponent = std::min(h.exponent, double(m.specular.w));
+  }
+  return h;
+}
+
+float highlight_skip_cosine(const gpu::Light& light, const LightBox& geometry, const HighlightBound& highlight,
+                            double error) {
+  const double slack = kRegionSlack * (1.0 + glm::length(geometry.hi - geometry.lo));
+  const LightBox region{geometry.lo - slack, geometry.hi + slack};
+  if (!(error > 0.0)) return 0.0f;  // no error allowed: skip only where c <= 0 (the term is exactly 0 there)
+  const double bound = light_contribution_bound(light, region, highlight.weight);
+  if (bound >= 0.0 && bound <= error) return 2.0f;  // within the share everywhere
+  if (!std::isfinite(bound) || !(highlight.exponent > 0.0)) return 0.0f;  // (a NaN bound too)
+  // bound x c^n <= bound x c^n_min <= error for 0 <= c <= c_min <= 1 and n >= n_min.
+  const double c = std::pow(error / bound, 1.0 / highlight.exponent);
+  if (!(c > 0.0)) return 0.0f;
+  float f = float(std::min(c, 1.0));
+  if (double(f) > c) f = std::nextafter(f, 0.0f);
+  return f;
+}
+
 LightTileGrid cull_light_tiles(const LightTileInputs& in) {
   LightTileGrid g;
   g.columns = uint32_t((in.width + int(gpu::kLightTilePixels) - 1) / int(gpu::kLightTilePixels));

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -53,6 +54,23 @@ double light_contribution_bound(const gpu::Light& light, const LightBox& region,
 // exponent), or where per-vertex colours or per-texel parameter maps could
 // scale kd or ks past the material's factors, or a pbr texel model maps texels to them.
 std::optional<glm::dvec3> material_bound(const std::vector<gpu::Material>& materials, const ShaderFeatures& features);
+
+// What bounds the highlight's term over the lit materials that have one: its
+// weight per channel (ks, or max(ks, 1) with Schlick's) and the smallest
+// exponent n. No such material: weight 0, exponent +infinity.
+struct HighlightBound {
+  glm::dvec3 weight{0.0};
+  double exponent = std::numeric_limits<double>::infinity();
+};
+HighlightBound highlight_bound(const std::vector<gpu::Material>& materials);
+
+// The cosine (R.V or N.H) at or below which one light's highlight is at most
+// `error` at every point of `geometry` (its weight bound there times
+// cosine^exponent, every other factor at most 1), rounded down to a float; 0
+// where no positive cosine is that small (no bound, or an exponent of 0), and
+// 2 (above every cosine) where the highlight's bound alone is within `error`.
+float highlight_skip_cosine(const gpu::Light& light, const LightBox& geometry, const HighlightBound& highlight,
+                            double error);
 
 struct LightTileGrid {
   uint32_t columns = 0, rows = 0;

@@ -56,6 +56,17 @@ TiledLighting::TiledLighting(const vk::Context& ctx, const Scene& scene, const G
     in.material = *material;
     in.error = settings.light_cull_error;
     grid_ = cull_light_tiles(in);
+    // Light.position.w of this copy (unused by the shaders otherwise): the
+    // cosine below which tiled_lights.glsl skips the light's highlight, from
+    // the same per-light share of the error as the lists.
+    const HighlightBound highlight = highlight_bound(gpu_scene.gpu_materials());
+    const uint32_t positional = in.point + in.spot;
+    for (uint32_t i = in.directional; i < count; ++i)
+      padded[i].position.w = highlight_skip_cosine(lights[i], in.geometry, highlight, in.error / positional);
+    // A point light's intensity in its direction's xyz (a point light has
+    // none): its terms then read dwords 0-7 alone (tiled_light()).
+    for (uint32_t i = in.directional; i < in.directional + in.point; ++i)
+      padded[i].direction = glm::vec4(glm::vec3(lights[i].intensity), lights[i].direction.w);
     bits = grid_.bits;
     lane_loads_ = runs_every_lane(ctx);
   }
