@@ -92,8 +92,8 @@ TEST_F(LightTilesRenderTest, WithinTheBoundOfTheReference) {
     const std::vector<PixelReference> refs = phong_reference(scene, s);
     ASSERT_GT(refs.size(), size_t(s.width * s.height / 4));
     EXPECT_LE(excess(exact, refs, 0.0), 0.0) << n << " lights, every light kept";
-    // 2^-12 drops only lights that cannot reach a tile (range, cone): the same image;
-    // 0.05 also lights that can, each bounded by 0.05 / (point + spot lights).
+    // 2^-12 drops lights that cannot reach a tile (range, cone) and skips highlights within
+    // their share; 0.05 also drops lights that can, each bounded by 0.05 / (point + spot lights).
     for (double bound : {1.0 / 4096.0, 0.05}) {
       const Image culled = render_with(s, bound, &scene);
       EXPECT_LE(excess(culled, refs, bound), 0.0) << n << " lights, culled to within " << bound;
