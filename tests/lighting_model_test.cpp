@@ -65,6 +65,10 @@ class LightingModelTest : public DeviceTest {
     settings.shading = model;
     settings.precision = precision;
     settings.aov = aov;
+    // Exact: past the baked light count no light or highlight within an error
+    // share is left out (light_tiles_render_test.cpp tests that bound), so every
+    // layer holds fp32's relative tolerance, also where it is small.
+    settings.light_cull_error = 0.0;
     RenderResult r = render(scene, settings);
     if (loaded) *loaded = std::move(scene);
     return r;

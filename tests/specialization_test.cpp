@@ -151,6 +151,7 @@ TEST_F(SpecializationTest, SpecialisedAndUberPipelinesGiveTheSameImage) {
       settings.height = s.height;
       settings.shading = m;
       settings.aov = true;
+      settings.light_cull_error = 0.0;  // the specialised Phong's tile lists leave nothing out (uber has none)
       const Image specialised = render(scene, settings).image;
       settings.uber = true;
       const Image uber = render(scene, settings).image;
