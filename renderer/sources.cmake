@@ -118,6 +118,14 @@ set(VKPHONG_BENCH_SOURCES
   ${_r}/bench/error_metrics.cpp
   ${_r}/bench/exact_sphere.cpp
   ${_r}/bench/cost_model.cpp
+  ${_r}/bench/time_stats.cpp
+  ${_r}/bench/flops.cpp
+  ${_r}/bench/scene_variants.cpp     # the sweep's points, checked
+  ${_r}/bench/references.cpp
+  ${_r}/bench/run_timing.cpp
+  ${_r}/bench/auto_run.cpp
+  ${_r}/bench/progress.cpp
+  ${_r}/bench/run_fits.cpp
   ${_r}/bench/runner.cpp
   ${_r}/bench/skinning_cost.cpp
   ${_r}/bench/report.cpp)

@@ -6,6 +6,7 @@
 
 #include "bench/cost_model.h"
 #include "bench/error_metrics.h"
+#include "bench/run_fits.h"
 #include "bench/report.h"
 #include "bench/runner.h"
 

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/flops.h"
 #include "bench/procedural.h"
 #include "bench/report.h"
 #include "bench/runner.h"

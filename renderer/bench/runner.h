@@ -15,6 +15,7 @@
 
 #include "bench/cost_model.h"
 #include "bench/error_metrics.h"
+#include "bench/time_stats.h"
 #include "frame/frame_counts.h"
 #include "scene/pose.h"
 #include "scene/scene.h"
@@ -57,9 +58,6 @@ struct BenchOptions {
   // --environment: every run (and the fp64 Phong reference) lit by it too.
   std::shared_ptr<const EnvironmentMap> environment;
 };
-
-struct TimeStats { double median = 0, min = 0, max = 0; };
-TimeStats summarize(std::vector<double> values);
 
 struct RunResult : FrameCounts {  // the counts of the run's last frame
   std::string scene, shading, pipeline, specular, precision;  // pipeline: "specialised" or "uber"
@@ -118,14 +116,5 @@ struct BenchReport {
 
 // Throws vkphong::Error (Usage for bad sweeps or scenes).
 BenchReport run_bench(const vk::Context& ctx, const BenchOptions& options);
-
-// The fits of the report's runs, per shading model (needs >= 4 runs of a model).
-std::vector<BenchReport::Fit> fit_runs(const std::vector<RunResult>& runs);
-
-// Estimated flops of the lighting per frame (see docs/bench.md, "The limit").
-// `gs_primitives`: the triangles fast-phong's geometry shader lit; `lit_pixels`:
-// reduced-normals' shade() evaluations (covered pixels less the interpolated ones).
-double estimate_flops(ShadingModel model, uint64_t vs_invocations, uint64_t fs_invocations, size_t lights,
-                      uint64_t gs_primitives = 0, uint64_t lit_pixels = 0);
 
 }  // namespace vkphong::bench
