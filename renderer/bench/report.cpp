@@ -104,10 +104,11 @@ std::string to_csv(const BenchReport& report) {
   return o.str();
 }
 
-std::string to_table(const BenchReport& report) {
-  std::ostringstream o;
-  o << "device: " << report.device << " (" << report.driver << ")\n";
-  // The text columns as wide as their longest entry (a file path, "reduced-normals/uber", "phong-fp64-mesh").
+namespace {
+
+// One row per run, the text columns as wide as their longest entry.
+void write_runs_table(std::ostringstream& o, const BenchReport& report) {
+  // A file path, "reduced-normals/uber", "phong-fp64-mesh".
   auto shading = [](const RunResult& r) { return r.shading + (r.pipeline == "uber" ? "/uber" : ""); };
   auto reference = [](const RunResult& r) { return r.errors.empty() ? std::string("-") : r.errors[0].reference; };
   size_t scene_w = 5, shading_w = 7, reference_w = 9;  // the headers'
@@ -143,6 +144,11 @@ std::string to_table(const BenchReport& report) {
     std::snprintf(line, sizeof line, " %9s %9s %9s\n", rmse, p99, flip);
     o << line;
   }
+}
+
+// The auto verdicts and the cost-model fits.
+void write_verdicts_and_fits(std::ostringstream& o, const BenchReport& report) {
+  char line[512];
   for (const auto& r : report.runs)
     if (!r.auto_verdict.empty()) o << "auto " << r.scene << " " << r.width << "x" << r.height << ": " << r.auto_verdict << "\n";
   for (const auto& f : report.fits) {
@@ -154,7 +160,11 @@ std::string to_table(const BenchReport& report) {
                   f.fit.samples);
     o << line;
   }
-  // Crossover: Gouraud against Phong at the median run's fragments and lights, extended form.
+}
+
+// Crossover: Gouraud against Phong at the median run's fragments and lights, extended form.
+void write_crossover(std::ostringstream& o, const BenchReport& report) {
+  char line[512];
   const CostFit *g = nullptr, *p = nullptr;
   for (const auto& f : report.fits)
     if (f.fit.per_light_vertex_term) {
@@ -174,6 +184,16 @@ std::string to_table(const BenchReport& report) {
                     (unsigned long long)r.fs_invocations, r.lights);
     o << line;
   }
+}
+
+}  // namespace
+
+std::string to_table(const BenchReport& report) {
+  std::ostringstream o;
+  o << "device: " << report.device << " (" << report.driver << ")\n";
+  write_runs_table(o, report);
+  write_verdicts_and_fits(o, report);
+  write_crossover(o, report);
   return o.str();
 }
 

@@ -21,8 +21,6 @@
 namespace vkphong {
 
 void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout) {
-  const auto& textures = gpu_scene_->textures().descriptors();
-  const uint32_t texture_count = uint32_t(textures.size());
   const uint32_t material_sets = uint32_t(std::max<size_t>(materials_maps_.size(), 1));  // at most one per material
   // Set 0's sizes counted from its rows (shading/descriptor_bindings.h), then set 1's maps.
   const std::vector<VkDescriptorSetLayoutBinding> set0 = set0_layout_bindings(kGraphicsStages);
@@ -38,6 +36,11 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
   dsai.descriptorSetCount = 1;
   dsai.pSetLayouts = &set_layout;
   VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &dsai, &set_));
+  write_set0(set0);
+  create_texture_sets(texture_set_layout);
+}
+
+void PreparedFrame::write_set0(const std::vector<VkDescriptorSetLayoutBinding>& set0) {
   // The buffer behind each of set 0's bindings (the row's type comes from the table).
   struct Set0Buffer {
     uint32_t binding;
@@ -76,9 +79,13 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
   // Every row written exactly once: an unwritten binding is a validation error only when a shader reads it.
   if (const std::string e = write_coverage_error(set0, written); !e.empty()) throw std::logic_error("set 0: " + e);
   vkUpdateDescriptorSets(ctx_.device(), uint32_t(writes.size()), writes.data(), 0, nullptr);
+}
+
+void PreparedFrame::create_texture_sets(VkDescriptorSetLayout texture_set_layout) {
+  const auto& textures = gpu_scene_->textures().descriptors();
   // Set 1: one per distinct combination of maps (materials sharing their
   // textures share a set), each slot its texture or the white one (last).
-  const uint32_t white = texture_count - 1;
+  const uint32_t white = uint32_t(textures.size()) - 1;
   std::map<std::array<uint32_t, gpu::kMapCount>, uint32_t> set_of;
   std::vector<std::array<uint32_t, gpu::kMapCount>> combos;
   for (const auto& maps : materials_maps_) {
@@ -91,6 +98,8 @@ void PreparedFrame::create_descriptors(VkDescriptorSetLayout set_layout, VkDescr
   texture_sets_.resize(combos.size());
   if (!combos.empty()) {
     std::vector<VkDescriptorSetLayout> layouts(combos.size(), texture_set_layout);
+    VkDescriptorSetAllocateInfo dsai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    dsai.descriptorPool = descriptor_pool_;
     dsai.descriptorSetCount = uint32_t(combos.size());
     dsai.pSetLayouts = layouts.data();
     VK_CHECK(vkAllocateDescriptorSets(ctx_.device(), &dsai, texture_sets_.data()));

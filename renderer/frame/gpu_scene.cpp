@@ -102,117 +102,137 @@ const vk::Buffer& GpuScene::vertices_of(const DrawItem& d) const {
   return shading_model_info(d.model).per_triangle_inputs ? flat_vertices_ : smooth_vertices_;
 }
 
-GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model,
-                   std::shared_ptr<const GpuTextures> textures, const std::vector<uint32_t>& finest_texture_levels)
-    : textures_(std::move(textures)) {
+// The host-side streams the scene's draws are built into, uploaded by GpuScene::upload.
+struct GpuSceneStreams {
   std::vector<SmoothVertex> smooth;
   std::vector<FlatVertex> flat;
   std::vector<uint32_t> indices;
   std::vector<glm::vec4> face_normals;
   std::vector<gpu::Instance> instances = {to_gpu_instance(glm::dmat4(1.0))};
-  const bool skinning = has_skinned_primitive(scene);
+  bool skinning = false;
   std::vector<gpu::SkinVertex> smooth_skin, flat_skin;  // parallel to smooth and flat when skinning
+};
 
+namespace {
+
+// A primitive's draw but for its vertices and indices; its instances and face
+// normals appended to the streams.
+DrawItem draw_item_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model,
+                      GpuSceneStreams& streams) {
+  DrawItem d{};
+  d.topology = p.topology;
+  if (!p.instances.empty()) {
+    d.first_instance = uint32_t(streams.instances.size());
+    d.instance_count = uint32_t(p.instances.size());
+    for (const glm::dmat4& m : p.instances) streams.instances.push_back(to_gpu_instance(m));
+  }
+  d.model = shading_of(scene, p, override_model);
+  d.material = p.material;
+  d.double_sided = scene.materials[p.material].double_sided;
+  d.blend = scene.materials[p.material].alpha_mode == AlphaMode::Blend;
+  glm::dvec3 lo(INFINITY), hi(-INFINITY);
+  for (const glm::vec3& v : p.positions) {
+    lo = glm::min(lo, glm::dvec3(v));
+    hi = glm::max(hi, glm::dvec3(v));
+  }
+  if (!p.positions.empty()) d.center = (lo + hi) * 0.5;
+  if (!p.instances.empty()) d.center = instances_center(p, d.center);
+  d.first_triangle = uint32_t(streams.face_normals.size());
+  for (size_t t = 0; t < p.triangle_count(); ++t) streams.face_normals.emplace_back(triangle_normal(p, t), 0.0f);
+  d.first_index = uint32_t(streams.indices.size());
+  d.index_count = uint32_t(p.indices.size());
+  return d;
+}
+
+// Flat: its own stream, each triangle's values on the vertex that provokes it.
+void append_flat_vertices(const Primitive& p, DrawItem& d, GpuSceneStreams& s) {
+  const ProvokingLayout layout = provoking_layout(p.indices, uint32_t(p.positions.size()));
+  d.vertex_offset = int32_t(s.flat.size());
+  for (size_t i = 0; i < layout.source_vertex.size(); ++i) {
+    const uint32_t* tri = &p.indices[3 * size_t(layout.triangle[i])];
+    const glm::vec3 centroid = (p.positions[tri[0]] + p.positions[tri[1]] + p.positions[tri[2]]) / 3.0f;
+    const glm::vec4 color = (color_at(p, tri[0]) + color_at(p, tri[1]) + color_at(p, tri[2])) / 3.0f;
+    const glm::vec4 uv = (uv_at(p, tri[0]) + uv_at(p, tri[1]) + uv_at(p, tri[2])) / 3.0f;
+    const uint32_t source = layout.source_vertex[i];
+    s.flat.push_back({p.skin ? p.skin->positions[source] : p.positions[source],
+                      glm::vec3(s.face_normals[d.first_triangle + layout.triangle[i]]), color, uv, centroid});
+    if (!s.skinning) continue;
+    const uint32_t* corner = &layout.indices[3 * size_t(layout.triangle[i])];
+    const glm::uvec4 corners = glm::uvec4(corner[0], corner[1], corner[2], 0u) + uint32_t(d.vertex_offset);
+    s.flat_skin.push_back(p.skin ? skin_vertex(*p.skin, source, corners) : unskinned_vertex(p.positions[source], corners));
+  }
+  s.indices.insert(s.indices.end(), layout.indices.begin(), layout.indices.end());
+}
+
+// Every other model draws the shared, indexed vertices.
+void append_smooth_vertices(const Primitive& p, DrawItem& d, GpuSceneStreams& s) {
+  d.vertex_offset = int32_t(s.smooth.size());
+  for (size_t i = 0; i < p.positions.size(); ++i) {
+    const uint32_t v = uint32_t(i);
+    if (p.skin)  // the bind pose, skinned by the vertex stage
+      s.smooth.push_back({p.skin->positions[i], p.skin->normals[i], color_at(p, v), uv_at(p, v),
+                          p.skin->tangents.empty() ? glm::vec4(0.0f) : p.skin->tangents[i]});
+    else
+      s.smooth.push_back({p.positions[i], p.normals[i], color_at(p, v), uv_at(p, v), tangent_at(p, v)});
+    if (s.skinning) s.smooth_skin.push_back(p.skin ? skin_vertex(*p.skin, v) : unskinned_vertex(p.positions[i]));
+  }
+  s.indices.insert(s.indices.end(), p.indices.begin(), p.indices.end());
+}
+
+}  // namespace
+
+GpuScene::GpuScene(const vk::Context& ctx, const Scene& scene, std::optional<ShadingModel> override_model,
+                   std::shared_ptr<const GpuTextures> textures, const std::vector<uint32_t>& finest_texture_levels)
+    : textures_(std::move(textures)) {
+  GpuSceneStreams streams;
+  streams.skinning = has_skinned_primitive(scene);
   for (const Primitive& p : scene.primitives) {
-    DrawItem d{};
-    d.topology = p.topology;
-    if (!p.instances.empty()) {
-      d.first_instance = uint32_t(instances.size());
-      d.instance_count = uint32_t(p.instances.size());
-      for (const glm::dmat4& m : p.instances) instances.push_back(to_gpu_instance(m));
-    }
-    d.model = shading_of(scene, p, override_model);
-    d.material = p.material;
-    d.double_sided = scene.materials[p.material].double_sided;
-    d.blend = scene.materials[p.material].alpha_mode == AlphaMode::Blend;
-    glm::dvec3 lo(INFINITY), hi(-INFINITY);
-    for (const glm::vec3& v : p.positions) {
-      lo = glm::min(lo, glm::dvec3(v));
-      hi = glm::max(hi, glm::dvec3(v));
-    }
-    if (!p.positions.empty()) d.center = (lo + hi) * 0.5;
-    if (!p.instances.empty()) d.center = instances_center(p, d.center);
-    d.first_triangle = uint32_t(face_normals.size());
-    for (size_t t = 0; t < p.triangle_count(); ++t)
-      face_normals.emplace_back(triangle_normal(p, t), 0.0f);
-
-    d.first_index = uint32_t(indices.size());
-    d.index_count = uint32_t(p.indices.size());
-    if (shading_model_info(d.model).per_triangle_inputs) {
-      // Flat: its own stream, each triangle's values on the vertex that provokes it.
-      const ProvokingLayout layout = provoking_layout(p.indices, uint32_t(p.positions.size()));
-      d.vertex_offset = int32_t(flat.size());
-      for (size_t i = 0; i < layout.source_vertex.size(); ++i) {
-        const uint32_t* tri = &p.indices[3 * size_t(layout.triangle[i])];
-        const glm::vec3 centroid = (p.positions[tri[0]] + p.positions[tri[1]] + p.positions[tri[2]]) / 3.0f;
-        const glm::vec4 color = (color_at(p, tri[0]) + color_at(p, tri[1]) + color_at(p, tri[2])) / 3.0f;
-        const glm::vec4 uv = (uv_at(p, tri[0]) + uv_at(p, tri[1]) + uv_at(p, tri[2])) / 3.0f;
-        const uint32_t source = layout.source_vertex[i];
-        flat.push_back({p.skin ? p.skin->positions[source] : p.positions[source],
-                        glm::vec3(face_normals[d.first_triangle + layout.triangle[i]]), color, uv, centroid});
-        if (!skinning) continue;
-        const uint32_t* corner = &layout.indices[3 * size_t(layout.triangle[i])];
-        const glm::uvec4 corners = glm::uvec4(corner[0], corner[1], corner[2], 0u) + uint32_t(d.vertex_offset);
-        flat_skin.push_back(p.skin ? skin_vertex(*p.skin, source, corners) : unskinned_vertex(p.positions[source], corners));
-      }
-      indices.insert(indices.end(), layout.indices.begin(), layout.indices.end());
-    } else {
-      // Every other model draws the shared, indexed vertices.
-      d.vertex_offset = int32_t(smooth.size());
-      for (size_t i = 0; i < p.positions.size(); ++i) {
-        const uint32_t v = uint32_t(i);
-        if (p.skin)  // the bind pose, skinned by the vertex stage
-          smooth.push_back({p.skin->positions[i], p.skin->normals[i], color_at(p, v), uv_at(p, v),
-                            p.skin->tangents.empty() ? glm::vec4(0.0f) : p.skin->tangents[i]});
-        else
-          smooth.push_back({p.positions[i], p.normals[i], color_at(p, v), uv_at(p, v), tangent_at(p, v)});
-        if (skinning) smooth_skin.push_back(p.skin ? skin_vertex(*p.skin, v) : unskinned_vertex(p.positions[i]));
-      }
-      indices.insert(indices.end(), p.indices.begin(), p.indices.end());
-    }
+    DrawItem d = draw_item_of(scene, p, override_model, streams);
+    if (shading_model_info(d.model).per_triangle_inputs) append_flat_vertices(p, d, streams);
+    else append_smooth_vertices(p, d, streams);
     if (d.index_count) draws_.push_back(d);
   }
 
-  std::vector<gpu::Material> materials;
-  for (const Material& m : scene.materials) materials.push_back(to_gpu(m));
+  for (const Material& m : scene.materials) gpu_materials_.push_back(to_gpu(m));
   // By type, in kLightTypes' order: the specialised shaders loop over each
   // type with a constant count (shaders/lighting.glsl).
-  std::vector<gpu::Light> lights;
   for (const LightTypeInfo& type : kLightTypes)
     for (const Light& l : scene.lights)
-      if (l.type == type.type) lights.push_back(to_gpu(l));
-  light_count_ = uint32_t(lights.size());
-  gpu_lights_ = lights;
-  gpu_materials_ = materials;
+      if (l.type == type.type) gpu_lights_.push_back(to_gpu(l));
+  light_count_ = uint32_t(gpu_lights_.size());
+  upload(ctx, scene, streams);
+  if (!textures_) textures_ = std::make_shared<const GpuTextures>(ctx, scene.textures, finest_texture_levels);
+}
 
+void GpuScene::upload(const vk::Context& ctx, const Scene& scene, GpuSceneStreams& s) {
   constexpr VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  if (!smooth.empty()) smooth_vertices_ = vk::Buffer::with_data(ctx, smooth, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-  if (!flat.empty()) flat_vertices_ = vk::Buffer::with_data(ctx, flat, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-  if (!indices.empty()) indices_ = vk::Buffer::with_data(ctx, indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+  if (!s.smooth.empty()) smooth_vertices_ = vk::Buffer::with_data(ctx, s.smooth, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  if (!s.flat.empty()) flat_vertices_ = vk::Buffer::with_data(ctx, s.flat, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
+  if (!s.indices.empty()) indices_ = vk::Buffer::with_data(ctx, s.indices, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
   // Only hybrid's and fast-phong's shaders read the face normals (16 bytes a
   // triangle); otherwise the binding gets one unread entry.
   const bool read = std::any_of(draws_.begin(), draws_.end(),
                                 [](const DrawItem& d) { return shading_model_info(d.model).reads_face_normals; });
-  if (!read || face_normals.empty()) face_normals.assign(1, glm::vec4(0.0f));
-  face_normals_ = vk::Buffer::with_data(ctx, face_normals, storage);
-  instances_ = vk::Buffer::with_data(ctx, instances, storage);
-  for (auto* skin : {&smooth_skin, &flat_skin})
+  if (!read || s.face_normals.empty()) s.face_normals.assign(1, glm::vec4(0.0f));
+  face_normals_ = vk::Buffer::with_data(ctx, s.face_normals, storage);
+  instances_ = vk::Buffer::with_data(ctx, s.instances, storage);
+  for (auto* skin : {&s.smooth_skin, &s.flat_skin})
     if (skin->empty()) skin->push_back(unskinned_vertex(glm::vec3(0.0f)));  // unread
   joints_ = vk::Buffer::with_data(ctx, gpu_joint_matrices(scene), storage);
-  skin_vertices_ = vk::Buffer::with_data(ctx, smooth_skin, storage);
-  flat_skin_vertices_ = vk::Buffer::with_data(ctx, flat_skin, storage);
-  materials_ = vk::Buffer::with_data(ctx, materials, storage);
+  skin_vertices_ = vk::Buffer::with_data(ctx, s.smooth_skin, storage);
+  flat_skin_vertices_ = vk::Buffer::with_data(ctx, s.flat_skin, storage);
+  materials_ = vk::Buffer::with_data(ctx, gpu_materials_, storage);
   const VkDeviceSize align = std::max<VkDeviceSize>(ctx.properties().limits.minUniformBufferOffsetAlignment, 1);
   uniform_material_stride_ = uint32_t((sizeof(gpu::Material) + align - 1) / align * align);
-  uniform_materials_ = vk::Buffer(ctx, VkDeviceSize(uniform_material_stride_) * std::max<size_t>(materials.size(), 1),
+  uniform_materials_ = vk::Buffer(ctx, VkDeviceSize(uniform_material_stride_) * std::max<size_t>(gpu_materials_.size(), 1),
                                   VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-  for (size_t i = 0; i < materials.size(); ++i)
-    std::memcpy(static_cast<char*>(uniform_materials_.mapped()) + i * uniform_material_stride_, &materials[i],
+  for (size_t i = 0; i < gpu_materials_.size(); ++i)
+    std::memcpy(static_cast<char*>(uniform_materials_.mapped()) + i * uniform_material_stride_, &gpu_materials_[i],
                 sizeof(gpu::Material));
   // Also bound as the uniform array of kMaxUniformLights (bindings.glsl), so at least that long.
+  std::vector<gpu::Light> lights = gpu_lights_;
   lights.resize(std::max<size_t>(lights.size(), gpu::kMaxUniformLights));
   lights_ = vk::Buffer::with_data(ctx, lights, storage | VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
-  if (!textures_) textures_ = std::make_shared<const GpuTextures>(ctx, scene.textures, finest_texture_levels);
 }
 
 }  // namespace vkphong

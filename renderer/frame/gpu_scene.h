@@ -33,6 +33,8 @@ struct DrawItem {
 gpu::Light gpu_light(const Light& l);
 gpu::Material gpu_material(const Material& m);
 
+struct GpuSceneStreams;  // gpu_scene.cpp: the host streams the draws are built into
+
 class GpuScene {
  public:
   // `textures`: the scene's textures already on the device (an earlier frame
@@ -70,6 +72,9 @@ class GpuScene {
   const vk::Buffer& flat_skin_vertices() const { return flat_skin_vertices_; }
 
  private:
+  // The streams, materials (gpu_materials_) and lights (gpu_lights_) into device buffers.
+  void upload(const vk::Context& ctx, const Scene& scene, GpuSceneStreams& streams);
+
   std::vector<DrawItem> draws_;
   vk::Buffer smooth_vertices_, flat_vertices_, indices_, face_normals_, materials_, uniform_materials_, lights_, instances_;
   vk::Buffer joints_, skin_vertices_, flat_skin_vertices_;

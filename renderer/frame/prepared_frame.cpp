@@ -32,6 +32,31 @@
 
 namespace vkphong {
 
+namespace {
+
+void require_precision_support(const vk::Context& ctx, Precision precision) {
+  if (precision == Precision::Fp16 && !ctx.has_float16())
+    fail(ErrorKind::Device, "--precision fp16 needs shaderFloat16, which " + ctx.device_name() + " lacks");
+  if (precision == Precision::Fp64 && !ctx.has_float64())
+    fail(ErrorKind::Device, "--precision fp64 needs shaderFloat64, which " + ctx.device_name() + " lacks");
+}
+
+// The frame's set-0 uniform block but for the tiled lights' fields (TiledLighting::set_options).
+gpu::FrameConstants frame_constants_of(const Scene& scene, const RenderSettings& settings, const Camera& camera,
+                                       const glm::dmat4& view_proj, uint32_t light_count) {
+  gpu::FrameConstants constants{};
+  constants.view_proj = glm::mat4(view_proj);
+  constants.eye = glm::vec4(homogeneous_eye(camera));
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(camera.camera_to_world * glm::dvec4(0.0, 0.0, -1.0, 0.0)));
+  constants.view_axis = glm::vec4(glm::vec3(axis), float(-glm::dot(axis, camera.eye())));
+  constants.ambient = glm::vec4(glm::vec3(scene.ambient), 0.0f);
+  constants.options = glm::uvec4(settings.specular ? uint32_t(*settings.specular) : gpu::kSpecularNone,
+                                 light_count, 0u, 0u);
+  return constants;
+}
+
+}  // namespace
+
 PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, const Scene& scene,
                              const RenderSettings& settings, const Camera& camera, int width, int height,
                              bool in_place_readback, std::shared_ptr<const GpuTextures> textures)
@@ -39,10 +64,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
       color_format_(settings.color_format),
       attachments_(frame_attachments(settings.aov, BeautyLayout::Planes)),  // final once the requirements are known
       samples_(pipelines.samples()) {  // the set FrameRenderer chose (and checked) for these settings
-  if (settings.precision == Precision::Fp16 && !ctx.has_float16())
-    fail(ErrorKind::Device, "--precision fp16 needs shaderFloat16, which " + ctx.device_name() + " lacks");
-  if (settings.precision == Precision::Fp64 && !ctx.has_float64())
-    fail(ErrorKind::Device, "--precision fp64 needs shaderFloat64, which " + ctx.device_name() + " lacks");
+  require_precision_support(ctx, settings.precision);
   // refused before anything is allocated when the attachments cannot fit the device
   check_frame_memory(ctx, width, height, color_format_, int(samples_), settings.aov, !in_place_readback);
   // Levels are dropped only for textures uploaded for this frame alone (a
@@ -65,14 +87,7 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   const SceneRequirements requirements = analyse(scene, settings);
   for (ShadingModel m : kAllShadingModels) per_draw_values_[int(m)] = requirements.per_draw_values(m);
   attachments_ = frame_attachments(settings.aov, requirements.beauty);
-  gpu::FrameConstants constants{};
-  constants.view_proj = glm::mat4(view_proj);
-  constants.eye = glm::vec4(homogeneous_eye(camera));
-  const glm::dvec3 axis = glm::normalize(glm::dvec3(camera.camera_to_world * glm::dvec4(0.0, 0.0, -1.0, 0.0)));
-  constants.view_axis = glm::vec4(glm::vec3(axis), float(-glm::dot(axis, camera.eye())));
-  constants.ambient = glm::vec4(glm::vec3(scene.ambient), 0.0f);
-  constants.options = glm::uvec4(settings.specular ? uint32_t(*settings.specular) : gpu::kSpecularNone,
-                                 gpu_scene_->light_count(), 0u, 0u);
+  gpu::FrameConstants constants = frame_constants_of(scene, settings, camera, view_proj, gpu_scene_->light_count());
   // Phong's per-tile light lists, where they apply (options.zw name them).
   tiled_ = std::make_unique<TiledLighting>(ctx, scene, *gpu_scene_, requirements, settings, constants,
                                            camera.projection == Camera::Projection::Perspective ? camera.znear : -INFINITY,
@@ -83,6 +98,28 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   environment_ = std::make_unique<EnvironmentPass>(ctx, settings.environment.get());
   std::memcpy(frame_constants_.mapped(), &constants, sizeof(constants));
 
+  const DrawPipelines draw_pipelines = create_draw_pipelines(pipelines, requirements, constants);
+  for (ShadingModel m : kAllShadingModels)
+    if (draw_pipelines.uses(m) && shading_model_info(m).stage == LightingStage::Deferred) deferred_model_ = m;
+  const bool reduced = deferred_model_.has_value();
+  create_attachments(reduced);
+  // reduced-normals' compute passes write every pixel: its frames keep the whole image.
+  render_area_ = settings.bounded_render_area && !reduced ? drawn_bounds(scene, constants.view_proj, width, height)
+                                                          : VkRect2D{{0, 0}, {uint32_t(width), uint32_t(height)}};
+  create_descriptors(pipelines.set_layout(), pipelines.texture_set_layout());
+  if (reduced)
+    reduced_ = std::make_unique<ReducedNormalsPass>(
+        ctx, requirements.specialization(), settings.precision, settings.aov, width, height, settings.reduced_step,
+        ReducedNormalsPass::Buffers{frame_constants_.handle(), gpu_scene_->lights().handle(),
+                                    gpu_scene_->materials().handle(), environment_->buffer()},
+        colors_);
+  create_queries();
+  if (!reduced) prepare_attachments();
+  record(pipelines.layout(), draw_pipelines, camera.eye());
+}
+
+DrawPipelines PreparedFrame::create_draw_pipelines(PipelineSet& pipelines, const SceneRequirements& requirements,
+                                                   const gpu::FrameConstants& constants) const {
   DrawPipelines draw_pipelines;
   for (PipelineVariant v : requirements.pipeline_variants()) {
     tiled_->specialise(v);
@@ -95,56 +132,42 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
     if (!draw_pipelines.of(d))
       throw std::logic_error(std::string("a ") + to_string(d.model) + (d.blend ? " BLEND" : "") +
                              " draw has no pipeline in the scene's requirements");  // a bug, not the user's
+  return draw_pipelines;
+}
 
+void PreparedFrame::create_attachments(bool reduced) {
   // Reading the attachment in place saves a 16-byte-per-pixel copy and a second
   // allocation whose first touch costs page faults (measured in docs/performance.md).
   // reduced-normals' compute passes write the single-sample attachments as
   // rgba32f storage images (shaders/reduced_normals.glsl's format qualifiers):
   // neither MSAA nor rgba16f can be combined with it.
-  for (ShadingModel m : kAllShadingModels)
-    if (draw_pipelines.uses(m) && shading_model_info(m).stage == LightingStage::Deferred) deferred_model_ = m;
-  const bool reduced = deferred_model_.has_value();
   if (reduced && (samples_ != VK_SAMPLE_COUNT_1_BIT || color_format_ != ColorFormat::Rgba32f))
     fail(ErrorKind::Usage, "reduced-normals lights pixels in a compute pass that writes rgba32f, one sample per "
                            "pixel: it cannot be combined with --samples > 1 or --color-format rgba16f");
   for (const AttachmentChannels& a : attachments_)
-    if (reduced && !ReducedNormalsPass::storage_supported(ctx, vk_color_format(color_format_, a.components),
+    if (reduced && !ReducedNormalsPass::storage_supported(ctx_, vk_color_format(color_format_, a.components),
                                                           in_place_readback_))
-      in_place_readback = in_place_readback_ = false;
+      in_place_readback_ = false;
   for (const AttachmentChannels& a : attachments_)
-    colors_.emplace_back(ctx, width, height, vk_color_format(color_format_, a.components),
+    colors_.emplace_back(ctx_, width_, height_, vk_color_format(color_format_, a.components),
                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
                              VK_IMAGE_USAGE_TRANSFER_DST_BIT | (reduced ? VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT) : 0u),
-                         VK_IMAGE_ASPECT_COLOR_BIT, in_place_readback);
+                         VK_IMAGE_ASPECT_COLOR_BIT, in_place_readback_);
   // MSAA: draw into multisampled images, resolved at the end of rendering into
   // colors_ (the same readback as without MSAA). Depth is per sample and never read.
   if (samples_ != VK_SAMPLE_COUNT_1_BIT)
     for (const AttachmentChannels& a : attachments_)
-      msaa_colors_.emplace_back(ctx, width, height, vk_color_format(color_format_, a.components),
+      msaa_colors_.emplace_back(ctx_, width_, height_, vk_color_format(color_format_, a.components),
                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                                 VK_IMAGE_ASPECT_COLOR_BIT, false, samples_);
-  depth_ = vk::Image(ctx, width, height, kDepthFormat,
+  depth_ = vk::Image(ctx_, width_, height_, kDepthFormat,
                      VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                      VK_IMAGE_ASPECT_DEPTH_BIT, false, samples_);
-  for (const vk::Image& image : msaa_colors_.empty() ? colors_ : msaa_colors_) fill_aliases_.emplace_back(ctx, image);
-  // reduced-normals' compute passes write every pixel: its frames keep the whole image.
-  render_area_ = settings.bounded_render_area && !reduced ? drawn_bounds(scene, constants.view_proj, width, height)
-                                                          : VkRect2D{{0, 0}, {uint32_t(width), uint32_t(height)}};
-  if (!in_place_readback)
+  for (const vk::Image& image : msaa_colors_.empty() ? colors_ : msaa_colors_) fill_aliases_.emplace_back(ctx_, image);
+  if (!in_place_readback_)
     for (const AttachmentChannels& a : attachments_)
-      readbacks_.emplace_back(ctx, VkDeviceSize(width) * height * a.components * color_bytes_per_component(color_format_),
+      readbacks_.emplace_back(ctx_, VkDeviceSize(width_) * height_ * a.components * color_bytes_per_component(color_format_),
                               VK_BUFFER_USAGE_TRANSFER_DST_BIT);
-
-  create_descriptors(pipelines.set_layout(), pipelines.texture_set_layout());
-  if (reduced)
-    reduced_ = std::make_unique<ReducedNormalsPass>(
-        ctx, requirements.specialization(), settings.precision, settings.aov, width, height, settings.reduced_step,
-        ReducedNormalsPass::Buffers{frame_constants_.handle(), gpu_scene_->lights().handle(),
-                                    gpu_scene_->materials().handle(), environment_->buffer()},
-        colors_);
-  create_queries();
-  if (!reduced) prepare_attachments();
-  record(pipelines.layout(), draw_pipelines, camera.eye());
 }
 
 PreparedFrame::~PreparedFrame() = default;

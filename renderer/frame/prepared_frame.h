@@ -23,6 +23,8 @@
 
 namespace vkphong {
 namespace vk { class Context; }
+namespace gpu { struct FrameConstants; }
+struct SceneRequirements;
 class DrawPipelines;
 class EnvironmentPass;
 class GpuScene;
@@ -71,7 +73,16 @@ class PreparedFrame {
   std::shared_ptr<const GpuTextures> textures() const;
 
  private:
+  // One pipeline per kind of draw the requirements list (specialised, or with a material's values baked in).
+  DrawPipelines create_draw_pipelines(PipelineSet& pipelines, const SceneRequirements& requirements,
+                                      const gpu::FrameConstants& constants) const;
+  // colors_ (+ msaa_colors_), depth_, the fill aliases and the readback buffers;
+  // `reduced`: the compute passes write colors_ (storage usage, maybe not in place).
+  void create_attachments(bool reduced);
+  // The pool, set 0 (write_set0) and the sets 1 (create_texture_sets).
   void create_descriptors(VkDescriptorSetLayout set_layout, VkDescriptorSetLayout texture_set_layout);
+  void write_set0(const std::vector<VkDescriptorSetLayoutBinding>& set0);
+  void create_texture_sets(VkDescriptorSetLayout texture_set_layout);
   void create_queries();
   void read_queries(FrameStats& stats) const;  // of the frame draw() waited for
   // Once, before the first frame: every colour image into the layout it keeps

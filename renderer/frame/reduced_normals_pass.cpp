@@ -1,5 +1,6 @@
 #include "frame/reduced_normals_pass.h"
 
+#include <array>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -36,14 +37,15 @@ bool ReducedNormalsPass::storage_supported(const vk::Context& ctx, VkFormat form
   return ((linear ? p.linearTilingFeatures : p.optimalTilingFeatures) & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT) != 0;
 }
 
-ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specialization& specialization,
-                                       Precision precision, bool aov, int width, int height, int step,
-                                       const Buffers& buffers, const std::vector<vk::Image>& outputs)
-    : ctx_(ctx), width_(width), height_(height), step_(step) {
+namespace {
+
+// What the passes need of the device: rgba32f storage images, and subgroup
+// arithmetic in compute (the fill pass counts its pixels with subgroupAdd, no
+// workgroup barrier).
+void require_reduced_normals_support(const vk::Context& ctx, int step) {
   if (step < 2) fail(ErrorKind::Usage, "reduced-normals step " + std::to_string(step) + ": must be 2 or more");
-  if (!storage_supported(ctx, kGBufferFormat, false))
+  if (!ReducedNormalsPass::storage_supported(ctx, kGBufferFormat, false))
     fail(ErrorKind::Device, "reduced-normals needs rgba32f storage images, which " + ctx.device_name() + " lacks");
-  // The fill pass counts its pixels with subgroupAdd (no workgroup barrier).
   VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
   VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
   vkGetPhysicalDeviceProperties2(ctx.physical_device(), &properties);
@@ -51,7 +53,26 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
       !(subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT))
     fail(ErrorKind::Device, "reduced-normals needs subgroup arithmetic in compute shaders, which " +
                                 ctx.device_name() + " lacks");
-  VkDevice device = ctx.device();
+}
+
+constexpr VkShaderStageFlags kReducedNormalsStage = VK_SHADER_STAGE_COMPUTE_BIT;
+
+// Set 0: the lighting buffers, a subset of the graphics pipelines' set 0
+// (shading/descriptor_bindings.h's rows, compute stage).
+std::array<std::pair<uint32_t, VkDescriptorBufferInfo>, 4> reduced_normals_set0(const ReducedNormalsPass::Buffers& buffers) {
+  return {{{gpu::kBindingFrame, {buffers.frame, 0, VK_WHOLE_SIZE}},
+           {gpu::kBindingLights, {buffers.lights, 0, VK_WHOLE_SIZE}},
+           {gpu::kBindingMaterials, {buffers.materials, 0, VK_WHOLE_SIZE}},
+           {gpu::kBindingEnvironment, {buffers.environment, 0, VK_WHOLE_SIZE}}}};
+}
+
+}  // namespace
+
+ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specialization& specialization,
+                                       Precision precision, bool aov, int width, int height, int step,
+                                       const Buffers& buffers, const std::vector<vk::Image>& outputs)
+    : ctx_(ctx), width_(width), height_(height), step_(step) {
+  require_reduced_normals_support(ctx, step);
   for (int i = 0; i < kReducedNormalsGBufferAttachments; ++i)
     gbuffer_.emplace_back(ctx, width, height, kGBufferFormat,
                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_STORAGE_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
@@ -62,14 +83,14 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   std::memcpy(params_.mapped(), &params, sizeof(params));
   counters_ = vk::Buffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT);
 
-  // Set 0: the lighting buffers, a subset of the graphics pipelines' set 0
-  // (shading/descriptor_bindings.h's rows, compute stage).
-  constexpr VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
-  const std::pair<uint32_t, VkDescriptorBufferInfo> set0_buffers[] = {
-      {gpu::kBindingFrame, {buffers.frame, 0, VK_WHOLE_SIZE}},
-      {gpu::kBindingLights, {buffers.lights, 0, VK_WHOLE_SIZE}},
-      {gpu::kBindingMaterials, {buffers.materials, 0, VK_WHOLE_SIZE}},
-      {gpu::kBindingEnvironment, {buffers.environment, 0, VK_WHOLE_SIZE}}};
+  create_sets(buffers, outputs);
+  create_pipelines(specialization, precision, aov);
+}
+
+void ReducedNormalsPass::create_sets(const Buffers& buffers, const std::vector<vk::Image>& outputs) {
+  VkDevice device = ctx_.device();
+  constexpr VkShaderStageFlags cs = kReducedNormalsStage;
+  const auto set0_buffers = reduced_normals_set0(buffers);
   std::vector<uint32_t> set0_numbers;
   for (const auto& b : set0_buffers) set0_numbers.push_back(b.first);
   const std::vector<VkDescriptorSetLayoutBinding> set0 = set0_layout_bindings(cs, set0_numbers);
@@ -108,7 +129,11 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   dsai.descriptorSetCount = 2;
   dsai.pSetLayouts = set_layouts;
   VK_CHECK(vkAllocateDescriptorSets(device, &dsai, sets_));
+  write_sets(buffers, outputs);
+}
 
+void ReducedNormalsPass::write_sets(const Buffers& buffers, const std::vector<vk::Image>& outputs) const {
+  const auto set0_buffers = reduced_normals_set0(buffers);
   const VkDescriptorBufferInfo infos[] = {{params_.handle(), 0, VK_WHOLE_SIZE}, {counters_.handle(), 0, VK_WHOLE_SIZE}};
   std::vector<VkDescriptorImageInfo> image_infos;
   for (const vk::Image& g : gbuffer_) image_infos.push_back({VK_NULL_HANDLE, g.view(), VK_IMAGE_LAYOUT_GENERAL});
@@ -129,14 +154,17 @@ ReducedNormalsPass::ReducedNormalsPass(const vk::Context& ctx, const Specializat
   VkWriteDescriptorSet iw{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   iw.dstSet = sets_[1];
   iw.dstBinding = kReducedNormalsGBufferBinding;  // consecutive bindings of one type: one write covers them all
-  iw.descriptorCount = images;
+  iw.descriptorCount = uint32_t(image_infos.size());
   iw.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
   iw.pImageInfo = image_infos.data();
   writes.push_back(iw);
   static_assert(kReducedNormalsOutputBinding == kReducedNormalsGBufferBinding + kReducedNormalsGBufferAttachments,
                 "outputs follow the G-buffer");
-  vkUpdateDescriptorSets(device, uint32_t(writes.size()), writes.data(), 0, nullptr);
+  vkUpdateDescriptorSets(ctx_.device(), uint32_t(writes.size()), writes.data(), 0, nullptr);
+}
 
+void ReducedNormalsPass::create_pipelines(const Specialization& specialization, Precision precision, bool aov) {
+  VkDevice device = ctx_.device();
   const SpecializationInfo si(specialization);  // the lighting's constants, as the graphics pipelines get them
   for (auto [file, pipeline] : {std::pair{"reduced_normals_lattice.comp", &lattice_},
                                 std::pair{"reduced_normals_fill.comp", &fill_}}) {

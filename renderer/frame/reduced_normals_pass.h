@@ -66,6 +66,11 @@ class ReducedNormalsPass {
   ReducedNormalsCounts counts() const;  // after the frame's fence
 
  private:
+  // The two sets' layouts, the pipeline layout, the pool and the sets, written.
+  void create_sets(const Buffers& buffers, const std::vector<vk::Image>& outputs);
+  void write_sets(const Buffers& buffers, const std::vector<vk::Image>& outputs) const;
+  void create_pipelines(const Specialization& specialization, Precision precision, bool aov);
+
   const vk::Context& ctx_;
   int width_, height_, step_;
   std::vector<vk::Image> gbuffer_;
