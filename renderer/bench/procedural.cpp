@@ -95,6 +95,37 @@ std::string describe(const ProceduralSpec& spec) {
   return std::string(spec.shape == Shape::Sphere ? "sphere" : "torus") + ":" + std::to_string(spec.triangles);
 }
 
+namespace {
+
+// The procedural scene's lights: a k x k grid of a rect light's samples
+// (spec.samples), or spec.lights point lights on a ring. Total light intensity
+// is the same for every count, so images stay comparable.
+void add_bench_lights(Scene& scene, const ProceduralSpec& spec) {
+  if (spec.samples > 0) {
+    const int k = std::max(1, int(std::lround(std::sqrt(double(spec.samples)))));
+    for (int i = 0; i < k; ++i)
+      for (int j = 0; j < k; ++j) {
+        Light l;
+        l.name = "rect[" + std::to_string(i) + "," + std::to_string(j) + "]";
+        l.position = glm::dvec3(1.5 + 2.0 * ((i + 0.5) / k - 0.5), 2.0 + 2.0 * ((j + 0.5) / k - 0.5), 3.0);
+        l.intensity = glm::dvec3(16.0 / (k * k));
+        scene.lights.push_back(l);
+      }
+  } else {
+    const int n = std::max(0, spec.lights);
+    for (int i = 0; i < n; ++i) {
+      Light l;
+      l.name = "ring[" + std::to_string(i) + "]";
+      const double a = 2 * kPi * (i + 0.25) / std::max(n, 1);
+      l.position = glm::dvec3(2.5 * std::cos(a), 2.5 * std::sin(a), 3.0);
+      l.intensity = glm::dvec3(16.0 / n);
+      scene.lights.push_back(l);
+    }
+  }
+}
+
+}  // namespace
+
 Scene make_procedural_scene(const ProceduralSpec& spec) {
   Scene scene;
   scene.source = describe(spec);
@@ -124,28 +155,7 @@ Scene make_procedural_scene(const ProceduralSpec& spec) {
   scene.materials.push_back(m);
   scene.ambient = glm::dvec3(0.1);
 
-  // Total light intensity is the same for every count, so images stay comparable.
-  if (spec.samples > 0) {
-    const int k = std::max(1, int(std::lround(std::sqrt(double(spec.samples)))));
-    for (int i = 0; i < k; ++i)
-      for (int j = 0; j < k; ++j) {
-        Light l;
-        l.name = "rect[" + std::to_string(i) + "," + std::to_string(j) + "]";
-        l.position = glm::dvec3(1.5 + 2.0 * ((i + 0.5) / k - 0.5), 2.0 + 2.0 * ((j + 0.5) / k - 0.5), 3.0);
-        l.intensity = glm::dvec3(16.0 / (k * k));
-        scene.lights.push_back(l);
-      }
-  } else {
-    const int n = std::max(0, spec.lights);
-    for (int i = 0; i < n; ++i) {
-      Light l;
-      l.name = "ring[" + std::to_string(i) + "]";
-      const double a = 2 * kPi * (i + 0.25) / std::max(n, 1);
-      l.position = glm::dvec3(2.5 * std::cos(a), 2.5 * std::sin(a), 3.0);
-      l.intensity = glm::dvec3(16.0 / n);
-      scene.lights.push_back(l);
-    }
-  }
+  add_bench_lights(scene, spec);
 
   Camera c;
   c.name = "bench";

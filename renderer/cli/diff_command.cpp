@@ -41,7 +41,8 @@ Option idiff_valued(const char* name, const char* idiff_name, const char* value,
 
 }  // namespace
 
-// The command's option table: data, a row per option, as long as its --help.
+// Over 60 lines on purpose: the command's option table, data, a row per option
+// (as long as its --help).
 const CommandLine& diff_command_line() {
   static const CommandLine command{
       "diff",

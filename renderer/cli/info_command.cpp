@@ -13,7 +13,8 @@
 
 namespace vkphong::cli {
 
-// The command's option table: data, a row per option, as long as its --help.
+// Over 60 lines on purpose: the command's option table, data, a row per option
+// (as long as its --help).
 const CommandLine& info_command_line() {
   const auto& shared = render_option_rows();
   auto as_render = [&](const char* name) { return as_for_command(row_named(shared, name), "render"); };

@@ -29,7 +29,8 @@
 
 namespace vkphong::cli {
 
-// The command's option table: data, a row per option, as long as its --help.
+// Over 60 lines on purpose: the command's option table, data, a row per option
+// (as long as its --help).
 // regress_arguments.cpp parses with it; --merge refuses its run options.
 const CommandLine& regress_command_line() {
   static const CommandLine command{

@@ -27,7 +27,8 @@
 
 namespace vkphong::cli {
 
-// The command's option table: data, a row per option, as long as its --help.
+// Over 60 lines on purpose: the command's option table, data, a row per option
+// (as long as its --help).
 const CommandLine& render_command_line() {
   const auto& shared = render_option_rows();
   auto use = [&](const char* name) { return row_named(shared, name); };

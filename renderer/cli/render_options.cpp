@@ -18,6 +18,7 @@ std::vector<std::string> shading_words() {
 
 }  // namespace
 
+// Over 60 lines on purpose: the rows render shares with bench (and regress), data.
 const std::vector<Option>& render_option_rows() {
   static const std::vector<Option> rows = {
       valued({"--size"}, "WxH", Completes::Text,

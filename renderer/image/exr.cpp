@@ -81,6 +81,20 @@ void spread_exr_blocks_over_cores() {
   if (Imf::globalThreadCount() == 0) Imf::setGlobalThreadCount(int(std::max(1u, std::thread::hardware_concurrency())));
 }
 
+// The pixels as halves, those beyond the half-float range clamped to +-kHalfMax (counted in the report).
+std::vector<Imath::half> clamped_halves(const Image& image, ExrWriteReport& report) {
+  std::vector<Imath::half> halves(image.pixels.size());
+  for (size_t i = 0; i < image.pixels.size(); ++i) {
+    float v = image.pixels[i];
+    if (v > kHalfMax || v < -kHalfMax) {
+      v = std::copysign(kHalfMax, v);
+      ++report.clamped_to_half_max;
+    }
+    halves[i] = Imath::half(v);
+  }
+  return halves;
+}
+
 }  // namespace
 
 std::vector<unsigned char> encode_exr(const std::string& path, const Image& image, const ExrWriteOptions& options,
@@ -112,15 +126,7 @@ std::vector<unsigned char> encode_exr(const std::string& path, const Image& imag
   const char* base = reinterpret_cast<const char*>(image.pixels.data());
   size_t sample_size = sizeof(float);
   if (options.half) {
-    halves.resize(image.pixels.size());
-    for (size_t i = 0; i < image.pixels.size(); ++i) {
-      float v = image.pixels[i];
-      if (v > kHalfMax || v < -kHalfMax) {
-        v = std::copysign(kHalfMax, v);
-        ++report.clamped_to_half_max;
-      }
-      halves[i] = Imath::half(v);
-    }
+    halves = clamped_halves(image, report);
     base = reinterpret_cast<const char*>(halves.data());
     sample_size = sizeof(Imath::half);
   }

@@ -182,6 +182,7 @@ void check_schema_mesh(json& m, const std::string& w) {
 }
 
 // The root's arrays whose elements are objects, with their members.
+// Over 60 lines on purpose: a table, one row per kind of glTF object.
 void check_schema(json& doc) {
   check_members(doc, "", {{"asset", Kind::Object, true}, {"scene", Kind::Index}, {"extensionsUsed", Kind::StringArray},
                                   {"extensionsRequired", Kind::StringArray}});

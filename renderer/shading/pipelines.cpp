@@ -132,6 +132,9 @@ VkPipeline PipelineSet::get(const PipelineVariant& variant) {
   return p;
 }
 
+// Over 60 lines on purpose: one VkGraphicsPipelineCreateInfo, each state
+// struct filled once and pointed to by the next (split, they would need storage
+// that outlives the helper for every pointer).
 vk::UniquePipeline PipelineSet::create(const PipelineVariant& variant) const {
   ShadingModelProgram program = program_for(variant);
   const vk::UniqueShaderModule vs = create_shader_module(device_, program.vertex);
