@@ -80,7 +80,7 @@ const CommandLine& bench_command_line() {
           valued({"--json"}, "FILE", Completes::Files, "the report as JSON (schema: docs/bench.md)"),
           valued({"--csv"}, "FILE", Completes::Files, "one row per run"),
           flag({"--quiet"}, "no progress line on stderr"),
-          flag({"-h", "--help"}, "this text"),
+          help_row(),
       },
       "gltf|glb"};
   return command;

@@ -100,7 +100,7 @@ const CommandLine& diff_command_line() {
                  "(with --metric flip, --heatmap writes the FLIP map in\n"
                  "magma, 0 black to 1 pale yellow)"),
           flag({"-q", "--quiet"}, "print only the verdict line"),
-          flag({"-h", "--help"}, "this text"),
+          help_row(),
       },
       "exr|png"};
   return command;

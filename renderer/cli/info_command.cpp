@@ -52,7 +52,7 @@ const CommandLine& info_command_line() {
           as_render("--environment"),
           as_render("--environment-rotation"),
           as_render("--environment-intensity"),
-          flag({"-h", "--help"}, "this text"),
+          help_row(),
       },
       "gltf|glb"};
   return command;

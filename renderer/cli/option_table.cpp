@@ -70,6 +70,8 @@ Option flag(std::vector<std::string> names, std::string help) {
   return o;
 }
 
+Option help_row() { return flag({"-h", "--help"}, "this text"); }
+
 Option valued(std::vector<std::string> names, std::string value, Completes completes, std::string help) {
   Option o = flag(std::move(names), std::move(help));
   o.value = std::move(value);

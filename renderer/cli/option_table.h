@@ -41,6 +41,8 @@ struct Option {
 Option flag(std::vector<std::string> names, std::string help);
 Option valued(std::vector<std::string> names, std::string value, Completes completes, std::string help);
 Option choice(std::vector<std::string> names, std::string value, std::vector<std::string> words, std::string help);
+// Every command's last row: -h, --help.
+Option help_row();
 // This row as another command lists it: "--name: as for COMMAND".
 Option as_for_command(Option row, const std::string& command);
 // The row named `name` in `rows` (a programming error if there is none).

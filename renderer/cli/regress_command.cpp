@@ -75,7 +75,7 @@ const CommandLine& regress_command_line() {
           valued({"--vkphong"}, "BIN", Completes::Files, "the binary that renders (default: this one)"),
           flag({"--progress"}, ""),
           flag({"--no-progress"}, "a progress line on stderr (default: when it is a terminal)"),
-          flag({"-h", "--help"}, "this text"),
+          help_row(),
       },
       "json"};
   return command;

@@ -92,7 +92,7 @@ const CommandLine& render_command_line() {
           flag({"--no-cache"},
                "neither read nor write the pipeline cache\n"
                "($XDG_CACHE_HOME/vkphong, else ~/.cache/vkphong)"),
-          flag({"-h", "--help"}, "this text"),
+          help_row(),
       },
       "gltf|glb"};
   return command;

@@ -87,13 +87,7 @@ Material default_material() {
   // glTF 2.0's default: baseColor 1, metallic 1, roughness 1, mapped as every pbr material.
   Material m;
   m.name = "glTF default material";
-  const PhongFromPbr p = phong_from_metallic_roughness(glm::dvec3(1.0), 1.0, 1.0);
-  m.ambient = p.ambient;
-  m.diffuse = p.diffuse;
-  m.specular = p.specular;
-  m.ambient_per_specular = p.ambient_per_specular;
-  m.specular_tinted = p.specular_tinted;
-  m.shininess = p.shininess;
+  set_phong_parameters(phong_from_metallic_roughness(glm::dvec3(1.0), 1.0, 1.0), m);
   m.specular_model = SpecularModel::Blinn;
   m.texel_model = TexelModel::MetallicRoughness;
   m.pbr_colour = glm::dvec3(1.0);
