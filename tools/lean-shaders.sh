@@ -2,7 +2,7 @@
 # Whether a change keeps the shaders of an untextured scene as lean as another
 # checkout's: each shader specialised for such a scene (one directional light,
 # a Blinn highlight, every other switch of shaders/specialization.glsl off,
-# constants 15-20 included; 20, flat constants, on: it only changes phong_flat.*), folded and optimised by spirv-opt, counted in
+# every id from 0 to 30 set; 20, flat constants, on: it only changes phong_flat.*), folded and optimised by spirv-opt, counted in
 # SPIR-V instructions. lavapipe folds the same constants (NIR) at pipeline
 # creation; spirv-opt only stands in for it (it does not fold x * 1.0, say).
 #   tools/lean-shaders.sh OTHER_CHECKOUT [THIS_CHECKOUT]
@@ -10,7 +10,7 @@
 set -euo pipefail
 other=${1:?usage: tools/lean-shaders.sh OTHER_CHECKOUT [THIS_CHECKOUT]}
 this=${2:-$(cd "$(dirname "$0")/.." && pwd)}
-spec="0:false 1:1 2:0 3:0 4:false 5:false 6:false 7:false 8:false 9:true 10:false 11:false 12:false 13:false 14:false 15:false 16:false 17:false 18:false 19:false 20:true"
+spec="0:false 1:1 2:0 3:0 4:false 5:false 6:false 7:false 8:false 9:true 10:false 11:false 12:false 13:false 14:false 15:false 16:false 17:false 18:false 19:false 20:true 21:false 22:false 23:false 24:false 25:false 26:false 27:false 28:false 29:false 30:false"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 count() {  # checkout, shader ("-": not in that checkout)

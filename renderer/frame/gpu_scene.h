@@ -45,9 +45,8 @@ class GpuScene {
            const std::vector<uint32_t>& finest_texture_levels = {});
 
   const std::vector<DrawItem>& draws() const { return draws_; }
-  const vk::Buffer& smooth_vertices() const { return smooth_vertices_; }  // SmoothVertex
-  const vk::Buffer& flat_vertices() const { return flat_vertices_; }      // FlatVertex, flat's draws'
-  // The stream a draw's model reads (its vertex_offset's).
+  // The stream a draw's model reads (its vertex_offset's): SmoothVertex, or
+  // FlatVertex for the models with per-triangle inputs.
   const vk::Buffer& vertices_of(const DrawItem& d) const;
   const vk::Buffer& indices() const { return indices_; }
   const vk::Buffer& face_normals() const { return face_normals_; }

@@ -189,12 +189,12 @@ Case read_manifest_case(const Context& cx, const json& c, const std::string& whe
   if (!k.shading.empty() && !parse_shading_model(k.shading))
     cx.bad(where + ".shading", "\"" + k.shading + "\": expected one of " + std::string(shading_model_names()));
   k.specular = get_string(cx, c, "specular", where, k.specular);
-  if (!k.specular.empty() && k.specular != "phong" && k.specular != "blinn")
+  if (!k.specular.empty() && !parse_specular_model(k.specular))
     cx.bad(where + ".specular", "\"" + k.specular + "\": expected phong or blinn");
   k.size = get_string(cx, c, "size", where, k.size);
   check_size(cx, k.size, where + ".size");
   k.precision = get_string(cx, c, "precision", where, k.precision);
-  if (!k.precision.empty() && k.precision != "fp16" && k.precision != "fp32" && k.precision != "fp64")
+  if (!k.precision.empty() && !parse_precision(k.precision))
     cx.bad(where + ".precision", "\"" + k.precision + "\": expected fp16, fp32 or fp64");
   k.half = get_bool(cx, c, "half", where, k.half);
   k.options = get_strings(cx, c, "options", where, k.options);

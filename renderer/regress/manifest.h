@@ -19,7 +19,7 @@ struct Case {
   std::string scene;           // the scene path, resolved (relative to the manifest's folder)
   std::string scene_as_written;
   bool uses_assets = false;    // the scene path starts with ${assets} or ${assets_next}
-  std::string shading;         // flat | gouraud | phong | "" (the materials' own)
+  std::string shading;         // a shading model's name (shading_model_names()) | "" (the materials' own)
   std::string specular;        // phong | blinn | "" (the materials' own)
   std::string size;            // WxH
   std::string precision;       // fp16 | fp32 | fp64 (render --precision) | "" (not passed: the renderer's default)

@@ -54,7 +54,7 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     if (p.skin) r.skinning = true;
     if (shading_model_info(model).baked_constants) bakeable.insert(p.material);
     if (!r.normal_fallback && can_interpolate_to_zero(p)) r.normal_fallback = true;  // one primitive decides
-    const ShadingModel asked = settings.shading ? *settings.shading : m.shading.value_or(ShadingModel::Phong);
+    const ShadingModel asked = requested_shading(m, settings.shading);
     why[model][asked != model && p.topology != Topology::Triangles ? "points and lines (whole triangles only in " +
                                                                          std::string(to_string(asked)) + ")"
                : asked != model ? "reduced-normals' forward fallback for per-texel maps"

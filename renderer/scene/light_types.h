@@ -29,7 +29,7 @@ struct LightTypeInfo {
 
 // In the light buffer's order: the lights of kLightTypes[0], then of [1], ...
 // (a type's range starts at the sum of the counts before it). A new type takes
-// the next free constant_id (specialization.glsl lists the ids in use: 0-20).
+// the next free constant_id (shaders/specialization.glsl lists the ids in use).
 inline constexpr LightTypeInfo kLightTypes[] = {
     {LightType::Directional, "directional", "kLightDirectional", "kDirectionalLights", 0, 1, false, false},
     {LightType::Point, "point", "kLightPoint", "kPointLights", 1, 2, true, false},

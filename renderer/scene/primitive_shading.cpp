@@ -17,9 +17,13 @@ bool needs_per_fragment_material(const Material& m) {
 
 }  // namespace
 
+ShadingModel requested_shading(const Material& m, std::optional<ShadingModel> override_model) {
+  return override_model ? *override_model : m.shading.value_or(ShadingModel::Phong);
+}
+
 ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model) {
   const Material& m = scene.materials[p.material];
-  const ShadingModel model = override_model ? *override_model : m.shading.value_or(ShadingModel::Phong);
+  const ShadingModel model = requested_shading(m, override_model);
   // Flat's provoking layout, hybrid's and fast-phong's geometry shaders and the
   // G-buffer's face normals are per triangle: points and lines are lit per vertex
   // (Gouraud) or per fragment (Phong, for every model but Gouraud).

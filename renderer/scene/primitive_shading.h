@@ -16,4 +16,8 @@ namespace vkphong {
 // docs/scene-format.md).
 ShadingModel shading_of(const Scene& scene, const Primitive& p, std::optional<ShadingModel> override_model);
 
+// The model asked for, before shading_of's fallbacks: the command line's
+// choice, else the material's extras.shading, else Phong.
+ShadingModel requested_shading(const Material& m, std::optional<ShadingModel> override_model);
+
 }  // namespace vkphong
