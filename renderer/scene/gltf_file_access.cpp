@@ -10,22 +10,10 @@
 
 #include "scene/gltf_messages.h"
 #include "util/error.h"
+#include "util/input_file.h"
 
 namespace vkphong {
 namespace fs = std::filesystem;
-
-namespace {
-
-const char* file_type(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
-
-}  // namespace
 
 uint64_t regular_file_size(const fs::path& path, const std::string& label) {
   struct stat st;
@@ -38,7 +26,7 @@ uint64_t regular_file_size(const fs::path& path, const std::string& label) {
     if (e == ENOTDIR) fail(ErrorKind::Io, label + ": a component of the path is not a directory");
     fail(ErrorKind::Io, label + ": cannot read the file (" + std::strerror(e) + ")");
   }
-  if (!S_ISREG(st.st_mode)) fail(ErrorKind::Io, label + ": cannot read " + file_type(st.st_mode) + " (a regular file is needed)");
+  if (!S_ISREG(st.st_mode)) fail(ErrorKind::Io, label + ": cannot read " + file_kind(st.st_mode) + " (a regular file is needed)");
   return uint64_t(st.st_size);
 }
 

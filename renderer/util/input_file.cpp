@@ -9,15 +9,6 @@
 
 namespace vkphong {
 
-const char* file_kind(unsigned mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISFIFO(mode)) return "a FIFO (named pipe)";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
-
 int open_regular_file(const std::string& path, const std::string& label, ErrorKind kind) {
   const int fd = open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
   if (fd < 0) fail(errno == ENOENT ? kind : ErrorKind::Io, "cannot read " + label + ": " + std::strerror(errno));
