@@ -21,6 +21,7 @@ set(VKPHONG_VK_SOURCES
   ${_r}/vk/check.cpp
   ${_r}/vk/context.cpp
   ${_r}/vk/validation_log.cpp
+  ${_r}/vk/memory.cpp
   ${_r}/vk/buffer.cpp
   ${_r}/vk/image.cpp)
 set(VKPHONG_IMAGE_SOURCES

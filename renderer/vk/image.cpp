@@ -3,9 +3,9 @@
 #include <string>
 #include <utility>
 
-#include "util/error.h"
 #include "vk/check.h"
 #include "vk/context.h"
+#include "vk/memory.h"
 
 namespace vkphong::vk {
 
@@ -26,21 +26,13 @@ Image::Image(const Context& ctx, uint32_t width, uint32_t height, VkFormat forma
   VK_CHECK(vkCreateImage(device, &ici, nullptr, image_.put({device})));
   VkMemoryRequirements req;
   vkGetImageMemoryRequirements(device, image_, &req);
-  VkMemoryAllocateInfo mai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
-  mai.allocationSize = req.size;
-  mai.memoryTypeIndex = ctx.find_memory_type(
-      req.memoryTypeBits, host_readable ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
-                                        : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-  VkDeviceMemory memory = VK_NULL_HANDLE;  // owned only once allocated (a failed call leaves it undefined)
-  VkResult r = vkAllocateMemory(device, &mai, nullptr, &memory);
-  if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY)
-    fail(ErrorKind::Device, "out of memory allocating a " + std::to_string(width) + "x" +
-                                std::to_string(height) + " image");
-  VK_CHECK(r);
-  memory_ = UniqueMemory(memory, {device});
+  memory_ = allocate_device_memory(
+      ctx, req,
+      host_readable ? VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT
+                    : VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT,
+      "a " + std::to_string(width) + "x" + std::to_string(height) + " image", &memory_type_);
   VK_CHECK(vkBindImageMemory(device, image_, memory_, 0));
   memory_size_ = req.size;
-  memory_type_ = mai.memoryTypeIndex;
   linear_ = host_readable;
   if (host_readable) {
     VkImageSubresource sub{aspect, 0, 0};
