@@ -29,7 +29,8 @@
 
 namespace vkphong::cli {
 
-// The command's option table: data, a row per option, as long as its --help.
+// Over 60 lines on purpose: the command's option table, data, a row per option
+// (as long as its --help).
 // regress_arguments.cpp parses with it; --merge refuses its run options.
 const CommandLine& regress_command_line() {
   static const CommandLine command{
@@ -74,7 +75,7 @@ const CommandLine& regress_command_line() {
           valued({"--vkphong"}, "BIN", Completes::Files, "the binary that renders (default: this one)"),
           flag({"--progress"}, ""),
           flag({"--no-progress"}, "a progress line on stderr (default: when it is a terminal)"),
-          flag({"-h", "--help"}, "this text"),
+          help_row(),
       },
       "json"};
   return command;

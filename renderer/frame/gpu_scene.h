@@ -33,6 +33,8 @@ struct DrawItem {
 gpu::Light gpu_light(const Light& l);
 gpu::Material gpu_material(const Material& m);
 
+struct GpuSceneStreams;  // gpu_scene.cpp: the host streams the draws are built into
+
 class GpuScene {
  public:
   // `textures`: the scene's textures already on the device (an earlier frame
@@ -42,9 +44,8 @@ class GpuScene {
            std::shared_ptr<const GpuTextures> textures = nullptr);
 
   const std::vector<DrawItem>& draws() const { return draws_; }
-  const vk::Buffer& smooth_vertices() const { return smooth_vertices_; }  // SmoothVertex
-  const vk::Buffer& flat_vertices() const { return flat_vertices_; }      // FlatVertex, flat's draws'
-  // The stream a draw's model reads (its vertex_offset's).
+  // The stream a draw's model reads (its vertex_offset's): SmoothVertex, or
+  // FlatVertex for the models with per-triangle inputs.
   const vk::Buffer& vertices_of(const DrawItem& d) const;
   const vk::Buffer& indices() const { return indices_; }
   const vk::Buffer& face_normals() const { return face_normals_; }
@@ -69,6 +70,9 @@ class GpuScene {
   const vk::Buffer& flat_skin_vertices() const { return flat_skin_vertices_; }
 
  private:
+  // The streams, materials (gpu_materials_) and lights (gpu_lights_) into device buffers.
+  void upload(const vk::Context& ctx, const Scene& scene, GpuSceneStreams& streams);
+
   std::vector<DrawItem> draws_;
   vk::Buffer smooth_vertices_, flat_vertices_, indices_, face_normals_, materials_, uniform_materials_, lights_, instances_;
   vk::Buffer joints_, skin_vertices_, flat_skin_vertices_;
