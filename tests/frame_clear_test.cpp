@@ -87,6 +87,40 @@ TEST_F(FrameClearTest, BoundedRenderAreaChangesNoPixelWithMsaaAovAndRgba16f) {
   expect_identical(scene, s, true);
 }
 
+// A frame without an A plane clears only its R plane (coverage in the sign
+// bit) and depth: the G and B planes hold whatever was there before, and the
+// readback takes them only where R says a fragment was drawn, which rewrote
+// them. Filled with NaN between two frames (in place, through the mapped
+// linear images), they must change no byte of the image; a readback or a
+// clear that trusted them would show the NaNs.
+TEST_F(FrameClearTest, UnclearedPlanesAreNeverReadWhereNothingWasDrawn) {
+  const Scene scene = sphere();
+  for (const bool bounded : {true, false}) {
+    SCOPED_TRACE(bounded ? "bounded render area" : "whole image");
+    RenderSettings s = sized(160, 48);
+    s.shading = ShadingModel::Gouraud;
+    s.bounded_render_area = bounded;
+    auto frame = renderer_->prepare(scene, s);
+    ASSERT_TRUE(frame->attachment_layout().coverage_in_sign) << "an opaque single-sample frame has no A plane";
+    frame->draw();
+    const Image first = frame->read_image();
+    for (size_t a = 1; a < frame->color_attachments().size(); ++a) {
+      const vk::Image& plane = frame->color_attachments()[a];
+      if (!plane.mapped()) GTEST_SKIP() << "the attachments are not read in place on this device";
+      auto* bytes = static_cast<char*>(const_cast<void*>(plane.mapped()));
+      for (int y = 0; y < s.height; ++y) {
+        auto* row = reinterpret_cast<uint32_t*>(bytes + y * plane.row_pitch());
+        std::fill(row, row + s.width, 0x7fc00000u);  // a quiet NaN
+      }
+    }
+    frame->draw();
+    const Image second = frame->read_image();
+    ASSERT_EQ(first.pixels.size(), second.pixels.size());
+    EXPECT_EQ(0, std::memcmp(first.pixels.data(), second.pixels.data(), first.pixels.size() * sizeof(float)));
+    EXPECT_TRUE(std::all_of(second.pixels.begin(), second.pixels.end(), [](float v) { return std::isfinite(v); }));
+  }
+}
+
 TEST_F(FrameClearTest, NothingVisibleIsAOnePixelArea) {
   Scene scene = sphere();
   Camera camera = scene.cameras.empty() ? Camera{} : scene.cameras[0];

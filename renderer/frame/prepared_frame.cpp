@@ -72,8 +72,9 @@ Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<v
   image.width = width;
   image.height = height;
   // How an output channel comes from its component: as stored, or (the R plane
-  // carrying coverage) its magnitude, or 1 where its sign bit is clear.
-  enum class Read { Value, Magnitude, Coverage };
+  // carrying coverage) its magnitude, or 1 where its sign bit is clear; the
+  // planes beside it (never cleared) as stored where that bit is clear, else 0.
+  enum class Read { Value, Magnitude, Coverage, Drawn };
   struct Source {
     const char* base;       // the attachment's first row
     VkDeviceSize pitch;     // bytes per row
@@ -85,7 +86,7 @@ Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<v
     const VkDeviceSize row_bytes = VkDeviceSize(width) * layout[a].components * color_bytes_per_component(format);
     const char* base = static_cast<const char*>(readbacks.empty() ? colors[a].mapped() : readbacks[a].mapped());
     const VkDeviceSize pitch = readbacks.empty() ? colors[a].row_pitch() : row_bytes;
-    const Read read = layout.coverage_in_sign && a == 0 ? Read::Magnitude : Read::Value;
+    const Read read = !layout.coverage_in_sign ? Read::Value : a == 0 ? Read::Magnitude : Read::Drawn;
     for (int c = 0; c < layout[a].components; ++c)
       if (const char* name = layout[a].channels[size_t(c)]) {
         image.channels.push_back(name);
@@ -101,9 +102,16 @@ Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<v
   image.pixels.resize(size_t(width) * height * nc);
   for (int y = 0; y < height; ++y) {
     float* out = image.pixels.data() + size_t(y) * width * nc;
+    const char* coverage_row = sources.front().base + y * sources.front().pitch;  // the R plane's, with Read::Drawn
     for (size_t k = 0; k < nc; ++k) {
       const Source& s = sources[k];
       const char* row = s.base + y * s.pitch;
+      if (s.read == Read::Drawn) {
+        for (int x = 0; x < width; ++x)
+          out[size_t(x) * nc + k] =
+              std::signbit(component(coverage_row, x, format)) ? 0.0f : component(row, x, format);
+        continue;
+      }
       if (format == ColorFormat::Rgba32f && s.components == 1 && s.read == Read::Value) {  // a plane of floats
         const float* in = reinterpret_cast<const float*>(row);
         for (int x = 0; x < width; ++x) out[size_t(x) * nc + k] = in[x];
@@ -365,6 +373,10 @@ uint32_t clear_bits(AttachmentLayout layout, size_t a, ColorFormat format) {
   if (!(layout.coverage_in_sign && a == 0)) return 0u;
   return format == ColorFormat::Rgba16f ? 0x80008000u : kUncoveredRedBits;
 }
+// Whether a frame clears attachment `a` of `layout`: all but the planes beside
+// an R plane that carries coverage, which the readback takes only where a
+// fragment was drawn (every fragment writes all three), 0 elsewhere.
+bool cleared_per_frame(AttachmentLayout layout, size_t a) { return !layout.coverage_in_sign || a == 0; }
 constexpr VkPipelineStageFlags2 kAttachmentStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 constexpr VkAccessFlags2 kAttachmentAccess = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
 
@@ -388,7 +400,7 @@ void PreparedFrame::prepare_attachments() {
       for (size_t a = 0; a < images->size(); ++a) {
         const vk::Image& color = (*images)[a];
         const VkImageLayout rest = resting_layout(images == &msaa_colors_, in_place_readback_);
-        if (whole)  // every frame clears all of it
+        if (whole || !cleared_per_frame(attachments_, a))  // every frame clears all of it, or it is masked
           image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, rest,
                         VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE);
         else
@@ -398,12 +410,12 @@ void PreparedFrame::prepare_attachments() {
   });
 }
 
-std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> PreparedFrame::record_clears(VkCommandBuffer cmd) const {
+PreparedFrame::ForwardLoads PreparedFrame::record_clears(VkCommandBuffer cmd) const {
   const bool whole = covers(render_area_, width_, height_);
   const bool msaa = !msaa_colors_.empty();
   const std::vector<vk::Image>& drawn = msaa ? msaa_colors_ : colors_;
   const VkImageLayout rest = resting_layout(msaa, in_place_readback_);
-  VkAttachmentLoadOp color_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+  ForwardLoads loads{std::vector<VkAttachmentLoadOp>(drawn.size(), VK_ATTACHMENT_LOAD_OP_LOAD)};
   // The fill clears the render area's rows whole, the render pass the area
   // alone; both run on lavapipe's one queue thread. Per byte the render pass's
   // clear of a plane costs ~1.4 times the fill (whole 1920x1080 frames, 4
@@ -415,6 +427,13 @@ std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> PreparedFrame::record_clears(V
   for (size_t a = 0; a < drawn.size(); ++a) {
     const vk::Image& image = drawn[a];
     const vk::ImageMemoryAlias& alias = fill_aliases_[a];
+    if (!cleared_per_frame(attachments_, a)) {  // masked at readback by the R plane
+      image_barrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                    kAttachmentStage, kAttachmentAccess);
+      loads.colors[a] = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+      continue;
+    }
     // The render area's rows, whole (one contiguous range; what lies beside
     // the area is cleared already): zero bits are (0, 0, 0, 0), kUncoveredRedBits
     // -0.0. A fill writes whole dwords: a range that is not (an odd-width RGBA16F
@@ -439,7 +458,7 @@ std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> PreparedFrame::record_clears(V
       // something there, so the clear runs inside the timestamps).
       image_barrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, rest, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                     VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, kAttachmentStage, kAttachmentAccess);
-      color_op = VK_ATTACHMENT_LOAD_OP_CLEAR;
+      loads.colors[a] = VK_ATTACHMENT_LOAD_OP_CLEAR;
     }
   }
   if (msaa)  // the resolve targets: written inside the render area, kept outside it
@@ -456,7 +475,8 @@ std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> PreparedFrame::record_clears(V
     image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, kDepthStages,
                   kDepthAccess);
-    return {color_op, VK_ATTACHMENT_LOAD_OP_CLEAR};
+    loads.depth = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    return loads;
   }
   // The whole image, before the render pass: with nothing drawn, lavapipe runs
   // a render pass's clears after the last timestamp.
@@ -469,7 +489,7 @@ std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> PreparedFrame::record_clears(V
   image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                 VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 kDepthStages, kDepthAccess);
-  return {color_op, VK_ATTACHMENT_LOAD_OP_LOAD};
+  return loads;
 }
 
 void PreparedFrame::create_queries() {
@@ -577,15 +597,14 @@ void PreparedFrame::record_deferred_start(VkCommandBuffer cmd) const {
 }
 
 // The forward pass over the frame's attachments (MSAA: drawn multisampled,
-// resolved into colors_), loading or clearing them as `color_op`/`depth_op` say.
-void PreparedFrame::begin_forward_rendering(VkCommandBuffer cmd, VkAttachmentLoadOp color_op,
-                                            VkAttachmentLoadOp depth_op) const {
+// resolved into colors_), loading or clearing them as `loads` says.
+void PreparedFrame::begin_forward_rendering(VkCommandBuffer cmd, const ForwardLoads& loads) const {
   std::vector<VkRenderingAttachmentInfo> color_atts;
   for (size_t a = 0; a < colors_.size(); ++a) {
     VkRenderingAttachmentInfo att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     att.imageView = colors_[a].view();
     att.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    att.loadOp = color_op;
+    att.loadOp = loads.colors[a];
     att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     att.clearValue.color = clear_value(attachments_, a);
     if (!msaa_colors_.empty()) {
@@ -602,7 +621,7 @@ void PreparedFrame::begin_forward_rendering(VkCommandBuffer cmd, VkAttachmentLoa
   VkRenderingAttachmentInfo depth_att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth_att.imageView = depth_.view();
   depth_att.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth_att.loadOp = depth_op;
+  depth_att.loadOp = loads.depth;
   depth_att.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depth_att.clearValue.depthStencil = {0.0f, 0};  // reversed depth: 0 is infinitely far
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
@@ -645,9 +664,9 @@ void PreparedFrame::record(VkPipelineLayout layout, const DrawPipelines& pipelin
   // The span begins before the clears: they are part of what the frame costs.
   vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
   if (statistics_) vkCmdBeginQuery(cmd, statistics_, 0, 0);
-  VkAttachmentLoadOp color_op = VK_ATTACHMENT_LOAD_OP_LOAD, depth_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+  ForwardLoads loads{std::vector<VkAttachmentLoadOp>(colors_.size(), VK_ATTACHMENT_LOAD_OP_LOAD)};
   if (reduced_) record_deferred_start(cmd);
-  else std::tie(color_op, depth_op) = record_clears(cmd);
+  else loads = record_clears(cmd);
 
   VkViewport viewport{0.0f, 0.0f, float(width_), float(height_), 0.0f, 1.0f};
   const VkRect2D scissor = render_area_;
@@ -663,7 +682,7 @@ void PreparedFrame::record(VkPipelineLayout layout, const DrawPipelines& pipelin
       if (d.model == *deferred_model_ && !d.blend) recorder.draw(pipelines, d);
     reduced_->light(cmd, colors_, depth_);
   }
-  begin_forward_rendering(cmd, color_op, depth_op);
+  begin_forward_rendering(cmd, loads);
   recorder.forward_draws(pipelines, deferred_model_, eye);
   vkCmdEndRendering(cmd);
   if (statistics_) vkCmdEndQuery(cmd, statistics_, 0);

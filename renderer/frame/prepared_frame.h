@@ -62,6 +62,11 @@ class PreparedFrame {
   // What each frame clears and renders (render_area.h): the whole image unless
   // RenderSettings::bounded_render_area found a smaller one.
   VkRect2D render_area() const { return render_area_; }
+  // The colour attachments as drawn (single-sample) and what each holds; the
+  // planes a frame does not clear (cleared_per_frame) are read only where the
+  // R plane says a fragment was drawn (tests poison them through mapped()).
+  const std::vector<vk::Image>& color_attachments() const { return colors_; }
+  AttachmentLayout attachment_layout() const { return attachments_; }
   // How `model`'s lighting stage gets its per-draw lighting values in this
   // frame (SceneRequirements::per_draw_values; the bench JSON reports it).
   const char* per_draw_values(ShadingModel model) const { return per_draw_values_[int(model)]; }
@@ -76,13 +81,18 @@ class PreparedFrame {
   // Once, before the first frame: every colour image into the layout it keeps
   // between frames, and cleared where the frames' render area does not reach.
   void prepare_attachments();
+  // How the forward pass loads its attachments.
+  struct ForwardLoads {
+    std::vector<VkAttachmentLoadOp> colors;  // per colour attachment
+    VkAttachmentLoadOp depth = VK_ATTACHMENT_LOAD_OP_LOAD;
+  };
   // The frame's clears of the render area, inside the timestamps (outside the
-  // render pass where that is cheaper); returns the colour and depth load ops.
-  std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> record_clears(VkCommandBuffer cmd) const;
+  // render pass where that is cheaper); returns how the forward pass loads.
+  ForwardLoads record_clears(VkCommandBuffer cmd) const;
   // Each draw with its pipeline; BLEND draws go last, sorted back to front from `eye`.
   void record(VkPipelineLayout layout, const DrawPipelines& pipelines, const glm::dvec3& eye);
   void record_deferred_start(VkCommandBuffer cmd) const;
-  void begin_forward_rendering(VkCommandBuffer cmd, VkAttachmentLoadOp color_op, VkAttachmentLoadOp depth_op) const;
+  void begin_forward_rendering(VkCommandBuffer cmd, const ForwardLoads& loads) const;
   void record_readback(VkCommandBuffer cmd) const;
 
   const vk::Context& ctx_;

@@ -10,7 +10,9 @@
 // pixel is a fragment's, alpha 1, every other one the clear's 0) there is no
 // A plane: the R plane is cleared to -0.0 and a fragment writes its red with
 // the sign bit clear (radiance is never negative), so the sign says whether
-// the pixel was drawn.
+// the pixel was drawn. Such a frame clears the R plane (and depth) alone: every
+// fragment writes all three planes, so the readback takes G and B where R's
+// sign bit is clear and 0 elsewhere, and what they held before never shows.
 // With --aov the beauty is one 4-channel attachment followed by the layers, in
 // the order of the outputs in shaders/outputs.glsl: planes would need 10
 // attachments, more than lavapipe's 8. A frame of reduced-normals keeps one
