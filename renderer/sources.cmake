@@ -113,6 +113,7 @@ set(VKPHONG_BENCH_SOURCES
   ${_r}/bench/exact_sphere.cpp
   ${_r}/bench/cost_model.cpp
   ${_r}/bench/runner.cpp
+  ${_r}/bench/vertex_order.cpp
   ${_r}/bench/skinning_cost.cpp
   ${_r}/bench/report.cpp)
 set(VKPHONG_REGRESS_SOURCES

@@ -2,6 +2,8 @@
 // counts in closed form (as lavapipe reports them), the error against
 // the fp64 Phong mesh reference, and Gouraud's error against the exact sphere falling with
 // tessellation. No timing assertions: timings are measured, not tested.
+#include <cstring>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -9,6 +11,8 @@
 #include "bench/procedural.h"
 #include "bench/report.h"
 #include "bench/runner.h"
+#include "bench/vertex_order.h"
+#include "frame/prepared_frame.h"
 #include "device_fixture.h"
 
 namespace vkphong::bench {
@@ -263,6 +267,55 @@ TEST_F(BenchTest, GouraudErrorAgainstTheExactSphereFallsWithTessellation) {
 // fast-phong's estimate: six evaluations per lit triangle (the geometry
 // shader's emitted primitives), each as dear as one Gouraud vertex, plus a
 // per-fragment polynomial that does not depend on the lights.
+// The vertex-cache order (bench/vertex_order.h) changes no pixel of a mesh
+// without depth ties and shades each vertex about once: a torus (which hides
+// parts of itself) with its triangles shuffled (a fixed permutation, as a file
+// might store them) against the same torus reordered, byte for byte, Gouraud
+// (lit per vertex) and Phong. The shuffled order re-shades nearly every corner
+// (~3 vertex invocations per vertex); reordered, lavapipe's 256-entry cache
+// emptied every 1023 indices bounds it below by the patches' boundaries (~1.2
+// on glmark2's models): 1.5 leaves room and still fails any order that is not
+// local.
+TEST_F(BenchTest, VertexCacheOrderChangesNoPixelAndShadesAVertexAboutOnce) {
+  if (!vertex_cache_order_available()) GTEST_SKIP() << "built without meshoptimizer";
+  ProceduralSpec spec;
+  spec.shape = Shape::Torus;
+  spec.triangles = 6000;
+  Scene shuffled = make_procedural_scene(spec);
+  ASSERT_EQ(shuffled.primitives.size(), 1u);
+  std::vector<uint32_t>& idx = shuffled.primitives[0].indices;
+  const size_t triangles = idx.size() / 3;
+  std::vector<uint32_t> permuted(idx.size());
+  for (size_t t = 0; t < triangles; ++t) {
+    const size_t from = (t * 7919) % triangles;  // 7919 is prime: a permutation unless it divides the count
+    std::copy_n(idx.begin() + long(from * 3), 3, permuted.begin() + long(t * 3));
+  }
+  ASSERT_NE(triangles % 7919, 0u);
+  idx = permuted;
+  Scene reordered = shuffled;
+  reorder_for_vertex_cache(reordered);
+  const size_t vertices = reordered.primitives[0].positions.size();
+  for (ShadingModel model : {ShadingModel::Gouraud, ShadingModel::Phong}) {
+    SCOPED_TRACE(to_string(model));
+    RenderSettings s;
+    s.width = 96;
+    s.height = 64;
+    s.shading = model;
+    auto a = renderer_->prepare(shuffled, s);
+    auto b = renderer_->prepare(reordered, s);
+    const FrameStats sa = a->draw(), sb = b->draw();
+    const Image ia = a->read_image(), ib = b->read_image();
+    ASSERT_EQ(ia.pixels.size(), ib.pixels.size());
+    EXPECT_EQ(0, std::memcmp(ia.pixels.data(), ib.pixels.data(), ia.pixels.size() * sizeof(float)));
+    EXPECT_GT(std::count_if(ia.pixels.begin(), ia.pixels.end(), [](float v) { return v > 0.0f; }), 1000)
+        << "the torus should cover much of the image";
+    if (!sa.has_statistics) continue;
+    EXPECT_EQ(sa.fs_invocations, sb.fs_invocations);
+    EXPECT_GT(sa.vs_invocations, 2 * vertices) << "the shuffled order should defeat the cache";
+    EXPECT_LT(sb.vs_invocations, vertices * 3 / 2);
+  }
+}
+
 TEST(BenchFlops, FastPhongIsSixEvaluationsPerLitTriangleAndAQuadraticPerFragment) {
   for (size_t lights : {1u, 4u, 64u})
     EXPECT_DOUBLE_EQ(estimate_flops(ShadingModel::FastPhong, 0, 0, lights, 1000),

@@ -76,9 +76,10 @@ for r in $(seq "$rounds"); do
       -b "shading:shading=phong:model=$m:duration=$duration" \
       > "$out/results/glmark2-r$r-$m.txt" 2>&1 || die "glmark2 failed (see $out/results/glmark2-r$r-$m.txt)"
     for s in gouraud phong; do
-      for vc in "" --vertex-cache; do
+      # As built (glTF files in the vertex-cache order), then in the file's order.
+      for order in "" --no-vertex-cache; do
         "$vkphong" bench "$out/scenes/$m-$s.gltf" --shading "$s" --size "$size" --frames "$frames" \
-          --no-error --quiet $vc "${extra[@]}" --json "$out/results/vkphong-r$r-$m-$s${vc:+-vc}.json" >/dev/null
+          --no-error --quiet $order "${extra[@]}" --json "$out/results/vkphong-r$r-$m-$s${order:+-file}.json" >/dev/null
       done
     done
     # vkmark's shading scene has no model option in its releases: the cat only.

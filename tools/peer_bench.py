@@ -238,7 +238,8 @@ def collect(results_dir):
         elif fname.startswith("vkphong") and fname.endswith(".json"):
             for scene, shading, cpu, gpu, run in parse_vkphong(json.load(open(path))):
                 model = re.sub(r"-(gouraud|phong)\.gltf$", "", scene)
-                tag = "vc" if run.get("vertex_cache_optimised") else "asis"
+                # vkphong as built (its default order), or with the other order (peer-bench.sh's -file run)
+                tag = "alt" if fname.endswith(("-file.json", "-vc.json")) else "asis"
                 e = table.setdefault((model, shading), {})
                 e.setdefault(f"vk_cpu_{tag}", []).append(cpu)
                 e.setdefault(f"vk_gpu_{tag}", []).append(gpu)
@@ -255,32 +256,33 @@ def report(results_dir):
     if not table:
         raise ValueError(f"{results_dir}: no results")
     lines = ["| model (triangles) | shading | glmark2 ms | vkmark ms | vkphong submit->fence ms "
-             "| vkphong GPU draw ms | vkphong vertex-cache ms | ratio vkphong/faster peer | target 0.8 |",
+             "| vkphong GPU draw ms | vkphong file order ms | ratio vkphong/faster peer | target 0.8 |",
              "|---|---|---|---|---|---|---|---|---|"]
     order = {"cat": 0, "asteroid-high": 1, "bunny": 2}
     for (model, shading) in sorted(table, key=lambda k: (order.get(k[0], 9), k[0], k[1])):
         e = table[(model, shading)]
-        run = e.get("run_asis") or e.get("run_vc") or {}
+        run = e.get("run_asis") or e.get("run_alt") or {}
         peers = [statistics.median(e[p]) for p in ("glmark2", "vkmark") if e.get(p)]
         vk = e.get("vk_cpu_asis", [])
-        best = min([statistics.median(v) for v in (vk, e.get("vk_cpu_vc", [])) if v], default=None)
+        best = min([statistics.median(v) for v in (vk, e.get("vk_cpu_alt", [])) if v], default=None)
         ratio = best / min(peers) if peers and best is not None else None
         tris = f"{run['triangles']:,}" if isinstance(run.get("triangles"), int) else "?"
         verdict = "-" if ratio is None else ("met" if ratio <= 0.8 else "not met")
         lines.append(f"| {model} ({tris}) | {shading} | {fmt(e.get('glmark2', []))} | {fmt(e.get('vkmark', []))} "
-                     f"| {fmt(vk)} | {fmt(e.get('vk_gpu_asis', []))} | {fmt(e.get('vk_cpu_vc', []))} "
+                     f"| {fmt(vk)} | {fmt(e.get('vk_gpu_asis', []))} | {fmt(e.get('vk_cpu_alt', []))} "
                      f"| {'-' if ratio is None else f'{ratio:.2f}'} | {verdict} |")
     lines.append("")
-    lines.append("Medians over rounds. Ratio: vkphong's better submit->fence median (as built or "
-                 "vertex-cache optimised) / the faster peer's frame time.")
+    lines.append("Medians over rounds. Ratio: vkphong's better submit->fence median (as built: the "
+                 "vertex-cache order, or the file's) / the faster peer's frame time.")
     lines.append("")
     lines.append("| model | shading | vs_invocations | 3 x triangles | fs_invocations | covered pixels |")
     lines.append("|---|---|---|---|---|---|")
     for (model, shading) in sorted(table, key=lambda k: (order.get(k[0], 9), k[0], k[1])):
-        for tag in ("asis", "vc"):
+        for tag in ("asis", "alt"):
             run = table[(model, shading)].get(f"run_{tag}")
             if run:
-                lines.append(f"| {model}{' (vertex cache)' if tag == 'vc' else ''} | {shading} "
+                order_note = " (vertex cache)" if run.get("vertex_cache_optimised") else " (file order)"
+                lines.append(f"| {model}{order_note} | {shading} "
                              f"| {run['vs_invocations']:,} | {3 * run['triangles']:,} "
                              f"| {run['fs_invocations']:,} | {run['covered_pixels']:,} |")
     lines += increment_table(table, order)

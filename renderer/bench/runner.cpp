@@ -11,6 +11,7 @@
 #include "bench/exact_sphere.h"
 #include "bench/procedural.h"
 #include "bench/skinning_cost.h"
+#include "bench/vertex_order.h"
 #include "frame/frame_renderer.h"
 #include "frame/render_target.h"
 #include "requirements/requirements.h"
@@ -19,10 +20,6 @@
 #include "util/error.h"
 #include "util/parse.h"
 #include "vk/context.h"
-
-#ifdef VKPHONG_HAVE_MESHOPTIMIZER
-#include <meshoptimizer.h>
-#endif
 
 namespace vkphong::bench {
 namespace {
@@ -46,6 +43,8 @@ struct Variant {
   Scene scene;
   double pose_ms = 0;  // host time to pose a glTF file (pose_of)
   bool exact_sphere = false;
+  bool from_file = false;     // a glTF file (else procedural)
+  bool vertex_cache = false;  // its triangles reordered (bench/vertex_order.h)
   int width = 0, height = 0;
   std::string sweep_value;
 };
@@ -59,6 +58,7 @@ Variant posed_file(const std::string& path, const BenchOptions& o) {
   const GltfSource source(path, load);
   Variant v;
   v.label = path;
+  v.from_file = true;
   std::vector<double> ms;
   constexpr int kPoseSamples = 5;
   for (int i = 0; i < kPoseSamples; ++i) {
@@ -69,17 +69,6 @@ Variant posed_file(const std::string& path, const BenchOptions& o) {
   }
   if (!v.scene.pose.empty()) v.pose_ms = summarize(ms).median;
   return v;
-}
-
-void optimise_vertex_cache(Scene& scene) {
-#ifdef VKPHONG_HAVE_MESHOPTIMIZER
-  for (Primitive& p : scene.primitives)  // not BLEND: a blended primitive's triangle order is its blending order
-    if (scene.materials[p.material].alpha_mode != AlphaMode::Blend)
-      meshopt_optimizeVertexCache(p.indices.data(), p.indices.data(), p.indices.size(), p.positions.size());
-#else
-  (void)scene;
-  fail(ErrorKind::Usage, "--vertex-cache: this build has no meshoptimizer (install libmeshoptimizer-dev and rebuild)");
-#endif
 }
 
 std::vector<Variant> variants_of(const std::string& spec_text, const BenchOptions& o) {
@@ -236,7 +225,7 @@ RunResult new_run(const Variant& v, ShadingModel model, bool uber, const BenchOp
   r.pose_ms = v.pose_ms;
   r.lights = v.scene.lights.size();
   r.frames = o.frames;
-  r.vertex_cache = o.vertex_cache;
+  r.vertex_cache = v.vertex_cache;
   return r;
 }
 
@@ -383,7 +372,11 @@ BenchReport run_bench(const vk::Context& ctx, const BenchOptions& o) {
   }
   for (auto& variants : all)
     for (Variant& v : variants) {
-      if (o.vertex_cache) optimise_vertex_cache(v.scene);
+      // Files in the vertex-cache order by default, procedural scenes as generated.
+      if (o.vertex_cache.value_or(v.from_file) && vertex_cache_order_available()) {
+        reorder_for_vertex_cache(v.scene);
+        v.vertex_cache = true;
+      }
       const RenderSettings base = base_settings(v, o);
       // A file without lights is drawn with the default rig, as render draws it
       // (procedural scenes always carry their own lights and ambient).

@@ -41,7 +41,10 @@ struct BenchOptions {
   Sweep sweep;
   int lights = 4;                   // procedural scenes, when not swept
   bool error = true;                // compute the references and the error
-  bool vertex_cache = false;        // reorder indices with meshoptimizer's vertex-cache optimiser
+  // The triangle order (bench/vertex_order.h): true reorders every scene, false
+  // none; unset, glTF files (what an offline optimiser would store) and not
+  // procedural scenes (generated in a cache-friendly order already).
+  std::optional<bool> vertex_cache;
   bool progress = true;             // a progress line on stderr
   // Which pipelines to time: specialised to the scene (false) and/or --uber
   // (true); with both, their frames are interleaved.

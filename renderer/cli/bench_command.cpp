@@ -7,6 +7,7 @@
 
 #include "bench/report.h"
 #include "bench/runner.h"
+#include "bench/vertex_order.h"
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/diagnostics.h"
@@ -63,8 +64,10 @@ const CommandLine& bench_command_line() {
                  "size=WxH,... | samples=1,4,16,... (a rect light's samples)"),
           flag({"--no-error"}, "skip the references and the error"),
           flag({"--vertex-cache"},
-               "reorder indices with meshoptimizer's vertex-cache optimiser\n"
-               "(not those of BLEND materials: their order is their blending order)"),
+               "draw procedural scenes too in the vertex-cache order: triangles in\n"
+               "meshoptimizer's FIFO order, vertices renumbered by first use (glTF\n"
+               "files are by default; BLEND materials keep their blending order)"),
+          flag({"--no-vertex-cache"}, "draw glTF files' triangles and vertices in the file's order"),
           choice({"--render-area"}, "A", {"bounded", "whole"},
                  "bounded | whole: each frame clears and renders the\n"
                  "screen-space bounds of the scene (default) or the\n"
@@ -168,7 +171,14 @@ bench::BenchOptions bench_options_from(const Args& args) {
   read_sweep(args, o);
   read_pipeline_list(args, o);
   o.error = !args.flag("--no-error");
-  o.vertex_cache = args.flag("--vertex-cache");
+  if (args.flag("--vertex-cache") && args.flag("--no-vertex-cache"))
+    fail(ErrorKind::Usage, "--vertex-cache and --no-vertex-cache exclude each other");
+  if (args.flag("--vertex-cache")) {
+    if (!bench::vertex_cache_order_available())
+      fail(ErrorKind::Usage, "--vertex-cache: this build has no meshoptimizer (install libmeshoptimizer-dev and rebuild)");
+    o.vertex_cache = true;
+  }
+  if (args.flag("--no-vertex-cache")) o.vertex_cache = false;
   if (auto area = args.value("--render-area")) {
     if (*area != "bounded" && *area != "whole") fail(ErrorKind::Usage, "--render-area: expected bounded or whole, not " + *area);
     o.bounded_render_area = *area == "bounded";
