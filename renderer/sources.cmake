@@ -26,6 +26,7 @@ set(VKPHONG_VK_SOURCES
 set(VKPHONG_IMAGE_SOURCES
   ${_r}/image/atomic_file.cpp
   ${_r}/image/exr.cpp
+  ${_r}/image/exr_core_read.cpp
   ${_r}/image/luminance.cpp
   ${_r}/image/png.cpp
   ${_r}/image/tonemap.cpp
@@ -95,8 +96,8 @@ set(VKPHONG_FRAME_SOURCES
   ${_r}/frame/gpu_scene.cpp
   ${_r}/frame/gpu_skin.cpp
   ${_r}/frame/gpu_textures.cpp
+  ${_r}/frame/texel_uses.cpp
   ${_r}/frame/mip_chain.cpp
-  ${_r}/frame/sampled_levels.cpp
   ${_r}/frame/frame_renderer.cpp
   ${_r}/frame/prepared_frame.cpp
   ${_r}/frame/frame_descriptors.cpp   # PreparedFrame's sets 0 and 1
