@@ -129,6 +129,7 @@ set(VKPHONG_BENCH_SOURCES
   ${_r}/bench/progress.cpp
   ${_r}/bench/run_fits.cpp
   ${_r}/bench/runner.cpp
+  ${_r}/bench/vertex_order.cpp
   ${_r}/bench/skinning_cost.cpp
   ${_r}/bench/report.cpp)
 set(VKPHONG_REGRESS_SOURCES

@@ -38,7 +38,7 @@ RunResult new_run(const SceneVariant& v, ShadingModel model, bool uber, const Be
   r.pose_ms = v.pose_ms;
   r.lights = v.scene.lights.size();
   r.frames = o.frames;
-  r.vertex_cache = o.vertex_cache;
+  r.vertex_cache = v.vertex_cache;
   return r;
 }
 

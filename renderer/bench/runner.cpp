@@ -13,6 +13,7 @@
 #include "bench/run_timing.h"
 #include "bench/scene_variants.h"
 #include "bench/skinning_cost.h"
+#include "bench/vertex_order.h"
 #include "frame/frame_renderer.h"
 #include "requirements/requirements.h"
 #include "util/error.h"
@@ -70,7 +71,11 @@ void measure_variant_skinning(FrameRenderer& renderer, const SceneVariant& v, co
 // Every run of one variant: its references, each model, auto, skinning.
 void bench_variant(FrameRenderer& renderer, SceneVariant& v, const BenchOptions& o, BenchProgress& progress,
                    BenchReport& report) {
-  if (o.vertex_cache) optimise_vertex_cache(v.scene);
+  // Files in the vertex-cache order by default, procedural scenes as generated.
+  if (o.vertex_cache.value_or(v.from_file) && vertex_cache_order_available()) {
+    reorder_for_vertex_cache(v.scene);
+    v.vertex_cache = true;
+  }
   const RenderSettings base = base_settings(v, o);
   resolve_variant_lighting(v, base, report);
   Camera camera;

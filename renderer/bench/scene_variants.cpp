@@ -9,10 +9,6 @@
 #include "util/error.h"
 #include "util/parse.h"
 
-#ifdef VKPHONG_HAVE_MESHOPTIMIZER
-#include <meshoptimizer.h>
-#endif
-
 namespace vkphong::bench {
 namespace {
 
@@ -25,6 +21,7 @@ SceneVariant posed_file(const std::string& path, const BenchOptions& o) {
   const GltfSource source(path, load);
   SceneVariant v;
   v.label = path;
+  v.from_file = true;
   std::vector<double> ms;
   constexpr int kPoseSamples = 5;
   for (int i = 0; i < kPoseSamples; ++i) {
@@ -38,17 +35,6 @@ SceneVariant posed_file(const std::string& path, const BenchOptions& o) {
 }
 
 }  // namespace
-
-void optimise_vertex_cache(Scene& scene) {
-#ifdef VKPHONG_HAVE_MESHOPTIMIZER
-  for (Primitive& p : scene.primitives)  // not BLEND: a blended primitive's triangle order is its blending order
-    if (scene.materials[p.material].alpha_mode != AlphaMode::Blend)
-      meshopt_optimizeVertexCache(p.indices.data(), p.indices.data(), p.indices.size(), p.positions.size());
-#else
-  (void)scene;
-  fail(ErrorKind::Usage, "--vertex-cache: this build has no meshoptimizer (install libmeshoptimizer-dev and rebuild)");
-#endif
-}
 
 std::vector<SceneVariant> variants_of(const std::string& spec_text, const BenchOptions& o) {
   ProceduralSpec spec;

@@ -18,15 +18,13 @@ struct SceneVariant {
   Scene scene;
   double pose_ms = 0;  // host time to pose a glTF file (pose_of)
   bool exact_sphere = false;
+  bool from_file = false;     // a glTF file (else procedural)
+  bool vertex_cache = false;  // its triangles reordered (bench/vertex_order.h)
   int width = 0, height = 0;
   std::string sweep_value;
 };
 
 // `spec_text`: a glTF file or a procedural "sphere[:T]"/"torus[:T]".
 std::vector<SceneVariant> variants_of(const std::string& spec_text, const BenchOptions& o);
-
-// --vertex-cache: each opaque or MASK primitive's indices reordered by
-// meshoptimizer (fails, ErrorKind::Usage, in a build without it).
-void optimise_vertex_cache(Scene& scene);
 
 }  // namespace vkphong::bench

@@ -46,8 +46,9 @@ Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<v
   image.width = width;
   image.height = height;
   // How an output channel comes from its component: as stored, or (the R plane
-  // carrying coverage) its magnitude, or 1 where its sign bit is clear.
-  enum class Read { Value, Magnitude, Coverage };
+  // carrying coverage) its magnitude, or 1 where its sign bit is clear; the
+  // planes beside it (never cleared) as stored where that bit is clear, else 0.
+  enum class Read { Value, Magnitude, Coverage, Drawn };
   struct Source {
     const char* base;       // the attachment's first row
     VkDeviceSize pitch;     // bytes per row
@@ -59,7 +60,7 @@ Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<v
     const VkDeviceSize row_bytes = VkDeviceSize(width) * layout[a].components * color_bytes_per_component(format);
     const char* base = static_cast<const char*>(readbacks.empty() ? colors[a].mapped() : readbacks[a].mapped());
     const VkDeviceSize pitch = readbacks.empty() ? colors[a].row_pitch() : row_bytes;
-    const Read read = layout.coverage_in_sign && a == 0 ? Read::Magnitude : Read::Value;
+    const Read read = !layout.coverage_in_sign ? Read::Value : a == 0 ? Read::Magnitude : Read::Drawn;
     for (int c = 0; c < layout[a].components; ++c)
       if (const char* name = layout[a].channels[size_t(c)]) {
         image.channels.push_back(name);
@@ -75,9 +76,16 @@ Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<v
   image.pixels.resize(size_t(width) * height * nc);
   for (int y = 0; y < height; ++y) {
     float* out = image.pixels.data() + size_t(y) * width * nc;
+    const char* coverage_row = sources.front().base + y * sources.front().pitch;  // the R plane's, with Read::Drawn
     for (size_t k = 0; k < nc; ++k) {
       const Source& s = sources[k];
       const char* row = s.base + y * s.pitch;
+      if (s.read == Read::Drawn) {
+        for (int x = 0; x < width; ++x)
+          out[size_t(x) * nc + k] =
+              std::signbit(component(coverage_row, x, format)) ? 0.0f : component(row, x, format);
+        continue;
+      }
       if (format == ColorFormat::Rgba32f && s.components == 1 && s.read == Read::Value) {  // a plane of floats
         const float* in = reinterpret_cast<const float*>(row);
         for (int x = 0; x < width; ++x) out[size_t(x) * nc + k] = in[x];

@@ -34,6 +34,10 @@ uint32_t clear_bits(AttachmentLayout layout, size_t a, ColorFormat format) {
   if (!(layout.coverage_in_sign && a == 0)) return 0u;
   return format == ColorFormat::Rgba16f ? 0x80008000u : kUncoveredRedBits;
 }
+// Whether a frame clears attachment `a` of `layout`: all but the planes beside
+// an R plane that carries coverage, which the readback takes only where a
+// fragment was drawn (every fragment writes all three), 0 elsewhere.
+bool cleared_per_frame(AttachmentLayout layout, size_t a) { return !layout.coverage_in_sign || a == 0; }
 constexpr VkPipelineStageFlags2 kAttachmentStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 constexpr VkAccessFlags2 kAttachmentAccess = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
 
@@ -61,7 +65,7 @@ void PreparedFrame::prepare_attachments() {
       for (size_t a = 0; a < images->size(); ++a) {
         const vk::Image& color = (*images)[a];
         const VkImageLayout rest = resting_layout(images == &msaa_colors_, in_place_readback_);
-        if (whole)  // every frame clears all of it
+        if (whole || !cleared_per_frame(attachments_, a))  // every frame clears all of it, or it is masked
           image_barrier(cmd, color.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED, rest,
                         VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE);
         else
@@ -71,12 +75,12 @@ void PreparedFrame::prepare_attachments() {
   });
 }
 
-std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> PreparedFrame::record_clears(VkCommandBuffer cmd) const {
+PreparedFrame::ForwardLoads PreparedFrame::record_clears(VkCommandBuffer cmd) const {
   const bool whole = covers(render_area_, width_, height_);
   const bool msaa = !msaa_colors_.empty();
   const std::vector<vk::Image>& drawn = msaa ? msaa_colors_ : colors_;
   const VkImageLayout rest = resting_layout(msaa, in_place_readback_);
-  VkAttachmentLoadOp color_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+  ForwardLoads loads{std::vector<VkAttachmentLoadOp>(drawn.size(), VK_ATTACHMENT_LOAD_OP_LOAD)};
   // The fill clears the render area's rows whole, the render pass the area
   // alone; both run on lavapipe's one queue thread. Per byte the render pass's
   // clear of a plane costs ~1.4 times the fill (whole 1920x1080 frames, 4
@@ -88,6 +92,13 @@ std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> PreparedFrame::record_clears(V
   for (size_t a = 0; a < drawn.size(); ++a) {
     const vk::Image& image = drawn[a];
     const vk::ImageMemoryAlias& alias = fill_aliases_[a];
+    if (!cleared_per_frame(attachments_, a)) {  // masked at readback by the R plane
+      image_barrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                    kAttachmentStage, kAttachmentAccess);
+      loads.colors[a] = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+      continue;
+    }
     // The render area's rows, whole (one contiguous range; what lies beside
     // the area is cleared already): zero bits are (0, 0, 0, 0), kUncoveredRedBits
     // -0.0. A fill writes whole dwords: a range that is not (an odd-width RGBA16F
@@ -112,7 +123,7 @@ std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> PreparedFrame::record_clears(V
       // something there, so the clear runs inside the timestamps).
       image_barrier(cmd, image.handle(), VK_IMAGE_ASPECT_COLOR_BIT, rest, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                     VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, kAttachmentStage, kAttachmentAccess);
-      color_op = VK_ATTACHMENT_LOAD_OP_CLEAR;
+      loads.colors[a] = VK_ATTACHMENT_LOAD_OP_CLEAR;
     }
   }
   if (msaa)  // the resolve targets: written inside the render area, kept outside it
@@ -129,7 +140,8 @@ std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> PreparedFrame::record_clears(V
     image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, kDepthStages,
                   kDepthAccess);
-    return {color_op, VK_ATTACHMENT_LOAD_OP_CLEAR};
+    loads.depth = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    return loads;
   }
   // The whole image, before the render pass: with nothing drawn, lavapipe runs
   // a render pass's clears after the last timestamp.
@@ -142,7 +154,7 @@ std::pair<VkAttachmentLoadOp, VkAttachmentLoadOp> PreparedFrame::record_clears(V
   image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                 VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                 kDepthStages, kDepthAccess);
-  return {color_op, VK_ATTACHMENT_LOAD_OP_LOAD};
+  return loads;
 }
 
 }  // namespace vkphong

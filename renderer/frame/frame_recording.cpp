@@ -1,6 +1,5 @@
 // PreparedFrame's command buffer, recorded once: the clears, the deferred
 // passes, the forward draws and the readback, between the frame's queries.
-#include <tuple>
 #include <vector>
 
 #include "frame/attachment_readback.h"
@@ -31,15 +30,14 @@ void PreparedFrame::record_deferred_start(VkCommandBuffer cmd) const {
 }
 
 // The forward pass over the frame's attachments (MSAA: drawn multisampled,
-// resolved into colors_), loading or clearing them as `color_op`/`depth_op` say.
-void PreparedFrame::begin_forward_rendering(VkCommandBuffer cmd, VkAttachmentLoadOp color_op,
-                                            VkAttachmentLoadOp depth_op) const {
+// resolved into colors_), loading or clearing them as `loads` says.
+void PreparedFrame::begin_forward_rendering(VkCommandBuffer cmd, const ForwardLoads& loads) const {
   std::vector<VkRenderingAttachmentInfo> color_atts;
   for (size_t a = 0; a < colors_.size(); ++a) {
     VkRenderingAttachmentInfo att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     att.imageView = colors_[a].view();
     att.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-    att.loadOp = color_op;
+    att.loadOp = loads.colors[a];
     att.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     att.clearValue.color = attachment_clear_value(attachments_, a);
     if (!msaa_colors_.empty()) {
@@ -56,7 +54,7 @@ void PreparedFrame::begin_forward_rendering(VkCommandBuffer cmd, VkAttachmentLoa
   VkRenderingAttachmentInfo depth_att{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth_att.imageView = depth_.view();
   depth_att.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-  depth_att.loadOp = depth_op;
+  depth_att.loadOp = loads.depth;
   depth_att.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
   depth_att.clearValue.depthStencil = {0.0f, 0};  // reversed depth: 0 is infinitely far
   VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
@@ -99,9 +97,9 @@ void PreparedFrame::record(VkPipelineLayout layout, const DrawPipelines& pipelin
   // The span begins before the clears: they are part of what the frame costs.
   vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 0);
   if (statistics_) vkCmdBeginQuery(cmd, statistics_, 0, 0);
-  VkAttachmentLoadOp color_op = VK_ATTACHMENT_LOAD_OP_LOAD, depth_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+  ForwardLoads loads{std::vector<VkAttachmentLoadOp>(colors_.size(), VK_ATTACHMENT_LOAD_OP_LOAD)};
   if (reduced_) record_deferred_start(cmd);
-  else std::tie(color_op, depth_op) = record_clears(cmd);
+  else loads = record_clears(cmd);
 
   VkViewport viewport{0.0f, 0.0f, float(width_), float(height_), 0.0f, 1.0f};
   const VkRect2D scissor = render_area_;
@@ -117,7 +115,7 @@ void PreparedFrame::record(VkPipelineLayout layout, const DrawPipelines& pipelin
       if (d.model == *deferred_model_ && !d.blend) recorder.draw(pipelines, d);
     reduced_->light(cmd, colors_, depth_);
   }
-  begin_forward_rendering(cmd, color_op, depth_op);
+  begin_forward_rendering(cmd, loads);
   recorder.forward_draws(pipelines, deferred_model_, eye);
   vkCmdEndRendering(cmd);
   if (statistics_) vkCmdEndQuery(cmd, statistics_, 0);
