@@ -19,7 +19,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 # --- Shaders: GLSL -> SPIR-V at build time, one custom command per shader and
 # permutation (precision fp16/fp32/fp64 x with/without AOV outputs), embedded
 # as C arrays in headers in the build tree; spirv_table.h indexes them all.
-set(SHADER_INCLUDES shaders/gpu_types.h shaders/bindings.glsl shaders/precision.glsl shaders/specialization.glsl shaders/lighting.glsl shaders/texturing.glsl
+set(SHADER_INCLUDES shaders/gpu_types.h shaders/bindings.glsl shaders/precision.glsl shaders/lighting.glsl shaders/texturing.glsl
                     shaders/outputs.glsl shaders/highlight_bound.glsl shaders/reduced_normals.glsl
                     shaders/fast_phong_interface.glsl shaders/flat_constants.glsl shaders/baked_constants.glsl shaders/phong_vertex.glsl shaders/phong_fragment.glsl shaders/vertex_lit_vertex.glsl shaders/vertex_lit_interface.glsl shaders/face_normal.glsl shaders/vertex_lit_fragment.glsl shaders/finite.glsl shaders/maps.glsl shaders/instancing.glsl shaders/skinning.glsl shaders/environment.glsl shaders/environment_common.glsl shaders/tiled_lights.glsl)
 set(SHADER_SOURCES shaders/flat.vert shaders/flat.frag shaders/flat_lean.vert shaders/flat_lean.frag shaders/gouraud.vert shaders/gouraud.frag
@@ -42,6 +42,18 @@ add_custom_command(
   COMMENT "light_types.glsl from kLightTypes"
   VERBATIM)
 list(APPEND SHADER_INCLUDES ${SHADER_OUT}/light_types.glsl)
+# specialization.glsl (every specialisation constant's declaration) and
+# material_maps.glsl (the map slots, their samplers and constants) are written
+# from the C++ tables kSpecConstants and kMapSlots (renderer/shading/specialization.h).
+add_executable(shader_tables_glsl renderer/shading/shader_tables_glsl.cpp)
+target_include_directories(shader_tables_glsl PRIVATE ${CMAKE_SOURCE_DIR}/renderer)
+add_custom_command(
+  OUTPUT ${SHADER_OUT}/specialization.glsl ${SHADER_OUT}/material_maps.glsl
+  COMMAND shader_tables_glsl ${SHADER_OUT}/specialization.glsl ${SHADER_OUT}/material_maps.glsl
+  DEPENDS shader_tables_glsl
+  COMMENT "specialization.glsl and material_maps.glsl from kSpecConstants and kMapSlots"
+  VERBATIM)
+list(APPEND SHADER_INCLUDES ${SHADER_OUT}/specialization.glsl ${SHADER_OUT}/material_maps.glsl)
 # Which shaders do not read a permutation's macro (their SPIR-V is the same
 # across it): those are compiled once and the permutations share the array,
 # 90 glslang runs instead of 132. tests/shader_permutations_test.sh compiles

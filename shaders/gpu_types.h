@@ -68,13 +68,9 @@ VKPHONG_CONST kBindingFlatSkinVertices = 14;
 // shaderSampledImageArrayDynamicIndexing.)
 VKPHONG_CONST kSetTexture = 1;
 VKPHONG_CONST kBindingMaps = 0;
-// Map slots (scene.h MapSlot): bit (1 << slot) of Material.maps.x (present)
-// and of Material.maps.y (reads TEXCOORD_1 instead of TEXCOORD_0).
-VKPHONG_CONST kMapBase = 0;
-VKPHONG_CONST kMapParams = 1;     // metallicRoughnessTexture or specularGlossinessTexture
-VKPHONG_CONST kMapEmissive = 2;
-VKPHONG_CONST kMapOcclusion = 3;
-VKPHONG_CONST kMapNormal = 4;
+// The number of map slots (kMapSlots, renderer/scene/map_slots.h, which the
+// shaders get as the generated material_maps.glsl: the slots kMap*, one bit
+// each of Material.maps.x and .y); frame/gpu_scene.cpp checks the two agree.
 VKPHONG_CONST kMapCount = 5;
 // Material.maps.z: how the base and params texels become kd, ks, n (scene.h TexelModel).
 VKPHONG_CONST kTexelFactors = 0;
@@ -123,7 +119,7 @@ struct Material {
   vec4 map_params;    // x: occlusion strength, y: normal scale
   // Per map slot, KHR_texture_transform's matrix rows: u' = dot(uv_rows[2 slot].xyz, (u, v, 1)),
   // v' = dot(uv_rows[2 slot + 1].xyz, (u, v, 1)).
-  vec4 uv_rows[10];
+  vec4 uv_rows[2u * kMapCount];
 };
 
 // One instance: world = model x vertex; normals go through `normal` (the

@@ -3,28 +3,22 @@
 // has, each map's coordinates, and the factor mapping of the base and params
 // texels. Fragment shaders sample through texturing.glsl's sample_map(); the
 // per-vertex models read the params map at their vertices (vertex_material).
-// Needs bindings.glsl and specialization.glsl.
+// Needs bindings.glsl and specialization.glsl. The slots, samplers and their
+// constants come from the C++ table kMapSlots (renderer/scene/map_slots.h) as
+// the generated material_maps.glsl.
 //
 // Coordinates arrive as vec4: xy TEXCOORD_0, zw TEXCOORD_1; each map picks its
 // set and applies its KHR_texture_transform.
 #ifndef VKPHONG_MAPS_GLSL
 #define VKPHONG_MAPS_GLSL
-layout(set = kSetTexture, binding = kBindingMaps + kMapBase) uniform sampler2D base_texture;
-layout(set = kSetTexture, binding = kBindingMaps + kMapParams) uniform sampler2D params_texture;
-layout(set = kSetTexture, binding = kBindingMaps + kMapEmissive) uniform sampler2D emissive_texture;
-layout(set = kSetTexture, binding = kBindingMaps + kMapOcclusion) uniform sampler2D occlusion_texture;
-layout(set = kSetTexture, binding = kBindingMaps + kMapNormal) uniform sampler2D normal_texture;
+#include "material_maps.glsl"
 
 bool has_texture(Material m) { return (kUber || kTextures) && m.texture.x != kNoTexture; }
 
 // Whether the material has the map in `slot`, folded to false when no
 // material of the scene has one (the specialization constant per map).
 bool has_map(Material m, uint slot) {
-  bool any = kUber || (slot == kMapBase ? kTextures
-                       : slot == kMapParams ? kParamMaps
-                       : slot == kMapEmissive ? kEmissiveMaps
-                       : slot == kMapOcclusion ? kOcclusionMaps
-                       : kNormalMaps);
+  bool any = kUber || VKPHONG_MAP_IN_USE(slot);
   return any && (m.maps.x & (1u << slot)) != 0u;
 }
 

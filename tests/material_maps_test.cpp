@@ -443,13 +443,15 @@ TEST_F(MaterialMapsTest, SpecializationSwitchesOnlyTheMapsInUse) {
   q.material = {{"pbrMetallicRoughness", {{"metallicFactor", 0.0}}}};
   Scene plain = load_gltf(write_quad(dir_ + "/plain.gltf", q));
   Specialization s = analyse(plain, RenderSettings{}).specialization();
-  EXPECT_FALSE(s.textures || s.param_maps || s.emissive_maps || s.occlusion_maps || s.normal_maps);
+  for (const MapSlotInfo& map : kMapSlots) EXPECT_FALSE(s.uses(map.slot)) << map.name;
   q.material["occlusionTexture"] = info(0);
   q.textures = {{{0, 0, 0, 255}, {0, 0, 0, 255}}};
   Scene occluded = load_gltf(write_quad(dir_ + "/occluded.gltf", q));
   s = analyse(occluded, RenderSettings{}).specialization();
-  EXPECT_TRUE(s.occlusion_maps);
-  EXPECT_FALSE(s.textures || s.param_maps || s.emissive_maps || s.normal_maps);
+  for (const MapSlotInfo& map : kMapSlots) EXPECT_EQ(s.uses(map.slot), map.slot == MapSlot::Occlusion) << map.name;
+  // The constant the shaders see is the row's.
+  for (const Specialization::Constant& c : s.constants())
+    if (c.name == "occlusion_maps") EXPECT_EQ(c.value, 1u);
   EXPECT_FALSE(occluded.textures[0].srgb) << "an occlusion map is linear data";
 }
 

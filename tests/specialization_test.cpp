@@ -8,7 +8,7 @@
 #include <fstream>
 #include <map>
 #include <optional>
-#include <regex>
+#include <set>
 
 #include <zlib.h>
 
@@ -20,6 +20,7 @@
 #include "requirements/requirements.h"
 #include "scene/gltf_loader.h"
 #include "shading/pipeline_cache.h"
+#include "shading/specialization_info.h"
 
 namespace vkphong::test {
 namespace {
@@ -69,40 +70,73 @@ TEST(Requirements, LambertOnlySceneNeedsOnlyDiffuseFromOneDirectionalLight) {
   EXPECT_EQ(r.pipeline_variants()[0].model, ShadingModel::Phong);
 }
 
-// The constants the host sets (Specialization::constants()) are the ones the
-// shaders declare: the same ids with the same names (snake_case in C++,
-// kCamelCase in GLSL), in shaders/specialization.glsl and the generated
-// light_types.glsl. Ids are unique and leave no gap.
-TEST(Specialization, HostConstantsAreTheShadersConstants) {
-  std::map<uint32_t, std::string> glsl;
-  for (const std::string& path : {std::string(VKPHONG_SOURCE_DIR) + "/shaders/specialization.glsl",
-                                 std::string(VKPHONG_SHADER_OUT) + "/light_types.glsl"}) {
-    std::ifstream in(path);
-    ASSERT_TRUE(in) << path;
-    const std::regex decl(R"(layout\(constant_id = (\d+)\) const \w+ (k\w+))");
-    for (std::string line; std::getline(in, line);) {
-      std::smatch m;
-      if (std::regex_search(line, m, decl)) {
-        EXPECT_TRUE(glsl.emplace(std::stoul(m[1]), m[2]).second) << line;
-      }
+// The table of constants (shading/specialization.h), which generates the
+// shaders' declarations and the host's map entries: ids unique and dense from
+// 0, names unique, the light types' rows as kLightTypes names them.
+TEST(Specialization, ConstantIdsAreDenseAndUnique) {
+  const std::vector<SpecConstant>& all = spec_constants();
+  ASSERT_EQ(all.size(), std::size(kSpecConstants) + kLightTypeCount + kMapSlotCount);
+  std::set<std::string> names;
+  for (size_t i = 0; i < all.size(); ++i) {
+    EXPECT_EQ(all[i].id, i) << all[i].name << ": ids leave no gap and none is taken twice";
+    EXPECT_TRUE(names.insert(glsl_name(all[i].name)).second) << all[i].name;
+    EXPECT_LT(all[i].id, gpu::kBakedFirstId) << all[i].name << " would overlap the baked values";
+  }
+  for (const LightTypeInfo& t : kLightTypes) {
+    EXPECT_EQ(glsl_name(all[t.count_constant_id].name), t.glsl_count) << t.name;
+    EXPECT_TRUE(all[t.count_constant_id].is_count()) << t.name;
+  }
+  EXPECT_EQ(glsl_name("param_maps"), "kParamMaps");
+}
+
+// Every constant is read by some shader: a constant nothing reads is dead (its
+// row and field go), one a shader reads under another name fails its compile.
+// A map's constant is read through has_map(m, kMap<Slot>) (the generated
+// VKPHONG_MAP_IN_USE): its slot must be read.
+TEST(Specialization, EveryConstantIsReadByAShader) {
+  std::string code;  // shaders/ without comments
+  for (const std::filesystem::directory_entry& f : std::filesystem::directory_iterator(VKPHONG_SOURCE_DIR "/shaders")) {
+    std::ifstream in(f.path());
+    for (std::string line; std::getline(in, line);) code += line.substr(0, line.find("//")) + "\n";
+  }
+  auto word_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (const SpecConstant& c : spec_constants()) {
+    const std::string name = c.source == SpecConstant::Source::Map
+                                 ? "kMap" + glsl_name(kMapSlots[c.index].key).substr(1)
+                                 : glsl_name(c.name);
+    bool read = false;
+    for (size_t at = code.find(name); at != std::string::npos && !read; at = code.find(name, at + 1))
+      read = (at == 0 || !word_char(code[at - 1])) && !word_char(code[at + name.size()]);
+    EXPECT_TRUE(read) << name << " (constant_id " << c.id << ") is read by no shader in shaders/";
+  }
+}
+
+// The map entries Vulkan gets: every constant at its id, one dword each, in
+// order, the values those of constants(); then the baked values from kBakedFirstId.
+TEST(Specialization, MapEntriesFollowTheTable) {
+  Specialization s;
+  s.lights = {2, 0, 5};
+  s.schlick = false;
+  s.baked_values = {7, 8};
+  const SpecializationInfo info(s);
+  const VkSpecializationInfo* v = info.get();
+  const std::vector<Specialization::Constant> constants = s.constants();
+  ASSERT_EQ(v->mapEntryCount, constants.size() + 2);
+  ASSERT_EQ(v->dataSize, v->mapEntryCount * sizeof(uint32_t));
+  const uint32_t* data = static_cast<const uint32_t*>(v->pData);
+  for (uint32_t i = 0; i < v->mapEntryCount; ++i) {
+    EXPECT_EQ(v->pMapEntries[i].offset, i * sizeof(uint32_t));
+    EXPECT_EQ(v->pMapEntries[i].size, sizeof(uint32_t));
+    if (i < constants.size()) {
+      EXPECT_EQ(v->pMapEntries[i].constantID, constants[i].id);
+      EXPECT_EQ(data[i], constants[i].value) << constants[i].name;
     }
   }
-  const auto constants = Specialization{}.constants();
-  ASSERT_EQ(constants.size(), glsl.size());
-  for (size_t i = 0; i < constants.size(); ++i) {
-    EXPECT_EQ(constants[i].id, i);
-    std::string camel = "k";
-    bool upper = true;
-    for (char c : constants[i].name) {
-      if (c == '_') {
-        upper = true;
-      } else {
-        camel += upper ? char(std::toupper(c)) : c;
-        upper = false;
-      }
-    }
-    EXPECT_EQ(glsl[constants[i].id], camel) << "constant_id " << constants[i].id;
-  }
+  EXPECT_EQ(v->pMapEntries[constants.size()].constantID, gpu::kBakedFirstId);
+  EXPECT_EQ(data[constants.size() + 1], 8u);
+  EXPECT_EQ(data[size_t(light_type_info(LightType::Spot).count_constant_id)], 5u);
+  for (size_t i = 0; i < constants.size(); ++i)
+    if (constants[i].name == "schlick") EXPECT_EQ(data[i], 0u);
 }
 
 TEST(Requirements, MixedSceneNeedsEveryTermItUses) {

@@ -451,7 +451,7 @@ TEST_F(TextureAlphaTest, RequirementsReportTexturesAndAlphaModes) {
   EXPECT_TRUE(r.alpha_mask);
   EXPECT_TRUE(r.alpha_blend);
   EXPECT_FALSE(r.alpha_opaque);
-  EXPECT_TRUE(r.specialization().textures);
+  EXPECT_TRUE(r.specialization().uses(MapSlot::Base));
   EXPECT_TRUE(r.specialization().alpha_modes);
   EXPECT_NE(describe(r).find("textures 1, alpha modes MASK, BLEND"), std::string::npos) << describe(r);
   // Two pipelines: the blended one differs in its key.
@@ -461,7 +461,7 @@ TEST_F(TextureAlphaTest, RequirementsReportTexturesAndAlphaModes) {
   Scene plain = load_gltf(write_scene(dir_ + "/plain.gltf", {{0.0, {0, 0}, {1, 1}, lambert_colour({1, 1, 1})}},
                                       kNearestRepeat));
   SceneRequirements p = analyse(plain, RenderSettings{});
-  EXPECT_FALSE(p.specialization().textures);
+  EXPECT_FALSE(p.specialization().uses(MapSlot::Base));
   EXPECT_FALSE(p.specialization().alpha_modes);
 }
 

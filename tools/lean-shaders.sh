@@ -1,7 +1,7 @@
 #!/bin/bash
 # Whether a change keeps the shaders of an untextured scene as lean as another
 # checkout's: each shader specialised for such a scene (one directional light,
-# a Blinn highlight, every other switch of shaders/specialization.glsl off,
+# a Blinn highlight, every other switch of build/shaders/specialization.glsl off,
 # constants 15-20 included; 20, flat constants, on: it only changes phong_flat.*), folded and optimised by spirv-opt, counted in
 # SPIR-V instructions. lavapipe folds the same constants (NIR) at pipeline
 # creation; spirv-opt only stands in for it (it does not fold x * 1.0, say).

@@ -34,6 +34,8 @@ gpu::Material to_gpu(const Material& m) {
   const TextureRef& base = m.map(MapSlot::Base);
   g.texture = glm::uvec4(base.present() ? uint32_t(base.texture) : gpu::kNoTexture, alpha, 0u, 0u);
   uint32_t present = 0, second_set = 0;
+  static_assert(gpu::kMapCount == kMapSlotCount && sizeof(gpu::Material::uv_rows) == 2 * kMapSlotCount * sizeof(glm::vec4),
+                "shaders/gpu_types.h's kMapCount: one per row of kMapSlots");
   for (int s = 0; s < kMapSlotCount; ++s) {
     const TextureRef& ref = m.maps[s];
     if (ref.present()) present |= 1u << s;

@@ -101,7 +101,7 @@ double light_contribution_bound(const gpu::Light& light, const LightBox& region,
 }
 
 std::optional<glm::dvec3> material_bound(const std::vector<gpu::Material>& materials, const ShaderFeatures& features) {
-  if (features.vertex_colors || features.param_maps) return std::nullopt;
+  if (features.vertex_colors || features.uses(MapSlot::Params)) return std::nullopt;
   glm::dvec3 bound(0.0);
   for (const gpu::Material& m : materials) {
     if (m.flags.y != gpu::kShadeLit) continue;

@@ -64,10 +64,7 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     if (m.emission != glm::dvec3(0.0)) r.emission = true;
     if (m.double_sided) r.double_sided = true;
     if (m.has_map(MapSlot::Base)) textures.insert(m.map(MapSlot::Base).texture);
-    r.param_maps |= m.has_map(MapSlot::Params);
-    r.emissive_maps |= m.has_map(MapSlot::Emissive);
-    r.occlusion_maps |= m.has_map(MapSlot::Occlusion);
-    r.normal_maps |= m.has_map(MapSlot::Normal);
+    for (const MapSlotInfo& map : kMapSlots) r.uses(map.slot) |= m.has_map(map.slot);
     (m.alpha_mode == AlphaMode::Mask ? r.alpha_mask : m.alpha_mode == AlphaMode::Blend ? r.alpha_blend : r.alpha_opaque) = true;
     if (!m.lit) {
       r.constant_materials = true;
@@ -120,7 +117,6 @@ Specialization SceneRequirements::specialization() const {
   }
   Specialization s(*this);  // the features as found; the rest from the finer findings
   s.specular = phong_specular || blinn_specular;
-  s.textures = textures > 0;
   s.alpha_modes = alpha_mask || alpha_blend;
   s.lights_in_uniform = std::accumulate(lights.begin(), lights.end(), 0u) <= gpu::kMaxUniformLights;
   // Flat varyings cost per vertex and per triangle (lavapipe stores every output
@@ -195,6 +191,9 @@ std::string describe(const SceneRequirements& r) {
   if (modes.empty()) modes = "none";
   std::string counts;  // ", 1 directional, 0 point, 0 spot"
   for (const LightTypeInfo& t : kLightTypes) counts += ", " + std::to_string(r.lights[size_t(t.type)]) + " " + t.name;
+  std::string maps;  // "params no, emissive yes, ..." (the base colour's are counted as textures)
+  for (const MapSlotInfo& map : kMapSlots)
+    if (map.slot != MapSlot::Base) maps += std::string(maps.empty() ? "" : ", ") + map.key + " " + yes(r.uses(map.slot));
   std::snprintf(buf, sizeof buf,
                 "lights: %s%s\n"
                 "attenuation: inverse square %s, range window %s, custom %s\n"
@@ -202,14 +201,13 @@ std::string describe(const SceneRequirements& r) {
                 "specular: Phong %s, Blinn %s, Schlick W(theta) %s\n"
                 "transmission %s, emission %s, ambient %s, CONSTANT materials %s\n"
                 "vertex colours %s, double-sided %s, generated normals %s, textures %u, alpha modes %s\n"
-                "material maps: params %s, emissive %s, occlusion %s, normal %s\n"
+                "material maps: %s\n"
                 "precision %s, AOVs %s, environment light %s\n",
                 r.default_lights ? "vkphong's default rig" : "the scene's", counts.c_str(), yes(r.inverse_square), yes(r.range_window),
                 yes(r.custom_attenuation), yes(r.smooth_spot), yes(r.warn_spot), yes(r.phong_specular),
                 yes(r.blinn_specular), yes(r.schlick), yes(r.transmission), yes(r.emission), yes(r.ambient),
                 yes(r.constant_materials), yes(r.vertex_colors), yes(r.double_sided), yes(r.generated_normals),
-                r.textures, modes.c_str(), yes(r.param_maps), yes(r.emissive_maps), yes(r.occlusion_maps),
-                yes(r.normal_maps), to_string(r.precision), yes(r.aov), yes(r.environment));
+                r.textures, modes.c_str(), maps.c_str(), to_string(r.precision), yes(r.aov), yes(r.environment));
   out += buf;
   out += "shading models in use:\n";
   for (const std::string& reason : r.reasons) out += "  " + reason + "\n";
@@ -243,8 +241,9 @@ std::string to_json(const SceneRequirements& r, const Scene& scene) {
   j["generated_normals"] = r.generated_normals;
   j["textures"] = r.textures;
   j["alpha_modes"] = alpha_modes(r);
-  j["material_maps"] = {{"params", r.param_maps}, {"emissive", r.emissive_maps}, {"occlusion", r.occlusion_maps},
-                        {"normal", r.normal_maps}};
+  j["material_maps"] = nlohmann::ordered_json::object();
+  for (const MapSlotInfo& map : kMapSlots)
+    if (map.slot != MapSlot::Base) j["material_maps"][map.key] = r.uses(map.slot);
   j["precision"] = to_string(r.precision);
   j["aov"] = r.aov;
   j["pipelines"] = nlohmann::ordered_json::array();

@@ -212,7 +212,8 @@ void make_unlit(Material& m) {
   m.ambient_per_specular = 0.0;
   m.specular_model = SpecularModel::None;
   m.texel_model = TexelModel::Factors;  // the base texel multiplies kd, the colour shown
-  for (MapSlot slot : {MapSlot::Params, MapSlot::Emissive, MapSlot::Occlusion, MapSlot::Normal}) m.map(slot) = TextureRef();
+  for (const MapSlotInfo& map : kMapSlots)
+    if (map.beyond_colour) m.map(map.slot) = TextureRef();
 }
 
 std::optional<ShadingModel> shading_extra(const tinygltf::Value& extras, const std::string& where) {
@@ -354,12 +355,10 @@ std::vector<Texture> convert_textures(tinygltf::Model& model) {
 void assign_texture_encodings(std::vector<Texture>& textures, std::vector<Material>& materials) {
   // Per glTF texture: read by a colour map (sRGB) or by a data map (linear).
   std::vector<bool> colour(textures.size(), false), data(textures.size(), false);
-  auto is_data = [](int slot) {
-    return slot == int(MapSlot::Occlusion) || slot == int(MapSlot::Normal);
-  };
-  // metallicRoughnessTexture is linear; specularGlossinessTexture's rgb is sRGB.
+  // kMapSlots' data column; but specularGlossinessTexture's rgb is sRGB.
   auto data_slot = [&](const Material& m, int slot) {
-    return is_data(slot) || (slot == int(MapSlot::Params) && m.texel_model != TexelModel::SpecularGlossiness);
+    return kMapSlots[slot].data &&
+           !(slot == int(MapSlot::Params) && m.texel_model == TexelModel::SpecularGlossiness);
   };
   for (const Material& m : materials)
     for (int s = 0; s < kMapSlotCount; ++s)

@@ -2,9 +2,10 @@
 // (the light buffer's order and tags, the specialization constants counting
 // each type, the shaders' light loops, `vkphong info`) derives from kLightTypes.
 // shaders/ get it as the generated light_types.glsl (renderer/shading/
-// light_types_glsl.cpp). A new type is one enumerator and one row here (the
-// build checks both); the build then names what must say how it lights
-// (reference/lighting.cpp's switches, -Werror=switch), and
+// light_types_glsl.cpp) and specialization.glsl (shader_tables_glsl.cpp). A
+// new type is one enumerator and one row here (the build checks both); the
+// build then names what must say how it lights (reference/lighting.cpp's
+// switches, -Werror=switch), and
 // LightingModelTest.EachLightTypeAloneMatchesTheReference fails until a test
 // scene has one and lighting.glsl lights it as the reference does.
 #pragma once
@@ -22,14 +23,15 @@ struct LightTypeInfo {
   const char* glsl_tag;        // the GLSL name of gpu_tag (Light.kind.x)
   const char* glsl_count;      // the GLSL name of the specialization constant counting this type
   uint32_t gpu_tag;            // Light.kind.x
-  uint32_t count_constant_id;  // constant_id of glsl_count (shaders/specialization.glsl's numbering)
+  uint32_t count_constant_id;  // constant_id of glsl_count (shading/specialization.h numbers them all)
   bool attenuated;             // falls off with distance (SceneRequirements' attenuation laws)
   bool cone;                   // has a spot cone (SceneRequirements' spot models)
 };
 
 // In the light buffer's order: the lights of kLightTypes[0], then of [1], ...
 // (a type's range starts at the sum of the counts before it). A new type takes
-// the next free constant_id (specialization.glsl lists the ids in use: 0-20).
+// the next free constant_id after the largest in shading/specialization.h's
+// kSpecConstants (Specialization.ConstantIdsAreDenseAndUnique checks).
 inline constexpr LightTypeInfo kLightTypes[] = {
     {LightType::Directional, "directional", "kLightDirectional", "kDirectionalLights", 0, 1, false, false},
     {LightType::Point, "point", "kLightPoint", "kPointLights", 1, 2, true, false},

@@ -10,8 +10,8 @@ namespace {
 // occlusion or normals (any map but the base colour, or a base colour that
 // also tints a metallic highlight) need the whole material per fragment.
 bool needs_per_fragment_material(const Material& m) {
-  for (MapSlot s : {MapSlot::Params, MapSlot::Emissive, MapSlot::Occlusion, MapSlot::Normal})
-    if (m.has_map(s)) return true;
+  for (const MapSlotInfo& map : kMapSlots)
+    if (map.beyond_colour && m.has_map(map.slot)) return true;
   return m.has_map(MapSlot::Base) && m.texel_model == TexelModel::MetallicRoughness && m.metallic > 0.0;
 }
 

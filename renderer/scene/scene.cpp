@@ -36,17 +36,6 @@ const char* to_string(Topology t) {
   return "?";
 }
 
-const char* to_string(MapSlot s) {
-  switch (s) {
-    case MapSlot::Base: return "base colour";
-    case MapSlot::Params: return "metallic-roughness / specular-glossiness";
-    case MapSlot::Emissive: return "emissive";
-    case MapSlot::Occlusion: return "occlusion";
-    case MapSlot::Normal: return "normal";
-  }
-  return "?";
-}
-
 std::optional<ShadingModel> parse_shading_model(const std::string& s) {
   for (ShadingModel m : kAllShadingModels)
     if (s == to_string(m)) return m;

@@ -14,6 +14,7 @@
 
 #include "image/environment_map.h"
 #include "scene/light_types.h"
+#include "scene/map_slots.h"
 #include "scene/shading_models.h"
 
 namespace vkphong {
@@ -48,13 +49,8 @@ struct Texture {
   int wrap_s = 10497, wrap_t = 10497;  // REPEAT
 };
 
-// The material maps (docs/scene-format.md, "Material maps"), in the order of
-// shaders/gpu_types.h's kMap* slots. Params: metallicRoughnessTexture, or
-// specularGlossinessTexture for KHR_materials_pbrSpecularGlossiness; Base:
-// baseColorTexture or its diffuseTexture (or KHR_materials_common's diffuse).
-enum class MapSlot : uint8_t { Base, Params, Emissive, Occlusion, Normal };
-inline constexpr int kMapSlotCount = 5;
-const char* to_string(MapSlot s);
+// The material maps: MapSlot and its table kMapSlots (scene/map_slots.h).
+inline const char* to_string(MapSlot s) { return map_slot_info(s).name; }
 
 // One textureInfo: which texture, which TEXCOORD_n, and its KHR_texture_transform.
 struct TextureRef {

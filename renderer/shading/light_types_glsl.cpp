@@ -1,7 +1,7 @@
 // Build-time generator of shaders' light_types.glsl from kLightTypes
-// (scene/light_types.h), so the shaders' light tags, the specialization
-// constants counting each type and the specialised light loops follow the one
-// C++ table. Run by CMakeLists.txt; writes the file named by argv[1].
+// (scene/light_types.h), so the shaders' light tags and the specialised light
+// loops follow the one C++ table (the constants counting each type are
+// declared with the others, by shader_tables_glsl.cpp). Run by CMakeLists.txt; writes the file named by argv[1].
 #include <cstdio>
 #include <string>
 
@@ -20,9 +20,6 @@ int main(int argc, char** argv) {
       "// Light.kind.x, the light's type.\n";
   for (const LightTypeInfo& t : kLightTypes)
     out += "const uint " + std::string(t.glsl_tag) + " = " + std::to_string(t.gpu_tag) + "u;\n";
-  out += "// How many lights of each type a specialised pipeline loops over.\n";
-  for (const LightTypeInfo& t : kLightTypes)
-    out += "layout(constant_id = " + std::to_string(t.count_constant_id) + ") const uint " + t.glsl_count + " = 0u;\n";
   out +=
       "// The specialised light loops: F(light, type) for every light, type by type\n"
       "// in the light buffer's order (a type's lights follow those of the types before it).\n"
