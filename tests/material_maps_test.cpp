@@ -451,7 +451,9 @@ TEST_F(MaterialMapsTest, SpecializationSwitchesOnlyTheMapsInUse) {
   for (const MapSlotInfo& map : kMapSlots) EXPECT_EQ(s.uses(map.slot), map.slot == MapSlot::Occlusion) << map.name;
   // The constant the shaders see is the row's.
   for (const Specialization::Constant& c : s.constants())
-    if (c.name == "occlusion_maps") EXPECT_EQ(c.value, 1u);
+    if (c.name == "occlusion_maps") {
+      EXPECT_EQ(c.value, 1u);
+    }
   EXPECT_FALSE(occluded.textures[0].srgb) << "an occlusion map is linear data";
 }
 

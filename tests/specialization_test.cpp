@@ -136,7 +136,9 @@ TEST(Specialization, MapEntriesFollowTheTable) {
   EXPECT_EQ(data[constants.size() + 1], 8u);
   EXPECT_EQ(data[size_t(light_type_info(LightType::Spot).count_constant_id)], 5u);
   for (size_t i = 0; i < constants.size(); ++i)
-    if (constants[i].name == "schlick") EXPECT_EQ(data[i], 0u);
+    if (constants[i].name == "schlick") {
+      EXPECT_EQ(data[i], 0u);
+    }
 }
 
 TEST(Requirements, MixedSceneNeedsEveryTermItUses) {
