@@ -50,6 +50,19 @@ class ImageTest : public ::testing::Test {
     rmdir(dir_.c_str());
   }
   std::string path(const std::string& name) const { return dir_ + "/" + name; }
+  // Written with the raw API: display window 4x3, a G channel whose data
+  // window is only (1,1)-(2,1), holding 5 and 6.
+  static void write_data_window_exr(const std::string& file) {
+    Imf::Header header(Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(3, 2)),
+                       Imath::Box2i(Imath::V2i(1, 1), Imath::V2i(2, 1)));
+    header.channels().insert("G", Imf::Channel(Imf::FLOAT));
+    float values[2] = {5.0f, 6.0f};
+    Imf::OutputFile out(file.c_str(), header);
+    Imf::FrameBuffer frame;
+    frame.insert("G", Imf::Slice::Make(Imf::FLOAT, values, header.dataWindow(), sizeof(float), 0));
+    out.setFrameBuffer(frame);
+    out.writePixels(1);
+  }
   std::vector<std::string> list() const {
     std::vector<std::string> names;
     if (DIR* d = opendir(dir_.c_str())) {
@@ -163,16 +176,7 @@ TEST_F(ImageTest, RenderLayoutIsDecodedByOpenExrCoreBitExact) {
   half.half = true;
   write_exr(path("h.exr"), image, half);
   EXPECT_FALSE(read_exr_float_scanlines(path("h.exr")).has_value());
-  Imf::Header header(Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(3, 2)), Imath::Box2i(Imath::V2i(1, 1), Imath::V2i(2, 1)));
-  header.channels().insert("G", Imf::Channel(Imf::FLOAT));
-  float values[2] = {5.0f, 6.0f};
-  {
-    Imf::OutputFile out(path("dw.exr").c_str(), header);
-    Imf::FrameBuffer frame;
-    frame.insert("G", Imf::Slice::Make(Imf::FLOAT, values, header.dataWindow(), sizeof(float), 0));
-    out.setFrameBuffer(frame);
-    out.writePixels(1);
-  }
+  write_data_window_exr(path("dw.exr"));
   EXPECT_FALSE(read_exr_float_scanlines(path("dw.exr")).has_value());
   EXPECT_FALSE(read_exr_float_scanlines(path("missing.exr")).has_value());
 }
@@ -412,18 +416,7 @@ TEST_F(ImageTest, RowZeroIsTheTop) {
 }
 
 TEST_F(ImageTest, DataWindowInsideDisplayWindowIsPlacedAndPadded) {
-  // Written with the raw API: display 4x3, data only (1,1)-(2,1).
-  Imf::Header header(Imath::Box2i(Imath::V2i(0, 0), Imath::V2i(3, 2)),
-                     Imath::Box2i(Imath::V2i(1, 1), Imath::V2i(2, 1)));
-  header.channels().insert("G", Imf::Channel(Imf::FLOAT));
-  float values[2] = {5.0f, 6.0f};
-  {
-    Imf::OutputFile out(path("dw.exr").c_str(), header);
-    Imf::FrameBuffer frame;
-    frame.insert("G", Imf::Slice::Make(Imf::FLOAT, values, header.dataWindow(), sizeof(float), 0));
-    out.setFrameBuffer(frame);
-    out.writePixels(1);
-  }
+  write_data_window_exr(path("dw.exr"));
   const Image image = read_exr(path("dw.exr"));
   ASSERT_EQ(image.width, 4);
   ASSERT_EQ(image.height, 3);

@@ -36,6 +36,38 @@ float component(const char* row, int index, ColorFormat format) {
   return float(h);
 }
 
+// How an output channel comes from its component: as stored, or (the R plane
+// carrying coverage) its magnitude, or 1 where its sign bit is clear; the
+// planes beside it (never cleared) as stored where that bit is clear, else 0.
+enum class ChannelRead { Value, Magnitude, Coverage, Drawn };
+struct ChannelSource {
+  const char* base;       // the attachment's first row
+  VkDeviceSize pitch;     // bytes per row
+  int components, component;
+  ChannelRead read;
+};
+
+// One row of one output channel from its attachment's `row`, into out[x * stride].
+void decode_channel_row(const ChannelSource& s, const char* row, const char* coverage_row, int width,
+                        ColorFormat format, float* out, size_t stride) {
+  if (s.read == ChannelRead::Drawn) {
+    for (int x = 0; x < width; ++x)
+      out[size_t(x) * stride] = std::signbit(component(coverage_row, x, format)) ? 0.0f : component(row, x, format);
+    return;
+  }
+  if (format == ColorFormat::Rgba32f && s.components == 1 && s.read == ChannelRead::Value) {  // a plane of floats
+    const float* in = reinterpret_cast<const float*>(row);
+    for (int x = 0; x < width; ++x) out[size_t(x) * stride] = in[x];
+    return;
+  }
+  for (int x = 0; x < width; ++x) {
+    const float v = component(row, x * s.components + s.component, format);
+    out[size_t(x) * stride] = s.read == ChannelRead::Value       ? v
+                              : s.read == ChannelRead::Magnitude ? std::fabs(v)
+                                                                 : (std::signbit(v) ? 0.0f : 1.0f);
+  }
+}
+
 }  // namespace
 
 // The attachments as one interleaved image: R, G, B, A, then each AOV layer's
@@ -45,22 +77,12 @@ Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<v
   Image image;
   image.width = width;
   image.height = height;
-  // How an output channel comes from its component: as stored, or (the R plane
-  // carrying coverage) its magnitude, or 1 where its sign bit is clear; the
-  // planes beside it (never cleared) as stored where that bit is clear, else 0.
-  enum class Read { Value, Magnitude, Coverage, Drawn };
-  struct Source {
-    const char* base;       // the attachment's first row
-    VkDeviceSize pitch;     // bytes per row
-    int components, component;
-    Read read;
-  };
-  std::vector<Source> sources;  // per output channel
+  std::vector<ChannelSource> sources;  // per output channel
   for (size_t a = 0; a < layout.size(); ++a) {
     const VkDeviceSize row_bytes = VkDeviceSize(width) * layout[a].components * color_bytes_per_component(format);
     const char* base = static_cast<const char*>(readbacks.empty() ? colors[a].mapped() : readbacks[a].mapped());
     const VkDeviceSize pitch = readbacks.empty() ? colors[a].row_pitch() : row_bytes;
-    const Read read = !layout.coverage_in_sign ? Read::Value : a == 0 ? Read::Magnitude : Read::Drawn;
+    const ChannelRead read = !layout.coverage_in_sign ? ChannelRead::Value : a == 0 ? ChannelRead::Magnitude : ChannelRead::Drawn;
     for (int c = 0; c < layout[a].components; ++c)
       if (const char* name = layout[a].channels[size_t(c)]) {
         image.channels.push_back(name);
@@ -70,34 +92,15 @@ Image read_attachments(const std::vector<vk::Image>& colors, const std::vector<v
   if (layout.coverage_in_sign) {  // A after B, from the R plane
     image.channels.push_back("A");
     sources.push_back(sources.front());
-    sources.back().read = Read::Coverage;
+    sources.back().read = ChannelRead::Coverage;
   }
   const size_t nc = image.channels.size();
   image.pixels.resize(size_t(width) * height * nc);
   for (int y = 0; y < height; ++y) {
     float* out = image.pixels.data() + size_t(y) * width * nc;
-    const char* coverage_row = sources.front().base + y * sources.front().pitch;  // the R plane's, with Read::Drawn
-    for (size_t k = 0; k < nc; ++k) {
-      const Source& s = sources[k];
-      const char* row = s.base + y * s.pitch;
-      if (s.read == Read::Drawn) {
-        for (int x = 0; x < width; ++x)
-          out[size_t(x) * nc + k] =
-              std::signbit(component(coverage_row, x, format)) ? 0.0f : component(row, x, format);
-        continue;
-      }
-      if (format == ColorFormat::Rgba32f && s.components == 1 && s.read == Read::Value) {  // a plane of floats
-        const float* in = reinterpret_cast<const float*>(row);
-        for (int x = 0; x < width; ++x) out[size_t(x) * nc + k] = in[x];
-        continue;
-      }
-      for (int x = 0; x < width; ++x) {
-        const float v = component(row, x * s.components + s.component, format);
-        out[size_t(x) * nc + k] = s.read == Read::Value       ? v
-                                  : s.read == Read::Magnitude ? std::fabs(v)
-                                                              : (std::signbit(v) ? 0.0f : 1.0f);
-      }
-    }
+    const char* coverage_row = sources.front().base + y * sources.front().pitch;  // the R plane's, with ChannelRead::Drawn
+    for (size_t k = 0; k < nc; ++k)
+      decode_channel_row(sources[k], sources[k].base + y * sources[k].pitch, coverage_row, width, format, out + k, nc);
   }
   return image;
 }

@@ -52,6 +52,34 @@ void clear_color_image(VkCommandBuffer cmd, VkImage image, const VkClearColorVal
                 VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, dst_stage, dst_access);
 }
 
+// Depth before a frame: the render pass clears a part of the image (it returns
+// LOAD_OP_CLEAR for it; nothing reads depth outside the area), a transfer clear
+// the whole image (LOAD_OP_LOAD).
+VkAttachmentLoadOp record_depth_clear(VkCommandBuffer cmd, VkImage depth, bool whole) {
+  constexpr VkPipelineStageFlags2 kDepthStages =
+      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+  constexpr VkAccessFlags2 kDepthAccess =
+      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  if (!whole) {
+    image_barrier(cmd, depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, kDepthStages,
+                  kDepthAccess);
+    return VK_ATTACHMENT_LOAD_OP_CLEAR;
+  }
+  // The whole image, before the render pass: with nothing drawn, lavapipe runs
+  // a render pass's clears after the last timestamp.
+  image_barrier(cmd, depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
+                VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
+  const VkClearDepthStencilValue far{0.0f, 0};  // reversed depth: 0 is infinitely far
+  const VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
+  vkCmdClearDepthStencilImage(cmd, depth, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &far, 1, &range);
+  image_barrier(cmd, depth, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                kDepthStages, kDepthAccess);
+  return VK_ATTACHMENT_LOAD_OP_LOAD;
+}
+
 }  // namespace
 
 const VkClearColorValue& attachment_clear_value(AttachmentLayout layout, size_t a) {
@@ -132,28 +160,7 @@ PreparedFrame::ForwardLoads PreparedFrame::record_clears(VkCommandBuffer cmd) co
                     whole ? VK_IMAGE_LAYOUT_UNDEFINED : resting_layout(false, in_place_readback_),
                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
                     kAttachmentStage, kAttachmentAccess);
-  constexpr VkPipelineStageFlags2 kDepthStages =
-      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  constexpr VkAccessFlags2 kDepthAccess =
-      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-  if (!whole) {  // the render pass clears the render area; nothing reads depth outside it
-    image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE, kDepthStages,
-                  kDepthAccess);
-    loads.depth = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    return loads;
-  }
-  // The whole image, before the render pass: with nothing drawn, lavapipe runs
-  // a render pass's clears after the last timestamp.
-  image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, VK_ACCESS_2_NONE,
-                VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-  const VkClearDepthStencilValue far{0.0f, 0};  // reversed depth: 0 is infinitely far
-  const VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-  vkCmdClearDepthStencilImage(cmd, depth_.handle(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &far, 1, &range);
-  image_barrier(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                kDepthStages, kDepthAccess);
+  loads.depth = record_depth_clear(cmd, depth_.handle(), whole);
   return loads;
 }
 

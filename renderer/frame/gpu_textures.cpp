@@ -137,6 +137,17 @@ GpuTextures::GpuTextures(const vk::Context& ctx, std::vector<Texture>& textures,
   upload_all(ctx, textures, uses, &textures, true);
 }
 
+namespace {
+// What an absent map binds: one white texel, sampled nearest.
+Texture one_white_texel() {
+  Texture white;
+  white.rgba = {255, 255, 255, 255};
+  white.min_filter = kTexNearest;
+  white.mag_filter = kTexNearest;
+  return white;
+}
+}  // namespace
+
 void GpuTextures::upload_all(const vk::Context& ctx, const std::vector<Texture>& textures,
                              const std::vector<TexelUse>& uses, std::vector<Texture>* take, bool in_place) {
   // The mip chain is made on the CPU (frame/mip_chain.h: linear-space
@@ -146,10 +157,7 @@ void GpuTextures::upload_all(const vk::Context& ctx, const std::vector<Texture>&
   // The levels are the CPU's work: a batch of as many textures as there are
   // hardware threads is written at a time, each into its own upload memory,
   // and submitted (in order) before the next batch begins.
-  Texture white;
-  white.rgba = {255, 255, 255, 255};
-  white.min_filter = kTexNearest;
-  white.mag_filter = kTexNearest;
+  const Texture white = one_white_texel();
   const size_t count = textures.size() + 1;
   auto texture = [&](size_t i) -> const Texture& { return i < textures.size() ? textures[i] : white; };
   auto use_of = [&](size_t i) { return i < uses.size() && i < textures.size() ? uses[i] : TexelUse::All; };

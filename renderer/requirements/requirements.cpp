@@ -16,6 +16,67 @@
 
 namespace vkphong {
 
+namespace {
+
+// Per shading model: the primitives' reasons for it, and the materials of each.
+using ShadingReasons = std::map<ShadingModel, std::map<std::string, std::set<std::string>>>;
+
+void analyse_lights(const Scene& scene, SceneRequirements& r) {
+  for (const Light& l : scene.lights) {
+    const LightTypeInfo& type = light_type_info(l.type);
+    ++r.lights[size_t(l.type)];
+    if (type.attenuated) {
+      if (l.custom_attenuation) r.custom_attenuation = true;
+      else if (l.range > 0.0) r.range_window = true;
+      else r.inverse_square = true;
+    }
+    if (type.cone) (l.spot_exponent ? r.warn_spot : r.smooth_spot) = true;
+  }
+}
+
+// Why a primitive got `model`, in the words `info` prints.
+std::string shading_reason(const Primitive& p, const Material& m, ShadingModel model, const RenderSettings& settings) {
+  const ShadingModel asked = requested_shading(m, settings.shading);
+  if (asked != model && p.topology != Topology::Triangles)
+    return "points and lines (whole triangles only in " + std::string(to_string(asked)) + ")";
+  if (asked != model) return "reduced-normals' forward fallback for per-texel maps";
+  return settings.shading ? "--shading" : m.shading ? "extras.shading" : "the default";
+}
+
+// The terms a drawn material switches on.
+void analyse_material(const Material& m, const RenderSettings& settings, SceneRequirements& r) {
+  if (m.emission != glm::dvec3(0.0)) r.emission = true;
+  if (m.double_sided) r.double_sided = true;
+  for (const MapSlotInfo& map : kMapSlots) r.uses(map.slot) |= m.has_map(map.slot);
+  (m.alpha_mode == AlphaMode::Mask ? r.alpha_mask : m.alpha_mode == AlphaMode::Blend ? r.alpha_blend : r.alpha_opaque) = true;
+  if (!m.lit) {
+    r.constant_materials = true;
+    return;
+  }
+  if (m.specular_model != SpecularModel::None && m.specular != glm::dvec3(0.0)) {
+    const SpecularModel used = settings.specular ? *settings.specular : m.specular_model;
+    (used == SpecularModel::Phong ? r.phong_specular : r.blinn_specular) = true;
+    if (m.schlick_weight) r.schlick = true;
+  }
+  if (m.transmission != glm::dvec3(0.0)) r.transmission = true;
+}
+
+std::vector<std::string> reason_lines(const ShadingReasons& why) {
+  std::vector<std::string> lines;
+  for (const auto& [model, sources] : why) {
+    std::string line = std::string(to_string(model)) + ":";
+    for (const auto& [source, materials] : sources) {
+      line += " " + source + " (" + std::to_string(materials.size()) + " material" + (materials.size() == 1 ? "" : "s");
+      if (materials.size() == 1) line += " \"" + *materials.begin() + "\"";
+      line += ")";
+    }
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+}  // namespace
+
 SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
   SceneRequirements r;
   r.aov = settings.aov;
@@ -28,22 +89,12 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     r.pixels_per_triangle = pixels / double(std::max<size_t>(scene.triangle_count(), 1));
   }
   r.default_lights = scene.default_lights;
-  for (const Light& l : scene.lights) {
-    const LightTypeInfo& type = light_type_info(l.type);
-    ++r.lights[size_t(l.type)];
-    if (type.attenuated) {
-      if (l.custom_attenuation) r.custom_attenuation = true;
-      else if (l.range > 0.0) r.range_window = true;
-      else r.inverse_square = true;
-    }
-    if (type.cone) (l.spot_exponent ? r.warn_spot : r.smooth_spot) = true;
-  }
+  analyse_lights(scene, r);
   std::set<ShadingModel> models;
   std::set<int> textures;
   std::map<std::tuple<ShadingModel, bool, Topology>, std::set<uint32_t>> draws;
   std::set<uint32_t> bakeable;
-  // Per shading model: how many primitives chose it, and through what.
-  std::map<ShadingModel, std::map<std::string, std::set<std::string>>> why;
+  ShadingReasons why;
   for (const Primitive& p : scene.primitives) {
     if (p.indices.empty()) continue;
     const Material& m = scene.materials[p.material];
@@ -54,28 +105,11 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
     if (p.skin) r.skinning = true;
     if (shading_model_info(model).baked_constants) bakeable.insert(p.material);
     if (!r.normal_fallback && can_interpolate_to_zero(p)) r.normal_fallback = true;  // one primitive decides
-    const ShadingModel asked = requested_shading(m, settings.shading);
-    why[model][asked != model && p.topology != Topology::Triangles ? "points and lines (whole triangles only in " +
-                                                                         std::string(to_string(asked)) + ")"
-               : asked != model ? "reduced-normals' forward fallback for per-texel maps"
-               : settings.shading ? "--shading" : m.shading ? "extras.shading" : "the default"].insert(m.name);
+    why[model][shading_reason(p, m, model, settings)].insert(m.name);
     if (!p.colors.empty()) r.vertex_colors = true;
     if (p.generated_normals) r.generated_normals = true;
-    if (m.emission != glm::dvec3(0.0)) r.emission = true;
-    if (m.double_sided) r.double_sided = true;
     if (m.has_map(MapSlot::Base)) textures.insert(m.map(MapSlot::Base).texture);
-    for (const MapSlotInfo& map : kMapSlots) r.uses(map.slot) |= m.has_map(map.slot);
-    (m.alpha_mode == AlphaMode::Mask ? r.alpha_mask : m.alpha_mode == AlphaMode::Blend ? r.alpha_blend : r.alpha_opaque) = true;
-    if (!m.lit) {
-      r.constant_materials = true;
-      continue;
-    }
-    if (m.specular_model != SpecularModel::None && m.specular != glm::dvec3(0.0)) {
-      const SpecularModel used = settings.specular ? *settings.specular : m.specular_model;
-      (used == SpecularModel::Phong ? r.phong_specular : r.blinn_specular) = true;
-      if (m.schlick_weight) r.schlick = true;
-    }
-    if (m.transmission != glm::dvec3(0.0)) r.transmission = true;
+    analyse_material(m, settings, r);
   }
   r.environment = settings.environment != nullptr;
   r.environment_layers = settings.environment_layers && settings.aov && r.environment;
@@ -95,15 +129,7 @@ SceneRequirements analyse(const Scene& scene, const RenderSettings& settings) {
   // MSAA lights a partly covered pixel at its centre, which may lie outside the
   // triangle: the interpolation weights are no longer all >= 0.
   if (settings.samples > 1) r.normal_fallback = true;
-  for (const auto& [model, sources] : why) {
-    std::string line = std::string(to_string(model)) + ":";
-    for (const auto& [source, materials] : sources) {
-      line += " " + source + " (" + std::to_string(materials.size()) + " material" + (materials.size() == 1 ? "" : "s");
-      if (materials.size() == 1) line += " \"" + *materials.begin() + "\"";
-      line += ")";
-    }
-    r.reasons.push_back(line);
-  }
+  r.reasons = reason_lines(why);
   return r;
 }
 
