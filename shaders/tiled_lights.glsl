@@ -10,9 +10,11 @@
 // of a 4x2 pixel half of a 4x4 block, always inside one 16-pixel tile) walks
 // one list: each lane loads one dword of the light and a constant-index
 // shuffle hands it to all, 2 gathers a point light, 3 a spot (kLaneLoads); the
-// tile's bits are read once per fragment. Measured: the arithmetic, ~250
-// instructions a light per 8 fragments, not the gathers, is what a light costs
-// (docs/performance.md, "Many lights").
+// tile's bits are read once per fragment. Measured (docs/performance.md,
+// "Many lights"): what a light costs is the arithmetic, ~130 instructions a
+// light per 8 fragments, and above all the waits inside it, the square root
+// and the division that every later term of the light used to wait for; hence
+// one division a light and a highlight test without either.
 #ifndef VKPHONG_TILED_LIGHTS_GLSL
 #define VKPHONG_TILED_LIGHTS_GLSL
 #extension GL_KHR_shader_subgroup_basic : require
@@ -68,6 +70,59 @@ Light tiled_light(uint i, uint type) {
 }
 #undef VKPHONG_LANE_FLOAT4
 
+// light_sample() with one division a light instead of four: 1/d once, then
+// L = t/d, N.L = (N.t)/d and the inverse square 1/d^2 from it. The square
+// root and the division are the longest wait of a light on lavapipe, so as
+// little as possible waits for them: N.t, and the first walk's highlight test
+// (tiled_highlight_seen()), do not. The same values up to fp32's rounding (a
+// few ulp): min(1/d^2, 1/tiny) is 1/max(d^2, tiny), and within
+// kLightOnSurface L is N as there; the laws that need more (a custom
+// denominator, the range window) are attenuation()'s own.
+LightSample tiled_light_sample(Light light, uint type, Surface s) {
+  real3 to_light = real3(light.position.xyz) - s.P;
+  real d = length(to_light), inv_d = real(1) / d;
+  bool near = !(d > kLightOnSurface);
+  LightSample ls;
+  ls.L = near ? s.N : to_light * inv_d;
+  ls.n_dot_l = near ? dot(s.N, s.N) : dot(s.N, to_light) * inv_d;
+  bool custom = kCustomAttenuation && (!(kInverseSquare || kRangeWindow) || light.kind.y != 0u);
+  bool windowed = kRangeWindow && real(light.direction.w) > real(0);
+  real f = custom || windowed ? attenuation(light, type, d)
+                              : min(inv_d * inv_d, real(1) / kMinAttenuationDenominator);
+  ls.w = f * spot_factor(light, type, ls.L) * real3(light.intensity.rgb);
+  return ls;
+}
+
+// highlight_cosine() with Phong's R.V as 2 (N.L)(N.V) - L.V (the same value,
+// R = 2 (N.L) N - L, up to rounding), N.V once per fragment: 2 operations a
+// light in place of R's 7.
+real tiled_highlight_cosine(Surface s, LightSample ls, real n_dot_v) {
+  if (s.specular_model == kSpecularPhong) return real(2) * ls.n_dot_l * n_dot_v - dot(ls.L, s.V);
+  return highlight_cosine(s.specular_model, s.N, ls.L, s.V);
+}
+// Whether the highlight of `light` at s can be above the light's skip cosine
+// c_min (Light.position.w of this buffer, never negative: renderer/frame/
+// light_tiles.h highlight_skip_cosine()). For Phong from t = the light's
+// position - P, without the square root: c d = 2 (N.t)(N.V) - t.V with d = |t|,
+// and c > c_min >= 0 is c d > 0 and (c d)^2 > c_min^2 d^2 (where c <= 0 the
+// highlight is exactly 0, so a test that is only true where c > 0 is exact
+// there for any c_min). Within kLightOnSurface L = N, so c = N.V.
+bool tiled_highlight_seen(Surface s, Light light, LightSample ls, real n_dot_v) {
+  if (!has_highlight(s, ls)) return false;
+  real c_min = real(light.position.w);
+  if (s.specular_model != kSpecularPhong) return tiled_highlight_cosine(s, ls, n_dot_v) > c_min;
+  // In fp32 whatever the precision: fp16's squares would overflow past d = 255.
+  vec3 t = light.position.xyz - vec3(s.P), N = vec3(s.N), V = vec3(s.V);
+  float cd = 2.0 * dot(N, t) * float(n_dot_v) - dot(t, V), c2 = max(light.position.w, 0.0);
+  bool near = !(length(t) > float(kLightOnSurface));
+  return near ? n_dot_v > c_min : cd > 0.0 && cd * cd > c2 * c2 * dot(t, t);
+}
+real3 tiled_highlight_term(Surface s, LightSample ls, real n_dot_v) {
+  real spec = specular_power(tiled_highlight_cosine(s, ls, n_dot_v), s.n);
+  real3 weight = (kUber || kSchlick) && s.schlick ? schlick_weight(s.ks, ls.n_dot_l) : s.ks;
+  return ls.w * weight * (spec * terminator_fade(ls.n_dot_l));
+}
+
 // The tile whose list this subgroup walks: its lanes' own when they share one,
 // else the list of every light (frame.options.w), which holds for any lane.
 uint tile_list() {
@@ -91,35 +146,49 @@ uint lanes_or(uint v) {
   return r;
 }
 
+// The first walk's terms of light i (bit `bit` of its word) at s: its diffuse
+// without kd (the caller multiplies the sum by kd once) into `lit`, its
+// transmission, and its bit into `noted` where the highlight cosine is above
+// the light's skip cosine (Light.position.w of this buffer: below it the
+// highlight is bounded by the frame's error share, docs/lighting.md, "Many
+// lights"). `counted` false: a light already counted (the walk's second light
+// of a pair when the word has none left), which adds nothing; its bit is the
+// first light's, with the same cosine, so `noted` is unchanged.
+void tiled_first_terms(uint i, uint bit, uint type, Surface s, real n_dot_v, bool counted, inout real3 lit,
+                       inout real3 transmitted, inout uint noted) {
+  Light l = tiled_light(i, type);
+  LightSample ls = tiled_light_sample(l, type, s);
+  lit += ls.w * (counted ? max(ls.n_dot_l, real(0)) : real(0));
+  if ((kUber || kTransmission) && s.transmits && counted) transmitted += transmission_term(s, ls);
+  noted |= tiled_highlight_seen(s, l, ls, n_dot_v) ? 1u << bit : 0u;
+}
+
 // The list's lights of one type (its words [first_word, first_word + words)),
 // light index `first` + bit; the bit count is the same on every lane, so each
 // loop ends for all lanes at once. A word's lights are walked twice: first
-// every term but the highlight, noting where a lane's highlight cosine is
-// above the light's skip cosine (Light.position.w of this buffer: below it the
-// highlight is bounded by the frame's error share, docs/lighting.md, "Many
-// lights"); then the highlights of the lights some lane noted. With lane loads
-// the noted bits are shared by the subgroup's lanes; elsewhere every light's
-// highlight is evaluated.
+// every term but the highlight, two lights an iteration (half the loop's
+// bookkeeping, and two independent chains of work for the CPU to overlap),
+// noting the lights whose highlight some lane needs; then the highlights of
+// the lights some lane noted. With lane loads the noted bits are shared by
+// the subgroup's lanes; elsewhere every light's highlight is evaluated.
 #define VKPHONG_TILED_LOOP(type, first_word, words, first)                                      \
   for (uint w = 0u; w < (words); ++w) {                                                          \
     uint bits = tile_word(list, (first_word) + w), rest = bits, noted = 0u;                      \
     while (rest != 0u) {                                                                         \
       uint bit = uint(findLSB(rest));                                                            \
       rest &= rest - 1u;                                                                         \
-      Light l = tiled_light((first) + 32u * w + bit, type);                                       \
-      LightSample ls = light_sample(l, type, s);                                                 \
-      diffuse += ls.w * s.kd * max(ls.n_dot_l, real(0));                                         \
-      if ((kUber || kTransmission) && s.transmits) transmitted += transmission_term(s, ls);      \
-      bool seen = has_highlight(s, ls) &&                                                        \
-                  highlight_cosine(s.specular_model, s.N, ls.L, s.V) > real(l.position.w);       \
-      noted |= seen ? 1u << bit : 0u;                                                            \
+      bool pair = rest != 0u;                                                                    \
+      uint bit2 = pair ? uint(findLSB(rest)) : bit;                                              \
+      rest &= rest - 1u;                                                                         \
+      tiled_first_terms((first) + 32u * w + bit, bit, type, s, n_dot_v, true, lit, transmitted, noted); \
+      tiled_first_terms((first) + 32u * w + bit2, bit2, type, s, n_dot_v, pair, lit, transmitted, noted); \
     }                                                                                            \
     rest = kLaneLoads ? lanes_or(noted) & bits : bits;                                           \
     while ((kUber || kSpecular) && rest != 0u) {                                                 \
       uint bit = uint(findLSB(rest));                                                            \
       rest &= rest - 1u;                                                                         \
-      LightSample ls = light_sample(tiled_light((first) + 32u * w + bit, type), type, s);          \
-      if (has_highlight(s, ls)) specular += highlight_term(s, ls);                               \
+      LightSample ls = tiled_light_sample(tiled_light((first) + 32u * w + bit, type), type, s);    \
+      if (has_highlight(s, ls)) specular += tiled_highlight_term(s, ls, n_dot_v);                \
     }                                                                                            \
   }
 
@@ -129,6 +198,8 @@ void accumulate_tiled(Surface s, inout real3 diffuse, inout real3 specular, inou
   for (uint i = 0u; i < kDirectionalLights; ++i)
     accumulate(tiled_light(i, kLightDirectional), kLightDirectional, s, diffuse, specular, transmitted);
   uint list = tile_list();
+  real n_dot_v = dot(s.N, s.V);
+  real3 lit = real3(0);  // the point and spot lights' diffuse over kd
   // A loop runs its body at least once on lavapipe (its exit is a mask), so
   // a type without lights has no loop at all (the condition is a constant).
   if (kPointLights > 0u) {
@@ -137,6 +208,7 @@ void accumulate_tiled(Surface s, inout real3 diffuse, inout real3 specular, inou
   if (kSpotLights > 0u) {
     VKPHONG_TILED_LOOP(kLightSpot, point_words(), words_per_tile() - point_words(), kDirectionalLights + kPointLights)
   }
+  diffuse += s.kd * lit;
 }
 #undef VKPHONG_TILED_LOOP
 #endif
