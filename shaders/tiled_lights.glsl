@@ -151,9 +151,10 @@ uint lanes_or(uint v) {
 // transmission, and its bit into `noted` where the highlight cosine is above
 // the light's skip cosine (Light.position.w of this buffer: below it the
 // highlight is bounded by the frame's error share, docs/lighting.md, "Many
-// lights"). `counted` false: a light already counted (the walk's second light
-// of a pair when the word has none left), which adds nothing; its bit is the
-// first light's, with the same cosine, so `noted` is unchanged.
+// lights"). `counted` false: a light already counted (a later light of the
+// walk's four when the word has no light left for it: the first again), which
+// adds nothing; its bit is the first light's, with the same cosine, so `noted`
+// is unchanged.
 void tiled_first_terms(uint i, uint bit, uint type, Surface s, real n_dot_v, bool counted, inout real3 lit,
                        inout real3 transmitted, inout uint noted) {
   Light l = tiled_light(i, type);
@@ -166,8 +167,10 @@ void tiled_first_terms(uint i, uint bit, uint type, Surface s, real n_dot_v, boo
 // The list's lights of one type (its words [first_word, first_word + words)),
 // light index `first` + bit; the bit count is the same on every lane, so each
 // loop ends for all lanes at once. A word's lights are walked twice: first
-// every term but the highlight, two lights an iteration (half the loop's
-// bookkeeping, and two independent chains of work for the CPU to overlap),
+// every term but the highlight, four lights an iteration (a quarter of the
+// loop's bookkeeping, and four independent chains of work for the CPU to
+// overlap while one waits on its square root and division; a tile that keeps
+// fewer lights than a multiple of four evaluates up to three for nothing),
 // noting the lights whose highlight some lane needs; then the highlights of
 // the lights some lane noted. With lane loads the noted bits are shared by
 // the subgroup's lanes; elsewhere every light's highlight is evaluated.
@@ -177,11 +180,19 @@ void tiled_first_terms(uint i, uint bit, uint type, Surface s, real n_dot_v, boo
     while (rest != 0u) {                                                                         \
       uint bit = uint(findLSB(rest));                                                            \
       rest &= rest - 1u;                                                                         \
-      bool pair = rest != 0u;                                                                    \
-      uint bit2 = pair ? uint(findLSB(rest)) : bit;                                              \
+      bool has2 = rest != 0u;                                                                    \
+      uint bit2 = has2 ? uint(findLSB(rest)) : bit;                                              \
+      rest &= rest - 1u;                                                                         \
+      bool has3 = rest != 0u;                                                                    \
+      uint bit3 = has3 ? uint(findLSB(rest)) : bit;                                              \
+      rest &= rest - 1u;                                                                         \
+      bool has4 = rest != 0u;                                                                    \
+      uint bit4 = has4 ? uint(findLSB(rest)) : bit;                                              \
       rest &= rest - 1u;                                                                         \
       tiled_first_terms((first) + 32u * w + bit, bit, type, s, n_dot_v, true, lit, transmitted, noted); \
-      tiled_first_terms((first) + 32u * w + bit2, bit2, type, s, n_dot_v, pair, lit, transmitted, noted); \
+      tiled_first_terms((first) + 32u * w + bit2, bit2, type, s, n_dot_v, has2, lit, transmitted, noted); \
+      tiled_first_terms((first) + 32u * w + bit3, bit3, type, s, n_dot_v, has3, lit, transmitted, noted); \
+      tiled_first_terms((first) + 32u * w + bit4, bit4, type, s, n_dot_v, has4, lit, transmitted, noted); \
     }                                                                                            \
     rest = kLaneLoads ? lanes_or(noted) & bits : bits;                                           \
     while ((kUber || kSpecular) && rest != 0u) {                                                 \
