@@ -90,7 +90,8 @@ set(VKPHONG_SHADING_SOURCES
   ${_r}/shading/pipelines.cpp
   ${_r}/shading/baked_constants.cpp
   ${_r}/shading/pipeline_cache.cpp
-  ${_r}/shading/auto_shading.cpp)
+  ${_r}/shading/auto_shading.cpp
+  ${_r}/shading/auto_triangle_terms.cpp)
 set(VKPHONG_REQUIREMENTS_SOURCES
   ${_r}/requirements/requirements.cpp)
 set(VKPHONG_FRAME_SOURCES

@@ -3,6 +3,8 @@
 // docs/bench.md; the checks say why each pick is the right one.
 #include <gtest/gtest.h>
 
+#include <glm/gtc/matrix_transform.hpp>
+
 #include "bench/procedural.h"
 #include "scene/camera.h"
 #include "shading/auto_shading.h"
@@ -173,6 +175,96 @@ TEST(AutoShading, FastPhongOnlyWhereItsDrawsSaveMoreThanItsFixedCost) {
   EXPECT_DOUBLE_EQ(large.fixed_ms, model_fixed_ms(ShadingModel::FastPhong));
   EXPECT_NEAR(large.predicted_ms, large.phong_ms - saving + large.fixed_ms, 1e-9);
   EXPECT_LE(large.predicted_flip, 0.005);
+}
+
+// A cube of half size 1 with a normal per face (24 vertices), seen from
+// (0.6, 0.5, 3) so that its +Z, +X and +Y faces show, each face ~3,000 to
+// 20,000 pixels at 256x256; a Phong highlight of n = 40; `towards_light`: one
+// directional light from there.
+Scene flat_faced_box(const glm::dvec3& towards_light) {
+  Scene s;
+  Primitive p;
+  p.name = "box";
+  for (int axis = 0; axis < 3; ++axis)
+    for (int sign = -1; sign <= 1; sign += 2) {
+      glm::vec3 n(0.0f), u(0.0f), v(0.0f);
+      n[axis] = float(sign);
+      u[(axis + 1) % 3] = 1.0f;
+      v[(axis + 2) % 3] = 1.0f;
+      if (sign < 0) std::swap(u, v);  // counter-clockwise seen from outside
+      const uint32_t base = uint32_t(p.positions.size());
+      for (const glm::vec2 c : {glm::vec2(-1, -1), glm::vec2(1, -1), glm::vec2(1, 1), glm::vec2(-1, 1)}) {
+        p.positions.push_back(n + c.x * u + c.y * v);
+        p.normals.push_back(n);
+      }
+      for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) p.indices.push_back(base + i);
+    }
+  s.primitives.push_back(p);
+  Material m;
+  m.diffuse = glm::dvec3(0.6, 0.3, 0.2);
+  m.specular = glm::dvec3(0.5);
+  m.shininess = 40;
+  m.specular_model = SpecularModel::Phong;
+  s.materials.push_back(m);
+  Light l;
+  l.type = LightType::Directional;
+  l.direction = -glm::normalize(towards_light);
+  l.intensity = glm::dvec3(1.0);
+  s.lights.push_back(l);
+  Camera c;
+  c.camera_to_world = glm::inverse(glm::lookAt(glm::dvec3(0.6, 0.5, 3.0), glm::dvec3(0.0), glm::dvec3(0, 1, 0)));
+  c.yfov = 0.9;
+  s.cameras.push_back(c);
+  return s;
+}
+
+TEST(AutoShading, AFlatFacedBoxWithNoHighlightOnItsVisibleFacesGetsFlat) {
+  // The light from the right and in front: R = reflect(-L, N) is 60 degrees
+  // or more from V on every visible face, the view's turn across a face
+  // included (~0.3 rad), so cos^40 <= 1e-10: no highlight above 2^-12 can
+  // show, the faces do not turn, a directional light is the same everywhere:
+  // flat is exact (phi 0, predicted 0) and the cheapest at any budget.
+  const Scene s = flat_faced_box({0.9, 0.0, 0.45});
+  const DrawFeatures f = draw_features(s, s.primitives[0], s.cameras[0], 256, 256);
+  EXPECT_EQ(f.highlight_share, 0.0);
+  EXPECT_EQ(f.normal_angle, 0.0);
+  EXPECT_GT(f.pixels, 0.2 * 256 * 256);
+  const AutoShading d = decide(s, 256, 256, 1e-4);
+  ASSERT_EQ(d.draws.size(), 1u);
+  EXPECT_EQ(d.draws[0].model, ShadingModel::Flat) << explain(d);
+  EXPECT_EQ(d.predicted_flip, 0.0);
+}
+
+TEST(AutoShading, TheSameBoxWithAHighlightCentredOnAFaceKeepsPhong) {
+  // The light mirrored about +Z's normal from the eye, seen from the face's
+  // centre: R = V there, the highlight's peak (0.5) inside the face, which
+  // flat's one value a face and Gouraud's corners miss. Phong at E = 0.001.
+  const glm::dvec3 to_eye = glm::normalize(glm::dvec3(0.6, 0.5, 3.0) - glm::dvec3(0, 0, 1));
+  const Scene s = flat_faced_box(glm::dvec3(-to_eye.x, -to_eye.y, to_eye.z));
+  const DrawFeatures f = draw_features(s, s.primitives[0], s.cameras[0], 256, 256);
+  EXPECT_GT(f.highlight_share, 0.0);
+  EXPECT_GT(predicted_draw_flip(f, ShadingModel::Flat), 0.001);
+  const AutoShading d = decide(s, 256, 256, 0.001);
+  ASSERT_EQ(d.draws.size(), 1u);
+  EXPECT_EQ(d.draws[0].model, ShadingModel::Phong) << explain(d);
+  EXPECT_TRUE(d.draws[0].note.empty()) << "a trusted prediction, not a fallback";
+}
+
+TEST(AutoShading, APointLightNearALargeFaceMakesItsDiffuseVaryAcrossIt) {
+  // No highlight (ks = 0): under the directional light flat is exact; a point
+  // light 1.5 in front of +Z's face turns L by ~70 degrees across it and its
+  // 1/d^2 by 1 - (1.5 / (1.5 + 1.41))^2 = 0.73: flat cannot follow it.
+  Scene s = flat_faced_box({0.9, 0.0, 0.45});
+  s.materials[0].specular = glm::dvec3(0.0);
+  EXPECT_EQ(predicted_draw_flip(draw_features(s, s.primitives[0], s.cameras[0], 256, 256), ShadingModel::Flat), 0.0);
+  s.lights[0].type = LightType::Point;
+  s.lights[0].position = glm::dvec3(0.0, 0.0, 2.5);
+  s.lights[0].intensity = glm::dvec3(2.0);
+  const DrawFeatures f = draw_features(s, s.primitives[0], s.cameras[0], 256, 256);
+  EXPECT_EQ(f.highlight_share, 0.0);
+  EXPECT_GT(f.normal_angle, 0.5);
+  const AutoShading d = decide(s, 256, 256, 0.001);
+  EXPECT_EQ(d.draws[0].model, ShadingModel::Phong) << explain(d);
 }
 
 TEST(AutoShading, ApplyGivesEachDrawItsModelSplittingSharedMaterials) {

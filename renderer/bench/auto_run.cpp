@@ -23,7 +23,8 @@ void time_auto(FrameRenderer& renderer, const SceneVariant& v, const RenderSetti
                const ReferenceImages& references, const BenchOptions& o, BenchReport& report) {
   const size_t first = report.runs.size() - o.models.size() * o.uber_modes.size();
   Scene scene = v.scene;
-  const AutoShading d = decide_auto_shading(scene, camera, v.width, v.height, *o.error_budget);
+  const AutoShading d = decide_auto_shading(scene, camera, v.width, v.height, *o.error_budget,
+                                            AutoLighting{base.environment != nullptr, base.specular});
   apply_auto_shading(scene, d);
   RenderSettings settings = base;
   settings.shading = uniform_model(d);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "scene/camera.h"
 
@@ -59,15 +60,13 @@ constexpr double kMaxShininess = 160;
 
 double max_component(const glm::dvec3& v) { return std::max({v.x, v.y, v.z}); }
 
-double angle_between(const glm::vec3& a, const glm::vec3& b) {
-  return std::acos(std::clamp(double(glm::dot(glm::normalize(a), glm::normalize(b))), -1.0, 1.0));
-}
-
-std::string untrusted_reason(const Scene& scene, const Material& m) {
+// `highlight_seen`: on some visible triangle (a draw where none is seen is
+// judged by its diffuse alone, whatever its exponent).
+std::string untrusted_reason(const Scene& scene, const Material& m, bool highlight_seen) {
   if (m.has_map(MapSlot::Normal)) return "a normal map (per-vertex models cannot follow it; not fitted)";
   if (m.has_map(MapSlot::Params)) return "a specular/roughness map (not fitted)";
   if (m.alpha_mode == AlphaMode::Blend) return "alpha blending (not fitted)";
-  if (m.lit && max_component(m.specular) > 0 && m.shininess > kMaxShininess)
+  if (highlight_seen && m.lit && max_component(m.specular) > 0 && m.shininess > kMaxShininess)
     return "specular exponent " + std::to_string(int(std::lround(m.shininess))) + " above the fitted range (<= " +
            std::to_string(int(kMaxShininess)) + ")";
   for (const Light& l : scene.lights)
@@ -75,21 +74,56 @@ std::string untrusted_reason(const Scene& scene, const Material& m) {
   return "";
 }
 
-// The largest angle between the directions to the eye from a triangle's
-// vertices. A highlight moves across a face as the view does even where the
-// normal does not turn (a flat face seen from close by): the reflection angle
-// changes by the view's turn, as by twice the normal's, so half of it counts
-// as normal turn. 0 for an orthographic camera (one view direction).
-double view_turn(const glm::dvec4& eye, const Primitive& p, size_t t) {
-  if (eye.w == 0) return 0;
-  glm::vec3 v[3];
-  for (int k = 0; k < 3; ++k) v[k] = glm::vec3(glm::dvec3(eye) - glm::dvec3(p.positions[p.indices[3 * t + k]]));
-  return std::max({angle_between(v[0], v[1]), angle_between(v[1], v[2]), angle_between(v[0], v[2])});
+// The projected triangle t of p, when its centre is in the frame: its signed area in pixels.
+std::optional<double> projected_area(const glm::dmat4& clip, const Primitive& p, size_t t, int width, int height) {
+  glm::dvec2 s[3];
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec4 c = clip * glm::dvec4(glm::dvec3(p.positions[p.indices[3 * t + k]]), 1.0);
+    if (c.w <= 1e-9) return std::nullopt;
+    s[k] = {(c.x / c.w * 0.5 + 0.5) * width, (c.y / c.w * 0.5 + 0.5) * height};
+  }
+  const glm::dvec2 centre = (s[0] + s[1] + s[2]) / 3.0;
+  if (centre.x < 0 || centre.y < 0 || centre.x > width || centre.y > height) return std::nullopt;
+  return 0.5 * ((s[1].x - s[0].x) * (s[2].y - s[0].y) - (s[2].x - s[0].x) * (s[1].y - s[0].y));
+}
+
+// Whether triangle t's vertex normals, summed, point to the eye's side of it.
+bool faces_eye(const Primitive& p, size_t t, const glm::dvec4& eye) {
+  glm::dvec3 n(0.0), c(0.0);
+  for (int k = 0; k < 3; ++k) {
+    n += glm::dvec3(p.normals[p.indices[3 * t + k]]);
+    c += glm::dvec3(p.positions[p.indices[3 * t + k]]) / 3.0;
+  }
+  return glm::dot(n, glm::dvec3(eye) - eye.w * c) > 0;
+}
+
+// phi and the highlight's share over the visible side's triangles (`side`: 0
+// counter-clockwise on screen, 1 clockwise, -1 out of the frame).
+void add_triangle_terms(const Scene& scene, const Primitive& p, const glm::dvec4& eye, const AutoLighting& lighting,
+                        const std::vector<int8_t>& side, int visible, DrawFeatures& f) {
+  const Material& m = scene.materials[p.material];
+  double phi = 0;
+  size_t count = 0, seen = 0;
+  for (size_t t = 0; t < side.size(); ++t) {
+    if (side[t] != visible) continue;
+    glm::dvec3 P[3], N[3];
+    for (int k = 0; k < 3; ++k) {
+      P[k] = glm::dvec3(p.positions[p.indices[3 * t + k]]);
+      N[k] = glm::dvec3(p.normals[p.indices[3 * t + k]]);
+    }
+    const TriangleTerms terms = triangle_terms(m, scene.lights, eye, lighting, P, N);
+    phi += terms.phi();
+    seen += terms.highlight_seen ? 1 : 0;
+    ++count;
+  }
+  f.normal_angle = count ? phi / double(count) : 0;
+  f.highlight_share = count ? double(seen) / double(count) : 0;
 }
 
 }  // namespace
 
-DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera& camera, int width, int height) {
+DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera& camera, int width, int height,
+                           const AutoLighting& lighting) {
   DrawFeatures f;
   f.triangles = p.triangle_count();
   f.vertices = p.positions.size();
@@ -97,39 +131,34 @@ DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera&
   f.shininess = m.shininess;
   const double kd = max_component(m.diffuse), ks = max_component(m.specular);
   f.specular_share = kd + ks > 0 ? ks / (kd + ks) : 0;
-  f.untrusted = untrusted_reason(scene, m);
   f.colour_varies = !p.colors.empty() || m.has_map(MapSlot::Base) || m.has_map(MapSlot::Emissive) ||
                     m.has_map(MapSlot::Occlusion);
   const glm::dmat4 clip = projection_matrix(camera, double(width) / height) * view_matrix(camera);
+  // Both windings apart: the visible side is the one whose triangles cover
+  // more of the frame, counting twice those whose normals face the eye (a
+  // closed mesh's two sides cover the same area: its front faces the eye; a
+  // sheet facing the camera shows all its triangles on one side). Only its
+  // triangles are judged.
   const glm::dvec4 eye = homogeneous_eye(camera);
-  // Both windings' areas and angles apart: the visible side is the larger
-  // (a closed mesh shows half its triangles, a sheet facing the camera all).
-  double area[2] = {0, 0}, angle[2] = {0, 0};
+  double area[2] = {0, 0}, score[2] = {0, 0};
   size_t count[2] = {0, 0};
+  std::vector<int8_t> side(f.triangles, -1);
   for (size_t t = 0; t < f.triangles; ++t) {
-    glm::dvec2 s[3];
-    bool in_front = true;
-    for (int k = 0; k < 3; ++k) {
-      const glm::dvec4 c = clip * glm::dvec4(glm::dvec3(p.positions[p.indices[3 * t + k]]), 1.0);
-      if (c.w <= 1e-9) in_front = false;
-      s[k] = {(c.x / c.w * 0.5 + 0.5) * width, (c.y / c.w * 0.5 + 0.5) * height};
-    }
-    if (!in_front) continue;
-    const glm::dvec2 centre = (s[0] + s[1] + s[2]) / 3.0;
-    if (centre.x < 0 || centre.y < 0 || centre.x > width || centre.y > height) continue;
-    const double signed_area = 0.5 * ((s[1].x - s[0].x) * (s[2].y - s[0].y) - (s[2].x - s[0].x) * (s[1].y - s[0].y));
-    const int side = signed_area >= 0 ? 0 : 1;
-    const glm::vec3 &n0 = p.normals[p.indices[3 * t]], &n1 = p.normals[p.indices[3 * t + 1]],
-                    &n2 = p.normals[p.indices[3 * t + 2]];
-    area[side] += std::fabs(signed_area);
-    angle[side] += std::max({angle_between(n0, n1), angle_between(n1, n2), angle_between(n0, n2)}) +
-                   0.5 * view_turn(eye, p, t);
-    ++count[side];
+    const std::optional<double> a = projected_area(clip, p, t, width, height);
+    if (!a) continue;
+    const int k = *a >= 0 ? 0 : 1;
+    side[t] = int8_t(k);
+    area[k] += std::fabs(*a);
+    score[k] += std::fabs(*a) * (faces_eye(p, t, eye) ? 2.0 : 1.0);
+    ++count[k];
   }
-  const int v = area[0] >= area[1] ? 0 : 1;
+  const int v = score[0] >= score[1] ? 0 : 1;
   f.pixels = std::min(area[v], double(width) * double(height));
   f.triangle_px = count[v] ? area[v] / double(count[v]) : 0;
-  f.normal_angle = count[v] ? angle[v] / double(count[v]) : 0;
+  AutoLighting with_scene = lighting;
+  with_scene.environment = lighting.environment || scene.environment != nullptr;
+  add_triangle_terms(scene, p, eye, with_scene, side, v, f);
+  f.untrusted = untrusted_reason(scene, m, f.highlight_share > 0);
   return f;
 }
 
@@ -138,8 +167,10 @@ double predicted_draw_flip(const DrawFeatures& f, ShadingModel model) {
     if (e.model == model) {
       // Larger exponents and heavier highlights than fitted: scaled up (narrower
       // lobes show interpolation more); smaller ones keep the fitted value.
-      const double scale = std::max(1.0, std::sqrt(f.shininess / kFittedShininess)) *
-                           std::max(1.0, f.specular_share / kFittedShare);
+      // Where no highlight is seen, the diffuse alone errs: the fitted value.
+      const double scale = f.highlight_share > 0 ? std::max(1.0, std::sqrt(f.shininess / kFittedShininess)) *
+                                                       std::max(1.0, f.specular_share / kFittedShare)
+                                                 : 1.0;
       return std::min(1.0, e.k * std::pow(f.normal_angle, e.power) * scale);
     }
   return 1.0;  // not fitted
@@ -215,7 +246,8 @@ AutoModels choose_auto_models(const std::vector<std::vector<AutoOption>>& option
   return *best;
 }
 
-AutoShading decide_auto_shading(const Scene& scene, const Camera& camera, int width, int height, double budget) {
+AutoShading decide_auto_shading(const Scene& scene, const Camera& camera, int width, int height, double budget,
+                                const AutoLighting& lighting) {
   const auto start = std::chrono::steady_clock::now();
   AutoShading d;
   d.budget = budget;
@@ -224,9 +256,11 @@ AutoShading decide_auto_shading(const Scene& scene, const Camera& camera, int wi
   std::vector<std::vector<AutoOption>> options(scene.primitives.size());
   for (size_t i = 0; i < scene.primitives.size(); ++i) {
     const Primitive& p = scene.primitives[i];
-    const DrawFeatures f = draw_features(scene, p, camera, width, height);
+    const DrawFeatures f = draw_features(scene, p, camera, width, height, lighting);
     DrawChoice c;
     c.draw = p.name;
+    c.phi = f.normal_angle;
+    c.highlight_share = f.highlight_share;
     d.phong_ms += predicted_draw_ms(f, ShadingModel::Phong, lights);
     if (!f.untrusted.empty()) {
       c.note = "Phong: no trusted prediction (" + f.untrusted + ")";
@@ -286,8 +320,9 @@ std::string explain(const AutoShading& d) {
   std::string s;
   char line[512];
   for (const DrawChoice& c : d.draws) {
-    std::snprintf(line, sizeof line, "%s: %s, predicted FLIP %.3g, %.3g ms%s%s\n", c.draw.c_str(), to_string(c.model),
-                  c.predicted_flip, c.predicted_ms, c.note.empty() ? "" : "; ", c.note.c_str());
+    std::snprintf(line, sizeof line, "%s: %s, predicted FLIP %.3g, %.3g ms (phi %.3g rad, a highlight seen on %.0f%% of its triangles)%s%s\n",
+                  c.draw.c_str(), to_string(c.model), c.predicted_flip, c.predicted_ms, c.phi, 100 * c.highlight_share,
+                  c.note.empty() ? "" : "; ", c.note.c_str());
     s += line;
   }
   std::snprintf(line, sizeof line,

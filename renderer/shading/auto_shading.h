@@ -13,6 +13,7 @@
 
 #include "scene/scene.h"
 #include "scene/shading_models.h"
+#include "shading/auto_triangle_terms.h"
 
 namespace vkphong {
 
@@ -21,9 +22,12 @@ struct DrawFeatures {
   size_t triangles = 0, vertices = 0;
   double pixels = 0;        // projected area of the draw's visible side, pixels (its fragments)
   double triangle_px = 0;   // mean projected area of one of those triangles, pixels
-  // Mean over triangles of the largest angle between their vertex normals, plus
-  // half the largest between the directions to the eye from their vertices, radians.
+  // phi, radians: the mean over the visible triangles of TriangleTerms::phi()
+  // (shading/auto_triangle_terms.h): the normal's turn across a triangle, plus
+  // the point lights' turn and attenuation for the diffuse, or half the view's
+  // and the light's turn where a highlight can be seen on it.
   double normal_angle = 0;
+  double highlight_share = 0;  // of the visible triangles, those where a highlight can be seen
   double shininess = 1, specular_share = 0;  // n; max(ks) / (max(kd) + max(ks))
   std::string untrusted;    // why no prediction holds for this draw ("" when one does)
   // Vertex colours or a base, emissive or occlusion map: they vary within a
@@ -40,6 +44,8 @@ struct DrawChoice {
   double predicted_flip = 0;   // its contribution to the frame's mean FLIP
   double predicted_ms = 0;     // its GPU time by the cost model
   std::string note;            // the fallback's reason, if any
+  double phi = 0;              // DrawFeatures::normal_angle: what the error model read
+  double highlight_share = 0;  // DrawFeatures::highlight_share
 };
 
 struct AutoShading {
@@ -51,7 +57,9 @@ struct AutoShading {
   double decide_ms = 0;            // the time the decision took
 };
 
-DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera& camera, int width, int height);
+// `lighting`: what the render adds (an environment, --specular); scene.environment always counts.
+DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera& camera, int width, int height,
+                           const AutoLighting& lighting = {});
 
 // The predicted mean FLIP over the draw's own pixels, and its GPU ms, for `model`.
 double predicted_draw_flip(const DrawFeatures& f, ShadingModel model);
@@ -77,7 +85,8 @@ struct AutoModels {
 // every set of models that holds Phong, the cheapest frame taken.
 AutoModels choose_auto_models(const std::vector<std::vector<AutoOption>>& options, double budget);
 
-AutoShading decide_auto_shading(const Scene& scene, const Camera& camera, int width, int height, double budget);
+AutoShading decide_auto_shading(const Scene& scene, const Camera& camera, int width, int height, double budget,
+                                const AutoLighting& lighting = {});
 
 // Gives each primitive the model chosen for it (materials copied where the
 // primitives sharing one got different models): render with no --shading after.
@@ -87,7 +96,8 @@ void apply_auto_shading(Scene& scene, const AutoShading& decision);
 // (one pipeline, as that model's own render has) rather than per material.
 std::optional<ShadingModel> uniform_model(const AutoShading& decision);
 
-// One line a draw: "meshes[0].primitives[0]: gouraud, predicted FLIP 0.0012, 0.35 ms", and the totals.
+// One line a draw: "meshes[0].primitives[0]: gouraud, predicted FLIP 0.0012, 0.35 ms (phi 0.12 rad,
+// a highlight seen on 40% of its triangles)", and the totals.
 std::string explain(const AutoShading& decision);
 
 }  // namespace vkphong
