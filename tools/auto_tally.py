@@ -12,6 +12,9 @@ of the fastest single model whose FLIP <= E, the cost taken three ways:
            (a lower bound: marked "mixed").
   min      the fastest timed frame (GPU timestamps)
   median   the median frame (GPU timestamps)
+  paired   the median over the rounds of auto's frame over the model's frame
+           of the same round (bench draws every run's frames interleaved, a
+           frame of each a round), against every model within E: bench's verdict
 
 usage: auto_tally.py DIR [-v]
 """
@@ -45,6 +48,11 @@ def tally(path):
     costs = {"counts": (min(counted_ms(auto, m) for m in picks), {r["shading"]: counted_ms(r, r["shading"]) for r in within})}
     for stat in ("min", "median"):
         costs[stat] = (auto["gpu_ms"][stat], {r["shading"]: r["gpu_ms"][stat] for r in within})
+    def paired(r):
+        ratios = sorted(a / max(b, 1e-9) for a, b in zip(auto["gpu_ms_frames"], r["gpu_ms_frames"]))
+        return ratios[len(ratios) // 2] if ratios else 0.0
+    costs["paired"] = (1.0, {r["shading"]: 1.0 / max(paired(r), 1e-9) for r in within})
+    row["same"] = auto.get("auto_same_pipeline_as", "")
     for way, (mine, theirs) in costs.items():
         best = min(theirs.items(), key=lambda kv: kv[1]) if theirs else None
         row[way] = (best[0], mine / best[1]) if best else ("-", 0.0)
@@ -61,12 +69,15 @@ def main():
         rs = by[b]
         print(f"E = {b}: {len(rs)} scenes; auto's FLIP <= E in {sum(r['flip_ok'] for r in rs)}; held by counts "
               f"{sum(r['counts_ok'] for r in rs)}, by fastest frames {sum(r['min_ok'] for r in rs)}, by medians "
-              f"{sum(r['median_ok'] for r in rs)} ({sum(len(r['picks']) > 1 for r in rs)} mixed picks)")
+              f"{sum(r['median_ok'] for r in rs)}, by the rounds' ratios {sum(r['paired_ok'] for r in rs)} "
+              f"({sum(len(r['picks']) > 1 for r in rs)} mixed picks, {sum(bool(r['same']) for r in rs)} the same "
+              f"pipeline as a single model's)")
     if "-v" in sys.argv:
         for r in rows:
             print(f"{r['scene']:36s} E={r['budget']:<6} FLIP {r['flip']:.4g} {'ok' if r['flip_ok'] else 'OVER'} "
                   f"picked {','.join(r['picks']):16s} counts x{r['counts'][1]:.2f} vs {r['counts'][0]}, "
-                  f"min x{r['min'][1]:.2f} vs {r['min'][0]}, median x{r['median'][1]:.2f} vs {r['median'][0]}")
+                  f"min x{r['min'][1]:.2f} vs {r['min'][0]}, median x{r['median'][1]:.2f} vs {r['median'][0]}, "
+                  f"rounds x{r['paired'][1]:.2f} vs {r['paired'][0]}{' (same pipeline)' if r['same'] else ''}")
 
 
 if __name__ == "__main__":

@@ -47,6 +47,7 @@ std::string to_json(const BenchReport& report) {
         {"color_format", r.color_format}, {"msaa_samples", r.msaa_samples},
         {"per_draw_values", r.per_draw_values}};
     if (!r.auto_verdict.empty()) run["auto_verdict"] = r.auto_verdict;
+    if (!r.auto_same_pipeline_as.empty()) run["auto_same_pipeline_as"] = r.auto_same_pipeline_as;
     // Static scenes: null. Else the pose and its host cost per vertex drawn.
     run["pose"] = r.pose.empty() ? nlohmann::json(nullptr)
                                  : nlohmann::json({{"pose", r.pose}, {"host_ms", r.pose_ms},

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 #include <memory>
+#include <numeric>
+#include <random>
 #include <vector>
 
 #include "bench/error_metrics.h"
@@ -63,43 +65,60 @@ void finish_run(RunResult& r, ShadingModel model, const PreparedFrame& frame, co
 
 }  // namespace
 
-void time_frames(FrameRenderer& renderer, const SceneVariant& v, const Scene& scene, const RenderSettings& settings,
-                 ShadingModel model, const std::string& label, Camera& camera, const ReferenceImages& references,
-                 const BenchOptions& o, BenchReport& report) {
+void time_interleaved(FrameRenderer& renderer, const SceneVariant& v, const std::vector<TimedRun>& runs,
+                      Camera& camera, const ReferenceImages& references, const BenchOptions& o, BenchReport& report) {
   std::vector<std::unique_ptr<PreparedFrame>> frames;
   std::vector<RunResult> results;
-  for (bool uber : o.uber_modes) {
-    RenderSettings s = settings;
-    s.uber = uber;
-    std::vector<std::string> notes;
-    frames.push_back(renderer.prepare(scene, s, &camera, &notes));
-    if (s.environment && report.environment_prefilter_ms < 0.0) {
-      report.environment_prefilter_ms = frames.back()->environment_prefilter_ms();
-      char note[200];
-      std::snprintf(note, sizeof note,
-                    "environment %dx%d prefiltered on the device in %.1f ms (timestamps), once per prepared frame: "
-                    "in no frame time",
-                    s.environment->width, s.environment->height, report.environment_prefilter_ms);
-      report.notes.push_back(note);
+  std::vector<ShadingModel> models;
+  for (const TimedRun& run : runs)
+    for (bool uber : o.uber_modes) {
+      RenderSettings s = run.settings;
+      s.uber = uber;
+      std::vector<std::string> notes;
+      frames.push_back(renderer.prepare(*run.scene, s, &camera, &notes));
+      if (s.environment && report.environment_prefilter_ms < 0.0) {
+        report.environment_prefilter_ms = frames.back()->environment_prefilter_ms();
+        char note[200];
+        std::snprintf(note, sizeof note,
+                      "environment %dx%d prefiltered on the device in %.1f ms (timestamps), once per prepared frame: "
+                      "in no frame time",
+                      s.environment->width, s.environment->height, report.environment_prefilter_ms);
+        report.notes.push_back(note);
+      }
+      for (const std::string& n : notes) add_note_once(report.notes, v.label + " " + run.label + ": " + n);
+      results.push_back(new_run(v, run.model, uber, o));
+      results.back().shading = run.label;
+      results.back().per_draw_values = frames.back()->per_draw_values(run.model);
+      models.push_back(run.model);
     }
-    for (const std::string& n : notes) add_note_once(report.notes, v.label + " " + label + ": " + n);
-    results.push_back(new_run(v, model, uber, o));
-    results.back().shading = label;
-    results.back().per_draw_values = frames.back()->per_draw_values(model);
-  }
+  const size_t n = frames.size();
+  // Each round in its own order (a fixed seed: the same orders every bench):
+  // a frame's time depends on the frame drawn before it (a heavy frame's
+  // caches and threads), so no run may always follow the same one.
+  std::vector<size_t> order(n);
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::mt19937 shuffler(1);
   for (int i = 0; i < o.warmup; ++i)
-    for (auto& frame : frames) frame->draw();
-  std::vector<FrameStats> last(frames.size());
-  for (int i = 0; i < o.frames; ++i)
-    for (size_t k = 0; k < frames.size(); ++k) {
+    for (size_t k : order) frames[k]->draw();
+  std::vector<FrameStats> last(n);
+  for (int i = 0; i < o.frames; ++i) {
+    std::shuffle(order.begin(), order.end(), shuffler);
+    for (size_t k : order) {
       last[k] = frames[k]->draw();
       results[k].gpu_ms_frames.push_back(last[k].gpu_ms);
       results[k].cpu_ms_frames.push_back(last[k].cpu_ms);
     }
-  for (size_t k = 0; k < frames.size(); ++k) {
-    finish_run(results[k], model, *frames[k], last[k], references);
+  }
+  for (size_t k = 0; k < n; ++k) {
+    finish_run(results[k], models[k], *frames[k], last[k], references);
     report.runs.push_back(std::move(results[k]));
   }
+}
+
+void time_frames(FrameRenderer& renderer, const SceneVariant& v, const Scene& scene, const RenderSettings& settings,
+                 ShadingModel model, const std::string& label, Camera& camera, const ReferenceImages& references,
+                 const BenchOptions& o, BenchReport& report) {
+  time_interleaved(renderer, v, {TimedRun{&scene, settings, model, label}}, camera, references, o, report);
 }
 
 void time_model(FrameRenderer& renderer, const SceneVariant& v, const RenderSettings& base, ShadingModel model,

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "bench/references.h"
 #include "bench/runner.h"
@@ -12,9 +13,24 @@
 
 namespace vkphong::bench {
 
-// One prepared frame per pipeline kind (specialised, --uber) of `scene` with
-// `settings`, their frames interleaved so both see the same machine noise.
-// `label`: the run's "shading" (the model's name, or "auto").
+// One run to time: `scene` drawn with `settings`; `label` is the run's
+// "shading" (the model's name, or "auto").
+struct TimedRun {
+  const Scene* scene = nullptr;
+  RenderSettings settings;
+  ShadingModel model = ShadingModel::Phong;
+  std::string label;
+};
+
+// One prepared frame per run and pipeline kind (specialised, --uber), all
+// prepared first, then drawn in rounds, a frame of each in turn (each round
+// in its own shuffled order), so that every run sees the same machine load: on a
+// shared machine a block of one run's frames and a block of another's can be
+// 0.7-2.2x apart for the same pipeline. report.runs gets them in `runs` order.
+void time_interleaved(FrameRenderer& renderer, const SceneVariant& v, const std::vector<TimedRun>& runs,
+                      Camera& camera, const ReferenceImages& references, const BenchOptions& o, BenchReport& report);
+
+// time_interleaved of one run: its pipeline kinds' frames interleaved.
 void time_frames(FrameRenderer& renderer, const SceneVariant& v, const Scene& scene, const RenderSettings& settings,
                  ShadingModel model, const std::string& label, Camera& camera, const ReferenceImages& references,
                  const BenchOptions& o, BenchReport& report);

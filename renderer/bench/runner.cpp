@@ -1,5 +1,5 @@
-// The bench's run order: every scene's variants, every model (then --shading
-// auto, then the skinning measure), each run timed by run_timing.cpp.
+// The bench's run order: every scene's variants, every model (with --shading
+// auto, all interleaved), then the skinning measure; run_timing.cpp times them.
 #include "bench/runner.h"
 
 #include <algorithm>
@@ -81,11 +81,25 @@ void bench_variant(FrameRenderer& renderer, SceneVariant& v, const BenchOptions&
   Camera camera;
   const ReferenceImages references =
       o.error ? references_of(renderer, v, base, o.specular, &camera) : ReferenceImages{};
-  for (ShadingModel model : o.models) {
-    progress.step(v.label, model, v.width, v.height, o.sweep.name.empty() ? "" : o.sweep.name + "=" + v.sweep_value);
-    time_model(renderer, v, base, model, camera, references, o, report);
+  if (o.error_budget) {  // the models and auto interleaved, for auto's verdict (auto_run.h)
+    const AutoRun automatic = prepare_auto(v, base, camera, o);
+    std::vector<TimedRun> runs;
+    for (ShadingModel model : o.models) {
+      progress.step(v.label, model, v.width, v.height, o.sweep.name.empty() ? "" : o.sweep.name + "=" + v.sweep_value);
+      RenderSettings settings = base;
+      settings.shading = model;
+      runs.push_back(TimedRun{&v.scene, settings, model, to_string(model)});
+    }
+    runs.push_back(automatic.timed());
+    const size_t first = report.runs.size();
+    time_interleaved(renderer, v, runs, camera, references, o, report);
+    judge_auto(automatic, first, o, report);
+  } else {
+    for (ShadingModel model : o.models) {
+      progress.step(v.label, model, v.width, v.height, o.sweep.name.empty() ? "" : o.sweep.name + "=" + v.sweep_value);
+      time_model(renderer, v, base, model, camera, references, o, report);
+    }
   }
-  if (o.error_budget) time_auto(renderer, v, base, camera, references, o, report);
   measure_variant_skinning(renderer, v, base, o, report);
 }
 

@@ -77,6 +77,9 @@ struct RunResult : FrameCounts {  // the counts of the run's last frame
   // shading "auto" only: "holds" or "fails: ...", from its FLIP against Phong
   // fp64 and its time against the fastest single model meeting the budget.
   std::string auto_verdict;
+  // shading "auto" where every draw got one model that also has a run: that
+  // model (auto's frame is its pipeline), else "".
+  std::string auto_same_pipeline_as;
   double bytes_written = 0;         // colour + depth attachments, once each
   double flops_estimate = 0;        // lighting arithmetic, see docs/bench.md
   // A glTF file with animations, skins or morph targets: what was drawn and the
