@@ -157,6 +157,9 @@ DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera&
   f.triangle_px = count[v] ? area[v] / double(count[v]) : 0;
   AutoLighting with_scene = lighting;
   with_scene.environment = lighting.environment || scene.environment != nullptr;
+  // A draw no prediction holds for whatever its highlights is not judged (it keeps Phong).
+  f.untrusted = untrusted_reason(scene, m, false);
+  if (!f.untrusted.empty()) return f;
   add_triangle_terms(scene, p, eye, with_scene, side, v, f);
   f.untrusted = untrusted_reason(scene, m, f.highlight_share > 0);
   return f;
