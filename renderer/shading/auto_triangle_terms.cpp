@@ -121,8 +121,15 @@ bool spans_visibly(const glm::dvec3& low, const glm::dvec3& high) {
 // span more, the triangle is split in four at its edges' midpoints (each part's
 // N, L and V lie in the part's cones: positive combinations of its corners')
 // down to `depth`, and the parts' bounds joined. Seen where they still span more.
+// The cones of a whole triangle, when its caller has them already.
+struct TriangleCones {
+  const LightOverTriangle& light;
+  DirectionCone N, V;
+};
+
 HighlightSpan highlight_span(const Material& m, SpecularModel model, const Light& light, const glm::dvec4& eye,
-                             const glm::dvec3 P[3], const glm::dvec3 N[3], int depth) {
+                             const glm::dvec3 P[3], const glm::dvec3 N[3], int depth,
+                             const TriangleCones* known = nullptr) {
   HighlightSpan r;
   glm::dvec3 at_low(1e300), at_high(0.0);
   for (int k = 0; k < 3; ++k) {
@@ -130,10 +137,11 @@ HighlightSpan highlight_span(const Material& m, SpecularModel model, const Light
     at_low = glm::min(at_low, h), at_high = glm::max(at_high, h);
   }
   if (spans_visibly(at_low, at_high)) return {at_low, at_high, true};
-  const LightOverTriangle o = light_over(light, P);
-  const DirectionCone Nc = cone_of_directions(N[0], N[1], N[2]);
-  const DirectionCone Vc = cone_of_directions(glm::dvec3(eye) - eye.w * P[0], glm::dvec3(eye) - eye.w * P[1],
-                                              glm::dvec3(eye) - eye.w * P[2]);
+  const LightOverTriangle o = known ? known->light : light_over(light, P);
+  const DirectionCone Nc = known ? known->N : cone_of_directions(N[0], N[1], N[2]);
+  const DirectionCone Vc = known ? known->V
+                                 : cone_of_directions(glm::dvec3(eye) - eye.w * P[0], glm::dvec3(eye) - eye.w * P[1],
+                                                      glm::dvec3(eye) - eye.w * P[2]);
   const HighlightRange b = highlight_range(Nc, o.L, Vc, model, m.shininess);
   // Schlick's W lies between ks and 1 per channel; plain ks otherwise.
   const glm::dvec3 w_high = m.schlick_weight ? glm::max(m.specular, glm::dvec3(1.0)) : m.specular;
@@ -228,6 +236,7 @@ TriangleTerms triangle_terms(const Material& m, const std::vector<Light>& lights
   // Its transmitted lobe, or an environment's reflection, can sit anywhere: as a highlight seen.
   t.highlight_seen = (has_highlight && lighting.environment) || largest_channel_of(m.transmission) > 0;
   const DirectionCone front = cone_of_units(n), back = {-front.axis, front.half_angle};
+  const DirectionCone V = cone_of_units(v);
   const double kd = largest_channel_of(m.diffuse);
   double weight_sum = 0, weighted_turn = 0;
   for (const Light& light : lights) {
@@ -240,10 +249,11 @@ TriangleTerms triangle_terms(const Material& m, const std::vector<Light>& lights
     weighted_turn += diffuse * (o.turn + falloff_spread);
     if (!has_highlight) continue;
     if (t.highlight_seen && o.turn <= t.highlight_light_turn) continue;  // already counted as much
-    bool seen = highlight_span(m, model, light, eye, P, n, kHighlightSplitDepth).seen;
+    const TriangleCones front_cones{o, front, V}, back_cones{o, back, V};
+    bool seen = highlight_span(m, model, light, eye, P, n, kHighlightSplitDepth, &front_cones).seen;
     if (!seen && m.double_sided) {
       const glm::dvec3 flipped[3] = {-n[0], -n[1], -n[2]};
-      seen = highlight_span(m, model, light, eye, P, flipped, kHighlightSplitDepth).seen;
+      seen = highlight_span(m, model, light, eye, P, flipped, kHighlightSplitDepth, &back_cones).seen;
     }
     if (seen) {
       t.highlight_seen = true;
