@@ -82,4 +82,28 @@ sed -i 's/"fail": 0.001/"fail": -1/' "$TMP/m.json"
 timeout 60 "$BIN" regress "$TMP/m.json" -o "$TMP/rg2" >"$TMP/out" 2>"$TMP/err"
 [ $? -eq 2 ] && grep -q 'cases\[1\].flip.fail: expected a number >= 0' "$TMP/err" || die "regress: a bad flip threshold is a manifest error"
 echo "ok: regress flip thresholds"
+# bench --error-budget: the single models and auto timed interleaved, a frame
+# of each a round (each run's frames drawn in the same rounds), the verdict by
+# the rounds' ratios; Box's flat faces under the default (directional) rig
+# with its n = 0 highlight constant on every face: auto picks flat everywhere,
+# the same pipeline as flat's run, and says so.
+BOX=${VKPHONG_ASSETS:-/work/shared/assets}/khronos/Box/Box.gltf
+if [ -f "$BOX" ]; then
+  timeout 120 "$BIN" bench "$BOX" --size 64x48 --frames 3 --shading flat,phong --error-budget 0.01 --json "$TMP/auto.json" \
+    --quiet >"$TMP/out" 2>"$TMP/err" || die "bench --error-budget: exit $?"
+  python3 - "$TMP/auto.json" <<'PY' || die "bench --error-budget's JSON"
+import json, sys
+runs = json.load(open(sys.argv[1]))["runs"]
+assert [r["shading"] for r in runs] == ["flat", "phong", "auto"], [r["shading"] for r in runs]
+assert all(len(r["gpu_ms_frames"]) == 3 for r in runs), runs
+a = runs[-1]
+assert a["auto_same_pipeline_as"] == "flat", a.get("auto_same_pipeline_as")
+assert a["auto_verdict"].startswith(("holds: FLIP 0 <=", "fails: FLIP 0 <=")), a["auto_verdict"]
+assert "the median of the rounds' ratios" in a["auto_verdict"] and "picked flat," in a["auto_verdict"], a["auto_verdict"]
+assert "same pipeline as its run" in a["auto_verdict"], a["auto_verdict"]
+PY
+  echo "ok: bench --error-budget interleaved, auto's verdict and same pipeline"
+else
+  echo "skip: bench --error-budget (no $BOX; set VKPHONG_ASSETS)"
+fi
 echo "flip_cli: all passed"
