@@ -57,11 +57,14 @@ TEST(AutoShading, VertexColoursKeepFlatOutEvenOnSubPixelTriangles) {
 TEST(AutoShading, TheViewTurningAcrossATriangleCountsWhereTheNormalDoesNot) {
   // The coarse sphere with one normal everywhere: no normal turns, but each
   // large triangle is seen under a different angle at its corners, and the
-  // highlight moves with the view. Half the view's turn counts: not 0, so
-  // flat (one colour a face) is not predicted exact.
+  // highlight moves with the view. Half the view's turn counts where a
+  // highlight can be seen (the four point lights put one on some faces): not
+  // 0, so flat (one colour a face) is not predicted exact.
   Scene s = sphere(80, 4, 40);
   for (glm::vec3& n : s.primitives[0].normals) n = glm::vec3(0, 0, 1);
   const DrawFeatures f = draw_features(s, s.primitives[0], s.cameras[0], 256, 256);
+  EXPECT_GT(f.highlight_share, 0.0);
+  EXPECT_LT(f.highlight_share, 1.0);
   EXPECT_GT(f.normal_angle, 0.02);
   EXPECT_GT(predicted_draw_flip(f, ShadingModel::Flat), 0.0);
   const AutoShading d = decide(s, 256, 256, 1e-4);
@@ -248,6 +251,23 @@ TEST(AutoShading, TheSameBoxWithAHighlightCentredOnAFaceKeepsPhong) {
   ASSERT_EQ(d.draws.size(), 1u);
   EXPECT_EQ(d.draws[0].model, ShadingModel::Phong) << explain(d);
   EXPECT_TRUE(d.draws[0].note.empty()) << "a trusted prediction, not a fallback";
+}
+
+TEST(AutoShading, AnExponentAboveTheFittedRangeFallsBackOnlyWhereAHighlightIsSeen) {
+  // n = 2000 is outside the fit; with no highlight seen on any visible face
+  // the draw is judged by its diffuse alone (flat, no fallback); with one
+  // centred on a face it falls back to Phong and says why.
+  Scene s = flat_faced_box({0.9, 0.0, 0.45});
+  s.materials[0].shininess = 2000;
+  AutoShading d = decide(s, 256, 256, 0.01);
+  EXPECT_EQ(d.draws[0].model, ShadingModel::Flat) << explain(d);
+  EXPECT_TRUE(d.draws[0].note.empty()) << d.draws[0].note;
+  const glm::dvec3 to_eye = glm::normalize(glm::dvec3(0.6, 0.5, 3.0) - glm::dvec3(0, 0, 1));
+  s = flat_faced_box(glm::dvec3(-to_eye.x, -to_eye.y, to_eye.z));
+  s.materials[0].shininess = 2000;
+  d = decide(s, 256, 256, 0.01);
+  EXPECT_EQ(d.draws[0].model, ShadingModel::Phong) << explain(d);
+  EXPECT_NE(d.draws[0].note.find("exponent"), std::string::npos) << d.draws[0].note;
 }
 
 TEST(AutoShading, APointLightNearALargeFaceMakesItsDiffuseVaryAcrossIt) {
