@@ -58,6 +58,27 @@ std::string write_mapped_quad(const std::string& name) {
   return write_json(doc, name);
 }
 
+// One quad whose base colour (texture 0) and emissive map (texture 1) read the
+// same image with the same sampler, as CesiumMilkTruck's two textures do, and
+// whose occlusion map (texture 2) reads it through another sampler (nearest).
+std::string write_repeated_texture_quad(const std::string& name) {
+  TexturedQuad q;
+  q.uv0 = {0.0, 0.0};
+  q.uv1 = {5.0, 3.0};  // minified between levels: the chain is sampled
+  q.material = {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
+                {"emissiveTexture", {{"index", 1}}},
+                {"emissiveFactor", {0.25, 0.5, 0.75}},
+                {"occlusionTexture", {{"index", 2}, {"strength", 1.0}}}};
+  const json sampler = {{"magFilter", 9729}, {"minFilter", 9987}};
+  const std::string path = write_textured_quads(name, {q}, sampler, noise_texture(37, 23, 5));
+  json doc = json::parse(std::ifstream(path));
+  doc["textures"].push_back({{"source", 0}, {"sampler", 0}});
+  doc["samplers"].push_back({{"magFilter", 9728}, {"minFilter", 9984}});
+  doc["textures"].push_back({{"source", 0}, {"sampler", int(doc["samplers"].size()) - 1}});
+  doc["extras"]["ambient"] = {0.3, 0.3, 0.3};  // the occlusion map shows on the ambient
+  return write_json(doc, name);
+}
+
 class TextureUploadTest : public DeviceTest {
  protected:
   Image render_with(const Scene& scene, std::shared_ptr<const GpuTextures> textures) {
@@ -137,6 +158,38 @@ TEST_F(TextureUploadTest, TakenTexelsAreFreedAndLaterPosesDrawTheKeptUpload) {
     EXPECT_EQ(later.textures[i].srgb, copy.textures[i].srgb);
   }
   expect_same_pixels(expected, render(later, settings()).image, "a later pose");
+}
+
+TEST_F(TextureUploadTest, ARepeatedTextureIsHeldAndUploadedOnceAndDrawsTheSameImage) {
+  GltfSource source(write_repeated_texture_quad("texture_repeated.gltf"));
+  Scene scene = source.scene_at({}, 0.0);
+  resolve_lighting(scene, settings(), nullptr);
+  ASSERT_EQ(scene.textures.size(), 3u);
+  EXPECT_EQ(scene.textures[1].same_as, 0) << "the same image and sampler as texture 0";
+  EXPECT_TRUE(scene.textures[1].rgba.empty()) << "no copy of the texels";
+  EXPECT_EQ(scene.textures[2].same_as, -1) << "another sampler: a texture of its own";
+  EXPECT_FALSE(scene.textures[2].rgba.empty());
+  const Material& m = scene.materials.at(0);
+  EXPECT_EQ(m.maps[int(MapSlot::Emissive)].texture, 0);
+  EXPECT_EQ(m.maps[int(MapSlot::Occlusion)].texture, 2);
+  const std::vector<TexelUse> uses = texel_uses(scene);
+  EXPECT_EQ(uses.at(1), TexelUse::None);
+  const auto once = std::make_shared<const GpuTextures>(*ctx_, scene.textures, uses);
+  EXPECT_EQ(once->format(1), VK_FORMAT_UNDEFINED) << "not uploaded";
+  const Image merged = render_with(scene, once);
+
+  // The file as before textures were merged: texture 1 with its own texels, read by the emissive map.
+  Scene separate = scene;
+  separate.textures[1].rgba = separate.textures[0].rgba;
+  separate.textures[1].same_as = -1;
+  separate.materials[0].maps[int(MapSlot::Emissive)].texture = 1;
+  const auto twice = std::make_shared<const GpuTextures>(*ctx_, separate.textures, texel_uses(separate));
+  EXPECT_EQ(twice->format(1), VK_FORMAT_R8G8B8A8_SRGB);
+  const Image reference = render_with(separate, twice);
+  double emitted = 0.0;
+  for (float v : reference.pixels) emitted += v;
+  ASSERT_GT(emitted, 0.0) << "the quad must show its maps";
+  expect_same_pixels(reference, merged, "one upload for the repeated texture");
 }
 
 }  // namespace

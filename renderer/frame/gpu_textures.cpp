@@ -160,7 +160,10 @@ void GpuTextures::upload_all(const vk::Context& ctx, const std::vector<Texture>&
   const Texture white = one_white_texel();
   const size_t count = textures.size() + 1;
   auto texture = [&](size_t i) -> const Texture& { return i < textures.size() ? textures[i] : white; };
-  auto use_of = [&](size_t i) { return i < uses.size() && i < textures.size() ? uses[i] : TexelUse::All; };
+  auto use_of = [&](size_t i) {
+    if (i < textures.size() && textures[i].same_as >= 0) return TexelUse::None;  // no texels: the draws read same_as
+    return i < uses.size() && i < textures.size() ? uses[i] : TexelUse::All;
+  };
   const size_t batch = std::max(1u, std::thread::hardware_concurrency());
   for (size_t first = 0; first < count; first += batch) {
     const size_t n = std::min(batch, count - first);

@@ -293,12 +293,54 @@ Material convert_material(const tinygltf::Model& model, int index, std::vector<s
   return m;
 }
 
+namespace {
+
+// The filters and wraps texture `src` samples with (glTF's defaults where it names no sampler).
+void apply_texture_sampler(const tinygltf::Model& model, const tinygltf::Texture& src, const std::string& where,
+                           Texture& t) {
+  if (src.sampler < 0) return;
+  if (size_t(src.sampler) >= model.samplers.size())
+    fail(ErrorKind::Input, where + ".sampler: samplers[" + std::to_string(src.sampler) + "] does not exist");
+  const tinygltf::Sampler& s = model.samplers[size_t(src.sampler)];
+  if (s.magFilter > 0) t.mag_filter = s.magFilter;
+  if (s.minFilter > 0) t.min_filter = s.minFilter;
+  t.wrap_s = s.wrapS;
+  t.wrap_t = s.wrapT;
+}
+
+bool same_sampling(const Texture& a, const Texture& b) {
+  return a.mag_filter == b.mag_filter && a.min_filter == b.min_filter && a.wrap_s == b.wrap_s && a.wrap_t == b.wrap_t;
+}
+
+// Per glTF texture, the earlier texture with the same image and sampling it
+// repeats, or -1 (Texture::same_as). A texture whose source or sampler does
+// not exist repeats none and is repeated by none: convert_textures names it.
+std::vector<int> repeated_textures(const tinygltf::Model& model) {
+  std::vector<Texture> sampling(model.textures.size());
+  std::vector<bool> valid(model.textures.size(), false);
+  std::vector<int> same_as(model.textures.size(), -1);
+  for (size_t i = 0; i < model.textures.size(); ++i) {
+    const tinygltf::Texture& src = model.textures[i];
+    valid[i] = src.source >= 0 && size_t(src.source) < model.images.size() && size_t(src.sampler + 1) <= model.samplers.size();
+    if (!valid[i]) continue;
+    apply_texture_sampler(model, src, "textures[" + std::to_string(i) + "]", sampling[i]);
+    for (size_t j = 0; j < i && same_as[i] < 0; ++j)
+      if (valid[j] && same_as[j] < 0 && model.textures[j].source == src.source && same_sampling(sampling[j], sampling[i]))
+        same_as[i] = int(j);
+  }
+  return same_as;
+}
+
+}  // namespace
+
 std::vector<Texture> convert_textures(tinygltf::Model& model) {
   // The last texture that reads an image takes its texels instead of a copy: a
-  // texture-heavy file would otherwise hold every decoded image twice until the model is freed.
+  // texture-heavy file would otherwise hold every decoded image twice until the
+  // model is freed. A texture that repeats an earlier one reads none.
+  const std::vector<int> same_as = repeated_textures(model);
   std::vector<size_t> last_reader(model.images.size(), SIZE_MAX);
   for (size_t i = 0; i < model.textures.size(); ++i)
-    if (model.textures[i].source >= 0 && size_t(model.textures[i].source) < model.images.size())
+    if (same_as[i] < 0 && model.textures[i].source >= 0 && size_t(model.textures[i].source) < model.images.size())
       last_reader[size_t(model.textures[i].source)] = i;
   std::vector<Texture> out;
   for (size_t i = 0; i < model.textures.size(); ++i) {
@@ -308,6 +350,14 @@ std::vector<Texture> convert_textures(tinygltf::Model& model) {
     t.name = src.name.empty() ? where : src.name;
     if (src.source < 0 || size_t(src.source) >= model.images.size())
       fail(ErrorKind::Input, where + ".source: images[" + std::to_string(src.source) + "] does not exist");
+    if (same_as[i] >= 0) {  // the texels are texture same_as's
+      apply_texture_sampler(model, src, where, t);
+      t.width = out[size_t(same_as[i])].width;
+      t.height = out[size_t(same_as[i])].height;
+      t.same_as = same_as[i];
+      out.push_back(std::move(t));
+      continue;
+    }
     tinygltf::Image& img = model.images[size_t(src.source)];
     const std::string at = "images[" + std::to_string(src.source) + "]";
     const int comps = img.component, bytes = img.bits / 8;
@@ -338,21 +388,18 @@ std::vector<Texture> convert_textures(tinygltf::Model& model) {
         std::copy(c, c + 4, t.rgba.begin() + std::ptrdiff_t(p * 4));
       }
     }
-    if (src.sampler >= 0) {
-      if (size_t(src.sampler) >= model.samplers.size())
-        fail(ErrorKind::Input, where + ".sampler: samplers[" + std::to_string(src.sampler) + "] does not exist");
-      const tinygltf::Sampler& s = model.samplers[size_t(src.sampler)];
-      if (s.magFilter > 0) t.mag_filter = s.magFilter;
-      if (s.minFilter > 0) t.min_filter = s.minFilter;
-      t.wrap_s = s.wrapS;
-      t.wrap_t = s.wrapT;
-    }
+    apply_texture_sampler(model, src, where, t);
     out.push_back(std::move(t));
   }
   return out;
 }
 
 void assign_texture_encodings(std::vector<Texture>& textures, std::vector<Material>& materials) {
+  // A texture repeating an earlier one is read as that one (Texture::same_as).
+  for (Material& m : materials)
+    for (int s = 0; s < kMapSlotCount; ++s)
+      if (m.maps[s].present() && textures[size_t(m.maps[s].texture)].same_as >= 0)
+        m.maps[s].texture = textures[size_t(m.maps[s].texture)].same_as;
   // Per glTF texture: read by a colour map (sRGB) or by a data map (linear).
   std::vector<bool> colour(textures.size(), false), data(textures.size(), false);
   // kMapSlots' data column; but specularGlossinessTexture's rgb is sRGB.

@@ -47,6 +47,11 @@ struct Texture {
   int mag_filter = 9729;            // LINEAR
   int min_filter = 9987;            // LINEAR_MIPMAP_LINEAR
   int wrap_s = 10497, wrap_t = 10497;  // REPEAT
+  // An earlier texture with the same image and sampler settings (glTF files
+  // repeat textures: CesiumMilkTruck's two share one image), or -1. Such a
+  // texture holds no texels and no material reads it: the materials read
+  // texture `same_as` instead, so the image is held, mipmapped and uploaded once.
+  int same_as = -1;
 };
 
 // The material maps: MapSlot and its table kMapSlots (scene/map_slots.h).
