@@ -154,9 +154,12 @@ void GpuTextures::upload_all(const vk::Context& ctx, const std::vector<Texture>&
   // averages, exact weights for odd sizes), not with vkCmdBlitImage: a 2:1
   // linear blit drops texels of odd-sized levels, and lavapipe's sRGB blit
   // rounds the average a code off (measured: 0.4962 for 0.5029).
-  // The levels are the CPU's work: a batch of as many textures as there are
-  // hardware threads is written at a time, each into its own upload memory,
-  // and submitted (in order) before the next batch begins.
+  // The levels are the CPU's work, on every hardware thread: a group of
+  // textures is written at a time, each into its own upload memory, and
+  // submitted (in order) before the next group begins. A texture written in
+  // place holds no host memory beside its device copy, so any number join a
+  // group (on lavapipe: one group, no core waiting for a batch's slowest);
+  // through staging buffers, as many as there are hardware threads.
   const Texture white = one_white_texel();
   const size_t count = textures.size() + 1;
   auto texture = [&](size_t i) -> const Texture& { return i < textures.size() ? textures[i] : white; };
@@ -164,34 +167,23 @@ void GpuTextures::upload_all(const vk::Context& ctx, const std::vector<Texture>&
     if (i < textures.size() && textures[i].same_as >= 0) return TexelUse::None;  // no texels: the draws read same_as
     return i < uses.size() && i < textures.size() ? uses[i] : TexelUse::All;
   };
-  const size_t batch = std::max(1u, std::thread::hardware_concurrency());
-  for (size_t first = 0; first < count; first += batch) {
-    const size_t n = std::min(batch, count - first);
+  const size_t max_staged = std::max(1u, std::thread::hardware_concurrency());
+  for (size_t first = 0; first < count;) {
     std::vector<Upload> uploads;
-    for (size_t i = 0; i < n; ++i) {
-      const Texture& t = texture(first + i);
-      const TexelUse use = use_of(first + i);
+    for (size_t staged = 0; first + uploads.size() < count && staged < max_staged;) {
+      const size_t i = first + uploads.size();
+      const Texture& t = texture(i);
+      const TexelUse use = use_of(i);
       if (use != TexelUse::None &&
           (t.width <= 0 || t.height <= 0 || t.rgba.size() != size_t(t.width) * size_t(t.height) * 4))
         throw std::logic_error("GpuTextures: " + t.name + " has no texels (taken by an earlier upload?)");
       uploads.push_back(use == TexelUse::None ? Upload{}
                                               : begin_upload(ctx, t, use, in_place && linear_sampling_supported(ctx, t, use)));
       uploads.back().use = use;
+      staged += use != TexelUse::None && !uploads.back().linear;
     }
-    const auto errors = parallel_for(n, [&](size_t i) {
-      const Texture& t = texture(first + i);
-      Upload& u = uploads[i];
-      if (u.use != TexelUse::None) {
-        const std::vector<int> stored = stored_channels(u.use);
-        write_base_level(t, stored, u.views[0]);
-        if (u.levels > 1)
-          mip_chain_into(t.width, t.height, t.rgba.data(), t.srgb,
-                         std::vector<MipLevelView>(u.views.begin() + 1, u.views.end()), stored);
-      }
-      if (take && first + i < textures.size()) std::vector<uint8_t>().swap((*take)[first + i].rgba);
-    });
-    for (const std::exception_ptr& e : errors)
-      if (e) std::rethrow_exception(e);
+    const size_t n = uploads.size();
+    write_group(textures, white, first, uploads, take);
     ctx.submit_and_wait([&](VkCommandBuffer cmd) {
       for (const Upload& u : uploads) record_upload(cmd, u);
     });
@@ -204,12 +196,41 @@ void GpuTextures::upload_all(const vk::Context& ctx, const std::vector<Texture>&
     }
     uploads.clear();  // the staging buffers
     if (take) return_freed_memory();
+    first += n;
   }
   const Entry& blank = entries_.back();  // the white texture: also what a texture no draw reads binds
   for (const Entry& e : entries_) {
     const Entry& bound = e.view ? e : blank;
     descriptors_.push_back({bound.sampler, bound.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
   }
+}
+
+void GpuTextures::write_group(const std::vector<Texture>& textures, const Texture& white, size_t first,
+                              std::vector<Upload>& uploads, std::vector<Texture>* take) {
+  auto texture = [&](size_t i) -> const Texture& { return i < textures.size() ? textures[i] : white; };
+  // Largest first: the threads take the next job as they finish one, so the
+  // last jobs, the small ones, leave no core idle for long.
+  std::vector<size_t> order(uploads.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  auto texels = [&](size_t k) { return uploads[k].use == TexelUse::None ? 0 : texture(first + k).rgba.size(); };
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return texels(a) > texels(b); });
+  const auto errors = parallel_for(order.size(), [&](size_t k) {
+    const size_t i = order[k];
+    const Texture& t = texture(first + i);
+    Upload& u = uploads[i];
+    if (u.use != TexelUse::None) {
+      const std::vector<int> stored = stored_channels(u.use);
+      write_base_level(t, stored, u.views[0]);
+      if (u.levels > 1)
+        mip_chain_into(t.width, t.height, t.rgba.data(), t.srgb,
+                       std::vector<MipLevelView>(u.views.begin() + 1, u.views.end()), stored);
+    }
+    if (take && first + i < textures.size()) std::vector<uint8_t>().swap((*take)[first + i].rgba);
+  });
+  std::vector<std::exception_ptr> by_index(order.size());  // the first failing texture's, as a loop would raise
+  for (size_t k = 0; k < order.size(); ++k) by_index[order[k]] = errors[k];
+  for (const std::exception_ptr& e : by_index)
+    if (e) std::rethrow_exception(e);
 }
 
 void GpuTextures::record_upload(VkCommandBuffer cmd, const Upload& u) {

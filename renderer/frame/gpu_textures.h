@@ -9,8 +9,9 @@
 // image's memory: no staging buffer, no copy of a level on the host, and the
 // image is the same (tests/texture_upload_test.cpp). Elsewhere the levels go
 // through one staging buffer per texture. Either way the chain of every level
-// is made into that memory, and a few textures at a time (one per hardware
-// thread), so the host holds at most that many textures' upload memory.
+// is made into that memory, on every hardware thread; through staging, a few
+// textures at a time (one per hardware thread), so the host holds at most
+// that many textures' staging memory.
 #pragma once
 
 #include <vector>
@@ -62,6 +63,10 @@ class GpuTextures {
   void upload_all(const vk::Context& ctx, const std::vector<Texture>& textures, const std::vector<TexelUse>& uses,
                   std::vector<Texture>* take, bool in_place);
   Upload begin_upload(const vk::Context& ctx, const Texture& t, TexelUse use, bool linear);
+  // Writes every level of uploads[k] (texture first + k, or `white` past the
+  // scene's) on every hardware thread; frees each texture's texels when `take`.
+  static void write_group(const std::vector<Texture>& textures, const Texture& white, size_t first,
+                          std::vector<Upload>& uploads, std::vector<Texture>* take);
   static void record_upload(VkCommandBuffer cmd, const Upload& u);  // layouts (and the staged copy)
   void finish(const Texture& t, Upload& u);
 

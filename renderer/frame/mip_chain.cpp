@@ -16,21 +16,27 @@ struct SrgbTables {
   // midpoint[k]: the linear value where the encoded value crosses k + 1/2,
   // so a linear v encodes to the number of midpoints below or at it.
   std::array<float, 255> midpoint;
-  std::array<uint8_t, 1025> guess;  // the code of v = i / 1024: a start for the midpoint walk
+  // guess[i]: the code of v = i / kSteps, a start for the midpoint walk. kSteps
+  // is a power of two (v * kSteps is exact) and fine enough that a step holds
+  // at most one midpoint (the closest two, at the dark end, are 1 / (12.92 *
+  // 255) = 3.0e-4 apart; a step is 2.4e-4), so the walk takes one step at most.
+  static constexpr int kSteps = 4096;
+  std::array<uint8_t, kSteps + 1> guess;
   SrgbTables() {
     for (int c = 0; c < 256; ++c) linear[size_t(c)] = float(srgb_decode(c / 255.0));
     for (int k = 0; k < 255; ++k) midpoint[size_t(k)] = float(srgb_decode((k + 0.5) / 255.0));
     int code = 0;
-    for (int i = 0; i <= 1024; ++i) {
-      while (code < 255 && i / 1024.0f >= midpoint[size_t(code)]) ++code;
+    for (int i = 0; i <= kSteps; ++i) {
+      while (code < 255 && float(i) / float(kSteps) >= midpoint[size_t(code)]) ++code;
       guess[size_t(i)] = uint8_t(code);
     }
   }
   // The nearest 8-bit sRGB code (in sRGB space, as an encoder rounds).
   uint8_t encode(float v) const {
     v = std::clamp(v, 0.0f, 1.0f);
-    int code = guess[size_t(v * 1024.0f)];  // at or below the answer: guess is monotonic and exact at i / 1024
-    while (code < 255 && v >= midpoint[size_t(code)]) ++code;
+    int code = guess[size_t(v * float(kSteps))];  // at or below the answer: guess is monotonic and exact at i / kSteps
+    code += code < 255 && v >= midpoint[size_t(code)];  // the one step (without a branch to mispredict)
+    while (code < 255 && v >= midpoint[size_t(code)]) ++code;  // never taken (see kSteps); kept exact regardless
     return uint8_t(code);
   }
 };
@@ -81,10 +87,11 @@ class LevelBuilder {
     for (int x = 0; x < nw; ++x) {
       const Taps& u = tx_[size_t(x)];
       const float* s = src + size_t(u.first) * 4;
+      float* f = &filtered_[size_t(x) * 4];
       for (int c = 0; c < 4; ++c) {
         float v = u.weights[0] * s[c];
         for (int t = 1; t < u.count; ++t) v += u.weights[t] * s[4 * t + c];
-        filtered_[size_t(x) * 4 + size_t(c)] = v;
+        f[c] = v;
       }
     }
     // The output rows holding y: next_ and, when their taps overlap, next_ + 1.
