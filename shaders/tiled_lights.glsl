@@ -172,13 +172,19 @@ void tiled_first_terms(uint i, uint bit, uint type, Surface s, real n_dot_v, boo
 // overlap while one waits on its square root and division; a tile that keeps
 // fewer lights than a multiple of four evaluates up to three for nothing),
 // noting the lights whose highlight some lane needs; then the highlights of
-// the lights some lane noted. With lane loads the noted bits are shared by
+// the lights some lane noted. Both walks are do-whiles: lavapipe runs a while
+// loop's body once more than it has iterations (the exit test comes first,
+// then the body under the emptied mask, then the branch back), a do-while's
+// test comes after the body; a light read with no bit left (the first of a
+// word without lights) is not counted, and its noted bit is masked out by
+// `bits`. With lane loads the noted bits are shared by
 // the subgroup's lanes; elsewhere every light's highlight is evaluated.
 #define VKPHONG_TILED_LOOP(type, first_word, words, first)                                      \
   for (uint w = 0u; w < (words); ++w) {                                                          \
     uint bits = tile_word(list, (first_word) + w), rest = bits, noted = 0u;                      \
-    while (rest != 0u) {                                                                         \
-      uint bit = uint(findLSB(rest));                                                            \
+    do {                                                                                         \
+      bool has1 = rest != 0u;                                                                    \
+      uint bit = has1 ? uint(findLSB(rest)) : 0u;                                                \
       rest &= rest - 1u;                                                                         \
       bool has2 = rest != 0u;                                                                    \
       uint bit2 = has2 ? uint(findLSB(rest)) : bit;                                              \
@@ -189,18 +195,19 @@ void tiled_first_terms(uint i, uint bit, uint type, Surface s, real n_dot_v, boo
       bool has4 = rest != 0u;                                                                    \
       uint bit4 = has4 ? uint(findLSB(rest)) : bit;                                              \
       rest &= rest - 1u;                                                                         \
-      tiled_first_terms((first) + 32u * w + bit, bit, type, s, n_dot_v, true, lit, transmitted, noted); \
+      tiled_first_terms((first) + 32u * w + bit, bit, type, s, n_dot_v, has1, lit, transmitted, noted); \
       tiled_first_terms((first) + 32u * w + bit2, bit2, type, s, n_dot_v, has2, lit, transmitted, noted); \
       tiled_first_terms((first) + 32u * w + bit3, bit3, type, s, n_dot_v, has3, lit, transmitted, noted); \
       tiled_first_terms((first) + 32u * w + bit4, bit4, type, s, n_dot_v, has4, lit, transmitted, noted); \
-    }                                                                                            \
+    } while (rest != 0u);                                                                        \
     rest = kLaneLoads ? lanes_or(noted) & bits : bits;                                           \
-    while ((kUber || kSpecular) && rest != 0u) {                                                 \
-      uint bit = uint(findLSB(rest));                                                            \
+    if (kUber || kSpecular) do {                                                                 \
+      bool has = rest != 0u;                                                                     \
+      uint bit = has ? uint(findLSB(rest)) : 0u;                                                 \
       rest &= rest - 1u;                                                                         \
       LightSample ls = tiled_light_sample(tiled_light((first) + 32u * w + bit, type), type, s);    \
-      if (has_highlight(s, ls)) specular += tiled_highlight_term(s, ls, n_dot_v);                \
-    }                                                                                            \
+      if (has && has_highlight(s, ls)) specular += tiled_highlight_term(s, ls, n_dot_v);         \
+    } while (rest != 0u);                                                                        \
   }
 
 // Every light of the list, type by type in the buffer's order (the order the
