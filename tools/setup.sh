@@ -12,14 +12,15 @@ set -euo pipefail
 render=(
   g++ make cmake ninja-build pkg-config  # not build-essential: its dpkg-dev (2 MB with its deps) is needed only to package
   mesa-vulkan-drivers libvulkan-dev  # lavapipe, the Vulkan loader and headers
-  glslang-tools  # glslangValidator: GLSL -> SPIR-V at build time
+  glslang-dev spirv-tools  # glslang's library: GLSL -> SPIR-V at build time (tools/spirv_batch.cpp)
   libglm-dev libtinygltf-dev nlohmann-json3-dev libstb-dev
   libopenexr-dev libimath-dev zlib1g-dev
   libmeshoptimizer-dev  # vkphong bench --vertex-cache; EXT/KHR_meshopt_compression
   libdraco-dev libwebp-dev libpng-dev libjpeg62-turbo-dev  # glTF decoders: Draco meshes, WebP/PNG/JPEG textures
 )
 test=(
-  python3 vulkan-validationlayers vulkan-tools libgtest-dev glslang-dev spirv-tools
+  python3 vulkan-validationlayers vulkan-tools libgtest-dev spirv-tools
+  glslang-tools  # glslangValidator: tests/shader_permutations_test.sh checks the build's SPIR-V against it
   openimageio-tools chromium  # vkphong diff vs idiff; the regress HTML report in a browser (~300 MB)
   python3-numpy python3-matplotlib  # tools/bench_fit.py: the cost-model fit and the plots
   python3-yaml  # tests/ci_examples_test.py: docs/regression.md's CI examples parse

@@ -12,7 +12,7 @@ namespace vkphong {
 Spirv embedded_spirv(const char* file, Precision precision, bool aov) {
   for (const SpirvEntry& e : kSpirv)
     if (std::strcmp(e.file, file) == 0 && e.precision == precision_bits(precision) && e.aov == int(aov))
-      return {e.code, e.bytes};
+      return {e.code, size_t(e.end - e.code) * sizeof(uint32_t)};
   fail(ErrorKind::Device, std::string("no SPIR-V for ") + file + " fp" + std::to_string(precision_bits(precision)) +
                               (aov ? " with AOV" : ""));
 }
