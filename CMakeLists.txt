@@ -128,8 +128,9 @@ vkphong_generated(spirv_blobs.cpp "${SPIRV_BLOBS_CPP}")
 
 add_executable(spirv_batch tools/spirv_batch.cpp)
 target_link_libraries(spirv_batch PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
-# A tool of the build: its time is glslang's, so it compiles at -O0.
-target_compile_options(spirv_batch PRIVATE -O0)
+# A tool of the build: its time is glslang's, so it compiles at -O0. glslang's
+# libraries are built without RTTI, which UBSan's vptr check (tools/sanitize.sh) needs.
+target_compile_options(spirv_batch PRIVATE -O0 -fno-sanitize=vptr)
 add_custom_command(
   OUTPUT ${SPIRV_FILES}
   COMMAND spirv_batch ${SHADER_OUT}/spirv_manifest.txt ${SHADER_OUT}
@@ -172,8 +173,10 @@ function(vkphong_unity target)
   endif()
 endfunction()
 # Cold layers (the command line's parsing and reports, regress's files and
-# reports) at -O1 in Release: 15-30 % less compile time, and no loop of a render
-# runs in them (the pixels go through image/, frame/, scene/ at -O2).
+# reports, requirements' analysis of a scene's lights and materials, shading's
+# pipeline set-up) at -O1 in Release: 15-30 % less compile time, and no loop of
+# a render runs in them (the pixels go through image/, frame/, scene/ at -O2;
+# scene/ and bench/ at -O1 cost a 2M-triangle bench 6 % more user time).
 function(vkphong_cold target)
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
 endfunction()
@@ -202,11 +205,13 @@ target_compile_definitions(vkphong_scene PUBLIC ${VKPHONG_LOADER_DEFINITIONS})
 target_link_libraries(vkphong_scene PRIVATE ${VKPHONG_LOADER_LIBRARIES})
 vkphong_layer(reference SOURCES ${VKPHONG_REFERENCE_SOURCES} LINKS vkphong_scene)
 vkphong_layer(shading SOURCES ${VKPHONG_SHADING_SOURCES} LINKS vkphong_scene vkphong_vk)
+vkphong_cold(vkphong_shading)
 add_dependencies(vkphong_shading vkphong_shaders)
 target_include_directories(vkphong_shading PUBLIC ${SHADER_OUT})
 target_sources(vkphong_shading PRIVATE ${SHADER_OUT}/spirv_blobs.cpp)
 target_link_libraries(vkphong_shading PRIVATE ZLIB::ZLIB)
 vkphong_layer(requirements SOURCES ${VKPHONG_REQUIREMENTS_SOURCES} LINKS vkphong_shading)
+vkphong_cold(vkphong_requirements)
 vkphong_layer(frame SOURCES ${VKPHONG_FRAME_SOURCES} LINKS vkphong_requirements)
 vkphong_layer(bench SOURCES ${VKPHONG_BENCH_SOURCES} LINKS vkphong_frame vkphong_reference)
 if(meshoptimizer_FOUND)  # the bench's --vertex-cache
