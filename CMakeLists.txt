@@ -34,9 +34,15 @@ set(SHADER_SOURCES shaders/flat.vert shaders/flat.frag shaders/flat_lean.vert sh
                    shaders/environment_resample.comp shaders/environment_prefilter.comp shaders/environment_sh.comp)
 set(SHADER_OUT ${CMAKE_BINARY_DIR}/shaders)
 file(MAKE_DIRECTORY ${SHADER_OUT})
+# The generators the build runs (each once, for milliseconds) compile at -O0:
+# half the compile time of -O2.
+function(vkphong_build_tool target)
+  target_compile_options(${target} PRIVATE -O0)
+endfunction()
 # light_types.glsl (the light tags, their count constants and loops) is written
 # from the C++ table kLightTypes, so shaders and host cannot disagree on it.
 add_executable(light_types_glsl renderer/shading/light_types_glsl.cpp)
+vkphong_build_tool(light_types_glsl)
 target_include_directories(light_types_glsl PRIVATE ${CMAKE_SOURCE_DIR}/renderer)
 add_custom_command(
   OUTPUT ${SHADER_OUT}/light_types.glsl
@@ -49,6 +55,7 @@ list(APPEND SHADER_INCLUDES ${SHADER_OUT}/light_types.glsl)
 # material_maps.glsl (the map slots, their samplers and constants) are written
 # from the C++ tables kSpecConstants and kMapSlots (renderer/shading/specialization.h).
 add_executable(shader_tables_glsl renderer/shading/shader_tables_glsl.cpp)
+vkphong_build_tool(shader_tables_glsl)
 target_include_directories(shader_tables_glsl PRIVATE ${CMAKE_SOURCE_DIR}/renderer)
 add_custom_command(
   OUTPUT ${SHADER_OUT}/specialization.glsl ${SHADER_OUT}/material_maps.glsl
@@ -128,9 +135,9 @@ vkphong_generated(spirv_blobs.cpp "${SPIRV_BLOBS_CPP}")
 
 add_executable(spirv_batch tools/spirv_batch.cpp)
 target_link_libraries(spirv_batch PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
-# A tool of the build: its time is glslang's, so it compiles at -O0. glslang's
-# libraries are built without RTTI, which UBSan's vptr check (tools/sanitize.sh) needs.
-target_compile_options(spirv_batch PRIVATE -O0 -fno-sanitize=vptr)
+vkphong_build_tool(spirv_batch)  # its time is glslang's
+# glslang's libraries are built without RTTI, which UBSan's vptr check (tools/sanitize.sh) needs.
+target_compile_options(spirv_batch PRIVATE -fno-sanitize=vptr)
 add_custom_command(
   OUTPUT ${SPIRV_FILES}
   COMMAND spirv_batch ${SHADER_OUT}/spirv_manifest.txt ${SHADER_OUT}
