@@ -180,10 +180,11 @@ function(vkphong_unity target)
   endif()
 endfunction()
 # Cold layers (the command line's parsing and reports, regress's files and
-# reports, requirements' analysis of a scene's lights and materials, shading's
-# pipeline set-up) at -O1 in Release: 15-30 % less compile time, and no loop of
-# a render runs in them (the pixels go through image/, frame/, scene/ at -O2;
-# scene/ and bench/ at -O1 cost a 2M-triangle bench 6 % more user time).
+# reports, requirements' analysis of a scene's lights and materials) at -O1 in
+# Release: 15-30 % less compile time, and no loop of a render runs in them (the
+# pixels go through image/, frame/, scene/ at -O2; scene/ and bench/ at -O1 cost
+# a 2M-triangle bench 6 % more user time; shading/ has --shading auto's
+# per-triangle analysis).
 function(vkphong_cold target)
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
 endfunction()
@@ -212,7 +213,6 @@ target_compile_definitions(vkphong_scene PUBLIC ${VKPHONG_LOADER_DEFINITIONS})
 target_link_libraries(vkphong_scene PRIVATE ${VKPHONG_LOADER_LIBRARIES})
 vkphong_layer(reference SOURCES ${VKPHONG_REFERENCE_SOURCES} LINKS vkphong_scene)
 vkphong_layer(shading SOURCES ${VKPHONG_SHADING_SOURCES} LINKS vkphong_scene vkphong_vk)
-vkphong_cold(vkphong_shading)
 add_dependencies(vkphong_shading vkphong_shaders)
 target_include_directories(vkphong_shading PUBLIC ${SHADER_OUT})
 target_sources(vkphong_shading PRIVATE ${SHADER_OUT}/spirv_blobs.cpp)
