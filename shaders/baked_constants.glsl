@@ -1,5 +1,5 @@
 // The per-draw values a shader lights with (Phong's fragment stage, flat's and
-// Gouraud's vertex stage: the frame's eye,
+// Gouraud's vertex and fragment stages: the frame's eye,
 // ambient and specular override, the material's lighting fields, and the
 // lights when there are at most kBakedLights) as specialization constants of a
 // pipeline made for one material (kBakedConstants): lavapipe folds them into
@@ -15,7 +15,7 @@
 // the lighting is the same arithmetic on the same numbers.
 //
 // The layout (ids, order) is gpu_types.h's kBaked*. Included by
-// phong_fragment.glsl and vertex_lit_vertex.glsl after bindings.glsl and
+// phong_fragment.glsl, vertex_lit_vertex.glsl and vertex_lit_fragment.glsl after bindings.glsl and
 // before lighting.glsl; main() calls
 // read_draw_constants() first and takes its material from draw_material().
 #ifndef VKPHONG_BAKED_CONSTANTS_GLSL

@@ -3,8 +3,14 @@
 // and occlusion texels. flat.frag defines VKPHONG_FLAT_SHADING: its inputs are
 // flat (one value per triangle, from flat.vert) and its texel constant;
 // gouraud.frag interpolates them. Everything else is one code.
+// In a pipeline made for one material the material's lighting fields (opacity,
+// cutoff, emission) come from specialization constants, as in the vertex stage
+// and Phong's fragment stage: reading them from the uniform block made flat's
+// and Gouraud's fragment stage 5-7x slower than Phong's on a textured cube
+// (Cube-textransform at 320x240: flat 0.81 -> 0.16 ms, Gouraud 1.9 -> 0.22 ms).
 #include "bindings.glsl"
 #include "specialization.glsl"
+#include "baked_constants.glsl"  // in a pipeline made for one material, its lighting fields from specialization constants
 #include "texturing.glsl"
 #include "outputs.glsl"
 
@@ -19,7 +25,8 @@ const vec3 vl_front_ambient = vec3(0.0), vl_back_ambient = vec3(0.0);
 #endif
 
 void main() {
-  Material m = material;
+  read_draw_constants();
+  Material m = draw_material();
 #ifdef VKPHONG_FLAT_SHADING
   // One texel per triangle, at the centroid's coordinates, from the base
   // level (constant coordinates have no footprint to filter).

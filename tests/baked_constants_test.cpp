@@ -1,6 +1,6 @@
 // Pipelines with a material's lighting values baked in as specialization
 // constants (shaders/baked_constants.glsl: Phong's fragment stage, flat's and
-// Gouraud's vertex stage) draw the image the uniform-buffer pipeline draws:
+// Gouraud's vertex and fragment stages) draw the image the uniform-buffer pipeline draws:
 // the same arithmetic on the same fp32 numbers, which lavapipe folds and
 // reassociates where they are constants.
 #include <algorithm>
