@@ -14,6 +14,7 @@
 // fitted: docs/bench.md, "--shading auto".
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -60,10 +61,13 @@ struct TriangleTerms {
   double phi() const;
 };
 
-// What the render adds to the scene's own lighting.
+// What the render adds to the scene's own lighting, and how it builds its pipelines.
 struct AutoLighting {
   bool environment = false;                // lit by an environment map too (its reflection can put a highlight anywhere)
   std::optional<SpecularModel> specular;   // --specular: overrides every lit material's model
+  // RenderSettings::max_baked_materials: with more materials than this, flat's
+  // and Gouraud's draws are not baked (the cost model's per-draw term).
+  uint32_t max_baked_materials = 1;
 };
 
 // `eye` homogeneous (camera.h homogeneous_eye).
