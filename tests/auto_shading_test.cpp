@@ -27,7 +27,7 @@ AutoShading decide(const Scene& s, int w, int h, double budget) {
 
 TEST(AutoShading, SubPixelTrianglesGetFlat) {
   // ~24,000 triangles on ~6,400 covered pixels of a 128x128 frame: half a
-  // pixel a visible triangle. By the cost model flat's per-vertex cost (40 ns
+  // pixel a visible triangle. By the cost model flat's per-vertex cost (28 ns
   // a vertex) then exceeds Phong's (22 ns) by less than 32 lights cost Phong's
   // per-fragment loop (2.17 ns a fragment and light, flat's 0.12).
   const Scene s = sphere(24000, 32, 40);

@@ -20,7 +20,7 @@ usage: auto_tally.py DIR [-v]
 """
 import collections, glob, json, os, re, sys
 
-COST = {"flat": (4.3, 40, 0.12), "gouraud": (3.9, 42, 0.12), "phong": (1.7, 22, 2.17), "hybrid": (8.4, 492, 1.82),
+COST = {"flat": (4.3, 28, 0.12), "gouraud": (3.9, 29, 0.12), "phong": (1.7, 22, 2.17), "hybrid": (8.4, 492, 1.82),
         "fast-phong": (10.0, 384, 0.36), "reduced-normals": (92.4, 25, 1.48)}  # t0 ms, a ns/V, b ns/(F L)
 
 

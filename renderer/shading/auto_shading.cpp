@@ -29,8 +29,11 @@ struct CostRow {
   ShadingModel model;
   double a_ns, b_ns, fixed_ms;
 };
-constexpr CostRow kCost[] = {{ShadingModel::Flat, 40, 0.12, 0},
-                             {ShadingModel::Gouraud, 42, 0.12, 0},
+// Flat's and Gouraud's a: Phong's 22 times their ratio to Phong's a in an
+// interleaved tessellation sweep (the quiet fit's 40 and 42 were timed in
+// blocks, and a loaded machine inflates every coefficient alike: docs/bench.md).
+constexpr CostRow kCost[] = {{ShadingModel::Flat, 28, 0.12, 0},
+                             {ShadingModel::Gouraud, 29, 0.12, 0},
                              {ShadingModel::Phong, 22, 2.17, 0},
                              {ShadingModel::Hybrid, 492, 1.82, 8.4 - 1.7},
                              {ShadingModel::FastPhong, 384, 0.36, 10.0 - 1.7},
