@@ -1,5 +1,7 @@
 // The fragment outputs: the beauty image, in four single-channel planes (R, G,
-// B, A: llvmpipe stores them far cheaper than one RGBA32F pixel); in the --aov
+// B, A: llvmpipe stores them far cheaper than one RGBA32F pixel), or where
+// alpha is coverage the R plane and a G, B pair at location 1 (out_g's first
+// two components; out_b then meets no attachment); in the --aov
 // builds (VKPHONG_AOV) as one RGBA attachment followed by the normal, the depth
 // and each term in its own. Attachment order is renderer/shading/attachments.h.
 // A plane keeps its output's first component; the fourth is the alpha its
@@ -33,7 +35,7 @@ void write_outputs(vec3 beauty, vec3 emission, vec3 ambient, vec3 diffuse, vec3 
   // The sign bit cleared (a +0 where the guard left -0): a frame without an A
   // plane reads a drawn pixel from it (renderer/shading/attachments.h).
   out_r = vec4(uintBitsToFloat(floatBitsToUint(c.r) & 0x7fffffffu), 0.0, 0.0, g_alpha);
-  out_g = vec4(c.g, 0.0, 0.0, g_alpha);
+  out_g = vec4(c.g, c.b, 0.0, g_alpha);
   out_b = vec4(c.b, 0.0, 0.0, g_alpha);
   // g_alpha is 1 but in BLEND draws, where the plane blends 1 x src alpha +
   // dst x (1 - src alpha): the RGBA attachment's alpha, (1, 1 - src alpha), exactly.

@@ -88,7 +88,7 @@ TEST_F(FrameClearTest, BoundedRenderAreaChangesNoPixelWithMsaaAovAndRgba16f) {
 }
 
 // A frame without an A plane clears only its R plane (coverage in the sign
-// bit) and depth: the G and B planes hold whatever was there before, and the
+// bit) and depth: the G, B pair holds whatever was there before, and the
 // readback takes them only where R says a fragment was drawn, which rewrote
 // them. Filled with NaN between two frames (in place, through the mapped
 // linear images), they must change no byte of the image; a readback or a
@@ -102,6 +102,8 @@ TEST_F(FrameClearTest, UnclearedPlanesAreNeverReadWhereNothingWasDrawn) {
     s.bounded_render_area = bounded;
     auto frame = renderer_->prepare(scene, s);
     ASSERT_TRUE(frame->attachment_layout().coverage_in_sign) << "an opaque single-sample frame has no A plane";
+    ASSERT_EQ(2u, frame->color_attachments().size()) << "the R plane and the G, B pair";
+    EXPECT_EQ(2, frame->attachment_layout()[1].components);
     frame->draw();
     const Image first = frame->read_image();
     for (size_t a = 1; a < frame->color_attachments().size(); ++a) {
@@ -110,7 +112,7 @@ TEST_F(FrameClearTest, UnclearedPlanesAreNeverReadWhereNothingWasDrawn) {
       auto* bytes = static_cast<char*>(const_cast<void*>(plane.mapped()));
       for (int y = 0; y < s.height; ++y) {
         auto* row = reinterpret_cast<uint32_t*>(bytes + y * plane.row_pitch());
-        std::fill(row, row + s.width, 0x7fc00000u);  // a quiet NaN
+        std::fill(row, row + s.width * frame->attachment_layout()[a].components, 0x7fc00000u);  // a quiet NaN
       }
     }
     frame->draw();

@@ -52,7 +52,8 @@ void decode_channel_row(const ChannelSource& s, const char* row, const char* cov
                         ColorFormat format, float* out, size_t stride) {
   if (s.read == ChannelRead::Drawn) {
     for (int x = 0; x < width; ++x)
-      out[size_t(x) * stride] = std::signbit(component(coverage_row, x, format)) ? 0.0f : component(row, x, format);
+      out[size_t(x) * stride] =
+          std::signbit(component(coverage_row, x, format)) ? 0.0f : component(row, x * s.components + s.component, format);
     return;
   }
   if (format == ColorFormat::Rgba32f && s.components == 1 && s.read == ChannelRead::Value) {  // a plane of floats

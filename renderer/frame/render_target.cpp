@@ -8,6 +8,7 @@ namespace vkphong {
 VkFormat vk_color_format(ColorFormat format, int components) {
   const bool half = format == ColorFormat::Rgba16f;
   if (components == 1) return half ? VK_FORMAT_R16_SFLOAT : VK_FORMAT_R32_SFLOAT;
+  if (components == 2) return half ? VK_FORMAT_R16G16_SFLOAT : VK_FORMAT_R32G32_SFLOAT;
   return half ? VK_FORMAT_R16G16B16A16_SFLOAT : VK_FORMAT_R32G32B32A32_SFLOAT;
 }
 

@@ -16,8 +16,8 @@ namespace vk { class Context; }
 inline constexpr VkFormat kDepthFormat = VK_FORMAT_D32_SFLOAT;
 inline constexpr float kHalfFloatMax = 65504.0f;  // the largest finite RGBA16F value
 
-// An attachment of `components` channels (1: a plane of the planar beauty, 4:
-// RGBA; shading/attachments.h) in the colour format's precision.
+// An attachment of `components` channels (1: a plane of the planar beauty,
+// 2: its G and B pair, 4: RGBA; shading/attachments.h) in the colour format's precision.
 VkFormat vk_color_format(ColorFormat format, int components);
 size_t color_bytes_per_component(ColorFormat format);  // 4 or 2
 const char* to_string(ColorFormat format);          // "rgba32f", "rgba16f"

@@ -11,8 +11,13 @@
 // A plane: the R plane is cleared to -0.0 and a fragment writes its red with
 // the sign bit clear (radiance is never negative), so the sign says whether
 // the pixel was drawn. Such a frame clears the R plane (and depth) alone: every
-// fragment writes all three planes, so the readback takes G and B where R's
+// fragment writes R, G and B together, so the readback takes G and B where R's
 // sign bit is clear and 0 elsewhere, and what they held before never shows.
+// There G and B share one two-channel attachment (R32G32F, location 1; the
+// shader's location 2 then meets no attachment): llvmpipe's per-block work
+// is per attachment (pointers, masks, the store), and one pair costs less than
+// two planes (Gouraud on glmark2's cat: 236 fragment-shader instructions against
+// 265, 6 % fewer raster-thread instructions per frame; docs/peers.md).
 // With --aov the beauty is one 4-channel attachment followed by the layers, in
 // the order of the outputs in shaders/outputs.glsl: planes would need 10
 // attachments, more than lavapipe's 8. A frame of reduced-normals keeps one
@@ -29,7 +34,7 @@ namespace vkphong {
 
 struct AttachmentChannels {
   const char* layer;                   // "" for the beauty image
-  int components;                      // 1: a plane of one channel; 4: RGBA
+  int components;                      // 1: a plane of one channel; 2: the G and B pair; 4: RGBA
   std::array<const char*, 4> channels; // per component; nullptr: not written to the EXR
 };
 
@@ -39,10 +44,9 @@ inline constexpr std::array<AttachmentChannels, 4> kPlanarBeautyAttachments = {{
     {"", 1, {"B", nullptr, nullptr, nullptr}},
     {"", 1, {"A", nullptr, nullptr, nullptr}},
 }};
-inline constexpr std::array<AttachmentChannels, 3> kCoverageBeautyAttachments = {{
+inline constexpr std::array<AttachmentChannels, 2> kCoverageBeautyAttachments = {{
     {"", 1, {"R", nullptr, nullptr, nullptr}},  // and A from its sign bit
-    {"", 1, {"G", nullptr, nullptr, nullptr}},
-    {"", 1, {"B", nullptr, nullptr, nullptr}},
+    {"", 2, {"G", "B", nullptr, nullptr}},
 }};
 inline constexpr std::array<AttachmentChannels, 7> kAovAttachments = {{
     {"", 4, {"R", "G", "B", "A"}},
