@@ -24,6 +24,7 @@
 #include "requirements/requirements.h"
 #include "scene/gltf_loader.h"
 #include "scene/pbr_mapping.h"
+#include "shading/attachments.h"
 #include "textured_quads.h"
 
 namespace vkphong::test {
@@ -378,6 +379,16 @@ TEST_F(TextureAlphaTest, BlendedAovLayersSumToTheBeautyAndKeepTheOpaqueDepth) {
 // AOV builds of the shaders, whose arithmetic differs by an instruction or
 // two: within 1e-6 absolute on values <= 1 (measured: at most 1.2e-7, one or
 // two fp32 ulps; RGBA16F identical).
+// The G, B pair (twice a plane's bytes) only up to 1 GiB: an RGBA32F frame of
+// 16384x16384 (the pair 2 GiB, lavapipe's largest allocation) keeps the planes,
+// whose 1 GiB check_frame_memory() allows; RGBA16F's pair of that size is 1 GiB.
+TEST(CoveragePair, FitsUpToOneGibibyte) {
+  EXPECT_TRUE(coverage_pair_fits(uint64_t(11585) * 11585, 4));
+  EXPECT_FALSE(coverage_pair_fits(uint64_t(11586) * 11586, 4));
+  EXPECT_FALSE(coverage_pair_fits(uint64_t(16384) * 16384, 4));
+  EXPECT_TRUE(coverage_pair_fits(uint64_t(16384) * 16384, 2));
+}
+
 TEST_F(TextureAlphaTest, PlanarBeautyHoldsTheRgbaBeautysPixels) {
   // BLEND: the square reaches beyond the opaque one: alpha 0.4 there, 1 over it, 0 outside.
   Scene blend = load_gltf(write_scene(dir_ + "/planar-blend.gltf",

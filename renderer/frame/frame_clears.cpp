@@ -34,9 +34,9 @@ uint32_t clear_bits(AttachmentLayout layout, size_t a, ColorFormat format) {
   if (!(layout.coverage_in_sign && a == 0)) return 0u;
   return format == ColorFormat::Rgba16f ? 0x80008000u : kUncoveredRedBits;
 }
-// Whether a frame clears attachment `a` of `layout`: all but the planes beside
-// an R plane that carries coverage, which the readback takes only where a
-// fragment was drawn (every fragment writes all three), 0 elsewhere.
+// Whether a frame clears attachment `a` of `layout`: all but the G, B pair
+// beside an R plane that carries coverage, which the readback takes only where
+// a fragment was drawn (every fragment writes R, G and B), 0 elsewhere.
 bool cleared_per_frame(AttachmentLayout layout, size_t a) { return !layout.coverage_in_sign || a == 0; }
 constexpr VkPipelineStageFlags2 kAttachmentStage = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
 constexpr VkAccessFlags2 kAttachmentAccess = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;

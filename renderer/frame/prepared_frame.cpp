@@ -77,7 +77,10 @@ PreparedFrame::PreparedFrame(const vk::Context& ctx, PipelineSet& pipelines, con
   // one per (model, BLEND) in use, or per material where its values are baked
   // in, specialised to what the scene uses (or every term with runtime
   // switches, --uber).
-  const SceneRequirements requirements = analyse(scene, settings);
+  SceneRequirements requirements = analyse(scene, settings);
+  if (requirements.beauty == BeautyLayout::CoveragePlanes &&
+      !coverage_pair_fits(uint64_t(width) * uint64_t(height), color_bytes_per_component(settings.color_format)))
+    requirements.beauty = BeautyLayout::Planes;
   for (ShadingModel m : kAllShadingModels) per_draw_values_[int(m)] = requirements.per_draw_values(m);
   attachments_ = frame_attachments(settings.aov, requirements.beauty);
   gpu::FrameConstants constants = frame_constants_of(scene, settings, camera, view_proj, gpu_scene_->light_count());

@@ -75,8 +75,8 @@ struct AttachmentLayout {
 };
 // How a frame without AOVs holds its beauty (SceneRequirements::beauty decides).
 enum class BeautyLayout {
-  Planes,          // R, G, B, A planes: some draw's alpha is not its coverage (BLEND, MSAA)
-  CoveragePlanes,  // R, G, B planes, A in R's sign bit
+  Planes,          // R, G, B, A planes: some draw's alpha is not its coverage (BLEND, MSAA; images past coverage_pair_fits)
+  CoveragePlanes,  // the R plane and the G, B pair, A in R's sign bit
   Rgba,            // one RGBA attachment: reduced-normals' frames
 };
 inline AttachmentLayout frame_attachments(bool aov, BeautyLayout beauty) {
@@ -89,6 +89,14 @@ inline AttachmentLayout frame_attachments(bool aov, BeautyLayout beauty) {
   }
   return {kAovAttachments.data(), 1};  // the AOV layout's beauty alone
 }
+// The G, B pair is twice a plane's bytes. lavapipe allocates at most 2 GiB at
+// once and check_frame_memory() counts a plane as a frame's largest colour
+// image (16384x16384 renders in RGBA32F planes of 1 GiB): past 1 GiB for the
+// pair a frame keeps the planes (BeautyLayout::Planes: the same pixels, with an A plane).
+inline bool coverage_pair_fits(uint64_t pixels, size_t bytes_per_component) {
+  return pixels * 2 * bytes_per_component <= (uint64_t(1) << 30);
+}
+
 // The R plane's clear value where it carries coverage: -0.0f, as bits.
 inline constexpr uint32_t kUncoveredRedBits = 0x80000000u;
 
