@@ -206,11 +206,13 @@ vk::UniquePipeline PipelineSet::create(const PipelineVariant& variant) const {
   // without it the layer blends like the others).
   if (variant.blend && variant.aov && independent_blend_) blend_states[1] = VkPipelineColorBlendAttachmentState{};
   std::vector<VkFormat> formats(attachments, color_format_);
-  if (!program.color_attachments)
-    for (uint32_t a = 0; a < attachments; ++a)
+  if (!program.color_attachments) {
+    for (uint32_t a = 0; a < attachments; ++a) {
       if (layout[a].components == 1) formats[a] = plane_format_;
       else if (layout[a].components == 2)
         formats[a] = plane_format_ == VK_FORMAT_R16_SFLOAT ? VK_FORMAT_R16G16_SFLOAT : VK_FORMAT_R32G32_SFLOAT;
+    }
+  }
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = attachments;
   blend.pAttachments = blend_states.data();
