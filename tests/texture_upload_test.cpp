@@ -7,6 +7,9 @@
 // quad minifies them between levels 1 and 2 with LINEAR_MIPMAP_LINEAR, so
 // the chain and the base level are both sampled. Also: take_textures frees
 // the texels, and a GltfSource's later poses (no texels) draw the kept upload.
+// Textures left encoded (LoadOptions::decode_at_upload, what `render` loads)
+// are decoded by the upload, into the image's memory where they can be: the
+// same image by every path, and a corrupt one is an Error naming it.
 #include <cstring>
 #include <fstream>
 #include <random>
@@ -20,6 +23,7 @@
 #include "frame/gpu_textures.h"
 #include "frame/texel_uses.h"
 #include "scene/gltf_loader.h"
+#include "util/error.h"
 #include "textured_quads.h"
 
 namespace vkphong::test {
@@ -190,6 +194,62 @@ TEST_F(TextureUploadTest, ARepeatedTextureIsHeldAndUploadedOnceAndDrawsTheSameIm
   for (float v : reference.pixels) emitted += v;
   ASSERT_GT(emitted, 0.0) << "the quad must show its maps";
   expect_same_pixels(reference, merged, "one upload for the repeated texture");
+}
+
+TEST_F(TextureUploadTest, TexturesDecodedByTheUploadRenderTheSameImageByEveryPath) {
+  const std::string path = write_mapped_quad("texture_decode_at_upload.gltf");
+  Scene decoded = GltfSource(path).scene_at({}, 0.0);
+  resolve_lighting(decoded, settings(), nullptr);
+  const Image reference =
+      render_with(decoded, std::make_shared<const GpuTextures>(*ctx_, decoded.textures, std::vector<TexelUse>{}, false));
+
+  LoadOptions at_upload;
+  at_upload.decode_at_upload = true;
+  Scene encoded = GltfSource(path, at_upload).scene_at({}, 0.0);
+  resolve_lighting(encoded, settings(), nullptr);
+  ASSERT_EQ(encoded.textures.size(), decoded.textures.size());
+  for (size_t i = 0; i < encoded.textures.size(); ++i) {
+    EXPECT_TRUE(encoded.textures[i].rgba.empty()) << i << ": no texels decoded at load";
+    ASSERT_TRUE(encoded.textures[i].encoded) << i;
+    EXPECT_EQ(encoded.textures[i].width, decoded.textures[i].width) << i << ": the size from the header";
+    EXPECT_EQ(encoded.textures[i].height, decoded.textures[i].height) << i;
+  }
+  const std::vector<TexelUse> uses = texel_uses(encoded);
+  expect_same_pixels(reference, render_with(encoded, std::make_shared<const GpuTextures>(*ctx_, encoded.textures)),
+                     "decoded into RGBA8 in place");
+  expect_same_pixels(reference, render_with(encoded, std::make_shared<const GpuTextures>(*ctx_, encoded.textures, uses)),
+                     "decoded, narrowed in place");
+  expect_same_pixels(reference,
+                     render_with(encoded, std::make_shared<const GpuTextures>(*ctx_, encoded.textures, uses, false)),
+                     "decoded, through staging");
+  GltfSource fresh(path, at_upload);  // what `render` does: a new textures_id, its texels taken
+  Scene taken = fresh.take_scene_at({}, 0.0);
+  resolve_lighting(taken, settings(), nullptr);
+  ASSERT_TRUE(taken.textures[0].encoded);
+  renderer_->take_textures(taken);
+  for (const Texture& t : taken.textures) EXPECT_FALSE(t.encoded) << t.name << ": the bytes freed once uploaded";
+  expect_same_pixels(reference, render(taken, settings()).image, "decoded by take_textures");
+}
+
+TEST_F(TextureUploadTest, AnImageThatFailsToDecodeAtUploadIsAnErrorNamingIt) {
+  LoadOptions at_upload;
+  at_upload.decode_at_upload = true;
+  Scene scene = GltfSource(write_mapped_quad("texture_corrupt_at_upload.gltf"), at_upload).scene_at({}, 0.0);
+  ASSERT_TRUE(scene.textures.at(0).encoded);
+  EncodedTexels cut = *scene.textures[0].encoded;
+  cut.bytes.resize(cut.bytes.size() / 2);  // the header whole (the load read it), the data cut short
+  scene.textures[0].encoded = std::make_shared<const EncodedTexels>(std::move(cut));  // RGBA8: in place, into the image
+  for (bool in_place : {true, false}) {
+    try {
+      GpuTextures textures(*ctx_, scene.textures, texel_uses(scene), in_place);
+      ADD_FAILURE() << "uploaded a cut PNG";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.kind(), ErrorKind::Input);
+      EXPECT_NE(std::string(e.what()).find("texture_corrupt_at_upload.gltf: images[0]: the PNG data cannot be decoded"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 }  // namespace

@@ -299,7 +299,11 @@ int render_command(const std::vector<std::string>& argv) {
   auto since_start = [&] {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   };
-  GltfSource source(scene_path, load);
+  // The textures are decoded by their upload, before any output is written
+  // (a corrupt image is still one error and no file), into the device's memory.
+  LoadOptions load_for_upload = load;
+  load_for_upload.decode_at_upload = true;
+  GltfSource source(scene_path, load_for_upload);
   // Frame 0 takes the texels (no copy); the renderer frees them as it uploads
   // them, and later poses, without texels, draw the textures it keeps.
   Scene scene = source.take_scene_at(load.animation, frames[0].time);

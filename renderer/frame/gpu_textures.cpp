@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <thread>
@@ -11,6 +12,8 @@
 #endif
 
 #include "frame/mip_chain.h"
+#include "scene/gltf_messages.h"
+#include "scene/image_decode.h"
 #include "util/parallel.h"
 #include "util/error.h"
 #include "vk/buffer.h"
@@ -58,10 +61,10 @@ VkComponentMapping texel_swizzle(TexelUse use) {
 }
 
 // Level 0: the RGBA8 texels' `stored` channels, row by row into `out`.
-void write_base_level(const Texture& t, const std::vector<int>& stored, const MipLevelView& out) {
+void write_base_level(const Texture& t, const uint8_t* rgba, const std::vector<int>& stored, const MipLevelView& out) {
   const size_t row_bytes = size_t(t.width) * 4;
   for (int y = 0; y < t.height; ++y) {
-    const uint8_t* src = &t.rgba[size_t(y) * row_bytes];
+    const uint8_t* src = rgba + size_t(y) * row_bytes;
     uint8_t* dst = out.data + size_t(y) * out.row_pitch;
     if (stored.size() == 4) {
       std::memcpy(dst, src, row_bytes);
@@ -69,6 +72,21 @@ void write_base_level(const Texture& t, const std::vector<int>& stored, const Mi
     }
     for (size_t i = 0; i < row_bytes; i += 4)
       for (int c : stored) *dst++ = src[i + size_t(c)];
+  }
+}
+
+// t.encoded's RGBA8 texels, decoded into `out` (rows `row_pitch` apart): an
+// Error naming the image when they cannot be (the load read only its header).
+void decode_encoded(const Texture& t, uint8_t* out, size_t row_pitch) {
+  const EncodedTexels& e = *t.encoded;
+  try {
+    decode_image_to(e.bytes.data(), e.bytes.size(), e.max_pixels, [&](int w, int h, size_t& pitch) {
+      if (w != t.width || h != t.height) fail(ErrorKind::Input, "its size is not the one its header gave");
+      pitch = row_pitch;
+      return out;
+    });
+  } catch (const Error& err) {
+    fail(err.kind(), one_line(e.where + ": " + err.what()));
   }
 }
 
@@ -120,6 +138,7 @@ struct GpuTextures::Upload {
   uint32_t levels = 1;
   bool linear = false;
   void* mapped = nullptr;                  // linear: the image's memory
+  bool host_cached = false;                // linear: that memory is cached, so read back at memory speed
   vk::Buffer staging;                      // otherwise: every level, one copy region each
   std::vector<MipLevelView> views;         // level 0 .. levels - 1, in that memory
   std::vector<VkBufferImageCopy> regions;  // staging's
@@ -175,7 +194,8 @@ void GpuTextures::upload_all(const vk::Context& ctx, const std::vector<Texture>&
       const Texture& t = texture(i);
       const TexelUse use = use_of(i);
       if (use != TexelUse::None &&
-          (t.width <= 0 || t.height <= 0 || t.rgba.size() != size_t(t.width) * size_t(t.height) * 4))
+          (t.width <= 0 || t.height <= 0 ||
+           (!t.encoded && t.rgba.size() != size_t(t.width) * size_t(t.height) * 4)))
         throw std::logic_error("GpuTextures: " + t.name + " has no texels (taken by an earlier upload?)");
       uploads.push_back(use == TexelUse::None ? Upload{}
                                               : begin_upload(ctx, t, use, in_place && linear_sampling_supported(ctx, t, use)));
@@ -212,25 +232,46 @@ void GpuTextures::write_group(const std::vector<Texture>& textures, const Textur
   // last jobs, the small ones, leave no core idle for long.
   std::vector<size_t> order(uploads.size());
   for (size_t k = 0; k < order.size(); ++k) order[k] = k;
-  auto texels = [&](size_t k) { return uploads[k].use == TexelUse::None ? 0 : texture(first + k).rgba.size(); };
+  auto texels = [&](size_t k) {
+    return uploads[k].use == TexelUse::None ? 0 : size_t(texture(first + k).width) * size_t(texture(first + k).height);
+  };
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return texels(a) > texels(b); });
   const auto errors = parallel_for(order.size(), [&](size_t k) {
     const size_t i = order[k];
-    const Texture& t = texture(first + i);
-    Upload& u = uploads[i];
-    if (u.use != TexelUse::None) {
-      const std::vector<int> stored = stored_channels(u.use);
-      write_base_level(t, stored, u.views[0]);
-      if (u.levels > 1)
-        mip_chain_into(t.width, t.height, t.rgba.data(), t.srgb,
-                       std::vector<MipLevelView>(u.views.begin() + 1, u.views.end()), stored);
+    if (uploads[i].use != TexelUse::None) write_levels(texture(first + i), uploads[i]);
+    if (take && first + i < textures.size()) {
+      std::vector<uint8_t>().swap((*take)[first + i].rgba);
+      (*take)[first + i].encoded = nullptr;
     }
-    if (take && first + i < textures.size()) std::vector<uint8_t>().swap((*take)[first + i].rgba);
   });
   std::vector<std::exception_ptr> by_index(order.size());  // the first failing texture's, as a loop would raise
   for (size_t k = 0; k < order.size(); ++k) by_index[order[k]] = errors[k];
   for (const std::exception_ptr& e : by_index)
     if (e) std::rethrow_exception(e);
+}
+
+void GpuTextures::write_levels(const Texture& t, Upload& u) {
+  const std::vector<int> stored = stored_channels(u.use);
+  const uint8_t* rgba = t.rgba.data();
+  std::unique_ptr<uint8_t[]> decoded;  // not value-initialised: the decoder writes every byte
+  if (t.rgba.empty() && t.encoded) {
+    if (stored.size() == 4 && u.host_cached) {
+      // Straight into level 0, each page touched once; the chain reads it there.
+      decode_encoded(t, u.views[0].data, u.views[0].row_pitch);
+      if (u.levels > 1)
+        mip_chain_into(t.width, t.height, u.views[0].data, t.srgb,
+                       std::vector<MipLevelView>(u.views.begin() + 1, u.views.end()), stored, u.views[0].row_pitch);
+      return;
+    }
+    // Narrowed channels or uncached memory (a staging buffer may be write-combined): decoded here.
+    decoded.reset(new uint8_t[size_t(t.width) * size_t(t.height) * 4]);
+    decode_encoded(t, decoded.get(), size_t(t.width) * 4);
+    rgba = decoded.get();
+  }
+  write_base_level(t, rgba, stored, u.views[0]);
+  if (u.levels > 1)
+    mip_chain_into(t.width, t.height, rgba, t.srgb, std::vector<MipLevelView>(u.views.begin() + 1, u.views.end()),
+                   stored);
 }
 
 void GpuTextures::record_upload(VkCommandBuffer cmd, const Upload& u) {
@@ -281,6 +322,9 @@ GpuTextures::Upload GpuTextures::begin_upload(const vk::Context& ctx, const Text
   u.linear = linear;
   int w = t.width, h = t.height;
   if (linear) {
+    VkPhysicalDeviceMemoryProperties mp;
+    vkGetPhysicalDeviceMemoryProperties(ctx.physical_device(), &mp);
+    u.host_cached = mp.memoryTypes[mai.memoryTypeIndex].propertyFlags & VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
     VK_CHECK(vkMapMemory(device_, u.entry.memory, 0, VK_WHOLE_SIZE, 0, &u.mapped));
     for (uint32_t level = 0; level < u.levels; ++level, w = std::max(1, w / 2), h = std::max(1, h / 2)) {
       const VkImageSubresource sub{VK_IMAGE_ASPECT_COLOR_BIT, level, 0};

@@ -67,6 +67,7 @@ class GpuTextures {
   // scene's) on every hardware thread; frees each texture's texels when `take`.
   static void write_group(const std::vector<Texture>& textures, const Texture& white, size_t first,
                           std::vector<Upload>& uploads, std::vector<Texture>* take);
+  static void write_levels(const Texture& t, Upload& u);  // level 0 (decoded first if encoded), then the chain
   static void record_upload(VkCommandBuffer cmd, const Upload& u);  // layouts (and the staged copy)
   void finish(const Texture& t, Upload& u);
 

@@ -140,7 +140,7 @@ std::vector<MipLevel> mip_chain(int width, int height, const std::vector<uint8_t
 }
 
 void mip_chain_into(int width, int height, const uint8_t* rgba, bool srgb, const std::vector<MipLevelView>& levels,
-                    const std::vector<int>& stored) {
+                    const std::vector<int>& stored, size_t rgba_pitch) {
   const SrgbTables& tables = srgb_tables();
   std::array<float, 256> unorm;
   for (int c = 0; c < 256; ++c) unorm[size_t(c)] = c / 255.0f;
@@ -175,7 +175,7 @@ void mip_chain_into(int width, int height, const uint8_t* rgba, bool srgb, const
   };
   std::vector<float> src(size_t(width) * 4);
   for (int y = 0; y < height; ++y) {
-    const uint8_t* s = rgba + size_t(y) * size_t(width) * 4;
+    const uint8_t* s = rgba + size_t(y) * (rgba_pitch ? rgba_pitch : size_t(width) * 4);
     for (int i = 0; i < width * 4; i += 4) {
       src[size_t(i)] = colour[s[i]];
       src[size_t(i) + 1] = colour[s[i + 1]];

@@ -35,11 +35,12 @@ struct MipLevelView {
 };
 
 // The same chain written into `levels` (levels 1 .. levels.size(), each of the
-// size above), read from `rgba` (row_pitch width x 4): no copy of any level.
+// size above), read from `rgba` (`rgba_pitch` bytes from a row to the next;
+// 0: width x 4): no copy of any level.
 // Each texel written holds `stored`'s channels of the RGBA texel, in that
 // order ({1, 2}: G then B, one byte each); every channel is filtered on its
 // own, so a stored channel's bytes are those of the RGBA chain.
 void mip_chain_into(int width, int height, const uint8_t* rgba, bool srgb, const std::vector<MipLevelView>& levels,
-                    const std::vector<int>& stored = {0, 1, 2, 3});
+                    const std::vector<int>& stored = {0, 1, 2, 3}, size_t rgba_pitch = 0);
 
 }  // namespace vkphong

@@ -49,8 +49,10 @@ int extension_source(const tinygltf::Texture& t, const char* ext) {
 
 class TextureImages {
  public:
-  TextureImages(tinygltf::Model& model, const SceneFolder& folder, const ImageLimits& limits)
-      : model_(model), folder_(folder), limits_(limits) {}
+  TextureImages(tinygltf::Model& model, const SceneFolder& folder, const ImageLimits& limits, EncodedImages* keep)
+      : model_(model), folder_(folder), limits_(limits), keep_(keep) {
+    if (keep_) keep_->by_image.assign(model_.images.size(), nullptr);
+  }
 
   // The image texture `t` draws with, or nullopt with `why` when there is none vkphong can decode.
   std::optional<int> choose(size_t t, std::string& why) {
@@ -93,7 +95,8 @@ class TextureImages {
  private:
   struct Decoded {
     ImageFormat format = ImageFormat::Unknown;
-    DecodedImage image;  // empty unless decodable(format)
+    DecodedImage image;  // empty unless decodable(format); only its size when kept encoded
+    std::shared_ptr<const EncodedTexels> encoded;  // kept encoded (keep_)
   };
 
   // Reads images[index] and decodes it when vkphong can; touches nothing shared
@@ -101,12 +104,18 @@ class TextureImages {
   // locks), so several run at once.
   Decoded read_and_decode(int index) const {
     const std::string where = "images[" + std::to_string(index) + "]";
-    const std::vector<unsigned char> bytes = encoded_bytes(model_, index, folder_, limits_);
+    std::vector<unsigned char> bytes = encoded_bytes(model_, index, folder_, limits_);
     Decoded d;
     d.format = sniff_image(bytes.data(), bytes.size());
     if (decodable(d.format)) {
       try {
-        d.image = decode_image_bytes(bytes.data(), bytes.size(), limits_.max_pixels);
+        if (!keep_) {
+          d.image = decode_image_bytes(bytes.data(), bytes.size(), limits_.max_pixels);
+          return d;
+        }
+        read_image_size(bytes.data(), bytes.size(), limits_.max_pixels, d.image.width, d.image.height);
+        d.encoded = std::make_shared<const EncodedTexels>(
+            EncodedTexels{std::move(bytes), keep_->scene_label + ": " + where, limits_.max_pixels});
       } catch (const Error& e) {
         fail(e.kind(), where + ": " + e.what());
       }
@@ -135,6 +144,7 @@ class TextureImages {
       img.bits = 8;
       img.pixel_type = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
       img.image = std::move(d.image.rgba);
+      if (d.encoded) keep_->by_image[size_t(index)] = std::move(d.encoded);
     }
     formats_[index] = d.format;
     return d.format;
@@ -148,6 +158,7 @@ class TextureImages {
   tinygltf::Model& model_;
   const SceneFolder& folder_;
   const ImageLimits& limits_;
+  EncodedImages* keep_;
   std::map<int, ImageFormat> formats_;
   std::map<int, Early> decoded_;
 };
@@ -155,8 +166,8 @@ class TextureImages {
 }  // namespace
 
 void decode_texture_images(tinygltf::Model& model, const SceneFolder& folder, const ImageLimits& limits,
-                           std::vector<std::string>& warnings) {
-  TextureImages images(model, folder, limits);
+                           std::vector<std::string>& warnings, EncodedImages* keep_encoded) {
+  TextureImages images(model, folder, limits, keep_encoded);
   images.decode_first_choices();
   std::string untextured;
   int white = -1;

@@ -214,6 +214,7 @@ struct ParsedModel {
   std::vector<std::string> warnings;
   std::vector<fs::path> files;  // external files read (Scene::source_files)
   std::vector<std::shared_ptr<const EnvironmentMap>> image_based_lights;  // EXT_lights_image_based's, in order
+  EncodedImages encoded;  // LoadOptions::decode_at_upload: the images left encoded, until convert_textures
 };
 
 namespace {
@@ -249,7 +250,9 @@ ParsedModel parse_bytes(const std::vector<unsigned char>& bytes, const std::stri
   load_buffers(out.model, doc.side.buffers, from, out.warnings);
   decode_meshopt_views(out.model);
   decode_draco_primitives(out.model);
-  decode_texture_images(out.model, folder, {options.max_image_pixels, options.max_image_file_bytes}, out.warnings);
+  out.encoded.scene_label = path;
+  decode_texture_images(out.model, folder, {options.max_image_pixels, options.max_image_file_bytes}, out.warnings,
+                        options.decode_at_upload ? &out.encoded : nullptr);
   out.image_based_lights = read_image_based_lights(out.model, folder, {options.max_image_pixels, options.max_image_file_bytes});
   out.files = folder.resolved();
   return out;
@@ -385,7 +388,8 @@ void GltfSource::init(const std::string& path, const LoadOptions& options) {
   parsed_->path = path;
   parsed_->options = options;
   check_required_extensions(parsed_->parsed.model);
-  parsed_->textures = convert_textures(parsed_->parsed.model);  // takes the decoded texels
+  parsed_->textures = convert_textures(parsed_->parsed.model, parsed_->parsed.encoded.by_image);  // takes the texels
+  parsed_->parsed.encoded = {};  // the textures hold what is left encoded
   static std::atomic<uint64_t> next_textures_id{1};
   parsed_->textures_id = next_textures_id++;
   parsed_->animations = read_animations(parsed_->parsed.model, parsed_->animation_warnings);
@@ -402,9 +406,12 @@ Scene GltfSource::take_scene_at(const AnimationChoice& choice, double time) {
   std::vector<Texture> taken;
   for (Texture& kept : parsed_->textures) {  // what later poses keep: the texture without its texels
     std::vector<uint8_t> rgba = std::move(kept.rgba);
+    std::shared_ptr<const EncodedTexels> encoded = std::move(kept.encoded);
     kept.rgba = {};
+    kept.encoded = nullptr;
     taken.push_back(kept);
     taken.back().rgba = std::move(rgba);
+    taken.back().encoded = std::move(encoded);
   }
   return pose(choice, time, std::move(taken));
 }

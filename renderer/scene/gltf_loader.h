@@ -28,6 +28,11 @@ struct LoadOptions {
   // lavapipe and most GPUs take), and the encoded bytes of one image file.
   uint64_t max_image_pixels = uint64_t(1) << 28;
   uint64_t max_image_file_bytes = uint64_t(1) << 29;
+  // Leave texture images encoded (Texture::encoded; their sizes read and
+  // checked): the upload decodes them straight into the device's memory. For
+  // `render`, which uploads every texture before its first output; the Scene
+  // then holds no texels for a CPU reader.
+  bool decode_at_upload = false;
   // The pose load_gltf draws (docs/scene-format.md, "Animations"): by default
   // the file's first animation at t = 0.
   AnimationChoice animation;

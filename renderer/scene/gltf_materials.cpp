@@ -333,7 +333,8 @@ std::vector<int> repeated_textures(const tinygltf::Model& model) {
 
 }  // namespace
 
-std::vector<Texture> convert_textures(tinygltf::Model& model) {
+std::vector<Texture> convert_textures(tinygltf::Model& model,
+                                      const std::vector<std::shared_ptr<const EncodedTexels>>& encoded) {
   // The last texture that reads an image takes its texels instead of a copy: a
   // texture-heavy file would otherwise hold every decoded image twice until the
   // model is freed. A texture that repeats an earlier one reads none.
@@ -359,6 +360,14 @@ std::vector<Texture> convert_textures(tinygltf::Model& model) {
       continue;
     }
     tinygltf::Image& img = model.images[size_t(src.source)];
+    if (size_t(src.source) < encoded.size() && encoded[size_t(src.source)]) {  // decoded by the upload
+      t.width = img.width;
+      t.height = img.height;
+      t.encoded = encoded[size_t(src.source)];
+      apply_texture_sampler(model, src, where, t);
+      out.push_back(std::move(t));
+      continue;
+    }
     const std::string at = "images[" + std::to_string(src.source) + "]";
     const int comps = img.component, bytes = img.bits / 8;
     if (img.width <= 0 || img.height <= 0 || comps < 1 || comps > 4 || (bytes != 1 && bytes != 2) ||

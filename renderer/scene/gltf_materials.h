@@ -15,8 +15,11 @@
 namespace vkphong {
 
 // Every glTF texture with its image decoded to RGBA8 and its sampler; a
-// missing or undecodable image is an error naming images[i].
-std::vector<Texture> convert_textures(tinygltf::Model& model);
+// missing or undecodable image is an error naming images[i]. A texture whose
+// image is in `encoded` (by image index: kept encoded, gltf_images.h) holds
+// its bytes (Texture::encoded) and no texels.
+std::vector<Texture> convert_textures(tinygltf::Model& model,
+                                      const std::vector<std::shared_ptr<const EncodedTexels>>& encoded = {});
 
 // Marks each texture sRGB (colour maps) or linear (metallic-roughness,
 // occlusion, normal maps), adding a linear copy of one read both ways.

@@ -32,7 +32,7 @@ struct PngState {
   const unsigned char* bytes = nullptr;
   size_t size = 0, at = 0;
   uint64_t max_pixels = 0;
-  DecodedImage out;
+  const ImageDestination* dest = nullptr;
   std::vector<png_bytep> rows;
   char error[200] = "";
   bool too_large = false;
@@ -73,28 +73,28 @@ bool png_decode(PngState& s) {
   png_set_interlace_handling(s.png);
   png_read_update_info(s.png, s.info);
   if (png_get_rowbytes(s.png, s.info) != size_t(s.width) * 4) png_error(s.png, "unexpected row layout");
-  s.out.rgba.resize(size_t(s.width) * s.height * 4);
+  size_t pitch = 0;
+  uint8_t* out = (*s.dest)(int(s.width), int(s.height), pitch);
+  if (!out) return true;  // the size was all the caller wanted
   s.rows.resize(s.height);
-  for (uint32_t y = 0; y < s.height; ++y) s.rows[y] = s.out.rgba.data() + size_t(y) * s.width * 4;
+  for (uint32_t y = 0; y < s.height; ++y) s.rows[y] = out + size_t(y) * pitch;
   png_read_image(s.png, s.rows.data());
   png_read_end(s.png, nullptr);
   return true;
 }
 
-DecodedImage decode_png(const unsigned char* bytes, size_t size, uint64_t max_pixels) {
+void decode_png(const unsigned char* bytes, size_t size, uint64_t max_pixels, const ImageDestination& dest) {
   PngState s;
   s.bytes = bytes;
   s.size = size;
   s.max_pixels = max_pixels;
+  s.dest = &dest;
   s.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &s, png_fail, png_quiet);
   if (!s.png || !(s.info = png_create_info_struct(s.png))) throw std::bad_alloc();
   if (!png_decode(s)) {
     if (s.too_large) check_dimensions("PNG", s.width, s.height, max_pixels);
     corrupt("PNG", s.error);
   }
-  s.out.width = int(s.width);
-  s.out.height = int(s.height);
-  return std::move(s.out);
 }
 
 // --- JPEG: the same shape, libjpeg's error_exit longjmps to JpegState::jump.
@@ -110,7 +110,7 @@ struct JpegState {
   bool created = false;
   bool too_large = false;
   uint64_t max_pixels = 0;
-  DecodedImage out;
+  const ImageDestination* dest = nullptr;  // null: the header's size is all that is wanted
   ~JpegState() {
     if (created) jpeg_destroy_decompress(&info);
   }
@@ -134,6 +134,7 @@ bool jpeg_decode(JpegState& s, const unsigned char* bytes, size_t size) {
     s.too_large = true;
     return false;
   }
+  if (!s.dest) return true;  // the size: jpeg_start_decompress would read a progressive file whole
   const bool cmyk = s.info.jpeg_color_space == JCS_CMYK || s.info.jpeg_color_space == JCS_YCCK;
   s.info.out_color_space = cmyk ? JCS_CMYK : JCS_EXT_RGBA;
   jpeg_start_decompress(&s.info);
@@ -142,31 +143,33 @@ bool jpeg_decode(JpegState& s, const unsigned char* bytes, size_t size) {
     std::snprintf(s.err.message, sizeof s.err.message, "unexpected colour layout");
     return false;
   }
-  s.out.width = int(w);
-  s.out.height = int(h);
-  s.out.rgba.resize(w * h * 4);
+  size_t pitch = 0;
+  uint8_t* out = (*s.dest)(int(w), int(h), pitch);
+  if (!out) return true;  // the size was all the caller wanted
   while (s.info.output_scanline < h) {
-    JSAMPROW row = s.out.rgba.data() + size_t(s.info.output_scanline) * w * 4;
+    JSAMPROW row = out + size_t(s.info.output_scanline) * pitch;
     jpeg_read_scanlines(&s.info, &row, 1);
   }
   jpeg_finish_decompress(&s.info);
   if (cmyk) {
     // Adobe's CMYK JPEGs store inverted values: R = C * K / 255 with C, K as read.
-    for (size_t p = 0; p < w * h; ++p) {
-      uint8_t* c = &s.out.rgba[p * 4];
-      const unsigned k = c[3];
-      c[0] = uint8_t(c[0] * k / 255);
-      c[1] = uint8_t(c[1] * k / 255);
-      c[2] = uint8_t(c[2] * k / 255);
-      c[3] = 255;
-    }
+    for (size_t y = 0; y < h; ++y)
+      for (uint8_t* c = out + y * pitch; c != out + y * pitch + w * 4; c += 4) {
+        const unsigned k = c[3];
+        c[0] = uint8_t(c[0] * k / 255);
+        c[1] = uint8_t(c[1] * k / 255);
+        c[2] = uint8_t(c[2] * k / 255);
+        c[3] = 255;
+      }
   }
   return true;
 }
 
-DecodedImage decode_jpeg(const unsigned char* bytes, size_t size, uint64_t max_pixels) {
+void decode_jpeg(const unsigned char* bytes, size_t size, uint64_t max_pixels, const ImageDestination* dest,
+                 int* width = nullptr, int* height = nullptr) {
   JpegState s;
   s.max_pixels = max_pixels;
+  s.dest = dest;
   s.info.err = jpeg_std_error(&s.err.mgr);
   s.err.mgr.error_exit = jpeg_fail;
   s.err.mgr.emit_message = jpeg_quiet;
@@ -174,19 +177,18 @@ DecodedImage decode_jpeg(const unsigned char* bytes, size_t size, uint64_t max_p
     if (s.too_large) check_dimensions("JPEG", s.info.image_width, s.info.image_height, max_pixels);
     corrupt("JPEG", s.err.message);
   }
-  return std::move(s.out);
+  if (width) *width = int(s.info.image_width);
+  if (height) *height = int(s.info.image_height);
 }
 
-DecodedImage decode_webp(const unsigned char* bytes, size_t size, uint64_t max_pixels) {
+void decode_webp(const unsigned char* bytes, size_t size, uint64_t max_pixels, const ImageDestination& dest) {
   int w = 0, h = 0;
   if (!WebPGetInfo(bytes, size, &w, &h)) corrupt("WebP", "its header is invalid");
   check_dimensions("WebP", uint64_t(w), uint64_t(h), max_pixels);
-  DecodedImage out;
-  out.width = w;
-  out.height = h;
-  out.rgba.resize(size_t(w) * size_t(h) * 4);
-  if (!WebPDecodeRGBAInto(bytes, size, out.rgba.data(), out.rgba.size(), w * 4)) corrupt("WebP", "its data is corrupt");
-  return out;
+  size_t pitch = 0;
+  uint8_t* out = dest(w, h, pitch);
+  if (!out) return;
+  if (!WebPDecodeRGBAInto(bytes, size, out, pitch * size_t(h), int(pitch))) corrupt("WebP", "its data is corrupt");
 }
 
 }  // namespace
@@ -215,13 +217,34 @@ const char* image_format_name(ImageFormat f) {
   return "an unknown format";
 }
 
-DecodedImage decode_image_bytes(const unsigned char* bytes, size_t size, uint64_t max_pixels) {
+void decode_image_to(const unsigned char* bytes, size_t size, uint64_t max_pixels, const ImageDestination& dest) {
   switch (sniff_image(bytes, size)) {
-    case ImageFormat::Png: return decode_png(bytes, size, max_pixels);
-    case ImageFormat::Jpeg: return decode_jpeg(bytes, size, max_pixels);
-    case ImageFormat::Webp: return decode_webp(bytes, size, max_pixels);
+    case ImageFormat::Png: return decode_png(bytes, size, max_pixels, dest);
+    case ImageFormat::Jpeg: return decode_jpeg(bytes, size, max_pixels, &dest);
+    case ImageFormat::Webp: return decode_webp(bytes, size, max_pixels, dest);
     default: fail(ErrorKind::Input, "not a PNG, JPEG or WebP image");
   }
+}
+
+DecodedImage decode_image_bytes(const unsigned char* bytes, size_t size, uint64_t max_pixels) {
+  DecodedImage out;
+  decode_image_to(bytes, size, max_pixels, [&](int w, int h, size_t& pitch) {
+    out.width = w;
+    out.height = h;
+    out.rgba.resize(size_t(w) * size_t(h) * 4);
+    pitch = size_t(w) * 4;
+    return out.rgba.data();
+  });
+  return out;
+}
+
+void read_image_size(const unsigned char* bytes, size_t size, uint64_t max_pixels, int& width, int& height) {
+  if (sniff_image(bytes, size) == ImageFormat::Jpeg) return decode_jpeg(bytes, size, max_pixels, nullptr, &width, &height);
+  decode_image_to(bytes, size, max_pixels, [&](int w, int h, size_t&) -> uint8_t* {
+    width = w;
+    height = h;
+    return nullptr;
+  });
 }
 
 }  // namespace vkphong

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,5 +33,18 @@ struct DecodedImage {
 // "the JPEG data is corrupt: ...") when the bytes are not a decodable image
 // or have more than `max_pixels` pixels.
 DecodedImage decode_image_bytes(const unsigned char* bytes, size_t size, uint64_t max_pixels);
+
+// Where a decoder writes: called once the header is read (dimensions checked)
+// with the image's size, it returns the first row's memory and sets `row_pitch`
+// (bytes from a row to the next, at least width x 4), or returns null to stop
+// there (only the size was wanted). The decoder writes each row once, in place.
+using ImageDestination = std::function<uint8_t*(int width, int height, size_t& row_pitch)>;
+
+// decode_image_bytes into the destination's memory: the same texels, the same Errors.
+void decode_image_to(const unsigned char* bytes, size_t size, uint64_t max_pixels, const ImageDestination& dest);
+
+// The image's size from its header (checked against `max_pixels` as above),
+// without decoding its texels: the rest of the data is not looked at.
+void read_image_size(const unsigned char* bytes, size_t size, uint64_t max_pixels, int& width, int& height);
 
 }  // namespace vkphong

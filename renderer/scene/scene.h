@@ -36,6 +36,15 @@ std::optional<SpecularModel> parse_specular_model(const std::string& s);
 enum class AlphaMode : uint8_t { Opaque, Mask, Blend };
 const char* to_string(AlphaMode m);
 
+// A texture image's encoded bytes (PNG, JPEG or WebP), whose texels are
+// decoded where they are uploaded (LoadOptions::decode_at_upload); `where`
+// names it in a decode error ("scene.gltf: images[3]").
+struct EncodedTexels {
+  std::vector<unsigned char> bytes;
+  std::string where;
+  uint64_t max_pixels = 0;
+};
+
 // A glTF texture: its image decoded to RGBA8 and its sampler (glTF / OpenGL
 // enum values). Colour maps (base colour, emissive, the spec-gloss maps) are
 // sRGB-encoded; data maps (metallic-roughness, occlusion, normal) are linear.
@@ -43,6 +52,9 @@ struct Texture {
   std::string name;                 // e.g. "textures[0]"
   int width = 1, height = 1;
   std::vector<uint8_t> rgba;        // width x height x 4, rows top to bottom
+  // Or, with rgba empty, the image still encoded: its size is read and checked,
+  // its texels are decoded by the upload, straight into the device's memory.
+  std::shared_ptr<const EncodedTexels> encoded;
   bool srgb = true;                 // false: the texels are linear data (sampled as UNORM)
   int mag_filter = 9729;            // LINEAR
   int min_filter = 9987;            // LINEAR_MIPMAP_LINEAR
