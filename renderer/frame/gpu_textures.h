@@ -11,7 +11,9 @@
 // through one staging buffer per texture. Either way the chain of every level
 // is made into that memory, on every hardware thread; through staging, a few
 // textures at a time (one per hardware thread), so the host holds at most
-// that many textures' staging memory.
+// that many textures' staging memory. A texture still encoded
+// (Texture::encoded) is decoded there too, an RGBA8 one straight into its
+// level 0 when that memory is host-cached; a corrupt one is an Error naming it.
 #pragma once
 
 #include <vector>
