@@ -14,11 +14,14 @@ string(REPLACE "-O3" "-O2" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
 add_compile_options(-Wall -Wextra -Wno-missing-field-initializers -Werror=switch)  # enum switches have no default
 
 include(cmake/dependencies.cmake)
-find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+# glslang's library (glslang-dev, with spirv-tools): tools/spirv_batch.cpp
+# compiles every shader permutation in one process at build time.
+find_package(glslang CONFIG REQUIRED)
 
-# --- Shaders: GLSL -> SPIR-V at build time, one custom command per shader and
-# permutation (precision fp16/fp32/fp64 x with/without AOV outputs), embedded
-# as C arrays in headers in the build tree; spirv_table.h indexes them all.
+# --- Shaders: GLSL -> SPIR-V at build time, every shader and permutation
+# (precision fp16/fp32/fp64 x with/without AOV outputs) compiled by one
+# spirv_batch process into a .spv file in the build tree, embedded by the
+# assembler (.incbin in spirv_blobs.cpp); spirv_table.h indexes them all.
 set(SHADER_INCLUDES shaders/gpu_types.h shaders/bindings.glsl shaders/precision.glsl shaders/lighting.glsl shaders/texturing.glsl
                     shaders/outputs.glsl shaders/highlight_bound.glsl shaders/reduced_normals.glsl
                     shaders/fast_phong_interface.glsl shaders/flat_constants.glsl shaders/baked_constants.glsl shaders/phong_vertex.glsl shaders/phong_fragment.glsl shaders/vertex_lit_vertex.glsl shaders/vertex_lit_interface.glsl shaders/face_normal.glsl shaders/vertex_lit_fragment.glsl shaders/finite.glsl shaders/maps.glsl shaders/instancing.glsl shaders/skinning.glsl shaders/environment.glsl shaders/environment_common.glsl shaders/tiled_lights.glsl)
@@ -31,9 +34,15 @@ set(SHADER_SOURCES shaders/flat.vert shaders/flat.frag shaders/flat_lean.vert sh
                    shaders/environment_resample.comp shaders/environment_prefilter.comp shaders/environment_sh.comp)
 set(SHADER_OUT ${CMAKE_BINARY_DIR}/shaders)
 file(MAKE_DIRECTORY ${SHADER_OUT})
+# The generators the build runs (each once, for milliseconds) compile at -O0:
+# half the compile time of -O2.
+function(vkphong_build_tool target)
+  target_compile_options(${target} PRIVATE -O0)
+endfunction()
 # light_types.glsl (the light tags, their count constants and loops) is written
 # from the C++ table kLightTypes, so shaders and host cannot disagree on it.
 add_executable(light_types_glsl renderer/shading/light_types_glsl.cpp)
+vkphong_build_tool(light_types_glsl)
 target_include_directories(light_types_glsl PRIVATE ${CMAKE_SOURCE_DIR}/renderer)
 add_custom_command(
   OUTPUT ${SHADER_OUT}/light_types.glsl
@@ -46,6 +55,7 @@ list(APPEND SHADER_INCLUDES ${SHADER_OUT}/light_types.glsl)
 # material_maps.glsl (the map slots, their samplers and constants) are written
 # from the C++ tables kSpecConstants and kMapSlots (renderer/shading/specialization.h).
 add_executable(shader_tables_glsl renderer/shading/shader_tables_glsl.cpp)
+vkphong_build_tool(shader_tables_glsl)
 target_include_directories(shader_tables_glsl PRIVATE ${CMAKE_SOURCE_DIR}/renderer)
 add_custom_command(
   OUTPUT ${SHADER_OUT}/specialization.glsl ${SHADER_OUT}/material_maps.glsl
@@ -63,8 +73,10 @@ set(SHADER_READS_NEITHER shaders/phong.vert shaders/phong_flat.vert shaders/phon
                          shaders/environment_sh.comp)
 set(SHADER_READS_AOV_ONLY shaders/flat.frag shaders/gouraud.frag)
 set(SHADER_READS_PRECISION_ONLY shaders/reduced_normals_gbuffer.frag)
-set(SHADER_HEADERS)
-set(SPIRV_INCLUDES "")
+set(SPIRV_FILES)
+set(SPIRV_MANIFEST "")
+set(SPIRV_DECLARATIONS "")
+set(SPIRV_BLOBS "")
 set(SPIRV_ENTRIES "")
 set(SHARED_PERMUTATIONS "")
 foreach(src IN LISTS SHADER_SOURCES)
@@ -86,37 +98,56 @@ foreach(src IN LISTS SHADER_SOURCES)
         set(compiled_aov 0)
       endif()
       set(var ${stem}_p${compiled_precision}_a${compiled_aov})
-      string(APPEND SPIRV_ENTRIES "    {\"${name}\", ${precision}, ${aov}, spv_${var}, sizeof(spv_${var})},\n")
+      string(APPEND SPIRV_ENTRIES "    {\"${name}\", ${precision}, ${aov}, vkphong_spv_${var}, vkphong_spv_${var}_end},\n")
       if(NOT precision EQUAL compiled_precision OR NOT aov EQUAL compiled_aov)
         string(APPEND SHARED_PERMUTATIONS "${src} ${var} ${precision} ${aov}\n")
         continue()
       endif()
-      set(out ${SHADER_OUT}/${var}.spv.h)
-      set(defines -DVKPHONG_PRECISION=${precision})
-      if(aov)
-        list(APPEND defines -DVKPHONG_AOV)
-      endif()
-      add_custom_command(
-        OUTPUT ${out}
-        COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 --quiet ${defines} -I${SHADER_OUT} --vn spv_${var} -o ${out}
-                ${CMAKE_SOURCE_DIR}/${src}
-        DEPENDS ${src} ${SHADER_INCLUDES}
-        WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-        COMMENT "glslang ${src} fp${precision}${aov}"
-        VERBATIM)
-      list(APPEND SHADER_HEADERS ${out})
-      string(APPEND SPIRV_INCLUDES "#include \"${var}.spv.h\"\n")
+      set(out ${SHADER_OUT}/${var}.spv)
+      list(APPEND SPIRV_FILES ${out})
+      string(APPEND SPIRV_MANIFEST "${out} ${precision} ${aov} ${CMAKE_SOURCE_DIR}/${src}\n")
+      string(APPEND SPIRV_DECLARATIONS "extern \"C\" const uint32_t vkphong_spv_${var}[], vkphong_spv_${var}_end[];\n")
+      string(APPEND SPIRV_BLOBS ".balign 4\n.globl vkphong_spv_${var}\nvkphong_spv_${var}:\n.incbin \"${out}\"\n"
+                                ".globl vkphong_spv_${var}_end\nvkphong_spv_${var}_end:\n")
     endforeach()
   endforeach()
 endforeach()
-file(WRITE ${SHADER_OUT}/shared_permutations.txt "${SHARED_PERMUTATIONS}")
-file(WRITE ${SHADER_OUT}/spirv_table.h.in
-  "// Generated by CMakeLists.txt: every embedded SPIR-V permutation.\n#pragma once\n#include <cstddef>\n"
-  "#include <cstdint>\n${SPIRV_INCLUDES}namespace vkphong {\nstruct SpirvEntry {\n  const char* file;\n"
-  "  int precision;\n  int aov;\n  const uint32_t* code;\n  size_t bytes;\n};\n"
+# Each generated file written through configure_file, which leaves it (and what
+# depends on it) untouched when its text is the same.
+function(vkphong_generated file text)
+  file(WRITE ${SHADER_OUT}/${file}.in "${text}")
+  configure_file(${SHADER_OUT}/${file}.in ${SHADER_OUT}/${file} COPYONLY)
+endfunction()
+vkphong_generated(shared_permutations.txt "${SHARED_PERMUTATIONS}")
+vkphong_generated(spirv_manifest.txt "${SPIRV_MANIFEST}")
+string(CONCAT SPIRV_TABLE
+  "// Generated by CMakeLists.txt: every embedded SPIR-V permutation (spirv_blobs.cpp holds the words).\n"
+  "#pragma once\n#include <cstdint>\n${SPIRV_DECLARATIONS}namespace vkphong {\nstruct SpirvEntry {\n"
+  "  const char* file;\n  int precision;\n  int aov;\n  const uint32_t* code;\n  const uint32_t* end;\n};\n"
   "inline constexpr SpirvEntry kSpirv[] = {\n${SPIRV_ENTRIES}};\n}  // namespace vkphong\n")
-configure_file(${SHADER_OUT}/spirv_table.h.in ${SHADER_OUT}/spirv_table.h COPYONLY)
-add_custom_target(vkphong_shaders DEPENDS ${SHADER_HEADERS})
+vkphong_generated(spirv_table.h "${SPIRV_TABLE}")
+# The .spv files' bytes as read-only data: the assembler reads them (.incbin),
+# so no compiler parses megabytes of array text.
+string(CONCAT SPIRV_BLOBS_CPP
+  "// Generated by CMakeLists.txt: every compiled SPIR-V permutation's words (spirv_table.h).\n"
+  "__asm__(R\"(\n.section .rodata\n${SPIRV_BLOBS}.previous\n)\");\n")
+vkphong_generated(spirv_blobs.cpp "${SPIRV_BLOBS_CPP}")
+
+add_executable(spirv_batch tools/spirv_batch.cpp)
+target_link_libraries(spirv_batch PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+vkphong_build_tool(spirv_batch)  # its time is glslang's
+# glslang's libraries are built without RTTI, which UBSan's vptr check (tools/sanitize.sh) needs.
+target_compile_options(spirv_batch PRIVATE -fno-sanitize=vptr)
+add_custom_command(
+  OUTPUT ${SPIRV_FILES}
+  COMMAND spirv_batch ${SHADER_OUT}/spirv_manifest.txt ${SHADER_OUT}
+  DEPENDS spirv_batch ${SHADER_OUT}/spirv_manifest.txt ${SHADER_SOURCES} ${SHADER_INCLUDES}
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  COMMENT "spirv_batch: ${CMAKE_SOURCE_DIR}/shaders, every permutation"
+  VERBATIM)
+set_source_files_properties(${SHADER_OUT}/spirv_blobs.cpp PROPERTIES OBJECT_DEPENDS "${SPIRV_FILES}"
+                            SKIP_UNITY_BUILD_INCLUSION ON)
+add_custom_target(vkphong_shaders DEPENDS ${SPIRV_FILES})
 
 # --- The libraries, one per layer of renderer/ (renderer/sources.cmake: the
 # sources and the layer order). Each links only the layers below it, and
@@ -149,8 +180,11 @@ function(vkphong_unity target)
   endif()
 endfunction()
 # Cold layers (the command line's parsing and reports, regress's files and
-# reports) at -O1 in Release: 15-30 % less compile time, and no loop of a render
-# runs in them (the pixels go through image/, frame/, scene/ at -O2).
+# reports, requirements' analysis of a scene's lights and materials) at -O1 in
+# Release: 15-30 % less compile time, and no loop of a render runs in them (the
+# pixels go through image/, frame/, scene/ at -O2; scene/ and bench/ at -O1 cost
+# a 2M-triangle bench 6 % more user time; shading/ has --shading auto's
+# per-triangle analysis).
 function(vkphong_cold target)
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
 endfunction()
@@ -181,8 +215,10 @@ vkphong_layer(reference SOURCES ${VKPHONG_REFERENCE_SOURCES} LINKS vkphong_scene
 vkphong_layer(shading SOURCES ${VKPHONG_SHADING_SOURCES} LINKS vkphong_scene vkphong_vk)
 add_dependencies(vkphong_shading vkphong_shaders)
 target_include_directories(vkphong_shading PUBLIC ${SHADER_OUT})
+target_sources(vkphong_shading PRIVATE ${SHADER_OUT}/spirv_blobs.cpp)
 target_link_libraries(vkphong_shading PRIVATE ZLIB::ZLIB)
 vkphong_layer(requirements SOURCES ${VKPHONG_REQUIREMENTS_SOURCES} LINKS vkphong_shading)
+vkphong_cold(vkphong_requirements)
 vkphong_layer(frame SOURCES ${VKPHONG_FRAME_SOURCES} LINKS vkphong_requirements)
 vkphong_layer(bench SOURCES ${VKPHONG_BENCH_SOURCES} LINKS vkphong_frame vkphong_reference)
 if(meshoptimizer_FOUND)  # the bench's --vertex-cache
