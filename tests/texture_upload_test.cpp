@@ -24,6 +24,7 @@
 #include "frame/texel_uses.h"
 #include "scene/gltf_loader.h"
 #include "util/error.h"
+#include "gltf_writer.h"
 #include "textured_quads.h"
 
 namespace vkphong::test {
@@ -43,7 +44,8 @@ TestTexture noise_texture(int w, int h, unsigned seed) {
 // One quad lit head-on, its metallic-roughness material reading a base
 // colour (texture 0, sRGB), a metallic-roughness map (1) and an occlusion
 // map (2), each its own odd-sized image; texture 3 is read by no material.
-std::string write_mapped_quad(const std::string& name) {
+std::string write_mapped_quad(const std::string& file_name) {
+  const std::string name = make_temp_dir("texture_upload") + "/" + file_name;
   TexturedQuad q;
   q.uv0 = {0.0, 0.0};
   q.uv1 = {5.0, 3.0};  // 37 x 5 texels over 48 pixels: a level of detail near 1.5 (more for the others)
@@ -65,7 +67,8 @@ std::string write_mapped_quad(const std::string& name) {
 // One quad whose base colour (texture 0) and emissive map (texture 1) read the
 // same image with the same sampler, as CesiumMilkTruck's two textures do, and
 // whose occlusion map (texture 2) reads it through another sampler (nearest).
-std::string write_repeated_texture_quad(const std::string& name) {
+std::string write_repeated_texture_quad(const std::string& file_name) {
+  const std::string name = make_temp_dir("texture_upload") + "/" + file_name;
   TexturedQuad q;
   q.uv0 = {0.0, 0.0};
   q.uv1 = {5.0, 3.0};  // minified between levels: the chain is sampled
