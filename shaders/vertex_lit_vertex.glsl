@@ -6,6 +6,12 @@
 // colours flat (the stream: FlatVertex, scene/provoking_layout.h).
 #include "bindings.glsl"
 #include "baked_constants.glsl"  // in a pipeline made for one material, the values from specialization constants
+#include "opaque_uniforms.glsl"
+// Without baked constants the lights' values are hidden from lavapipe's
+// uniform inlining (opaque_uniforms.glsl); the baked ones stay constants.
+Light vertex_light_at(uint i) { return kBakedConstants ? baked_light_at(i) : opaque_light(baked_light_at(i)); }
+#undef light_at
+#define light_at vertex_light_at
 #include "lighting.glsl"
 #include "instancing.glsl"
 #include "maps.glsl"
@@ -37,8 +43,10 @@ void write_terms(LightingTerms t, bool back) {
 
 void main() {
   read_draw_constants();
+  begin_opaque_uniforms();
+  if (!kBakedConstants) g_baked_frame = opaque_frame(g_baked_frame);
   // The params map read at the vertex; the base colour is applied per fragment.
-  Material m = vertex_material(draw_material(), in_uv);
+  Material m = vertex_material(kBakedConstants ? draw_material() : opaque_material(draw_material()), in_uv);
   begin_skinning();
   const vec3 position = instance_point(in_position);
 #ifdef VKPHONG_FLAT_SHADING
