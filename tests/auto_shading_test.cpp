@@ -238,30 +238,20 @@ TEST(AutoShading, AFlatFacedBoxWithNoHighlightOnItsVisibleFacesGetsFlat) {
   EXPECT_EQ(d.predicted_flip, 0.0);
 }
 
-TEST(AutoShading, FlatCostsADrawMoreWhereTheRenderDoesNotBakeItsMaterials) {
-  // The box above twice, with two materials. Baked (the bench bakes up to 4
-  // materials), flat is exact and cheapest, as above. A render that bakes one
-  // material at most bakes neither: flat's and Gouraud's draws then cost ~1.5
-  // ms more each (docs/bench.md), more than Phong's fragments of a box at
-  // 256x256 (~20,000 at 2.17 ns a fragment and light: 0.04 ms): Phong.
+TEST(AutoShading, FlatStaysCheapestWhenTheBoxHasTwoMaterials) {
+  // The box above twice, with two materials: a render that bakes one material
+  // at most bakes neither. Unbaked flat and Gouraud draws cost what baked ones
+  // do since their vertex stage compiles once (shaders/opaque_uniforms.glsl;
+  // docs/bench.md), so the decision has no per-draw term for it: flat, as above.
   Scene s = flat_faced_box({0.9, 0.0, 0.45});
   s.materials.push_back(s.materials[0]);
   s.primitives.push_back(s.primitives[0]);
   s.primitives[1].name = "box again";
   s.primitives[1].material = 1;
-  AutoLighting baked, unbaked;
-  baked.max_baked_materials = 2;
-  unbaked.max_baked_materials = 1;
-  const AutoShading b = decide_auto_shading(s, s.cameras[0], 256, 256, 1e-4, baked);
-  const AutoShading u = decide_auto_shading(s, s.cameras[0], 256, 256, 1e-4, unbaked);
-  ASSERT_EQ(b.draws.size(), 2u);
-  ASSERT_EQ(u.draws.size(), 2u);
-  for (int i = 0; i < 2; ++i) {
-    EXPECT_EQ(b.draws[i].model, ShadingModel::Flat) << explain(b);
-    EXPECT_EQ(u.draws[i].model, ShadingModel::Phong) << explain(u);
-  }
-  EXPECT_LT(b.predicted_ms, b.phong_ms);
-  EXPECT_EQ(u.predicted_ms, u.phong_ms);
+  const AutoShading d = decide_auto_shading(s, s.cameras[0], 256, 256, 1e-4);
+  ASSERT_EQ(d.draws.size(), 2u);
+  for (int i = 0; i < 2; ++i) EXPECT_EQ(d.draws[i].model, ShadingModel::Flat) << explain(d);
+  EXPECT_LT(d.predicted_ms, d.phong_ms);
 }
 
 TEST(AutoShading, TheSameBoxWithAHighlightCentredOnAFaceKeepsPhong) {

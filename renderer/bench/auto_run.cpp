@@ -44,7 +44,7 @@ AutoRun prepare_auto(const SceneVariant& v, const RenderSettings& base, const Ca
   AutoRun a;
   a.scene = v.scene;
   a.decision = decide_auto_shading(a.scene, camera, v.width, v.height, *o.error_budget,
-                                   AutoLighting{base.environment != nullptr, base.specular, base.max_baked_materials});
+                                   AutoLighting{base.environment != nullptr, base.specular});
   apply_auto_shading(a.scene, a.decision);
   a.settings = base;
   a.settings.shading = uniform_model(a.decision);

@@ -10,7 +10,7 @@ std::optional<AutoShading> choose_auto_shading(Scene& scene, RenderSettings& set
   if (width <= 0 || height <= 0) default_image_size(scene, settings.camera, width, height);
   const Camera camera = choose_camera(scene, settings.camera, width, height, nullptr);
   AutoShading d = decide_auto_shading(scene, camera, width, height, *budget,
-                                      AutoLighting{settings.environment != nullptr, settings.specular, settings.max_baked_materials});
+                                      AutoLighting{settings.environment != nullptr, settings.specular});
   apply_auto_shading(scene, d);
   settings.shading = uniform_model(d);
   return d;

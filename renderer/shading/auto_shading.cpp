@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
-#include <set>
 #include <optional>
 
 #include "scene/camera.h"
@@ -38,16 +37,6 @@ constexpr CostRow kCost[] = {{ShadingModel::Flat, 28, 0.12, 0},
                              {ShadingModel::Hybrid, 492, 1.82, 8.4 - 1.7},
                              {ShadingModel::FastPhong, 384, 0.36, 10.0 - 1.7},
                              {ShadingModel::ReducedNormals, 25, 1.48, 92.4 - 1.7}};
-
-// Flat's and Gouraud's draws in a render that does not bake their materials
-// (more of them than RenderSettings::max_baked_materials) cost a further ~1.5-2.5
-// ms a draw whatever the image size, which the fitted terms (fitted on baked
-// frames) do not hold; Phong's draws then get their values as flat varyings and
-// do not pay it. Measured at 320x240, flat, Gouraud, Phong interleaved:
-// TextureSettingsTest (10 materials) 16-22, 17-26, 3-4 ms, flat 20, 22, 31 ms
-// at 160x120, 320x240, 640x480 against Phong's 0.7, 4.2, 16;
-// TextureCoordinateTest (5) 14-19, 13-22, 4-6 ms. The lower end is taken.
-constexpr double kUnbakedVertexLitDrawMs = 1.5;
 
 // The error model: mean FLIP over a draw's pixels against Phong in fp64, as a
 // power of the angle phi its normals turn across a triangle, fitted (as upper
@@ -270,9 +259,6 @@ AutoShading decide_auto_shading(const Scene& scene, const Camera& camera, int wi
   d.budget = budget;
   const double frame_pixels = double(width) * double(height);
   const size_t lights = scene.lights.size();
-  std::set<uint32_t> materials;
-  for (const Primitive& p : scene.primitives) materials.insert(p.material);
-  const bool unbaked = materials.size() > lighting.max_baked_materials;
   std::vector<std::vector<AutoOption>> options(scene.primitives.size());
   for (size_t i = 0; i < scene.primitives.size(); ++i) {
     const Primitive& p = scene.primitives[i];
@@ -288,10 +274,8 @@ AutoShading decide_auto_shading(const Scene& scene, const Camera& camera, int wi
     } else {
       for (const ErrorRow& e : kError)
         if (!(e.model == ShadingModel::Flat && f.colour_varies)) {
-          const bool vertex_lit = e.model == ShadingModel::Flat || e.model == ShadingModel::Gouraud;
           options[i].push_back({e.model, predicted_draw_flip(f, e.model) * f.pixels / frame_pixels,
-                                predicted_draw_ms(f, e.model, lights) +
-                                    (unbaked && vertex_lit ? kUnbakedVertexLitDrawMs : 0.0)});
+                                predicted_draw_ms(f, e.model, lights)});
         }
     }
     d.draws.push_back(c);

@@ -65,9 +65,6 @@ struct TriangleTerms {
 struct AutoLighting {
   bool environment = false;                // lit by an environment map too (its reflection can put a highlight anywhere)
   std::optional<SpecularModel> specular;   // --specular: overrides every lit material's model
-  // RenderSettings::max_baked_materials: with more materials than this, flat's
-  // and Gouraud's draws are not baked (the cost model's per-draw term).
-  uint32_t max_baked_materials = 1;
 };
 
 // `eye` homogeneous (camera.h homogeneous_eye).
