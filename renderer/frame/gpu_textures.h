@@ -11,7 +11,9 @@
 // through one staging buffer per texture. Either way the chain of every level
 // is made into that memory, on every hardware thread; through staging, a few
 // textures at a time (one per hardware thread), so the host holds at most
-// that many textures' staging memory.
+// that many textures' staging memory. A texture still encoded
+// (Texture::encoded) is decoded there too, an RGBA8 one straight into its
+// level 0 when that memory is host-cached; a corrupt one is an Error naming it.
 #pragma once
 
 #include <vector>
@@ -67,6 +69,7 @@ class GpuTextures {
   // scene's) on every hardware thread; frees each texture's texels when `take`.
   static void write_group(const std::vector<Texture>& textures, const Texture& white, size_t first,
                           std::vector<Upload>& uploads, std::vector<Texture>* take);
+  static void write_levels(const Texture& t, Upload& u);  // level 0 (decoded first if encoded), then the chain
   static void record_upload(VkCommandBuffer cmd, const Upload& u);  // layouts (and the staged copy)
   void finish(const Texture& t, Upload& u);
 
