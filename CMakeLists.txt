@@ -27,7 +27,7 @@ set(SHADER_INCLUDES shaders/gpu_types.h shaders/bindings.glsl shaders/precision.
                     shaders/fast_phong_interface.glsl shaders/flat_constants.glsl shaders/baked_constants.glsl shaders/phong_vertex.glsl shaders/phong_fragment.glsl shaders/vertex_lit_vertex.glsl shaders/opaque_uniforms.glsl shaders/vertex_lit_interface.glsl shaders/face_normal.glsl shaders/vertex_lit_fragment.glsl shaders/finite.glsl shaders/maps.glsl shaders/instancing.glsl shaders/skinning.glsl shaders/environment.glsl shaders/environment_common.glsl shaders/tiled_lights.glsl)
 set(SHADER_SOURCES shaders/flat.vert shaders/flat.frag shaders/flat_lean.vert shaders/flat_lean.frag shaders/gouraud.vert shaders/gouraud.frag
                    shaders/gouraud_lean.vert shaders/gouraud_lean.frag shaders/phong_lean.vert shaders/phong_lean.frag
-                   shaders/phong.vert shaders/phong.frag shaders/phong_flat.vert shaders/phong_flat.frag shaders/hybrid.vert shaders/hybrid.geom shaders/hybrid.frag
+                   shaders/phong.vert shaders/phong.frag shaders/phong_tiled.frag shaders/phong_tiled_lean.frag shaders/phong_flat.vert shaders/phong_flat.frag shaders/hybrid.vert shaders/hybrid.geom shaders/hybrid.frag
                    shaders/fast_phong.geom shaders/fast_phong.frag
                    shaders/reduced_normals_gbuffer.frag shaders/reduced_normals_lattice.comp
                    shaders/reduced_normals_fill.comp

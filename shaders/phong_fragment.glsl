@@ -2,8 +2,8 @@
 // from flat varyings, flat_constants.glsl; phong_lean.frag only position and
 // normal, phong_vertex.glsl): the interpolated normal,
 // renormalised (and normal-mapped), and the model per fragment with the
-// material's maps applied.
-#define VKPHONG_TILED_LIGHTS  // lighting.glsl's per-tile light lists (tiled_lights.glsl)
+// material's maps applied. phong_tiled.frag and phong_tiled_lean.frag add the
+// per-tile light lists (VKPHONG_TILED_LIGHTS, tiled_lights.glsl).
 #include "bindings.glsl"
 #ifdef VKPHONG_FLAT_CONSTANTS_IN
 #include "flat_constants.glsl"  // frame, the material and the first lights from flat inputs

@@ -2,7 +2,7 @@
 // to the fragment's screen tile (renderer/frame/light_tiles.h culls them on the
 // host, with the error bound of docs/lighting.md, "Many lights"). Included by
 // lighting.glsl after accumulate() when the including stage defines
-// VKPHONG_TILED_LIGHTS (phong_fragment.glsl); used where kTiledLights is set.
+// VKPHONG_TILED_LIGHTS (phong_tiled.frag, phong_tiled_lean.frag); used where kTiledLights is set.
 //
 // Why this shape: lavapipe compiles every memory load in a fragment shader into
 // an 8-lane gather (~18 instructions a dword), so a loop over lights read by

@@ -74,8 +74,12 @@ ShadingModelProgram program_for(const PipelineVariant& v) {
   // needs no more (the vertex-lit ones carry the front colour only).
   const bool lean = !flat && m.lean_vertex && !aov_build(v) && v.specialization.untextured_white() &&
                     (m.stage == LightingStage::Fragment || !v.specialization.double_sided);
+  const char* fragment = flat ? m.flat_constants_fragment : lean ? m.lean_fragment : m.fragment;
+  // Only Phong takes tiled lights (frame/tiled_lighting.cpp); its tiled pair
+  // carries the lists' code, which the other pipelines are better without.
+  if (v.specialization.tiled_lights) fragment = lean ? "phong_tiled_lean.frag" : "phong_tiled.frag";
   ShadingModelProgram p{spirv(flat ? m.flat_constants_vertex : lean ? m.lean_vertex : m.vertex, v),
-                        spirv(flat ? m.flat_constants_fragment : lean ? m.lean_fragment : m.fragment, v),
+                        spirv(fragment, v),
                         m.per_triangle_inputs ? uint32_t(sizeof(FlatVertex)) : uint32_t(sizeof(SmoothVertex)),
                         m.per_triangle_inputs ? per_triangle : vertex_lit ? lit_per_vertex : smooth};
   if (lean) {  // only what the lean vertex shaders declare: position, normal, and flat's centroid
