@@ -66,7 +66,7 @@ add_custom_command(
 list(APPEND SHADER_INCLUDES ${SHADER_OUT}/specialization.glsl ${SHADER_OUT}/material_maps.glsl)
 # Which shaders do not read a permutation's macro (their SPIR-V is the same
 # across it): those are compiled once and the permutations share the array,
-# 90 glslang runs instead of 132. tests/shader_permutations_test.sh compiles
+# 99 compiled instead of 141. tests/shader_permutations_test.sh compiles
 # one shared permutation of each and checks it is the same SPIR-V.
 set(SHADER_READS_NEITHER shaders/phong.vert shaders/phong_flat.vert shaders/phong_lean.vert shaders/flat_lean.frag
                          shaders/gouraud_lean.frag shaders/environment_resample.comp shaders/environment_prefilter.comp
