@@ -315,5 +315,46 @@ TEST(AutoShading, ApplyGivesEachDrawItsModelSplittingSharedMaterials) {
   EXPECT_EQ(s.materials[s.primitives[1].material].shading, ShadingModel::Phong);
 }
 
+TEST(AutoShading, FragmentInvocationsFollowWhatLavapipeRunsOnSubPixelTriangles) {
+  // Measured once: `vkphong bench sphere:81920 --shading phong --size 320x240
+  // --frames 1 --no-error --json out.json` ran fs_invocations = 264,320 on
+  // ~22,600 covered pixels (llvmpipe shades whole quads: ~10 a visible
+  // triangle of 0.9 px). The fit (area + 2 x perimeter - 1.25 a triangle) was
+  // within 0.89-1.15x of every measured count (36 sphere and torus runs,
+  // docs/bench.md); 1.25x either way is that spread with a margin. The covered
+  // area, the error's weight, would be 12x low.
+  const Scene s = sphere(81920, 4, 40);
+  const DrawFeatures f = draw_features(s, s.primitives[0], s.cameras[0], 320, 240);
+  constexpr double kMeasured = 264320;
+  EXPECT_GT(f.invocations, kMeasured / 1.25);
+  EXPECT_LT(f.invocations, kMeasured * 1.25);
+  EXPECT_LT(f.pixels, 0.1 * kMeasured);
+  EXPECT_NEAR(f.pixels, 22632, 0.02 * 22632);  // pi r^2 of the projected disc, what the error weighs
+}
+
+TEST(AutoShading, FragmentInvocationsNeverFallBelowTheCoveredArea) {
+  // Closed forms: a draw runs at least the fragments of the pixels it covers;
+  // N triangles of perimeter p and area a each add 2 p - 1.25 above their area.
+  EXPECT_DOUBLE_EQ(fragment_invocations(100, 0, 10), 100);      // no edges: slivers' negative term clamped
+  EXPECT_DOUBLE_EQ(fragment_invocations(100, 1000, 10), 100 + 2000 - 12.5);
+  EXPECT_DOUBLE_EQ(fragment_invocations(0, 0, 0), 0);
+}
+
+TEST(AutoShading, ADenseSphereAtASmallSizeGetsAVertexLitModel) {
+  // sphere:81920 at 320x240, 4 lights, E = 0.01: with F = its covered pixels
+  // the cost model put Phong's fragments at 2.17 ns x 22,600 x 4 = 0.2 ms
+  // against ~1 ms of vertices, and kept Phong; lavapipe runs ~12x as many
+  // fragments (above), and flat and Gouraud measured 1.2-1.4x faster
+  // (docs/bench.md). Its error (phi ~0.03 rad) is far within the budget.
+  const Scene s = sphere(81920, 4, 40);
+  const AutoShading d = decide(s, 320, 240, 0.01);
+  ASSERT_EQ(d.draws.size(), 1u);
+  EXPECT_TRUE(d.draws[0].model == ShadingModel::Flat || d.draws[0].model == ShadingModel::Gouraud) << explain(d);
+  EXPECT_LE(d.predicted_flip, 0.01);
+  // The error stays weighted by covered pixels, not by invocations.
+  const DrawFeatures f = draw_features(s, s.primitives[0], s.cameras[0], 320, 240);
+  EXPECT_NEAR(d.draws[0].predicted_flip, predicted_draw_flip(f, d.draws[0].model) * f.pixels / (320.0 * 240.0), 1e-12);
+}
+
 }  // namespace
 }  // namespace vkphong

@@ -61,6 +61,15 @@ constexpr double kFittedShininess = 40, kFittedShare = 0.42;
 // over-predicts, which keeps the frame within budget).
 constexpr double kMaxShininess = 160;
 
+// The fragment invocations lavapipe runs for a draw (the cost model's F):
+// llvmpipe shades whole 2x2 quads, so beyond its covered area a triangle runs
+// the quads its edges cut: a band along its perimeter. Fitted (relative least
+// squares) on the exact fs_invocations of the procedural spheres, 320 to
+// 327,680 triangles at 320x240, 640x480 and 960x720: area + 2.0 x perimeter -
+// 1.25 per triangle, within 0.90-1.08x of the measured count on the 18 sphere
+// runs and 0.89-1.15x on the 18 torus runs not fitted (docs/bench.md).
+constexpr double kInvocationsPerEdgePixel = 2.0, kInvocationsPerTriangle = -1.25;
+
 double max_component(const glm::dvec3& v) { return std::max({v.x, v.y, v.z}); }
 
 // `highlight_seen`: on some visible triangle (a draw where none is seen is
@@ -77,8 +86,13 @@ std::string untrusted_reason(const Scene& scene, const Material& m, bool highlig
   return "";
 }
 
-// The projected triangle t of p, when its centre is in the frame: its signed area in pixels.
-std::optional<double> projected_area(const glm::dmat4& clip, const Primitive& p, size_t t, int width, int height) {
+// The projected triangle t of p, when its centre is in the frame: its signed
+// area and its perimeter, in pixels.
+struct ProjectedTriangle {
+  double area = 0, perimeter = 0;
+};
+std::optional<ProjectedTriangle> projected_triangle(const glm::dmat4& clip, const Primitive& p, size_t t, int width,
+                                                    int height) {
   glm::dvec2 s[3];
   for (int k = 0; k < 3; ++k) {
     const glm::dvec4 c = clip * glm::dvec4(glm::dvec3(p.positions[p.indices[3 * t + k]]), 1.0);
@@ -87,7 +101,10 @@ std::optional<double> projected_area(const glm::dmat4& clip, const Primitive& p,
   }
   const glm::dvec2 centre = (s[0] + s[1] + s[2]) / 3.0;
   if (centre.x < 0 || centre.y < 0 || centre.x > width || centre.y > height) return std::nullopt;
-  return 0.5 * ((s[1].x - s[0].x) * (s[2].y - s[0].y) - (s[2].x - s[0].x) * (s[1].y - s[0].y));
+  ProjectedTriangle r;
+  r.area = 0.5 * ((s[1].x - s[0].x) * (s[2].y - s[0].y) - (s[2].x - s[0].x) * (s[1].y - s[0].y));
+  r.perimeter = glm::distance(s[0], s[1]) + glm::distance(s[1], s[2]) + glm::distance(s[2], s[0]);
+  return r;
 }
 
 // Whether triangle t's vertex normals, summed, point to the eye's side of it.
@@ -143,21 +160,26 @@ DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera&
   // sheet facing the camera shows all its triangles on one side). Only its
   // triangles are judged.
   const glm::dvec4 eye = homogeneous_eye(camera);
-  double area[2] = {0, 0}, score[2] = {0, 0};
+  double area[2] = {0, 0}, score[2] = {0, 0}, edges[2] = {0, 0};
   size_t count[2] = {0, 0};
   std::vector<int8_t> side(f.triangles, -1);
   for (size_t t = 0; t < f.triangles; ++t) {
-    const std::optional<double> a = projected_area(clip, p, t, width, height);
+    const std::optional<ProjectedTriangle> a = projected_triangle(clip, p, t, width, height);
     if (!a) continue;
-    const int k = *a >= 0 ? 0 : 1;
+    const int k = a->area >= 0 ? 0 : 1;
     side[t] = int8_t(k);
-    area[k] += std::fabs(*a);
-    score[k] += std::fabs(*a) * (faces_eye(p, t, eye) ? 2.0 : 1.0);
+    area[k] += std::fabs(a->area);
+    edges[k] += a->perimeter;
+    score[k] += std::fabs(a->area) * (faces_eye(p, t, eye) ? 2.0 : 1.0);
     ++count[k];
   }
   const int v = score[0] >= score[1] ? 0 : 1;
-  f.pixels = std::min(area[v], double(width) * double(height));
+  const double frame_pixels = double(width) * double(height);
+  f.pixels = std::min(area[v], frame_pixels);
   f.triangle_px = count[v] ? area[v] / double(count[v]) : 0;
+  f.visible_triangles = count[v];
+  f.edge_px = edges[v];
+  f.invocations = fragment_invocations(area[v], edges[v], count[v]);
   AutoLighting with_scene = lighting;
   with_scene.environment = lighting.environment || scene.environment != nullptr;
   // A draw no prediction holds for whatever its highlights is not judged (it keeps Phong).
@@ -166,6 +188,11 @@ DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera&
   add_triangle_terms(scene, p, eye, with_scene, side, v, f);
   f.untrusted = untrusted_reason(scene, m, f.highlight_share > 0);
   return f;
+}
+
+double fragment_invocations(double area_px, double edge_px, size_t triangles) {
+  // Never below the covered area (the negative per-triangle term on slivers).
+  return std::max(area_px, area_px + kInvocationsPerEdgePixel * edge_px + kInvocationsPerTriangle * double(triangles));
 }
 
 double predicted_draw_flip(const DrawFeatures& f, ShadingModel model) {
@@ -185,7 +212,7 @@ double predicted_draw_flip(const DrawFeatures& f, ShadingModel model) {
 double predicted_draw_ms(const DrawFeatures& f, ShadingModel model, size_t lights) {
   for (const CostRow& c : kCost)
     if (c.model == model)
-      return 1e-6 * (c.a_ns * double(f.vertices) + c.b_ns * f.pixels * double(std::max<size_t>(1, lights)));
+      return 1e-6 * (c.a_ns * double(f.vertices) + c.b_ns * f.invocations * double(std::max<size_t>(1, lights)));
   return 0;
 }
 
@@ -267,6 +294,8 @@ AutoShading decide_auto_shading(const Scene& scene, const Camera& camera, int wi
     c.draw = p.name;
     c.phi = f.normal_angle;
     c.highlight_share = f.highlight_share;
+    c.invocations = f.invocations;
+    c.pixels = f.pixels;
     d.phong_ms += predicted_draw_ms(f, ShadingModel::Phong, lights);
     if (!f.untrusted.empty()) {
       c.note = "Phong: no trusted prediction (" + f.untrusted + ")";
@@ -327,8 +356,9 @@ std::string explain(const AutoShading& d) {
   std::string s;
   char line[512];
   for (const DrawChoice& c : d.draws) {
-    std::snprintf(line, sizeof line, "%s: %s, predicted FLIP %.3g, %.3g ms (phi %.3g rad, a highlight seen on %.0f%% of its triangles)%s%s\n",
+    std::snprintf(line, sizeof line, "%s: %s, predicted FLIP %.3g, %.3g ms (phi %.3g rad, a highlight seen on %.0f%% of its triangles, ~%.0f fragment invocations on %.0f covered pixels)%s%s\n",
                   c.draw.c_str(), to_string(c.model), c.predicted_flip, c.predicted_ms, c.phi, 100 * c.highlight_share,
+                  c.invocations, c.pixels,
                   c.note.empty() ? "" : "; ", c.note.c_str());
     s += line;
   }

@@ -22,6 +22,11 @@ struct DrawFeatures {
   size_t triangles = 0, vertices = 0;
   double pixels = 0;        // projected area of the draw's visible side, pixels (its fragments)
   double triangle_px = 0;   // mean projected area of one of those triangles, pixels
+  size_t visible_triangles = 0;  // the visible side's triangles (centre in the frame)
+  double edge_px = 0;       // the sum of their projected perimeters, pixels
+  // The fragment shader invocations lavapipe runs for them (fragment_invocations):
+  // the F of the cost model. `pixels` stays the error's weight.
+  double invocations = 0;
   // phi, radians: the mean over the visible triangles of TriangleTerms::phi()
   // (shading/auto_triangle_terms.h): the normal's turn across a triangle, plus
   // the point lights' turn and attenuation for the diffuse, or half the view's
@@ -46,6 +51,7 @@ struct DrawChoice {
   std::string note;            // the fallback's reason, if any
   double phi = 0;              // DrawFeatures::normal_angle: what the error model read
   double highlight_share = 0;  // DrawFeatures::highlight_share
+  double invocations = 0, pixels = 0;  // DrawFeatures::invocations (its cost's F) and pixels (its error's weight)
 };
 
 struct AutoShading {
@@ -60,6 +66,13 @@ struct AutoShading {
 // `lighting`: what the render adds (an environment, --specular); scene.environment always counts.
 DrawFeatures draw_features(const Scene& scene, const Primitive& p, const Camera& camera, int width, int height,
                            const AutoLighting& lighting = {});
+
+// The fragment shader invocations lavapipe runs for `triangles` triangles of
+// total projected area `area_px` and total perimeter `edge_px` (pixels):
+// llvmpipe shades whole 2x2 quads, so a triangle
+// costs its area plus a band along its edges plus a few invocations of its
+// own, whatever its size (docs/bench.md, "--shading auto": the fit).
+double fragment_invocations(double area_px, double edge_px, size_t triangles);
 
 // The predicted mean FLIP over the draw's own pixels, and its GPU ms, for `model`.
 double predicted_draw_flip(const DrawFeatures& f, ShadingModel model);
