@@ -331,6 +331,40 @@ std::vector<int> repeated_textures(const tinygltf::Model& model) {
   return same_as;
 }
 
+// Texture t's RGBA8 texels from a decoded image: moved when `take` (the image's
+// last reader), copied otherwise; other layouts widened to RGBA8.
+void texels_from_decoded_image(tinygltf::Image& img, int index, bool take, Texture& t) {
+  const std::string at = "images[" + std::to_string(index) + "]";
+  const int comps = img.component, bytes = img.bits / 8;
+  if (img.width <= 0 || img.height <= 0 || comps < 1 || comps > 4 || (bytes != 1 && bytes != 2) ||
+      img.image.size() < size_t(img.width) * size_t(img.height) * size_t(comps) * size_t(bytes))
+    fail(ErrorKind::Input, at + ": the image is missing or could not be decoded (PNG and JPEG are read)");
+  t.width = img.width;
+  t.height = img.height;
+  const size_t pixels = size_t(t.width) * size_t(t.height);
+  if (comps == 4 && bytes == 1) {  // what vkphong's own decoders give: no pass per texel
+    if (take) {
+      t.rgba = std::move(img.image);
+      t.rgba.resize(pixels * 4);
+      img.image = {};  // moved from: empty, so no later reader mistakes it for texels
+    } else {
+      t.rgba.assign(img.image.begin(), img.image.begin() + std::ptrdiff_t(pixels * 4));
+    }
+  } else {
+    t.rgba.resize(pixels * 4);
+    for (size_t p = 0; p < pixels; ++p) {
+      uint8_t c[4] = {0, 0, 0, 255};
+      for (int k = 0; k < comps; ++k) {
+        const size_t o = (p * size_t(comps) + size_t(k)) * size_t(bytes);
+        c[k] = bytes == 1 ? img.image[o] : img.image[o + 1];  // 16-bit: little-endian high byte
+      }
+      if (comps == 1) c[1] = c[2] = c[0];                       // grey
+      if (comps == 2) { c[3] = c[1]; c[1] = c[2] = c[0]; }      // grey + alpha
+      std::copy(c, c + 4, t.rgba.begin() + std::ptrdiff_t(p * 4));
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<Texture> convert_textures(tinygltf::Model& model,
@@ -368,35 +402,7 @@ std::vector<Texture> convert_textures(tinygltf::Model& model,
       out.push_back(std::move(t));
       continue;
     }
-    const std::string at = "images[" + std::to_string(src.source) + "]";
-    const int comps = img.component, bytes = img.bits / 8;
-    if (img.width <= 0 || img.height <= 0 || comps < 1 || comps > 4 || (bytes != 1 && bytes != 2) ||
-        img.image.size() < size_t(img.width) * size_t(img.height) * size_t(comps) * size_t(bytes))
-      fail(ErrorKind::Input, at + ": the image is missing or could not be decoded (PNG and JPEG are read)");
-    t.width = img.width;
-    t.height = img.height;
-    const size_t pixels = size_t(t.width) * size_t(t.height);
-    if (comps == 4 && bytes == 1) {  // what vkphong's own decoders give: no pass per texel
-      if (last_reader[size_t(src.source)] == i) {
-        t.rgba = std::move(img.image);
-        t.rgba.resize(pixels * 4);
-        img.image = {};  // moved from: empty, so no later reader mistakes it for texels
-      } else {
-        t.rgba.assign(img.image.begin(), img.image.begin() + std::ptrdiff_t(pixels * 4));
-      }
-    } else {
-      t.rgba.resize(pixels * 4);
-      for (size_t p = 0; p < pixels; ++p) {
-        uint8_t c[4] = {0, 0, 0, 255};
-        for (int k = 0; k < comps; ++k) {
-          const size_t o = (p * size_t(comps) + size_t(k)) * size_t(bytes);
-          c[k] = bytes == 1 ? img.image[o] : img.image[o + 1];  // 16-bit: little-endian high byte
-        }
-        if (comps == 1) c[1] = c[2] = c[0];                       // grey
-        if (comps == 2) { c[3] = c[1]; c[1] = c[2] = c[0]; }      // grey + alpha
-        std::copy(c, c + 4, t.rgba.begin() + std::ptrdiff_t(p * 4));
-      }
-    }
+    texels_from_decoded_image(img, src.source, last_reader[size_t(src.source)] == i, t);
     apply_texture_sampler(model, src, where, t);
     out.push_back(std::move(t));
   }
