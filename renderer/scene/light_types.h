@@ -13,6 +13,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "util/enum_table.h"
+
 namespace vkphong {
 
 enum class LightType : uint8_t { Directional, Point, Spot };
@@ -39,12 +41,9 @@ inline constexpr LightTypeInfo kLightTypes[] = {
 };
 inline constexpr size_t kLightTypeCount = sizeof(kLightTypes) / sizeof(kLightTypes[0]);
 
-constexpr bool light_types_in_enum_order() {
-  for (size_t i = 0; i < kLightTypeCount; ++i)
-    if (size_t(kLightTypes[i].type) != i || kLightTypes[i].gpu_tag != i) return false;
-  return true;
-}
-static_assert(light_types_in_enum_order(), "kLightTypes: row i is LightType(i), GPU tag i");
+static_assert(rows_in_enum_order(kLightTypes, &LightTypeInfo::type) &&
+                  rows_in_enum_order(kLightTypes, &LightTypeInfo::gpu_tag),
+              "kLightTypes: row i is LightType(i), GPU tag i");
 // A new enumerator fails the build in this switch (-Werror=switch); made the
 // last, it then needs its row for the static_assert.
 constexpr LightType kLastLightType = LightType::Spot;

@@ -15,6 +15,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "util/enum_table.h"
+
 namespace vkphong {
 
 enum class MapSlot : uint8_t { Base, Params, Emissive, Occlusion, Normal };
@@ -51,12 +53,7 @@ inline constexpr MapSlotInfo kMapSlots[] = {
 };
 inline constexpr int kMapSlotCount = int(sizeof(kMapSlots) / sizeof(kMapSlots[0]));
 
-constexpr bool map_slots_in_enum_order() {
-  for (int i = 0; i < kMapSlotCount; ++i)
-    if (int(kMapSlots[i].slot) != i) return false;
-  return true;
-}
-static_assert(map_slots_in_enum_order(), "kMapSlots: row i is MapSlot(i)");
+static_assert(rows_in_enum_order(kMapSlots, &MapSlotInfo::slot), "kMapSlots: row i is MapSlot(i)");
 // A new enumerator fails the build in this switch (-Werror=switch); made the
 // last, it then needs its row for the static_assert.
 constexpr MapSlot kLastMapSlot = MapSlot::Normal;

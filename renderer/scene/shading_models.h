@@ -10,6 +10,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "util/enum_table.h"
+
 namespace vkphong {
 
 // Where the lighting model is evaluated. The order indexes pipeline arrays.
@@ -92,12 +94,7 @@ inline constexpr ShadingModelInfo kShadingModels[] = {
 };
 inline constexpr int kShadingModelCount = int(sizeof(kShadingModels) / sizeof(kShadingModels[0]));
 
-constexpr bool shading_models_in_enum_order() {
-  for (int i = 0; i < kShadingModelCount; ++i)
-    if (int(kShadingModels[i].model) != i) return false;
-  return true;
-}
-static_assert(shading_models_in_enum_order(), "kShadingModels: row i is ShadingModel(i)");
+static_assert(rows_in_enum_order(kShadingModels, &ShadingModelInfo::model), "kShadingModels: row i is ShadingModel(i)");
 // A new enumerator fails the build in this switch (-Werror=switch); made the
 // last, it then needs its row for the static_assert.
 constexpr ShadingModel kLastShadingModel = ShadingModel::ReducedNormals;
